@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: BSD-3-Clause
+cmake_minimum_required(VERSION 3.18)
+# C as well as C++: Debian's VTK config (pulled in by PCL) links VTK::mpi, which needs
+# MPI::MPI_C (see docs/pitfalls in ../shared/docs/PITFALLS.md).
+project(bde VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(BDE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BDE_BUILD_BENCH "Build bde-bench" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+# PCL is used by modules/io only (and, later, cross-check tests and bde-bench).
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+
+# Warning flags for our own targets only; linked PRIVATE so they never leak.
+add_library(bde_warnings INTERFACE)
+target_compile_options(bde_warnings INTERFACE -Wall -Wextra)
+
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/bde/version.h @ONLY)
+
+add_subdirectory(modules/core)
+add_subdirectory(modules/io)
+add_subdirectory(tools)
+
+if(BDE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// bde::PointCloud: a cloud as a structure of flat arrays (positions, optional normals,
+// colours, radii, curvature, intensity, object index), its objects and sensor viewpoint.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "bde/core/object.h"
+
+namespace bde {
+
+/// Where the sensor stood (PCD's VIEWPOINT): position and orientation in cloud coordinates.
+struct Viewpoint {
+    Eigen::Vector3f position = Eigen::Vector3f::Zero();
+    Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+    bool isDefault() const;
+};
+
+/// A per-point scalar that BDE does not interpret (a PLY "confidence", say), carried
+/// through conversions so that no data is lost. Values are stored as float.
+struct ExtraField {
+    std::string name;
+    std::vector<float> values;  ///< one per point
+};
+
+/// A point cloud as one array per attribute (Open3D's rule: an optional array is either
+/// empty or full length). Only validate() enforces anything; algorithms take the arrays.
+struct PointCloud {
+    std::vector<float> positions;      ///< 3N, x y z packed, cloud coordinates
+    std::vector<float> normals;        ///< 3N or empty; unit length (NaN = unknown)
+    std::vector<std::uint8_t> colors;  ///< 3N or empty; 8-bit sRGB r g b
+    std::vector<float> radii;          ///< N or empty; surfel radius, cloud units
+    std::vector<float> curvature;      ///< N or empty; PCL's surface variation
+    std::vector<float> intensity;      ///< N or empty; scanner return intensity
+    std::vector<std::uint32_t> objectIndex;  ///< N or empty; index into objects
+    std::vector<ExtraField> extras;    ///< other per-point scalars, each N long
+
+    std::vector<CloudObject> objects;  ///< empty: the cloud is one unnamed object
+    Viewpoint viewpoint;
+    /// Organized layout (rows of a range image): width * height == size(); height 1 means
+    /// unorganized.
+    std::uint32_t width = 0, height = 1;
+
+    std::size_t size() const { return positions.size() / 3; }
+    bool empty() const { return positions.empty(); }
+    bool hasNormals() const { return !normals.empty(); }
+    bool hasColors() const { return !colors.empty(); }
+    bool hasRadii() const { return !radii.empty(); }
+    bool hasCurvature() const { return !curvature.empty(); }
+    bool hasIntensity() const { return !intensity.empty(); }
+    bool hasObjectIndex() const { return !objectIndex.empty(); }
+    bool isOrganized() const { return height > 1; }
+
+    /// Position of point i as an Eigen view (no copy).
+    Eigen::Map<const Eigen::Vector3f> position(std::size_t i) const {
+        return Eigen::Map<const Eigen::Vector3f>(positions.data() + 3 * i);
+    }
+    /// All positions as a 3 x N matrix view.
+    Eigen::Map<const Eigen::Matrix3Xf> positionMatrix() const {
+        return {positions.data(), 3, static_cast<Eigen::Index>(size())};
+    }
+
+    /// Resizes every present attribute to n points (new entries zero).
+    void resize(std::size_t n);
+    /// Throws InternalError if an optional array has the wrong length, an object index is
+    /// out of range or width x height disagrees with size(). Finiteness is not required
+    /// (see countInvalid).
+    void validate() const;
+    /// Names of the present fields, in file order: "x y z nx ny nz rgb ...".
+    std::vector<std::string> fieldNames() const;
+    /// Bounding box of the finite positions (empty box if none).
+    Eigen::AlignedBox3f bounds() const;
+};
+
+/// True when point i has a non-finite coordinate (NaN or Inf), as organized scans do.
+bool isInvalidPoint(const PointCloud& cloud, std::size_t i);
+/// Number of points with a non-finite coordinate.
+std::size_t countInvalid(const PointCloud& cloud);
+/// Removes points with a non-finite coordinate from every attribute, keeping the order;
+/// the cloud becomes unorganized if any was removed. Returns the number removed.
+std::size_t removeInvalidPoints(PointCloud& cloud);
+
+/// Packs 8-bit r g b into a float as PCL's "rgb" field does (0x00RRGGBB read as float).
+float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+/// Inverse of packRgbFloat.
+void unpackRgbFloat(float packed, std::uint8_t& r, std::uint8_t& g, std::uint8_t& b);
+
+}  // namespace bde

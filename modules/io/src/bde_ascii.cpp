@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// BDE ASCII clouds, versions 1 (the thesis's layout) and 2 (keyword-tagged, several
+// objects). The grammar of both is specified in docs/formats.md.
+#include <algorithm>
+#include <cmath>
+
+#include "bde/version.h"
+#include "columns.h"
+#include "formats.h"
+#include "text_scanner.h"
+
+namespace bde::io::detail {
+
+namespace {
+
+Eigen::Vector3f readTriple(TextScanner& text, const std::string& field) {
+    Eigen::Vector3f v;
+    for (int k = 0; k < 3; ++k) v[k] = text.number<float>(field);
+    return v;
+}
+
+// ---- version 1 -------------------------------------------------------------------------
+
+PointCloud readVersion1(TextScanner& text, ReadReport& report) {
+    CloudObject object;
+    object.name = "object";
+    struct Line {
+        const char* field;
+        Eigen::Vector3f* value;
+    } lines[] = {{"translation", &object.transform.translate},
+                 {"rotation", &object.transform.rotate},
+                 {"scale", &object.transform.scale},
+                 {"ambient", &object.material.ambient},
+                 {"diffuse", &object.material.diffuse},
+                 {"specular", &object.material.specular}};
+    for (const Line& l : lines) {
+        text.skipEmptyAndCommentLines();
+        *l.value = readTriple(text, l.field);
+        text.expectLineEnd(l.field);
+    }
+    // "phong emission": the emission is one grey value (the thesis) or an RGB triple.
+    text.skipEmptyAndCommentLines();
+    object.material.phong = text.number<float>("phong exponent");
+    float e0 = text.number<float>("emission");
+    if (text.atLineEnd()) {
+        object.material.emission.setConstant(e0);
+    } else {
+        object.material.emission = {e0, text.number<float>("emission"),
+                                    text.number<float>("emission")};
+    }
+    text.expectLineEnd("emission");
+
+    text.skipEmptyAndCommentLines();
+    long long count = text.number<long long>("point count", "a non-negative point count");
+    if (count < 0) text.fail("point count", "expected a non-negative point count");
+    text.expectLineEnd("point count");
+    const long countLine = text.line() - 1;
+
+    // Each surfel line is "x y z", "x y z rgb", "x y z nx ny nz" or "x y z nx ny nz rgb";
+    // the first one fixes the layout.
+    PointCloud cloud;
+    std::size_t n = static_cast<std::size_t>(count);
+    if (n > maxAsciiRows(text.remaining().size(), 3))
+        text.fail("point count", "the file declares " + std::to_string(count) +
+                                     " surfels but has room for at most " +
+                                     std::to_string(maxAsciiRows(text.remaining().size(), 3)));
+    int columns = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        text.skipEmptyAndCommentLines();
+        const std::string field = "surfel " + std::to_string(i + 1);
+        if (text.atEnd())
+            throw InputError(ErrorLocation{text.file(), countLine, -1, "point count"},
+                             "declares " + std::to_string(count) + " surfels, the file ends after " +
+                                 std::to_string(i));
+        float v[7];
+        int k = 0;
+        while (!text.atLineEnd()) {
+            if (k == 7) text.fail(field, "expected at most 7 values (x y z nx ny nz rgb)");
+            v[k] = text.number<float>(field);
+            ++k;
+        }
+        if (columns == 0) {
+            if (k != 3 && k != 4 && k != 6 && k != 7)
+                text.fail(field, "expected 3, 4, 6 or 7 values (x y z [nx ny nz] [rgb]), found " +
+                                     std::to_string(k));
+            columns = k;
+            cloud.positions.reserve(3 * n);
+            if (k >= 6) cloud.normals.reserve(3 * n);
+            if (k == 4 || k == 7) cloud.colors.reserve(3 * n);
+        } else if (k != columns) {
+            text.fail(field, "expected " + std::to_string(columns) +
+                                 " values like the first surfel, found " + std::to_string(k));
+        }
+        text.nextLine();
+        cloud.positions.insert(cloud.positions.end(), v, v + 3);
+        if (columns >= 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);
+        if (columns == 4 || columns == 7) {
+            std::uint8_t rgb[3];
+            unpackRgbFloat(v[columns - 1], rgb[0], rgb[1], rgb[2]);
+            cloud.colors.insert(cloud.colors.end(), rgb, rgb + 3);
+        }
+    }
+    text.skipEmptyAndCommentLines();
+    if (!text.atEnd())
+        text.fail("", "expected end of file after " + std::to_string(count) + " surfels");
+    cloud.objects.push_back(object);
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    report.encoding = "ascii v1";
+    return cloud;
+}
+
+// ---- version 2 -------------------------------------------------------------------------
+
+// Appends every attribute of `part` to `cloud`; both have the same attribute set.
+void appendPoints(PointCloud& cloud, const PointCloud& part) {
+    auto app = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
+    app(cloud.positions, part.positions);
+    app(cloud.normals, part.normals);
+    app(cloud.colors, part.colors);
+    app(cloud.radii, part.radii);
+    app(cloud.curvature, part.curvature);
+    app(cloud.intensity, part.intensity);
+    if (cloud.extras.empty()) {
+        cloud.extras = part.extras;
+    } else {
+        for (std::size_t e = 0; e < part.extras.size(); ++e)
+            app(cloud.extras[e].values, part.extras[e].values);
+    }
+}
+
+void readTransform(TextScanner& text, Transform& t) {
+    while (!text.atLineEnd()) {
+        std::string key(text.token());
+        if (key == "translate")
+            t.translate = readTriple(text, "transform translate");
+        else if (key == "rotate")
+            t.rotate = readTriple(text, "transform rotate");
+        else if (key == "scale")
+            t.scale = readTriple(text, "transform scale");
+        else
+            text.fail("transform", "unknown key '" + key + "', expected translate, rotate or scale");
+    }
+}
+
+void readMaterial(TextScanner& text, Material& m) {
+    while (!text.atLineEnd()) {
+        std::string key(text.token());
+        if (key == "ambient")
+            m.ambient = readTriple(text, "material ambient");
+        else if (key == "diffuse")
+            m.diffuse = readTriple(text, "material diffuse");
+        else if (key == "specular")
+            m.specular = readTriple(text, "material specular");
+        else if (key == "phong")
+            m.phong = text.number<float>("material phong");
+        else if (key == "emission")
+            m.emission = readTriple(text, "material emission");
+        else
+            text.fail("material", "unknown key '" + key +
+                                      "', expected ambient, diffuse, specular, phong or emission");
+    }
+}
+
+PointCloud readVersion2(TextScanner& text, ReadReport& report) {
+    PointCloud cloud;
+    std::vector<Column> columns;
+    bool inObject = false, sawPoints = false, organized = false;
+    std::uint32_t width = 0, height = 1;
+    long organizedLine = 0;
+    for (;;) {
+        text.skipEmptyAndCommentLines();
+        if (text.atEnd()) break;
+        std::string key(text.token());
+        if (key == "fields") {
+            if (!columns.empty()) text.fail("fields", "the fields line appears twice");
+            while (!text.atLineEnd()) {
+                std::string f(text.token());
+                if (f == "object" || f == "rgb" || f == "rgba")
+                    text.fail("fields", "field '" + f + "' is not allowed in version 2 (" +
+                                            (f == "object" ? "objects are blocks"
+                                                           : "colour is red green blue") + ")");
+                ScalarType type = (f == "red" || f == "green" || f == "blue") ? ScalarType::UInt8
+                                                                            : ScalarType::Float32;
+                columns.push_back({f, type, 0});
+            }
+            PointCloud probe;  // checks names now, with the line number at hand
+            bindColumns(columns, 0, probe, ErrorLocation{text.file(), text.line(), -1, "fields"});
+            text.nextLine();
+        } else if (key == "viewpoint") {
+            Eigen::Vector3f p = readTriple(text, "viewpoint");
+            float w = text.number<float>("viewpoint"), x = text.number<float>("viewpoint"),
+                  y = text.number<float>("viewpoint"), z = text.number<float>("viewpoint");
+            cloud.viewpoint.position = p;
+            cloud.viewpoint.orientation = Eigen::Quaternionf(w, x, y, z);
+            text.expectLineEnd("viewpoint");
+        } else if (key == "organized") {
+            width = text.number<std::uint32_t>("organized", "a width");
+            height = text.number<std::uint32_t>("organized", "a height");
+            if (width == 0 || height == 0) text.fail("organized", "expected width and height >= 1");
+            organized = true;
+            organizedLine = text.line();
+            text.expectLineEnd("organized");
+        } else if (key == "object") {
+            CloudObject object;
+            object.name = std::string(text.restOfLine());
+            if (object.name.empty()) text.fail("object", "expected an object name");
+            if (sawPoints && !inObject)
+                text.fail("object", "points before the first object; put every points block "
+                                    "in an object, or use none");
+            cloud.objects.push_back(object);
+            inObject = true;
+            continue;  // restOfLine moved to the next line
+        } else if (key == "transform" || key == "material") {
+            if (!inObject) text.fail(key, "expected an object line before " + key);
+            if (key == "transform")
+                readTransform(text, cloud.objects.back().transform);
+            else
+                readMaterial(text, cloud.objects.back().material);
+            text.nextLine();
+        } else if (key == "points") {
+            if (columns.empty()) text.fail("points", "expected a fields line before points");
+            long long count = text.number<long long>("points", "a point count");
+            if (count < 0) text.fail("points", "expected a non-negative point count");
+            text.expectLineEnd("points");
+            const long countLine = text.line() - 1;
+            std::size_t n = static_cast<std::size_t>(count);
+            std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
+            if (n > room)
+                throw InputError(ErrorLocation{text.file(), countLine, -1, "points"},
+                                 "declares " + std::to_string(count) +
+                                     " points but the rest of the file has room for at most " +
+                                     std::to_string(room));
+            PointCloud part;
+            std::vector<Binding> bindings = bindColumns(
+                columns, n, part, ErrorLocation{text.file(), countLine, -1, "fields"});
+            for (std::size_t i = 0; i < n; ++i) {
+                text.skipEmptyAndCommentLines();
+                if (text.atEnd())
+                    throw InputError(ErrorLocation{text.file(), countLine, -1, "points"},
+                                     "declares " + std::to_string(count) +
+                                         " points, the file ends after " + std::to_string(i));
+                parseAsciiRow(text, bindings, i);
+                text.expectLineEnd("point " + std::to_string(i + 1));
+            }
+            if (inObject) {
+                part.objectIndex.assign(n, static_cast<std::uint32_t>(cloud.objects.size() - 1));
+                cloud.objectIndex.insert(cloud.objectIndex.end(), part.objectIndex.begin(),
+                                         part.objectIndex.end());
+            }
+            if (!sawPoints)
+                cloud = [&] {  // the first block sets the attribute arrays
+                    PointCloud first = std::move(part);
+                    first.objects = std::move(cloud.objects);
+                    first.objectIndex = std::move(cloud.objectIndex);
+                    first.viewpoint = cloud.viewpoint;
+                    return first;
+                }();
+            else
+                appendPoints(cloud, part);
+            sawPoints = true;
+        } else {
+            text.fail(key, "unknown keyword, expected fields, viewpoint, organized, object, "
+                           "transform, material or points");
+        }
+    }
+    if (columns.empty()) text.fail("", "expected a fields line and at least one points block");
+    if (!sawPoints) {
+        PointCloud empty;
+        bindColumns(columns, 0, empty, inFile(text.file()));
+        empty.objects = std::move(cloud.objects);
+        empty.viewpoint = cloud.viewpoint;
+        cloud = std::move(empty);
+    }
+    // One object: the index adds nothing (every point is in object 0).
+    if (cloud.objects.size() <= 1) cloud.objectIndex.clear();
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    if (organized) {
+        if (std::size_t(width) * height != cloud.size())
+            throw InputError(ErrorLocation{text.file(), organizedLine, -1, "organized"},
+                             "width x height = " + std::to_string(std::size_t(width) * height) +
+                                 " differs from the " + std::to_string(cloud.size()) + " points");
+        cloud.width = width;
+        cloud.height = height;
+    }
+    report.encoding = "ascii v2";
+    return cloud;
+}
+
+void appendTriple(std::string& out, const char* key, const Eigen::Vector3f& v) {
+    out += ' ';
+    out += key;
+    for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        appendFloatText(out, v[k]);
+    }
+}
+
+}  // namespace
+
+PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report) {
+    TextScanner text(bytes, name);
+    text.skipEmptyAndCommentLines();
+    long long version = 0;
+    if (!text.tryNumber(version)) text.failExpected("version", "a BDE version number (1 or 2)");
+    if (version != 1 && version != 2)
+        text.fail("version", "unknown BDE version " + std::to_string(version) +
+                                 ", expected 1 or 2");
+    text.expectLineEnd("version");
+    return version == 1 ? readVersion1(text, report) : readVersion2(text, report);
+}
+
+std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes) {
+    (void)notes;  // version 2 represents every attribute of a PointCloud
+    std::string out = "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
+    out += BDE_VERSION_STRING;
+    out += "\nfields";
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
+    columns.erase(std::remove_if(columns.begin(), columns.end(),
+                                 [](const OutputColumn& c) { return c.name == "object"; }),
+                  columns.end());
+    for (const auto& c : columns) out += ' ' + c.name;
+    out += '\n';
+    if (!cloud.viewpoint.isDefault()) {
+        const auto& v = cloud.viewpoint;
+        out += "viewpoint";
+        for (int k = 0; k < 3; ++k) {
+            out += ' ';
+            appendFloatText(out, v.position[k]);
+        }
+        for (float q : {v.orientation.w(), v.orientation.x(), v.orientation.y(), v.orientation.z()}) {
+            out += ' ';
+            appendFloatText(out, q);
+        }
+        out += '\n';
+    }
+    if (cloud.isOrganized())
+        out += "organized " + std::to_string(cloud.width) + ' ' + std::to_string(cloud.height) + '\n';
+    out.reserve(out.size() + cloud.size() * (12 * columns.size() + 2));
+
+    auto writeRows = [&](std::size_t count, auto&& pointAt) {
+        out += "points " + std::to_string(count) + '\n';
+        for (std::size_t j = 0; j < count; ++j) {
+            std::size_t i = pointAt(j);
+            for (std::size_t c = 0; c < columns.size(); ++c) {
+                if (c) out += ' ';
+                appendAsciiValue(out, columns[c], i);
+            }
+            out += '\n';
+        }
+    };
+    if (cloud.objects.empty()) {
+        writeRows(cloud.size(), [](std::size_t j) { return j; });
+        return out;
+    }
+    // One block per object, its points in cloud order. Without an object index every
+    // point is in object 0.
+    std::vector<std::vector<std::size_t>> members(cloud.objects.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        members[cloud.hasObjectIndex() ? cloud.objectIndex[i] : 0].push_back(i);
+    for (std::size_t k = 0; k < cloud.objects.size(); ++k) {
+        const CloudObject& o = cloud.objects[k];
+        out += "object " + (o.name.empty() ? std::string("object") : o.name) + '\n';
+        if (!o.transform.isIdentity()) {
+            out += "transform";
+            appendTriple(out, "translate", o.transform.translate);
+            appendTriple(out, "rotate", o.transform.rotate);
+            appendTriple(out, "scale", o.transform.scale);
+            out += '\n';
+        }
+        const Material& m = o.material;
+        out += "material";
+        appendTriple(out, "ambient", m.ambient);
+        appendTriple(out, "diffuse", m.diffuse);
+        appendTriple(out, "specular", m.specular);
+        out += " phong ";
+        appendFloatText(out, m.phong);
+        appendTriple(out, "emission", m.emission);
+        out += '\n';
+        writeRows(members[k].size(), [&](std::size_t j) { return members[k][j]; });
+    }
+    return out;
+}
+
+}  // namespace bde::io::detail

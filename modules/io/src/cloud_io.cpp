@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Format names, sniffing and the dispatch from readCloud/writeCloud to the per-format
+// readers and writers (one table entry per format, as Open3D's PointCloudIO.cpp).
+#include "bde/io/cloud_io.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "bde/core/error.h"
+#include "bde/io/file_util.h"
+#include "formats.h"
+#include "text_scanner.h"
+
+namespace bde::io {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "the binary writers assume a little-endian host");
+
+std::string formatName(Format format) {
+    switch (format) {
+        case Format::Bde: return "bde";
+        case Format::Pcd: return "pcd";
+        case Format::Ply: return "ply";
+        case Format::Xyz: return "xyz";
+    }
+    return "?";
+}
+
+Format parseFormat(std::string_view name) {
+    for (Format f : {Format::Bde, Format::Pcd, Format::Ply, Format::Xyz})
+        if (name == formatName(f)) return f;
+    throw UsageError("unknown format '" + std::string(name) + "', expected bde, pcd, ply or xyz");
+}
+
+std::optional<Format> formatFromExtension(std::string_view path) {
+    auto dot = path.rfind('.');
+    auto slash = path.rfind('/');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return std::nullopt;
+    std::string ext(path.substr(dot + 1));
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == "bde") return Format::Bde;
+    if (ext == "pcd") return Format::Pcd;
+    if (ext == "ply") return Format::Ply;
+    if (ext == "xyz" || ext == "txt" || ext == "asc") return Format::Xyz;
+    return std::nullopt;
+}
+
+Format sniffFormat(std::string_view head) {
+    if (head.substr(0, 4) == "ply\n" || head.substr(0, 5) == "ply\r\n") return Format::Ply;
+    // The first line that is neither blank nor a comment decides; PCD's own first line
+    // is the comment "# .PCD v0.7 ...".
+    if (head.substr(0, 6) == "# .PCD") return Format::Pcd;
+    detail::TextScanner text(head, "");
+    text.skipEmptyAndCommentLines();
+    std::string_view first = text.peekToken();
+    if (first == "VERSION" || first == "FIELDS") return Format::Pcd;
+    long long version;
+    if (text.tryNumber(version) && text.atLineEnd()) return Format::Bde;
+    return Format::Xyz;
+}
+
+PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
+                               const ReadOptions& options, ReadReport* report) {
+    ReadReport local;
+    ReadReport& r = report ? *report : local;
+    r = ReadReport{};
+    Format format = options.format ? *options.format : sniffFormat(bytes.substr(0, 4096));
+    if (bytes.empty()) throw InputError(inFile(name), "empty file, expected a point cloud");
+    r.format = format;
+    PointCloud cloud;
+    switch (format) {
+        case Format::Bde: cloud = detail::readBde(bytes, name, r); break;
+        case Format::Pcd: cloud = detail::readPcd(bytes, name, r); break;
+        case Format::Ply: cloud = detail::readPly(bytes, name, r); break;
+        case Format::Xyz: cloud = detail::readXyz(bytes, name, r); break;
+    }
+    r.pointsRead = cloud.size();
+    if (options.keepInvalid) {
+        r.invalidKept = countInvalid(cloud);
+    } else {
+        r.invalidDropped = removeInvalidPoints(cloud);
+    }
+    cloud.validate();
+    return cloud;
+}
+
+PointCloud readCloud(const std::string& path, const ReadOptions& options, ReadReport* report) {
+    std::string bytes = readFileOrStdin(path);
+    ReadOptions resolved = options;
+    if (!resolved.format && path != "-") {
+        // Content that is unmistakable (PLY magic, PCD header, BDE version line) wins;
+        // otherwise the extension decides, so that a broken .bde file gets BDE's error
+        // message rather than XYZ's.
+        Format sniffed = sniffFormat(std::string_view(bytes).substr(0, 4096));
+        auto ext = formatFromExtension(path);
+        resolved.format = (sniffed == Format::Xyz && ext) ? *ext : sniffed;
+    }
+    return readCloudFromMemory(bytes, path == "-" ? "<stdin>" : path, resolved, report);
+}
+
+std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encoding,
+                        std::vector<std::string>* notes) {
+    cloud.validate();
+    std::vector<std::string> local;
+    std::vector<std::string>& n = notes ? *notes : local;
+    if ((format == Format::Bde || format == Format::Xyz) && encoding != Encoding::Ascii)
+        throw UsageError(formatName(format) + " is a text format; binary output needs pcd or ply");
+    if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
+        throw UsageError("binary_compressed exists only for pcd");
+    switch (format) {
+        case Format::Bde: return detail::writeBde(cloud, n);
+        case Format::Xyz: return detail::writeXyz(cloud, n);
+        case Format::Ply: return detail::writePly(cloud, encoding == Encoding::Binary, n);
+        case Format::Pcd: return detail::writePcd(cloud, encoding, n);
+    }
+    return {};
+}
+
+void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOptions& options,
+                std::vector<std::string>* notes) {
+    Format format = Format::Bde;
+    if (options.format) {
+        format = *options.format;
+    } else if (path != "-") {
+        auto ext = formatFromExtension(path);
+        if (!ext)
+            throw UsageError(path + ": cannot tell the output format from the extension; "
+                                    "expected .bde, .pcd, .ply or .xyz, or give --to");
+        format = *ext;
+    }
+    Encoding encoding = options.encoding;
+    if (format == Format::Bde || format == Format::Xyz) encoding = Encoding::Ascii;
+    writeFileAtomically(path, encodeCloud(cloud, format, encoding, notes));
+}
+
+}  // namespace bde::io

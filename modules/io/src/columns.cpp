@@ -1,0 +1,404 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "columns.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+
+namespace bde::io::detail {
+
+std::size_t scalarSize(ScalarType type) {
+    switch (type) {
+        case ScalarType::Int8:
+        case ScalarType::UInt8: return 1;
+        case ScalarType::Int16:
+        case ScalarType::UInt16: return 2;
+        case ScalarType::Int32:
+        case ScalarType::UInt32:
+        case ScalarType::Float32: return 4;
+        case ScalarType::Float64: return 8;
+    }
+    return 0;
+}
+
+bool isInteger(ScalarType type) {
+    return type != ScalarType::Float32 && type != ScalarType::Float64;
+}
+
+namespace {
+
+// The attribute a column name stands for, and which component of it.
+struct Role {
+    enum class What { Position, Normal, Channel, Packed, Radius, Curvature, Intensity, Object };
+    What what;
+    int component;
+};
+
+const std::map<std::string, Role, std::less<>>& roles() {
+    using W = Role::What;
+    static const std::map<std::string, Role, std::less<>> table = {
+        {"x", {W::Position, 0}},        {"y", {W::Position, 1}},
+        {"z", {W::Position, 2}},        {"normal_x", {W::Normal, 0}},
+        {"normal_y", {W::Normal, 1}},   {"normal_z", {W::Normal, 2}},
+        {"nx", {W::Normal, 0}},         {"ny", {W::Normal, 1}},
+        {"nz", {W::Normal, 2}},         {"red", {W::Channel, 0}},
+        {"green", {W::Channel, 1}},     {"blue", {W::Channel, 2}},
+        {"r", {W::Channel, 0}},         {"g", {W::Channel, 1}},
+        {"b", {W::Channel, 2}},         {"diffuse_red", {W::Channel, 0}},
+        {"diffuse_green", {W::Channel, 1}}, {"diffuse_blue", {W::Channel, 2}},
+        {"rgb", {W::Packed, 0}},        {"rgba", {W::Packed, 0}},
+        {"radius", {W::Radius, 0}},     {"curvature", {W::Curvature, 0}},
+        {"intensity", {W::Intensity, 0}}, {"object", {W::Object, 0}},
+    };
+    return table;
+}
+
+}  // namespace
+
+std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
+                                 PointCloud& cloud, const ErrorLocation& where) {
+    using W = Role::What;
+    // Which roles are present decides which arrays exist; a colour channel or a packed
+    // colour of a non-integer type (PLY "red" as float, say) is kept as an extra field.
+    bool has[8] = {};
+    int seen[8][3] = {};
+    auto roleOf = [&](const Column& c) -> const Role* {
+        auto it = roles().find(c.name);
+        if (it == roles().end()) return nullptr;
+        const Role& r = it->second;
+        if ((r.what == W::Channel || r.what == W::Object) && !isInteger(c.type)) return nullptr;
+        if (r.what == W::Packed && c.type != ScalarType::Float32 && c.type != ScalarType::UInt32 &&
+            c.type != ScalarType::Int32)
+            return nullptr;
+        return &r;
+    };
+    for (const Column& c : columns) {
+        if (const Role* r = roleOf(c)) {
+            int w = static_cast<int>(r->what);
+            if (++seen[w][r->component] > 1 || (r->what == W::Packed && has[int(W::Channel)]) ||
+                (r->what == W::Channel && has[int(W::Packed)]))
+                throw InputError(where, "field '" + c.name + "' repeats an attribute given before");
+            has[w] = true;
+        }
+    }
+    if (!has[int(W::Position)] || seen[int(W::Position)][0] + seen[int(W::Position)][1] +
+                                          seen[int(W::Position)][2] != 3)
+        throw InputError(where, "expected fields x, y and z");
+    if (has[int(W::Normal)] && seen[int(W::Normal)][0] + seen[int(W::Normal)][1] +
+                                       seen[int(W::Normal)][2] != 3)
+        throw InputError(where, "expected all three normal components");
+    if (has[int(W::Channel)] && seen[int(W::Channel)][0] + seen[int(W::Channel)][1] +
+                                        seen[int(W::Channel)][2] != 3)
+        throw InputError(where, "expected all three colour channels red, green, blue");
+
+    cloud.positions.assign(3 * n, 0.0f);
+    if (has[int(W::Normal)]) cloud.normals.assign(3 * n, 0.0f);
+    if (has[int(W::Channel)] || has[int(W::Packed)]) cloud.colors.assign(3 * n, 0);
+    if (has[int(W::Radius)]) cloud.radii.assign(n, 0.0f);
+    if (has[int(W::Curvature)]) cloud.curvature.assign(n, 0.0f);
+    if (has[int(W::Intensity)]) cloud.intensity.assign(n, 0.0f);
+    if (has[int(W::Object)]) cloud.objectIndex.assign(n, 0);
+    std::size_t extraCount = 0;
+    for (const Column& c : columns) extraCount += roleOf(c) == nullptr && c.name != "_";
+    cloud.extras.reserve(extraCount);  // pointers into extras stay valid below
+
+    std::vector<Binding> bindings;
+    bindings.reserve(columns.size());
+    for (const Column& c : columns) {
+        Binding b;
+        b.type = c.type;
+        b.offset = c.offset;
+        b.name = &c.name;
+        const Role* r = roleOf(c);
+        if (c.name == "_") {  // PCL's alignment padding: no data
+            b.kind = Binding::Kind::Skip;
+        } else if (!r) {
+            for (const auto& e : cloud.extras)
+                if (e.name == c.name)
+                    throw InputError(where, "field '" + c.name + "' appears twice");
+            cloud.extras.push_back({c.name, std::vector<float>(n, 0.0f)});
+            b.kind = Binding::Kind::Float;
+            b.floats = cloud.extras.back().values.data();
+        } else {
+            switch (r->what) {
+                case W::Position:
+                    b.kind = Binding::Kind::Float;
+                    b.floats = cloud.positions.data() + r->component;
+                    b.stride = 3;
+                    break;
+                case W::Normal:
+                    b.kind = Binding::Kind::Float;
+                    b.floats = cloud.normals.data() + r->component;
+                    b.stride = 3;
+                    break;
+                case W::Channel:
+                    b.kind = Binding::Kind::Byte;
+                    b.bytes = cloud.colors.data() + r->component;
+                    b.stride = 3;
+                    break;
+                case W::Packed:
+                    b.kind = Binding::Kind::PackedRgb;
+                    b.bytes = cloud.colors.data();
+                    b.stride = 3;
+                    break;
+                case W::Radius:
+                    b.kind = Binding::Kind::Float;
+                    b.floats = cloud.radii.data();
+                    break;
+                case W::Curvature:
+                    b.kind = Binding::Kind::Float;
+                    b.floats = cloud.curvature.data();
+                    break;
+                case W::Intensity:
+                    b.kind = Binding::Kind::Float;
+                    b.floats = cloud.intensity.data();
+                    break;
+                case W::Object:
+                    b.kind = Binding::Kind::UInt;
+                    b.uints = cloud.objectIndex.data();
+                    break;
+            }
+        }
+        bindings.push_back(b);
+    }
+    return bindings;
+}
+
+namespace {
+
+template <typename T>
+bool integerInRange(long long v) {
+    return v >= static_cast<long long>(std::numeric_limits<T>::min()) &&
+           v <= static_cast<long long>(std::numeric_limits<T>::max());
+}
+
+bool integerFits(ScalarType type, long long v) {
+    switch (type) {
+        case ScalarType::Int8: return integerInRange<std::int8_t>(v);
+        case ScalarType::UInt8: return integerInRange<std::uint8_t>(v);
+        case ScalarType::Int16: return integerInRange<std::int16_t>(v);
+        case ScalarType::UInt16: return integerInRange<std::uint16_t>(v);
+        case ScalarType::Int32: return integerInRange<std::int32_t>(v);
+        case ScalarType::UInt32: return integerInRange<std::uint32_t>(v);
+        default: return true;
+    }
+}
+
+const char* integerTypeName(ScalarType type) {
+    switch (type) {
+        case ScalarType::Int8: return "an integer in [-128, 127]";
+        case ScalarType::UInt8: return "an integer in [0, 255]";
+        case ScalarType::Int16: return "an integer in [-32768, 32767]";
+        case ScalarType::UInt16: return "an integer in [0, 65535]";
+        case ScalarType::Int32: return "a 32-bit signed integer";
+        default: return "a 32-bit unsigned integer";
+    }
+}
+
+void storePacked(std::uint8_t* rgb, std::uint32_t bits) {
+    rgb[0] = (bits >> 16) & 0xff;
+    rgb[1] = (bits >> 8) & 0xff;
+    rgb[2] = bits & 0xff;
+}
+
+std::string pointField(std::size_t i, const Binding& b) {
+    return "point " + std::to_string(i + 1) + ": " + *b.name;
+}
+
+}  // namespace
+
+void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i) {
+    for (const Binding& b : bindings) {
+        if (b.kind == Binding::Kind::Skip) {
+            double ignored;
+            if (!text.tryNumber(ignored)) text.failExpected(pointField(i, b), "a number");
+            continue;
+        }
+        if (b.kind == Binding::Kind::PackedRgb) {
+            // PCL writes a float "rgb" in ASCII as the integer of its bits (1.x) or as the
+            // float itself (old files): accept both.
+            long long bits;
+            if (text.tryNumber(bits) && integerFits(ScalarType::UInt32, bits)) {
+                storePacked(b.bytes + 3 * i, static_cast<std::uint32_t>(bits));
+            } else {
+                float f;
+                if (b.type != ScalarType::Float32 || !text.tryNumber(f))
+                    text.failExpected(pointField(i, b), "a packed colour");
+                std::uint32_t u;
+                std::memcpy(&u, &f, 4);
+                storePacked(b.bytes + 3 * i, u);
+            }
+            continue;
+        }
+        if (b.type == ScalarType::Float32 || b.type == ScalarType::Float64) {
+            float v;
+            if (b.type == ScalarType::Float32) {
+                if (!text.tryNumber(v)) text.failExpected(pointField(i, b), "a number");
+            } else {
+                double d;
+                if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
+                v = static_cast<float>(d);
+            }
+            b.floats[b.stride * i] = v;
+            continue;
+        }
+        long long v;
+        if (!text.tryNumber(v) || !integerFits(b.type, v))
+            text.failExpected(pointField(i, b), integerTypeName(b.type));
+        switch (b.kind) {
+            case Binding::Kind::Byte: b.bytes[b.stride * i] = static_cast<std::uint8_t>(v); break;
+            case Binding::Kind::UInt:
+                if (v < 0) text.failExpected(pointField(i, b), "a non-negative object index");
+                b.uints[i] = static_cast<std::uint32_t>(v);
+                break;
+            case Binding::Kind::Float: b.floats[b.stride * i] = static_cast<float>(v); break;
+            default: break;
+        }
+    }
+}
+
+namespace {
+
+template <typename T>
+T load(const unsigned char* p, bool bigEndian) {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, p, sizeof(T));
+    if (bigEndian) std::reverse(bytes, bytes + sizeof(T));
+    T v;
+    std::memcpy(&v, bytes, sizeof(T));
+    return v;
+}
+
+// Reads a scalar as double (exact for every type but the widest integers, which do not
+// occur as point attributes) or, for Float32, exactly as float.
+double loadAsDouble(const unsigned char* p, ScalarType type, bool be) {
+    switch (type) {
+        case ScalarType::Int8: return load<std::int8_t>(p, be);
+        case ScalarType::UInt8: return load<std::uint8_t>(p, be);
+        case ScalarType::Int16: return load<std::int16_t>(p, be);
+        case ScalarType::UInt16: return load<std::uint16_t>(p, be);
+        case ScalarType::Int32: return load<std::int32_t>(p, be);
+        case ScalarType::UInt32: return load<std::uint32_t>(p, be);
+        case ScalarType::Float32: return load<float>(p, be);
+        case ScalarType::Float64: return load<double>(p, be);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings,
+                     std::size_t i, bool bigEndian) {
+    for (const Binding& b : bindings) {
+        const unsigned char* p = row + b.offset;
+        switch (b.kind) {
+            case Binding::Kind::Float:
+                b.floats[b.stride * i] = b.type == ScalarType::Float32
+                                             ? load<float>(p, bigEndian)
+                                             : static_cast<float>(loadAsDouble(p, b.type, bigEndian));
+                break;
+            case Binding::Kind::Byte:
+                b.bytes[b.stride * i] = static_cast<std::uint8_t>(loadAsDouble(p, b.type, bigEndian));
+                break;
+            case Binding::Kind::PackedRgb:
+                storePacked(b.bytes + 3 * i, load<std::uint32_t>(p, bigEndian));
+                break;
+            case Binding::Kind::UInt:
+                b.uints[i] = static_cast<std::uint32_t>(loadAsDouble(p, b.type, bigEndian));
+                break;
+            case Binding::Kind::Skip: break;
+        }
+    }
+}
+
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) {
+    using S = OutputColumn::Source;
+    const bool pcd = naming == Naming::Pcd;
+    std::vector<OutputColumn> out;
+    auto add = [&](std::string name, ScalarType type, S source, const float* f,
+                   const std::uint8_t* b, const std::uint32_t* u, std::size_t stride) {
+        out.push_back(OutputColumn{std::move(name), type, source, f, b, u, stride});
+    };
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+        add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr, 3);
+    if (cloud.hasNormals())
+        for (int k = 0; k < 3; ++k)
+            add(std::string(pcd ? "normal_" : "n") + axes[k], ScalarType::Float32, S::Float,
+                cloud.normals.data() + k, nullptr, nullptr, 3);
+    if (cloud.hasColors()) {
+        if (pcd) {
+            add("rgb", ScalarType::Float32, S::PackedRgb, nullptr, cloud.colors.data(), nullptr, 3);
+        } else {
+            const char* channels[3] = {"red", "green", "blue"};
+            for (int k = 0; k < 3; ++k)
+                add(channels[k], ScalarType::UInt8, S::Byte, nullptr, cloud.colors.data() + k,
+                    nullptr, 3);
+        }
+    }
+    if (cloud.hasRadii()) add("radius", ScalarType::Float32, S::Float, cloud.radii.data(), nullptr, nullptr, 1);
+    if (cloud.hasCurvature())
+        add("curvature", ScalarType::Float32, S::Float, cloud.curvature.data(), nullptr, nullptr, 1);
+    if (cloud.hasIntensity())
+        add("intensity", ScalarType::Float32, S::Float, cloud.intensity.data(), nullptr, nullptr, 1);
+    if (cloud.hasObjectIndex())
+        add("object", ScalarType::UInt32, S::UInt, nullptr, nullptr, cloud.objectIndex.data(), 1);
+    for (const auto& e : cloud.extras)
+        add(e.name, ScalarType::Float32, S::Float, e.values.data(), nullptr, nullptr, 1);
+    return out;
+}
+
+namespace {
+std::uint32_t packedBits(const OutputColumn& c, std::size_t i) {
+    const std::uint8_t* rgb = c.bytes + 3 * i;
+    return (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
+}
+
+template <typename T>
+void appendText(std::string& out, T value) {
+    char buf[64];
+    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
+    (void)ec;  // 64 characters hold any float or integer
+    out.append(buf, ptr);
+}
+}  // namespace
+
+void appendFloatText(std::string& out, float value) {
+    // std::to_chars writes the shortest text that reads back to the same float; NaN and
+    // infinities come out as "nan", "inf" and "-inf", which the readers accept.
+    if (std::isnan(value)) {
+        out += "nan";
+        return;
+    }
+    appendText(out, value);
+}
+
+void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i) {
+    using S = OutputColumn::Source;
+    switch (c.source) {
+        case S::Float: appendFloatText(out, c.floats[c.stride * i]); break;
+        case S::Byte: appendText(out, unsigned(c.bytes[c.stride * i])); break;
+        case S::PackedRgb: appendText(out, packedBits(c, i)); break;
+        case S::UInt: appendText(out, c.uints[i]); break;
+    }
+}
+
+void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i) {
+    using S = OutputColumn::Source;
+    char bytes[4];
+    switch (c.source) {
+        case S::Float: std::memcpy(bytes, &c.floats[c.stride * i], 4); break;
+        case S::Byte: out.push_back(static_cast<char>(c.bytes[c.stride * i])); return;
+        case S::PackedRgb: {
+            std::uint32_t bits = packedBits(c, i);
+            std::memcpy(bytes, &bits, 4);
+            break;
+        }
+        case S::UInt: std::memcpy(bytes, &c.uints[i], 4); break;
+    }
+    out.append(bytes, 4);  // the host is little endian (checked in cloud_io.cpp)
+}
+
+}  // namespace bde::io::detail

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Per-point columns of PCD and PLY files: their scalar types, how a column maps onto a
+// PointCloud attribute, and the row decoders shared by the ASCII and binary readers.
+// Private to modules/io.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bde/core/point_cloud.h"
+#include "text_scanner.h"
+
+namespace bde::io::detail {
+
+enum class ScalarType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+std::size_t scalarSize(ScalarType type);
+bool isInteger(ScalarType type);
+
+/// One scalar column of a file's point rows. `offset` is its byte offset in a binary row.
+struct Column {
+    std::string name;
+    ScalarType type = ScalarType::Float32;
+    std::size_t offset = 0;
+};
+
+/// Where a decoded column value goes.
+struct Binding {
+    enum class Kind : std::uint8_t { Float, Byte, PackedRgb, UInt, Skip } kind = Kind::Skip;
+    ScalarType type = ScalarType::Float32;
+    std::size_t offset = 0;     ///< byte offset in a binary row
+    std::size_t stride = 1;     ///< elements per point in the destination array
+    float* floats = nullptr;    ///< Kind::Float
+    std::uint8_t* bytes = nullptr;  ///< Kind::Byte (one colour channel), Kind::PackedRgb
+    std::uint32_t* uints = nullptr; ///< Kind::UInt
+    const std::string* name = nullptr;
+};
+
+/// Prepares `cloud` for `n` points with the attributes the columns name (x y z, normals as
+/// normal_x.. or nx.., rgb/rgba packed or red/green/blue, radius, curvature, intensity,
+/// object; anything else becomes an ExtraField) and returns one binding per column.
+/// Throws InputError (at `where`) when x, y or z is missing or a column name repeats.
+std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
+                                 PointCloud& cloud, const ErrorLocation& where);
+
+/// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
+/// must be integers in range; "nan"/"inf" are accepted for float columns.
+void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i);
+
+/// Decodes point i from a binary row (little endian unless bigEndian).
+void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings,
+                     std::size_t i, bool bigEndian);
+
+/// A column of an output file, and how to fetch its value for point i.
+struct OutputColumn {
+    std::string name;
+    ScalarType type;
+    enum class Source : std::uint8_t { Float, Byte, PackedRgb, UInt } source;
+    const float* floats = nullptr;
+    const std::uint8_t* bytes = nullptr;
+    const std::uint32_t* uints = nullptr;
+    std::size_t stride = 1;
+};
+
+/// Naming conventions of the output formats.
+enum class Naming { Pcd, Ply };
+/// The columns that represent every attribute of `cloud` (PCD: normal_x.., packed float
+/// rgb; PLY: nx.., uchar red green blue).
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming);
+
+/// Appends a float as the shortest text that reads back to the same bits ("nan" for NaN).
+void appendFloatText(std::string& out, float value);
+/// Appends point i's value of column c as shortest round-trip text.
+void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i);
+/// Appends point i's value of column c in its binary type (little endian).
+void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i);
+
+}  // namespace bde::io::detail

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The per-format readers and writers behind cloud_io.h. Private to modules/io. Readers
+// take the whole file in memory and its display name; writers return the file's bytes.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bde/core/point_cloud.h"
+#include "bde/io/cloud_io.h"
+
+namespace bde::io::detail {
+
+PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report);
+std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes);
+
+PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report);
+std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes);
+
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report);
+std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::string>& notes);
+
+PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report);
+std::string writePcd(const PointCloud& cloud, Encoding encoding, std::vector<std::string>& notes);
+
+/// The most points `bytes` of text rows can hold when each of `columns` values needs at
+/// least one character and one separator: the cap on allocations a header may ask for.
+inline std::size_t maxAsciiRows(std::size_t bytes, std::size_t columns) {
+    return bytes / (2 * (columns == 0 ? 1 : columns));
+}
+
+}  // namespace bde::io::detail

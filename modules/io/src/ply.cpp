@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// PLY (Turk's polygon file format): ascii, binary_little_endian and binary_big_endian.
+// The vertex element becomes the cloud; every other element (faces, a scanner's
+// range_grid) is skipped with a note. Parsed here rather than with pcl::PLYReader so
+// that a bad token is an error with its line (not a silent 0), a header's counts are
+// checked against the file size before any allocation, and ASCII parses at from_chars
+// speed; tests/io cross-check the result against PCL's reader.
+#include <algorithm>
+#include <cstring>
+
+#include "bde/version.h"
+#include "columns.h"
+#include "formats.h"
+#include "text_scanner.h"
+
+namespace bde::io::detail {
+
+namespace {
+
+struct Property {
+    std::string name;
+    ScalarType type = ScalarType::Float32;
+    bool isList = false;
+    ScalarType countType = ScalarType::UInt8;  // list length type
+};
+
+struct Element {
+    std::string name;
+    std::size_t count = 0;
+    long line = 0;  // header line, for messages
+    std::vector<Property> properties;
+};
+
+bool parseScalarType(std::string_view s, ScalarType& t) {
+    static const struct {
+        const char* a;
+        const char* b;
+        ScalarType type;
+    } kTypes[] = {{"char", "int8", ScalarType::Int8},       {"uchar", "uint8", ScalarType::UInt8},
+                  {"short", "int16", ScalarType::Int16},    {"ushort", "uint16", ScalarType::UInt16},
+                  {"int", "int32", ScalarType::Int32},      {"uint", "uint32", ScalarType::UInt32},
+                  {"float", "float32", ScalarType::Float32}, {"double", "float64", ScalarType::Float64}};
+    for (const auto& k : kTypes)
+        if (s == k.a || s == k.b) {
+            t = k.type;
+            return true;
+        }
+    return false;
+}
+
+std::uint64_t loadCount(const unsigned char* p, ScalarType type, bool bigEndian) {
+    unsigned char b[8] = {};
+    std::size_t n = scalarSize(type);
+    std::memcpy(b, p, n);
+    if (bigEndian) std::reverse(b, b + n);
+    switch (type) {
+        case ScalarType::Int8: return std::uint64_t(std::max<std::int8_t>(0, std::int8_t(b[0])));
+        case ScalarType::Int16: {
+            std::int16_t v;
+            std::memcpy(&v, b, 2);
+            return v < 0 ? 0 : std::uint64_t(v);
+        }
+        case ScalarType::Int32: {
+            std::int32_t v;
+            std::memcpy(&v, b, 4);
+            return v < 0 ? 0 : std::uint64_t(v);
+        }
+        case ScalarType::UInt8: return b[0];
+        case ScalarType::UInt16: {
+            std::uint16_t v;
+            std::memcpy(&v, b, 2);
+            return v;
+        }
+        default: {
+            std::uint32_t v;
+            std::memcpy(&v, b, 4);
+            return v;
+        }
+    }
+}
+
+// Skips one element's records in a binary body starting at `pos`; returns the new position.
+std::size_t skipBinaryElement(std::string_view body, std::size_t pos, const Element& e,
+                              bool bigEndian, const std::string& name, std::size_t bodyStart) {
+    bool fixed = true;
+    std::size_t recordSize = 0;
+    for (const auto& p : e.properties) {
+        fixed = fixed && !p.isList;
+        recordSize += scalarSize(p.type);
+    }
+    auto truncated = [&](std::size_t at) {
+        throw InputError(ErrorLocation{name, -1, long(bodyStart + at), "element " + e.name},
+                         "file ends inside element '" + e.name + "' (expected " +
+                             std::to_string(e.count) + " records)");
+    };
+    if (fixed) {
+        if (recordSize != 0 && e.count > (body.size() - pos) / recordSize) truncated(body.size());
+        return pos + e.count * recordSize;
+    }
+    for (std::size_t r = 0; r < e.count; ++r)
+        for (const auto& p : e.properties) {
+            if (!p.isList) {
+                pos += scalarSize(p.type);
+                continue;
+            }
+            std::size_t cs = scalarSize(p.countType);
+            if (pos + cs > body.size()) truncated(pos);
+            std::uint64_t items = loadCount(
+                reinterpret_cast<const unsigned char*>(body.data()) + pos, p.countType, bigEndian);
+            pos += cs;
+            if (items > (body.size() - pos) / scalarSize(p.type)) truncated(pos);
+            pos += items * scalarSize(p.type);
+        }
+    if (pos > body.size()) truncated(body.size());
+    return pos;
+}
+
+}  // namespace
+
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report) {
+    // ---- header
+    TextScanner text(bytes, name);
+    if (text.token() != "ply") text.fail("", "expected the PLY magic 'ply' on the first line");
+    text.expectLineEnd("magic");
+    enum { Ascii, LittleEndian, BigEndian } encoding = Ascii;
+    bool sawFormat = false;
+    std::vector<Element> elements;
+    for (;;) {
+        if (text.atEnd()) text.fail("header", "expected 'end_header', found end of file");
+        std::string key(text.token());
+        if (key == "end_header") {
+            // The body starts right after this line's newline.
+            text.expectLineEnd("end_header");
+            break;
+        }
+        if (key == "comment" || key == "obj_info" || key.empty()) {
+            text.restOfLine();
+            continue;
+        }
+        if (key == "format") {
+            std::string f(text.token());
+            if (f == "ascii") encoding = Ascii;
+            else if (f == "binary_little_endian") encoding = LittleEndian;
+            else if (f == "binary_big_endian") encoding = BigEndian;
+            else text.fail("format", "unknown format '" + f + "', expected ascii, "
+                                     "binary_little_endian or binary_big_endian");
+            std::string v(text.token());
+            if (v != "1.0") text.fail("format", "unsupported PLY version '" + v + "', expected 1.0");
+            text.expectLineEnd("format");
+            sawFormat = true;
+        } else if (key == "element") {
+            Element e;
+            e.name = std::string(text.token());
+            if (e.name.empty()) text.fail("element", "expected an element name");
+            e.count = text.number<std::size_t>("element " + e.name, "an element count");
+            e.line = text.line();
+            text.expectLineEnd("element " + e.name);
+            elements.push_back(std::move(e));
+        } else if (key == "property") {
+            if (elements.empty()) text.fail("property", "property before any element");
+            Property p;
+            std::string t(text.token());
+            if (t == "list") {
+                p.isList = true;
+                std::string ct(text.token());
+                if (!parseScalarType(ct, p.countType) || !isInteger(p.countType))
+                    text.fail("property", "expected an integer list count type, found '" + ct + "'");
+                t = std::string(text.token());
+            }
+            if (!parseScalarType(t, p.type))
+                text.fail("property", "unknown property type '" + t + "'");
+            p.name = std::string(text.token());
+            if (p.name.empty()) text.fail("property", "expected a property name");
+            text.expectLineEnd("property " + p.name);
+            elements.back().properties.push_back(std::move(p));
+        } else {
+            text.fail("header", "unknown header keyword '" + key + "'");
+        }
+    }
+    if (!sawFormat) text.fail("header", "expected a 'format' line");
+    const std::size_t bodyStart = text.offset();
+    const long bodyLine = text.line();
+
+    // ---- find the vertex element; note the rest
+    const Element* vertex = nullptr;
+    for (const auto& e : elements) {
+        if (e.name == "vertex" && !vertex) {
+            vertex = &e;
+            for (const auto& p : e.properties)
+                if (p.isList)
+                    throw InputError(ErrorLocation{name, e.line, -1, "property " + p.name},
+                                     "list properties in the vertex element are not supported");
+        } else {
+            report.notes.push_back("skipped PLY element '" + e.name + "' (" +
+                                   std::to_string(e.count) + " entries)");
+        }
+    }
+    if (!vertex) throw InputError(ErrorLocation{name, -1, -1, "header"}, "no 'vertex' element");
+    std::vector<Column> columns;
+    std::size_t recordSize = 0;
+    for (const auto& p : vertex->properties) {
+        columns.push_back({p.name, p.type, recordSize});
+        recordSize += scalarSize(p.type);
+    }
+    ErrorLocation headerAt{name, vertex->line, -1, "element vertex"};
+    const std::size_t n = vertex->count;
+    std::string_view body = bytes.substr(bodyStart);
+    PointCloud cloud;
+
+    if (encoding == Ascii) {
+        report.encoding = "ascii";
+        TextScanner rows(body, name, bodyLine);
+        // Elements before the vertex element take one line per record.
+        for (const auto& e : elements) {
+            if (&e == vertex) break;
+            for (std::size_t r = 0; r < e.count; ++r) {
+                if (rows.atEnd())
+                    rows.fail("element " + e.name, "file ends inside element '" + e.name + "'");
+                rows.nextLine();
+            }
+        }
+        std::size_t room = maxAsciiRows(rows.remaining().size(), columns.size());
+        if (n > room)
+            throw InputError(headerAt, "declares " + std::to_string(n) +
+                                           " vertices but the file has room for at most " +
+                                           std::to_string(room));
+        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (rows.atEnd())
+                throw InputError(headerAt, "declares " + std::to_string(n) +
+                                               " vertices, the file ends after " + std::to_string(i));
+            parseAsciiRow(rows, bindings, i);
+            rows.expectLineEnd("vertex " + std::to_string(i + 1));
+        }
+    } else {
+        const bool be = encoding == BigEndian;
+        report.encoding = be ? "binary_big_endian" : "binary_little_endian";
+        std::size_t pos = 0;
+        for (const auto& e : elements) {
+            if (&e == vertex) break;
+            pos = skipBinaryElement(body, pos, e, be, name, bodyStart);
+        }
+        std::size_t room = recordSize ? (body.size() - pos) / recordSize : 0;
+        if (n > room)
+            throw InputError(headerAt, "declares " + std::to_string(n) + " vertices of " +
+                                           std::to_string(recordSize) + " bytes, the file holds " +
+                                           std::to_string(room) + " (truncated?)");
+        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
+        const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
+        for (std::size_t i = 0; i < n; ++i) decodeBinaryRow(data + i * recordSize, bindings, i, be);
+    }
+    cloud.width = static_cast<std::uint32_t>(n);
+    return cloud;
+}
+
+std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::string>& notes) {
+    if (!cloud.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
+    if (!cloud.objects.empty())
+        notes.push_back("PLY has no objects; their names, transforms and materials are not "
+                        "written (use BDE for those)");
+    if (cloud.isOrganized()) notes.push_back("PLY output is unorganized (width x height not written)");
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
+    std::string out = "ply\nformat ";
+    out += binary ? "binary_little_endian" : "ascii";
+    out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
+    out += std::to_string(cloud.size()) + '\n';
+    for (const auto& c : columns) {
+        const char* type = c.type == ScalarType::UInt8   ? "uchar"
+                           : c.type == ScalarType::UInt32 ? "uint"
+                                                         : "float";
+        out += std::string("property ") + type + ' ' + c.name + '\n';
+    }
+    out += "end_header\n";
+    std::size_t rowBytes = 0;
+    for (const auto& c : columns) rowBytes += binary ? scalarSize(c.type) : 12;
+    out.reserve(out.size() + cloud.size() * (rowBytes + 1));
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            if (binary) {
+                appendBinaryValue(out, columns[c], i);
+            } else {
+                if (c) out += ' ';
+                appendAsciiValue(out, columns[c], i);
+            }
+        }
+        if (!binary) out += '\n';
+    }
+    return out;
+}
+
+}  // namespace bde::io::detail

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// XYZ text: one point per line, "x y z" or "x y z nx ny nz"; blank lines and lines
+// starting with '#' are skipped. The first point line fixes the layout for the file.
+#include <cmath>
+
+#include "columns.h"
+#include "formats.h"
+#include "text_scanner.h"
+
+namespace bde::io::detail {
+
+PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report) {
+    report.encoding = "ascii";
+    PointCloud cloud;
+    TextScanner text(bytes, name);
+    int columns = 0;  // 3 or 6, fixed by the first point line
+    static const char* const kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
+    std::size_t i = 0;
+    for (;; ++i) {
+        text.skipEmptyAndCommentLines();
+        if (text.atEnd()) break;
+        if (columns == 0) {
+            TextScanner probe = text;
+            int count = 0;
+            while (!probe.atLineEnd()) {
+                probe.token();
+                ++count;
+            }
+            if (count != 3 && count != 6)
+                text.fail("", "expected 3 values (x y z) or 6 (x y z nx ny nz) per line, found " +
+                                  std::to_string(count));
+            columns = count;
+        }
+        float v[6];
+        for (int k = 0; k < columns; ++k) {
+            if (!text.tryNumber(v[k]))
+                text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
+        }
+        if (!text.atLineEnd())
+            text.fail("point " + std::to_string(i + 1),
+                      "expected " + std::to_string(columns) + " values, found more ('" +
+                          std::string(text.peekToken()) + "')");
+        text.nextLine();
+        cloud.positions.insert(cloud.positions.end(), v, v + 3);
+        if (columns == 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);
+    }
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    return cloud;
+}
+
+std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes) {
+    std::vector<std::string> lost;
+    for (const std::string& f : cloud.fieldNames())
+        if (f != "x" && f != "y" && f != "z" && f != "nx" && f != "ny" && f != "nz")
+            lost.push_back(f);
+    if (!lost.empty()) {
+        std::string list;
+        for (const auto& f : lost) list += (list.empty() ? "" : " ") + f;
+        notes.push_back("xyz holds only positions and normals; not written: " + list);
+    }
+    std::string out;
+    out.reserve(cloud.size() * (cloud.hasNormals() ? 60 : 30));
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const float* p = cloud.positions.data() + 3 * i;
+        for (int k = 0; k < 3; ++k) {
+            if (k) out += ' ';
+            appendFloatText(out, p[k]);
+        }
+        if (cloud.hasNormals()) {
+            const float* n = cloud.normals.data() + 3 * i;
+            for (int k = 0; k < 3; ++k) {
+                out += ' ';
+                appendFloatText(out, n[k]);
+            }
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace bde::io::detail

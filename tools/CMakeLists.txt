@@ -1,0 +1,17 @@
+# Shared by every tool: the outer try/catch, exit codes and message format.
+add_library(bde_tool_common INTERFACE)
+target_include_directories(bde_tool_common INTERFACE common)
+target_link_libraries(bde_tool_common INTERFACE CLI11::CLI11 bde::core)
+
+add_executable(bde-convert bde-convert/main.cpp)
+target_link_libraries(bde-convert PRIVATE bde::io bde_tool_common bde_warnings)
+
+add_executable(bde-info bde-info/main.cpp)
+target_link_libraries(bde-info PRIVATE bde::io bde_tool_common bde_warnings)
+
+if(BDE_BUILD_BENCH)
+  add_executable(bde-bench bde-bench/main.cpp bde-bench/convert_bench.cpp)
+  target_link_libraries(bde-bench PRIVATE bde::io bde_tool_common bde_warnings)
+  target_compile_definitions(bde-bench PRIVATE
+    BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools")
+endif()

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-convert: any supported cloud format to any other (BDE, PCD, PLY, XYZ), "-" for
+// stdin/stdout, with a one-line summary of what was read and written.
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "bde/io/cloud_io.h"
+#include "tool_main.h"
+
+namespace {
+
+constexpr const char* kTool = "bde-convert";
+
+struct Options {
+    std::string input, output;
+    std::string from, to;          // empty: sniffed / from the extension
+    std::string encoding;          // ascii, binary, binary_compressed; empty: binary
+    bool ascii = false, binary = false;
+    bool keepInvalid = false;
+    bool quiet = false;
+};
+
+void parseArgs(CLI::App& app, Options& o) {
+    app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
+    app.add_option("OUT", o.output, "output cloud, or - for stdout")->required();
+    app.add_option("--from", o.from, "input format (default: sniffed from the content)")
+        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_option("--to", o.to, "output format (default: from OUT's extension; bde for -)")
+        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_option("--encoding", o.encoding, "PCD/PLY payload encoding (default: binary)")
+        ->check(CLI::IsMember({"ascii", "binary", "binary_compressed"}));
+    app.add_flag("--ascii", o.ascii, "same as --encoding ascii");
+    app.add_flag("--binary", o.binary, "same as --encoding binary");
+    app.add_flag("--keep-invalid", o.keepInvalid,
+                 "keep points with NaN/Inf coordinates (and an organized width x height)");
+    app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+}
+
+bde::io::Encoding validate(const Options& o, bde::io::Format outFormat) {
+    using bde::io::Encoding;
+    int given = o.ascii + o.binary + !o.encoding.empty();
+    if (given > 1) throw bde::UsageError("give at most one of --ascii, --binary and --encoding");
+    Encoding e = Encoding::Binary;
+    if (o.ascii || o.encoding == "ascii") e = Encoding::Ascii;
+    if (o.encoding == "binary_compressed") e = Encoding::BinaryCompressed;
+    const bool text = outFormat == bde::io::Format::Bde || outFormat == bde::io::Format::Xyz;
+    if (text && given && e != Encoding::Ascii)
+        throw bde::UsageError(bde::io::formatName(outFormat) +
+                              " is a text format; binary encodings need --to pcd or ply");
+    if (outFormat == bde::io::Format::Ply && e == Encoding::BinaryCompressed)
+        throw bde::UsageError("binary_compressed exists only for pcd");
+    return text ? Encoding::Ascii : e;
+}
+
+void run(const Options& o) {
+    using namespace bde::io;
+    Format outFormat = Format::Bde;
+    if (!o.to.empty()) {
+        outFormat = parseFormat(o.to);
+    } else if (o.output != "-") {
+        auto ext = formatFromExtension(o.output);
+        if (!ext)
+            throw bde::UsageError(o.output + ": cannot tell the output format from the "
+                                             "extension; expected .bde .pcd .ply .xyz, or --to");
+        outFormat = *ext;
+    }
+    WriteOptions w;
+    w.format = outFormat;
+    w.encoding = validate(o, outFormat);
+
+    ReadOptions r;
+    if (!o.from.empty()) r.format = parseFormat(o.from);
+    r.keepInvalid = o.keepInvalid;
+    ReadReport report;
+    bde::PointCloud cloud = readCloud(o.input, r, &report);
+
+    std::vector<std::string> notes = report.notes;
+    writeCloud(cloud, o.output, w, &notes);
+    if (o.quiet) return;
+    for (const auto& n : notes) std::cerr << kTool << ": note: " << n << '\n';
+    std::string fields;
+    for (const auto& f : cloud.fieldNames()) fields += (fields.empty() ? "" : " ") + f;
+    std::cerr << kTool << ": read " << report.pointsRead << " points (" << formatName(report.format)
+              << " " << report.encoding << "), kept " << cloud.size();
+    if (report.invalidDropped) std::cerr << ", dropped " << report.invalidDropped << " invalid";
+    if (report.invalidKept) std::cerr << " (" << report.invalidKept << " invalid kept)";
+    if (cloud.isOrganized()) std::cerr << ", organized " << cloud.width << "x" << cloud.height;
+    std::cerr << "; fields: " << fields << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Convert a point cloud between BDE ASCII, PCD, PLY and XYZ.", kTool};
+    bde::tool::addVersionFlag(app, kTool);
+    Options options;
+    parseArgs(app, options);
+    return bde::tool::runTool(kTool, app, argc, argv, [&] { run(options); });
+}

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The skeleton every bde-* tool shares (PDAL's Kernel idea): parse with CLI11, run, and
+// turn any exception into one stderr line "<tool>: error: <message>" and the exit codes of
+// docs/architecture.md: 0 success, 1 bad usage, 2 bad input data, 3 internal failure.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <new>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "bde/core/error.h"
+#include "bde/version.h"
+
+namespace bde::tool {
+
+enum ExitCode { kSuccess = 0, kUsage = 1, kBadInput = 2, kInternal = 3 };
+
+/// Prints "<tool>: error: <message>" on stderr.
+inline void printError(const std::string& tool, const std::string& message) {
+    std::cerr << tool << ": error: " << message << '\n';
+}
+
+/// Adds --version to app (printing "<tool> <version>").
+inline void addVersionFlag(CLI::App& app, const std::string& tool) {
+    app.set_version_flag("--version", tool + " " + BDE_VERSION_STRING);
+}
+
+/// True when stderr is a terminal (progress bars and colours only then).
+inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+/// Parses argv into app, then calls run(); maps every outcome to an exit code. CLI11's own
+/// codes (100 and up) never escape: help and version are 0, any parse error is 1.
+inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv,
+                   const std::function<void()>& run) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        app.exit(e);
+        return kSuccess;
+    } catch (const CLI::CallForAllHelp& e) {
+        app.exit(e);
+        return kSuccess;
+    } catch (const CLI::CallForVersion& e) {
+        app.exit(e);
+        return kSuccess;
+    } catch (const CLI::ParseError& e) {
+        printError(tool, e.what());
+        std::cerr << "Run with --help for more information.\n";
+        return kUsage;
+    }
+    try {
+        run();
+        return kSuccess;
+    } catch (const UsageError& e) {
+        printError(tool, e.what());
+        return kUsage;
+    } catch (const InputError& e) {
+        printError(tool, e.what());
+        return kBadInput;
+    } catch (const std::bad_alloc&) {
+        printError(tool, "out of memory");
+        return kInternal;
+    } catch (const std::exception& e) {
+        printError(tool, e.what());
+        return kInternal;
+    }
+}
+
+}  // namespace bde::tool
