@@ -60,15 +60,14 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
     // the first one fixes the layout.
     PointCloud cloud;
     std::size_t n = static_cast<std::size_t>(count);
-    if (n > maxAsciiRows(text.remaining().size(), 3))
-        text.fail("point count", "the file declares " + std::to_string(count) +
-                                     " surfels but has room for at most " +
-                                     std::to_string(maxAsciiRows(text.remaining().size(), 3)));
+    // Never reserve more than the text can hold: a row takes at least 6 bytes.
+    const std::size_t room = maxAsciiRows(text.remaining().size(), 3);
+    const std::size_t capacity = std::min(n, room + 1);
     int columns = 0;
     for (std::size_t i = 0; i < n; ++i) {
         text.skipEmptyAndCommentLines();
         const std::string field = "surfel " + std::to_string(i + 1);
-        if (text.atEnd())
+        if (text.atEnd() || i == capacity)
             throw InputError(ErrorLocation{text.file(), countLine, -1, "point count"},
                              "declares " + std::to_string(count) + " surfels, the file ends after " +
                                  std::to_string(i));
@@ -84,9 +83,10 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
                 text.fail(field, "expected 3, 4, 6 or 7 values (x y z [nx ny nz] [rgb]), found " +
                                      std::to_string(k));
             columns = k;
-            cloud.positions.reserve(3 * n);
-            if (k >= 6) cloud.normals.reserve(3 * n);
-            if (k == 4 || k == 7) cloud.colors.reserve(3 * n);
+            const std::size_t expected = capacity;
+            cloud.positions.reserve(3 * expected);
+            if (k >= 6) cloud.normals.reserve(3 * expected);
+            if (k == 4 || k == 7) cloud.colors.reserve(3 * expected);
         } else if (k != columns) {
             text.fail(field, "expected " + std::to_string(columns) +
                                  " values like the first surfel, found " + std::to_string(k));
@@ -224,18 +224,16 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
             text.expectLineEnd("points");
             const long countLine = text.line() - 1;
             std::size_t n = static_cast<std::size_t>(count);
-            std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
-            if (n > room)
-                throw InputError(ErrorLocation{text.file(), countLine, -1, "points"},
-                                 "declares " + std::to_string(count) +
-                                     " points but the rest of the file has room for at most " +
-                                     std::to_string(room));
+            // Allocate no more rows than the text can hold; a shorter file then fails
+            // with the line where it ends.
+            const std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
+            const std::size_t capacity = std::min(n, room + 1);
             PointCloud part;
             std::vector<Binding> bindings = bindColumns(
-                columns, n, part, ErrorLocation{text.file(), countLine, -1, "fields"});
+                columns, capacity, part, ErrorLocation{text.file(), countLine, -1, "fields"});
             for (std::size_t i = 0; i < n; ++i) {
                 text.skipEmptyAndCommentLines();
-                if (text.atEnd())
+                if (text.atEnd() || i == capacity)
                     throw InputError(ErrorLocation{text.file(), countLine, -1, "points"},
                                      "declares " + std::to_string(count) +
                                          " points, the file ends after " + std::to_string(i));

@@ -76,6 +76,15 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
         case Format::Ply: cloud = detail::readPly(bytes, name, r); break;
         case Format::Xyz: cloud = detail::readXyz(bytes, name, r); break;
     }
+    // PCD and PLY carry an "object" index but not the objects: name them by number.
+    if (cloud.hasObjectIndex() && cloud.objects.empty()) {
+        std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
+        if (most >= 65536)
+            throw InputError(ErrorLocation{name, -1, -1, "object"},
+                             "object index " + std::to_string(most) + " exceeds 65535");
+        for (std::uint32_t k = 0; k <= most; ++k)
+            cloud.objects.push_back(CloudObject{"object " + std::to_string(k), {}, {}});
+    }
     r.pointsRead = cloud.size();
     if (options.keepInvalid) {
         r.invalidKept = countInvalid(cloud);

@@ -168,21 +168,23 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 
 namespace {
 
-template <typename T>
-bool integerInRange(long long v) {
-    return v >= static_cast<long long>(std::numeric_limits<T>::min()) &&
-           v <= static_cast<long long>(std::numeric_limits<T>::max());
-}
-
-bool integerFits(ScalarType type, long long v) {
+// The range of an integer column type (as long long).
+long long integerMin(ScalarType type) {
     switch (type) {
-        case ScalarType::Int8: return integerInRange<std::int8_t>(v);
-        case ScalarType::UInt8: return integerInRange<std::uint8_t>(v);
-        case ScalarType::Int16: return integerInRange<std::int16_t>(v);
-        case ScalarType::UInt16: return integerInRange<std::uint16_t>(v);
-        case ScalarType::Int32: return integerInRange<std::int32_t>(v);
-        case ScalarType::UInt32: return integerInRange<std::uint32_t>(v);
-        default: return true;
+        case ScalarType::Int8: return std::numeric_limits<std::int8_t>::min();
+        case ScalarType::Int16: return std::numeric_limits<std::int16_t>::min();
+        case ScalarType::Int32: return std::numeric_limits<std::int32_t>::min();
+        default: return 0;
+    }
+}
+long long integerMax(ScalarType type) {
+    switch (type) {
+        case ScalarType::Int8: return std::numeric_limits<std::int8_t>::max();
+        case ScalarType::UInt8: return std::numeric_limits<std::uint8_t>::max();
+        case ScalarType::Int16: return std::numeric_limits<std::int16_t>::max();
+        case ScalarType::UInt16: return std::numeric_limits<std::uint16_t>::max();
+        case ScalarType::Int32: return std::numeric_limits<std::int32_t>::max();
+        default: return std::numeric_limits<std::uint32_t>::max();
     }
 }
 
@@ -220,7 +222,7 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
             // PCL writes a float "rgb" in ASCII as the integer of its bits (1.x) or as the
             // float itself (old files): accept both.
             long long bits;
-            if (text.tryNumber(bits) && integerFits(ScalarType::UInt32, bits)) {
+            if (text.tryNumberIn(bits, 0LL, 0xffffffffLL)) {
                 storePacked(b.bytes + 3 * i, static_cast<std::uint32_t>(bits));
             } else {
                 float f;
@@ -245,7 +247,7 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
             continue;
         }
         long long v;
-        if (!text.tryNumber(v) || !integerFits(b.type, v))
+        if (!text.tryNumberIn(v, integerMin(b.type), integerMax(b.type)))
             text.failExpected(pointField(i, b), integerTypeName(b.type));
         switch (b.kind) {
             case Binding::Kind::Byte: b.bytes[b.stride * i] = static_cast<std::uint8_t>(v); break;

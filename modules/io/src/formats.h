@@ -24,10 +24,12 @@ std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::stri
 PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report);
 std::string writePcd(const PointCloud& cloud, Encoding encoding, std::vector<std::string>& notes);
 
-/// The most points `bytes` of text rows can hold when each of `columns` values needs at
-/// least one character and one separator: the cap on allocations a header may ask for.
+/// The most complete rows `bytes` of text can hold when each of `columns` values needs at
+/// least one character and one separator (the last row may lack its newline): the cap on
+/// what a header's count may make a reader allocate. Readers allocate one row more, so
+/// that a short last row fails with its own line number.
 inline std::size_t maxAsciiRows(std::size_t bytes, std::size_t columns) {
-    return bytes / (2 * (columns == 0 ? 1 : columns));
+    return (bytes + 1) / (2 * (columns == 0 ? 1 : columns));
 }
 
 }  // namespace bde::io::detail

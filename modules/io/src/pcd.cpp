@@ -194,15 +194,14 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
     report.encoding = data;
 
     if (data == "ascii") {
-        std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
-        if (n > room)
-            throw InputError(headerAt, "declares " + std::to_string(n) +
-                                           " points but the file has room for at most " +
-                                           std::to_string(room));
-        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
+        // Allocate no more rows than the text can hold; a shorter file then fails with
+        // the line where it ends.
+        const std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
+        const std::size_t capacity = std::min(n, room + 1);
+        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt);
         for (std::size_t i = 0; i < n; ++i) {
             text.skipEmptyAndCommentLines();
-            if (text.atEnd())
+            if (text.atEnd() || i == capacity)
                 throw InputError(headerAt, "declares " + std::to_string(n) +
                                                " points, the file ends after " + std::to_string(i));
             parseAsciiRow(text, bindings, i);

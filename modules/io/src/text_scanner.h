@@ -63,6 +63,7 @@ public:
     }
     /// The rest of the current line without its newline; moves to the next line.
     std::string_view restOfLine() {
+        skipBlanks();
         const char* start = p_;
         while (p_ != end_ && *p_ != '\n') ++p_;
         std::string_view rest(start, static_cast<std::size_t>(p_ - start));
@@ -95,6 +96,15 @@ public:
         if (ec != std::errc() || (ptr != end_ && !isDelimiter(*ptr))) return false;
         p_ = ptr;
         return true;
+    }
+    /// Like tryNumber, but also false (consuming nothing) when the value is outside
+    /// [lo, hi].
+    template <typename T>
+    bool tryNumberIn(T& value, T lo, T hi) {
+        const char* saved = p_;
+        if (tryNumber(value) && value >= lo && value <= hi) return true;
+        p_ = saved;
+        return false;
     }
     /// Reads a number or throws "expected <what>, found '<token>'" naming `field`.
     template <typename T>

@@ -1,0 +1,39 @@
+include(GoogleTest)
+
+# Paths the tests need (data/, the built tools), filled in at configure time.
+configure_file(test_config.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_config.h @ONLY)
+
+add_library(bde_test_support INTERFACE)
+target_include_directories(bde_test_support INTERFACE
+  ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(bde_test_support INTERFACE GTest::gtest_main)
+
+add_executable(bde_core_tests
+  core/object_test.cpp
+  core/point_cloud_test.cpp
+)
+target_link_libraries(bde_core_tests PRIVATE bde::core bde_test_support bde_warnings)
+gtest_discover_tests(bde_core_tests)
+
+add_executable(bde_io_tests
+  io/bad_input_test.cpp
+  io/real_clouds_test.cpp
+  io/round_trip_test.cpp
+  io/sniff_test.cpp
+)
+target_link_libraries(bde_io_tests PRIVATE bde::io bde_test_support bde_warnings)
+gtest_discover_tests(bde_io_tests)
+
+# The only test executable that links PCL: our readers and writers against PCL's.
+add_executable(bde_crosscheck_tests crosscheck/pcl_io_test.cpp)
+target_include_directories(bde_crosscheck_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(bde_crosscheck_tests PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(bde_crosscheck_tests PRIVATE bde::io pcl_io pcl_common bde_test_support
+  bde_warnings)
+gtest_discover_tests(bde_crosscheck_tests)
+
+# End to end: the real binaries, their exit codes, messages and output files.
+add_executable(bde_tools_tests tools/convert_test.cpp)
+target_link_libraries(bde_tools_tests PRIVATE bde::io bde_test_support bde_warnings)
+add_dependencies(bde_tools_tests bde-convert bde-info)
+gtest_discover_tests(bde_tools_tests)

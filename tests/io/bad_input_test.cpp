@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Malformed input is an InputError that names the file, the line (or byte) and what was
+// expected; no reader trusts a header's count before checking it against the file size.
+#include <random>
+
+#include "bde/core/error.h"
+#include "bde/io/cloud_io.h"
+#include "bde/io/file_util.h"
+#include "test_support.h"
+
+namespace bde::io {
+namespace {
+
+// Reads `bytes` as `name` and returns the error message ("" if it did not throw).
+std::string errorOf(const std::string& bytes, const std::string& name = "bad.txt",
+                    std::optional<Format> format = std::nullopt) {
+    try {
+        readCloudFromMemory(bytes, name, {format, false});
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+const char* kPcdHeader =
+    "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\n"
+    "TYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
+
+TEST(BadInput, EmptyFile) {
+    EXPECT_EQ(errorOf("", "empty.pcd"), "empty.pcd: empty file, expected a point cloud");
+}
+
+TEST(BadInput, MissingFileNamesThePath) {
+    try {
+        readCloud("/nonexistent/scan.ply");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "/nonexistent/scan.ply: cannot open: No such file or directory");
+    }
+}
+
+TEST(BadInput, NonNumericTokenInAsciiPcdNamesLineAndField) {
+    std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3\n4 abc 6\n";
+    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 13: point 2: y: expected a number, found 'abc'");
+}
+
+TEST(BadInput, AsciiPcdWithTooFewValuesOnALine) {
+    std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3\n4 5\n";
+    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 13: point 2: z: expected a number, found end of line");
+}
+
+TEST(BadInput, AsciiPcdWithAnExtraValue) {
+    std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3 4\n4 5 6\n";
+    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 12: point 1: expected end of line, found '4'");
+}
+
+TEST(BadInput, AsciiPcdEndingEarly) {
+    std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3\n";
+    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 10: POINTS: declares 2 points, the file ends after 1");
+}
+
+TEST(BadInput, HugePointCountIsRefusedBeforeAllocating) {
+    std::string pcd = kPcdHeader;
+    pcd.replace(pcd.find("WIDTH 2"), 7, "WIDTH 4000000000");
+    pcd.replace(pcd.find("POINTS 2"), 8, "POINTS 4000000000");
+    EXPECT_EQ(errorOf(pcd + "DATA ascii\n1 2 3\n", "t.pcd"),
+              "t.pcd: line 10: POINTS: declares 4000000000 points, the file ends after 1");
+    EXPECT_NE(errorOf(pcd + "DATA binary\n0123456789ab", "t.pcd").find("exceeds the 4 GiB PCD limit"),
+              std::string::npos);
+}
+
+TEST(BadInput, TruncatedBinaryPcd) {
+    std::string pcd = std::string(kPcdHeader) + "DATA binary\n" + std::string(20, '\0');
+    EXPECT_EQ(errorOf(pcd, "t.pcd"),
+              "t.pcd: line 10: POINTS: declares 2 points of 12 bytes (24 bytes), the file holds 20 "
+              "(truncated?)");
+}
+
+TEST(BadInput, TruncatedOrCorruptCompressedPcd) {
+    PointCloud cloud = test::randomCloud(100, 4);
+    std::string good = encodeCloud(cloud, Format::Pcd, Encoding::BinaryCompressed);
+    std::string cut = good.substr(0, good.size() - 10);
+    EXPECT_NE(errorOf(cut, "c.pcd").find("exceeds the"), std::string::npos) << errorOf(cut, "c.pcd");
+    // Overwrite the LZF stream with noise: PCL's decoder fails, or the data decodes to
+    // a different size; either way an error, never a crash.
+    std::string noisy = good;
+    std::size_t body = noisy.find("DATA binary_compressed\n") + 23 + 8;
+    std::mt19937 rng(1);
+    for (std::size_t i = body; i < noisy.size(); ++i) noisy[i] = static_cast<char>(rng());
+    EXPECT_NE(errorOf(noisy, "c.pcd"), "");
+}
+
+TEST(BadInput, UnknownPcdKeywordAndBadDataKind) {
+    EXPECT_EQ(errorOf(std::string(kPcdHeader) + "COLOUR red\nDATA ascii\n", "t.pcd"),
+              "t.pcd: line 11: COLOUR: unknown PCD header keyword, expected VERSION, FIELDS, SIZE, "
+              "TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
+    EXPECT_EQ(errorOf(std::string(kPcdHeader) + "DATA zipped\n", "t.pcd"),
+              "t.pcd: line 11: DATA: expected ascii, binary or binary_compressed, found 'zipped'");
+}
+
+TEST(BadInput, PcdWithoutXyz) {
+    std::string pcd = kPcdHeader;
+    pcd.replace(pcd.find("FIELDS x y z"), 12, "FIELDS a b c");
+    EXPECT_EQ(errorOf(pcd + "DATA ascii\n1 2 3\n4 5 6\n", "t.pcd"),
+              "t.pcd: line 10: POINTS: expected fields x, y and z");
+}
+
+TEST(BadInput, PlyNonNumericTokenAndTruncation) {
+    std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                       "property float z\nend_header\n";
+    EXPECT_EQ(errorOf(head + "1 2 3\n4 5 x6\n", "s.ply"),
+              "s.ply: line 9: point 2: z: expected a number, found 'x6'");
+    EXPECT_EQ(errorOf(head + "1 2 3\n", "s.ply"),
+              "s.ply: line 3: element vertex: declares 2 vertices, the file ends after 1");
+    std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                      "property float x\nproperty float y\nproperty float z\nend_header\n" +
+                      std::string(24, '\0');
+    EXPECT_EQ(errorOf(bin, "s.ply"),
+              "s.ply: line 3: element vertex: declares 1000000000 vertices of 12 bytes, the file "
+              "holds 2 (truncated?)");
+}
+
+TEST(BadInput, PlyHeaderErrors) {
+    EXPECT_EQ(errorOf("ply\nformat ascii 2.0\n", "s.ply"),
+              "s.ply: line 2: format: unsupported PLY version '2.0', expected 1.0");
+    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "s.ply"),
+              "s.ply: line 5: header: expected 'end_header', found end of file");
+    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
+                      "vertex_indices\nend_header\n3 0 1 2\n", "s.ply"),
+              "s.ply: header: no 'vertex' element");
+    EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", "s.ply"),
+              "s.ply: line 4: property: unknown property type 'quad'");
+}
+
+TEST(BadInput, PlyUcharColourOutOfRange) {
+    std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                      "property float z\nproperty uchar red\nproperty uchar green\n"
+                      "property uchar blue\nend_header\n0 0 0 255 256 0\n";
+    EXPECT_EQ(errorOf(ply, "c.ply"),
+              "c.ply: line 11: point 1: green: expected an integer in [0, 255], found '256'");
+}
+
+TEST(BadInput, BdeUnknownVersionAndBadRows) {
+    EXPECT_EQ(errorOf("7\n", "x.bde"), "x.bde: line 1: version: unknown BDE version 7, expected 1 or 2");
+    EXPECT_EQ(errorOf("2\nfields x y z\npoints 2\n0 0 0\n1 1\n", "x.bde"),
+              "x.bde: line 5: point 2: z: expected a number, found end of line");
+    EXPECT_EQ(errorOf("2\nfields x y z\npoints 3\n0 0 0\n1 1 1\n", "x.bde"),
+              "x.bde: line 3: points: declares 3 points, the file ends after 2");
+    EXPECT_EQ(errorOf("2\nfields x y z\npoints 99999999999\n0 0 0\n", "x.bde"),
+              "x.bde: line 3: points: declares 99999999999 points, the file ends after 1");
+    EXPECT_EQ(errorOf("2\nfields x y z\nmaterial diffuse 1 1 1\n", "x.bde"),
+              "x.bde: line 3: material: expected an object line before material");
+    EXPECT_EQ(errorOf("2\nfields x y z w\npoints 1\n0 0 0 0\nshiny\n", "x.bde"),
+              "x.bde: line 5: shiny: unknown keyword, expected fields, viewpoint, organized, object, "
+              "transform, material or points");
+    EXPECT_EQ(errorOf("2\nfields x z\npoints 0\n", "x.bde"),
+              "x.bde: line 2: fields: expected fields x, y and z");
+}
+
+TEST(BadInput, BdeVersion1CountsAndLayout) {
+    const std::string head = "1\n0 0 0\n0 0 0\n1 1 1\n0 0 0\n0.8 0.8 0.8\n0 0 0\n1 0\n";
+    EXPECT_EQ(errorOf(head + "3\n0 0 0\n1 1 1\n", "v1.bde"),
+              "v1.bde: line 9: point count: declares 3 surfels, the file ends after 2");
+    EXPECT_EQ(errorOf(head + "2\n0 0 0\n1 1 1 0 0 1\n", "v1.bde"),
+              "v1.bde: line 11: surfel 2: expected 3 values like the first surfel, found 6");
+    EXPECT_EQ(errorOf(head + "1\n0 0 0\n1 1 1\n", "v1.bde"),
+              "v1.bde: line 11: expected end of file after 1 surfels");
+    EXPECT_EQ(errorOf("1\n0 0\n", "v1.bde"),
+              "v1.bde: line 2: translation: expected a number, found end of line");
+}
+
+TEST(BadInput, XyzRowsMustAgree) {
+    EXPECT_EQ(errorOf("1 2 3\n4 5 6 7\n", "p.xyz"),
+              "p.xyz: line 2: point 2: expected 3 values, found more ('7')");
+    EXPECT_EQ(errorOf("1 2\n", "p.xyz"),
+              "p.xyz: line 1: expected 3 values (x y z) or 6 (x y z nx ny nz) per line, found 2");
+    EXPECT_EQ(errorOf("1 2 3\n1 2 zz\n", "p.xyz"),
+              "p.xyz: line 2: point 2: z: expected a number, found 'zz'");
+}
+
+TEST(BadInput, RandomBytesNeverCrashAnyReader) {
+    // Every reader, fed noise (with and without a valid-looking header), throws
+    // InputError or reads something; nothing else escapes.
+    const std::string headers[] = {"", "ply\nformat binary_little_endian 1.0\nelement vertex 5\n"
+                                       "property float x\nproperty float y\nproperty float z\n"
+                                       "end_header\n",
+                                   std::string(kPcdHeader) + "DATA binary\n",
+                                   std::string(kPcdHeader) + "DATA binary_compressed\n", "2\n", "1\n"};
+    for (unsigned seed = 0; seed < 200; ++seed) {
+        std::mt19937 rng(seed);
+        std::string noise(rng() % 200, '\0');
+        for (char& c : noise) c = static_cast<char>(rng());
+        for (const auto& h : headers)
+            for (Format f : {Format::Bde, Format::Pcd, Format::Ply, Format::Xyz}) {
+                try {
+                    readCloudFromMemory(h + noise, "noise", {f, false});
+                } catch (const InputError&) {
+                }
+            }
+    }
+}
+
+TEST(AtomicWrite, FailureLeavesTheExistingFileUntouched) {
+    test::TempDir tmp;
+    std::string path = tmp.file("out.pcd");
+    test::writeText(path, "precious");
+    EXPECT_THROW(writeFileAtomically(tmp.file("missing/dir/out.pcd"), "x"), UsageError);
+    writeFileAtomically(path, "new contents");
+    EXPECT_EQ(test::readText(path), "new contents");
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});  // no temporary left
+}
+
+}  // namespace
+}  // namespace bde::io

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-convert and bde-info as a user runs them: exit codes, one-line messages, pipelines
+// through stdin/stdout, and no output file left behind by a failed run.
+#include "bde/io/cloud_io.h"
+#include "test_support.h"
+
+namespace bde {
+namespace {
+
+using test::dataPath;
+using test::run;
+using test::TempDir;
+
+const std::string kConvert = test::toolPath("bde-convert");
+const std::string kInfo = test::toolPath("bde-info");
+
+int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(BdeConvert, PipelineThroughStdinAndStdoutKeepsEveryPoint) {
+    TempDir tmp;
+    auto r = run(kConvert + " " + dataPath("bun0.pcd") + " - --to pcd | " + kConvert + " - " +
+                 tmp.file("b.ply"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    PointCloud original = io::readCloud(dataPath("bun0.pcd"));
+    PointCloud back = io::readCloud(tmp.file("b.ply"));
+    test::expectSamePoints(original, back);
+    // Two summaries, one per stage.
+    EXPECT_EQ(lineCount(r.stderrText), 2) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("read 397 points (pcd ascii), kept 397; fields: x y z nx ny nz curvature"),
+              std::string::npos) << r.stderrText;
+}
+
+TEST(BdeConvert, StdoutDefaultsToBdeAscii) {
+    auto r = run(kConvert + " " + dataPath("bunny.pcd") + " - -q");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.stdoutText.substr(0, 2), "2\n");
+    EXPECT_EQ(r.stderrText, "");
+}
+
+TEST(BdeConvert, ReportsDroppedInvalidPointsAndKeepsThemOnRequest) {
+    TempDir tmp;
+    auto r = run(kConvert + " " + dataPath("table_scene_mug_stereo_textured.pcd") + " " +
+                 tmp.file("t.pcd"));
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.stderrText.find("read 307200 points (pcd binary_compressed), kept 209280, dropped 97920 invalid"),
+              std::string::npos) << r.stderrText;
+    r = run(kConvert + " " + dataPath("table_scene_mug_stereo_textured.pcd") + " " +
+            tmp.file("k.pcd") + " --keep-invalid");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.stderrText.find("(97920 invalid kept), organized 640x480"), std::string::npos)
+        << r.stderrText;
+}
+
+TEST(BdeConvert, BadInputExitsTwoWithOneLineAndNoOutputFile) {
+    TempDir tmp;
+    const std::string bad = tmp.file("bad.pcd");
+    test::writeText(bad, "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                         "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 five 6\n");
+    const std::string out = tmp.file("out.ply");
+    auto r = run(kConvert + " " + bad + " " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-convert: error: " + bad +
+                                ": line 10: point 2: y: expected a number, found 'five'\n");
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"bad.pcd"});
+}
+
+TEST(BdeConvert, FailedRunNeverTruncatesAnExistingOutput) {
+    TempDir tmp;
+    const std::string out = tmp.file("out.pcd");
+    test::writeText(out, "keep me");
+    test::writeText(tmp.file("empty.xyz"), "");
+    auto r = run(kConvert + " " + tmp.file("empty.xyz") + " " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-convert: error: " + tmp.file("empty.xyz") +
+                                ": empty file, expected a point cloud\n");
+    EXPECT_EQ(test::readText(out), "keep me");
+    EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"empty.xyz", "out.pcd"}));
+}
+
+TEST(BdeConvert, MissingInputAndRandomBytesExitTwo) {
+    TempDir tmp;
+    auto r = run(kConvert + " " + tmp.file("nope.ply") + " " + tmp.file("o.pcd"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-convert: error: " + tmp.file("nope.ply") +
+                                ": cannot open: No such file or directory\n");
+    r = run("head -c 4096 /dev/urandom > " + tmp.file("noise.ply") + "; " + kConvert + " " +
+            tmp.file("noise.ply") + " " + tmp.file("o.pcd"));
+    EXPECT_EQ(r.exitCode, 2) << r.stderrText;
+    EXPECT_EQ(lineCount(r.stderrText), 1) << r.stderrText;
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("o.pcd")));
+}
+
+TEST(BdeConvert, UsageErrorsExitOne) {
+    TempDir tmp;
+    const std::string in = dataPath("bunny.pcd");
+    for (const std::string& args :
+         {std::string(""), in, in + " " + tmp.file("o.pcd") + " --bogus",
+          in + " " + tmp.file("o.xyz") + " --binary", in + " " + tmp.file("o.ply") +
+          " --encoding binary_compressed", in + " " + tmp.file("o.las"),
+          in + " " + tmp.file("o.pcd") + " --ascii --binary", in + " " + tmp.file("o.pcd") + " --to las"}) {
+        SCOPED_TRACE(args);
+        auto r = run(kConvert + " " + args);
+        EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("bde-convert: error: "), std::string::npos) << r.stderrText;
+    }
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
+}
+
+TEST(BdeConvert, HelpAndVersionExitZero) {
+    auto r = run(kConvert + " --help");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.stdoutText.find("--keep-invalid"), std::string::npos);
+    r = run(kConvert + " --version");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.stdoutText.substr(0, 12), "bde-convert ");
+}
+
+TEST(BdeConvert, FromOverridesSniffing) {
+    // "1 2 3" sniffs as XYZ; --from bde makes it a (bad) BDE file.
+    auto r = run("printf '1 2 3\\n' | " + kConvert + " - - --from bde");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-convert: error: <stdin>: line 1: version: expected end of line, "
+                            "found '2'\n");
+}
+
+TEST(BdeInfo, DescribesACloud) {
+    auto r = run(kInfo + " " + dataPath("table_scene_mug_stereo_textured.pcd"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stdoutText.find("points:    307200"), std::string::npos) << r.stdoutText;
+    EXPECT_NE(r.stdoutText.find("organized: 640 x 480"), std::string::npos);
+    EXPECT_NE(r.stdoutText.find("invalid:   97920"), std::string::npos);
+    EXPECT_NE(r.stdoutText.find("fields:    x y z red green blue"), std::string::npos);
+    EXPECT_NE(r.stdoutText.find("spacing:"), std::string::npos);
+    r = run(kInfo + " /nonexistent.pcd");
+    EXPECT_EQ(r.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace bde
