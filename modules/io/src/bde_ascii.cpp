@@ -307,9 +307,10 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
     return version == 1 ? readVersion1(text, report) : readVersion2(text, report);
 }
 
-std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes) {
+void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
     (void)notes;  // version 2 represents every attribute of a PointCloud
-    std::string out = "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
+    std::string& out = sink.buffer;
+    out += "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
     out += BDE_VERSION_STRING;
     out += "\nfields";
     std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
@@ -333,7 +334,6 @@ std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes) {
     }
     if (cloud.isOrganized())
         out += "organized " + std::to_string(cloud.width) + ' ' + std::to_string(cloud.height) + '\n';
-    out.reserve(out.size() + cloud.size() * (12 * columns.size() + 2));
 
     auto writeRows = [&](std::size_t count, auto&& pointAt) {
         out += "points " + std::to_string(count) + '\n';
@@ -344,11 +344,12 @@ std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes) {
                 appendAsciiValue(out, columns[c], i);
             }
             out += '\n';
+            sink.rowDone();
         }
     };
     if (cloud.objects.empty()) {
         writeRows(cloud.size(), [](std::size_t j) { return j; });
-        return out;
+        return;
     }
     // One block per object, its points in cloud order. Without an object index every
     // point is in object 0.
@@ -376,7 +377,6 @@ std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes) {
         out += '\n';
         writeRows(members[k].size(), [&](std::size_t j) { return members[k][j]; });
     }
-    return out;
 }
 
 }  // namespace bde::io::detail

@@ -96,21 +96,24 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
 }
 
 PointCloud readCloud(const std::string& path, const ReadOptions& options, ReadReport* report) {
-    std::string bytes = readFileOrStdin(path);
+    FileBytes file = readFileOrStdin(path);
+    std::string_view bytes = file.view();
     ReadOptions resolved = options;
     if (!resolved.format && path != "-") {
         // Content that is unmistakable (PLY magic, PCD header, BDE version line) wins;
         // otherwise the extension decides, so that a broken .bde file gets BDE's error
         // message rather than XYZ's.
-        Format sniffed = sniffFormat(std::string_view(bytes).substr(0, 4096));
+        Format sniffed = sniffFormat(bytes.substr(0, 4096));
         auto ext = formatFromExtension(path);
         resolved.format = (sniffed == Format::Xyz && ext) ? *ext : sniffed;
     }
     return readCloudFromMemory(bytes, path == "-" ? "<stdin>" : path, resolved, report);
 }
 
-std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encoding,
-                        std::vector<std::string>* notes) {
+namespace {
+
+void encodeInto(const PointCloud& cloud, Format format, Encoding encoding,
+                detail::ByteSink& sink, std::vector<std::string>* notes) {
     cloud.validate();
     std::vector<std::string> local;
     std::vector<std::string>& n = notes ? *notes : local;
@@ -119,12 +122,21 @@ std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encodin
     if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
         throw UsageError("binary_compressed exists only for pcd");
     switch (format) {
-        case Format::Bde: return detail::writeBde(cloud, n);
-        case Format::Xyz: return detail::writeXyz(cloud, n);
-        case Format::Ply: return detail::writePly(cloud, encoding == Encoding::Binary, n);
-        case Format::Pcd: return detail::writePcd(cloud, encoding, n);
+        case Format::Bde: detail::writeBde(cloud, sink, n); break;
+        case Format::Xyz: detail::writeXyz(cloud, sink, n); break;
+        case Format::Ply: detail::writePly(cloud, encoding == Encoding::Binary, sink, n); break;
+        case Format::Pcd: detail::writePcd(cloud, encoding, sink, n); break;
     }
-    return {};
+    sink.finish();
+}
+
+}  // namespace
+
+std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encoding,
+                        std::vector<std::string>* notes) {
+    detail::ByteSink sink;
+    encodeInto(cloud, format, encoding, sink, notes);
+    return std::move(sink.buffer);
 }
 
 void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOptions& options,
@@ -141,7 +153,13 @@ void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOpt
     }
     Encoding encoding = options.encoding;
     if (format == Format::Bde || format == Format::Xyz) encoding = Encoding::Ascii;
-    writeFileAtomically(path, encodeCloud(cloud, format, encoding, notes));
+    // Stream to the file in chunks: no second copy of a large cloud in memory.
+    AtomicOutput out(path);
+    detail::ByteSink sink;
+    sink.flush = [&out](std::string_view chunk) { out.write(chunk); };
+    sink.buffer.reserve(detail::ByteSink::kChunk + 4096);
+    encodeInto(cloud, format, encoding, sink, notes);
+    out.commit();
 }
 
 }  // namespace bde::io

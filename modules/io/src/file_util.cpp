@@ -2,12 +2,14 @@
 #include "bde/io/file_util.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 #include "bde/core/error.h"
 
@@ -51,12 +53,29 @@ bool writeAll(int fd, std::string_view bytes) {
 
 }  // namespace
 
-std::string readFileOrStdin(const std::string& path) {
+FileBytes::FileBytes(FileBytes&& other) noexcept
+    : map_(other.map_), size_(other.size_), owned_(std::move(other.owned_)) {
+    other.map_ = nullptr;
+    other.size_ = 0;
+}
+
+FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
+    std::swap(map_, other.map_);
+    std::swap(size_, other.size_);
+    std::swap(owned_, other.owned_);
+    return *this;
+}
+
+FileBytes::~FileBytes() {
+    if (map_) ::munmap(const_cast<void*>(map_), size_);
+}
+
+FileBytes readFileOrStdin(const std::string& path) {
     std::string bytes;
     if (path == "-") {
         if (!readAll(STDIN_FILENO, bytes))
             throw InputError(inFile("<stdin>"), "cannot read: " + systemError());
-        return bytes;
+        return FileBytes(std::move(bytes));
     }
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(inFile(path), "cannot open: " + systemError());
@@ -65,7 +84,16 @@ std::string readFileOrStdin(const std::string& path) {
         ::close(fd);
         throw InputError(inFile(path), "is a directory, expected a file");
     }
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) bytes.reserve(st.st_size);
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+        // A regular file is mapped, not copied: the readers parse straight from the page
+        // cache. MAP_POPULATE reads it in one go instead of one page fault per 4 KiB.
+        void* map = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                           MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        if (map != MAP_FAILED) {
+            ::close(fd);
+            return FileBytes(map, static_cast<std::size_t>(st.st_size));
+        }
+    }
     bool ok = readAll(fd, bytes);
     int savedErrno = errno;
     ::close(fd);
@@ -73,13 +101,12 @@ std::string readFileOrStdin(const std::string& path) {
         errno = savedErrno;
         throw InputError(inFile(path), "cannot read: " + systemError());
     }
-    return bytes;
+    return FileBytes(std::move(bytes));
 }
 
-void writeFileAtomically(const std::string& path, std::string_view bytes) {
+AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     if (path == "-") {
-        if (!writeAll(STDOUT_FILENO, bytes))
-            throw InternalError("<stdout>: cannot write: " + systemError());
+        fd_ = STDOUT_FILENO;
         return;
     }
     // The temporary file lives beside the target so that rename() is atomic (same
@@ -88,28 +115,47 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
     std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
     std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
     if (base.empty()) throw UsageError(path + ": expected a file name, not a directory");
-    std::string temp = dir + "." + base + ".XXXXXX";
-    int fd = ::mkstemp(temp.data());
-    if (fd < 0) throw UsageError(path + ": cannot create output file: " + systemError());
+    temp_ = dir + "." + base + ".XXXXXX";
+    fd_ = ::mkstemp(temp_.data());
+    if (fd_ < 0) throw UsageError(path + ": cannot create output file: " + systemError());
     // mkstemp creates 0600; give the file the permissions a plain open() would.
     mode_t mask = ::umask(0);
     ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    bool ok = writeAll(fd, bytes);
-    int savedErrno = errno;
-    if (::close(fd) != 0 && ok) {
-        ok = false;
-        savedErrno = errno;
+    ::fchmod(fd_, 0666 & ~mask);
+}
+
+void AtomicOutput::write(std::string_view bytes) {
+    if (!writeAll(fd_, bytes))
+        throw InternalError((path_ == "-" ? std::string("<stdout>") : path_) +
+                            ": cannot write: " + systemError());
+}
+
+void AtomicOutput::commit() {
+    if (path_ == "-") {
+        committed_ = true;
+        return;
     }
-    if (ok && ::rename(temp.c_str(), path.c_str()) != 0) {
-        ok = false;
-        savedErrno = errno;
-    }
-    if (!ok) {
-        ::unlink(temp.c_str());
+    int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0 || ::rename(temp_.c_str(), path_.c_str()) != 0) {
+        int savedErrno = errno;
+        ::unlink(temp_.c_str());
         errno = savedErrno;
-        throw InternalError(path + ": cannot write output file: " + systemError());
+        throw InternalError(path_ + ": cannot write output file: " + systemError());
     }
+    committed_ = true;
+}
+
+AtomicOutput::~AtomicOutput() {
+    if (path_ == "-" || committed_) return;
+    if (fd_ >= 0) ::close(fd_);
+    ::unlink(temp_.c_str());
+}
+
+void writeFileAtomically(const std::string& path, std::string_view bytes) {
+    AtomicOutput out(path);
+    out.write(bytes);
+    out.commit();
 }
 
 }  // namespace bde::io

@@ -3,6 +3,7 @@
 // The per-format readers and writers behind cloud_io.h. Private to modules/io. Readers
 // take the whole file in memory and its display name; writers return the file's bytes.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,17 +13,41 @@
 
 namespace bde::io::detail {
 
+/// Where writers put their bytes: a buffer that is handed on in chunks of about 1 MiB
+/// (to a file, say) when `flush` is set, or keeps everything otherwise.
+struct ByteSink {
+    static constexpr std::size_t kChunk = 1 << 20;
+    std::string buffer;
+    std::function<void(std::string_view)> flush;
+
+    /// Called by writers after each row: passes a full chunk on.
+    void rowDone() {
+        if (flush && buffer.size() >= kChunk) {
+            flush(buffer);
+            buffer.clear();
+        }
+    }
+    /// Passes on whatever is left.
+    void finish() {
+        if (flush && !buffer.empty()) {
+            flush(buffer);
+            buffer.clear();
+        }
+    }
+};
+
 PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report);
-std::string writeBde(const PointCloud& cloud, std::vector<std::string>& notes);
+void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
 
 PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report);
-std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes);
+void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
 
 PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report);
-std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::string>& notes);
+void writePly(const PointCloud& cloud, bool binary, ByteSink& sink, std::vector<std::string>& notes);
 
 PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report);
-std::string writePcd(const PointCloud& cloud, Encoding encoding, std::vector<std::string>& notes);
+void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
+              std::vector<std::string>& notes);
 
 /// The most complete rows `bytes` of text can hold when each of `columns` values needs at
 /// least one character and one separator (the last row may lack its newline): the cap on

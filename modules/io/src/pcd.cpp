@@ -180,8 +180,9 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             text.fail("TYPE", "unsupported type " + std::string(1, f.type) + " of size " +
                                   std::to_string(f.size) + " for field '" + f.name + "'");
         for (std::size_t k = 0; k < f.count; ++k) {
-            columns.push_back({f.count == 1 ? f.name : f.name + "_" + std::to_string(k), t,
-                               pointStep});
+            // PCL's padding field "_" stays "_" (skipped) whatever its COUNT.
+            columns.push_back({f.count == 1 || f.name == "_" ? f.name : f.name + "_" + std::to_string(k),
+                               t, pointStep});
             pointStep += f.size;
         }
     }
@@ -280,7 +281,8 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
     return cloud;
 }
 
-std::string writePcd(const PointCloud& cloud, Encoding encoding, std::vector<std::string>& notes) {
+void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
+              std::vector<std::string>& notes) {
     quietPcl();
     if (!cloud.objects.empty())
         notes.push_back("PCD has no objects; their names, transforms and materials are not "
@@ -311,29 +313,38 @@ std::string writePcd(const PointCloud& cloud, Encoding encoding, std::vector<std
 
     if (encoding == Encoding::Ascii) {
         // PCL's header generators stop before the DATA line; its writers add it.
-        std::string out = writer.generateHeaderASCII(blob, origin, orientation) + "DATA ascii\n";
-        out.reserve(out.size() + cloud.size() * 12 * columns.size());
+        std::string& out = sink.buffer;
+        out += writer.generateHeaderASCII(blob, origin, orientation) + "DATA ascii\n";
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             for (std::size_t c = 0; c < columns.size(); ++c) {
                 if (c) out += ' ';
                 appendAsciiValue(out, columns[c], i);
             }
             out += '\n';
+            sink.rowDone();
         }
-        return out;
+        return;
     }
+    if (encoding == Encoding::Binary) {
+        std::string& out = sink.buffer;
+        out += writer.generateHeaderBinary(blob, origin, orientation) + "DATA binary\n";
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            for (const auto& c : columns) appendBinaryValue(out, c, i);
+            sink.rowDone();
+        }
+        return;
+    }
+    // binary_compressed: PCL compresses the whole interleaved blob at once.
     std::string rows;
     rows.reserve(cloud.size() * pointStep);
     for (std::size_t i = 0; i < cloud.size(); ++i)
         for (const auto& c : columns) appendBinaryValue(rows, c, i);
     blob.data.assign(rows.begin(), rows.end());
-    if (encoding == Encoding::Binary) {
-        return writer.generateHeaderBinary(blob, origin, orientation) + "DATA binary\n" + rows;
-    }
     std::ostringstream os;
     if (writer.writeBinaryCompressed(os, blob, origin, orientation) != 0)
         throw InternalError("PCL failed to write binary_compressed PCD data");
-    return os.str();
+    sink.buffer += os.str();
+    sink.rowDone();
 }
 
 }  // namespace bde::io::detail

@@ -252,14 +252,15 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
     return cloud;
 }
 
-std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::string>& notes) {
+void writePly(const PointCloud& cloud, bool binary, ByteSink& sink, std::vector<std::string>& notes) {
     if (!cloud.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
     if (!cloud.objects.empty())
         notes.push_back("PLY has no objects; their names, transforms and materials are not "
                         "written (use BDE for those)");
     if (cloud.isOrganized()) notes.push_back("PLY output is unorganized (width x height not written)");
     std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
-    std::string out = "ply\nformat ";
+    std::string& out = sink.buffer;
+    out += "ply\nformat ";
     out += binary ? "binary_little_endian" : "ascii";
     out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
     out += std::to_string(cloud.size()) + '\n';
@@ -270,9 +271,6 @@ std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::stri
         out += std::string("property ") + type + ' ' + c.name + '\n';
     }
     out += "end_header\n";
-    std::size_t rowBytes = 0;
-    for (const auto& c : columns) rowBytes += binary ? scalarSize(c.type) : 12;
-    out.reserve(out.size() + cloud.size() * (rowBytes + 1));
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         for (std::size_t c = 0; c < columns.size(); ++c) {
             if (binary) {
@@ -283,8 +281,8 @@ std::string writePly(const PointCloud& cloud, bool binary, std::vector<std::stri
             }
         }
         if (!binary) out += '\n';
+        sink.rowDone();
     }
-    return out;
 }
 
 }  // namespace bde::io::detail

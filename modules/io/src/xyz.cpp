@@ -48,7 +48,7 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
     return cloud;
 }
 
-std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes) {
+void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
     std::vector<std::string> lost;
     for (const std::string& f : cloud.fieldNames())
         if (f != "x" && f != "y" && f != "z" && f != "nx" && f != "ny" && f != "nz")
@@ -58,8 +58,7 @@ std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes) {
         for (const auto& f : lost) list += (list.empty() ? "" : " ") + f;
         notes.push_back("xyz holds only positions and normals; not written: " + list);
     }
-    std::string out;
-    out.reserve(cloud.size() * (cloud.hasNormals() ? 60 : 30));
+    std::string& out = sink.buffer;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         const float* p = cloud.positions.data() + 3 * i;
         for (int k = 0; k < 3; ++k) {
@@ -74,8 +73,8 @@ std::string writeXyz(const PointCloud& cloud, std::vector<std::string>& notes) {
             }
         }
         out += '\n';
+        sink.rowDone();
     }
-    return out;
 }
 
 }  // namespace bde::io::detail

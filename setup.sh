@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# One command from a fresh Debian 12 machine to a working BDE:
+#   ./setup.sh demo   install what is missing, build, run the demo on the bundled data
+#   ./setup.sh test   install what is missing, build, run the whole test suite
+#   ./setup.sh build  install what is missing and build only
+# The build goes to build/ (override with BUILD_DIR=...), demo output to out/.
+set -euo pipefail
+
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+BUILD_DIR=${BUILD_DIR:-$ROOT/build}
+JOBS=${JOBS:-$(nproc)}
+
+# Debian packages the build, the tests and bde-bench use (nothing else).
+PACKAGES=(
+  cmake g++ make             # toolchain
+  libeigen3-dev              # linear algebra (core)
+  libpcl-dev                 # PCD io (modules/io), cross-check tests
+  pcl-tools                  # pcl_converter, the peer of bde-bench convert
+  libcli11-dev               # command-line options of the tools
+  libgtest-dev               # tests
+)
+
+log() { echo "setup: $*" >&2; }
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    log "all ${#PACKAGES[@]} packages present"
+    return
+  fi
+  log "installing ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  log "configuring in $BUILD_DIR"
+  mkdir -p "$BUILD_DIR"
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >"$BUILD_DIR/configure.log" 2>&1 ||
+    { cat "$BUILD_DIR/configure.log"; exit 1; }
+  log "building with $JOBS jobs"
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+demo() {
+  local bin="$BUILD_DIR/tools" out="$ROOT/out"
+  mkdir -p "$out"
+  echo "== What the bundled scanner clouds hold"
+  "$bin/bde-info" "$ROOT/data/bun_zipper_res3.ply"
+  echo
+  "$bin/bde-info" "$ROOT/data/table_scene_mug_stereo_textured.pcd"
+  echo
+  echo "== Converting them"
+  "$bin/bde-convert" "$ROOT/data/bun_zipper_res3.ply" "$out/bunny.bde"
+  "$bin/bde-convert" "$ROOT/data/table_scene_mug_stereo_textured.pcd" "$out/table.ply"
+  "$bin/bde-convert" "$ROOT/data/table_scene_mug_stereo_textured.pcd" "$out/table_organized.pcd" \
+    --keep-invalid --encoding binary_compressed
+  echo "== A pipeline: PCD through stdout and stdin to PLY"
+  "$bin/bde-convert" "$ROOT/data/bun0.pcd" - --to pcd | "$bin/bde-convert" - "$out/bun0.ply"
+  echo
+  echo "Output in $out:"
+  ls -l "$out"
+}
+
+tests() {
+  log "running the test suite"
+  (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
+}
+
+case "${1:-}" in
+  demo) install_missing; build; demo ;;
+  test) install_missing; build; tests ;;
+  build) install_missing; build ;;
+  *) echo "usage: $0 demo|test|build" >&2; exit 1 ;;
+esac

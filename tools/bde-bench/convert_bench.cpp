@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "convert_bench.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+
+#include "bde/core/error.h"
+#include "bde/io/cloud_io.h"
+
+namespace bde::bench {
+
+namespace {
+
+// A scanner-like cloud: a height field z = 0.1 sin(3x) cos(2y) with its normals, sampled
+// at seeded random (x, y) in [-1, 1]^2, shuffled as scanners are not.
+PointCloud wavySurface(std::size_t n) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    PointCloud c;
+    c.positions.resize(3 * n);
+    c.normals.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        float x = u(rng), y = u(rng);
+        float z = 0.1f * std::sin(3 * x) * std::cos(2 * y);
+        Eigen::Vector3f g(-0.3f * std::cos(3 * x) * std::cos(2 * y),
+                          0.2f * std::sin(3 * x) * std::sin(2 * y), 1.0f);
+        g.normalize();
+        for (int k = 0; k < 3; ++k) c.normals[3 * i + k] = g[k];
+        c.positions[3 * i] = x;
+        c.positions[3 * i + 1] = y;
+        c.positions[3 * i + 2] = z;
+    }
+    c.width = static_cast<std::uint32_t>(n);
+    return c;
+}
+
+double timeCommand(const std::string& command) {
+    auto start = std::chrono::steady_clock::now();
+    int status = std::system((command + " >/dev/null 2>&1").c_str());
+    double t = secondsSince(start);
+    if (status != 0) throw InternalError("benchmark command failed: " + command);
+    return t;
+}
+
+std::size_t fileSize(const std::string& path) {
+    return static_cast<std::size_t>(std::filesystem::file_size(path));
+}
+
+}  // namespace
+
+std::vector<Result> runConvertBench(const ConvertBenchOptions& options) {
+    if (std::system("command -v pcl_converter >/dev/null 2>&1") != 0)
+        throw UsageError("pcl_converter not found (Debian package pcl-tools); ./setup.sh installs it");
+    std::string dir = options.workDir;
+    bool ownDir = dir.empty();
+    if (ownDir) {
+        std::string pattern = (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
+        if (!::mkdtemp(pattern.data())) throw InternalError("mkdtemp failed");
+        dir = pattern;
+    }
+    const std::string plyIn = dir + "/cloud.ply", pcdIn = dir + "/cloud.pcd";
+    {
+        PointCloud cloud = wavySurface(options.points);
+        io::writeCloud(cloud, plyIn, {io::Format::Ply, io::Encoding::Ascii});
+        io::writeCloud(cloud, pcdIn, {io::Format::Pcd, io::Encoding::Binary});
+    }
+    const std::string ours = options.toolsDir + "/bde-convert";
+    struct Case {
+        const char* label;
+        std::string oursCmd, peerCmd, input;
+        bool asciiInput;
+    } cases[] = {
+        {"ply_ascii_to_pcd_binary", ours + " " + plyIn + " " + dir + "/o1.pcd --binary -q",
+         "pcl_converter " + plyIn + " " + dir + "/p1.pcd -f binary", plyIn, true},
+        {"pcd_binary_to_ply_ascii", ours + " " + pcdIn + " " + dir + "/o2.ply --ascii -q",
+         "pcl_converter " + pcdIn + " " + dir + "/p2.ply -f ascii", pcdIn, false},
+    };
+    std::vector<Result> results;
+    for (const Case& c : cases) {
+        std::vector<double> tOurs, tPeer;
+        for (int r = 0; r < options.repeat; ++r) {  // interleaved: drift hits both alike
+            tOurs.push_back(timeCommand(c.oursCmd));
+            tPeer.push_back(timeCommand(c.peerCmd));
+        }
+        Result res{"convert", c.label, median(tOurs), "pcl", median(tPeer), ""};
+        const double mb = fileSize(c.asciiInput ? c.input : dir + "/o2.ply") / 1e6;
+        char note[160];
+        std::snprintf(note, sizeof note, "%zu points, %.0f MB ASCII, ours %.0f MB/s", options.points,
+                      mb, mb / res.oursSeconds);
+        res.note = note;
+        results.push_back(res);
+    }
+    if (ownDir) std::filesystem::remove_all(dir);
+    return results;
+}
+
+}  // namespace bde::bench

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-bench: BDE side by side with its peers, in one run, with ratios (peer / ours).
+// Benchmarks report; the tests assert. Results go to docs/performance.md.
+#include <iostream>
+
+#include "convert_bench.h"
+#include "tool_main.h"
+
+namespace {
+constexpr const char* kTool = "bde-bench";
+}
+
+int main(int argc, char** argv) {
+    CLI::App app{"Measure BDE against its peers (PCL, FLANN, nanoflann, Embree) in one run.", kTool};
+    bde::tool::addVersionFlag(app, kTool);
+    app.require_subcommand(1);
+    bool json = false;
+    app.add_flag("--json", json, "one JSON object per case and line instead of a table");
+
+    bde::bench::ConvertBenchOptions convert;
+    convert.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* c = app.add_subcommand("convert", "bde-convert against pcl_converter");
+    c->add_option("--points", convert.points, "points in the generated cloud")->capture_default_str();
+    c->add_option("--repeat", convert.repeat, "runs per tool and case; the median is reported")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    c->add_option("--work-dir", convert.workDir, "keep the files here (default: a temporary folder)");
+    c->add_flag("--json", json, "one JSON object per line");
+
+    return bde::tool::runTool(kTool, app, argc, argv, [&] {
+        std::vector<bde::bench::Result> results;
+        if (c->parsed()) results = bde::bench::runConvertBench(convert);
+        if (json) {
+            for (const auto& r : results) bde::bench::printJson(r);
+        } else {
+            bde::bench::printTable(results);
+        }
+    });
+}
