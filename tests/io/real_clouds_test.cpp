@@ -86,3 +86,35 @@ TEST(RealClouds, EveryCloudSurvivesEveryFormatBitForBit) {
 
 }  // namespace
 }  // namespace bde::io
+
+namespace bde::io {
+namespace {
+
+// data/example_v1.bde and example_v2.bde are the examples printed in docs/formats.md.
+TEST(FormatExamples, Version1ExampleOfTheDocsReads) {
+    PointCloud c = readCloud(test::dataPath("example_v1.bde"));
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_TRUE(c.hasNormals());
+    ASSERT_EQ(c.objects.size(), 1u);
+    EXPECT_EQ(c.objects[0].transform.rotate.y(), 1.5708f);
+    EXPECT_EQ(c.objects[0].material.phong, 40.0f);
+}
+
+TEST(FormatExamples, Version2ExampleOfTheDocsReads) {
+    PointCloud c = readCloud(test::dataPath("example_v2.bde"));
+    ASSERT_EQ(c.size(), 4u);
+    EXPECT_EQ(c.width, 2u);
+    EXPECT_EQ(c.height, 2u);
+    ASSERT_EQ(c.objects.size(), 2u);
+    EXPECT_EQ(c.objects[1].name, "lamp");
+    EXPECT_EQ(c.objects[1].material.emission, Eigen::Vector3f(10, 10, 10));
+    EXPECT_EQ(c.objects[1].material.diffuse, Eigen::Vector3f::Constant(0.8f));
+    EXPECT_EQ(c.objectIndex, (std::vector<std::uint32_t>{0, 0, 0, 1}));
+    EXPECT_EQ(c.colors[0], 255);
+    EXPECT_EQ(c.colors[1], 128);
+    ASSERT_EQ(c.extras.size(), 1u);
+    EXPECT_EQ(c.extras[0].values[2], 0.7f);
+}
+
+}  // namespace
+}  // namespace bde::io
