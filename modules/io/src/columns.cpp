@@ -242,6 +242,7 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
                 double d;
                 if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
                 v = static_cast<float>(d);
+                b.rounded += static_cast<double>(v) != d && !std::isnan(d);
             }
             b.floats[b.stride * i] = v;
             continue;
@@ -255,7 +256,10 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
                 if (v < 0) text.failExpected(pointField(i, b), "a non-negative object index");
                 b.uints[i] = static_cast<std::uint32_t>(v);
                 break;
-            case Binding::Kind::Float: b.floats[b.stride * i] = static_cast<float>(v); break;
+            case Binding::Kind::Float:
+                b.floats[b.stride * i] = static_cast<float>(v);
+                b.rounded += static_cast<long long>(b.floats[b.stride * i]) != v;
+                break;
             default: break;
         }
     }
@@ -297,9 +301,13 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
         const unsigned char* p = row + b.offset;
         switch (b.kind) {
             case Binding::Kind::Float:
-                b.floats[b.stride * i] = b.type == ScalarType::Float32
-                                             ? load<float>(p, bigEndian)
-                                             : static_cast<float>(loadAsDouble(p, b.type, bigEndian));
+                if (b.type == ScalarType::Float32) {
+                    b.floats[b.stride * i] = load<float>(p, bigEndian);
+                } else {
+                    const double d = loadAsDouble(p, b.type, bigEndian);
+                    b.floats[b.stride * i] = static_cast<float>(d);
+                    b.rounded += static_cast<double>(b.floats[b.stride * i]) != d && !std::isnan(d);
+                }
                 break;
             case Binding::Kind::Byte:
                 b.bytes[b.stride * i] = static_cast<std::uint8_t>(loadAsDouble(p, b.type, bigEndian));
@@ -313,6 +321,13 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
             case Binding::Kind::Skip: break;
         }
     }
+}
+
+void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes) {
+    for (const Binding& b : bindings)
+        if (b.rounded)
+            notes.push_back("field '" + *b.name + "': " + std::to_string(b.rounded) +
+                            " values rounded to float (BDE stores attributes as float)");
 }
 
 std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) {

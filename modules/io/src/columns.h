@@ -37,6 +37,8 @@ struct Binding {
     std::uint8_t* bytes = nullptr;  ///< Kind::Byte (one colour channel), Kind::PackedRgb
     std::uint32_t* uints = nullptr; ///< Kind::UInt
     const std::string* name = nullptr;
+    /// Values stored in a float that it cannot hold exactly (doubles, large integers).
+    mutable std::size_t rounded = 0;
 };
 
 /// Prepares `cloud` for `n` points with the attributes the columns name (x y z, normals as
@@ -49,6 +51,9 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
 /// must be integers in range; "nan"/"inf" are accepted for float columns.
 void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i);
+
+/// Adds a note for every column whose values were rounded to float (none when exact).
+void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes);
 
 /// Decodes point i from a binary row (little endian unless bigEndian).
 void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings,

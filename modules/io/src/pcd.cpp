@@ -208,6 +208,7 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             parseAsciiRow(text, bindings, i);
             text.expectLineEnd("point " + std::to_string(i + 1));
         }
+        noteRounding(bindings, report.notes);
     } else {
         // Check the sizes before PCL copies or decompresses anything: readBodyBinary
         // trusts the header.
@@ -274,6 +275,7 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
         std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
         for (std::size_t i = 0; i < n; ++i)
             decodeBinaryRow(blob.data.data() + i * pointStep, bindings, i, false);
+        noteRounding(bindings, report.notes);
     }
     cloud.viewpoint = viewpoint;
     cloud.width = static_cast<std::uint32_t>(width);

@@ -231,6 +231,7 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
             parseAsciiRow(rows, bindings, i);
             rows.expectLineEnd("vertex " + std::to_string(i + 1));
         }
+        noteRounding(bindings, report.notes);
     } else {
         const bool be = encoding == BigEndian;
         report.encoding = be ? "binary_big_endian" : "binary_little_endian";
@@ -247,6 +248,7 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
         const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
         for (std::size_t i = 0; i < n; ++i) decodeBinaryRow(data + i * recordSize, bindings, i, be);
+        noteRounding(bindings, report.notes);
     }
     cloud.width = static_cast<std::uint32_t>(n);
     return cloud;
