@@ -1,7 +1,7 @@
 # Shared by every tool: the outer try/catch, exit codes and message format.
 add_library(bde_tool_common INTERFACE)
 target_include_directories(bde_tool_common INTERFACE common)
-target_link_libraries(bde_tool_common INTERFACE CLI11::CLI11 bde::core)
+target_link_libraries(bde_tool_common INTERFACE CLI11::CLI11 bde::io)
 
 add_executable(bde-convert bde-convert/main.cpp)
 target_link_libraries(bde-convert PRIVATE bde::io bde_tool_common bde_warnings)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Malformed input is an InputError that names the file, the line (or byte) and what was
 // expected; no reader trusts a header's count before checking it against the file size.
+#include <csignal>
 #include <random>
 
 #include "bde/core/error.h"
@@ -208,6 +209,31 @@ TEST(AtomicWrite, FailureLeavesTheExistingFileUntouched) {
     writeFileAtomically(path, "new contents");
     EXPECT_EQ(test::readText(path), "new contents");
     EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});  // no temporary left
+}
+
+}  // namespace
+}  // namespace bde::io
+
+namespace bde::io {
+namespace {
+
+TEST(AtomicWrite, ASignalMidWriteLeavesNoTemporaryFile) {
+    test::TempDir tmp;
+    const std::string path = tmp.file("big.pcd");
+    pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        removeTemporaryFilesOnSignal();
+        AtomicOutput out(path);
+        out.write("half a file");
+        ::raise(SIGTERM);  // as if the user pressed Ctrl-C here
+        ::_exit(0);        // not reached
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bde/core/error.h"
+#include "bde/io/file_util.h"
 #include "bde/version.h"
 
 namespace bde::tool {
@@ -39,6 +40,7 @@ inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 /// codes (100 and up) never escape: help and version are 0, any parse error is 1.
 inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv,
                    const std::function<void()>& run) {
+    io::removeTemporaryFilesOnSignal();
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -6,7 +6,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <utility>
@@ -16,6 +18,38 @@
 namespace bde::io {
 
 namespace {
+
+// Temporary files the signal handler must remove: fixed storage, so that the handler
+// only reads memory and calls unlink(), which is async-signal-safe.
+constexpr int kSignalSlots = 8;
+constexpr std::size_t kMaxTempPath = 4096;
+char gTempPaths[kSignalSlots][kMaxTempPath];
+std::atomic<bool> gSlotUsed[kSignalSlots];
+
+int registerTempFile(const std::string& path) {
+    if (path.size() >= kMaxTempPath) return -1;
+    for (int k = 0; k < kSignalSlots; ++k) {
+        bool expected = false;
+        if (gSlotUsed[k].load() || !gSlotUsed[k].compare_exchange_strong(expected, true)) continue;
+        // Claimed, but the handler only trusts the path once it is complete.
+        gSlotUsed[k].store(false);
+        std::memcpy(gTempPaths[k], path.c_str(), path.size() + 1);
+        gSlotUsed[k].store(true);
+        return k;
+    }
+    return -1;  // more than kSignalSlots open outputs: this one is not cleaned on a signal
+}
+
+void unregisterTempFile(int slot) {
+    if (slot >= 0) gSlotUsed[slot].store(false);
+}
+
+extern "C" void removeTempFilesAndReraise(int sig) {
+    for (int k = 0; k < kSignalSlots; ++k)
+        if (gSlotUsed[k].load()) ::unlink(gTempPaths[k]);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
 
 std::string systemError() { return std::strerror(errno); }
 
@@ -122,6 +156,7 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     mode_t mask = ::umask(0);
     ::umask(mask);
     ::fchmod(fd_, 0666 & ~mask);
+    signalSlot_ = registerTempFile(temp_);
 }
 
 void AtomicOutput::write(std::string_view bytes) {
@@ -137,7 +172,10 @@ void AtomicOutput::commit() {
     }
     int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0 || ::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const bool ok = ::close(fd) == 0 && ::rename(temp_.c_str(), path_.c_str()) == 0;
+    unregisterTempFile(signalSlot_);
+    signalSlot_ = -1;
+    if (!ok) {
         int savedErrno = errno;
         ::unlink(temp_.c_str());
         errno = savedErrno;
@@ -150,6 +188,14 @@ AtomicOutput::~AtomicOutput() {
     if (path_ == "-" || committed_) return;
     if (fd_ >= 0) ::close(fd_);
     ::unlink(temp_.c_str());
+    unregisterTempFile(signalSlot_);
+}
+
+void removeTemporaryFilesOnSignal() {
+    struct sigaction action {};
+    action.sa_handler = removeTempFilesAndReraise;
+    sigemptyset(&action.sa_mask);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &action, nullptr);
 }
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {

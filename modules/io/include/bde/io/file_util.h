@@ -57,8 +57,14 @@ public:
 private:
     std::string path_, temp_;
     int fd_ = -1;
+    int signalSlot_ = -1;  // registration for removeTemporaryFilesOnSignal
     bool committed_ = false;
 };
+
+/// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove the temporary files of
+/// every AtomicOutput still open, then end the process by the same signal. The tools call
+/// this first, so that Ctrl-C during a long write leaves nothing behind.
+void removeTemporaryFilesOnSignal();
 
 /// Writes `bytes` to `path` atomically, or to standard output for "-". On any failure the
 /// temporary file is removed, an existing `path` is left as it was, and InputError (bad
