@@ -28,6 +28,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/bde/version.h @O
 
 add_subdirectory(modules/core)
 add_subdirectory(modules/io)
+add_subdirectory(modules/kdtree)
 add_subdirectory(tools)
 
 if(BDE_BUILD_TESTS)

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// A k-d tree over points for neighbour queries: exact k-nearest and radius search, in
+// squared Euclidean distances, thread-safe (queries are const) and allocation-free for
+// k-NN. Sliding-midpoint splits (Maneewongvatana & Mount 1999), as nanoflann's.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "bde/kdtree/kd_node.h"
+
+namespace bde::kdtree {
+
+struct PointTreeOptions {
+    std::uint32_t leafSize = 12;  ///< most points in a leaf (more when points coincide)
+};
+
+/// One neighbour: the point's index in the cloud the tree was built over, and its squared
+/// distance to the query.
+struct Neighbor {
+    std::uint32_t index;
+    float sqDistance;
+};
+
+/// The tree: flat nodes (node 0 is the root), the cloud indices in leaf order, and a copy
+/// of the points in that same order so that a leaf is scanned from contiguous memory.
+struct PointTree {
+    std::vector<KdNode> nodes;
+    std::vector<std::uint32_t> indices;  ///< cloud index of each leaf slot
+    std::vector<float> leafPoints;       ///< 3 floats per leaf slot, xyz
+    Eigen::AlignedBox3f bounds;          ///< of the indexed points
+    std::size_t depth = 0;               ///< longest root-to-leaf path (root = 1)
+
+    std::size_t size() const { return indices.size(); }
+};
+
+/// Builds a tree over n points (xyz packed). Points with a NaN or Inf coordinate are not
+/// indexed and so never returned. O(n log n).
+PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions& options = {});
+
+/// The k nearest indexed points to `query`, closest first: fills indices[0..m) and
+/// sqDistances[0..m), m = min(k, tree size), and returns m. Equal distances keep the
+/// point found first. No allocation.
+std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k,
+                      std::uint32_t* indices, float* sqDistances);
+
+/// Every indexed point whose squared distance to `query` is below radius^2 (strictly, as
+/// FLANN), closest first, into `out` (cleared first; reuse it to avoid allocations).
+void radiusSearch(const PointTree& tree, const float query[3], float radius,
+                  std::vector<Neighbor>& out);
+
+}  // namespace bde::kdtree

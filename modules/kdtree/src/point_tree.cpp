@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Point k-d tree: sliding-midpoint build (Maneewongvatana & Mount, "It's okay to be
+// skinny, if your friends are fat", 1999) into flat 8-byte nodes, and exact k-NN and
+// radius search with incremental cell distances (Arya & Mount, "Algorithms for fast
+// vector quantization", 1993) over a fixed-size stack.
+#include "bde/kdtree/point_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bde/core/check.h"
+
+namespace bde::kdtree {
+
+namespace {
+
+// Below this depth splits are at the midpoint of the node's box (sliding to the nearest
+// point when one side would be empty); deeper, at the median, which bounds the depth on
+// adversarial inputs (points clustered at exponentially shrinking scales).
+constexpr std::size_t kMidpointDepth = 40;
+// The query stack holds at most one entry per level.
+constexpr std::size_t kMaxDepth = 120;
+
+struct Builder {
+    const float* xyz;
+    std::vector<std::uint32_t>& indices;
+    std::vector<KdNode>& nodes;
+    std::uint32_t leafSize;
+    std::size_t maxDepth = 0;
+
+    float coord(std::uint32_t i, int axis) const { return xyz[3 * std::size_t(i) + axis]; }
+
+    void build(std::size_t begin, std::size_t end, std::size_t depth) {
+        maxDepth = std::max(maxDepth, depth);
+        const std::size_t count = end - begin;
+        // Bounds of this node's points.
+        float lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) lo[a] = hi[a] = coord(indices[begin], a);
+        for (std::size_t j = begin + 1; j < end; ++j)
+            for (int a = 0; a < 3; ++a) {
+                float v = coord(indices[j], a);
+                lo[a] = std::min(lo[a], v);
+                hi[a] = std::max(hi[a], v);
+            }
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+        // A leaf when small enough, or when all points coincide (no split separates them).
+        if (count <= leafSize || !(hi[axis] > lo[axis])) {
+            BDE_CHECK(count <= KdNode::kMaxIndex);
+            nodes.push_back(KdNode::leaf(static_cast<std::uint32_t>(begin),
+                                         static_cast<std::uint32_t>(count)));
+            return;
+        }
+        auto first = indices.begin() + static_cast<std::ptrdiff_t>(begin);
+        auto last = indices.begin() + static_cast<std::ptrdiff_t>(end);
+        auto below = [&](float s) {
+            return [this, axis, s](std::uint32_t i) { return coord(i, axis) < s; };
+        };
+        float split;
+        std::vector<std::uint32_t>::iterator mid;
+        if (depth < kMidpointDepth) {
+            split = 0.5f * (lo[axis] + hi[axis]);
+            mid = std::partition(first, last, below(split));
+            // Slide the plane to the nearest point when one side is empty; the invariant
+            // is: points below the split <= split <= points above it.
+            if (mid == first) {
+                split = lo[axis];
+                mid = std::partition(first, last, [&](std::uint32_t i) { return coord(i, axis) <= split; });
+            } else if (mid == last) {
+                split = hi[axis];
+                mid = std::partition(first, last, below(split));
+            }
+        } else {
+            mid = first + static_cast<std::ptrdiff_t>(count / 2);
+            std::nth_element(first, mid, last, [&](std::uint32_t a, std::uint32_t b) {
+                return coord(a, axis) < coord(b, axis);
+            });
+            split = coord(*mid, axis);
+        }
+        const std::size_t midIndex = begin + static_cast<std::size_t>(mid - first);
+        const std::size_t self = nodes.size();
+        nodes.emplace_back();  // filled in once the above child's index is known
+        build(begin, midIndex, depth + 1);
+        const std::size_t above = nodes.size();
+        BDE_CHECK(above <= KdNode::kMaxIndex);
+        build(midIndex, end, depth + 1);
+        nodes[self] = KdNode::interior(axis, split, static_cast<std::uint32_t>(above));
+    }
+};
+
+// A subtree still to visit, with the per-axis offsets from the query to its cell and
+// their squared sum (a lower bound on the distance to any point inside).
+struct Pending {
+    std::uint32_t node;
+    float cellDistance;
+    float offset[3];
+};
+
+// Walks the tree front to back. `accept(d)` says whether a point at squared distance d is
+// still of interest, `bound()` is the current pruning distance and `visit(slot, d)` takes
+// a point.
+template <typename Bound, typename Visit>
+void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit) {
+    Pending stack[kMaxDepth + 2];
+    std::size_t top = 0;
+    stack[top++] = {0, 0.0f, {0.0f, 0.0f, 0.0f}};
+    const KdNode* nodes = tree.nodes.data();
+    const float* points = tree.leafPoints.data();
+    while (top > 0) {
+        Pending p = stack[--top];
+        if (p.cellDistance >= bound()) continue;
+        std::uint32_t node = p.node;
+        for (;;) {
+            const KdNode n = nodes[node];
+            if (n.isLeaf()) {
+                const std::uint32_t begin = n.offset(), end = begin + n.count();
+                for (std::uint32_t s = begin; s < end; ++s) {
+                    const float* x = points + 3 * std::size_t(s);
+                    const float dx = x[0] - q[0], dy = x[1] - q[1], dz = x[2] - q[2];
+                    visit(s, dx * dx + dy * dy + dz * dz);
+                }
+                break;
+            }
+            const int axis = n.axis();
+            const float diff = q[axis] - n.split();
+            const std::uint32_t nearChild = diff < 0 ? node + 1 : n.aboveChild();
+            const std::uint32_t farChild = diff < 0 ? n.aboveChild() : node + 1;
+            // Arya-Mount: the far cell differs from this one only along `axis`.
+            const float farDistance = p.cellDistance - p.offset[axis] * p.offset[axis] + diff * diff;
+            if (farDistance < bound()) {
+                Pending& far = stack[top++];
+                far = p;
+                far.node = farChild;
+                far.cellDistance = farDistance;
+                far.offset[axis] = diff;
+            }
+            node = nearChild;
+        }
+    }
+}
+
+}  // namespace
+
+PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions& options) {
+    BDE_CHECK(options.leafSize >= 1);
+    BDE_CHECK(n <= std::numeric_limits<std::uint32_t>::max());
+    PointTree tree;
+    tree.indices.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float* p = xyz + 3 * i;
+        if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
+            tree.indices.push_back(static_cast<std::uint32_t>(i));
+            tree.bounds.extend(Eigen::Vector3f(p[0], p[1], p[2]));
+        }
+    }
+    if (tree.indices.empty()) {
+        tree.nodes.push_back(KdNode::leaf(0, 0));
+        tree.depth = 1;
+        return tree;
+    }
+    tree.nodes.reserve(2 * (tree.indices.size() / options.leafSize) + 1);
+    Builder builder{xyz, tree.indices, tree.nodes, options.leafSize};
+    builder.build(0, tree.indices.size(), 1);
+    tree.depth = builder.maxDepth;
+    BDE_CHECK(tree.depth <= kMaxDepth);
+    // The points in leaf order: a leaf's scan reads contiguous memory.
+    tree.leafPoints.resize(3 * tree.indices.size());
+    for (std::size_t s = 0; s < tree.indices.size(); ++s)
+        std::copy_n(xyz + 3 * std::size_t(tree.indices[s]), 3, tree.leafPoints.data() + 3 * s);
+    return tree;
+}
+
+std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k,
+                      std::uint32_t* indices, float* sqDistances) {
+    const std::size_t m = std::min(k, tree.size());
+    if (m == 0) return 0;
+    std::size_t found = 0;
+    float worst = std::numeric_limits<float>::infinity();
+    const std::uint32_t* slots = tree.indices.data();
+    traverse(
+        tree, query, [&] { return worst; },
+        [&](std::uint32_t slot, float d) {
+            if (!(d < worst)) return;
+            // Insertion into the sorted result: equal distances stay in found order.
+            std::size_t pos = found < m ? found++ : m - 1;
+            while (pos > 0 && sqDistances[pos - 1] > d) {
+                sqDistances[pos] = sqDistances[pos - 1];
+                indices[pos] = indices[pos - 1];
+                --pos;
+            }
+            sqDistances[pos] = d;
+            indices[pos] = slots[slot];
+            if (found == m) worst = sqDistances[m - 1];
+        });
+    return found;
+}
+
+void radiusSearch(const PointTree& tree, const float query[3], float radius,
+                  std::vector<Neighbor>& out) {
+    out.clear();
+    if (tree.size() == 0 || !(radius > 0)) return;
+    const float r2 = radius * radius;
+    const std::uint32_t* slots = tree.indices.data();
+    traverse(
+        tree, query, [r2] { return r2; },
+        [&](std::uint32_t slot, float d) {
+            if (d < r2) out.push_back({slots[slot], d});
+        });
+    std::sort(out.begin(), out.end(), [](const Neighbor& a, const Neighbor& b) {
+        return a.sqDistance < b.sqDistance || (a.sqDistance == b.sqDistance && a.index < b.index);
+    });
+}
+
+}  // namespace bde::kdtree

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The point tree against brute force: k-NN and radius search on uniform, clustered,
+// duplicated, collinear and planar clouds of 0 to 10,000 points, seeded by the loop index.
+#include "bde/kdtree/point_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace bde::kdtree {
+namespace {
+
+enum class Shape { Uniform, Clustered, Duplicated, Collinear, Planar };
+
+std::vector<float> makeCloud(Shape shape, std::size_t n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::normal_distribution<float> g(0.0f, 0.01f);
+    std::vector<float> xyz(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        float* p = &xyz[3 * i];
+        switch (shape) {
+            case Shape::Uniform: p[0] = u(rng), p[1] = u(rng), p[2] = u(rng); break;
+            case Shape::Clustered: {
+                float cx = std::floor(u(rng) * 3), cy = std::floor(u(rng) * 3);
+                p[0] = cx + g(rng), p[1] = cy + g(rng), p[2] = g(rng);
+                break;
+            }
+            case Shape::Duplicated:  // 8 distinct positions, each many times
+                p[0] = float(i % 2), p[1] = float((i / 2) % 2), p[2] = float((i / 4) % 2);
+                break;
+            case Shape::Collinear: p[0] = u(rng), p[1] = 2 * p[0], p[2] = -p[0]; break;
+            case Shape::Planar: p[0] = u(rng), p[1] = u(rng), p[2] = 0.5f; break;
+        }
+    }
+    return xyz;
+}
+
+float sqDist(const float* a, const float* b) {
+    const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    return dx * dx + dy * dy + dz * dz;
+}
+
+// The exact answer: distances of the k nearest, sorted.
+std::vector<float> bruteKnnDistances(const std::vector<float>& xyz, const float* q, std::size_t k) {
+    std::vector<float> d;
+    for (std::size_t i = 0; i < xyz.size() / 3; ++i) d.push_back(sqDist(&xyz[3 * i], q));
+    std::sort(d.begin(), d.end());
+    d.resize(std::min(k, d.size()));
+    return d;
+}
+
+// Checks one k-NN answer: the distances equal brute force's exactly, each index has the
+// distance reported, and indices are distinct (ties may pick different points).
+void expectKnnMatches(const std::vector<float>& xyz, const PointTree& tree, const float* q,
+                      std::size_t k) {
+    std::vector<std::uint32_t> idx(k + 1, 0xffffffffu);
+    std::vector<float> dist(k + 1, -1.0f);
+    std::size_t m = knnSearch(tree, q, k, idx.data(), dist.data());
+    std::vector<float> expected = bruteKnnDistances(xyz, q, k);
+    ASSERT_EQ(m, expected.size());
+    for (std::size_t j = 0; j < m; ++j) {
+        ASSERT_EQ(dist[j], expected[j]) << "rank " << j;
+        ASSERT_EQ(sqDist(&xyz[3 * std::size_t(idx[j])], q), dist[j]);
+    }
+    std::vector<std::uint32_t> sorted(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(m));
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "repeated index";
+    EXPECT_EQ(idx[m], 0xffffffffu) << "wrote past the result";
+}
+
+struct Case {
+    Shape shape;
+    const char* name;
+};
+
+class PointTreeShapes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PointTreeShapes, KnnMatchesBruteForce) {
+    for (std::size_t n : {0u, 1u, 2u, 100u, 10000u}) {
+        for (unsigned seed = 0; seed < 2; ++seed) {
+            SCOPED_TRACE("n=" + std::to_string(n) + " seed=" + std::to_string(seed));
+            std::vector<float> xyz = makeCloud(GetParam().shape, n, seed);
+            PointTree tree = buildPointTree(xyz.data(), n);
+            EXPECT_EQ(tree.size(), n);
+            std::mt19937 rng(seed + 100);
+            std::uniform_real_distribution<float> u(-1.2f, 1.2f);
+            for (int t = 0; t < 40; ++t) {
+                float q[3] = {u(rng), u(rng), u(rng)};
+                if (t % 2 && n > 0) std::copy_n(&xyz[3 * (rng() % n)], 3, q);  // a cloud point
+                for (std::size_t k : {1u, 2u, 7u, 16u, 50u}) expectKnnMatches(xyz, tree, q, k);
+            }
+        }
+    }
+}
+
+TEST_P(PointTreeShapes, RadiusMatchesBruteForce) {
+    for (std::size_t n : {0u, 1u, 100u, 10000u}) {
+        std::vector<float> xyz = makeCloud(GetParam().shape, n, 3);
+        PointTree tree = buildPointTree(xyz.data(), n);
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        std::vector<Neighbor> found;
+        for (int t = 0; t < 30; ++t) {
+            float q[3] = {u(rng), u(rng), u(rng)};
+            float r = 0.05f * float(t % 6 + 1);
+            radiusSearch(tree, q, r, found);
+            std::vector<std::pair<float, std::uint32_t>> expected;
+            for (std::size_t i = 0; i < n; ++i) {
+                float d = sqDist(&xyz[3 * i], q);
+                if (d < r * r) expected.push_back({d, static_cast<std::uint32_t>(i)});
+            }
+            std::sort(expected.begin(), expected.end());
+            ASSERT_EQ(found.size(), expected.size());
+            for (std::size_t j = 0; j < found.size(); ++j) {
+                EXPECT_EQ(found[j].index, expected[j].second);
+                EXPECT_EQ(found[j].sqDistance, expected[j].first);
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Clouds, PointTreeShapes,
+                         ::testing::Values(Case{Shape::Uniform, "uniform"},
+                                           Case{Shape::Clustered, "clustered"},
+                                           Case{Shape::Duplicated, "duplicated"},
+                                           Case{Shape::Collinear, "collinear"},
+                                           Case{Shape::Planar, "planar"}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(PointTree, SkipsInvalidPoints) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> xyz = {0, 0, 0, nan, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
+    PointTree tree = buildPointTree(xyz.data(), 4);
+    EXPECT_EQ(tree.size(), 2u);
+    std::uint32_t idx[4];
+    float d[4];
+    float q[3] = {0.9f, 0, 0};
+    ASSERT_EQ(knnSearch(tree, q, 4, idx, d), 2u);
+    EXPECT_EQ(idx[0], 2u);
+    EXPECT_EQ(idx[1], 0u);
+}
+
+TEST(PointTree, LeavesRespectTheLeafSizeAndNodesAreEightBytes) {
+    std::vector<float> xyz = makeCloud(Shape::Uniform, 5000, 1);
+    PointTree tree = buildPointTree(xyz.data(), 5000, {8});
+    std::size_t leaves = 0, slots = 0;
+    for (const KdNode& n : tree.nodes)
+        if (n.isLeaf()) {
+            ++leaves;
+            slots += n.count();
+            EXPECT_LE(n.count(), 8u);
+        }
+    EXPECT_EQ(slots, 5000u);  // each point in exactly one leaf
+    EXPECT_EQ(tree.nodes.size(), 2 * leaves - 1);
+    EXPECT_LT(tree.depth, 40u);
+    static_assert(sizeof(KdNode) == 8);
+}
+
+TEST(PointTree, ExponentiallyClusteredPointsKeepTheDepthBounded) {
+    // Each point halves the distance to the origin: midpoint splits alone would peel one
+    // point per level; the median fallback keeps the depth logarithmic past level 40.
+    std::vector<float> xyz;
+    for (int i = 0; i < 2000; ++i) xyz.insert(xyz.end(), {std::ldexp(1.0f, -(i % 120)), float(i / 120), 0});
+    PointTree tree = buildPointTree(xyz.data(), xyz.size() / 3, {1});
+    EXPECT_LE(tree.depth, 120u);
+    float q[3] = {0, 0, 0};
+    expectKnnMatches(xyz, tree, q, 10);
+}
+
+}  // namespace
+}  // namespace bde::kdtree
