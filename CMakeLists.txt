@@ -17,8 +17,9 @@ option(BDE_BUILD_BENCH "Build bde-bench" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
-# PCL is used by modules/io only (and, later, cross-check tests and bde-bench).
-find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+# PCL: io inside modules/io; kdtree (and FLANN through it) only in the cross-check tests
+# and bde-bench.
+find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree)
 
 # Warning flags for our own targets only; linked PRIVATE so they never leak.
 add_library(bde_warnings INTERFACE)

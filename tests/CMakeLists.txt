@@ -26,11 +26,14 @@ target_link_libraries(bde_io_tests PRIVATE bde::io bde_test_support bde_warnings
 gtest_discover_tests(bde_io_tests)
 
 # The only test executable that links PCL: our readers and writers against PCL's.
-add_executable(bde_crosscheck_tests crosscheck/pcl_io_test.cpp)
+add_executable(bde_crosscheck_tests
+  crosscheck/flann_knn_test.cpp
+  crosscheck/pcl_io_test.cpp
+)
 target_include_directories(bde_crosscheck_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_crosscheck_tests PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(bde_crosscheck_tests PRIVATE bde::io pcl_io pcl_common bde_test_support
-  bde_warnings)
+target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree pcl_io pcl_common
+  pcl_kdtree FLANN::FLANN lz4 bde_test_support bde_warnings)
 gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
