@@ -17,6 +17,7 @@ option(BDE_BUILD_BENCH "Build bde-bench" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
 # PCL: io inside modules/io; kdtree (and FLANN through it) only in the cross-check tests
 # and bde-bench.
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree)
@@ -30,6 +31,9 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/bde/version.h @O
 add_subdirectory(modules/core)
 add_subdirectory(modules/io)
 add_subdirectory(modules/kdtree)
+if(BDE_BUILD_BENCH)
+  find_package(nanoflann REQUIRED)
+endif()
 add_subdirectory(tools)
 
 if(BDE_BUILD_TESTS)

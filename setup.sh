@@ -20,6 +20,8 @@ PACKAGES=(
   pcl-tools                  # pcl_converter, the peer of bde-bench convert
   libcli11-dev               # command-line options of the tools
   libgtest-dev               # tests
+  libflann-dev               # k-NN reference: cross-check tests, bde-bench knn
+  libnanoflann-dev           # k-NN peer of bde-bench knn
 )
 
 log() { echo "setup: $*" >&2; }

@@ -10,8 +10,17 @@ add_executable(bde-info bde-info/main.cpp)
 target_link_libraries(bde-info PRIVATE bde::io bde_tool_common bde_warnings)
 
 if(BDE_BUILD_BENCH)
-  add_executable(bde-bench bde-bench/main.cpp bde-bench/convert_bench.cpp)
-  target_link_libraries(bde-bench PRIVATE bde::io bde_tool_common bde_warnings)
+  add_executable(bde-bench
+    bde-bench/main.cpp
+    bde-bench/bench_clouds.cpp
+    bde-bench/convert_bench.cpp
+    bde-bench/knn_bench.cpp
+  )
+  # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
+  target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings
+    pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
   target_compile_definitions(bde-bench PRIVATE
     BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools")
 endif()

@@ -11,33 +11,11 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+#include "bench_clouds.h"
 
 namespace bde::bench {
 
 namespace {
-
-// A scanner-like cloud: a height field z = 0.1 sin(3x) cos(2y) with its normals, sampled
-// at seeded random (x, y) in [-1, 1]^2, shuffled as scanners are not.
-PointCloud wavySurface(std::size_t n) {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    PointCloud c;
-    c.positions.resize(3 * n);
-    c.normals.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-        float x = u(rng), y = u(rng);
-        float z = 0.1f * std::sin(3 * x) * std::cos(2 * y);
-        Eigen::Vector3f g(-0.3f * std::cos(3 * x) * std::cos(2 * y),
-                          0.2f * std::sin(3 * x) * std::sin(2 * y), 1.0f);
-        g.normalize();
-        for (int k = 0; k < 3; ++k) c.normals[3 * i + k] = g[k];
-        c.positions[3 * i] = x;
-        c.positions[3 * i + 1] = y;
-        c.positions[3 * i + 2] = z;
-    }
-    c.width = static_cast<std::uint32_t>(n);
-    return c;
-}
 
 double timeCommand(const std::string& command) {
     auto start = std::chrono::steady_clock::now();

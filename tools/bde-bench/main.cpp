@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "convert_bench.h"
+#include "knn_bench.h"
 #include "tool_main.h"
 
 namespace {
@@ -26,9 +27,19 @@ int main(int argc, char** argv) {
     c->add_option("--work-dir", convert.workDir, "keep the files here (default: a temporary folder)");
     c->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::KnnBenchOptions knn;
+    CLI::App* kc = app.add_subcommand("knn", "k-NN: the point tree against FLANN, nanoflann, PCL");
+    kc->add_option("--points", knn.points, "points (each is also a query)")->capture_default_str();
+    kc->add_option("-k", knn.k, "neighbours per query")->capture_default_str();
+    kc->add_option("--repeat", knn.repeat, "runs per library; the median is reported")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    kc->add_option("--threads", knn.threads, "thread counts to measure")->capture_default_str();
+    kc->add_flag("--json", json, "one JSON object per line");
+
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         std::vector<bde::bench::Result> results;
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
+        if (kc->parsed()) results = bde::bench::runKnnBench(knn);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {

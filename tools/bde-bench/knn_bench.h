@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// bde-bench knn: the point tree against FLANN, nanoflann and PCL's KdTreeFLANN.
+
+#include <vector>
+
+#include "bench_report.h"
+
+namespace bde::bench {
+
+struct KnnBenchOptions {
+    std::size_t points = 1000000;  ///< cloud size; every point is also a query
+    std::size_t k = 16;
+    int repeat = 3;                ///< runs per library (medians reported)
+    std::vector<int> threads = {1, 2};
+};
+
+/// Builds each library's tree over the same cloud and queries every point, interleaved;
+/// reports build time and query time per thread count, and checks that all libraries
+/// return the same distances.
+std::vector<Result> runKnnBench(const KnnBenchOptions& options);
+
+}  // namespace bde::bench
