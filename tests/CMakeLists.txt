@@ -42,6 +42,6 @@ target_link_libraries(bde_tools_tests PRIVATE bde::io bde_test_support bde_warni
 add_dependencies(bde_tools_tests bde-convert bde-info)
 gtest_discover_tests(bde_tools_tests)
 
-add_executable(bde_kdtree_tests kdtree/point_tree_test.cpp)
+add_executable(bde_kdtree_tests kdtree/point_tree_test.cpp kdtree/surfel_tree_test.cpp)
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_kdtree_tests)

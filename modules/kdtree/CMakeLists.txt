@@ -1,5 +1,6 @@
 add_library(bde_kdtree
   src/point_tree.cpp
+  src/surfel_tree.cpp
 )
 add_library(bde::kdtree ALIAS bde_kdtree)
 target_include_directories(bde_kdtree PUBLIC include)

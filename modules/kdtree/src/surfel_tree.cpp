@@ -1,0 +1,351 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SAH k-d tree over surfels. The cost model, split candidates (the bounds of the
+// primitives' boxes), termination rules and traversal follow Physically Based Rendering
+// (Pharr & Humphreys, 2nd/3rd ed., section 4.4, KdTreeAccel), as the thesis's tree did.
+// The build differs in one way: the edges of all three axes are sorted once and split
+// into the children in order at every node (Wald & Havran, "On building fast kd-trees for
+// ray tracing, and on doing that in O(N log N)", 2006), instead of sorted again per node.
+#include "bde/kdtree/surfel_tree.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "bde/core/check.h"
+#include "bde/core/error.h"
+
+namespace bde::kdtree {
+
+Eigen::AlignedBox3f SurfelView::bounds(std::size_t i) const {
+    const Eigen::Vector3f c = center(i);
+    const float r = radius(i);
+    Eigen::Vector3f extent = Eigen::Vector3f::Constant(r);
+    if (shape == SurfelShape::Disc) {
+        const Eigen::Vector3f n = normal(i);
+        for (int a = 0; a < 3; ++a) extent[a] = r * std::sqrt(std::max(0.0f, 1.0f - n[a] * n[a]));
+    }
+    return {c - extent, c + extent};
+}
+
+namespace {
+
+constexpr int kMaxDepthLimit = 60;
+
+// An edge of a surfel's box along one axis: where its box starts or ends. Starts sort
+// before ends at equal positions (pbrt's order), so that touching boxes do not overlap.
+struct Edge {
+    float t;
+    std::uint32_t code;  // surfel << 1 | isEnd
+    std::uint32_t surfel() const { return code >> 1; }
+    bool isEnd() const { return code & 1; }
+    bool operator<(const Edge& o) const { return t < o.t || (t == o.t && code % 2 < o.code % 2); }
+};
+
+using EdgeLists = std::array<std::vector<Edge>, 3>;
+
+float surfaceArea(const Eigen::Vector3f& d) { return 2.0f * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x()); }
+
+struct Builder {
+    const SahOptions& o;
+    std::vector<KdNode>& nodes;
+    std::vector<std::uint32_t>& indices;
+    std::vector<std::uint8_t> side;  // per surfel: 1 below the split, 2 above, 3 both
+
+    void makeLeaf(const std::vector<Edge>& edges) {
+        const std::size_t offset = indices.size();
+        for (const Edge& e : edges)
+            if (!e.isEnd()) indices.push_back(e.surfel());
+        const std::size_t count = indices.size() - offset;
+        BDE_CHECK(count <= KdNode::kMaxIndex && offset <= UINT32_MAX);
+        nodes.push_back(KdNode::leaf(static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(count)));
+    }
+
+    void build(const Eigen::AlignedBox3f& box, EdgeLists& edges, int depth, int badRefines) {
+        const std::size_t n = edges[0].size() / 2;
+        const Eigen::Vector3f d = box.sizes();
+        const float totalArea = surfaceArea(d);
+        if (n <= o.maxLeaf || depth >= o.maxDepth || !(totalArea > 0.0f)) {
+            makeLeaf(edges[0]);
+            return;
+        }
+        // ---- choose the split: every box edge inside the node, on every axis
+        const float invArea = 1.0f / totalArea;
+        float bestCost = std::numeric_limits<float>::infinity();
+        int bestAxis = -1;
+        std::size_t bestOffset = 0;
+        for (int axis = 0; axis < 3; ++axis) {
+            const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+            const float lo = box.min()[axis], hi = box.max()[axis];
+            std::size_t below = 0, above = n;
+            const std::vector<Edge>& list = edges[axis];
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                if (list[i].isEnd()) --above;
+                const float t = list[i].t;
+                if (t > lo && t < hi) {
+                    const float belowArea = 2 * (d[a1] * d[a2] + (t - lo) * (d[a1] + d[a2]));
+                    const float aboveArea = 2 * (d[a1] * d[a2] + (hi - t) * (d[a1] + d[a2]));
+                    const float bonus = (below == 0 || above == 0) ? o.emptyBonus : 0.0f;
+                    const float cost = o.traversalCost +
+                                       o.intersectCost * (1 - bonus) * invArea *
+                                           (belowArea * float(below) + aboveArea * float(above));
+                    if (cost < bestCost) {
+                        bestCost = cost;
+                        bestAxis = axis;
+                        bestOffset = i;
+                    }
+                }
+                if (!list[i].isEnd()) ++below;
+            }
+        }
+        const float oldCost = o.intersectCost * float(n);
+        if (bestCost > oldCost) ++badRefines;
+        if ((bestCost > 4 * oldCost && n < 16) || bestAxis < 0 || badRefines >= o.badRefines) {
+            makeLeaf(edges[0]);
+            return;
+        }
+        // ---- classify: starts before the split go below, ends after it go above
+        const std::vector<Edge>& split = edges[bestAxis];
+        for (std::size_t i = 0; i < split.size(); ++i) side[split[i].surfel()] = 0;
+        for (std::size_t i = 0; i < bestOffset; ++i)
+            if (!split[i].isEnd()) side[split[i].surfel()] |= 1;
+        for (std::size_t i = bestOffset + 1; i < split.size(); ++i)
+            if (split[i].isEnd()) side[split[i].surfel()] |= 2;
+        const float tSplit = split[bestOffset].t;
+        // ---- the children's edge lists, still sorted: a stable filter of each axis
+        EdgeLists belowEdges, aboveEdges;
+        for (int axis = 0; axis < 3; ++axis) {
+            for (const Edge& e : edges[axis]) {
+                const std::uint8_t s = side[e.surfel()];
+                if (s & 1) belowEdges[axis].push_back(e);
+                if (s & 2) aboveEdges[axis].push_back(e);
+            }
+            std::vector<Edge>().swap(edges[axis]);  // the parent's lists are done
+        }
+        Eigen::AlignedBox3f belowBox = box, aboveBox = box;
+        belowBox.max()[bestAxis] = tSplit;
+        aboveBox.min()[bestAxis] = tSplit;
+        const std::size_t self = nodes.size();
+        nodes.emplace_back();
+        build(belowBox, belowEdges, depth + 1, badRefines);
+        const std::size_t aboveChild = nodes.size();
+        BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
+        build(aboveBox, aboveEdges, depth + 1, badRefines);
+        nodes[self] = KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
+    }
+};
+
+// The part of the ray's [tMin, tMax] inside the box; false if none.
+bool clipToBox(const Eigen::AlignedBox3f& box, const Ray& ray, float& tMin, float& tMax) {
+    for (int a = 0; a < 3; ++a) {
+        const float o = ray.origin[a], d = ray.direction[a];
+        if (d == 0.0f) {
+            if (o < box.min()[a] || o > box.max()[a]) return false;
+            continue;
+        }
+        const float inv = 1.0f / d;
+        float t0 = (box.min()[a] - o) * inv, t1 = (box.max()[a] - o) * inv;
+        if (t0 > t1) std::swap(t0, t1);
+        tMin = std::max(tMin, t0);
+        tMax = std::min(tMax, t1);
+        if (tMin > tMax) return false;
+    }
+    return true;
+}
+
+// Front-to-back traversal (pbrt's KdTreeAccel::Intersect). `leaf(begin, end, tFar)`
+// tests a leaf's surfels and returns true to stop; `tFar()` is the closest hit so far.
+template <typename Leaf, typename Far>
+void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Leaf leaf, Far tFar) {
+    if (tree.nodes.empty() || !clipToBox(tree.bounds, ray, tMin, tMax)) return;
+    struct Todo {
+        std::uint32_t node;
+        float tMin, tMax;
+    } todo[kMaxDepthLimit + 4];
+    int top = 0;
+    const float invDir[3] = {1.0f / ray.direction.x(), 1.0f / ray.direction.y(), 1.0f / ray.direction.z()};
+    std::uint32_t node = 0;
+    const KdNode* nodes = tree.nodes.data();
+    for (;;) {
+        if (tFar() < tMin) break;  // a hit before this node: nothing further can be closer
+        const KdNode n = nodes[node];
+        if (!n.isLeaf()) {
+            const int axis = n.axis();
+            const float split = n.split(), o = ray.origin[axis], d = ray.direction[axis];
+            const bool belowFirst = o < split || (o == split && d <= 0);
+            const std::uint32_t first = belowFirst ? node + 1 : n.aboveChild();
+            const std::uint32_t second = belowFirst ? n.aboveChild() : node + 1;
+            if (d == 0.0f) {  // parallel to the plane: one side only
+                node = first;
+                continue;
+            }
+            const float tPlane = (split - o) * invDir[axis];
+            if (tPlane > tMax || tPlane <= 0) {
+                node = first;
+            } else if (tPlane < tMin) {
+                node = second;
+            } else {
+                todo[top++] = {second, tPlane, tMax};
+                node = first;
+                tMax = tPlane;
+            }
+            continue;
+        }
+        if (leaf(n.offset(), n.offset() + n.count())) return;
+        if (top == 0) break;
+        --top;
+        node = todo[top].node;
+        tMin = todo[top].tMin;
+        tMax = todo[top].tMax;
+    }
+}
+
+}  // namespace
+
+SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options) {
+    if (options.maxLeaf < 1) throw UsageError("the leaf size must be at least 1");
+    if (!(options.intersectCost > 0) || !(options.traversalCost > 0))
+        throw UsageError("intersection and traversal costs must be positive");
+    if (!(options.emptyBonus >= 0 && options.emptyBonus <= 1))
+        throw UsageError("the empty bonus must be in [0, 1]");
+    if (options.maxDepth > kMaxDepthLimit)
+        throw UsageError("the maximum depth must be at most " + std::to_string(kMaxDepthLimit));
+    if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
+        throw UsageError("disc surfels need normals");
+    BDE_CHECK(surfels.count < (1u << 31));
+
+    SurfelTree tree;
+    tree.options = options;
+    const std::size_t n = surfels.count;
+    if (tree.options.maxDepth < 0)
+        tree.options.maxDepth = n == 0 ? 0 : static_cast<int>(std::lround(8 + 1.3 * std::log2(double(n))));
+    tree.options.maxDepth = std::min(tree.options.maxDepth, kMaxDepthLimit);
+
+    // ---- every surfel's box edges, sorted once per axis
+    EdgeLists edges;
+    for (auto& e : edges) e.reserve(2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3f c = surfels.center(i);
+        if (!c.allFinite() || !std::isfinite(surfels.radius(i))) continue;
+        const Eigen::AlignedBox3f b = surfels.bounds(i);
+        tree.bounds.extend(b);
+        const std::uint32_t code = static_cast<std::uint32_t>(i) << 1;
+        for (int a = 0; a < 3; ++a) {
+            edges[a].push_back({b.min()[a], code});
+            edges[a].push_back({b.max()[a], code | 1});
+        }
+    }
+    for (auto& e : edges) std::sort(e.begin(), e.end());
+    if (edges[0].empty()) {
+        tree.nodes.push_back(KdNode::leaf(0, 0));
+        return tree;
+    }
+    Builder builder{tree.options, tree.nodes, tree.indices, std::vector<std::uint8_t>(n, 0)};
+    builder.build(tree.bounds, edges, 0, 0);
+    return tree;
+}
+
+SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
+    SahStatistics s;
+    s.nodes = tree.nodes.size();
+    if (tree.nodes.empty()) return s;
+    const float rootArea = surfaceArea(tree.bounds.sizes());
+    struct Item {
+        std::uint32_t node;
+        Eigen::AlignedBox3f box;
+        std::size_t depth;
+    };
+    std::vector<Item> stack = {{0, tree.bounds, 1}};
+    std::size_t filled = 0;
+    while (!stack.empty()) {
+        Item it = stack.back();
+        stack.pop_back();
+        s.depth = std::max(s.depth, it.depth);
+        const KdNode& n = tree.nodes[it.node];
+        const double p = rootArea > 0 ? surfaceArea(it.box.sizes()) / rootArea : 1.0;
+        if (n.isLeaf()) {
+            ++s.leaves;
+            s.emptyLeaves += n.count() == 0;
+            s.largestLeaf = std::max<std::size_t>(s.largestLeaf, n.count());
+            filled += n.count();
+            s.sahCost += p * tree.options.intersectCost * n.count();
+            continue;
+        }
+        s.sahCost += p * tree.options.traversalCost;
+        Eigen::AlignedBox3f below = it.box, above = it.box;
+        below.max()[n.axis()] = n.split();
+        above.min()[n.axis()] = n.split();
+        stack.push_back({it.node + 1, below, it.depth + 1});
+        stack.push_back({n.aboveChild(), above, it.depth + 1});
+    }
+    const std::size_t nonEmpty = s.leaves - s.emptyLeaves;
+    s.meanLeaf = nonEmpty ? double(filled) / double(nonEmpty) : 0.0;
+    s.bytesPerSurfel = surfelCount ? double(tree.nodes.size() * sizeof(KdNode) +
+                                            tree.indices.size() * sizeof(std::uint32_t)) /
+                                         double(surfelCount)
+                                   : 0.0;
+    return s;
+}
+
+std::optional<Hit> closestHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray,
+                              float tMin, float tMax, std::uint32_t ignore) {
+    BDE_DCHECK(tMin >= 0);
+    float best = tMax;
+    std::uint32_t hit = UINT32_MAX;
+    const std::uint32_t* indices = tree.indices.data();
+    traverse(
+        tree, ray, tMin, tMax,
+        [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t k = begin; k < end; ++k) {
+                const std::uint32_t s = indices[k];
+                if (s == ignore) continue;
+                const float t = intersectSurfel(surfels, s, ray, tMin, best);
+                if (t >= 0 && t < best) {
+                    best = t;
+                    hit = s;
+                }
+            }
+            return false;
+        },
+        [&] { return best; });
+    if (hit == UINT32_MAX) return std::nullopt;
+    return Hit{best, hit};
+}
+
+bool anyHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray, float tMin,
+            float tMax, std::uint32_t ignore) {
+    bool found = false;
+    const std::uint32_t* indices = tree.indices.data();
+    traverse(
+        tree, ray, tMin, tMax,
+        [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t k = begin; k < end; ++k) {
+                const std::uint32_t s = indices[k];
+                if (s != ignore && intersectSurfel(surfels, s, ray, tMin, tMax) >= 0) {
+                    found = true;
+                    return true;
+                }
+            }
+            return false;
+        },
+        [&] { return tMax; });
+    return found;
+}
+
+std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ray, float tMin,
+                                        float tMax, std::uint32_t ignore) {
+    float best = tMax;
+    std::uint32_t hit = UINT32_MAX;
+    for (std::size_t i = 0; i < surfels.count; ++i) {
+        if (i == ignore || !surfels.center(i).allFinite()) continue;
+        const float t = intersectSurfel(surfels, i, ray, tMin, best);
+        if (t >= 0 && t < best) {
+            best = t;
+            hit = static_cast<std::uint32_t>(i);
+        }
+    }
+    if (hit == UINT32_MAX) return std::nullopt;
+    return Hit{best, hit};
+}
+
+}  // namespace bde::kdtree

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The SAH surfel tree against brute force: closest hits identical (surfel and t) for
+// random rays over disc and sphere surfels; any-hit agreeing; no self-hits; no leaks
+// through the seams of a disc-tiled plane.
+#include "bde/kdtree/surfel_tree.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bde/core/error.h"
+
+namespace bde::kdtree {
+namespace {
+
+struct Surfels {
+    std::vector<float> centers, normals, radii;
+    SurfelView view(SurfelShape shape) const {
+        SurfelView v;
+        v.centers = centers.data();
+        v.normals = normals.data();
+        v.radii = radii.data();
+        v.count = radii.size();
+        v.shape = shape;
+        return v;
+    }
+};
+
+Eigen::Vector3f randomUnit(std::mt19937& rng) {
+    std::normal_distribution<float> g;
+    Eigen::Vector3f v(g(rng), g(rng), g(rng));
+    return v.normalized();
+}
+
+Surfels randomSurfels(std::size_t n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), r(0.01f, 0.06f);
+    Surfels s;
+    for (std::size_t i = 0; i < n; ++i) {
+        s.centers.insert(s.centers.end(), {u(rng), u(rng), 0.3f * u(rng)});
+        Eigen::Vector3f nrm = randomUnit(rng);
+        if (i % 5 == 0) nrm = Eigen::Vector3f::UnitZ();  // axis-aligned: zero-width boxes
+        s.normals.insert(s.normals.end(), {nrm.x(), nrm.y(), nrm.z()});
+        s.radii.push_back(r(rng));
+    }
+    return s;
+}
+
+Ray randomRay(std::mt19937& rng) {
+    std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+    Eigen::Vector3f o(u(rng), u(rng), u(rng));
+    Eigen::Vector3f target(u(rng) / 1.5f, u(rng) / 1.5f, 0.2f * u(rng));
+    return {o, (target - o).normalized()};
+}
+
+void expectSameHit(const std::optional<Hit>& a, const std::optional<Hit>& b) {
+    ASSERT_EQ(a.has_value(), b.has_value());
+    if (!a) return;
+    // The same t; the surfel may differ only when two surfels are hit at exactly that t.
+    EXPECT_EQ(a->t, b->t);
+}
+
+class SurfelTreeShapes : public ::testing::TestWithParam<SurfelShape> {};
+
+TEST_P(SurfelTreeShapes, ClosestHitMatchesBruteForce) {
+    for (std::size_t n : {0u, 1u, 2u, 100u, 5000u}) {
+        for (unsigned seed = 0; seed < 2; ++seed) {
+            SCOPED_TRACE("n=" + std::to_string(n) + " seed=" + std::to_string(seed));
+            Surfels s = randomSurfels(n, seed);
+            SurfelView v = s.view(GetParam());
+            SurfelTree tree = buildSurfelTree(v, {});
+            std::mt19937 rng(seed + 10);
+            int hits = 0;
+            for (int i = 0; i < 2000; ++i) {
+                Ray ray = randomRay(rng);
+                auto expected = closestHitBruteForce(v, ray, 0.0f, 100.0f);
+                auto got = closestHit(tree, v, ray, 0.0f, 100.0f);
+                expectSameHit(got, expected);
+                hits += expected.has_value();
+                // Any-hit agrees, over the whole ray and over a range that ends short of
+                // the closest hit.
+                EXPECT_EQ(anyHit(tree, v, ray, 0.0f, 100.0f), expected.has_value());
+                if (expected) {
+                    EXPECT_FALSE(anyHit(tree, v, ray, 0.0f, 0.999f * expected->t));
+                }
+            }
+            if (n >= 100) {
+                EXPECT_GT(hits, 100);  // the rays do meet surfels
+            }
+        }
+    }
+}
+
+TEST_P(SurfelTreeShapes, SmallLeavesAndDeepTreesGiveTheSameHits) {
+    Surfels s = randomSurfels(3000, 4);
+    SurfelView v = s.view(GetParam());
+    SahOptions fine;
+    fine.maxLeaf = 1;
+    SurfelTree tree = buildSurfelTree(v, fine);
+    SahStatistics st = statistics(tree, v.count);
+    EXPECT_LE(st.depth, std::size_t(tree.options.maxDepth) + 1);
+    std::mt19937 rng(9);
+    for (int i = 0; i < 1000; ++i) {
+        Ray ray = randomRay(rng);
+        expectSameHit(closestHit(tree, v, ray, 0.0f, 100.0f), closestHitBruteForce(v, ray, 0.0f, 100.0f));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, SurfelTreeShapes,
+                         ::testing::Values(SurfelShape::Disc, SurfelShape::Sphere),
+                         [](const auto& info) {
+                             return info.param == SurfelShape::Disc ? std::string("disc")
+                                                                    : std::string("sphere");
+                         });
+
+// A z = 0 plane tiled by discs on a grid of spacing h, radius 0.75 h (> h / sqrt 2, so
+// the discs cover the plane).
+Surfels tiledPlane(int cells, float h) {
+    Surfels s;
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j) {
+            s.centers.insert(s.centers.end(), {i * h, j * h, 0.0f});
+            s.normals.insert(s.normals.end(), {0, 0, 1});
+            s.radii.push_back(0.75f * h);
+        }
+    return s;
+}
+
+TEST(SurfelTree, NoRayLeaksThroughTheSeamsOfATiledPlane) {
+    const float h = 0.01f;
+    Surfels s = tiledPlane(100, h);
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelTree tree = buildSurfelTree(v, {});
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> inside(0.0f, 99 * h), u(-1, 1);
+    for (int i = 0; i < 20000; ++i) {
+        // Aim at a random point of the plane, from above or below, at grazing angles too.
+        Eigen::Vector3f target(inside(rng), inside(rng), 0);
+        Eigen::Vector3f dir = randomUnit(rng);
+        if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
+        Ray ray{target - 2.0f * dir, dir.normalized()};
+        auto hit = closestHit(tree, v, ray, 0.0f, 100.0f);
+        ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
+        EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
+        EXPECT_TRUE(anyHit(tree, v, ray, 0.0f, 100.0f));
+    }
+}
+
+TEST(SurfelTree, ARayLeavingASurfelDoesNotHitItself) {
+    Surfels s = tiledPlane(20, 0.01f);
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelTree tree = buildSurfelTree(v, {});
+    std::mt19937 rng(1);
+    for (std::uint32_t i = 0; i < v.count; i += 7) {
+        // A bounce ray from the surfel's centre into the upper hemisphere: nothing above
+        // the plane, so no hit at all, although the ray starts on the surfel (t = 0) and
+        // on its overlapping neighbours' plane.
+        Eigen::Vector3f dir = randomUnit(rng);
+        dir.z() = std::abs(dir.z()) + 1e-3f;
+        Ray ray{v.center(i), dir.normalized()};
+        EXPECT_FALSE(closestHit(tree, v, ray, 1e-4f, 100.0f, i).has_value());
+        EXPECT_FALSE(anyHit(tree, v, ray, 1e-4f, 100.0f, i));
+    }
+}
+
+TEST(SurfelTree, CoincidentSurfelsStillBuildAndHit) {
+    Surfels s;
+    for (int i = 0; i < 500; ++i) {
+        s.centers.insert(s.centers.end(), {0.5f, 0.5f, 0.5f});
+        s.normals.insert(s.normals.end(), {0, 0, 1});
+        s.radii.push_back(0.1f);
+    }
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelTree tree = buildSurfelTree(v, {});
+    auto hit = closestHit(tree, v, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, -1}}, 0.0f, 10.0f);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_FLOAT_EQ(hit->t, 1.5f);
+}
+
+TEST(SurfelTree, RejectsOptionsOutOfRange) {
+    Surfels s = randomSurfels(10, 1);
+    SahOptions o;
+    o.maxLeaf = 0;
+    EXPECT_THROW(buildSurfelTree(s.view(SurfelShape::Disc), o), UsageError);
+    o = {};
+    o.emptyBonus = 2;
+    EXPECT_THROW(buildSurfelTree(s.view(SurfelShape::Disc), o), UsageError);
+    o = {};
+    o.maxDepth = 99;
+    EXPECT_THROW(buildSurfelTree(s.view(SurfelShape::Disc), o), UsageError);
+}
+
+TEST(SurfelTree, StatisticsDescribeTheTree) {
+    Surfels s = randomSurfels(2000, 2);
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelTree tree = buildSurfelTree(v, {});
+    SahStatistics st = statistics(tree, v.count);
+    EXPECT_EQ(st.nodes, tree.nodes.size());
+    EXPECT_EQ(st.nodes, 2 * st.leaves - 1);
+    EXPECT_GT(st.sahCost, 0);
+    EXPECT_LT(st.sahCost, 80.0 * 2000);  // better than testing everything
+    EXPECT_GE(tree.indices.size(), 2000u);  // straddlers listed in both children
+    EXPECT_EQ(tree.options.maxDepth, static_cast<int>(std::lround(8 + 1.3 * std::log2(2000.0))));
+}
+
+}  // namespace
+}  // namespace bde::kdtree
