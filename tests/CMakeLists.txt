@@ -37,11 +37,15 @@ target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree pcl_io pc
 gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
-add_executable(bde_tools_tests tools/convert_test.cpp)
+add_executable(bde_tools_tests tools/convert_test.cpp tools/kdbuild_test.cpp)
 target_link_libraries(bde_tools_tests PRIVATE bde::io bde_test_support bde_warnings)
-add_dependencies(bde_tools_tests bde-convert bde-info)
+add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild)
 gtest_discover_tests(bde_tools_tests)
 
-add_executable(bde_kdtree_tests kdtree/point_tree_test.cpp kdtree/surfel_tree_test.cpp)
+add_executable(bde_kdtree_tests
+  kdtree/point_tree_test.cpp
+  kdtree/surfel_tree_test.cpp
+  kdtree/tree_file_test.cpp
+)
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_kdtree_tests)

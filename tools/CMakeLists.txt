@@ -9,6 +9,9 @@ target_link_libraries(bde-convert PRIVATE bde::io bde_tool_common bde_warnings)
 add_executable(bde-info bde-info/main.cpp)
 target_link_libraries(bde-info PRIVATE bde::io bde_tool_common bde_warnings)
 
+add_executable(bde-kdbuild bde-kdbuild/main.cpp)
+target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings)
+
 if(BDE_BUILD_BENCH)
   add_executable(bde-bench
     bde-bench/main.cpp

@@ -1,7 +1,10 @@
 add_library(bde_kdtree
+  src/cloud_surfels.cpp
   src/point_tree.cpp
+  src/surfel_radius.cpp
   src/surfel_tree.cpp
+  src/tree_file.cpp
 )
 add_library(bde::kdtree ALIAS bde_kdtree)
 target_include_directories(bde_kdtree PUBLIC include)
-target_link_libraries(bde_kdtree PUBLIC bde::core PRIVATE bde_warnings)
+target_link_libraries(bde_kdtree PUBLIC bde::core PRIVATE OpenMP::OpenMP_CXX bde_warnings)

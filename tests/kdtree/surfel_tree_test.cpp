@@ -98,7 +98,8 @@ TEST_P(SurfelTreeShapes, SmallLeavesAndDeepTreesGiveTheSameHits) {
     fine.maxLeaf = 1;
     SurfelTree tree = buildSurfelTree(v, fine);
     SahStatistics st = statistics(tree, v.count);
-    EXPECT_LE(st.depth, std::size_t(tree.options.maxDepth) + 1);
+    EXPECT_LE(st.depth, std::size_t(tree.options.maxDepth));
+    EXPECT_GT(st.depth, 5u);
     std::mt19937 rng(9);
     for (int i = 0; i < 1000; ++i) {
         Ray ray = randomRay(rng);

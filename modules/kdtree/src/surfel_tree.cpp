@@ -30,7 +30,7 @@ Eigen::AlignedBox3f SurfelView::bounds(std::size_t i) const {
 
 namespace {
 
-constexpr int kMaxDepthLimit = 60;
+constexpr int kMaxDepthLimit = kMaxTreeDepth;
 
 // An edge of a surfel's box along one axis: where its box starts or ends. Starts sort
 // before ends at equal positions (pbrt's order), so that touching boxes do not overlap.
@@ -255,7 +255,7 @@ SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
         Eigen::AlignedBox3f box;
         std::size_t depth;
     };
-    std::vector<Item> stack = {{0, tree.bounds, 1}};
+    std::vector<Item> stack = {{0, tree.bounds, 0}};  // depth in levels below the root
     std::size_t filled = 0;
     while (!stack.empty()) {
         Item it = stack.back();

@@ -15,6 +15,9 @@
 
 namespace bde::kdtree {
 
+/// The deepest tree the builder makes and the traversal's stack holds.
+constexpr int kMaxTreeDepth = 60;
+
 /// Build parameters, with pbrt's defaults but for the leaf size (the scene's kd_nodes).
 struct SahOptions {
     float intersectCost = 80.0f;  ///< cost of one ray-surfel test
@@ -27,7 +30,8 @@ struct SahOptions {
 
 /// Statistics of a built tree, for bde-kdbuild's report.
 struct SahStatistics {
-    std::size_t nodes = 0, leaves = 0, emptyLeaves = 0, depth = 0, largestLeaf = 0;
+    std::size_t nodes = 0, leaves = 0, emptyLeaves = 0, largestLeaf = 0;
+    std::size_t depth = 0;  ///< levels below the root (a lone leaf: 0), as SahOptions::maxDepth
     double meanLeaf = 0;    ///< mean surfels per non-empty leaf
     double sahCost = 0;     ///< expected cost of a random ray that hits the root box
     double bytesPerSurfel = 0;

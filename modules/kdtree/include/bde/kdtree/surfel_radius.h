@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Surfel radii from the spacing of neighbours ("surfel_radius=auto"): large enough that
+// the discs of a sampled surface overlap and close it, small enough not to blur detail.
+
+#include <cstddef>
+#include <vector>
+
+namespace bde::kdtree {
+
+struct RadiusOptions {
+    std::size_t neighbours = 6;  ///< the k-th nearest neighbour sets the local spacing
+    float scale = 0.6f;          ///< radius = scale x distance to that neighbour
+};
+
+/// One radius per point: scale x the distance to its k-th nearest other point. On a square
+/// grid of spacing h the 6th neighbour is at h sqrt(2), giving 0.85 h, above the h / sqrt(2)
+/// that closes the surface. Points without enough neighbours get the median radius.
+/// Non-finite points get NaN. OpenMP parallel.
+std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
+                                       const RadiusOptions& options = {});
+
+}  // namespace bde::kdtree

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The SAH tree as a versioned binary file (what bde-kdbuild writes and bde-render loads):
+// a header (magic, version, node size, counts, bounds, build parameters, surfel shape and
+// radius, a hash of the surfels it was built over), the node and index arrays, and a
+// checksum. Little-endian hosts only; the loader refuses anything else it cannot verify.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "bde/kdtree/surfel_tree.h"
+
+namespace bde::kdtree {
+
+/// What the file records about the surfels, beyond the tree itself.
+struct TreeFileInfo {
+    SurfelShape shape = SurfelShape::Disc;
+    std::uint64_t surfelCount = 0;
+    std::uint64_t surfelHash = 0;  ///< hashSurfels() of the surfels the tree indexes
+    float uniformRadius = 0.0f;    ///< the radius of every surfel, or NaN if per point
+};
+
+/// FNV-1a (64 bit) over the centres, normals (discs) and radii of the surfels: a tree is
+/// only valid for the surfels it was built over.
+std::uint64_t hashSurfels(const SurfelView& surfels);
+
+/// The file's bytes.
+std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info);
+
+/// Reads a tree file's bytes (`name` for messages). Throws InputError on a wrong magic,
+/// version or node size, truncation, a failed checksum, or an inconsistent node array.
+SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info);
+
+/// Throws InputError (naming the tree file) unless the file's record matches `surfels`:
+/// count, shape and hash.
+void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels, const std::string& name);
+
+}  // namespace bde::kdtree

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Layout, all little endian:
+//   char[8]  magic "BDEKDTR\0"      u32 version (1)       u32 sizeof(KdNode) (8)
+//   u32 shape (0 disc, 1 sphere)    u32 reserved (0)
+//   u64 surfel count  u64 node count  u64 index count  u64 surfel hash
+//   f32 bounds min xyz, max xyz     f32 uniform radius (NaN: per point)
+//   f32 intersect cost, traversal cost, empty bonus   u32 max leaf  i32 max depth
+//   i32 bad refines
+//   KdNode[node count]  u32[index count]
+//   u64 FNV-1a checksum of every byte before it
+// Like nanoflann's saveIndex, the header carries the type sizes, and the loader checks
+// every field before trusting the arrays (it also walks the nodes, so that a file with a
+// valid checksum but bad links still cannot send a traversal out of bounds).
+#include "bde/kdtree/tree_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <cstring>
+
+#include "bde/core/error.h"
+
+namespace bde::kdtree {
+
+namespace {
+
+constexpr char kMagic[8] = {'B', 'D', 'E', 'K', 'D', 'T', 'R', '\0'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 14695981039346656037ull) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+#pragma pack(push, 1)
+struct Header {
+    char magic[8];
+    std::uint32_t version, nodeSize, shape, reserved;
+    std::uint64_t surfelCount, nodeCount, indexCount, surfelHash;
+    float bounds[6];
+    float uniformRadius;
+    float intersectCost, traversalCost, emptyBonus;
+    std::uint32_t maxLeaf;
+    std::int32_t maxDepth, badRefines;
+};
+#pragma pack(pop)
+
+}  // namespace
+
+std::uint64_t hashSurfels(const SurfelView& s) {
+    std::uint64_t h = fnv1a(s.centers, 3 * s.count * sizeof(float));
+    if (s.shape == SurfelShape::Disc && s.normals) h = fnv1a(s.normals, 3 * s.count * sizeof(float), h);
+    if (s.radii)
+        h = fnv1a(s.radii, s.count * sizeof(float), h);
+    else
+        h = fnv1a(&s.uniformRadius, sizeof(float), h);
+    return h;
+}
+
+std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info) {
+    Header h{};
+    std::memcpy(h.magic, kMagic, 8);
+    h.version = kVersion;
+    h.nodeSize = sizeof(KdNode);
+    h.shape = info.shape == SurfelShape::Disc ? 0 : 1;
+    h.surfelCount = info.surfelCount;
+    h.nodeCount = tree.nodes.size();
+    h.indexCount = tree.indices.size();
+    h.surfelHash = info.surfelHash;
+    for (int a = 0; a < 3; ++a) {
+        h.bounds[a] = tree.bounds.min()[a];
+        h.bounds[3 + a] = tree.bounds.max()[a];
+    }
+    h.uniformRadius = info.uniformRadius;
+    h.intersectCost = tree.options.intersectCost;
+    h.traversalCost = tree.options.traversalCost;
+    h.emptyBonus = tree.options.emptyBonus;
+    h.maxLeaf = tree.options.maxLeaf;
+    h.maxDepth = tree.options.maxDepth;
+    h.badRefines = tree.options.badRefines;
+    std::string out(reinterpret_cast<const char*>(&h), sizeof h);
+    out.append(reinterpret_cast<const char*>(tree.nodes.data()), tree.nodes.size() * sizeof(KdNode));
+    out.append(reinterpret_cast<const char*>(tree.indices.data()),
+               tree.indices.size() * sizeof(std::uint32_t));
+    const std::uint64_t sum = fnv1a(out.data(), out.size());
+    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    return out;
+}
+
+void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels, const std::string& name) {
+    auto fail = [&](const std::string& what) { throw InputError(ErrorLocation{name, -1, -1, "cloud"}, what); };
+    if (info.surfelCount != surfels.count)
+        fail("built over " + std::to_string(info.surfelCount) + " surfels, the cloud has " +
+             std::to_string(surfels.count) + " (rebuild it with bde-kdbuild)");
+    if ((info.shape == SurfelShape::Disc) != (surfels.shape == SurfelShape::Disc))
+        fail(std::string("built for ") + (info.shape == SurfelShape::Disc ? "disc" : "sphere") +
+             " surfels, the scene uses " + (surfels.shape == SurfelShape::Disc ? "discs" : "spheres"));
+    if (info.surfelHash != hashSurfels(surfels))
+        fail("built over a different cloud (positions, normals or radii differ); rebuild it with "
+             "bde-kdbuild");
+}
+
+SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info) {
+    auto fail = [&](const std::string& field, const std::string& what) -> void {
+        throw InputError(ErrorLocation{name, -1, -1, field}, what);
+    };
+    Header h;
+    if (bytes.size() < sizeof h + 8)
+        fail("header", "file of " + std::to_string(bytes.size()) + " bytes is too short for a BDE tree file");
+    std::memcpy(&h, bytes.data(), sizeof h);
+    if (std::memcmp(h.magic, kMagic, 8) != 0) fail("magic", "not a BDE tree file (expected magic BDEKDTR)");
+    if (h.version != kVersion)
+        fail("version", "tree file version " + std::to_string(h.version) + ", expected " +
+                            std::to_string(kVersion) + " (rebuild it with bde-kdbuild)");
+    if (h.nodeSize != sizeof(KdNode))
+        fail("node size", std::to_string(h.nodeSize) + "-byte nodes, expected " + std::to_string(sizeof(KdNode)));
+    if (h.shape > 1) fail("shape", "unknown surfel shape " + std::to_string(h.shape));
+    // Counts against the size, in a form that cannot overflow.
+    const std::uint64_t body = bytes.size() - sizeof h - 8;
+    if (h.nodeCount > body / sizeof(KdNode) ||
+        h.indexCount > (body - h.nodeCount * sizeof(KdNode)) / sizeof(std::uint32_t) ||
+        h.nodeCount * sizeof(KdNode) + h.indexCount * sizeof(std::uint32_t) != body)
+        fail("counts", std::to_string(h.nodeCount) + " nodes and " + std::to_string(h.indexCount) +
+                           " indices do not fill the file's " + std::to_string(body) +
+                           " bytes (truncated or extended?)");
+    std::uint64_t stored;
+    std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+    if (fnv1a(bytes.data(), bytes.size() - 8) != stored)
+        fail("checksum", "checksum mismatch: the file is corrupt");
+    if (h.nodeCount == 0) fail("counts", "a tree has at least one node");
+
+    SurfelTree tree;
+    tree.nodes.resize(h.nodeCount);
+    tree.indices.resize(h.indexCount);
+    std::memcpy(tree.nodes.data(), bytes.data() + sizeof h, h.nodeCount * sizeof(KdNode));
+    std::memcpy(tree.indices.data(), bytes.data() + sizeof h + h.nodeCount * sizeof(KdNode),
+                h.indexCount * sizeof(std::uint32_t));
+    // ---- structure: links point forward inside the array, leaves inside the indices
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+        const KdNode& n = tree.nodes[i];
+        if (n.isLeaf()) {
+            if (std::uint64_t(n.offset()) + n.count() > h.indexCount)
+                fail("node " + std::to_string(i), "leaf indices out of range");
+        } else if (n.aboveChild() <= i + 1 || n.aboveChild() >= h.nodeCount || i + 1 >= h.nodeCount ||
+                   !std::isfinite(n.split())) {
+            fail("node " + std::to_string(i), "bad child link or split");
+        }
+    }
+    // Depth: links only point forward, so one pass finds every node's deepest path; the
+    // traversal stack is sized for trees no deeper than the builder makes.
+    std::vector<std::uint8_t> depth(tree.nodes.size(), 0);
+    depth[0] = 1;
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+        const KdNode& n = tree.nodes[i];
+        if (n.isLeaf() || depth[i] == 0) continue;
+        if (depth[i] > kMaxTreeDepth) fail("node " + std::to_string(i), "tree deeper than " +
+                                                                            std::to_string(kMaxTreeDepth));
+        const std::uint8_t next = static_cast<std::uint8_t>(depth[i] + 1);
+        depth[i + 1] = std::max(depth[i + 1], next);
+        depth[n.aboveChild()] = std::max(depth[n.aboveChild()], next);
+    }
+    for (std::uint32_t s : tree.indices)
+        if (s >= h.surfelCount) fail("indices", "surfel index out of range");
+    tree.bounds = Eigen::AlignedBox3f(Eigen::Vector3f(h.bounds[0], h.bounds[1], h.bounds[2]),
+                                      Eigen::Vector3f(h.bounds[3], h.bounds[4], h.bounds[5]));
+    tree.options.intersectCost = h.intersectCost;
+    tree.options.traversalCost = h.traversalCost;
+    tree.options.emptyBonus = h.emptyBonus;
+    tree.options.maxLeaf = h.maxLeaf;
+    tree.options.maxDepth = h.maxDepth;
+    tree.options.badRefines = h.badRefines;
+    info.shape = h.shape == 0 ? SurfelShape::Disc : SurfelShape::Sphere;
+    info.surfelCount = h.surfelCount;
+    info.surfelHash = h.surfelHash;
+    info.uniformRadius = h.uniformRadius;
+    return tree;
+}
+
+}  // namespace bde::kdtree

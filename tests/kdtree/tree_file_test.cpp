@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The tree file: a round trip keeps every node and index; truncated, tampered, foreign
+// and mismatched files are refused with a message that says which.
+#include "bde/kdtree/tree_file.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bde/core/error.h"
+
+namespace bde::kdtree {
+namespace {
+
+struct Fixture {
+    std::vector<float> centers, normals, radii;
+    SurfelView view;
+    SurfelTree tree;
+    TreeFileInfo info;
+    explicit Fixture(std::size_t n = 500) {
+        std::mt19937 rng(2);
+        std::uniform_real_distribution<float> u(-1, 1);
+        for (std::size_t i = 0; i < n; ++i) {
+            centers.insert(centers.end(), {u(rng), u(rng), u(rng)});
+            Eigen::Vector3f nrm = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+            normals.insert(normals.end(), {nrm.x(), nrm.y(), nrm.z()});
+            radii.push_back(0.05f);
+        }
+        view = {centers.data(), normals.data(), radii.data(), 0.0f, n, SurfelShape::Disc};
+        tree = buildSurfelTree(view, {});
+        info = {SurfelShape::Disc, n, hashSurfels(view), std::numeric_limits<float>::quiet_NaN()};
+    }
+};
+
+std::string errorOf(std::string_view bytes) {
+    TreeFileInfo info;
+    try {
+        decodeSurfelTree(bytes, "t.kdt", info);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(TreeFile, RoundTripKeepsEveryNodeAndIndex) {
+    Fixture f;
+    std::string bytes = encodeSurfelTree(f.tree, f.info);
+    TreeFileInfo info;
+    SurfelTree back = decodeSurfelTree(bytes, "t.kdt", info);
+    ASSERT_EQ(back.nodes.size(), f.tree.nodes.size());
+    EXPECT_EQ(std::memcmp(back.nodes.data(), f.tree.nodes.data(), back.nodes.size() * 8), 0);
+    EXPECT_EQ(back.indices, f.tree.indices);
+    EXPECT_EQ(back.bounds.min(), f.tree.bounds.min());
+    EXPECT_EQ(back.options.maxDepth, f.tree.options.maxDepth);
+    EXPECT_EQ(info.surfelHash, f.info.surfelHash);
+    EXPECT_NO_THROW(checkTreeMatches(info, f.view, "t.kdt"));
+    // Straight at surfel 0 along its normal: the same hit through both trees.
+    Ray ray{f.view.center(0) + 3.0f * f.view.normal(0), -f.view.normal(0)};
+    auto a = closestHit(f.tree, f.view, ray, 0, 10), b = closestHit(back, f.view, ray, 0, 10);
+    ASSERT_TRUE(a.has_value());
+    ASSERT_TRUE(b.has_value());
+    EXPECT_EQ(a->surfel, b->surfel);
+}
+
+TEST(TreeFile, RefusesTruncatedTamperedAndForeignFiles) {
+    Fixture f;
+    std::string bytes = encodeSurfelTree(f.tree, f.info);
+    EXPECT_EQ(errorOf(bytes.substr(0, 20)), "t.kdt: header: file of 20 bytes is too short for a BDE tree file");
+    EXPECT_NE(errorOf(bytes.substr(0, bytes.size() - 4)).find("do not fill the file"), std::string::npos);
+    std::string tampered = bytes;
+    tampered[200] ^= 1;
+    EXPECT_EQ(errorOf(tampered), "t.kdt: checksum: checksum mismatch: the file is corrupt");
+    std::string foreign = bytes;
+    foreign[0] = 'X';
+    EXPECT_EQ(errorOf(foreign), "t.kdt: magic: not a BDE tree file (expected magic BDEKDTR)");
+    std::string newer = bytes;
+    newer[8] = 9;
+    EXPECT_EQ(errorOf(newer), "t.kdt: version: tree file version 9, expected 1 (rebuild it with bde-kdbuild)");
+}
+
+TEST(TreeFile, RefusesATreeBuiltOverOtherSurfels) {
+    Fixture f;
+    std::string bytes = encodeSurfelTree(f.tree, f.info);
+    TreeFileInfo info;
+    decodeSurfelTree(bytes, "t.kdt", info);
+    f.centers[10] += 1e-3f;  // one surfel moved
+    try {
+        checkTreeMatches(info, f.view, "t.kdt");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "t.kdt: cloud: built over a different cloud (positions, normals or "
+                               "radii differ); rebuild it with bde-kdbuild");
+    }
+    Fixture g(400);
+    EXPECT_THROW(checkTreeMatches(info, g.view, "t.kdt"), InputError);
+}
+
+}  // namespace
+}  // namespace bde::kdtree
