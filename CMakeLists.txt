@@ -33,6 +33,8 @@ add_subdirectory(modules/io)
 add_subdirectory(modules/kdtree)
 if(BDE_BUILD_BENCH)
   find_package(nanoflann REQUIRED)
+  find_package(embree 3 QUIET)
+  message(STATUS "Embree 3 for bde-bench rays: ${embree_FOUND}")
 endif()
 add_subdirectory(tools)
 

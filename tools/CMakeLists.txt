@@ -18,12 +18,18 @@ if(BDE_BUILD_BENCH)
     bde-bench/bench_clouds.cpp
     bde-bench/convert_bench.cpp
     bde-bench/knn_bench.cpp
+    bde-bench/rays_bench.cpp
   )
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
   target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings
     pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
+  # Embree is the state of the art the ray cases compare against; optional.
+  if(embree_FOUND)
+    target_compile_definitions(bde-bench PRIVATE BDE_HAVE_EMBREE)
+    target_link_libraries(bde-bench PRIVATE embree)
+  endif()
   target_compile_definitions(bde-bench PRIVATE
     BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools")
 endif()

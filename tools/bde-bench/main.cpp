@@ -5,6 +5,7 @@
 
 #include "convert_bench.h"
 #include "knn_bench.h"
+#include "rays_bench.h"
 #include "tool_main.h"
 
 namespace {
@@ -36,10 +37,20 @@ int main(int argc, char** argv) {
     kc->add_option("--threads", knn.threads, "thread counts to measure")->capture_default_str();
     kc->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::RaysBenchOptions rays;
+    CLI::App* rc = app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
+    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->capture_default_str();
+    rc->add_option("--rays", rays.rays, "rays per kind")->capture_default_str();
+    rc->add_option("--threads", rays.threads, "thread counts to measure")->capture_default_str();
+    rc->add_option("--repeat", rays.repeat, "runs per tracer; the median is reported")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    rc->add_flag("--json", json, "one JSON object per line");
+
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         std::vector<bde::bench::Result> results;
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
         if (kc->parsed()) results = bde::bench::runKnnBench(knn);
+        if (rc->parsed()) results = bde::bench::runRaysBench(rays);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {

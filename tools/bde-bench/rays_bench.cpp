@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rays_bench.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+
+#ifdef BDE_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include "bde/core/error.h"
+#include "bde/kdtree/surfel_tree.h"
+#include "bench_clouds.h"
+
+namespace bde::bench {
+
+namespace {
+
+using kdtree::Ray;
+
+struct RaySet {
+    std::string name;
+    std::vector<Ray> rays;
+    std::vector<std::uint32_t> from;  // the surfel a bounce ray leaves (UINT32_MAX: none)
+};
+
+constexpr float kTNear = 1e-4f;  // offset for bounce rays, for every tracer alike
+
+// Pinhole camera rays over the surface, seen from above at 45 degrees.
+RaySet primaryRays(std::size_t count) {
+    RaySet s{"primary", {}, {}};
+    const std::size_t side = static_cast<std::size_t>(std::sqrt(double(count)));
+    const Eigen::Vector3f eye(0, -2.2f, 2.2f), target(0, 0, 0);
+    const Eigen::Vector3f w = (target - eye).normalized();
+    const Eigen::Vector3f u = w.cross(Eigen::Vector3f::UnitZ()).normalized(), v = u.cross(w);
+    const float half = std::tan(0.5f * 50.0f * float(M_PI) / 180.0f);
+    for (std::size_t y = 0; y < side; ++y)
+        for (std::size_t x = 0; x < side; ++x) {
+            const float px = (2 * (x + 0.5f) / side - 1) * half, py = (1 - 2 * (y + 0.5f) / side) * half;
+            s.rays.push_back({eye, (w + px * u + py * v).normalized()});
+            s.from.push_back(UINT32_MAX);
+        }
+    return s;
+}
+
+// Diffuse bounces: from random surfel centres, cosine-distributed about the normal (on
+// the side facing up, as a path leaving the lit face would).
+RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
+    RaySet s{"bounce", {}, {}};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0, 1);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t k = static_cast<std::uint32_t>(rng() % cloud.size());
+        Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * k]);
+        if (n.z() < 0) n = -n;
+        const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
+        Eigen::Vector3f t = std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+        const Eigen::Vector3f b1 = n.cross(t).normalized(), b2 = n.cross(b1);
+        const Eigen::Vector3f d = (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n;
+        s.rays.push_back({cloud.position(k), d.normalized()});
+        s.from.push_back(k);
+    }
+    return s;
+}
+
+// A tracer: traces rays [0, count) of a set with `threads` threads, writing the surfel hit
+// (UINT32_MAX for none) or, for any-hit, 0/1.
+struct Tracer {
+    std::string name;
+    std::function<void(const RaySet&, std::size_t count, bool any, int threads, std::vector<std::uint32_t>&)> trace;
+    std::size_t maxRays = SIZE_MAX;  // brute force traces a sample only
+};
+
+double agreement(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, std::size_t n) {
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < n; ++i) same += a[i] == b[i];
+    return n ? 100.0 * double(same) / double(n) : 100.0;
+}
+
+}  // namespace
+
+std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
+    std::vector<Result> results;
+    for (std::size_t size : o.sizes) {
+        // ---- the scene: a wavy height field of disc surfels, radius twice the mean spacing
+        PointCloud cloud = wavySurface(size);
+        const float radius = 2.0f / std::sqrt(float(size));
+        kdtree::SurfelView view{cloud.positions.data(), cloud.normals.data(), nullptr, radius, size,
+                                kdtree::SurfelShape::Disc};
+        auto t0 = std::chrono::steady_clock::now();
+        kdtree::SurfelTree tree = kdtree::buildSurfelTree(view, {});
+        const double ourBuild = secondsSince(t0);
+
+        std::vector<Tracer> tracers;
+        tracers.push_back({"bde", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+            for (std::size_t i = 0; i < n; ++i) {
+                const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                if (any) {
+                    out[i] = kdtree::anyHit(tree, view, s.rays[i], tMin, 1e30f, s.from[i]);
+                } else {
+                    auto h = kdtree::closestHit(tree, view, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = h ? h->surfel : UINT32_MAX;
+                }
+            }
+        }});
+        if (size <= 50000)
+            tracers.push_back({"brute", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+#pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
+                for (std::size_t i = 0; i < n; ++i) {
+                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                    auto h = kdtree::closestHitBruteForce(view, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = any ? std::uint32_t(h.has_value()) : (h ? h->surfel : UINT32_MAX);
+                }
+            }, 4096});
+        double embreeBuild = 0;
+#ifdef BDE_HAVE_EMBREE
+        RTCDevice device = rtcNewDevice(nullptr);
+        RTCScene scene = rtcNewScene(device);
+        t0 = std::chrono::steady_clock::now();
+        {
+            RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
+            auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                                  RTC_FORMAT_FLOAT4, 16, size));
+            auto* nrm = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_NORMAL, 0,
+                                                                    RTC_FORMAT_FLOAT3, 12, size));
+            for (std::size_t i = 0; i < size; ++i) {
+                for (int a = 0; a < 3; ++a) v[4 * i + a] = cloud.positions[3 * i + a];
+                v[4 * i + 3] = radius;
+                for (int a = 0; a < 3; ++a) nrm[3 * i + a] = cloud.normals[3 * i + a];
+            }
+            rtcCommitGeometry(geom);
+            rtcAttachGeometry(scene, geom);
+            rtcReleaseGeometry(geom);
+            rtcCommitScene(scene);
+        }
+        embreeBuild = secondsSince(t0);
+        tracers.push_back({"embree", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+            for (std::size_t i = 0; i < n; ++i) {
+                RTCIntersectContext ctx;
+                rtcInitIntersectContext(&ctx);
+                RTCRayHit rh;
+                const Ray& r = s.rays[i];
+                rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(), rh.ray.org_z = r.origin.z();
+                rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(), rh.ray.dir_z = r.direction.z();
+                rh.ray.tnear = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                rh.ray.tfar = 1e30f;
+                rh.ray.mask = 0xffffffffu;
+                rh.ray.flags = 0;
+                rh.ray.time = 0;
+                if (any) {
+                    rtcOccluded1(scene, &ctx, &rh.ray);
+                    out[i] = rh.ray.tfar < 0;
+                } else {
+                    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                    rtcIntersect1(scene, &ctx, &rh);
+                    out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? UINT32_MAX : rh.hit.primID;
+                }
+            }
+        }});
+#endif
+        const RaySet sets[2] = {primaryRays(o.rays), bounceRays(cloud, o.rays)};
+        for (const RaySet& set : sets)
+            for (bool any : {false, true})
+                for (int threads : o.threads) {
+                    std::map<std::string, std::vector<double>> times;
+                    std::map<std::string, std::vector<std::uint32_t>> answers;
+                    for (int r = 0; r < o.repeat; ++r)
+                        for (const Tracer& t : tracers) {
+                            const std::size_t n = std::min(t.maxRays, set.rays.size());
+                            auto& out = answers[t.name];
+                            out.assign(set.rays.size(), 0);
+                            auto start = std::chrono::steady_clock::now();
+                            t.trace(set, n, any, threads, out);
+                            // Seconds for the whole set (brute force: extrapolated).
+                            times[t.name].push_back(secondsSince(start) * double(set.rays.size()) / double(n));
+                        }
+                    const double ours = median(times["bde"]);
+                    const std::string label = std::to_string(size) + "_" + set.name + (any ? "_anyhit" : "_closest") +
+                                              "_t" + std::to_string(threads);
+                    for (const Tracer& t : tracers) {
+                        if (t.name == "bde") continue;
+                        const std::size_t n = std::min(t.maxRays, set.rays.size());
+                        char note[200];
+                        std::snprintf(note, sizeof note, "ours %.2f Mrays/s, %s %.2f; same answer %.2f%% of %zu rays",
+                                      set.rays.size() / ours / 1e6, t.name.c_str(),
+                                      set.rays.size() / median(times[t.name]) / 1e6,
+                                      agreement(answers["bde"], answers[t.name], n), n);
+                        results.push_back({"rays", label, ours, t.name, median(times[t.name]), note});
+                    }
+                }
+        char note[160];
+        std::snprintf(note, sizeof note, "%zu disc surfels, build time (ours one thread)", size);
+#ifdef BDE_HAVE_EMBREE
+        results.push_back({"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});
+        rtcReleaseScene(scene);
+        rtcReleaseDevice(device);
+#else
+        (void)embreeBuild;
+        (void)ourBuild;
+#endif
+    }
+    return results;
+}
+
+}  // namespace bde::bench
