@@ -74,14 +74,14 @@ TEST_P(SurfelTreeShapes, ClosestHitMatchesBruteForce) {
             for (int i = 0; i < 2000; ++i) {
                 Ray ray = randomRay(rng);
                 auto expected = closestHitBruteForce(v, ray, 0.0f, 100.0f);
-                auto got = closestHit(tree, v, ray, 0.0f, 100.0f);
+                auto got = closestHit(tree, ray, 0.0f, 100.0f);
                 expectSameHit(got, expected);
                 hits += expected.has_value();
                 // Any-hit agrees, over the whole ray and over a range that ends short of
                 // the closest hit.
-                EXPECT_EQ(anyHit(tree, v, ray, 0.0f, 100.0f), expected.has_value());
+                EXPECT_EQ(anyHit(tree, ray, 0.0f, 100.0f), expected.has_value());
                 if (expected) {
-                    EXPECT_FALSE(anyHit(tree, v, ray, 0.0f, 0.999f * expected->t));
+                    EXPECT_FALSE(anyHit(tree, ray, 0.0f, 0.999f * expected->t));
                 }
             }
             if (n >= 100) {
@@ -103,7 +103,7 @@ TEST_P(SurfelTreeShapes, SmallLeavesAndDeepTreesGiveTheSameHits) {
     std::mt19937 rng(9);
     for (int i = 0; i < 1000; ++i) {
         Ray ray = randomRay(rng);
-        expectSameHit(closestHit(tree, v, ray, 0.0f, 100.0f), closestHitBruteForce(v, ray, 0.0f, 100.0f));
+        expectSameHit(closestHit(tree, ray, 0.0f, 100.0f), closestHitBruteForce(v, ray, 0.0f, 100.0f));
     }
 }
 
@@ -140,10 +140,10 @@ TEST(SurfelTree, NoRayLeaksThroughTheSeamsOfATiledPlane) {
         Eigen::Vector3f dir = randomUnit(rng);
         if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
         Ray ray{target - 2.0f * dir, dir.normalized()};
-        auto hit = closestHit(tree, v, ray, 0.0f, 100.0f);
+        auto hit = closestHit(tree, ray, 0.0f, 100.0f);
         ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
         EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
-        EXPECT_TRUE(anyHit(tree, v, ray, 0.0f, 100.0f));
+        EXPECT_TRUE(anyHit(tree, ray, 0.0f, 100.0f));
     }
 }
 
@@ -159,8 +159,8 @@ TEST(SurfelTree, ARayLeavingASurfelDoesNotHitItself) {
         Eigen::Vector3f dir = randomUnit(rng);
         dir.z() = std::abs(dir.z()) + 1e-3f;
         Ray ray{v.center(i), dir.normalized()};
-        EXPECT_FALSE(closestHit(tree, v, ray, 1e-4f, 100.0f, i).has_value());
-        EXPECT_FALSE(anyHit(tree, v, ray, 1e-4f, 100.0f, i));
+        EXPECT_FALSE(closestHit(tree, ray, 1e-4f, 100.0f, i).has_value());
+        EXPECT_FALSE(anyHit(tree, ray, 1e-4f, 100.0f, i));
     }
 }
 
@@ -173,7 +173,7 @@ TEST(SurfelTree, CoincidentSurfelsStillBuildAndHit) {
     }
     SurfelView v = s.view(SurfelShape::Disc);
     SurfelTree tree = buildSurfelTree(v, {});
-    auto hit = closestHit(tree, v, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, -1}}, 0.0f, 10.0f);
+    auto hit = closestHit(tree, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, -1}}, 0.0f, 10.0f);
     ASSERT_TRUE(hit.has_value());
     EXPECT_FLOAT_EQ(hit->t, 1.5f);
 }

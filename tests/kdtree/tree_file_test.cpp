@@ -47,6 +47,7 @@ TEST(TreeFile, RoundTripKeepsEveryNodeAndIndex) {
     std::string bytes = encodeSurfelTree(f.tree, f.info);
     TreeFileInfo info;
     SurfelTree back = decodeSurfelTree(bytes, "t.kdt", info);
+    attachSurfels(back, f.view);
     ASSERT_EQ(back.nodes.size(), f.tree.nodes.size());
     EXPECT_EQ(std::memcmp(back.nodes.data(), f.tree.nodes.data(), back.nodes.size() * 8), 0);
     EXPECT_EQ(back.indices, f.tree.indices);
@@ -56,7 +57,7 @@ TEST(TreeFile, RoundTripKeepsEveryNodeAndIndex) {
     EXPECT_NO_THROW(checkTreeMatches(info, f.view, "t.kdt"));
     // Straight at surfel 0 along its normal: the same hit through both trees.
     Ray ray{f.view.center(0) + 3.0f * f.view.normal(0), -f.view.normal(0)};
-    auto a = closestHit(f.tree, f.view, ray, 0, 10), b = closestHit(back, f.view, ray, 0, 10);
+    auto a = closestHit(f.tree, ray, 0, 10), b = closestHit(back, ray, 0, 10);
     ASSERT_TRUE(a.has_value());
     ASSERT_TRUE(b.has_value());
     EXPECT_EQ(a->surfel, b->surfel);

@@ -34,14 +34,14 @@ int main(int argc, char** argv) {
     kc->add_option("-k", knn.k, "neighbours per query")->capture_default_str();
     kc->add_option("--repeat", knn.repeat, "runs per library; the median is reported")
         ->capture_default_str()->check(CLI::PositiveNumber);
-    kc->add_option("--threads", knn.threads, "thread counts to measure")->capture_default_str();
+    kc->add_option("--threads", knn.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
     kc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RaysBenchOptions rays;
     CLI::App* rc = app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
-    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->capture_default_str();
+    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->delimiter(',')->capture_default_str();
     rc->add_option("--rays", rays.rays, "rays per kind")->capture_default_str();
-    rc->add_option("--threads", rays.threads, "thread counts to measure")->capture_default_str();
+    rc->add_option("--threads", rays.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
     rc->add_option("--repeat", rays.repeat, "runs per tracer; the median is reported")
         ->capture_default_str()->check(CLI::PositiveNumber);
     rc->add_flag("--json", json, "one JSON object per line");

@@ -101,9 +101,9 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             for (std::size_t i = 0; i < n; ++i) {
                 const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
                 if (any) {
-                    out[i] = kdtree::anyHit(tree, view, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
                 } else {
-                    auto h = kdtree::closestHit(tree, view, s.rays[i], tMin, 1e30f, s.from[i]);
+                    auto h = kdtree::closestHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
                     out[i] = h ? h->surfel : UINT32_MAX;
                 }
             }

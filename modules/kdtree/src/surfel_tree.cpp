@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "bde/core/check.h"
@@ -242,7 +243,26 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options)
     }
     Builder builder{tree.options, tree.nodes, tree.indices, std::vector<std::uint8_t>(n, 0)};
     builder.build(tree.bounds, edges, 0, 0);
+    attachSurfels(tree, surfels);
     return tree;
+}
+
+void attachSurfels(SurfelTree& tree, const SurfelView& surfels) {
+    if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
+        throw UsageError("disc surfels need normals");
+    tree.shape = surfels.shape;
+    constexpr std::size_t R = SurfelTree::kLeafRecord;
+    tree.leafSurfels.assign(R * tree.indices.size(), 0.0f);
+    for (std::size_t k = 0; k < tree.indices.size(); ++k) {
+        const std::uint32_t s = tree.indices[k];
+        BDE_CHECK(s < surfels.count);
+        float* rec = tree.leafSurfels.data() + R * k;
+        std::copy_n(surfels.centers + 3 * std::size_t(s), 3, rec);
+        const float r = surfels.radius(s);
+        rec[3] = r * r;
+        if (surfels.normals) std::copy_n(surfels.normals + 3 * std::size_t(s), 3, rec + 4);
+        std::memcpy(rec + 7, &s, 4);
+    }
 }
 
 SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
@@ -287,20 +307,40 @@ SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
     return s;
 }
 
-std::optional<Hit> closestHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray,
-                              float tMin, float tMax, std::uint32_t ignore) {
-    BDE_DCHECK(tMin >= 0);
+namespace {
+
+// The ray test on a packed leaf record, for one shape (chosen once per query, not per
+// surfel).
+template <SurfelShape kShape>
+float recordHit(const float* rec, const Ray& ray, float tMin, float tMax) {
+    if constexpr (kShape == SurfelShape::Disc)
+        return discHit(rec, rec + 4, rec[3], ray, tMin, tMax);
+    else
+        return sphereHit(rec, rec[3], ray, tMin, tMax);
+}
+
+std::uint32_t recordSurfel(const float* rec) {
+    std::uint32_t s;
+    std::memcpy(&s, rec + 7, 4);
+    return s;
+}
+
+template <SurfelShape kShape>
+std::optional<Hit> closestHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
+                                std::uint32_t ignore) {
     float best = tMax;
     std::uint32_t hit = UINT32_MAX;
-    const std::uint32_t* indices = tree.indices.data();
+    const float* records = tree.leafSurfels.data();
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t k = begin; k < end; ++k) {
-                const std::uint32_t s = indices[k];
-                if (s == ignore) continue;
-                const float t = intersectSurfel(surfels, s, ray, tMin, best);
+            for (const float* rec = records + SurfelTree::kLeafRecord * begin,
+                             *last = records + SurfelTree::kLeafRecord * end;
+                 rec != last; rec += SurfelTree::kLeafRecord) {
+                const float t = recordHit<kShape>(rec, ray, tMin, best);
                 if (t >= 0 && t < best) {
+                    const std::uint32_t s = recordSurfel(rec);
+                    if (s == ignore) continue;
                     best = t;
                     hit = s;
                 }
@@ -312,24 +352,40 @@ std::optional<Hit> closestHit(const SurfelTree& tree, const SurfelView& surfels,
     return Hit{best, hit};
 }
 
-bool anyHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray, float tMin,
-            float tMax, std::uint32_t ignore) {
+template <SurfelShape kShape>
+bool anyHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
     bool found = false;
-    const std::uint32_t* indices = tree.indices.data();
+    const float* records = tree.leafSurfels.data();
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t k = begin; k < end; ++k) {
-                const std::uint32_t s = indices[k];
-                if (s != ignore && intersectSurfel(surfels, s, ray, tMin, tMax) >= 0) {
+            for (const float* rec = records + SurfelTree::kLeafRecord * begin,
+                             *last = records + SurfelTree::kLeafRecord * end;
+                 rec != last; rec += SurfelTree::kLeafRecord)
+                if (recordHit<kShape>(rec, ray, tMin, tMax) >= 0 && recordSurfel(rec) != ignore) {
                     found = true;
                     return true;
                 }
-            }
             return false;
         },
         [&] { return tMax; });
     return found;
+}
+
+}  // namespace
+
+std::optional<Hit> closestHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
+                              std::uint32_t ignore) {
+    BDE_DCHECK(tMin >= 0);
+    BDE_DCHECK(tree.leafSurfels.size() == SurfelTree::kLeafRecord * tree.indices.size());
+    return tree.shape == SurfelShape::Disc ? closestHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
+                                           : closestHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
+}
+
+bool anyHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
+    BDE_DCHECK(tree.leafSurfels.size() == SurfelTree::kLeafRecord * tree.indices.size());
+    return tree.shape == SurfelShape::Disc ? anyHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
+                                           : anyHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
 }
 
 std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ray, float tMin,

@@ -42,7 +42,16 @@ struct SurfelTree {
     std::vector<std::uint32_t> indices;  ///< surfel indices of the leaves (straddlers repeat)
     Eigen::AlignedBox3f bounds;          ///< of all surfels
     SahOptions options;                  ///< as built (maxDepth resolved)
+    SurfelShape shape = SurfelShape::Disc;
+    /// The surfels copied into leaf order, kLeafRecord floats per entry of `indices`
+    /// (centre xyz, radius^2, normal xyz, surfel index as bits), so that a leaf's tests
+    /// read contiguous memory. Made by buildSurfelTree and attachSurfels; not saved.
+    std::vector<float> leafSurfels;
+    static constexpr std::size_t kLeafRecord = 8;
 };
+
+/// Fills tree.leafSurfels from the surfels the tree indexes (after loading a tree file).
+void attachSurfels(SurfelTree& tree, const SurfelView& surfels);
 
 /// Builds the tree over every surfel of `surfels` (a surfel with a non-finite centre is
 /// left out). Throws UsageError for options out of range.
@@ -52,14 +61,14 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options 
 SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount);
 
 /// The closest hit with t in (tMin, tMax), skipping surfel `ignore` (the one a secondary
-/// ray leaves from; pass UINT32_MAX for none).
-std::optional<Hit> closestHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray,
-                              float tMin, float tMax, std::uint32_t ignore = UINT32_MAX);
+/// ray leaves from; pass UINT32_MAX for none). Needs tree.leafSurfels (see attachSurfels).
+std::optional<Hit> closestHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
+                              std::uint32_t ignore = UINT32_MAX);
 
 /// True if any surfel but `ignore` is hit with t in (tMin, tMax): the shadow-ray test,
 /// which stops at the first hit.
-bool anyHit(const SurfelTree& tree, const SurfelView& surfels, const Ray& ray, float tMin,
-            float tMax, std::uint32_t ignore = UINT32_MAX);
+bool anyHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
+            std::uint32_t ignore = UINT32_MAX);
 
 /// The same answers by testing every surfel: the reference for tests and benchmarks.
 std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ray, float tMin,

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -49,38 +50,54 @@ struct Hit {
     std::uint32_t surfel;
 };
 
-/// Ray against disc i: the t in (tMin, tMax) where the ray meets the disc's plane within
-/// its radius, or a negative value on a miss. Either face counts.
-inline float intersectDisc(const SurfelView& s, std::size_t i, const Ray& ray, float tMin,
-                           float tMax) {
-    const Eigen::Vector3f c = s.center(i);
-    const Eigen::Vector3f n = s.normal(i);
-    const float denom = n.dot(ray.direction);
+/// Ray against the disc (centre c, unit normal n, squared radius r2): the t in
+/// (tMin, tMax) where the ray meets the disc's plane within the radius, or -1 on a miss.
+/// Either face counts. Written on plain floats because the tree's leaf loop calls it on
+/// its packed records; every caller shares this one function, so all agree to the bit.
+inline float discHit(const float* c, const float* n, float r2, const Ray& ray, float tMin,
+                     float tMax) {
+    const float* o = ray.origin.data();
+    const float* d = ray.direction.data();
+    const float denom = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
     if (denom == 0.0f) return -1.0f;  // parallel: a disc has no thickness
-    const float t = n.dot(c - ray.origin) / denom;
+    const float t = (n[0] * (c[0] - o[0]) + n[1] * (c[1] - o[1]) + n[2] * (c[2] - o[2])) / denom;
     if (!(t > tMin && t < tMax)) return -1.0f;
-    const float r = s.radius(i);
-    return (ray.origin + t * ray.direction - c).squaredNorm() <= r * r ? t : -1.0f;
+    const float px = o[0] + t * d[0] - c[0], py = o[1] + t * d[1] - c[1], pz = o[2] + t * d[2] - c[2];
+    return px * px + py * py + pz * pz <= r2 ? t : -1.0f;
 }
 
-/// Ray against sphere i: the nearest t in (tMin, tMax) on its surface, or negative.
-inline float intersectSphere(const SurfelView& s, std::size_t i, const Ray& ray, float tMin,
-                             float tMax) {
-    // Solve |o + t d - c|^2 = r^2 in the form that avoids cancellation (pbrt's
-    // "Physically Based Rendering" 3rd ed., 3.2.2, with b halved).
-    const Eigen::Vector3f oc = ray.origin - s.center(i);
-    const float r = s.radius(i);
-    const float a = ray.direction.squaredNorm();
-    const float b = oc.dot(ray.direction);
-    const float c = oc.squaredNorm() - r * r;
-    const float disc = b * b - a * c;
+/// Ray against the sphere (centre c, squared radius r2): the nearest t in (tMin, tMax) on
+/// its surface, or -1. Solves |o + t d - c|^2 = r^2 in the form that avoids cancellation
+/// (Physically Based Rendering, 3rd ed., 3.2.2, with b halved).
+inline float sphereHit(const float* c, float r2, const Ray& ray, float tMin, float tMax) {
+    const float* o = ray.origin.data();
+    const float* d = ray.direction.data();
+    const float ox = o[0] - c[0], oy = o[1] - c[1], oz = o[2] - c[2];
+    const float a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const float b = ox * d[0] + oy * d[1] + oz * d[2];
+    const float cc = ox * ox + oy * oy + oz * oz - r2;
+    const float disc = b * b - a * cc;
     if (disc < 0.0f) return -1.0f;
     const float q = -(b + std::copysign(std::sqrt(disc), b));
-    float t0 = q / a, t1 = q != 0.0f ? c / q : t0;
+    float t0 = q / a, t1 = q != 0.0f ? cc / q : t0;
     if (t0 > t1) std::swap(t0, t1);
     if (t0 > tMin && t0 < tMax) return t0;
     if (t1 > tMin && t1 < tMax) return t1;
     return -1.0f;
+}
+
+/// Ray against disc i of a view (see discHit).
+inline float intersectDisc(const SurfelView& s, std::size_t i, const Ray& ray, float tMin,
+                           float tMax) {
+    const float r = s.radius(i);
+    return discHit(s.centers + 3 * i, s.normals + 3 * i, r * r, ray, tMin, tMax);
+}
+
+/// Ray against sphere i of a view (see sphereHit).
+inline float intersectSphere(const SurfelView& s, std::size_t i, const Ray& ray, float tMin,
+                             float tMax) {
+    const float r = s.radius(i);
+    return sphereHit(s.centers + 3 * i, r * r, ray, tMin, tMax);
 }
 
 /// Ray against surfel i of either shape.
