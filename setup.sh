@@ -22,6 +22,7 @@ PACKAGES=(
   libgtest-dev               # tests
   libflann-dev               # k-NN reference: cross-check tests, bde-bench knn
   libnanoflann-dev           # k-NN peer of bde-bench knn
+  libembree-dev              # ray-casting peer of bde-bench rays (optional in CMake)
 )
 
 log() { echo "setup: $*" >&2; }

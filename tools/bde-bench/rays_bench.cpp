@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -67,17 +68,24 @@ RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
     return s;
 }
 
-// A tracer: traces rays [0, count) of a set with `threads` threads, writing the surfel hit
-// (UINT32_MAX for none) or, for any-hit, 0/1.
+// A tracer: traces rays [0, count) of a set with `threads` threads, writing the hit's t
+// (infinity for none) or, for any-hit, 1 or 0.
 struct Tracer {
     std::string name;
-    std::function<void(const RaySet&, std::size_t count, bool any, int threads, std::vector<std::uint32_t>&)> trace;
+    std::function<void(const RaySet&, std::size_t count, bool any, int threads, std::vector<float>&)> trace;
     std::size_t maxRays = SIZE_MAX;  // brute force traces a sample only
 };
 
-double agreement(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, std::size_t n) {
+constexpr float kMiss = std::numeric_limits<float>::infinity();
+
+// Share of rays on which two tracers agree: the same miss, or hits at the same distance
+// to 1e-5 relative. Overlapping discs are often hit at t that differ only in the last
+// bits, where each tracer's arithmetic picks its own "closest" surfel; comparing t says
+// whether they see the same surface.
+double agreement(const std::vector<float>& a, const std::vector<float>& b, std::size_t n) {
     std::size_t same = 0;
-    for (std::size_t i = 0; i < n; ++i) same += a[i] == b[i];
+    for (std::size_t i = 0; i < n; ++i)
+        same += a[i] == b[i] || std::abs(a[i] - b[i]) <= 1e-5f * std::max(1.0f, std::abs(a[i]));
     return n ? 100.0 * double(same) / double(n) : 100.0;
 }
 
@@ -96,25 +104,25 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
         const double ourBuild = secondsSince(t0);
 
         std::vector<Tracer> tracers;
-        tracers.push_back({"bde", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+        tracers.push_back({"bde", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
             for (std::size_t i = 0; i < n; ++i) {
                 const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
                 if (any) {
-                    out[i] = kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
                 } else {
                     auto h = kdtree::closestHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
-                    out[i] = h ? h->surfel : UINT32_MAX;
+                    out[i] = h ? h->t : kMiss;
                 }
             }
         }});
         if (size <= 50000)
-            tracers.push_back({"brute", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+            tracers.push_back({"brute", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
                 for (std::size_t i = 0; i < n; ++i) {
                     const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
                     auto h = kdtree::closestHitBruteForce(view, s.rays[i], tMin, 1e30f, s.from[i]);
-                    out[i] = any ? std::uint32_t(h.has_value()) : (h ? h->surfel : UINT32_MAX);
+                    out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
                 }
             }, 4096});
         double embreeBuild = 0;
@@ -139,7 +147,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             rtcCommitScene(scene);
         }
         embreeBuild = secondsSince(t0);
-        tracers.push_back({"embree", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<std::uint32_t>& out) {
+        tracers.push_back({"embree", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
             for (std::size_t i = 0; i < n; ++i) {
                 RTCIntersectContext ctx;
@@ -155,11 +163,11 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                 rh.ray.time = 0;
                 if (any) {
                     rtcOccluded1(scene, &ctx, &rh.ray);
-                    out[i] = rh.ray.tfar < 0;
+                    out[i] = rh.ray.tfar < 0 ? 1.0f : 0.0f;
                 } else {
                     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
                     rtcIntersect1(scene, &ctx, &rh);
-                    out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? UINT32_MAX : rh.hit.primID;
+                    out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kMiss : rh.ray.tfar;
                 }
             }
         }});
@@ -169,7 +177,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             for (bool any : {false, true})
                 for (int threads : o.threads) {
                     std::map<std::string, std::vector<double>> times;
-                    std::map<std::string, std::vector<std::uint32_t>> answers;
+                    std::map<std::string, std::vector<float>> answers;
                     for (int r = 0; r < o.repeat; ++r)
                         for (const Tracer& t : tracers) {
                             const std::size_t n = std::min(t.maxRays, set.rays.size());
@@ -187,7 +195,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                         if (t.name == "bde") continue;
                         const std::size_t n = std::min(t.maxRays, set.rays.size());
                         char note[200];
-                        std::snprintf(note, sizeof note, "ours %.2f Mrays/s, %s %.2f; same answer %.2f%% of %zu rays",
+                        std::snprintf(note, sizeof note, "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
                                       set.rays.size() / ours / 1e6, t.name.c_str(),
                                       set.rays.size() / median(times[t.name]) / 1e6,
                                       agreement(answers["bde"], answers[t.name], n), n);
