@@ -20,7 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 # PCL: io inside modules/io; kdtree (and FLANN through it) only in the cross-check tests
 # and bde-bench.
-find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search features)
 
 # Warning flags for our own targets only; linked PRIVATE so they never leak.
 add_library(bde_warnings INTERFACE)
@@ -31,6 +31,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/bde/version.h @O
 add_subdirectory(modules/core)
 add_subdirectory(modules/io)
 add_subdirectory(modules/kdtree)
+add_subdirectory(modules/normals)
 if(BDE_BUILD_BENCH)
   find_package(nanoflann REQUIRED)
   find_package(embree 3 QUIET)

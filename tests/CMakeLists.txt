@@ -29,11 +29,12 @@ gtest_discover_tests(bde_io_tests)
 add_executable(bde_crosscheck_tests
   crosscheck/flann_knn_test.cpp
   crosscheck/pcl_io_test.cpp
+  crosscheck/pcl_normals_test.cpp
 )
 target_include_directories(bde_crosscheck_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_crosscheck_tests PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree pcl_io pcl_common
-  pcl_kdtree FLANN::FLANN lz4 bde_test_support bde_warnings)
+target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree bde::normals pcl_io
+  pcl_common pcl_kdtree pcl_features pcl_search FLANN::FLANN lz4 bde_test_support bde_warnings)
 gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
@@ -49,3 +50,7 @@ add_executable(bde_kdtree_tests
 )
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_kdtree_tests)
+
+add_executable(bde_normals_tests normals/normals_test.cpp)
+target_link_libraries(bde_normals_tests PRIVATE bde::normals bde_test_support bde_warnings)
+gtest_discover_tests(bde_normals_tests)

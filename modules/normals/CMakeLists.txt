@@ -1,0 +1,8 @@
+add_library(bde_normals
+  src/compare.cpp
+  src/normal_estimation.cpp
+  src/orientation.cpp
+)
+add_library(bde::normals ALIAS bde_normals)
+target_include_directories(bde_normals PUBLIC include)
+target_link_libraries(bde_normals PUBLIC bde::core PRIVATE bde::kdtree OpenMP::OpenMP_CXX bde_warnings)

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Weighted least-squares normals and curvature (the thesis, chapter 7): for a point q and
+// its neighbours p_i, M = sum_i theta(|p_i - q|) (p_i - c)(p_i - c)^T with
+// theta(d) = d^(-r); the normal is M's eigenvector of the smallest eigenvalue, the
+// curvature lambda_0 / (lambda_0 + lambda_1 + lambda_2) as PCL defines it.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace bde::normals {
+
+/// Where the scatter matrix is centred: the (weighted) centroid c of the neighbourhood,
+/// as PCL does, or the query point q itself, as the thesis does. With q the plane is
+/// forced through the point, which biases the normal where the sampling is one-sided.
+enum class Centering { Centroid, Point };
+
+/// How neighbours are found.
+enum class SearchBackend { KdTree, BruteForce };
+
+struct NormalOptions {
+    std::size_t k = 16;          ///< nearest neighbours (the point itself included); 0: none
+    float radius = 0.0f;         ///< search radius; 0: none. k and radius: at most k within radius
+    float minDistance = 0.0f;    ///< neighbours closer than this are left out
+    float weightExponent = 0.0f; ///< r in theta(d) = d^(-r); 0: plain PCA. r > 0 leaves out d = 0
+    Centering centering = Centering::Centroid;
+    SearchBackend backend = SearchBackend::KdTree;
+    int threads = 0;             ///< 0: all cores
+};
+
+/// Normals and curvature, one per point; NaN where there were fewer than 3 neighbours
+/// (or the point is invalid). Normals are unit length, unoriented (see orientation.h).
+struct NormalResult {
+    std::vector<float> normals;    ///< 3N
+    std::vector<float> curvature;  ///< N
+    std::size_t failed = 0;        ///< points left NaN
+};
+
+/// Estimates the normal of every point of xyz (n points). Throws UsageError when neither
+/// k nor radius is given, or values are out of range.
+NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOptions& options);
+
+/// The same from neighbourhoods found elsewhere (FLANN, say): point i's neighbours are
+/// neighbours[offsets[i] .. offsets[i + 1]). minDistance and weightExponent still apply.
+NormalResult estimateNormalsFromNeighbours(const float* xyz, std::size_t n,
+                                           const std::vector<std::size_t>& offsets,
+                                           const std::vector<std::uint32_t>& neighbours,
+                                           const NormalOptions& options);
+
+}  // namespace bde::normals
