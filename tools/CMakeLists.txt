@@ -12,19 +12,28 @@ target_link_libraries(bde-info PRIVATE bde::io bde_tool_common bde_warnings)
 add_executable(bde-kdbuild bde-kdbuild/main.cpp)
 target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings)
 
+# bde-normals links PCL's features and FLANN for --compare-pcl and --backend flann; they
+# stay in pcl_peer.cpp.
+add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer.cpp)
+target_include_directories(bde-normals SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
+  pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
+
 if(BDE_BUILD_BENCH)
   add_executable(bde-bench
     bde-bench/main.cpp
     bde-bench/bench_clouds.cpp
     bde-bench/convert_bench.cpp
     bde-bench/knn_bench.cpp
+    bde-bench/normals_bench.cpp
     bde-bench/rays_bench.cpp
   )
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
-  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings
-    pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
+  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
+    pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
   # Embree is the state of the art the ray cases compare against; optional.
   if(embree_FOUND)
     target_compile_definitions(bde-bench PRIVATE BDE_HAVE_EMBREE)

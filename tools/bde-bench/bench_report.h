@@ -17,7 +17,7 @@ struct Result {
     std::string bench;   ///< "convert", "knn", ...
     std::string label;   ///< the case, e.g. "ply_ascii_to_pcd_binary"
     double oursSeconds;  ///< median over the repetitions
-    std::string peer;    ///< "pcl", "flann", ...
+    std::string peer;    ///< "pcl", "flann", ...; empty: no peer measured
     double peerSeconds;
     std::string note;    ///< throughput or caveats, table only
     double ratio() const { return peerSeconds / oursSeconds; }
@@ -34,6 +34,12 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 inline void printJson(const Result& r) {
+    if (r.peer.empty()) {  // measured alone: no peer runs this case
+        std::printf("{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": null, "
+                    "\"peer_s\": null, \"ratio\": null}\n",
+                    r.bench.c_str(), r.label.c_str(), r.oursSeconds);
+        return;
+    }
     std::printf("{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": \"%s\", "
                 "\"peer_s\": %.6f, \"ratio\": %.3f}\n",
                 r.bench.c_str(), r.label.c_str(), r.oursSeconds, r.peer.c_str(), r.peerSeconds,
@@ -43,9 +49,15 @@ inline void printJson(const Result& r) {
 inline void printTable(const std::vector<Result>& results) {
     std::printf("%-10s %-30s %10s %-8s %10s %7s  %s\n", "bench", "case", "ours [s]", "peer",
                 "peer [s]", "ratio", "notes");
-    for (const Result& r : results)
+    for (const Result& r : results) {
+        if (r.peer.empty()) {
+            std::printf("%-10s %-30s %10.4f %-8s %10s %7s  %s\n", r.bench.c_str(), r.label.c_str(),
+                        r.oursSeconds, "-", "-", "-", r.note.c_str());
+            continue;
+        }
         std::printf("%-10s %-30s %10.4f %-8s %10.4f %6.2fx  %s\n", r.bench.c_str(), r.label.c_str(),
                     r.oursSeconds, r.peer.c_str(), r.peerSeconds, r.ratio(), r.note.c_str());
+    }
 }
 
 }  // namespace bde::bench

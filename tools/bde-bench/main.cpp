@@ -5,6 +5,7 @@
 
 #include "convert_bench.h"
 #include "knn_bench.h"
+#include "normals_bench.h"
 #include "rays_bench.h"
 #include "tool_main.h"
 
@@ -37,6 +38,14 @@ int main(int argc, char** argv) {
     kc->add_option("--threads", knn.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
     kc->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::NormalsBenchOptions normals;
+    CLI::App* nc = app.add_subcommand("normals", "normals: estimateNormals against PCL NormalEstimationOMP");
+    nc->add_option("--points", normals.points, "points")->capture_default_str();
+    nc->add_option("-k", normals.k, "neighbours")->capture_default_str();
+    nc->add_option("--repeat", normals.repeat, "runs; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
+    nc->add_option("--threads", normals.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
+    nc->add_flag("--json", json, "one JSON object per line");
+
     bde::bench::RaysBenchOptions rays;
     CLI::App* rc = app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
     rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->delimiter(',')->capture_default_str();
@@ -51,6 +60,7 @@ int main(int argc, char** argv) {
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
         if (kc->parsed()) results = bde::bench::runKnnBench(knn);
         if (rc->parsed()) results = bde::bench::runRaysBench(rays);
+        if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {

@@ -3,13 +3,13 @@
 // minimum spanning tree of the k-NN graph under the cost 1 - |n_i . n_j| (which prefers
 // propagating across nearly parallel tangent planes), traversed from a seed whose sign is
 // known. Prim's algorithm grows the tree and orients each point as it is reached, so no
-// separate traversal is needed.
+// separate traversal is needed. The graph is Hoppe's Riemannian graph without the
+// extra Euclidean-MST edges: the symmetrised k-NN graph.
 #include "bde/normals/orientation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <queue>
 #include <vector>
 
 #include "bde/kdtree/point_tree.h"
@@ -41,31 +41,49 @@ bool usable(const float* xyz, const float* normals, std::size_t i) {
 std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* normals,
                                         const MstOptions& options) {
     if (n == 0) return 0;
-    // ---- the symmetric k-NN graph as compressed rows
-    const kdtree::PointTree tree = kdtree::buildPointTree(xyz, n);
+    // Everything below works in the k-d tree's leaf order ("slots"): neighbours then have
+    // nearby slot numbers, so the graph, the normals and the flags are read with few cache
+    // misses (the same trick as the normal estimation's query order).
+    std::vector<std::uint8_t> ok(n);
+    std::vector<float> finite(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ok[i] = usable(xyz, normals, i);
+        for (int a = 0; a < 3; ++a) finite[3 * i + a] = ok[i] ? xyz[3 * i + a] : NAN;
+    }
+    const kdtree::PointTree tree = kdtree::buildPointTree(finite.data(), n);
+    std::vector<float>().swap(finite);
+    const std::size_t m = tree.size();
+    if (m == 0) return 0;
+    std::vector<std::uint32_t> slotOf(n, UINT32_MAX);
+    for (std::size_t s = 0; s < m; ++s) slotOf[tree.indices[s]] = static_cast<std::uint32_t>(s);
+    std::vector<float> nrm(3 * m);  // normals in slot order
+    for (std::size_t s = 0; s < m; ++s) std::copy_n(normals + 3 * std::size_t(tree.indices[s]), 3, &nrm[3 * s]);
+
+    // ---- the k-NN graph, symmetrised, as compressed rows
     const std::size_t k = options.k + 1;  // the point finds itself first
-    std::vector<std::uint32_t> knn(n * k, UINT32_MAX);
-    const long count = static_cast<long>(n);
+    std::vector<std::uint32_t> knn(m * k, UINT32_MAX);
+    const long count = static_cast<long>(m);
 #pragma omp parallel
     {
         std::vector<float> d(k);
 #pragma omp for schedule(dynamic, 4096)
-        for (long i = 0; i < count; ++i)
-            if (usable(xyz, normals, std::size_t(i)))
-                kdtree::knnSearch(tree, xyz + 3 * i, k, &knn[std::size_t(i) * k], d.data());
+        for (long s = 0; s < count; ++s) {
+            std::uint32_t* row = &knn[std::size_t(s) * k];
+            const std::size_t found = kdtree::knnSearch(tree, &tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
+            for (std::size_t j = 0; j < found; ++j) row[j] = slotOf[row[j]];
+        }
     }
-    std::vector<std::size_t> offsets(n + 1, 0);
+    std::vector<std::size_t> offsets(m + 1, 0);
     auto forEachEdge = [&](auto&& f) {
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t s = 0; s < m; ++s)
             for (std::size_t j = 0; j < k; ++j) {
-                const std::uint32_t v = knn[i * k + j];
-                if (v == UINT32_MAX || v == i || !usable(xyz, normals, v)) continue;
-                f(static_cast<std::uint32_t>(i), v);
+                const std::uint32_t v = knn[s * k + j];
+                if (v != UINT32_MAX && v != s) f(static_cast<std::uint32_t>(s), v);
             }
     };
     forEachEdge([&](std::uint32_t a, std::uint32_t b) { ++offsets[a + 1], ++offsets[b + 1]; });
-    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-    std::vector<std::uint32_t> adjacent(offsets[n]);
+    for (std::size_t s = 0; s < m; ++s) offsets[s + 1] += offsets[s];
+    std::vector<std::uint32_t> adjacent(offsets[m]);
     {
         std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
         forEachEdge([&](std::uint32_t a, std::uint32_t b) {
@@ -77,57 +95,58 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
 
     // ---- seeds: points farthest from the centroid first
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    std::size_t valid = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (usable(xyz, normals, i)) {
-            centroid += Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-            ++valid;
-        }
-    if (valid == 0) return 0;
-    centroid /= double(valid);
-    auto away = [&](std::size_t i) -> Eigen::Vector3d {  // a value, not an expression of a temporary
-        return Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - centroid;
-    };
+    for (std::size_t s = 0; s < m; ++s) centroid += Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1], tree.leafPoints[3 * s + 2]);
+    centroid /= double(m);
+    auto away = [&](std::size_t s) -> Eigen::Vector3d { return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1], tree.leafPoints[3 * s + 2]) - centroid; };
+    std::vector<std::pair<float, std::uint32_t>> seeds(m);
+    for (std::size_t s = 0; s < m; ++s) seeds[s] = {-float(away(s).squaredNorm()), static_cast<std::uint32_t>(s)};
+    std::sort(seeds.begin(), seeds.end());
 
-    // ---- Prim's algorithm with a lazy heap, orienting as it goes
-    std::vector<std::uint8_t> done(n, 0);
-    for (std::size_t i = 0; i < n; ++i) done[i] = !usable(xyz, normals, i);
+    // ---- Prim's algorithm, orienting as it goes. The priority queue is a bucket queue
+    // over sqrt(cost) (about the angle between the normals, 0.02 degree per bucket): O(1)
+    // per edge where a binary heap pays log E, and ties within a bucket do not matter for
+    // orientation.
+    constexpr int kBuckets = 4096;
     struct Candidate {
-        float cost;
         std::uint32_t vertex, from;
-        bool operator<(const Candidate& o) const { return cost > o.cost; }  // min-heap
     };
-    std::priority_queue<Candidate> heap;
-    auto normalOf = [&](std::size_t i) { return Eigen::Map<Eigen::Vector3f>(normals + 3 * i); };
+    std::vector<std::vector<Candidate>> buckets(kBuckets);
+    int lowest = kBuckets;  // no bucket below this one holds anything
+    std::size_t queued = 0;
+    std::vector<std::uint8_t> done(m, 0);
+    auto normalOf = [&](std::size_t s) { return Eigen::Map<Eigen::Vector3f>(&nrm[3 * s]); };
     auto visit = [&](std::uint32_t v) {
         done[v] = 1;
         const Eigen::Vector3f nv = normalOf(v);
         for (std::size_t e = offsets[v]; e < offsets[v + 1]; ++e) {
             const std::uint32_t w = adjacent[e];
-            if (!done[w]) heap.push({1.0f - std::abs(nv.dot(normalOf(w))), w, v});
+            if (done[w]) continue;
+            const float cost = std::max(0.0f, 1.0f - std::abs(nv.dot(normalOf(w))));
+            const int b = std::min(kBuckets - 1, static_cast<int>(std::sqrt(cost) * kBuckets));
+            buckets[b].push_back({w, v});
+            lowest = std::min(lowest, b);
+            ++queued;
         }
     };
-    std::vector<std::uint32_t> seeds;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!done[i]) seeds.push_back(static_cast<std::uint32_t>(i));
-    std::sort(seeds.begin(), seeds.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return away(a).squaredNorm() > away(b).squaredNorm();
-    });
     std::size_t parts = 0;
-    for (std::uint32_t seed : seeds) {
+    for (const auto& [key, seed] : seeds) {
         if (done[seed]) continue;
         ++parts;
         // The farthest point from the centroid: its outward normal points away from it.
         if (normalOf(seed).cast<double>().dot(away(seed)) < 0) normalOf(seed) = -normalOf(seed);
         visit(seed);
-        while (!heap.empty()) {
-            const Candidate c = heap.top();
-            heap.pop();
+        while (queued > 0) {
+            while (buckets[lowest].empty()) ++lowest;
+            const Candidate c = buckets[lowest].back();
+            buckets[lowest].pop_back();
+            --queued;
             if (done[c.vertex]) continue;
             if (normalOf(c.vertex).dot(normalOf(c.from)) < 0) normalOf(c.vertex) = -normalOf(c.vertex);
             visit(c.vertex);
         }
+        lowest = kBuckets;
     }
+    for (std::size_t s = 0; s < m; ++s) std::copy_n(&nrm[3 * s], 3, normals + 3 * std::size_t(tree.indices[s]));
     return parts;
 }
 

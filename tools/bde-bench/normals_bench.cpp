@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "normals_bench.h"
+
+#include <map>
+
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/point_types.h>
+
+#include "bde/core/error.h"
+#include "bde/normals/compare.h"
+#include "bde/normals/normal_estimation.h"
+#include "bde/normals/orientation.h"
+#include "bench_clouds.h"
+
+namespace bde::bench {
+
+std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
+    PointCloud cloud = wavySurface(o.points);
+    const std::size_t n = cloud.size();
+    pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud(new pcl::PointCloud<pcl::PointXYZ>);
+    for (std::size_t i = 0; i < n; ++i)
+        pclCloud->push_back({cloud.positions[3 * i], cloud.positions[3 * i + 1], cloud.positions[3 * i + 2]});
+
+    std::vector<Result> results;
+    normals::NormalResult ours;
+    for (int threads : o.threads) {
+        std::vector<double> tOurs, tPcl;
+        pcl::PointCloud<pcl::Normal> theirs;
+        for (int r = 0; r < o.repeat; ++r) {  // interleaved
+            normals::NormalOptions options;
+            options.k = o.k;
+            options.threads = threads;
+            auto start = std::chrono::steady_clock::now();
+            ours = normals::estimateNormals(cloud.positions.data(), n, options);
+            tOurs.push_back(secondsSince(start));
+
+            pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
+            ne.setInputCloud(pclCloud);
+            ne.setKSearch(static_cast<int>(o.k));
+            start = std::chrono::steady_clock::now();  // PCL builds its search tree in compute()
+            ne.compute(theirs);
+            tPcl.push_back(secondsSince(start));
+        }
+        std::vector<float> pn;
+        for (const auto& p : theirs.points) pn.insert(pn.end(), {p.normal_x, p.normal_y, p.normal_z});
+        normals::AngleStatistics s = normals::compareNormals(ours.normals.data(), pn.data(), n);
+        char note[160];
+        std::snprintf(note, sizeof note, "%zu points, k=%zu (tree build included); vs PCL mean %.5f max %.3f deg",
+                      n, o.k, s.meanDegrees, s.maxDegrees);
+        results.push_back({"normals", "estimate_t" + std::to_string(threads), median(tOurs), "pcl",
+                           median(tPcl), note});
+    }
+    // Consistent orientation: nobody to run beside it here (PCL has none).
+    std::vector<double> tMst;
+    for (int r = 0; r < o.repeat; ++r) {
+        std::vector<float> normals = ours.normals;
+        auto start = std::chrono::steady_clock::now();
+        normals::orientByMinimumSpanningTree(cloud.positions.data(), n, normals.data());
+        tMst.push_back(secondsSince(start));
+    }
+    char note[120];
+    std::snprintf(note, sizeof note, "%zu points, k=10 graph, all threads; PCL has no consistent orientation", n);
+    results.push_back({"normals", "orient_mst", median(tMst), "", 0.0, note});
+    return results;
+}
+
+}  // namespace bde::bench

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-normals: estimate normals and curvature (weighted least squares), orient them, and
+// compare them with a reference cloud or with PCL's NormalEstimationOMP.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "bde/io/cloud_io.h"
+#include "bde/kdtree/point_tree.h"
+#include "bde/normals/compare.h"
+#include "bde/normals/normal_estimation.h"
+#include "bde/normals/orientation.h"
+#include "pcl_peer.h"
+#include "tool_main.h"
+
+namespace {
+
+constexpr const char* kTool = "bde-normals";
+
+struct Options {
+    std::string input, output, from, to;
+    std::size_t k = 16;
+    float radius = 0, minDistance = 0, weightExponent = 0;
+    std::string centre = "centroid", orient = "viewpoint", backend = "kdtree";
+    std::vector<float> viewpoint;
+    int threads = 0;
+    bool dropInvalid = false, comparePcl = false, quiet = false, kGiven = false;
+    std::string compare;
+};
+
+void parseArgs(CLI::App& app, Options& o) {
+    app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
+    app.add_option("OUT", o.output, "output cloud (every input field plus normals and curvature), or -")->required();
+    app.add_option("-k", o.k, "nearest neighbours, the point included (with --radius: at most k within it)")
+        ->capture_default_str()->each([&o](const std::string&) { o.kGiven = true; });
+    app.add_option("--radius", o.radius, "neighbour search radius (alone: every neighbour within it)");
+    app.add_option("--min-dist", o.minDistance, "leave out neighbours closer than this");
+    app.add_option("--weight-exponent", o.weightExponent, "r of the weight d^-r (0: plain PCA)")->capture_default_str();
+    app.add_option("--centre", o.centre, "centre of the fit")->check(CLI::IsMember({"centroid", "point"}))->capture_default_str();
+    app.add_option("--orient", o.orient, "orientation")->check(CLI::IsMember({"none", "viewpoint", "mst"}))->capture_default_str();
+    app.add_option("--viewpoint", o.viewpoint, "x,y,z to face (default: the cloud's VIEWPOINT)")->delimiter(',')->expected(3);
+    app.add_option("--backend", o.backend, "neighbour search")->check(CLI::IsMember({"kdtree", "flann", "brute"}))->capture_default_str();
+    app.add_option("--threads", o.threads, "threads (0: all cores)")->capture_default_str();
+    app.add_flag("--drop-invalid", o.dropInvalid, "drop points with NaN/Inf coordinates (default: keep them, with NaN normals)");
+    app.add_option("--compare", o.compare, "report angular error against this cloud's normals (matched by position)");
+    app.add_flag("--compare-pcl", o.comparePcl, "also run PCL's NormalEstimationOMP and report the difference and both timings");
+    app.add_option("--from", o.from, "input format (default: sniffed)")->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_option("--to", o.to, "output format (default: from OUT; bde for -)")->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+}
+
+bde::normals::NormalOptions validate(const Options& o) {
+    bde::normals::NormalOptions n;
+    // -k alone, --radius alone, or both (hybrid); PCL's tool crashes on the last.
+    n.k = (o.radius > 0 && !o.kGiven) ? 0 : o.k;
+    n.radius = o.radius;
+    n.minDistance = o.minDistance;
+    n.weightExponent = o.weightExponent;
+    n.centering = o.centre == "point" ? bde::normals::Centering::Point : bde::normals::Centering::Centroid;
+    n.backend = o.backend == "brute" ? bde::normals::SearchBackend::BruteForce : bde::normals::SearchBackend::KdTree;
+    n.threads = o.threads;
+    if (n.k == 0 && !(n.radius > 0)) throw bde::UsageError("-k must be at least 1 (or give --radius)");
+    if (o.comparePcl && n.k > 0 && n.radius > 0)
+        throw bde::UsageError("--compare-pcl: PCL has no hybrid (k within radius) search; give -k or --radius");
+    return n;
+}
+
+void printStatistics(const char* what, const bde::normals::AngleStatistics& s) {
+    std::fprintf(stderr,
+                 "%s: %s: %zu points compared: mean %.4f, median %.4f, 95th percentile %.4f, "
+                 "largest %.4f degrees; opposite sign %.2f%%\n",
+                 kTool, what, s.compared, s.meanDegrees, s.medianDegrees, s.p95Degrees, s.maxDegrees,
+                 100.0 * s.signDisagreement);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Reference normals for our points, matched by position (a reference point within a
+// millionth of the cloud's size); unmatched points get NaN.
+std::vector<float> matchedReference(const bde::PointCloud& cloud, const std::string& path, std::size_t& matched) {
+    bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
+    if (!ref.hasNormals()) throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"}, "the reference cloud has no normals");
+    bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(ref.positions.data(), ref.size());
+    const float tolerance = 1e-6f * cloud.bounds().diagonal().norm();
+    std::vector<float> out(3 * cloud.size(), NAN);
+    matched = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        std::uint32_t j;
+        float d;
+        if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 1, &j, &d) == 1 && d <= tolerance * tolerance) {
+            std::copy_n(&ref.normals[3 * std::size_t(j)], 3, &out[3 * i]);
+            ++matched;
+        }
+    }
+    return out;
+}
+
+void run(const Options& o) {
+    const bde::normals::NormalOptions options = validate(o);
+    bde::io::ReadOptions r;
+    if (!o.from.empty()) r.format = bde::io::parseFormat(o.from);
+    r.keepInvalid = !o.dropInvalid;
+    bde::io::ReadReport report;
+    bde::PointCloud cloud = bde::io::readCloud(o.input, r, &report);
+    const std::size_t n = cloud.size();
+
+    auto start = std::chrono::steady_clock::now();
+    bde::normals::NormalResult result;
+    if (o.backend == "flann") {
+        std::vector<std::size_t> offsets;
+        std::vector<std::uint32_t> neighbours;
+        bde::tool::flannNeighbours(cloud.positions, options.k, options.radius,
+                                   o.threads > 0 ? o.threads : 0, offsets, neighbours);
+        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets, neighbours, options);
+    } else {
+        result = bde::normals::estimateNormals(cloud.positions.data(), n, options);
+    }
+    const double estimateSeconds = secondsSince(start);
+    start = std::chrono::steady_clock::now();
+    std::string orientation = o.orient;
+    if (o.orient == "viewpoint") {
+        Eigen::Vector3f vp = o.viewpoint.size() == 3 ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
+                                                     : cloud.viewpoint.position;
+        bde::normals::orientTowardsViewpoint(cloud.positions.data(), n, result.normals.data(), vp);
+        char text[96];
+        std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
+        orientation = text;
+    } else if (o.orient == "mst") {
+        std::size_t parts = bde::normals::orientByMinimumSpanningTree(cloud.positions.data(), n, result.normals.data());
+        orientation = "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
+    }
+    const double orientSeconds = secondsSince(start);
+    const bool replaced = cloud.hasNormals();
+    cloud.normals = std::move(result.normals);
+    cloud.curvature = std::move(result.curvature);
+
+    std::vector<std::string> notes = report.notes;
+    if (replaced) notes.push_back("the input's normals were replaced");
+    bde::io::WriteOptions w;
+    if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
+    bde::io::writeCloud(cloud, o.output, w, &notes);
+    if (o.quiet) return;
+    for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
+    std::string hood = options.k > 0 ? "k=" + std::to_string(options.k) : std::string();
+    if (options.radius > 0) hood += (hood.empty() ? "" : " within ") + std::string("radius ") + std::to_string(options.radius);
+    std::fprintf(stderr, "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few neighbours or invalid); oriented by %s in %.3f s\n",
+                 kTool, n, hood.c_str(), o.backend.c_str(), n - result.failed, estimateSeconds,
+                 result.failed, orientation.c_str(), orientSeconds);
+
+    if (!o.compare.empty()) {
+        std::size_t matched = 0;
+        std::vector<float> ref = matchedReference(cloud, o.compare, matched);
+        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool, o.compare.c_str(), matched, n);
+        printStatistics(("against " + o.compare).c_str(), bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
+    }
+    if (o.comparePcl) {
+        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid || options.minDistance > 0)
+            std::fprintf(stderr, "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n", kTool);
+        std::vector<float> pn, pc;
+        start = std::chrono::steady_clock::now();
+        bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
+        const double pclSeconds = secondsSince(start);
+        printStatistics("against PCL NormalEstimationOMP", bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
+        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds, pclSeconds,
+                     pclSeconds / estimateSeconds);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Estimate point normals and curvature, orient them, compare them with a reference or PCL.", kTool};
+    bde::tool::addVersionFlag(app, kTool);
+    Options o;
+    parseArgs(app, o);
+    return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
+}

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pcl_peer.h"
+
+#include <cmath>
+#include <flann/flann.hpp>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/point_types.h>
+
+namespace bde::tool {
+
+void pclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
+                std::vector<float>& normals, std::vector<float>& curvature) {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+    cloud->reserve(xyz.size() / 3);
+    for (std::size_t i = 0; i < xyz.size(); i += 3) cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
+    ne.setInputCloud(cloud);
+    if (k > 0)
+        ne.setKSearch(static_cast<int>(k));
+    else
+        ne.setRadiusSearch(radius);
+    pcl::PointCloud<pcl::Normal> out;
+    ne.compute(out);
+    normals.clear();
+    curvature.clear();
+    for (const auto& p : out.points) {
+        normals.insert(normals.end(), {p.normal_x, p.normal_y, p.normal_z});
+        curvature.push_back(p.curvature);
+    }
+}
+
+void flannNeighbours(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
+                     std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& neighbours) {
+    const std::size_t n = xyz.size() / 3;
+    flann::Matrix<float> data(const_cast<float*>(xyz.data()), n, 3);
+    flann::Index<flann::L2_Simple<float>> index(data, flann::KDTreeSingleIndexParams(10));
+    index.buildIndex();
+    flann::SearchParams params(-1);
+    params.cores = threads;
+    offsets.assign(1, 0);
+    neighbours.clear();
+    if (k > 0) {
+        std::vector<int> idx(n * k);
+        std::vector<float> d(n * k);
+        flann::Matrix<int> mi(idx.data(), n, k);
+        flann::Matrix<float> md(d.data(), n, k);
+        index.knnSearch(data, mi, md, static_cast<int>(k), params);
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = 0; j < k; ++j)
+                if (idx[i * k + j] >= 0 && (radius <= 0 || d[i * k + j] < radius * radius))
+                    neighbours.push_back(static_cast<std::uint32_t>(idx[i * k + j]));
+            offsets.push_back(neighbours.size());
+        }
+        return;
+    }
+    std::vector<std::vector<int>> idx;
+    std::vector<std::vector<float>> d;
+    index.radiusSearch(data, idx, d, radius * radius, params);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int j : idx[i]) neighbours.push_back(static_cast<std::uint32_t>(j));
+        offsets.push_back(neighbours.size());
+    }
+}
+
+}  // namespace bde::tool
