@@ -68,6 +68,13 @@ demo() {
   echo "== A pipeline: PCD through stdout and stdin to PLY"
   "$bin/bde-convert" "$ROOT/data/bun0.pcd" - --to pcd | "$bin/bde-convert" - "$out/bun0.ply"
   echo
+  echo "== Normals of the Stanford bunny (35,947 points), oriented outwards, compared with PCL"
+  "$bin/bde-normals" "$ROOT/data/bun_zipper.ply" "$out/bunny_normals.ply" -k 16 --orient mst --compare-pcl
+  echo
+  echo "== Its SAH k-d tree for the renderer"
+  "$bin/bde-kdbuild" "$out/bunny_normals.ply" -o "$out/bunny.kdt"
+  "$bin/bde-kdbuild" --check "$out/bunny.kdt" "$out/bunny_normals.ply"
+  echo
   echo "Output in $out:"
   ls -l "$out"
 }

@@ -57,10 +57,10 @@ void printStatistics(const bde::kdtree::SurfelTree& tree, std::size_t surfels, d
     auto s = bde::kdtree::statistics(tree, surfels);
     std::fprintf(stderr,
                  "%s: %zu surfels (radius: %s), %zu nodes, %zu leaves (%zu empty), depth %zu "
-                 "(limit %d), leaf mean %.2f largest %zu, SAH cost %.1f, %.1f bytes/surfel, "
-                 "built in %.3f s\n",
+                 "(limit %d), leaf mean %.2f largest %zu, SAH cost %.1f, %.1f bytes/surfel%s\n",
                  kTool, surfels, radiusSource, s.nodes, s.leaves, s.emptyLeaves, s.depth,
-                 tree.options.maxDepth, s.meanLeaf, s.largestLeaf, s.sahCost, s.bytesPerSurfel, seconds);
+                 tree.options.maxDepth, s.meanLeaf, s.largestLeaf, s.sahCost, s.bytesPerSurfel,
+                 seconds < 0 ? "" : (", built in " + std::to_string(seconds).substr(0, 5) + " s").c_str());
 }
 
 void check(const Options& o) {
@@ -77,7 +77,7 @@ void check(const Options& o) {
     if (!o.quiet) {
         std::fprintf(stderr, "%s: %s: valid%s\n", kTool, o.check.c_str(),
                      o.input.empty() ? "" : (", matches " + o.input).c_str());
-        printStatistics(tree, info.surfelCount, 0.0, std::isnan(info.uniformRadius) ? "per point" : "uniform");
+        printStatistics(tree, info.surfelCount, -1.0, std::isnan(info.uniformRadius) ? "per point" : "uniform");
     }
 }
 

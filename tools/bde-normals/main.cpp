@@ -77,11 +77,17 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The reference cloud of --compare, read (and checked) before any work is done.
+bde::PointCloud readReference(const std::string& path) {
+    bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
+    if (!ref.hasNormals())
+        throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"}, "the reference cloud has no normals");
+    return ref;
+}
+
 // Reference normals for our points, matched by position (a reference point within a
 // millionth of the cloud's size); unmatched points get NaN.
-std::vector<float> matchedReference(const bde::PointCloud& cloud, const std::string& path, std::size_t& matched) {
-    bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
-    if (!ref.hasNormals()) throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"}, "the reference cloud has no normals");
+std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref, std::size_t& matched) {
     bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(ref.positions.data(), ref.size());
     const float tolerance = 1e-6f * cloud.bounds().diagonal().norm();
     std::vector<float> out(3 * cloud.size(), NAN);
@@ -105,6 +111,7 @@ void run(const Options& o) {
     bde::io::ReadReport report;
     bde::PointCloud cloud = bde::io::readCloud(o.input, r, &report);
     const std::size_t n = cloud.size();
+    const bde::PointCloud reference = o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
 
     auto start = std::chrono::steady_clock::now();
     bde::normals::NormalResult result;
@@ -151,7 +158,7 @@ void run(const Options& o) {
 
     if (!o.compare.empty()) {
         std::size_t matched = 0;
-        std::vector<float> ref = matchedReference(cloud, o.compare, matched);
+        std::vector<float> ref = matchedReference(cloud, reference, matched);
         std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool, o.compare.c_str(), matched, n);
         printStatistics(("against " + o.compare).c_str(), bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
     }
@@ -163,6 +170,9 @@ void run(const Options& o) {
         bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
         const double pclSeconds = secondsSince(start);
         printStatistics("against PCL NormalEstimationOMP", bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
+        if (o.orient != "viewpoint")
+            std::fprintf(stderr, "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
+                                 "differ by design (angles ignore the sign)\n", kTool, o.orient.c_str());
         std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds, pclSeconds,
                      pclSeconds / estimateSeconds);
     }

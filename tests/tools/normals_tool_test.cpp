@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-normals as a user runs it: pipelines, every input field kept, invalid points,
+// backends that agree, the comparisons, and errors with their exit codes.
+#include "bde/io/cloud_io.h"
+#include "test_support.h"
+
+namespace bde {
+namespace {
+
+using test::dataPath;
+using test::run;
+using test::TempDir;
+
+const std::string kNormals = test::toolPath("bde-normals");
+const std::string kConvert = test::toolPath("bde-convert");
+
+TEST(BdeNormals, PipelineAddsNormalsAndCurvatureKeepingEveryField) {
+    TempDir tmp;
+    auto r = run(kConvert + " " + dataPath("milk_color.pcd") + " - --to pcd -q | " + kNormals + " - " +
+                 tmp.file("n.pcd"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    PointCloud c = io::readCloud(tmp.file("n.pcd"));
+    EXPECT_EQ(c.size(), 13704u);
+    EXPECT_TRUE(c.hasColors());
+    EXPECT_TRUE(c.hasNormals());
+    EXPECT_TRUE(c.hasCurvature());
+    EXPECT_NE(r.stderrText.find("13704 points, k=16 (kdtree), 13704 normals estimated"), std::string::npos)
+        << r.stderrText;
+}
+
+TEST(BdeNormals, KeepsInvalidPointsUnlessAskedToDropThem) {
+    TempDir tmp;
+    const std::string in = dataPath("table_scene_mug_stereo_textured.pcd");
+    auto r = run(kNormals + " " + in + " " + tmp.file("k.pcd"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("97920 left NaN"), std::string::npos) << r.stderrText;
+    PointCloud kept = io::readCloud(tmp.file("k.pcd"), {std::nullopt, true});
+    EXPECT_EQ(kept.size(), 307200u);
+    EXPECT_EQ(kept.height, 480u);
+    r = run(kNormals + " " + in + " " + tmp.file("d.pcd") + " --drop-invalid -q");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_EQ(io::readCloud(tmp.file("d.pcd")).size(), 209280u);
+}
+
+TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {
+    TempDir tmp;
+    const std::string in = dataPath("bun_zipper_res3.ply");
+    ASSERT_EQ(run(kNormals + " " + in + " " + tmp.file("tree.ply") + " -q").exitCode, 0);
+    for (const char* backend : {"flann", "brute"}) {
+        SCOPED_TRACE(backend);
+        auto r = run(kNormals + " " + in + " " + tmp.file("other.ply") + " --backend " + backend +
+                     " --compare " + tmp.file("tree.ply"));
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("1889 of 1889 points matched by position"), std::string::npos) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("1889 points compared: mean 0.0000"), std::string::npos) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("opposite sign 0.00%"), std::string::npos) << r.stderrText;
+    }
+    auto r = run(kNormals + " " + in + " " + tmp.file("p.ply") + " --compare-pcl");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("against PCL NormalEstimationOMP: 1889 points compared: mean 0.0000"),
+              std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("time: ours"), std::string::npos);
+}
+
+TEST(BdeNormals, HybridNeighbourhoodsWorkWherePclsToolCrashes) {
+    TempDir tmp;
+    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + tmp.file("h.pcd") + " -k 12 --radius 0.01 --orient mst");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("k=12 within radius 0.01"), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("minimum spanning tree"), std::string::npos);
+}
+
+TEST(BdeNormals, ErrorsExitWithTheirCodesAndLeaveNothing) {
+    TempDir tmp;
+    const std::string out = tmp.file("o.pcd");
+    EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " -k 0").exitCode, 1);
+    EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " -k 8 --radius 0.01 --compare-pcl").exitCode, 1);
+    EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --orient sideways").exitCode, 1);
+    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --compare " + dataPath("bunny.pcd"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.stderrText.find("the reference cloud has no normals"), std::string::npos) << r.stderrText;
+    EXPECT_FALSE(std::filesystem::exists(out));  // checked before any output is written
+    EXPECT_EQ(run(kNormals + " " + tmp.file("missing.pcd") + " " + tmp.file("x.pcd")).exitCode, 2);
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("x.pcd")));
+}
+
+}  // namespace
+}  // namespace bde
