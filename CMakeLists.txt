@@ -18,6 +18,8 @@ option(BDE_BUILD_BENCH "Build bde-bench" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(PNG REQUIRED)
 # PCL: io inside modules/io; kdtree (and FLANN through it) only in the cross-check tests
 # and bde-bench.
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search features)

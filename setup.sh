@@ -19,6 +19,8 @@ PACKAGES=(
   libpcl-dev                 # PCD io (modules/io), cross-check tests
   pcl-tools                  # pcl_converter, the peer of bde-bench convert
   libcli11-dev               # command-line options of the tools
+  libtinyxml2-dev            # the scene XML (modules/io)
+  libpng-dev                 # PNG output (modules/io)
   libgtest-dev               # tests
   libflann-dev               # k-NN reference: cross-check tests, bde-bench knn
   libnanoflann-dev           # k-NN peer of bde-bench knn

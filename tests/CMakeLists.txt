@@ -20,6 +20,7 @@ add_executable(bde_io_tests
   io/ply_test.cpp
   io/real_clouds_test.cpp
   io/round_trip_test.cpp
+  io/scene_xml_test.cpp
   io/sniff_test.cpp
 )
 target_link_libraries(bde_io_tests PRIVATE bde::io bde_test_support bde_warnings)

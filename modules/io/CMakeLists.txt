@@ -3,8 +3,10 @@ add_library(bde_io
   src/cloud_io.cpp
   src/columns.cpp
   src/file_util.cpp
+  src/image_io.cpp
   src/pcd.cpp
   src/ply.cpp
+  src/scene_xml.cpp
   src/xyz.cpp
 )
 add_library(bde::io ALIAS bde_io)
@@ -12,4 +14,4 @@ target_include_directories(bde_io PUBLIC include)
 # PCL stays PRIVATE: no public io header includes it.
 target_include_directories(bde_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_io PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(bde_io PUBLIC bde::core PRIVATE pcl_io pcl_common bde_warnings)
+target_link_libraries(bde_io PUBLIC bde::core PRIVATE pcl_io pcl_common tinyxml2::tinyxml2 PNG::PNG bde_warnings)

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// A linear RGB float image: what the renderer makes and io writes as PFM or PNG.
+
+#include <cstddef>
+#include <vector>
+
+namespace bde {
+
+/// Row-major, top row first, 3 floats per pixel (linear radiance, unclamped).
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> rgb;
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * std::size_t(h) * 3, 0.0f) {}
+    float* pixel(int x, int y) { return rgb.data() + 3 * (std::size_t(y) * width + x); }
+    const float* pixel(int x, int y) const { return rgb.data() + 3 * (std::size_t(y) * width + x); }
+};
+
+}  // namespace bde

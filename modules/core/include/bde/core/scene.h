@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The scene as plain data (pbrt's "describe" step): camera, render settings, the clouds to
+// load with their transforms and materials, and the lights. io reads it from the scene
+// XML (docs/scene-xml.md); render turns it, with the loaded clouds, into an image.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bde/core/object.h"
+
+namespace bde {
+
+/// The thesis's camera: position, the point looked at, up; clipping distances along the
+/// view direction; full fields of view in degrees (one may be derived from the aspect).
+struct CameraDesc {
+    enum class Model { Perspective, Orthographic };
+    Eigen::Vector3f position = {0, 0, 1};
+    Eigen::Vector3f lookAt = Eigen::Vector3f::Zero();
+    Eigen::Vector3f up = Eigen::Vector3f::UnitY();
+    float hither = 0.01f, yon = 1000.0f;
+    std::optional<float> angleX, angleY;  ///< degrees; neither given: angle_y 40
+    Model model = Model::Perspective;
+    float orthoWidth = 2.0f;  ///< orthographic: world units across the image
+};
+
+/// How to render (the <render> element).
+struct RenderSettings {
+    enum class Surfel { Disc, Sphere };
+    enum class Illumination { Unlit, Hard, MonteCarlo };
+    enum class Sampler { Random, Deterministic, Qmc };
+    int width = 640, height = 480;
+    Surfel surfel = Surfel::Disc;
+    std::optional<float> surfelRadius;  ///< unset: auto (from the neighbour spacing)
+    bool antialias = false;             ///< AA: 4 sub-pixel rays per pixel
+    bool normalEstimation = false;      ///< estimate normals even when the cloud has them
+    bool estimationAccelerated = true;  ///< k-d tree (true) or brute force for the neighbours
+    float weightExponent = 0.0f;        ///< r_func
+    float maxDistance = 0.0f;           ///< max_dist: neighbour radius (0: 16 nearest)
+    float minDistance = 0.0f;           ///< min_dist
+    bool kdAccel = true;                ///< rays through the k-d tree (false: brute force)
+    int kdNodes = 10;                   ///< most surfels in a leaf
+    Illumination illumination = Illumination::Hard;
+    int samples = 16;                   ///< paths per pixel (montecarlo)
+    Sampler sampler = Sampler::Qmc;
+    int maxDepth = 4;                   ///< bounces after the first hit
+    std::uint64_t seed = 1;
+    Eigen::Vector3f ambient = Eigen::Vector3f::Zero();  ///< environment radiance
+    float exposure = 1.0f;
+    int threads = 0;                    ///< 0: all cores
+    bool roulette = false;              ///< Russian roulette after 3 bounces (unbiased)
+    std::string output;                 ///< image path (relative to the XML's folder)
+};
+
+/// A point light: position and radiant intensity per channel (W/sr).
+struct PointLight {
+    Eigen::Vector3f position = Eigen::Vector3f::Zero();
+    Eigen::Vector3f intensity = Eigen::Vector3f::Ones();
+};
+
+/// A cloud file to load into the scene, with its transform and (optional) material.
+struct SceneObjectDesc {
+    std::string path;                ///< resolved against the XML's folder; "-" is stdin
+    Transform transform;
+    std::optional<Material> material;  ///< unset: the scene's material, or the cloud's own
+    bool diffuseGiven = false;       ///< the material names a diffuse colour (else point colours may serve)
+    long line = 0;                   ///< where it was declared, for messages
+};
+
+struct SceneDesc {
+    std::string file;  ///< the XML file it came from
+    CameraDesc camera;
+    RenderSettings render;
+    Material material;  ///< the top-level <material>: for d_path and objects without one
+    bool materialDiffuseGiven = false;  ///< the top-level material names a diffuse colour
+    std::vector<SceneObjectDesc> objects;  ///< d_path first (if any), then each <object>
+    std::vector<PointLight> lights;        ///< <light> elements and l_path's lines
+    std::vector<std::string> warnings;     ///< with strict="false": what was ignored
+};
+
+}  // namespace bde

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The scene file: every attribute of the contract read, and every mistake an error that
+// names the XML file, the line and the attribute.
+#include "bde/core/error.h"
+#include "bde/io/image_io.h"
+#include "bde/io/scene_xml.h"
+#include "test_support.h"
+
+namespace bde::io {
+namespace {
+
+using test::TempDir;
+
+// The contract's example (docs/scene-xml.md), with its files made up.
+const char* kExample = R"(<?xml version="1.0"?>
+<scene>
+  <camera p_x="0" p_y="1" p_z="4"  d_x="0" d_y="1" d_z="0"  up_x="0" up_y="1" up_z="0"
+          hither="0.01" yon="100" angle_x="60" angle_y="40" model="perspective"/>
+  <render width="640" height="360" surfel="disc" surfel_radius="auto" AA="true"
+          normal_est="false" est_accel="true" r_func="0" max_dist="0.05" min_dist="0"
+          kd_accel="true" kd_nodes="10"
+          illumination="montecarlo" samples="64" sampler="qmc" max_depth="4" seed="1"
+          ambient="0 0 0" exposure="1" threads="0" output="out.png"/>
+  <data d_path="room.ply" l_path="lights.txt"/>
+  <material diffuse="0.8 0.8 0.8"/>
+  <light position="0 1.9 0" intensity="5 5 5"/>
+  <object path="bunny.pcd">
+    <transform translate="0 0 0" rotate="0 1.57 0" scale="1 1 1"/>
+    <material diffuse="0.7 0.2 0.2" specular="0.1 0.1 0.1" phong="40"/>
+  </object>
+  <object path="lamp.ply">
+    <material diffuse="0 0 0" emission="10 10 10"/>
+  </object>
+</scene>
+)";
+
+void makeExampleFiles(const TempDir& tmp) {
+    for (const char* f : {"room.ply", "bunny.pcd", "lamp.ply"}) test::writeText(tmp.file(f), "x");
+    test::writeText(tmp.file("lights.txt"), "# two lights\n1 2 3\n4 5 6 0.5 0.5 0.5\n");
+}
+
+std::string errorOf(const std::string& xml, TempDir& tmp) {
+    test::writeText(tmp.file("s.xml"), xml);
+    try {
+        readScene(tmp.file("s.xml"));
+    } catch (const InputError& e) {
+        std::string m = e.what();
+        auto at = m.find("s.xml");
+        return at == std::string::npos ? m : m.substr(at);
+    }
+    return "";
+}
+
+TEST(SceneXml, ReadsEveryAttributeOfTheContractsExample) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    test::writeText(tmp.file("scene.xml"), kExample);
+    SceneDesc s = readScene(tmp.file("scene.xml"));
+    EXPECT_EQ(s.camera.position, Eigen::Vector3f(0, 1, 4));
+    EXPECT_EQ(s.camera.lookAt, Eigen::Vector3f(0, 1, 0));
+    EXPECT_EQ(*s.camera.angleX, 60.0f);
+    EXPECT_EQ(*s.camera.angleY, 40.0f);
+    EXPECT_EQ(s.render.width, 640);
+    EXPECT_EQ(s.render.height, 360);
+    EXPECT_FALSE(s.render.surfelRadius.has_value());
+    EXPECT_TRUE(s.render.antialias);
+    EXPECT_EQ(s.render.maxDistance, 0.05f);
+    EXPECT_EQ(s.render.illumination, RenderSettings::Illumination::MonteCarlo);
+    EXPECT_EQ(s.render.samples, 64);
+    EXPECT_EQ(s.render.sampler, RenderSettings::Sampler::Qmc);
+    EXPECT_EQ(s.render.maxDepth, 4);
+    EXPECT_EQ(s.render.output, tmp.file("out.png"));
+    ASSERT_EQ(s.objects.size(), 3u);  // d_path first
+    EXPECT_EQ(s.objects[0].path, tmp.file("room.ply"));
+    EXPECT_FALSE(s.objects[0].material.has_value());
+    EXPECT_FLOAT_EQ(s.objects[1].transform.rotate.y(), 1.57f);
+    EXPECT_EQ(s.objects[1].material->phong, 40.0f);
+    EXPECT_TRUE(s.objects[1].diffuseGiven);
+    EXPECT_EQ(s.objects[2].material->emission, Eigen::Vector3f(10, 10, 10));
+    ASSERT_EQ(s.lights.size(), 3u);  // two from l_path, one <light>
+    EXPECT_EQ(s.lights[0].intensity, Eigen::Vector3f(1, 1, 1));
+    EXPECT_EQ(s.lights[1].intensity, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+    EXPECT_EQ(s.lights[2].position, Eigen::Vector3f(0, 1.9f, 0));
+    EXPECT_TRUE(s.materialDiffuseGiven);
+}
+
+TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    const std::string head = "<scene>\n<data d_path=\"room.ply\"/>\n";
+    EXPECT_EQ(errorOf(head + "<render widht=\"5\"/>\n</scene>", tmp),
+              "s.xml: line 3: render widht: unknown attribute, expected width height surfel surfel_radius AA "
+              "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination samples sampler "
+              "max_depth seed ambient exposure threads roulette output");
+    EXPECT_EQ(errorOf(head + "<render width=\"wide\"/>\n</scene>", tmp),
+              "s.xml: line 3: render width: expected an integer in [1, 16384], found 'wide'");
+    EXPECT_EQ(errorOf(head + "<camera p_x=\"1e\"/>\n</scene>", tmp),
+              "s.xml: line 3: camera p_x: expected a number, found '1e'");
+    EXPECT_EQ(errorOf(head + "<light position=\"0 1\"/>\n</scene>", tmp),
+              "s.xml: line 3: light position: expected three numbers, found '0 1'");
+    EXPECT_EQ(errorOf(head + "<render illumination=\"global\"/>\n</scene>", tmp),
+              "s.xml: line 3: render illumination: expected one of unlit, hard, montecarlo, found 'global'");
+    EXPECT_EQ(errorOf(head + "<object path=\"gone.ply\"/>\n</scene>", tmp),
+              "s.xml: line 3: object path: cannot open '" + tmp.file("gone.ply") + "': no such file");
+    EXPECT_EQ(errorOf(head + "<teapot/>\n</scene>", tmp),
+              "s.xml: line 3: teapot: unknown element, expected camera, render, data, material, light or object");
+    EXPECT_EQ(errorOf(head + "<material diffuse=\"2 0 0\"/>\n</scene>", tmp),
+              "s.xml: line 3: material diffuse: expected values in [0, 1]");
+    EXPECT_EQ(errorOf("<scene>\n<render/>\n</scene>", tmp),
+              "s.xml: no cloud: expected <data d_path=...> or an <object>");
+    EXPECT_EQ(errorOf("<scene>\n<render width=\"1\">\n</scene>", tmp).substr(0, 29), "s.xml: line 2: malformed XML:");
+    test::writeText(tmp.file("bad_lights.txt"), "1 2 3\n1 2 x\n");
+    EXPECT_EQ(errorOf("<scene>\n<data d_path=\"room.ply\" l_path=\"bad_lights.txt\"/>\n</scene>", tmp),
+              tmp.file("bad_lights.txt") + ": line 2: light 2: expected a number, found 'x'");
+}
+
+TEST(SceneXml, NotStrictTurnsUnknownNamesIntoWarnings) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    test::writeText(tmp.file("s.xml"), "<scene strict=\"false\">\n<data d_path=\"room.ply\"/>\n<render colour=\"red\" width=\"8\"/>\n<teapot/>\n</scene>");
+    SceneDesc s = readScene(tmp.file("s.xml"));
+    EXPECT_EQ(s.render.width, 8);
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_NE(s.warnings[0].find("line 3: render colour: unknown attribute"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[1].find("line 4: teapot: unknown element"), std::string::npos);
+}
+
+TEST(Images, PfmRoundTripsBitForBitAndPngIsWritten) {
+    TempDir tmp;
+    Image img(3, 2);
+    for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = 0.1f * float(i) - 0.3f;  // negatives too
+    writeImage(img, tmp.file("a.pfm"));
+    Image back = readPfm(tmp.file("a.pfm"));
+    EXPECT_EQ(back.width, 3);
+    EXPECT_EQ(back.height, 2);
+    EXPECT_TRUE(test::sameBits(back.rgb, img.rgb, "pixels"));
+    writeImage(img, tmp.file("a.png"));
+    std::string png = test::readText(tmp.file("a.png"));
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    EXPECT_THROW(writeImage(img, tmp.file("a.jpg")), UsageError);
+    EXPECT_FLOAT_EQ(linearToSrgb(1.0f), 1.0f);
+    EXPECT_NEAR(srgbToLinear(linearToSrgb(0.2f)), 0.2f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace bde::io
