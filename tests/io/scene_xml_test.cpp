@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The scene file: every attribute of the contract read, and every mistake an error that
 // names the XML file, the line and the attribute.
+#include "bde/core/color.h"
 #include "bde/core/error.h"
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"

@@ -9,20 +9,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "bde/core/color.h"
 #include "bde/core/error.h"
 #include "bde/io/file_util.h"
 #include "text_scanner.h"
 
 namespace bde::io {
 
-float linearToSrgb(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgbToLinear(float v) {
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
 
 void writePfm(const Image& image, const std::string& path) {
     std::string out = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";

@@ -21,9 +21,4 @@ void writePng(const Image& image, const std::string& path);
 /// Writes PFM or PNG by the path's extension (.pfm, .png); UsageError for others.
 void writeImage(const Image& image, const std::string& path);
 
-/// The sRGB encoding of a linear value in [0, 1] (IEC 61966-2-1).
-float linearToSrgb(float linear);
-/// Its inverse: sRGB-encoded [0, 1] to linear.
-float srgbToLinear(float encoded);
-
 }  // namespace bde::io

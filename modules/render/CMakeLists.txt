@@ -1,0 +1,8 @@
+add_library(bde_render
+  src/camera.cpp
+  src/render_scene.cpp
+  src/renderer.cpp
+)
+add_library(bde::render ALIAS bde_render)
+target_include_directories(bde_render PUBLIC include)
+target_link_libraries(bde_render PUBLIC bde::core bde::kdtree PRIVATE bde::normals OpenMP::OpenMP_CXX bde_warnings)

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The thesis's cameras: a perspective pinhole and an orthographic projection, both as ray
+// generators over the image plane (pixel (0, 0) is the top left corner).
+
+#include "bde/core/scene.h"
+#include "bde/kdtree/surfels.h"
+
+namespace bde::render {
+
+class Camera {
+public:
+    /// Throws UsageError for a degenerate camera (checked by the scene reader as well).
+    Camera(const CameraDesc& desc, int width, int height);
+
+    /// The ray through image position (px, py) in pixels, continuous ([0, width) x
+    /// [0, height)); unit direction.
+    kdtree::Ray ray(float px, float py) const;
+    /// The ray parameter range between the hither and yon planes for a ray of this camera.
+    void clip(const kdtree::Ray& ray, float& tMin, float& tMax) const;
+
+    /// Full fields of view in degrees (perspective).
+    float angleX() const { return angleX_; }
+    float angleY() const { return angleY_; }
+
+private:
+    CameraDesc desc_;
+    int width_, height_;
+    Eigen::Vector3f w_, u_, v_;  // forward, right, up (orthonormal)
+    float tanX_ = 0, tanY_ = 0, angleX_ = 0, angleY_ = 0;
+    float halfWidth_ = 0, halfHeight_ = 0;  // orthographic
+};
+
+}  // namespace bde::render

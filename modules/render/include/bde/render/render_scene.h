@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The scene built for rendering (pbrt's "build" step): every cloud transformed into world
+// space and merged into one set of surfels, with normals (estimated where missing),
+// radii, per-point linear albedo and material, the lights, and the k-d tree.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bde/core/point_cloud.h"
+#include "bde/core/scene.h"
+#include "bde/kdtree/surfel_tree.h"
+#include "bde/kdtree/tree_file.h"
+
+namespace bde::render {
+
+struct RenderScene {
+    std::vector<float> positions, normals, radii;  ///< world space; 3N, 3N (discs), N
+    std::vector<float> albedo;                     ///< 3N linear diffuse albedo
+    std::vector<std::uint32_t> material;           ///< N, index into materials
+    std::vector<Material> materials;
+    std::vector<PointLight> lights;
+    kdtree::SurfelView view;  ///< over the arrays above
+    kdtree::SurfelTree tree;
+    bool useTree = true;      ///< kd_accel; false: every ray tests every surfel
+    float sceneSize = 1;      ///< bounding-box diagonal, for epsilons
+
+    std::size_t size() const { return radii.size(); }
+    RenderScene() = default;
+    RenderScene(RenderScene&&) = default;  // the view points into the arrays: move only
+    RenderScene& operator=(RenderScene&&) = default;
+    RenderScene(const RenderScene&) = delete;
+    RenderScene& operator=(const RenderScene&) = delete;
+};
+
+/// What building took, for bde-render's summary.
+struct BuildReport {
+    std::size_t surfels = 0, normalsEstimated = 0, normalsFailed = 0;
+    std::string radiusSource;  ///< "cloud", "given", "auto" (per object, joined)
+    double normalSeconds = 0, radiusSeconds = 0, treeSeconds = 0;
+    bool treeLoaded = false;
+};
+
+/// A saved tree to use instead of building one (from bde-kdbuild).
+struct SavedTree {
+    kdtree::SurfelTree tree;
+    kdtree::TreeFileInfo info;
+    std::string name;  ///< file, for messages
+};
+
+/// Builds the render scene from the description and one loaded cloud per
+/// scene.objects entry (same order). Points with invalid coordinates must be gone
+/// already. A saved tree must match the built surfels (InputError otherwise).
+RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
+                             BuildReport& report, SavedTree* saved = nullptr);
+
+}  // namespace bde::render

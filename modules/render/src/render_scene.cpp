@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "bde/render/render_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "bde/core/color.h"
+#include "bde/core/error.h"
+#include "bde/kdtree/surfel_radius.h"
+#include "bde/normals/normal_estimation.h"
+
+namespace bde::render {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
+                             BuildReport& report, SavedTree* saved) {
+    if (clouds.size() != scene.objects.size()) throw InternalError("one cloud per scene object expected");
+    const RenderSettings& rs = scene.render;
+    const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
+    RenderScene out;
+    out.lights = scene.lights;
+    std::vector<std::string> radiusSources;
+
+    for (std::size_t k = 0; k < clouds.size(); ++k) {
+        const PointCloud& cloud = clouds[k];
+        const SceneObjectDesc& od = scene.objects[k];
+        const std::size_t n = cloud.size();
+        // ---- materials: the object's, else the cloud's own objects', else the scene's
+        std::vector<std::uint32_t> pointMaterial(n);
+        std::vector<bool> useColours;  // per material of this object: diffuse from point colours
+        std::vector<Transform> transforms;
+        const std::uint32_t firstMaterial = static_cast<std::uint32_t>(out.materials.size());
+        if (od.material) {
+            out.materials.push_back(*od.material);
+            useColours.push_back(!od.diffuseGiven);
+            transforms.push_back({});
+            std::fill(pointMaterial.begin(), pointMaterial.end(), std::uint32_t(out.materials.size() - 1));
+        } else if (!cloud.objects.empty()) {
+            const std::uint32_t first = firstMaterial;
+            for (const CloudObject& o : cloud.objects) {
+                out.materials.push_back(o.material);
+                useColours.push_back(false);  // a BDE file's material names its diffuse
+                transforms.push_back(o.transform);
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                pointMaterial[i] = first + (cloud.hasObjectIndex() ? cloud.objectIndex[i] : 0);
+        } else {
+            out.materials.push_back(scene.material);
+            useColours.push_back(!scene.materialDiffuseGiven);
+            transforms.push_back({});
+            std::fill(pointMaterial.begin(), pointMaterial.end(), std::uint32_t(out.materials.size() - 1));
+        }
+        // ---- positions (and given normals) into world space: the scene's transform after
+        // the cloud's own object transform
+        const Eigen::Affine3f sceneM = od.transform.matrix();
+        std::vector<float> pos(3 * n), nrm;
+        const bool haveNormals = cloud.hasNormals() && !rs.normalEstimation;
+        if (haveNormals) nrm.resize(3 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Eigen::Affine3f m = sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
+            Eigen::Map<Eigen::Vector3f> pw(&pos[3 * i]);
+            pw = m * cloud.position(i);
+            if (haveNormals) {
+                // Normals transform by the inverse transpose (non-uniform scale).
+                const Eigen::Vector3f nw = m.linear().inverse().transpose() * Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * i]);
+                Eigen::Map<Eigen::Vector3f> nwMap(&nrm[3 * i]);
+                nwMap = nw.normalized();
+            }
+        }
+        // ---- normals where missing (discs need them to be discs at all)
+        if (discs && !haveNormals) {
+            auto t0 = std::chrono::steady_clock::now();
+            normals::NormalOptions no;
+            no.k = rs.maxDistance > 0 ? 0 : 16;
+            no.radius = rs.maxDistance;
+            no.minDistance = rs.minDistance;
+            no.weightExponent = rs.weightExponent;
+            no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree : normals::SearchBackend::BruteForce;
+            no.threads = rs.threads;
+            normals::NormalResult r = normals::estimateNormals(pos.data(), n, no);
+            nrm = std::move(r.normals);
+            report.normalsEstimated += n - r.failed;
+            report.normalsFailed += r.failed;
+            report.normalSeconds += secondsSince(t0);
+        }
+        // ---- radii: the cloud's field (scaled), a given radius, or from the spacing
+        std::vector<float> rad;
+        auto t0 = std::chrono::steady_clock::now();
+        if (cloud.hasRadii()) {
+            const float s = od.transform.scale.cwiseAbs().maxCoeff();
+            rad.resize(n);
+            for (std::size_t i = 0; i < n; ++i) rad[i] = cloud.radii[i] * s;
+            radiusSources.push_back("cloud");
+        } else if (rs.surfelRadius) {
+            rad.assign(n, *rs.surfelRadius);
+            radiusSources.push_back("given");
+        } else {
+            rad = kdtree::estimateSurfelRadii(pos.data(), n);
+            radiusSources.push_back("auto");
+        }
+        report.radiusSeconds += secondsSince(t0);
+        // ---- albedo
+        std::vector<float> alb(3 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t mi = pointMaterial[i];
+            for (int a = 0; a < 3; ++a)
+                alb[3 * i + a] = (useColours[mi - firstMaterial] && cloud.hasColors())
+                                     ? srgbToLinear(float(cloud.colors[3 * i + a]) / 255.0f)
+                                     : out.materials[mi].diffuse[a];
+        }
+        // ---- append, leaving out surfels without a normal (a disc needs one)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (discs && !std::isfinite(nrm[3 * i])) continue;
+            out.positions.insert(out.positions.end(), &pos[3 * i], &pos[3 * i] + 3);
+            if (discs) out.normals.insert(out.normals.end(), &nrm[3 * i], &nrm[3 * i] + 3);
+            out.radii.push_back(rad[i]);
+            out.albedo.insert(out.albedo.end(), &alb[3 * i], &alb[3 * i] + 3);
+            out.material.push_back(pointMaterial[i]);
+        }
+    }
+    for (std::size_t s = 0; s < radiusSources.size(); ++s)
+        report.radiusSource += (s ? "," : "") + radiusSources[s];
+    out.view = {out.positions.data(), discs ? out.normals.data() : nullptr, out.radii.data(), 0.0f,
+                out.radii.size(), discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
+    report.surfels = out.size();
+    Eigen::AlignedBox3f box;
+    for (std::size_t i = 0; i < out.size(); ++i) box.extend(Eigen::Vector3f(out.positions[3 * i], out.positions[3 * i + 1], out.positions[3 * i + 2]));
+    out.sceneSize = box.isEmpty() ? 1.0f : std::max(box.diagonal().norm(), 1e-6f);
+
+    // ---- the tree
+    out.useTree = rs.kdAccel;
+    auto t1 = std::chrono::steady_clock::now();
+    if (saved) {
+        kdtree::checkTreeMatches(saved->info, out.view, saved->name);
+        out.tree = std::move(saved->tree);
+        kdtree::attachSurfels(out.tree, out.view);
+        out.useTree = true;
+        report.treeLoaded = true;
+    } else if (out.useTree) {
+        kdtree::SahOptions so;
+        so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
+        out.tree = kdtree::buildSurfelTree(out.view, so);
+    }
+    report.treeSeconds = secondsSince(t1);
+    return out;
+}
+
+}  // namespace bde::render

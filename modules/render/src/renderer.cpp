@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The integrators. Light transport follows docs/scene-xml.md: two-sided surfels shaded
+// with the normal turned towards the ray; BRDF f = kd / pi + ks (m + 8) / (8 pi)
+// max(0, n.h)^m; a point light adds f I cos / d^2 when unoccluded. Path tracing samples
+// bounces cosine-weighted about the normal (the thesis's hemisphere mapping with m = 1),
+// so the throughput update is f cos / pdf = pi f; point lights are reached by
+// next-event estimation at every vertex, emission and the environment by the bounces.
+#include "bde/render/renderer.h"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "bde/core/error.h"
+#include "bde/render/camera.h"
+#include "sampler.h"
+
+namespace bde::render {
+
+namespace {
+
+using kdtree::Hit;
+using kdtree::Ray;
+using Vec = Eigen::Vector3f;
+
+constexpr int kTile = 16;
+constexpr float kInvPi = float(1.0 / M_PI);
+
+struct Counters {
+    std::size_t camera = 0, shadow = 0, bounce = 0;
+};
+
+// Ray queries through the tree, or by brute force when kd_accel is off.
+struct Tracer {
+    const RenderScene& s;
+
+    std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
+        return s.useTree ? kdtree::closestHit(s.tree, r, tMin, tMax, ignore)
+                         : kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore);
+    }
+    bool occluded(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
+        return s.useTree ? kdtree::anyHit(s.tree, r, tMin, tMax, ignore)
+                         : kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore).has_value();
+    }
+};
+
+// Where a secondary ray starts: on surfel `surfel` (normal n facing the side the ray
+// leaves into, radius r). Overlapping discs of one surface cross each other's planes, so
+// a ray leaving one of them can meet a neighbour from behind just above the origin and
+// be trapped under the surface, or shadow itself. Such a hit is closer than 2 r, on a
+// surfel nearly parallel to the origin's (|cos| > 0.5), and reaches it from the side
+// opposite to n (the neighbour's normal, turned to agree with n, points along the ray).
+// It is stepped over. Hits on a neighbour's front stay: on a concave surface a ray
+// leaving at a grazing angle rightly meets the surface again close by.
+struct Origin {
+    std::uint32_t surfel;
+    Vec n;
+    float radius;
+};
+
+bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hit& h) {
+    if (h.t * ray.direction.norm() >= 2 * o.radius) return false;
+    const Vec nh = s.view.shape == kdtree::SurfelShape::Disc
+                       ? Vec(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h.surfel)]))
+                       : (ray.origin + h.t * ray.direction - Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)])).normalized();
+    const float alignment = nh.dot(o.n);
+    return std::abs(alignment) > 0.5f && alignment * nh.dot(ray.direction) > 0;
+}
+
+constexpr int kMaxNeighbourSteps = 8;
+
+std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray,
+                               float tMin, float tMax) {
+    std::uint32_t ignore = o.surfel;
+    for (int step = 0; step < kMaxNeighbourSteps; ++step) {
+        auto hit = tracer.closest(ray, tMin, tMax, ignore);
+        if (!hit || !isNeighbour(s, o, ray, *hit)) return hit;
+        tMin = hit->t;
+        ignore = hit->surfel;
+    }
+    return tracer.closest(ray, tMin, tMax, ignore);
+}
+
+bool occludedFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray, float tMin,
+                  float tMax) {
+    if (!tracer.occluded(ray, tMin, tMax, o.surfel)) return false;  // the common case: one query
+    return closestFrom(s, tracer, o, ray, tMin, tMax).has_value();
+}
+
+// What a hit looks like to the shading code.
+struct Surface {
+    Vec p, n;  // n faces the incoming ray
+    const Material* material;
+    Vec albedo;
+    std::uint32_t surfel;
+    float radius;
+};
+
+Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
+    Surface f;
+    f.surfel = hit.surfel;
+    f.p = ray.origin + hit.t * ray.direction;
+    const std::size_t i = hit.surfel;
+    if (s.view.shape == kdtree::SurfelShape::Disc) {
+        f.n = Eigen::Map<const Vec>(&s.normals[3 * i]);
+    } else {
+        f.n = (f.p - Eigen::Map<const Vec>(&s.positions[3 * i])).normalized();
+    }
+    if (f.n.dot(ray.direction) > 0) f.n = -f.n;  // two-sided
+    f.material = &s.materials[s.material[i]];
+    f.albedo = Eigen::Map<const Vec>(&s.albedo[3 * i]);
+    f.radius = s.radii[i];
+    return f;
+}
+
+// f(wo, wi) of the contract's Phong BRDF, for unit wo and wi on the normal's side.
+Vec brdf(const Surface& f, const Vec& wo, const Vec& wi) {
+    Vec value = f.albedo * kInvPi;
+    const Material& m = *f.material;
+    if (m.specular.squaredNorm() > 0) {
+        const Vec h = (wo + wi).normalized();
+        const float c = std::max(0.0f, f.n.dot(h));
+        value += m.specular * ((m.phong + 8) / (8 * float(M_PI)) * std::pow(c, m.phong));
+    }
+    return value;
+}
+
+// The offset that keeps a ray from meeting the surfel it leaves through its neighbours.
+float leaveEpsilon(const Surface& f) { return 1e-3f * f.radius; }
+
+// Light from every point light at f, with shadow rays.
+Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo, Counters& c) {
+    Vec sum = Vec::Zero();
+    for (const PointLight& light : s.lights) {
+        const Vec toLight = light.position - f.p;
+        const float d2 = toLight.squaredNorm();
+        if (d2 == 0) continue;
+        const float d = std::sqrt(d2);
+        const Vec wi = toLight / d;
+        const float cosine = f.n.dot(wi);
+        if (cosine <= 0) continue;
+        ++c.shadow;
+        // t runs over [0, 1] from the point to the light along toLight.
+        if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight}, leaveEpsilon(f) / d,
+                         1.0f - 1e-5f))
+            continue;
+        sum += brdf(f, wo, wi).cwiseProduct(light.intensity) * (cosine / d2);
+    }
+    return sum;
+}
+
+// A cosine-distributed direction about n (Malley's method: a uniform disc point lifted
+// to the hemisphere).
+Vec cosineDirection(const Vec& n, float u1, float u2) {
+    const float r = std::sqrt(u1), phi = 2 * float(M_PI) * u2;
+    const Vec t = std::abs(n.x()) > 0.5f ? Vec::UnitY() : Vec::UnitX();
+    const Vec b1 = n.cross(t).normalized(), b2 = n.cross(b1);
+    return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 + std::sqrt(std::max(0.0f, 1 - u1)) * n;
+}
+
+struct Integrator {
+    const RenderScene& s;
+    const RenderSettings& rs;
+    Tracer tracer;
+
+    Vec radiance(Ray ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c) const {
+        ++c.camera;
+        auto hit = tracer.closest(ray, tMin, tMax, UINT32_MAX);
+        if (!hit) return rs.ambient;  // the environment is also the background
+        Surface f = surfaceAt(s, ray, *hit);
+        const Vec wo = -ray.direction;
+        switch (rs.illumination) {
+            case RenderSettings::Illumination::Unlit: return f.albedo;
+            case RenderSettings::Illumination::Hard:
+                return f.material->emission + directLight(s, tracer, f, wo, c) +
+                       rs.ambient.cwiseProduct(f.material->ambient);
+            case RenderSettings::Illumination::MonteCarlo: break;
+        }
+        Vec L = Vec::Zero(), beta = Vec::Ones();
+        for (int depth = 0;; ++depth) {
+            const Vec wo = -ray.direction;
+            L += beta.cwiseProduct(f.material->emission + directLight(s, tracer, f, wo, c));
+            if (depth == rs.maxDepth) break;
+            // Bounce: cosine sampling, so f cos / pdf = pi f.
+            const float u1 = sampler.next(), u2 = sampler.next();
+            const Vec wi = cosineDirection(f.n, u1, u2);
+            beta = beta.cwiseProduct(float(M_PI) * brdf(f, wo, wi));
+            if (rs.roulette && depth >= 3) {  // unbiased: survivors carry 1 / q
+                const float q = std::min(0.95f, beta.maxCoeff());
+                if (!(sampler.next() < q)) break;
+                beta /= q;
+            }
+            if (beta.maxCoeff() <= 0) break;
+            ray = Ray{f.p, wi};
+            ++c.bounce;
+            hit = closestFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, ray, leaveEpsilon(f),
+                              std::numeric_limits<float>::infinity());
+            if (!hit) {
+                L += beta.cwiseProduct(rs.ambient);
+                break;
+            }
+            f = surfaceAt(s, ray, *hit);
+        }
+        return L;
+    }
+};
+
+}  // namespace
+
+Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats, const Progress& progress) {
+    const RenderSettings& rs = desc.render;
+    const auto start = std::chrono::steady_clock::now();
+    Image image(rs.width, rs.height);
+    const Camera camera(desc.camera, rs.width, rs.height);
+    const Integrator integrator{scene, rs, Tracer{scene}};
+    const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
+    // Samples per pixel: MC paths (spread over the pixel with AA, through its centre
+    // without), or one ray per pixel (four on a 2x2 grid with AA).
+    const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
+    const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
+    const int tiles = tilesX * tilesY;
+    std::atomic<int> finished{0};
+    Counters total;
+    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+    {
+        Counters c;
+#pragma omp for schedule(dynamic, 1)
+        for (int t = 0; t < tiles; ++t) {
+            const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
+            for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
+                for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
+                    detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples);
+                    Vec sum = Vec::Zero();
+                    for (int i = 0; i < samples; ++i) {
+                        sampler.startSample(i);
+                        float dx = 0.5f, dy = 0.5f;
+                        if (rs.antialias) {
+                            if (mc) {
+                                dx = sampler.next(), dy = sampler.next();
+                            } else {
+                                dx = 0.25f + 0.5f * float(i % 2), dy = 0.25f + 0.5f * float(i / 2);
+                            }
+                        }
+                        const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
+                        float tMin, tMax;
+                        camera.clip(ray, tMin, tMax);
+                        sum += integrator.radiance(ray, tMin, tMax, sampler, c);
+                    }
+                    const Vec value = (rs.exposure / float(samples)) * sum;
+                    std::copy_n(value.data(), 3, image.pixel(x, y));
+                }
+            const int done = ++finished;
+            if (progress && omp_get_thread_num() == 0) progress(double(done) / tiles);
+        }
+#pragma omp critical
+        {
+            total.camera += c.camera;
+            total.shadow += c.shadow;
+            total.bounce += c.bounce;
+        }
+    }
+    if (progress) progress(1.0);
+    stats.cameraRays = total.camera;
+    stats.shadowRays = total.shadow;
+    stats.bounceRays = total.bounce;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return image;
+}
+
+}  // namespace bde::render

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The renderer against the closed-form answers of docs/scene-xml.md, through the real
+// bde-render binary with PFM output: the lit plane, a hard shadow, the furnace sphere,
+// the camera inside an emissive sphere; determinism across thread counts; qmc against
+// random sampling; the camera's rays.
+#include <cmath>
+
+#include "bde/io/image_io.h"
+#include "bde/render/camera.h"
+#include "test_support.h"
+
+namespace bde::render {
+namespace {
+
+using test::TempDir;
+
+const std::string kRender = test::toolPath("bde-render");
+
+// A z = 0 plane of discs facing +z on a grid of spacing h over [-half, half]^2.
+void writePlane(const std::string& path, float half, float h) {
+    std::string s;
+    const int n = int(std::lround(half / h));
+    char line[96];
+    for (int i = -n; i <= n; ++i)
+        for (int j = -n; j <= n; ++j) {
+            std::snprintf(line, sizeof line, "%.5f %.5f 0 0 0 1\n", i * h, j * h);
+            s += line;
+        }
+    test::writeText(path, s);
+}
+
+// A Fibonacci sphere of radius r with outward normals.
+void writeSphere(const std::string& path, std::size_t n, float r) {
+    std::string s;
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    char line[160];
+    for (std::size_t i = 0; i < n; ++i) {
+        double y = 1 - 2 * (i + 0.5) / n, rr = std::sqrt(1 - y * y), phi = golden * i;
+        double x = rr * std::cos(phi), z = rr * std::sin(phi);
+        std::snprintf(line, sizeof line, "%.7f %.7f %.7f %.7f %.7f %.7f\n", r * x, r * y, r * z, x, y, z);
+        s += line;
+    }
+    test::writeText(path, s);
+}
+
+Image render(const TempDir& tmp, const std::string& xml, const std::string& extra = "") {
+    test::writeText(tmp.file("scene.xml"), xml);
+    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " + tmp.file("out.pfm") + " -q " + extra);
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+    return io::readPfm(tmp.file("out.pfm"));
+}
+
+const char* kPlaneCamera =
+    R"(<camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="60"/>)";
+
+// The plane's closed form: light of intensity 1 at (0, 0, 1), albedo 0.5; a pixel sees
+// p = (x, y, 0) at distance d from the light, so L = 0.5 / pi * cos / d^2 = 0.5 / pi / d^3.
+void expectLitPlane(const Image& img, const CameraDesc& cam) {
+    Camera camera(cam, img.width, img.height);
+    int checked = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            const float t = -ray.origin.z() / ray.direction.z();
+            const Eigen::Vector3f p = ray.origin + t * ray.direction;
+            const double d = std::sqrt(1.0 + p.x() * p.x() + p.y() * p.y());
+            const double expected = 0.5 / M_PI / (d * d * d);
+            ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected) << "pixel " << x << "," << y;
+            ++checked;
+        }
+    EXPECT_EQ(checked, img.width * img.height);
+}
+
+CameraDesc planeCamera() {
+    CameraDesc c;
+    c.position = {0, 0, 1};
+    c.lookAt = {0, 0, 0};
+    c.up = {0, 1, 0};
+    c.angleY = 60;
+    return c;
+}
+
+TEST(Render, LitPlaneMatchesTheClosedFormInHardAndMonteCarloDepthZero) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
+    for (const char* illumination : {"hard", "montecarlo"}) {
+        SCOPED_TRACE(illumination);
+        Image img = render(tmp, std::string("<scene>") + kPlaneCamera +
+                                    "<render width=\"48\" height=\"48\" surfel_radius=\"0.008\" max_depth=\"0\" samples=\"1\" illumination=\"" +
+                                    illumination + "\"/><data d_path=\"plane.xyz\"/><material diffuse=\"0.5 0.5 0.5\"/>"
+                                    "<light position=\"0 0 1\" intensity=\"1 1 1\"/></scene>");
+        expectLitPlane(img, planeCamera());
+    }
+}
+
+TEST(Render, AnOccluderMakesTheShadowExactlyDark) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
+    // One big disc at z = 0.5 between the light (0, 0, 2) and the plane's centre.
+    const std::string xml = std::string("<scene>") +
+        R"(<camera p_x="0" p_y="-1.5" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>)"
+        R"(<render width="40" height="40" surfel_radius="0.008" illumination="hard"/>)"
+        R"(<data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
+        R"(<object path="occluder.xyz"><material diffuse="0.5 0.5 0.5"/></object>)"
+        R"(<light position="0 0 2" intensity="1 1 1"/></scene>)";
+    // The occluder needs a radius of its own: a radius field in its file.
+    test::writeText(tmp.file("occluder.bde"), "2\nfields x y z nx ny nz radius\npoints 1\n0 0 0.5 0 0 1 0.1\n");
+    std::string withRadius = xml;
+    withRadius.replace(withRadius.find("occluder.xyz"), 12, "occluder.bde");
+    Image img = render(tmp, withRadius);
+    CameraDesc cam;
+    cam.position = {0, -1.5f, 3};
+    cam.lookAt = {0, 0, 0};
+    cam.up = {0, 1, 0};
+    cam.angleY = 30;
+    Camera camera(cam, 40, 40);
+    int dark = 0, lit = 0;
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+            kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            // Skip pixels that see the occluder itself.
+            const float tOcc = (0.5f - ray.origin.z()) / ray.direction.z();
+            const Eigen::Vector3f q = ray.origin + tOcc * ray.direction;
+            if (q.head<2>().norm() < 0.11f) continue;
+            const float t = -ray.origin.z() / ray.direction.z();
+            const Eigen::Vector3f p = ray.origin + t * ray.direction;
+            // The shadow of a disc of radius 0.1 at height 0.5 under a light at height 2:
+            // radius 0.1 * 2 / 1.5 = 0.133 on the plane.
+            const float r = p.head<2>().norm();
+            if (r < 0.12f) {
+                EXPECT_EQ(img.pixel(x, y)[0], 0.0f) << x << "," << y;
+                ++dark;
+            } else if (r > 0.15f && std::abs(p.x()) < 0.99f && std::abs(p.y()) < 0.99f) {
+                EXPECT_GT(img.pixel(x, y)[0], 0.0f);
+                ++lit;
+            }
+        }
+    EXPECT_GT(dark, 10);
+    EXPECT_GT(lit, 100);
+}
+
+// Pixels whose ray meets the unit sphere at (0, 0, 0) head-on enough (|cos| > 0.5): at
+// grazing angles a ray can slip between discs, so the silhouette is left out.
+std::vector<std::pair<int, int>> facingSpherePixels(const CameraDesc& cam, int w, int h) {
+    Camera camera(cam, w, h);
+    std::vector<std::pair<int, int>> out;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            kdtree::Ray r = camera.ray(x + 0.5f, y + 0.5f);
+            const float b = r.origin.dot(r.direction), c = r.origin.squaredNorm() - 1;
+            const float disc = b * b - c;
+            if (disc <= 0) continue;
+            const float t = -b - std::sqrt(disc);
+            const Eigen::Vector3f p = r.origin + t * r.direction;
+            if (std::abs(p.normalized().dot(r.direction)) > 0.5f) out.push_back({x, y});
+        }
+    return out;
+}
+
+TEST(Render, FurnaceSphereConvergesToItsAlbedo) {
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 20000, 1.0f);
+    Image img = render(tmp, R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+        <render width="32" height="32" illumination="montecarlo" samples="64" max_depth="4" ambient="1 1 1" surfel_radius="0.03"/>
+        <data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5"/></scene>)");
+    CameraDesc cam;
+    cam.position = {0, 0, 3};
+    cam.angleY = 45;
+    auto pixels = facingSpherePixels(cam, 32, 32);
+    ASSERT_GT(pixels.size(), 150u);
+    double sum = 0;
+    for (auto [x, y] : pixels) {
+        EXPECT_NEAR(img.pixel(x, y)[0], 0.5f, 0.03f) << x << "," << y;
+        sum += img.pixel(x, y)[0];
+    }
+    EXPECT_NEAR(sum / pixels.size(), 0.5, 0.01);
+    EXPECT_EQ(img.pixel(0, 0)[0], 1.0f);  // the background is the environment
+}
+
+TEST(Render, InsideAnEmissiveSphereTheSeriesSumsAsTheContractSays) {
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 20000, 1.0f);
+    for (int depth : {0, 1, 3}) {
+        SCOPED_TRACE(depth);
+        Image img = render(tmp, std::string(R"(<scene><camera p_x="0" p_y="0" p_z="0" d_x="0" d_y="0" d_z="-1" up_x="0" up_y="1" up_z="0" angle_y="60"/>
+            <render width="24" height="24" illumination="montecarlo" samples="16" surfel_radius="0.03" max_depth=")") +
+            std::to_string(depth) + R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5" emission="2 2 2"/></scene>)");
+        const double expected = 2.0 * (1 - std::pow(0.5, depth + 1)) / (1 - 0.5);
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < 24; ++x) ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected);
+    }
+}
+
+TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 5000, 1.0f);
+    const std::string xml = R"(<scene><camera p_x="0.5" p_y="0.8" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+        <render width="40" height="30" illumination="montecarlo" samples="8" max_depth="3" AA="true" ambient="0.3 0.3 0.3" sampler="random" seed="7"/>
+        <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20"/>
+        <light position="2 2 2" intensity="3 3 3"/></scene>)";
+    Image one = render(tmp, xml, "--threads 1");
+    Image two = render(tmp, xml, "--threads 2");
+    EXPECT_TRUE(test::sameBits(one.rgb, two.rgb, "pixels"));
+    Image other = render(tmp, xml, "--threads 2 --seed 8");
+    EXPECT_FALSE(test::sameBits(one.rgb, other.rgb, "pixels"));
+}
+
+TEST(Render, QmcHasLowerErrorThanRandomAtEqualSamples) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 2.0f, 0.02f);
+    writeSphere(tmp.file("ball.xyz"), 4000, 0.3f);
+    // A ball on a plane under a uniform sky: its soft contact shadow is all indirect light.
+    auto scene = [](const char* sampler, int samples) {
+        return std::string(R"(<scene><camera p_x="0" p_y="-2" p_z="1.5" d_x="0" d_y="0" d_z="0.2" up_x="0" up_y="0" up_z="1" angle_y="40"/>
+            <render width="24" height="24" illumination="montecarlo" max_depth="2" ambient="1 1 1" surfel_radius="0.02" sampler=")") +
+            sampler + "\" samples=\"" + std::to_string(samples) + R"("/>
+            <data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>
+            <object path="ball.xyz"><transform translate="0 0 0.3"/><material diffuse="0.7 0.7 0.7"/></object></scene>)";
+    };
+    Image reference = render(tmp, scene("qmc", 1024));
+    auto rmse = [&](const Image& img) {
+        double sum = 0;
+        for (std::size_t i = 0; i < img.rgb.size(); ++i) sum += std::pow(img.rgb[i] - reference.rgb[i], 2);
+        return std::sqrt(sum / img.rgb.size());
+    };
+    const double qmc = rmse(render(tmp, scene("qmc", 16)));
+    const double random = rmse(render(tmp, scene("random", 16)));
+    EXPECT_LT(qmc, random) << "qmc " << qmc << " random " << random;
+}
+
+TEST(Render, BadScenesExitTwoWithTheLineAndAttribute) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.1f, 0.01f);
+    test::writeText(tmp.file("bad.xml"), "<scene>\n<data d_path=\"plane.xyz\"/>\n<render samples=\"many\"/>\n</scene>\n");
+    auto r = test::run(kRender + " " + tmp.file("bad.xml") + " -o " + tmp.file("o.png"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-render: error: " + tmp.file("bad.xml") +
+                                ": line 3: render samples: expected an integer in [1, 1048576], found 'many'\n");
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("o.png")));
+    r = test::run(kRender + " " + tmp.file("bad.xml") + " -o " + tmp.file("o.jpg"));
+    EXPECT_EQ(r.exitCode, 2);  // the scene is read first
+}
+
+TEST(Camera, RaysFollowTheThesisParameters) {
+    CameraDesc c;
+    c.position = {0, 0, 5};
+    c.lookAt = {0, 0, 0};
+    c.up = {0, 1, 0};
+    c.angleX = 90;
+    Camera cam(c, 200, 100);
+    EXPECT_NEAR(cam.angleX(), 90.0f, 1e-4f);
+    EXPECT_NEAR(cam.angleY(), 2 * std::atan(0.5) * 180 / M_PI, 1e-3);  // from the aspect
+    kdtree::Ray centre = cam.ray(100, 50);
+    EXPECT_NEAR(centre.direction.z(), -1.0f, 1e-6f);
+    kdtree::Ray right = cam.ray(200, 50);  // right edge: 45 degrees
+    EXPECT_NEAR(right.direction.x(), std::sqrt(0.5f), 1e-6f);
+    float tMin, tMax;
+    c.hither = 1;
+    c.yon = 10;
+    Camera clipped(c, 200, 100);
+    clipped.clip(right, tMin, tMax);
+    EXPECT_NEAR(tMin, std::sqrt(2.0f), 1e-5f);  // hither is along the view axis
+    c.model = CameraDesc::Model::Orthographic;
+    c.orthoWidth = 4;
+    Camera ortho(c, 200, 100);
+    kdtree::Ray r = ortho.ray(200, 0);
+    EXPECT_NEAR(r.origin.x(), 2.0f, 1e-6f);
+    EXPECT_NEAR(r.origin.y(), 1.0f, 1e-6f);
+    EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace bde::render

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-render: scene XML + clouds (+ a saved tree) -> PNG or PFM, with a progress bar and a
+// summary of what was traced.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "bde/io/cloud_io.h"
+#include "bde/io/file_util.h"
+#include "bde/io/image_io.h"
+#include "bde/io/scene_xml.h"
+#include "bde/kdtree/tree_file.h"
+#include "bde/render/render_scene.h"
+#include "bde/render/renderer.h"
+#include "tool_main.h"
+
+namespace {
+
+constexpr const char* kTool = "bde-render";
+
+struct Options {
+    std::string scene, output, tree;
+    int threads = -1, samples = -1;
+    long long seed = -1;
+    bool progress = false, quiet = false;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// "\r[#######.......]  47%  1.2 s, ETA 1.4 s" on stderr.
+struct ProgressBar {
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    double lastDrawn = -1;
+    void operator()(double fraction) {
+        if (fraction < 1 && fraction - lastDrawn < 0.01) return;
+        lastDrawn = fraction;
+        const double t = secondsSince(start);
+        const int width = 30, filled = int(fraction * width);
+        std::string bar(filled, '#');
+        bar.resize(width, '.');
+        const double eta = fraction > 0 ? t * (1 - fraction) / fraction : 0;
+        std::fprintf(stderr, "\r%s: [%s] %3d%%  %.1f s, ETA %.1f s ", kTool, bar.c_str(), int(100 * fraction), t, eta);
+        if (fraction >= 1) std::fprintf(stderr, "\n");
+    }
+};
+
+void run(const Options& o) {
+    auto t0 = std::chrono::steady_clock::now();
+    bde::SceneDesc scene = bde::io::readScene(o.scene);
+    if (o.threads >= 0) scene.render.threads = o.threads;
+    if (o.samples > 0) scene.render.samples = o.samples;
+    if (o.seed >= 0) scene.render.seed = static_cast<std::uint64_t>(o.seed);
+    const std::string output = !o.output.empty() ? o.output : scene.render.output;
+    if (output.empty()) throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
+    {   // fail on a bad output name before the work, not after
+        auto dot = output.rfind('.');
+        std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
+        if (ext != "png" && ext != "pfm" && ext != "PNG" && ext != "PFM")
+            throw bde::UsageError(output + ": expected an image path ending in .png or .pfm");
+    }
+    if (!o.quiet)
+        for (const auto& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+
+    std::vector<bde::PointCloud> clouds;
+    std::size_t dropped = 0;
+    for (const auto& obj : scene.objects) {
+        bde::io::ReadReport report;
+        clouds.push_back(bde::io::readCloud(obj.path, {}, &report));
+        dropped += report.invalidDropped;
+    }
+    std::optional<bde::render::SavedTree> saved;
+    if (!o.tree.empty()) {
+        bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
+        saved.emplace();
+        saved->name = o.tree;
+        saved->tree = bde::kdtree::decodeSurfelTree(bytes.view(), o.tree, saved->info);
+    }
+    const double loadSeconds = secondsSince(t0);
+    bde::render::BuildReport build;
+    bde::render::RenderScene built = bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
+    clouds.clear();
+
+    bde::render::RenderStats stats;
+    bde::render::Progress progress;
+    ProgressBar bar;
+    if (!o.quiet && (o.progress || bde::tool::stderrIsTerminal())) progress = std::ref(bar);
+    bde::Image image = bde::render::renderImage(built, scene, stats, progress);
+    auto t1 = std::chrono::steady_clock::now();
+    bde::io::writeImage(image, output);
+    const double writeSeconds = secondsSince(t1);
+    if (o.quiet) return;
+    std::fprintf(stderr,
+                 "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, radius %s), %zu lights; "
+                 "%zu rays (%zu camera, %zu shadow, %zu bounce), %.2f Mrays/s\n",
+                 kTool, build.surfels, dropped, build.normalsEstimated, build.radiusSource.c_str(), built.lights.size(),
+                 stats.rays(), stats.cameraRays, stats.shadowRays, stats.bounceRays,
+                 stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
+    std::fprintf(stderr,
+                 "%s: time: load %.3f s, normals %.3f s, radii %.3f s, tree %.3f s%s, render %.3f s, write %.3f s; wrote %s\n",
+                 kTool, loadSeconds, build.normalSeconds, build.radiusSeconds, build.treeSeconds,
+                 build.treeLoaded ? " (loaded)" : "", stats.seconds, writeSeconds, output.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Ray trace a scene of surfels (docs/scene-xml.md) to a PNG or PFM.", kTool};
+    bde::tool::addVersionFlag(app, kTool);
+    Options o;
+    app.add_option("SCENE", o.scene, "scene XML file")->required();
+    app.add_option("-o,--output", o.output, "image (.png: 8-bit sRGB, .pfm: linear float); wins over output=");
+    app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
+    app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=");
+    app.add_option("--samples", o.samples, "paths per pixel; wins over samples=");
+    app.add_option("--seed", o.seed, "random seed; wins over seed=");
+    app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
+    app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+    return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
+}
