@@ -271,3 +271,32 @@ TEST(Camera, RaysFollowTheThesisParameters) {
 
 }  // namespace
 }  // namespace bde::render
+
+namespace bde::render {
+namespace {
+
+TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
+    // A floor under an emissive square: light reached only by bounce rays (slow to
+    // converge) must match light reached by next-event estimation to the emitters.
+    TempDir tmp;
+    writePlane(tmp.file("floor.xyz"), 1.0f, 0.02f);
+    std::string lamp;
+    for (int i = -5; i <= 5; ++i)
+        for (int j = -5; j <= 5; ++j) lamp += std::to_string(i * 0.02f) + " " + std::to_string(j * 0.02f) + " 0.5 0 0 -1\n";
+    test::writeText(tmp.file("lamp.xyz"), lamp);
+    auto scene = [](bool emitters, int samples) {
+        return std::string(R"(<scene><camera p_x="0" p_y="-0.3" p_z="1.2" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="50"/>
+            <render width="16" height="16" illumination="montecarlo" max_depth="1" sampler="qmc" sample_emitters=")") +
+            (emitters ? "true" : "false") + "\" samples=\"" + std::to_string(samples) + R"("/>
+            <data d_path="floor.xyz"/><material diffuse="0.5 0.5 0.5"/>
+            <object path="lamp.xyz"><material diffuse="0 0 0" emission="20 20 20"/></object></scene>)";
+    };
+    Image bounces = render(tmp, scene(false, 4096));
+    Image direct = render(tmp, scene(true, 64));
+    double a = 0, b = 0;
+    for (std::size_t i = 0; i < bounces.rgb.size(); ++i) a += bounces.rgb[i], b += direct.rgb[i];
+    EXPECT_NEAR(b / a, 1.0, 0.03) << "bounce-only mean " << a / bounces.rgb.size() << ", with emitters " << b / direct.rgb.size();
+}
+
+}  // namespace
+}  // namespace bde::render

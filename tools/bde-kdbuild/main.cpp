@@ -9,6 +9,8 @@
 
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
+#include "bde/io/scene_xml.h"
+#include "bde/render/render_scene.h"
 #include "bde/kdtree/cloud_surfels.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
@@ -27,7 +29,8 @@ struct Options {
 };
 
 void parseArgs(CLI::App& app, Options& o) {
-    app.add_option("IN", o.input, "cloud to index (with --check: the cloud the tree must match)");
+    app.add_option("IN", o.input, "cloud, or scene XML (the tree then covers every surfel bde-render makes of it); "
+                                  "with --check: what the tree must match");
     app.add_option("-o,--output", o.output, "tree file to write, or - for stdout");
     app.add_option("--check", o.check, "verify this tree file instead of building one");
     app.add_option("--shape", o.shape, "surfel shape")->check(CLI::IsMember({"disc", "sphere"}))->capture_default_str();
@@ -63,11 +66,28 @@ void printStatistics(const bde::kdtree::SurfelTree& tree, std::size_t surfels, d
                  seconds < 0 ? "" : (", built in " + std::to_string(seconds).substr(0, 5) + " s").c_str());
 }
 
+bool isScene(const std::string& path) {
+    return path.size() > 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
+}
+
+// The surfels bde-render makes of a scene file, without its tree.
+bde::render::RenderScene sceneSurfels(const std::string& path) {
+    bde::SceneDesc scene = bde::io::readScene(path);
+    scene.render.kdAccel = false;
+    std::vector<bde::PointCloud> clouds;
+    for (const auto& obj : scene.objects) clouds.push_back(bde::io::readCloud(obj.path));
+    bde::render::BuildReport report;
+    return bde::render::buildRenderScene(scene, clouds, report);
+}
+
 void check(const Options& o) {
     bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.check);
     bde::kdtree::TreeFileInfo info;
     bde::kdtree::SurfelTree tree = bde::kdtree::decodeSurfelTree(bytes.view(), o.check, info);
-    if (!o.input.empty()) {
+    if (!o.input.empty() && isScene(o.input)) {
+        bde::render::RenderScene scene = sceneSurfels(o.input);
+        bde::kdtree::checkTreeMatches(info, scene.view, o.check);
+    } else if (!o.input.empty()) {
         bde::PointCloud cloud = bde::io::readCloud(o.input);
         auto surfels = bde::kdtree::surfelsOf(
             cloud, info.shape, std::isnan(info.uniformRadius) ? std::nullopt : std::optional<float>(info.uniformRadius),
@@ -87,20 +107,34 @@ void run(const Options& o) {
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
     const std::optional<float> radius = parseRadius(o.radius);
     const auto shape = o.shape == "disc" ? bde::kdtree::SurfelShape::Disc : bde::kdtree::SurfelShape::Sphere;
-    bde::PointCloud cloud = bde::io::readCloud(o.input);
-    auto surfels = bde::kdtree::surfelsOf(cloud, shape, radius, o.input);
+    // The surfels: of a scene (as bde-render makes them), or of one cloud.
+    bde::render::RenderScene scene;
+    bde::PointCloud cloud;
+    bde::kdtree::CloudSurfels cloudSurfels;
+    const bde::kdtree::SurfelView* view;
+    const char* radiusSource;
+    if (isScene(o.input)) {
+        scene = sceneSurfels(o.input);
+        view = &scene.view;
+        radiusSource = "as bde-render makes them";
+    } else {
+        cloud = bde::io::readCloud(o.input);
+        cloudSurfels = bde::kdtree::surfelsOf(cloud, shape, radius, o.input);
+        view = &cloudSurfels.view;
+        radiusSource = cloudSurfels.radiusSource;
+    }
 
     auto start = std::chrono::steady_clock::now();
-    bde::kdtree::SurfelTree tree = bde::kdtree::buildSurfelTree(surfels.view, o.sah);
+    bde::kdtree::SurfelTree tree = bde::kdtree::buildSurfelTree(*view, o.sah);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     bde::kdtree::TreeFileInfo info;
-    info.shape = shape;
-    info.surfelCount = surfels.view.count;
-    info.surfelHash = bde::kdtree::hashSurfels(surfels.view);
-    info.uniformRadius = surfels.view.radii ? std::numeric_limits<float>::quiet_NaN() : surfels.view.uniformRadius;
+    info.shape = view->shape;
+    info.surfelCount = view->count;
+    info.surfelHash = bde::kdtree::hashSurfels(*view);
+    info.uniformRadius = view->radii ? std::numeric_limits<float>::quiet_NaN() : view->uniformRadius;
     bde::io::writeFileAtomically(o.output, bde::kdtree::encodeSurfelTree(tree, info));
-    if (!o.quiet) printStatistics(tree, surfels.view.count, seconds, surfels.radiusSource);
+    if (!o.quiet) printStatistics(tree, view->count, seconds, radiusSource);
 }
 
 }  // namespace

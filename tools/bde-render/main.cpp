@@ -34,7 +34,7 @@ struct ProgressBar {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     double lastDrawn = -1;
     void operator()(double fraction) {
-        if (fraction < 1 && fraction - lastDrawn < 0.01) return;
+        if (lastDrawn >= 1 || (fraction < 1 && fraction - lastDrawn < 0.01)) return;
         lastDrawn = fraction;
         const double t = secondsSince(start);
         const int width = 30, filled = int(fraction * width);

@@ -7,6 +7,7 @@
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
+#include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_radius.h"
 #include "bde/normals/normal_estimation.h"
 
@@ -102,9 +103,25 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         } else if (rs.surfelRadius) {
             rad.assign(n, *rs.surfelRadius);
             radiusSources.push_back("given");
-        } else {
+        } else if (!cloud.hasObjectIndex() || cloud.objects.size() <= 1) {
             rad = kdtree::estimateSurfelRadii(pos.data(), n);
             radiusSources.push_back("auto");
+        } else {
+            // From the spacing within each of the cloud's objects: a nearby parallel
+            // surface of another object (a lamp under a ceiling) must not shrink them.
+            rad.assign(n, 0.0f);
+            for (std::uint32_t obj = 0; obj < cloud.objects.size(); ++obj) {
+                std::vector<float> part;
+                std::vector<std::size_t> members;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (cloud.objectIndex[i] == obj) {
+                        part.insert(part.end(), &pos[3 * i], &pos[3 * i] + 3);
+                        members.push_back(i);
+                    }
+                const std::vector<float> r = kdtree::estimateSurfelRadii(part.data(), members.size());
+                for (std::size_t j = 0; j < members.size(); ++j) rad[members[j]] = r[j];
+            }
+            radiusSources.push_back("auto per object");
         }
         report.radiusSeconds += secondsSince(t0);
         // ---- albedo
@@ -134,6 +151,34 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
     Eigen::AlignedBox3f box;
     for (std::size_t i = 0; i < out.size(); ++i) box.extend(Eigen::Vector3f(out.positions[3 * i], out.positions[3 * i + 1], out.positions[3 * i + 2]));
     out.sceneSize = box.isEmpty() ? 1.0f : std::max(box.diagonal().norm(), 1e-6f);
+
+    // ---- emitters: the area each emissive disc stands for is that of the emitting
+    // surface per surfel, pi d_k^2 / k with d_k the distance to its k-th nearest emissive
+    // neighbour (k points fill a disc of radius d_k), not the disc's own pi r^2.
+    if (discs && rs.sampleEmitters) {
+        std::vector<float> emitterPositions;
+        for (std::size_t i = 0; i < out.size(); ++i)
+            if (out.materials[out.material[i]].emission.maxCoeff() > 0) {
+                out.emitters.push_back(static_cast<std::uint32_t>(i));
+                emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i], &out.positions[3 * i] + 3);
+            }
+        const std::size_t m = out.emitters.size();
+        constexpr std::size_t kNeighbours = 6;
+        kdtree::PointTree tree = kdtree::buildPointTree(emitterPositions.data(), m);
+        std::uint32_t idx[kNeighbours + 1];
+        float d2[kNeighbours + 1];
+        double total = 0;
+        for (std::size_t e = 0; e < m; ++e) {
+            const std::uint32_t i = out.emitters[e];
+            float area = float(M_PI) * out.radii[i] * out.radii[i];
+            if (kdtree::knnSearch(tree, &emitterPositions[3 * e], kNeighbours + 1, idx, d2) == kNeighbours + 1)
+                area = float(M_PI) * d2[kNeighbours] / float(kNeighbours);
+            out.emitterArea.push_back(area);
+            total += double(area) * out.materials[out.material[i]].emission.mean();
+            out.emitterCdf.push_back(float(total));
+        }
+        for (float& c : out.emitterCdf) c = float(c / total);
+    }
 
     // ---- the tree
     out.useTree = rs.kdAccel;

@@ -9,6 +9,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -152,6 +153,38 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
     return sum;
 }
 
+// Light from one emissive disc chosen in proportion to its power, at a point chosen
+// uniformly on it: f L_e cos_x cos_y / d^2 x (area / probability). The shadow ray stops
+// two radii short of the emitter, whose overlapping neighbours would otherwise hide it.
+Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
+                 detail::PixelSampler& sampler, Counters& c) {
+    const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
+    const std::size_t e = std::min<std::size_t>(
+        std::lower_bound(s.emitterCdf.begin(), s.emitterCdf.end(), u) - s.emitterCdf.begin(), s.emitters.size() - 1);
+    const std::uint32_t j = s.emitters[e];
+    if (j == f.surfel) return Vec::Zero();
+    const float probability = s.emitterCdf[e] - (e ? s.emitterCdf[e - 1] : 0.0f);
+    if (!(probability > 0)) return Vec::Zero();
+    const Vec centre = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(j)]);
+    const Vec nj = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]);
+    const float r = s.radii[j] * std::sqrt(u1), phi = 2 * float(M_PI) * u2;
+    const Vec t = std::abs(nj.x()) > 0.5f ? Vec::UnitY() : Vec::UnitX();
+    const Vec b1 = nj.cross(t).normalized(), b2 = nj.cross(b1);
+    const Vec y = centre + (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2;
+    const Vec toLight = y - f.p;
+    const float d2 = toLight.squaredNorm(), d = std::sqrt(d2);
+    if (!(d > 2 * s.radii[j])) return Vec::Zero();
+    const Vec wi = toLight / d;
+    const float cosX = f.n.dot(wi), cosY = std::abs(nj.dot(wi));  // emitters are two-sided
+    if (cosX <= 0 || cosY <= 0) return Vec::Zero();
+    ++c.shadow;
+    if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight}, leaveEpsilon(f) / d,
+                     1.0f - 2 * s.radii[j] / d))
+        return Vec::Zero();
+    const Vec emitted = s.materials[s.material[j]].emission;
+    return brdf(f, wo, wi).cwiseProduct(emitted) * (cosX * cosY / d2 * s.emitterArea[e] / probability);
+}
+
 // A cosine-distributed direction about n (Malley's method: a uniform disc point lifted
 // to the hemisphere).
 Vec cosineDirection(const Vec& n, float u1, float u2) {
@@ -180,9 +213,14 @@ struct Integrator {
             case RenderSettings::Illumination::MonteCarlo: break;
         }
         Vec L = Vec::Zero(), beta = Vec::Ones();
+        const bool emitterSampling = !s.emitters.empty();
         for (int depth = 0;; ++depth) {
             const Vec wo = -ray.direction;
-            L += beta.cwiseProduct(f.material->emission + directLight(s, tracer, f, wo, c));
+            // With emitter sampling, emission is counted where a camera ray sees it and
+            // otherwise by next-event estimation, never twice.
+            if (depth == 0 || !emitterSampling) L += beta.cwiseProduct(f.material->emission);
+            L += beta.cwiseProduct(directLight(s, tracer, f, wo, c));
+            if (emitterSampling) L += beta.cwiseProduct(emitterLight(s, tracer, f, wo, sampler, c));
             if (depth == rs.maxDepth) break;
             // Bounce: cosine sampling, so f cos / pdf = pi f.
             const float u1 = sampler.next(), u2 = sampler.next();

@@ -53,6 +53,7 @@ struct RenderSettings {
     float exposure = 1.0f;
     int threads = 0;                    ///< 0: all cores
     bool roulette = false;              ///< Russian roulette after 3 bounces (unbiased)
+    bool sampleEmitters = false;        ///< next-event estimation to emissive disc surfels too
     std::string output;                 ///< image path (relative to the XML's folder)
 };
 

@@ -21,6 +21,12 @@ struct RenderScene {
     std::vector<std::uint32_t> material;           ///< N, index into materials
     std::vector<Material> materials;
     std::vector<PointLight> lights;
+    /// Emissive disc surfels for next-event estimation (sample_emitters): their indices,
+    /// the surface area each stands for (overlapping discs cover a point several times,
+    /// so this is the area per surfel of the emitting surface, from its sampling density,
+    /// not pi r^2) and the cumulative distribution of their power.
+    std::vector<std::uint32_t> emitters;
+    std::vector<float> emitterArea, emitterCdf;
     kdtree::SurfelView view;  ///< over the arrays above
     kdtree::SurfelTree tree;
     bool useTree = true;      ///< kd_accel; false: every ray tests every surfel
