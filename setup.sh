@@ -73,11 +73,15 @@ demo() {
   echo "== Normals of the Stanford bunny (35,947 points), oriented outwards, compared with PCL"
   "$bin/bde-normals" "$ROOT/data/bun_zipper.ply" "$out/bunny_normals.ply" -k 16 --orient mst --compare-pcl
   echo
-  echo "== Its SAH k-d tree for the renderer"
-  "$bin/bde-kdbuild" "$out/bunny_normals.ply" -o "$out/bunny.kdt"
-  "$bin/bde-kdbuild" --check "$out/bunny.kdt" "$out/bunny_normals.ply"
+  echo "== The demo scene (scenes/cornell_*.xml): its SAH k-d tree, then two renders"
+  "$bin/bde-kdbuild" "$ROOT/scenes/cornell_mc.xml" -o "$out/cornell.kdt"
+  "$bin/bde-render" "$ROOT/scenes/cornell_hard.xml" --tree "$out/cornell.kdt"
+  "$bin/bde-render" "$ROOT/scenes/cornell_mc.xml" --tree "$out/cornell.kdt"
   echo
-  echo "Output in $out:"
+  echo "Images: $out/cornell_mc.png (Monte Carlo global illumination)"
+  echo "        $out/cornell_hard.png (hard shadows)"
+  echo
+  echo "All output in $out:"
   ls -l "$out"
 }
 

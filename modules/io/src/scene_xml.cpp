@@ -89,7 +89,7 @@ public:
         if (v.empty()) fail(e, field(e, a), "expected a file path");
         if (v == "-") return v;
         std::filesystem::path p(v);
-        if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+        if (p.is_relative()) p = (std::filesystem::path(file_).parent_path() / p).lexically_normal();
         if (mustExist && !std::filesystem::is_regular_file(p))
             fail(e, field(e, a), "cannot open '" + p.string() + "': no such file");
         return p.string();
