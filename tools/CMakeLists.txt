@@ -31,11 +31,12 @@ if(BDE_BUILD_BENCH)
     bde-bench/knn_bench.cpp
     bde-bench/normals_bench.cpp
     bde-bench/rays_bench.cpp
+    bde-bench/render_bench.cpp
   )
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
-  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
+  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::render bde_tool_common bde_warnings
     pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
   # Embree is the state of the art the ray cases compare against; optional.
   if(embree_FOUND)
@@ -43,5 +44,5 @@ if(BDE_BUILD_BENCH)
     target_link_libraries(bde-bench PRIVATE embree)
   endif()
   target_compile_definitions(bde-bench PRIVATE
-    BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools")
+    BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools" BDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()

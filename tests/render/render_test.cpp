@@ -300,3 +300,27 @@ TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
 
 }  // namespace
 }  // namespace bde::render
+
+namespace bde::render {
+namespace {
+
+TEST(Render, ACloudFromStdinThroughAPipeline) {
+    // bde-normals scan.pcd - | bde-render scene.xml with d_path="-".
+    TempDir tmp;
+    test::writeText(tmp.file("scene.xml"),
+                    R"(<scene><camera p_x="-0.02" p_y="0.11" p_z="0.45" d_x="-0.02" d_y="0.11" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>
+                    <render width="64" height="36" illumination="hard" ambient="0.1 0.1 0.1"/>
+                    <data d_path="-"/><material diffuse="0.8 0.7 0.6"/><light position="0.3 0.4 0.5" intensity="0.6 0.6 0.6"/></scene>)");
+    auto r = test::run(test::toolPath("bde-normals") + " " + test::dataPath("bun_zipper_res3.ply") + " - -q | " + kRender +
+                       " " + tmp.file("scene.xml") + " -o " + tmp.file("bunny.pfm"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("1889 surfels"), std::string::npos) << r.stderrText;
+    Image img = io::readPfm(tmp.file("bunny.pfm"));
+    float brightest = 0;
+    for (float v : img.rgb) brightest = std::max(brightest, v);
+    EXPECT_GT(brightest, 0.1f);  // the bunny is there and lit
+    EXPECT_EQ(img.pixel(0, 0)[0], 0.1f);  // the background is the ambient environment
+}
+
+}  // namespace
+}  // namespace bde::render

@@ -7,6 +7,7 @@
 #include "knn_bench.h"
 #include "normals_bench.h"
 #include "rays_bench.h"
+#include "render_bench.h"
 #include "tool_main.h"
 
 namespace {
@@ -46,6 +47,16 @@ int main(int argc, char** argv) {
     nc->add_option("--threads", normals.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
     nc->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::RenderBenchOptions renderOpts;
+    renderOpts.bunny = std::string(BDE_DATA_DIR) + "/bun_zipper.ply";
+    CLI::App* rb = app.add_subcommand("render", "the thesis's Table 6.1: the bunny at 148 to 33,028 surfels, with and without the tree");
+    rb->add_option("--bunny", renderOpts.bunny, "bun_zipper.ply")->capture_default_str();
+    rb->add_option("--sizes", renderOpts.sizes, "surfel counts")->delimiter(',')->capture_default_str();
+    rb->add_option("--repeat", renderOpts.repeat, "runs; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
+    rb->add_option("--threads", renderOpts.threads, "threads (0: all cores)")->capture_default_str();
+    rb->add_flag("!--no-brute", renderOpts.bruteForce, "skip the renders without the tree");
+    rb->add_flag("--json", json, "one JSON object per line");
+
     bde::bench::RaysBenchOptions rays;
     CLI::App* rc = app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
     rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->delimiter(',')->capture_default_str();
@@ -61,6 +72,7 @@ int main(int argc, char** argv) {
         if (kc->parsed()) results = bde::bench::runKnnBench(knn);
         if (rc->parsed()) results = bde::bench::runRaysBench(rays);
         if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
+        if (rb->parsed()) results = bde::bench::runRenderBench(renderOpts);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "render_bench.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <random>
+
+#include "bde/io/cloud_io.h"
+#include "bde/normals/normal_estimation.h"
+#include "bde/normals/orientation.h"
+#include "bde/render/render_scene.h"
+#include "bde/render/renderer.h"
+
+namespace bde::bench {
+
+namespace {
+
+// The thesis's Table 6.1 (seconds, one thread of a 2011 laptop), by surfel count.
+const std::map<std::size_t, std::pair<double, double>> kThesis = {
+    {148, {0.29, 1.01}}, {548, {0.33, 2.74}}, {2116, {0.40, 9.46}}, {8324, {1.68, 35.9}}, {33028, {16.9, 152}}};
+
+// A seeded subset of n bunny points, with normals estimated and oriented outwards.
+PointCloud bunnySubset(const PointCloud& bunny, std::size_t n) {
+    std::vector<std::size_t> order(bunny.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937 rng(1);
+    std::shuffle(order.begin(), order.end(), rng);
+    PointCloud c;
+    for (std::size_t k = 0; k < std::min(n, order.size()); ++k)
+        c.positions.insert(c.positions.end(), &bunny.positions[3 * order[k]], &bunny.positions[3 * order[k]] + 3);
+    normals::NormalOptions no;
+    no.k = 12;
+    normals::NormalResult r = normals::estimateNormals(c.positions.data(), c.size(), no);
+    normals::orientByMinimumSpanningTree(c.positions.data(), c.size(), r.normals.data());
+    c.normals = std::move(r.normals);
+    c.width = static_cast<std::uint32_t>(c.size());
+    return c;
+}
+
+SceneDesc tableScene(bool tree, int threads) {
+    SceneDesc s;
+    s.camera.position = {-0.02f, 0.11f, 0.45f};
+    s.camera.lookAt = {-0.02f, 0.11f, 0.0f};
+    s.camera.angleY = 30;
+    s.render.width = 640;
+    s.render.height = 360;
+    s.render.illumination = RenderSettings::Illumination::Hard;
+    s.render.kdAccel = tree;
+    s.render.threads = threads;
+    s.render.ambient = {0.1f, 0.1f, 0.1f};
+    s.material.diffuse = {0.8f, 0.7f, 0.6f};
+    s.material.ambient = s.material.diffuse;
+    s.lights.push_back({{0.3f, 0.4f, 0.5f}, {0.6f, 0.6f, 0.6f}});
+    s.objects.push_back({"bunny", {}, std::nullopt, false, 0});
+    return s;
+}
+
+}  // namespace
+
+std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
+    PointCloud bunny = io::readCloud(o.bunny);
+    std::vector<Result> results;
+    for (std::size_t n : o.sizes) {
+        std::vector<PointCloud> clouds;
+        clouds.push_back(bunnySubset(bunny, n));
+        std::vector<double> withTree, without, renderOnly;
+        for (int r = 0; r < o.repeat; ++r)
+            for (bool tree : {true, false}) {
+                if (!tree && !o.bruteForce) continue;
+                SceneDesc desc = tableScene(tree, o.threads);
+                auto start = std::chrono::steady_clock::now();  // build (radii, tree) and render
+                render::BuildReport report;
+                render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
+                render::RenderStats stats;
+                render::renderImage(scene, desc, stats);
+                (tree ? withTree : without).push_back(secondsSince(start));
+                if (tree) renderOnly.push_back(stats.seconds);
+            }
+        auto thesis = kThesis.count(n) ? kThesis.at(n) : std::pair<double, double>{0, 0};
+        char note[240];
+        std::snprintf(note, sizeof note,
+                      "%zu surfels, 640x360 hard; times include radii and tree; rendering alone %.3f s; thesis (2011, 1 thread): %.2f s with tree, %.1f s without",
+                      clouds[0].size(), median(renderOnly), thesis.first, thesis.second);
+        if (o.bruteForce)
+            results.push_back({"render", "table6.1_" + std::to_string(n), median(withTree), "brute", median(without), note});
+        else
+            results.push_back({"render", "table6.1_" + std::to_string(n), median(withTree), "", 0.0, note});
+    }
+    return results;
+}
+
+}  // namespace bde::bench

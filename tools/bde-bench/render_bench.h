@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// bde-bench render: the thesis's Table 6.1 re-run: the Stanford bunny at 148 to 33,028
+// surfels, 640 x 360, hard shadows from one point light, with and without the k-d tree.
+
+#include <string>
+#include <vector>
+
+#include "bench_report.h"
+
+namespace bde::bench {
+
+struct RenderBenchOptions {
+    std::string bunny;  ///< path of bun_zipper.ply
+    std::vector<std::size_t> sizes = {148, 548, 2116, 8324, 33028};
+    int repeat = 3;
+    int threads = 0;    ///< 0: all cores
+    bool bruteForce = true;  ///< also without the tree (slow at the largest sizes)
+};
+
+std::vector<Result> runRenderBench(const RenderBenchOptions& options);
+
+}  // namespace bde::bench
