@@ -3,7 +3,7 @@
      the lamp, Phong shading, a little ambient, and the lamp's own emission. -->
 <scene>
   <camera p_x="0.5" p_y="0.5" p_z="2.35" d_x="0.5" d_y="0.5" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="37"/>
-  <render width="320" height="320" illumination="hard" AA="true" ambient="0.15 0.15 0.15"
+  <render width="320" height="320" illumination="hard" AA="true" blend="true" ambient="0.15 0.15 0.15"
           output="../out/cornell_hard.png"/>
   <object path="../data/room.bde"/>
   <object path="../out/bunny_normals.ply">

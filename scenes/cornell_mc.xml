@@ -7,7 +7,7 @@
 <scene>
   <camera p_x="0.5" p_y="0.5" p_z="2.35" d_x="0.5" d_y="0.5" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="37"/>
   <render width="320" height="320" illumination="montecarlo" samples="64" max_depth="4" sampler="qmc"
-          AA="true" seed="1" sample_emitters="true" output="../out/cornell_mc.png"/>
+          AA="true" seed="1" sample_emitters="true" blend="true" output="../out/cornell_mc.png"/>
   <object path="../data/room.bde"/>
   <object path="../out/bunny_normals.ply">
     <transform translate="0.55 -0.1 0.45" rotate="0 0.4 0" scale="3 3 3"/>

@@ -324,3 +324,42 @@ TEST(Render, ACloudFromStdinThroughAPipeline) {
 
 }  // namespace
 }  // namespace bde::render
+
+namespace bde::render {
+namespace {
+
+TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
+    // A coarse sphere lit from the camera: Lambert's closed form on the true sphere
+    // against the disc model with and without the thesis's blend (w = 1 - d / r).
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 600, 1.0f);
+    auto scene = [](bool blend) {
+        return std::string(R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+            <render width="48" height="48" illumination="hard" surfel_radius="0.14" blend=")") + (blend ? "true" : "false") +
+            R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5"/><light position="0 0 3" intensity="1 1 1"/></scene>)";
+    };
+    Image plain = render(tmp, scene(false)), blended = render(tmp, scene(true));
+    CameraDesc cam;
+    cam.position = {0, 0, 3};
+    cam.angleY = 45;
+    Camera camera(cam, 48, 48);
+    double errPlain = 0, errBlend = 0;
+    int count = 0;
+    for (auto [x, y] : facingSpherePixels(cam, 48, 48)) {
+        kdtree::Ray r = camera.ray(x + 0.5f, y + 0.5f);
+        const float b = r.origin.dot(r.direction), c = r.origin.squaredNorm() - 1;
+        const float t = -b - std::sqrt(b * b - c);
+        const Eigen::Vector3f p = r.origin + t * r.direction;
+        const Eigen::Vector3f toLight = Eigen::Vector3f(0, 0, 3) - p;
+        const double expected = 0.5 / M_PI * p.normalized().dot(toLight.normalized()) / toLight.squaredNorm();
+        errPlain += std::pow(plain.pixel(x, y)[0] - expected, 2);
+        errBlend += std::pow(blended.pixel(x, y)[0] - expected, 2);
+        ++count;
+    }
+    ASSERT_GT(count, 300);
+    EXPECT_LT(errBlend, 0.8 * errPlain) << "rms plain " << std::sqrt(errPlain / count) << ", blended "
+                                        << std::sqrt(errBlend / count);
+}
+
+}  // namespace
+}  // namespace bde::render

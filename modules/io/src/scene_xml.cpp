@@ -199,11 +199,12 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         else if (n == "threads") r.threads = int(p.integer(e, a, 0, 1024));
         else if (n == "roulette") r.roulette = p.boolean(e, a);
         else if (n == "sample_emitters") r.sampleEmitters = p.boolean(e, a);
+        else if (n == "blend") r.blend = p.boolean(e, a);
         else if (n == "output") r.output = p.path(e, a, false);
         else return false;
         return true;
     }, "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist kd_accel "
-       "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette sample_emitters output");
+       "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette sample_emitters blend output");
 }
 
 }  // namespace

@@ -117,6 +117,46 @@ Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
     return f;
 }
 
+// The thesis's blend of overlapping surfels (section 8.5): every disc the ray meets within
+// one radius behind the closest hit, and nearly parallel to it (|cos| > 0.5, so the two
+// faces of a thin object stay apart), contributes its normal and albedo with the weight
+// w = 1 - d / r, d being the distance of its hit point from its centre. The shading
+// normal then varies smoothly across the seams instead of jumping from disc to disc.
+constexpr int kMaxBlended = 8;
+
+void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, const Hit& first, Surface& f) {
+    auto weightOf = [&](std::uint32_t i, float t) {
+        const Vec c = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(i)]);
+        const float d = (ray.origin + t * ray.direction - c).norm();
+        return std::max(0.0f, 1.0f - d / s.radii[i]);
+    };
+    const Vec n0 = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(first.surfel)]);
+    float w = weightOf(first.surfel, first.t);
+    Vec normal = w * n0;
+    Vec albedo = w * f.albedo;
+    float total = w;
+    const float tEnd = first.t + f.radius / ray.direction.norm();
+    float t = first.t;
+    std::uint32_t last = first.surfel;
+    for (int k = 0; k < kMaxBlended; ++k) {
+        auto h = tracer.closest(ray, t, tEnd, last);
+        if (!h) break;
+        t = h->t;
+        last = h->surfel;
+        const Vec ni = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h->surfel)]);
+        const float alignment = ni.dot(n0);
+        if (std::abs(alignment) <= 0.5f) continue;
+        w = weightOf(h->surfel, h->t);
+        normal += (alignment < 0 ? -w : w) * ni;
+        albedo += w * Vec(Eigen::Map<const Vec>(&s.albedo[3 * std::size_t(h->surfel)]));
+        total += w;
+    }
+    if (!(total > 0) || normal.squaredNorm() == 0) return;
+    f.n = normal.normalized();
+    if (f.n.dot(ray.direction) > 0) f.n = -f.n;
+    f.albedo = albedo / total;
+}
+
 // f(wo, wi) of the contract's Phong BRDF, for unit wo and wi on the normal's side.
 Vec brdf(const Surface& f, const Vec& wo, const Vec& wi) {
     Vec value = f.albedo * kInvPi;
@@ -204,6 +244,7 @@ struct Integrator {
         auto hit = tracer.closest(ray, tMin, tMax, UINT32_MAX);
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
+        if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
         const Vec wo = -ray.direction;
         switch (rs.illumination) {
             case RenderSettings::Illumination::Unlit: return f.albedo;
