@@ -363,3 +363,32 @@ TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
 
 }  // namespace
 }  // namespace bde::render
+
+namespace bde::render {
+namespace {
+
+TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.3f, 0.01f);
+    const std::string xml = std::string("<scene>") + kPlaneCamera +
+        R"(<render width="16" height="16" surfel_radius="0.008" illumination="hard"/><data d_path="plane.xyz"/>
+        <material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)";
+    test::writeText(tmp.file("scene.xml"), xml);
+    ASSERT_EQ(test::run(test::toolPath("bde-kdbuild") + " " + tmp.file("scene.xml") + " -o " + tmp.file("s.kdt") + " -q").exitCode, 0);
+    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " --tree " + tmp.file("s.kdt") + " -o " + tmp.file("a.pfm"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("(loaded)"), std::string::npos) << r.stderrText;
+    // Another radius makes other surfels: the saved tree no longer fits.
+    std::string other = xml;
+    other.replace(other.find("0.008"), 5, "0.009");
+    test::writeText(tmp.file("other.xml"), other);
+    r = test::run(kRender + " " + tmp.file("other.xml") + " --tree " + tmp.file("s.kdt") + " -o " + tmp.file("b.pfm"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-render: error: " + tmp.file("s.kdt") +
+                                ": cloud: built over a different cloud (positions, normals or radii differ); "
+                                "rebuild it with bde-kdbuild\n");
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("b.pfm")));
+}
+
+}  // namespace
+}  // namespace bde::render
