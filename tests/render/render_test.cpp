@@ -392,3 +392,21 @@ TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
 
 }  // namespace
 }  // namespace bde::render
+
+namespace bde::render {
+namespace {
+
+TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
+    Image img = render(tmp, R"(<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" model="orthographic" ortho_width="1.5"/>
+        <render width="40" height="30" surfel_radius="0.008" illumination="hard"/><data d_path="plane.xyz"/>
+        <material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)");
+    CameraDesc cam = planeCamera();
+    cam.model = CameraDesc::Model::Orthographic;
+    cam.orthoWidth = 1.5f;
+    expectLitPlane(img, cam);
+}
+
+}  // namespace
+}  // namespace bde::render

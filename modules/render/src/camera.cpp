@@ -45,6 +45,12 @@ kdtree::Ray Camera::ray(float px, float py) const {
     return {desc_.position, (w_ + (sx * tanX_) * u_ + (sy * tanY_) * v_).normalized()};
 }
 
+Eigen::Vector2f Camera::project(const Eigen::Vector3f& p) const {
+    const Eigen::Vector3f d = p - desc_.position;
+    const float sx = d.dot(u_) / halfWidth_, sy = d.dot(v_) / halfHeight_;
+    return {(sx + 1) * 0.5f * float(width_), (1 - sy) * 0.5f * float(height_)};
+}
+
 void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
     // hither and yon are distances along the viewing direction, so a ray's t range
     // scales with 1 / cos of its angle to it.

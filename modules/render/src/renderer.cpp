@@ -239,9 +239,13 @@ struct Integrator {
     const RenderSettings& rs;
     Tracer tracer;
 
-    Vec radiance(Ray ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c) const {
+    Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c) const {
         ++c.camera;
-        auto hit = tracer.closest(ray, tMin, tMax, UINT32_MAX);
+        return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c);
+    }
+
+    // The light arriving along a camera ray whose first hit (if any) is known.
+    Vec shade(Ray ray, std::optional<Hit> hit, detail::PixelSampler& sampler, Counters& c) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
         if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
@@ -287,11 +291,89 @@ struct Integrator {
     }
 };
 
+// The thesis's projective camera: every surfel is splatted into a depth buffer (the
+// pixels its footprint covers, each tested against the surfel exactly as a ray would
+// be), then every pixel's front-most surfel is shaded. With AA the buffer has 2 x 2
+// samples per pixel.
+Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Integrator& integrator,
+                     RenderStats& stats, const Progress& progress) {
+    const RenderSettings& rs = desc.render;
+    const int ss = rs.antialias ? 2 : 1, W = rs.width * ss, H = rs.height * ss;
+    const Camera camera(desc.camera, W, H);
+    std::vector<float> depth(std::size_t(W) * H, std::numeric_limits<float>::infinity());
+    std::vector<std::uint32_t> front(std::size_t(W) * H, UINT32_MAX);
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const Eigen::Vector2f c = camera.project(Eigen::Map<const Vec>(&scene.positions[3 * i]));
+        const float reach = scene.radii[i] / camera.pixelSize() + 1;
+        const int x0 = std::max(0, int(std::floor(c.x() - reach))), x1 = std::min(W - 1, int(std::ceil(c.x() + reach)));
+        const int y0 = std::max(0, int(std::floor(c.y() - reach))), y1 = std::min(H - 1, int(std::ceil(c.y() + reach)));
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const Ray ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
+                float tMin, tMax;
+                camera.clip(ray, tMin, tMax);
+                const std::size_t k = std::size_t(y) * W + x;
+                const float t = kdtree::intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
+                if (t >= 0) {
+                    depth[k] = t;
+                    front[k] = static_cast<std::uint32_t>(i);
+                }
+            }
+    }
+    if (progress) progress(0.5);
+    Image image(rs.width, rs.height);
+    const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
+    const int samples = mc ? rs.samples : 1;
+    Counters total;
+    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+    {
+        Counters c;
+#pragma omp for schedule(dynamic, 4)
+        for (int y = 0; y < rs.height; ++y)
+            for (int x = 0; x < rs.width; ++x) {
+                detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples * ss * ss);
+                Vec sum = Vec::Zero();
+                int n = 0;
+                for (int sy = 0; sy < ss; ++sy)
+                    for (int sx = 0; sx < ss; ++sx) {
+                        const int X = x * ss + sx, Y = y * ss + sy;
+                        const std::size_t k = std::size_t(Y) * W + X;
+                        const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
+                        std::optional<Hit> hit;
+                        if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
+                        for (int i = 0; i < samples; ++i, ++n) {
+                            sampler.startSample(n);
+                            sum += integrator.shade(ray, hit, sampler, c);
+                        }
+                    }
+                const Vec value = (rs.exposure / float(n)) * sum;
+                std::copy_n(value.data(), 3, image.pixel(x, y));
+            }
+#pragma omp critical
+        {
+            total.shadow += c.shadow;
+            total.bounce += c.bounce;
+        }
+    }
+    if (progress) progress(1.0);
+    stats.cameraRays = 0;  // splatted: no camera rays
+    stats.shadowRays = total.shadow;
+    stats.bounceRays = total.bounce;
+    return image;
+}
+
 }  // namespace
 
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats, const Progress& progress) {
     const RenderSettings& rs = desc.render;
     const auto start = std::chrono::steady_clock::now();
+    if (desc.camera.model == CameraDesc::Model::Orthographic) {
+        const Integrator integrator{scene, rs, Tracer{scene}};
+        Image image = renderSplatted(scene, desc, integrator, stats, progress);
+        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return image;
+    }
     Image image(rs.width, rs.height);
     const Camera camera(desc.camera, rs.width, rs.height);
     const Integrator integrator{scene, rs, Tracer{scene}};

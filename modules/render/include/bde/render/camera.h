@@ -19,6 +19,12 @@ public:
     /// The ray parameter range between the hither and yon planes for a ray of this camera.
     void clip(const kdtree::Ray& ray, float& tMin, float& tMax) const;
 
+    /// Orthographic: the image position (pixels) of world point p and the world length of
+    /// one pixel, for splatting.
+    Eigen::Vector2f project(const Eigen::Vector3f& p) const;
+    float pixelSize() const { return 2 * halfWidth_ / float(width_); }
+    bool orthographic() const { return desc_.model == CameraDesc::Model::Orthographic; }
+
     /// Full fields of view in degrees (perspective).
     float angleX() const { return angleX_; }
     float angleY() const { return angleY_; }
