@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     rb->add_option("--repeat", renderOpts.repeat, "runs; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
     rb->add_option("--threads", renderOpts.threads, "threads (0: all cores)")->capture_default_str();
     rb->add_flag("!--no-brute", renderOpts.bruteForce, "skip the renders without the tree");
+    rb->add_flag("--curve", renderOpts.curve, "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
     rb->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RaysBenchOptions rays;

@@ -16,6 +16,10 @@ struct RenderBenchOptions {
     int repeat = 3;
     int threads = 0;    ///< 0: all cores
     bool bruteForce = true;  ///< also without the tree (slow at the largest sizes)
+    /// Also the thesis's Figure 9.9: Monte Carlo time against paths per pixel (33,028
+    /// surfels under a uniform sky, 640 x 360, depth 3), and the throughput of a
+    /// 500,000-surfel Monte Carlo render.
+    bool curve = false;
 };
 
 std::vector<Result> runRenderBench(const RenderBenchOptions& options);
