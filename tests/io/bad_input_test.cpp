@@ -211,11 +211,6 @@ TEST(AtomicWrite, FailureLeavesTheExistingFileUntouched) {
     EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});  // no temporary left
 }
 
-}  // namespace
-}  // namespace bde::io
-
-namespace bde::io {
-namespace {
 
 TEST(AtomicWrite, ASignalMidWriteLeavesNoTemporaryFile) {
     test::TempDir tmp;

@@ -84,11 +84,6 @@ TEST(RealClouds, EveryCloudSurvivesEveryFormatBitForBit) {
     }
 }
 
-}  // namespace
-}  // namespace bde::io
-
-namespace bde::io {
-namespace {
 
 // data/example_v1.bde and example_v2.bde are the examples printed in docs/formats.md.
 TEST(FormatExamples, Version1ExampleOfTheDocsReads) {

@@ -269,11 +269,6 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
 }
 
-}  // namespace
-}  // namespace bde::render
-
-namespace bde::render {
-namespace {
 
 TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
     // A floor under an emissive square: light reached only by bounce rays (slow to
@@ -298,11 +293,6 @@ TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
     EXPECT_NEAR(b / a, 1.0, 0.03) << "bounce-only mean " << a / bounces.rgb.size() << ", with emitters " << b / direct.rgb.size();
 }
 
-}  // namespace
-}  // namespace bde::render
-
-namespace bde::render {
-namespace {
 
 TEST(Render, ACloudFromStdinThroughAPipeline) {
     // bde-normals scan.pcd - | bde-render scene.xml with d_path="-".
@@ -322,11 +312,6 @@ TEST(Render, ACloudFromStdinThroughAPipeline) {
     EXPECT_EQ(img.pixel(0, 0)[0], 0.1f);  // the background is the ambient environment
 }
 
-}  // namespace
-}  // namespace bde::render
-
-namespace bde::render {
-namespace {
 
 TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
     // A coarse sphere lit from the camera: Lambert's closed form on the true sphere
@@ -361,11 +346,6 @@ TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
                                         << std::sqrt(errBlend / count);
 }
 
-}  // namespace
-}  // namespace bde::render
-
-namespace bde::render {
-namespace {
 
 TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
     TempDir tmp;
@@ -390,11 +370,6 @@ TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
     EXPECT_FALSE(std::filesystem::exists(tmp.file("b.pfm")));
 }
 
-}  // namespace
-}  // namespace bde::render
-
-namespace bde::render {
-namespace {
 
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
