@@ -89,6 +89,40 @@ double agreement(const std::vector<float>& a, const std::vector<float>& b, std::
     return n ? 100.0 * double(same) / double(n) : 100.0;
 }
 
+// The rays of a Monte Carlo render, traced by any tracer: camera rays, then at every
+// vertex a shadow ray to a point light and a cosine bounce (per-path PCG stream), to
+// depth 3. `closest(ray, tMin, from)` returns the surfel hit (UINT32_MAX for none) and
+// its t; `occluded(ray, tMin, tMax, from)` the any-hit answer. Returns the rays traced.
+template <typename Closest, typename Occluded>
+std::size_t tracePaths(const PointCloud& cloud, const RaySet& camera, int threads, Closest closest, Occluded occluded) {
+    const Eigen::Vector3f light(0.5f, 0.5f, 2.0f);
+    std::size_t rays = 0;
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(+ : rays)
+    for (std::size_t i = 0; i < camera.rays.size(); ++i) {
+        std::mt19937 rng(static_cast<unsigned>(i));
+        std::uniform_real_distribution<float> u(0, 1);
+        Ray ray = camera.rays[i];
+        std::uint32_t from = UINT32_MAX;
+        for (int depth = 0; depth <= 3; ++depth) {
+            float t;
+            ++rays;
+            const std::uint32_t hit = closest(ray, from == UINT32_MAX ? 0.0f : kTNear, from, t);
+            if (hit == UINT32_MAX) break;
+            const Eigen::Vector3f p = ray.origin + t * ray.direction;
+            Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * std::size_t(hit)]);
+            if (n.dot(ray.direction) > 0) n = -n;
+            ++rays;
+            occluded(Ray{p, light - p}, kTNear, 1.0f, hit);
+            const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
+            const Eigen::Vector3f a = std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+            const Eigen::Vector3f b1 = n.cross(a).normalized(), b2 = n.cross(b1);
+            ray = Ray{p, (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n};
+            from = hit;
+        }
+    }
+    return rays;
+}
+
 }  // namespace
 
 std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
@@ -202,6 +236,59 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                         results.push_back({"rays", label, ours, t.name, median(times[t.name]), note});
                     }
                 }
+#ifdef BDE_HAVE_EMBREE
+        // ---- the rays of a Monte Carlo render, traced by both
+        if (size >= 500000)
+            for (int threads : o.threads) {
+                std::vector<double> tOurs, tEmbree;
+                std::size_t raysOurs = 0, raysEmbree = 0;
+                for (int r = 0; r < o.repeat; ++r) {
+                    auto start = std::chrono::steady_clock::now();
+                    raysOurs = tracePaths(cloud, sets[0], threads,
+                        [&](const Ray& ray, float tMin, std::uint32_t from, float& t) {
+                            auto h = kdtree::closestHit(tree, ray, tMin, 1e30f, from);
+                            if (!h) return UINT32_MAX;
+                            t = h->t;
+                            return h->surfel;
+                        },
+                        [&](const Ray& ray, float tMin, float tMax, std::uint32_t from) {
+                            return kdtree::anyHit(tree, ray, tMin, tMax, from);
+                        });
+                    tOurs.push_back(secondsSince(start));
+                    start = std::chrono::steady_clock::now();
+                    raysEmbree = tracePaths(cloud, sets[0], threads,
+                        [&](const Ray& ray, float tMin, std::uint32_t, float& t) {
+                            RTCIntersectContext ctx;
+                            rtcInitIntersectContext(&ctx);
+                            RTCRayHit rh;
+                            rh.ray.org_x = ray.origin.x(), rh.ray.org_y = ray.origin.y(), rh.ray.org_z = ray.origin.z();
+                            rh.ray.dir_x = ray.direction.x(), rh.ray.dir_y = ray.direction.y(), rh.ray.dir_z = ray.direction.z();
+                            rh.ray.tnear = tMin, rh.ray.tfar = 1e30f, rh.ray.mask = 0xffffffffu, rh.ray.flags = 0, rh.ray.time = 0;
+                            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                            rtcIntersect1(scene, &ctx, &rh);
+                            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return UINT32_MAX;
+                            t = rh.ray.tfar;
+                            return rh.hit.primID;
+                        },
+                        [&](const Ray& ray, float tMin, float tMax, std::uint32_t) {
+                            RTCIntersectContext ctx;
+                            rtcInitIntersectContext(&ctx);
+                            RTCRay rr;
+                            rr.org_x = ray.origin.x(), rr.org_y = ray.origin.y(), rr.org_z = ray.origin.z();
+                            rr.dir_x = ray.direction.x(), rr.dir_y = ray.direction.y(), rr.dir_z = ray.direction.z();
+                            rr.tnear = tMin, rr.tfar = tMax, rr.mask = 0xffffffffu, rr.flags = 0, rr.time = 0;
+                            rtcOccluded1(scene, &ctx, &rr);
+                            return rr.tfar < 0;
+                        });
+                    tEmbree.push_back(secondsSince(start));
+                }
+                const double ours = median(tOurs), theirs = median(tEmbree) * double(raysOurs) / double(raysEmbree);
+                char pnote[200];
+                std::snprintf(pnote, sizeof pnote, "Monte Carlo paths (camera, shadow, 3 bounces): ours %.2f Mrays/s, embree %.2f; %zu vs %zu rays",
+                              raysOurs / ours / 1e6, raysEmbree / median(tEmbree) / 1e6, raysOurs, raysEmbree);
+                results.push_back({"rays", std::to_string(size) + "_paths_t" + std::to_string(threads), ours, "embree", theirs, pnote});
+            }
+#endif
         char note[160];
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (ours one thread)", size);
 #ifdef BDE_HAVE_EMBREE
