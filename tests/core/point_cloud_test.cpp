@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/core/point_cloud.h"
 
@@ -89,7 +90,8 @@ TEST(PackedRgb, RoundTripsAndMatchesPclLayout) {
 }
 
 TEST(InputError, NamesFileLineAndField) {
-    InputError e(ErrorLocation{"scan.ply", 14, -1, "vertex 3: y"}, "expected a number, found 'abc'");
+    InputError e(ErrorLocation{"scan.ply", 14, -1, "vertex 3: y"},
+                 "expected a number, found 'abc'");
     EXPECT_STREQ(e.what(), "scan.ply: line 14: vertex 3: y: expected a number, found 'abc'");
     InputError b(ErrorLocation{"t.pcd", -1, 1024, "binary"}, "truncated");
     EXPECT_STREQ(b.what(), "t.pcd: byte 1024: binary: truncated");

@@ -1,16 +1,18 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The point tree against FLANN's exact KDTreeSingleIndex and PCL's KdTreeFLANN: the same
 // neighbours (ties at the k-th distance aside) and bit-identical squared distances, on
 // random clouds and on the real clouds of data/.
+#include <algorithm>
+#include <random>
+
 #include <flann/flann.hpp>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
-#include <algorithm>
-#include <random>
-
 #include "bde/io/cloud_io.h"
 #include "bde/kdtree/point_tree.h"
+
 #include "test_support.h"
 
 namespace bde::kdtree {
@@ -43,7 +45,8 @@ void crossCheck(const std::vector<float>& xyz, const std::string& what) {
     flann::Index<flann::L2_Simple<float>> flannIndex(data, flann::KDTreeSingleIndexParams(10));
     flannIndex.buildIndex();
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-    for (std::size_t i = 0; i < n; ++i) cloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+    for (std::size_t i = 0; i < n; ++i)
+        cloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
     pcl::KdTreeFLANN<pcl::PointXYZ> pclTree;
     pclTree.setInputCloud(cloud);
 
@@ -92,7 +95,8 @@ TEST(PointTreeMatchesFlannAndPcl, OnRandomClouds) {
     std::vector<float> uniform, clustered, duplicated, planar, single = {0.5f, 0.25f, 0.125f};
     for (int i = 0; i < 5000; ++i) {
         uniform.insert(uniform.end(), {u(rng), u(rng), u(rng)});
-        clustered.insert(clustered.end(), {float(i % 3) + 0.01f * u(rng), 0.01f * u(rng), float(i % 2)});
+        clustered.insert(clustered.end(),
+                         {float(i % 3) + 0.01f * u(rng), 0.01f * u(rng), float(i % 2)});
         duplicated.insert(duplicated.end(), {float(i % 5), 0, float(i % 7)});
         planar.insert(planar.end(), {u(rng), u(rng), 0});
     }

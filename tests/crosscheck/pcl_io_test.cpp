@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Our readers against PCL's on the real clouds, and PCL's readers on what we write: the
 // same numbers, bit for bit, both ways.
@@ -7,6 +8,7 @@
 #include <pcl/point_types.h>
 
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -82,7 +84,8 @@ TEST(PclReadsWhatWeWrite, PcdInEveryEncoding) {
     pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
     PointCloud c = pclShapedCloud();
     test::TempDir tmp;
-    for (auto [e, name] : {std::pair{Encoding::Ascii, "a.pcd"}, {Encoding::Binary, "b.pcd"},
+    for (auto [e, name] : {std::pair{Encoding::Ascii, "a.pcd"},
+                           {Encoding::Binary, "b.pcd"},
                            {Encoding::BinaryCompressed, "c.pcd"}}) {
         SCOPED_TRACE(name);
         writeCloud(c, tmp.file(name), {Format::Pcd, e});

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Our normals against PCL's NormalEstimation (same k, r = 0, centroid centring: the same
 // maths) on the real clouds, and against the Stanford bunny's mesh normals, with PCL's
@@ -13,6 +14,7 @@
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
+
 #include "test_support.h"
 
 namespace bde::normals {
@@ -24,7 +26,8 @@ struct PclNormals {
 
 PclNormals pclNormals(const std::vector<float>& xyz, int k) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-    for (std::size_t i = 0; i < xyz.size(); i += 3) cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+    for (std::size_t i = 0; i < xyz.size(); i += 3)
+        cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setInputCloud(cloud);
     ne.setKSearch(k);
@@ -54,8 +57,9 @@ std::vector<bool> tiedNeighbourhoods(const std::vector<float>& xyz, std::size_t 
 }
 
 TEST(NormalsMatchPcl, OnTheRealClouds) {
-    for (const char* name : {"bun0.pcd", "lamppost.pcd", "milk_color.pcd", "noisy_slice_displaced.pcd",
-                             "table_scene_mug_stereo_textured.pcd", "bun_zipper_res3.ply"}) {
+    for (const char* name :
+         {"bun0.pcd", "lamppost.pcd", "milk_color.pcd", "noisy_slice_displaced.pcd",
+          "table_scene_mug_stereo_textured.pcd", "bun_zipper_res3.ply"}) {
         SCOPED_TRACE(name);
         PointCloud cloud = io::readCloud(test::dataPath(name));
         const std::size_t n = cloud.size();
@@ -69,7 +73,8 @@ TEST(NormalsMatchPcl, OnTheRealClouds) {
         for (std::size_t i = 0; i < n; ++i)
             if (tied[i]) {
                 ++ties;
-                for (int a = 0; a < 3; ++a) ours.normals[3 * i + a] = theirs.normals[3 * i + a] = NAN;
+                for (int a = 0; a < 3; ++a)
+                    ours.normals[3 * i + a] = theirs.normals[3 * i + a] = NAN;
             }
         EXPECT_LT(ties, n / 10) << "too many ties for a meaningful comparison";
         AngleStatistics s = compareNormals(ours.normals.data(), theirs.normals.data(), n);
@@ -80,8 +85,10 @@ TEST(NormalsMatchPcl, OnTheRealClouds) {
             if (!tied[i] && std::isfinite(theirs.curvature[i]) && std::isfinite(ours.curvature[i]))
                 worst = std::max(worst, double(std::abs(theirs.curvature[i] - ours.curvature[i])));
         EXPECT_LT(worst, 1e-4);
-        std::printf("%s: %zu points, %zu with tied neighbourhoods left out; mean %.5f max %.4f degrees, "
-                    "curvature within %.2g\n", name, n, ties, s.meanDegrees, s.maxDegrees, worst);
+        std::printf(
+            "%s: %zu points, %zu with tied neighbourhoods left out; mean %.5f max %.4f degrees, "
+            "curvature within %.2g\n",
+            name, n, ties, s.meanDegrees, s.maxDegrees, worst);
     }
 }
 
@@ -126,8 +133,9 @@ TEST(NormalsMatchPcl, BunnyAgainstItsMeshAtLeastAsWellAsPcl) {
     orientByMinimumSpanningTree(cloud.positions.data(), n, ours.normals.data());
     AngleStatistics oriented = compareNormals(ours.normals.data(), truth.data(), n);
     EXPECT_LT(oriented.signDisagreement, 0.01) << oriented.signDisagreement;
-    std::printf("bunny k=16: ours mean %.3f median %.3f, PCL mean %.3f; MST sign disagreement %.4f\n",
-                sOurs.meanDegrees, sOurs.medianDegrees, sPcl.meanDegrees, oriented.signDisagreement);
+    std::printf(
+        "bunny k=16: ours mean %.3f median %.3f, PCL mean %.3f; MST sign disagreement %.4f\n",
+        sOurs.meanDegrees, sOurs.medianDegrees, sPcl.meanDegrees, oriented.signDisagreement);
 }
 
 TEST(NormalsMatchPcl, OnAnalyticSurfaces) {

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Malformed input is an InputError that names the file, the line (or byte) and what was
 // expected; no reader trusts a header's count before checking it against the file size.
@@ -7,6 +8,7 @@
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -47,7 +49,8 @@ TEST(BadInput, NonNumericTokenInAsciiPcdNamesLineAndField) {
 
 TEST(BadInput, AsciiPcdWithTooFewValuesOnALine) {
     std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3\n4 5\n";
-    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 13: point 2: z: expected a number, found end of line");
+    EXPECT_EQ(errorOf(pcd, "t.pcd"),
+              "t.pcd: line 13: point 2: z: expected a number, found end of line");
 }
 
 TEST(BadInput, AsciiPcdWithAnExtraValue) {
@@ -57,7 +60,8 @@ TEST(BadInput, AsciiPcdWithAnExtraValue) {
 
 TEST(BadInput, AsciiPcdEndingEarly) {
     std::string pcd = std::string(kPcdHeader) + "DATA ascii\n1 2 3\n";
-    EXPECT_EQ(errorOf(pcd, "t.pcd"), "t.pcd: line 10: POINTS: declares 2 points, the file ends after 1");
+    EXPECT_EQ(errorOf(pcd, "t.pcd"),
+              "t.pcd: line 10: POINTS: declares 2 points, the file ends after 1");
 }
 
 TEST(BadInput, HugePointCountIsRefusedBeforeAllocating) {
@@ -66,8 +70,9 @@ TEST(BadInput, HugePointCountIsRefusedBeforeAllocating) {
     pcd.replace(pcd.find("POINTS 2"), 8, "POINTS 4000000000");
     EXPECT_EQ(errorOf(pcd + "DATA ascii\n1 2 3\n", "t.pcd"),
               "t.pcd: line 10: POINTS: declares 4000000000 points, the file ends after 1");
-    EXPECT_NE(errorOf(pcd + "DATA binary\n0123456789ab", "t.pcd").find("exceeds the 4 GiB PCD limit"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(pcd + "DATA binary\n0123456789ab", "t.pcd").find("exceeds the 4 GiB PCD limit"),
+        std::string::npos);
 }
 
 TEST(BadInput, TruncatedBinaryPcd) {
@@ -81,7 +86,8 @@ TEST(BadInput, TruncatedOrCorruptCompressedPcd) {
     PointCloud cloud = test::randomCloud(100, 4);
     std::string good = encodeCloud(cloud, Format::Pcd, Encoding::BinaryCompressed);
     std::string cut = good.substr(0, good.size() - 10);
-    EXPECT_NE(errorOf(cut, "c.pcd").find("exceeds the"), std::string::npos) << errorOf(cut, "c.pcd");
+    EXPECT_NE(errorOf(cut, "c.pcd").find("exceeds the"), std::string::npos)
+        << errorOf(cut, "c.pcd");
     // Overwrite the LZF stream with noise: PCL's decoder fails, or the data decodes to
     // a different size; either way an error, never a crash.
     std::string noisy = good;
@@ -107,15 +113,17 @@ TEST(BadInput, PcdWithoutXyz) {
 }
 
 TEST(BadInput, PlyNonNumericTokenAndTruncation) {
-    std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                       "property float z\nend_header\n";
+    std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n";
     EXPECT_EQ(errorOf(head + "1 2 3\n4 5 x6\n", "s.ply"),
               "s.ply: line 9: point 2: z: expected a number, found 'x6'");
     EXPECT_EQ(errorOf(head + "1 2 3\n", "s.ply"),
               "s.ply: line 3: element vertex: declares 2 vertices, the file ends after 1");
-    std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
-                      "property float x\nproperty float y\nproperty float z\nend_header\n" +
-                      std::string(24, '\0');
+    std::string bin =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+        "property float x\nproperty float y\nproperty float z\nend_header\n" +
+        std::string(24, '\0');
     EXPECT_EQ(errorOf(bin, "s.ply"),
               "s.ply: line 3: element vertex: declares 1000000000 vertices of 12 bytes, the file "
               "holds 2 (truncated?)");
@@ -127,22 +135,25 @@ TEST(BadInput, PlyHeaderErrors) {
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "s.ply"),
               "s.ply: line 5: header: expected 'end_header', found end of file");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
-                      "vertex_indices\nend_header\n3 0 1 2\n", "s.ply"),
+                      "vertex_indices\nend_header\n3 0 1 2\n",
+                      "s.ply"),
               "s.ply: header: no 'vertex' element");
     EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", "s.ply"),
               "s.ply: line 4: property: unknown property type 'quad'");
 }
 
 TEST(BadInput, PlyUcharColourOutOfRange) {
-    std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                      "property float z\nproperty uchar red\nproperty uchar green\n"
-                      "property uchar blue\nend_header\n0 0 0 255 256 0\n";
+    std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nproperty uchar red\nproperty uchar green\n"
+        "property uchar blue\nend_header\n0 0 0 255 256 0\n";
     EXPECT_EQ(errorOf(ply, "c.ply"),
               "c.ply: line 11: point 1: green: expected an integer in [0, 255], found '256'");
 }
 
 TEST(BadInput, BdeUnknownVersionAndBadRows) {
-    EXPECT_EQ(errorOf("7\n", "x.bde"), "x.bde: line 1: version: unknown BDE version 7, expected 1 or 2");
+    EXPECT_EQ(errorOf("7\n", "x.bde"),
+              "x.bde: line 1: version: unknown BDE version 7, expected 1 or 2");
     EXPECT_EQ(errorOf("2\nfields x y z\npoints 2\n0 0 0\n1 1\n", "x.bde"),
               "x.bde: line 5: point 2: z: expected a number, found end of line");
     EXPECT_EQ(errorOf("2\nfields x y z\npoints 3\n0 0 0\n1 1 1\n", "x.bde"),
@@ -151,9 +162,10 @@ TEST(BadInput, BdeUnknownVersionAndBadRows) {
               "x.bde: line 3: points: declares 99999999999 points, the file ends after 1");
     EXPECT_EQ(errorOf("2\nfields x y z\nmaterial diffuse 1 1 1\n", "x.bde"),
               "x.bde: line 3: material: expected an object line before material");
-    EXPECT_EQ(errorOf("2\nfields x y z w\npoints 1\n0 0 0 0\nshiny\n", "x.bde"),
-              "x.bde: line 5: shiny: unknown keyword, expected fields, viewpoint, organized, object, "
-              "transform, material or points");
+    EXPECT_EQ(
+        errorOf("2\nfields x y z w\npoints 1\n0 0 0 0\nshiny\n", "x.bde"),
+        "x.bde: line 5: shiny: unknown keyword, expected fields, viewpoint, organized, object, "
+        "transform, material or points");
     EXPECT_EQ(errorOf("2\nfields x z\npoints 0\n", "x.bde"),
               "x.bde: line 2: fields: expected fields x, y and z");
 }
@@ -182,11 +194,14 @@ TEST(BadInput, XyzRowsMustAgree) {
 TEST(BadInput, RandomBytesNeverCrashAnyReader) {
     // Every reader, fed noise (with and without a valid-looking header), throws
     // InputError or reads something; nothing else escapes.
-    const std::string headers[] = {"", "ply\nformat binary_little_endian 1.0\nelement vertex 5\n"
-                                       "property float x\nproperty float y\nproperty float z\n"
-                                       "end_header\n",
+    const std::string headers[] = {"",
+                                   "ply\nformat binary_little_endian 1.0\nelement vertex 5\n"
+                                   "property float x\nproperty float y\nproperty float z\n"
+                                   "end_header\n",
                                    std::string(kPcdHeader) + "DATA binary\n",
-                                   std::string(kPcdHeader) + "DATA binary_compressed\n", "2\n", "1\n"};
+                                   std::string(kPcdHeader) + "DATA binary_compressed\n",
+                                   "2\n",
+                                   "1\n"};
     for (unsigned seed = 0; seed < 200; ++seed) {
         std::mt19937 rng(seed);
         std::string noise(rng() % 200, '\0');
@@ -210,7 +225,6 @@ TEST(AtomicWrite, FailureLeavesTheExistingFileUntouched) {
     EXPECT_EQ(test::readText(path), "new contents");
     EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});  // no temporary left
 }
-
 
 TEST(AtomicWrite, ASignalMidWriteLeavesNoTemporaryFile) {
     test::TempDir tmp;

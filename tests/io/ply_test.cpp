@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // PLY specifics: big-endian bodies, elements before the vertex element, other scalar
 // types, and the note when doubles are rounded to float.
@@ -6,6 +7,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -51,39 +53,45 @@ TEST(Ply, ReadsBigEndianBodiesAfterAFaceElementWithLists) {
     EXPECT_EQ(c.colors, (std::vector<std::uint8_t>{1, 2, 3, 255, 128, 0}));
     ASSERT_EQ(report.notes.size(), 2u);
     EXPECT_EQ(report.notes[0], "skipped PLY element 'face' (2 entries)");
-    EXPECT_EQ(report.notes[1], "field 'x': 1 values rounded to float (BDE stores attributes as float)");
+    EXPECT_EQ(report.notes[1],
+              "field 'x': 1 values rounded to float (BDE stores attributes as float)");
 }
 
 TEST(Ply, TruncatedListElementBeforeTheVertices) {
-    std::string ply = "ply\nformat binary_little_endian 1.0\nelement face 1\n"
-                      "property list uchar int vertex_indices\nelement vertex 1\nproperty float x\n"
-                      "property float y\nproperty float z\nend_header\n";
+    std::string ply =
+        "ply\nformat binary_little_endian 1.0\nelement face 1\n"
+        "property list uchar int vertex_indices\nelement vertex 1\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n";
     ply += char(100);  // claims 100 indices, has none
     try {
         readCloudFromMemory(ply, "t.ply");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "t.ply: byte 170: element face: file ends inside element 'face' "
-                               "(expected 1 records)");
+        EXPECT_STREQ(e.what(),
+                     "t.ply: byte 170: element face: file ends inside element 'face' "
+                     "(expected 1 records)");
     }
 }
 
 TEST(Ply, AsciiWithCrLfLineEndsAndTabs) {
-    std::string ply = "ply\r\nformat ascii 1.0\r\nelement vertex 2\r\nproperty float x\r\n"
-                      "property float y\r\nproperty float z\r\nend_header\r\n1\t2\t3\r\n4 5 6\r\n";
+    std::string ply =
+        "ply\r\nformat ascii 1.0\r\nelement vertex 2\r\nproperty float x\r\n"
+        "property float y\r\nproperty float z\r\nend_header\r\n1\t2\t3\r\n4 5 6\r\n";
     PointCloud c = readCloudFromMemory(ply, "crlf.ply");
     EXPECT_EQ(c.positions, (std::vector<float>{1, 2, 3, 4, 5, 6}));
 }
 
 TEST(Ply, VertexListPropertiesAreRefusedByName) {
-    std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                      "property float z\nproperty list uchar float weights\nend_header\n0 0 0 1 1\n";
+    std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nproperty list uchar float weights\nend_header\n0 0 0 1 1\n";
     try {
         readCloudFromMemory(ply, "l.ply");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "l.ply: line 3: property weights: list properties in the vertex "
-                               "element are not supported");
+        EXPECT_STREQ(e.what(),
+                     "l.ply: line 3: property weights: list properties in the vertex "
+                     "element are not supported");
     }
 }
 

@@ -1,7 +1,9 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The real clouds of data/: counts, fields, first values (as printed in the files), the
 // organized NaN layout of a stereo capture, and conversions between formats of them.
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -48,8 +50,8 @@ TEST(RealClouds, OrganizedStereoCaptureDropsOrKeepsItsNaNs) {
     EXPECT_FALSE(dropped.isOrganized());
     EXPECT_EQ(countInvalid(dropped), 0u);
 
-    PointCloud kept = readCloud(dataPath("table_scene_mug_stereo_textured.pcd"), {std::nullopt, true},
-                                &report);
+    PointCloud kept =
+        readCloud(dataPath("table_scene_mug_stereo_textured.pcd"), {std::nullopt, true}, &report);
     EXPECT_EQ(kept.size(), 307200u);
     EXPECT_EQ(kept.width, 640u);
     EXPECT_EQ(kept.height, 480u);
@@ -74,16 +76,18 @@ TEST(RealClouds, EveryCloudSurvivesEveryFormatBitForBit) {
                              "noisy_slice_displaced.pcd", "bun_zipper_res3.ply"}) {
         SCOPED_TRACE(name);
         PointCloud original = readCloud(dataPath(name));
-        for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii}, {Format::Pcd, Encoding::Ascii},
-                            {Format::Pcd, Encoding::Binary}, {Format::Pcd, Encoding::BinaryCompressed},
-                            {Format::Ply, Encoding::Ascii}, {Format::Ply, Encoding::Binary}}) {
+        for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii},
+                            {Format::Pcd, Encoding::Ascii},
+                            {Format::Pcd, Encoding::Binary},
+                            {Format::Pcd, Encoding::BinaryCompressed},
+                            {Format::Ply, Encoding::Ascii},
+                            {Format::Ply, Encoding::Binary}}) {
             SCOPED_TRACE(formatName(f));
             PointCloud back = readCloudFromMemory(encodeCloud(original, f, e), "again");
             test::expectSamePoints(original, back);
         }
     }
 }
-
 
 // data/example_v1.bde and example_v2.bde are the examples printed in docs/formats.md.
 TEST(FormatExamples, Version1ExampleOfTheDocsReads) {

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Every writer read back by its reader gives the same cloud, bit for bit: binary formats
 // copy the bytes, and the text formats print the shortest decimal that reads back to the
@@ -6,6 +7,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -47,22 +49,25 @@ TEST_P(EveryEncoding, KeepsEveryAttributeItHoldsBitForBit) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllFormats, EveryEncoding,
-    ::testing::Values(Case{Format::Bde, Encoding::Ascii, "bde"},
-                      Case{Format::Pcd, Encoding::Ascii, "pcd_ascii"},
-                      Case{Format::Pcd, Encoding::Binary, "pcd_binary"},
-                      Case{Format::Pcd, Encoding::BinaryCompressed, "pcd_binary_compressed"},
-                      Case{Format::Ply, Encoding::Ascii, "ply_ascii"},
-                      Case{Format::Ply, Encoding::Binary, "ply_binary"},
-                      Case{Format::Xyz, Encoding::Ascii, "xyz"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(AllFormats, EveryEncoding,
+                         ::testing::Values(Case{Format::Bde, Encoding::Ascii, "bde"},
+                                           Case{Format::Pcd, Encoding::Ascii, "pcd_ascii"},
+                                           Case{Format::Pcd, Encoding::Binary, "pcd_binary"},
+                                           Case{Format::Pcd, Encoding::BinaryCompressed,
+                                                "pcd_binary_compressed"},
+                                           Case{Format::Ply, Encoding::Ascii, "ply_ascii"},
+                                           Case{Format::Ply, Encoding::Binary, "ply_binary"},
+                                           Case{Format::Xyz, Encoding::Ascii, "xyz"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(RoundTrip, EmptyCloudInEveryFormat) {
     PointCloud empty;
-    for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii}, {Format::Pcd, Encoding::Ascii},
-                        {Format::Pcd, Encoding::Binary}, {Format::Pcd, Encoding::BinaryCompressed},
-                        {Format::Ply, Encoding::Ascii}, {Format::Ply, Encoding::Binary}}) {
+    for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii},
+                        {Format::Pcd, Encoding::Ascii},
+                        {Format::Pcd, Encoding::Binary},
+                        {Format::Pcd, Encoding::BinaryCompressed},
+                        {Format::Ply, Encoding::Ascii},
+                        {Format::Ply, Encoding::Binary}}) {
         SCOPED_TRACE(formatName(f));
         std::string bytes = encodeCloud(empty, f, e);
         PointCloud back = readCloudFromMemory(bytes, "empty", {f, true});
@@ -159,8 +164,10 @@ TEST(BdeVersion1, ReadsTheThesisLayout) {
         std::snprintf(buf, sizeof buf, "%.9g", packed);
         packedText = buf;
     }
-    std::string text = "1\n1 2 3\n0 0.5 0\n2 2 2\n0.1 0.1 0.1\n0.7 0.2 0.2\n0.3 0.3 0.3\n"
-                       "40 5\n2\n0 0 0 0 0 1 " + packedText + "\n1 0 0 0 1 0 " + packedText + "\n";
+    std::string text =
+        "1\n1 2 3\n0 0.5 0\n2 2 2\n0.1 0.1 0.1\n0.7 0.2 0.2\n0.3 0.3 0.3\n"
+        "40 5\n2\n0 0 0 0 0 1 " +
+        packedText + "\n1 0 0 0 1 0 " + packedText + "\n";
     ReadReport report;
     PointCloud c = readCloudFromMemory(text, "old.bde", {}, &report);
     EXPECT_EQ(report.format, Format::Bde);
@@ -179,8 +186,9 @@ TEST(BdeVersion1, ReadsTheThesisLayout) {
 }
 
 TEST(BdeVersion1, AcceptsPositionsOnlyAndRgbEmission) {
-    std::string text = "1\n0 0 0\n0 0 0\n1 1 1\n0 0 0\n0.8 0.8 0.8\n0 0 0\n1 0.5 1 2\n3\n"
-                       "0 0 0\n1 1 1\n2 2 2\n";
+    std::string text =
+        "1\n0 0 0\n0 0 0\n1 1 1\n0 0 0\n0.8 0.8 0.8\n0 0 0\n1 0.5 1 2\n3\n"
+        "0 0 0\n1 1 1\n2 2 2\n";
     PointCloud c = readCloudFromMemory(text, "old.bde", {});
     EXPECT_EQ(c.size(), 3u);
     EXPECT_FALSE(c.hasNormals());
@@ -188,7 +196,8 @@ TEST(BdeVersion1, AcceptsPositionsOnlyAndRgbEmission) {
 }
 
 TEST(BdeVersion1, ConvertsToVersion2WithEverything) {
-    std::string text = "1\n1 2 3\n0 0 0\n1 1 1\n0 0 0\n0.5 0.5 0.5\n0 0 0\n10 0\n1\n0.25 0.5 1 0 0 1\n";
+    std::string text =
+        "1\n1 2 3\n0 0 0\n1 1 1\n0 0 0\n0.5 0.5 0.5\n0 0 0\n10 0\n1\n0.25 0.5 1 0 0 1\n";
     PointCloud c = readCloudFromMemory(text, "old.bde", {});
     PointCloud back = roundTrip(c, Format::Bde, Encoding::Ascii);
     expectSamePoints(c, back);

@@ -1,10 +1,13 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The scene file: every attribute of the contract read, and every mistake an error that
 // names the XML file, the line and the attribute.
+#include "bde/io/scene_xml.h"
+
 #include "bde/core/color.h"
 #include "bde/core/error.h"
 #include "bde/io/image_io.h"
-#include "bde/io/scene_xml.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -90,8 +93,10 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
     makeExampleFiles(tmp);
     const std::string head = "<scene>\n<data d_path=\"room.ply\"/>\n";
     EXPECT_EQ(errorOf(head + "<render widht=\"5\"/>\n</scene>", tmp),
-              "s.xml: line 3: render widht: unknown attribute, expected width height surfel surfel_radius AA "
-              "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination samples sampler "
+              "s.xml: line 3: render widht: unknown attribute, expected width height surfel "
+              "surfel_radius AA "
+              "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination "
+              "samples sampler "
               "max_depth seed ambient exposure threads roulette sample_emitters blend output");
     EXPECT_EQ(errorOf(head + "<render width=\"wide\"/>\n</scene>", tmp),
               "s.xml: line 3: render width: expected an integer in [1, 16384], found 'wide'");
@@ -100,36 +105,45 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
     EXPECT_EQ(errorOf(head + "<light position=\"0 1\"/>\n</scene>", tmp),
               "s.xml: line 3: light position: expected three numbers, found '0 1'");
     EXPECT_EQ(errorOf(head + "<render illumination=\"global\"/>\n</scene>", tmp),
-              "s.xml: line 3: render illumination: expected one of unlit, hard, montecarlo, found 'global'");
-    EXPECT_EQ(errorOf(head + "<object path=\"gone.ply\"/>\n</scene>", tmp),
-              "s.xml: line 3: object path: cannot open '" + tmp.file("gone.ply") + "': no such file");
+              "s.xml: line 3: render illumination: expected one of unlit, hard, montecarlo, found "
+              "'global'");
+    EXPECT_EQ(
+        errorOf(head + "<object path=\"gone.ply\"/>\n</scene>", tmp),
+        "s.xml: line 3: object path: cannot open '" + tmp.file("gone.ply") + "': no such file");
     EXPECT_EQ(errorOf(head + "<teapot/>\n</scene>", tmp),
-              "s.xml: line 3: teapot: unknown element, expected camera, render, data, material, light or object");
+              "s.xml: line 3: teapot: unknown element, expected camera, render, data, material, "
+              "light or object");
     EXPECT_EQ(errorOf(head + "<material diffuse=\"2 0 0\"/>\n</scene>", tmp),
               "s.xml: line 3: material diffuse: expected values in [0, 1]");
     EXPECT_EQ(errorOf("<scene>\n<render/>\n</scene>", tmp),
               "s.xml: no cloud: expected <data d_path=...> or an <object>");
-    EXPECT_EQ(errorOf("<scene>\n<render width=\"1\">\n</scene>", tmp).substr(0, 29), "s.xml: line 2: malformed XML:");
+    EXPECT_EQ(errorOf("<scene>\n<render width=\"1\">\n</scene>", tmp).substr(0, 29),
+              "s.xml: line 2: malformed XML:");
     test::writeText(tmp.file("bad_lights.txt"), "1 2 3\n1 2 x\n");
-    EXPECT_EQ(errorOf("<scene>\n<data d_path=\"room.ply\" l_path=\"bad_lights.txt\"/>\n</scene>", tmp),
-              tmp.file("bad_lights.txt") + ": line 2: light 2: expected a number, found 'x'");
+    EXPECT_EQ(
+        errorOf("<scene>\n<data d_path=\"room.ply\" l_path=\"bad_lights.txt\"/>\n</scene>", tmp),
+        tmp.file("bad_lights.txt") + ": line 2: light 2: expected a number, found 'x'");
 }
 
 TEST(SceneXml, NotStrictTurnsUnknownNamesIntoWarnings) {
     TempDir tmp;
     makeExampleFiles(tmp);
-    test::writeText(tmp.file("s.xml"), "<scene strict=\"false\">\n<data d_path=\"room.ply\"/>\n<render colour=\"red\" width=\"8\"/>\n<teapot/>\n</scene>");
+    test::writeText(tmp.file("s.xml"),
+                    "<scene strict=\"false\">\n<data d_path=\"room.ply\"/>\n<render colour=\"red\" "
+                    "width=\"8\"/>\n<teapot/>\n</scene>");
     SceneDesc s = readScene(tmp.file("s.xml"));
     EXPECT_EQ(s.render.width, 8);
     ASSERT_EQ(s.warnings.size(), 2u);
-    EXPECT_NE(s.warnings[0].find("line 3: render colour: unknown attribute"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[0].find("line 3: render colour: unknown attribute"), std::string::npos)
+        << s.warnings[0];
     EXPECT_NE(s.warnings[1].find("line 4: teapot: unknown element"), std::string::npos);
 }
 
 TEST(Images, PfmRoundTripsBitForBitAndPngIsWritten) {
     TempDir tmp;
     Image img(3, 2);
-    for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = 0.1f * float(i) - 0.3f;  // negatives too
+    for (std::size_t i = 0; i < img.rgb.size(); ++i)
+        img.rgb[i] = 0.1f * float(i) - 0.3f;  // negatives too
     writeImage(img, tmp.file("a.pfm"));
     Image back = readPfm(tmp.file("a.pfm"));
     EXPECT_EQ(back.width, 3);

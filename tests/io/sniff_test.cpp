@@ -1,6 +1,8 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde::io {
@@ -9,7 +11,8 @@ namespace {
 TEST(SniffFormat, RecognisesEachFormatFromItsFirstBytes) {
     EXPECT_EQ(sniffFormat("ply\nformat ascii 1.0\n"), Format::Ply);
     EXPECT_EQ(sniffFormat("ply\r\nformat ascii 1.0\r\n"), Format::Ply);
-    EXPECT_EQ(sniffFormat("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"), Format::Pcd);
+    EXPECT_EQ(sniffFormat("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"),
+              Format::Pcd);
     EXPECT_EQ(sniffFormat("VERSION .5\nFIELDS x y z\n"), Format::Pcd);
     EXPECT_EQ(sniffFormat("2\nfields x y z\n"), Format::Bde);
     EXPECT_EQ(sniffFormat("\n# comment\n1\n0 0 0\n"), Format::Bde);

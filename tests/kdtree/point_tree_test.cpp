@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The point tree against brute force: k-NN and radius search on uniform, clustered,
 // duplicated, collinear and planar clouds of 0 to 10,000 points, seeded by the loop index.
@@ -23,7 +24,9 @@ std::vector<float> makeCloud(Shape shape, std::size_t n, unsigned seed) {
     for (std::size_t i = 0; i < n; ++i) {
         float* p = &xyz[3 * i];
         switch (shape) {
-            case Shape::Uniform: p[0] = u(rng), p[1] = u(rng), p[2] = u(rng); break;
+            case Shape::Uniform:
+                p[0] = u(rng), p[1] = u(rng), p[2] = u(rng);
+                break;
             case Shape::Clustered: {
                 float cx = std::floor(u(rng) * 3), cy = std::floor(u(rng) * 3);
                 p[0] = cx + g(rng), p[1] = cy + g(rng), p[2] = g(rng);
@@ -32,8 +35,12 @@ std::vector<float> makeCloud(Shape shape, std::size_t n, unsigned seed) {
             case Shape::Duplicated:  // 8 distinct positions, each many times
                 p[0] = float(i % 2), p[1] = float((i / 2) % 2), p[2] = float((i / 4) % 2);
                 break;
-            case Shape::Collinear: p[0] = u(rng), p[1] = 2 * p[0], p[2] = -p[0]; break;
-            case Shape::Planar: p[0] = u(rng), p[1] = u(rng), p[2] = 0.5f; break;
+            case Shape::Collinear:
+                p[0] = u(rng), p[1] = 2 * p[0], p[2] = -p[0];
+                break;
+            case Shape::Planar:
+                p[0] = u(rng), p[1] = u(rng), p[2] = 0.5f;
+                break;
         }
     }
     return xyz;
@@ -133,7 +140,8 @@ INSTANTIATE_TEST_SUITE_P(Clouds, PointTreeShapes,
 
 TEST(PointTree, SkipsInvalidPoints) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    std::vector<float> xyz = {0, 0, 0, nan, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
+    std::vector<float> xyz = {
+        0, 0, 0, nan, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
     PointTree tree = buildPointTree(xyz.data(), 4);
     EXPECT_EQ(tree.size(), 2u);
     std::uint32_t idx[4];
@@ -164,7 +172,8 @@ TEST(PointTree, ExponentiallyClusteredPointsKeepTheDepthBounded) {
     // Each point halves the distance to the origin: midpoint splits alone would peel one
     // point per level; the median fallback keeps the depth logarithmic past level 40.
     std::vector<float> xyz;
-    for (int i = 0; i < 2000; ++i) xyz.insert(xyz.end(), {std::ldexp(1.0f, -(i % 120)), float(i / 120), 0});
+    for (int i = 0; i < 2000; ++i)
+        xyz.insert(xyz.end(), {std::ldexp(1.0f, -(i % 120)), float(i / 120), 0});
     PointTree tree = buildPointTree(xyz.data(), xyz.size() / 3, {1});
     EXPECT_LE(tree.depth, 120u);
     float q[3] = {0, 0, 0};

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The SAH surfel tree against brute force: closest hits identical (surfel and t) for
 // random rays over disc and sphere surfels; any-hit agreeing; no self-hits; no leaks
@@ -103,7 +104,8 @@ TEST_P(SurfelTreeShapes, SmallLeavesAndDeepTreesGiveTheSameHits) {
     std::mt19937 rng(9);
     for (int i = 0; i < 1000; ++i) {
         Ray ray = randomRay(rng);
-        expectSameHit(closestHit(tree, ray, 0.0f, 100.0f), closestHitBruteForce(v, ray, 0.0f, 100.0f));
+        expectSameHit(closestHit(tree, ray, 0.0f, 100.0f),
+                      closestHitBruteForce(v, ray, 0.0f, 100.0f));
     }
 }
 
@@ -199,7 +201,7 @@ TEST(SurfelTree, StatisticsDescribeTheTree) {
     EXPECT_EQ(st.nodes, tree.nodes.size());
     EXPECT_EQ(st.nodes, 2 * st.leaves - 1);
     EXPECT_GT(st.sahCost, 0);
-    EXPECT_LT(st.sahCost, 80.0 * 2000);  // better than testing everything
+    EXPECT_LT(st.sahCost, 80.0 * 2000);     // better than testing everything
     EXPECT_GE(tree.indices.size(), 2000u);  // straddlers listed in both children
     EXPECT_EQ(tree.options.maxDepth, static_cast<int>(std::lround(8 + 1.3 * std::log2(2000.0))));
 }

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The tree file: a round trip keeps every node and index; truncated, tampered, foreign
 // and mismatched files are refused with a message that says which.
@@ -66,8 +67,10 @@ TEST(TreeFile, RoundTripKeepsEveryNodeAndIndex) {
 TEST(TreeFile, RefusesTruncatedTamperedAndForeignFiles) {
     Fixture f;
     std::string bytes = encodeSurfelTree(f.tree, f.info);
-    EXPECT_EQ(errorOf(bytes.substr(0, 20)), "t.kdt: header: file of 20 bytes is too short for a BDE tree file");
-    EXPECT_NE(errorOf(bytes.substr(0, bytes.size() - 4)).find("do not fill the file"), std::string::npos);
+    EXPECT_EQ(errorOf(bytes.substr(0, 20)),
+              "t.kdt: header: file of 20 bytes is too short for a BDE tree file");
+    EXPECT_NE(errorOf(bytes.substr(0, bytes.size() - 4)).find("do not fill the file"),
+              std::string::npos);
     std::string tampered = bytes;
     tampered[200] ^= 1;
     EXPECT_EQ(errorOf(tampered), "t.kdt: checksum: checksum mismatch: the file is corrupt");
@@ -76,7 +79,8 @@ TEST(TreeFile, RefusesTruncatedTamperedAndForeignFiles) {
     EXPECT_EQ(errorOf(foreign), "t.kdt: magic: not a BDE tree file (expected magic BDEKDTR)");
     std::string newer = bytes;
     newer[8] = 9;
-    EXPECT_EQ(errorOf(newer), "t.kdt: version: tree file version 9, expected 1 (rebuild it with bde-kdbuild)");
+    EXPECT_EQ(errorOf(newer),
+              "t.kdt: version: tree file version 9, expected 1 (rebuild it with bde-kdbuild)");
 }
 
 TEST(TreeFile, RefusesATreeBuiltOverOtherSurfels) {
@@ -89,8 +93,9 @@ TEST(TreeFile, RefusesATreeBuiltOverOtherSurfels) {
         checkTreeMatches(info, f.view, "t.kdt");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "t.kdt: cloud: built over a different cloud (positions, normals or "
-                               "radii differ); rebuild it with bde-kdbuild");
+        EXPECT_STREQ(e.what(),
+                     "t.kdt: cloud: built over a different cloud (positions, normals or "
+                     "radii differ); rebuild it with bde-kdbuild");
     }
     Fixture g(400);
     EXPECT_THROW(checkTreeMatches(info, g.view, "t.kdt"), InputError);

@@ -1,8 +1,7 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Normals on surfaces with known answers (planes, a sphere, a cylinder; clean and noisy),
 // degenerate input, neighbourhood kinds, weights, and both orientations.
-#include "bde/normals/normal_estimation.h"
-
 #include <cmath>
 #include <limits>
 #include <random>
@@ -11,6 +10,7 @@
 
 #include "bde/core/error.h"
 #include "bde/normals/compare.h"
+#include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
 
 namespace bde::normals {
@@ -114,7 +114,8 @@ TEST(EstimateNormals, WeightsCentringAndNeighbourhoodKindsAgreeOnAPlane) {
     for (const NormalOptions& o : variants) {
         NormalResult r = estimateNormals(xyz.data(), n, o);
         EXPECT_EQ(r.failed, 0u);
-        for (std::size_t i = 0; i < n; ++i) ASSERT_NEAR(std::abs(r.normals[3 * i + 2]), 1.0f, 1e-6f);
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_NEAR(std::abs(r.normals[3 * i + 2]), 1.0f, 1e-6f);
     }
 }
 
@@ -177,8 +178,10 @@ TEST(Orientation, EachSeparatePartIsSeededOutwards) {
     a.insert(a.end(), b.begin(), b.end());
     NormalResult r = estimateNormals(a.data(), 3000, {});
     EXPECT_EQ(orientByMinimumSpanningTree(a.data(), 3000, r.normals.data()), 2u);
-    std::vector<float> truthA = radialNormals(std::vector<float>(a.begin(), a.begin() + 4500), {-2, 0, 0}, false);
-    std::vector<float> truthB = radialNormals(std::vector<float>(a.begin() + 4500, a.end()), {2, 0, 0}, false);
+    std::vector<float> truthA =
+        radialNormals(std::vector<float>(a.begin(), a.begin() + 4500), {-2, 0, 0}, false);
+    std::vector<float> truthB =
+        radialNormals(std::vector<float>(a.begin() + 4500, a.end()), {2, 0, 0}, false);
     EXPECT_EQ(compareNormals(r.normals.data(), truthA.data(), 1500).signDisagreement, 0.0);
     EXPECT_EQ(compareNormals(r.normals.data() + 4500, truthB.data(), 1500).signDisagreement, 0.0);
 }
@@ -193,7 +196,8 @@ TEST(Orientation, TowardsAViewpoint) {
 TEST(CompareNormals, ReportsAnglesAndSigns) {
     const float s = std::sqrt(0.5f);
     std::vector<float> a = {0, 0, 1, 0, 0, 1, 0, 0, 1, 1, 0, 0};
-    std::vector<float> b = {0, 0, -1, 0, s, s, 0, 0, 1, std::numeric_limits<float>::quiet_NaN(), 0, 0};
+    std::vector<float> b = {0, 0, -1, 0, s, s, 0, 0, 1, std::numeric_limits<float>::quiet_NaN(),
+                            0, 0};
     AngleStatistics st = compareNormals(a.data(), b.data(), 4);
     EXPECT_EQ(st.compared, 3u);
     EXPECT_NEAR(st.maxDegrees, 45.0, 1e-4);

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The renderer against the closed-form answers of docs/scene-xml.md, through the real
 // bde-render binary with PFM output: the lit plane, a hard shadow, the furnace sphere,
@@ -7,6 +8,7 @@
 
 #include "bde/io/image_io.h"
 #include "bde/render/camera.h"
+
 #include "test_support.h"
 
 namespace bde::render {
@@ -37,7 +39,8 @@ void writeSphere(const std::string& path, std::size_t n, float r) {
     for (std::size_t i = 0; i < n; ++i) {
         double y = 1 - 2 * (i + 0.5) / n, rr = std::sqrt(1 - y * y), phi = golden * i;
         double x = rr * std::cos(phi), z = rr * std::sin(phi);
-        std::snprintf(line, sizeof line, "%.7f %.7f %.7f %.7f %.7f %.7f\n", r * x, r * y, r * z, x, y, z);
+        std::snprintf(line, sizeof line, "%.7f %.7f %.7f %.7f %.7f %.7f\n", r * x, r * y, r * z, x,
+                      y, z);
         s += line;
     }
     test::writeText(path, s);
@@ -45,7 +48,8 @@ void writeSphere(const std::string& path, std::size_t n, float r) {
 
 Image render(const TempDir& tmp, const std::string& xml, const std::string& extra = "") {
     test::writeText(tmp.file("scene.xml"), xml);
-    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " + tmp.file("out.pfm") + " -q " + extra);
+    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " + tmp.file("out.pfm") +
+                       " -q " + extra);
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
     return io::readPfm(tmp.file("out.pfm"));
 }
@@ -85,10 +89,13 @@ TEST(Render, LitPlaneMatchesTheClosedFormInHardAndMonteCarloDepthZero) {
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
     for (const char* illumination : {"hard", "montecarlo"}) {
         SCOPED_TRACE(illumination);
-        Image img = render(tmp, std::string("<scene>") + kPlaneCamera +
-                                    "<render width=\"48\" height=\"48\" surfel_radius=\"0.008\" max_depth=\"0\" samples=\"1\" illumination=\"" +
-                                    illumination + "\"/><data d_path=\"plane.xyz\"/><material diffuse=\"0.5 0.5 0.5\"/>"
-                                    "<light position=\"0 0 1\" intensity=\"1 1 1\"/></scene>");
+        Image img =
+            render(tmp, std::string("<scene>") + kPlaneCamera +
+                            "<render width=\"48\" height=\"48\" surfel_radius=\"0.008\" "
+                            "max_depth=\"0\" samples=\"1\" illumination=\"" +
+                            illumination +
+                            "\"/><data d_path=\"plane.xyz\"/><material diffuse=\"0.5 0.5 0.5\"/>"
+                            "<light position=\"0 0 1\" intensity=\"1 1 1\"/></scene>");
         expectLitPlane(img, planeCamera());
     }
 }
@@ -97,14 +104,16 @@ TEST(Render, AnOccluderMakesTheShadowExactlyDark) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
     // One big disc at z = 0.5 between the light (0, 0, 2) and the plane's centre.
-    const std::string xml = std::string("<scene>") +
+    const std::string xml =
+        std::string("<scene>") +
         R"(<camera p_x="0" p_y="-1.5" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>)"
         R"(<render width="40" height="40" surfel_radius="0.008" illumination="hard"/>)"
         R"(<data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
         R"(<object path="occluder.xyz"><material diffuse="0.5 0.5 0.5"/></object>)"
         R"(<light position="0 0 2" intensity="1 1 1"/></scene>)";
     // The occluder needs a radius of its own: a radius field in its file.
-    test::writeText(tmp.file("occluder.bde"), "2\nfields x y z nx ny nz radius\npoints 1\n0 0 0.5 0 0 1 0.1\n");
+    test::writeText(tmp.file("occluder.bde"),
+                    "2\nfields x y z nx ny nz radius\npoints 1\n0 0 0.5 0 0 1 0.1\n");
     std::string withRadius = xml;
     withRadius.replace(withRadius.find("occluder.xyz"), 12, "occluder.bde");
     Image img = render(tmp, withRadius);
@@ -160,7 +169,9 @@ std::vector<std::pair<int, int>> facingSpherePixels(const CameraDesc& cam, int w
 TEST(Render, FurnaceSphereConvergesToItsAlbedo) {
     TempDir tmp;
     writeSphere(tmp.file("sphere.xyz"), 20000, 1.0f);
-    Image img = render(tmp, R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+    Image img = render(
+        tmp,
+        R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
         <render width="32" height="32" illumination="montecarlo" samples="64" max_depth="4" ambient="1 1 1" surfel_radius="0.03"/>
         <data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5"/></scene>)");
     CameraDesc cam;
@@ -182,9 +193,13 @@ TEST(Render, InsideAnEmissiveSphereTheSeriesSumsAsTheContractSays) {
     writeSphere(tmp.file("sphere.xyz"), 20000, 1.0f);
     for (int depth : {0, 1, 3}) {
         SCOPED_TRACE(depth);
-        Image img = render(tmp, std::string(R"(<scene><camera p_x="0" p_y="0" p_z="0" d_x="0" d_y="0" d_z="-1" up_x="0" up_y="1" up_z="0" angle_y="60"/>
+        Image img = render(
+            tmp,
+            std::string(
+                R"(<scene><camera p_x="0" p_y="0" p_z="0" d_x="0" d_y="0" d_z="-1" up_x="0" up_y="1" up_z="0" angle_y="60"/>
             <render width="24" height="24" illumination="montecarlo" samples="16" surfel_radius="0.03" max_depth=")") +
-            std::to_string(depth) + R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5" emission="2 2 2"/></scene>)");
+                std::to_string(depth) +
+                R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5" emission="2 2 2"/></scene>)");
         const double expected = 2.0 * (1 - std::pow(0.5, depth + 1)) / (1 - 0.5);
         for (int y = 0; y < 24; ++y)
             for (int x = 0; x < 24; ++x) ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected);
@@ -194,7 +209,8 @@ TEST(Render, InsideAnEmissiveSphereTheSeriesSumsAsTheContractSays) {
 TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
     TempDir tmp;
     writeSphere(tmp.file("sphere.xyz"), 5000, 1.0f);
-    const std::string xml = R"(<scene><camera p_x="0.5" p_y="0.8" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+    const std::string xml =
+        R"(<scene><camera p_x="0.5" p_y="0.8" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
         <render width="40" height="30" illumination="montecarlo" samples="8" max_depth="3" AA="true" ambient="0.3 0.3 0.3" sampler="random" seed="7"/>
         <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20"/>
         <light position="2 2 2" intensity="3 3 3"/></scene>)";
@@ -211,16 +227,18 @@ TEST(Render, QmcHasLowerErrorThanRandomAtEqualSamples) {
     writeSphere(tmp.file("ball.xyz"), 4000, 0.3f);
     // A ball on a plane under a uniform sky: its soft contact shadow is all indirect light.
     auto scene = [](const char* sampler, int samples) {
-        return std::string(R"(<scene><camera p_x="0" p_y="-2" p_z="1.5" d_x="0" d_y="0" d_z="0.2" up_x="0" up_y="0" up_z="1" angle_y="40"/>
+        return std::string(
+                   R"(<scene><camera p_x="0" p_y="-2" p_z="1.5" d_x="0" d_y="0" d_z="0.2" up_x="0" up_y="0" up_z="1" angle_y="40"/>
             <render width="24" height="24" illumination="montecarlo" max_depth="2" ambient="1 1 1" surfel_radius="0.02" sampler=")") +
-            sampler + "\" samples=\"" + std::to_string(samples) + R"("/>
+               sampler + "\" samples=\"" + std::to_string(samples) + R"("/>
             <data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>
             <object path="ball.xyz"><transform translate="0 0 0.3"/><material diffuse="0.7 0.7 0.7"/></object></scene>)";
     };
     Image reference = render(tmp, scene("qmc", 1024));
     auto rmse = [&](const Image& img) {
         double sum = 0;
-        for (std::size_t i = 0; i < img.rgb.size(); ++i) sum += std::pow(img.rgb[i] - reference.rgb[i], 2);
+        for (std::size_t i = 0; i < img.rgb.size(); ++i)
+            sum += std::pow(img.rgb[i] - reference.rgb[i], 2);
         return std::sqrt(sum / img.rgb.size());
     };
     const double qmc = rmse(render(tmp, scene("qmc", 16)));
@@ -231,11 +249,14 @@ TEST(Render, QmcHasLowerErrorThanRandomAtEqualSamples) {
 TEST(Render, BadScenesExitTwoWithTheLineAndAttribute) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 0.1f, 0.01f);
-    test::writeText(tmp.file("bad.xml"), "<scene>\n<data d_path=\"plane.xyz\"/>\n<render samples=\"many\"/>\n</scene>\n");
+    test::writeText(
+        tmp.file("bad.xml"),
+        "<scene>\n<data d_path=\"plane.xyz\"/>\n<render samples=\"many\"/>\n</scene>\n");
     auto r = test::run(kRender + " " + tmp.file("bad.xml") + " -o " + tmp.file("o.png"));
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-render: error: " + tmp.file("bad.xml") +
-                                ": line 3: render samples: expected an integer in [1, 1048576], found 'many'\n");
+    EXPECT_EQ(r.stderrText,
+              "bde-render: error: " + tmp.file("bad.xml") +
+                  ": line 3: render samples: expected an integer in [1, 1048576], found 'many'\n");
     EXPECT_FALSE(std::filesystem::exists(tmp.file("o.png")));
     r = test::run(kRender + " " + tmp.file("bad.xml") + " -o " + tmp.file("o.jpg"));
     EXPECT_EQ(r.exitCode, 2);  // the scene is read first
@@ -269,7 +290,6 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
 }
 
-
 TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
     // A floor under an emissive square: light reached only by bounce rays (slow to
     // converge) must match light reached by next-event estimation to the emitters.
@@ -277,12 +297,14 @@ TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
     writePlane(tmp.file("floor.xyz"), 1.0f, 0.02f);
     std::string lamp;
     for (int i = -5; i <= 5; ++i)
-        for (int j = -5; j <= 5; ++j) lamp += std::to_string(i * 0.02f) + " " + std::to_string(j * 0.02f) + " 0.5 0 0 -1\n";
+        for (int j = -5; j <= 5; ++j)
+            lamp += std::to_string(i * 0.02f) + " " + std::to_string(j * 0.02f) + " 0.5 0 0 -1\n";
     test::writeText(tmp.file("lamp.xyz"), lamp);
     auto scene = [](bool emitters, int samples) {
-        return std::string(R"(<scene><camera p_x="0" p_y="-0.3" p_z="1.2" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="50"/>
+        return std::string(
+                   R"(<scene><camera p_x="0" p_y="-0.3" p_z="1.2" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="50"/>
             <render width="16" height="16" illumination="montecarlo" max_depth="1" sampler="qmc" sample_emitters=")") +
-            (emitters ? "true" : "false") + "\" samples=\"" + std::to_string(samples) + R"("/>
+               (emitters ? "true" : "false") + "\" samples=\"" + std::to_string(samples) + R"("/>
             <data d_path="floor.xyz"/><material diffuse="0.5 0.5 0.5"/>
             <object path="lamp.xyz"><material diffuse="0 0 0" emission="20 20 20"/></object></scene>)";
     };
@@ -290,28 +312,29 @@ TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
     Image direct = render(tmp, scene(true, 64));
     double a = 0, b = 0;
     for (std::size_t i = 0; i < bounces.rgb.size(); ++i) a += bounces.rgb[i], b += direct.rgb[i];
-    EXPECT_NEAR(b / a, 1.0, 0.03) << "bounce-only mean " << a / bounces.rgb.size() << ", with emitters " << b / direct.rgb.size();
+    EXPECT_NEAR(b / a, 1.0, 0.03) << "bounce-only mean " << a / bounces.rgb.size()
+                                  << ", with emitters " << b / direct.rgb.size();
 }
-
 
 TEST(Render, ACloudFromStdinThroughAPipeline) {
     // bde-normals scan.pcd - | bde-render scene.xml with d_path="-".
     TempDir tmp;
-    test::writeText(tmp.file("scene.xml"),
-                    R"(<scene><camera p_x="-0.02" p_y="0.11" p_z="0.45" d_x="-0.02" d_y="0.11" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>
+    test::writeText(
+        tmp.file("scene.xml"),
+        R"(<scene><camera p_x="-0.02" p_y="0.11" p_z="0.45" d_x="-0.02" d_y="0.11" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>
                     <render width="64" height="36" illumination="hard" ambient="0.1 0.1 0.1"/>
                     <data d_path="-"/><material diffuse="0.8 0.7 0.6"/><light position="0.3 0.4 0.5" intensity="0.6 0.6 0.6"/></scene>)");
-    auto r = test::run(test::toolPath("bde-normals") + " " + test::dataPath("bun_zipper_res3.ply") + " - -q | " + kRender +
-                       " " + tmp.file("scene.xml") + " -o " + tmp.file("bunny.pfm"));
+    auto r = test::run(test::toolPath("bde-normals") + " " + test::dataPath("bun_zipper_res3.ply") +
+                       " - -q | " + kRender + " " + tmp.file("scene.xml") + " -o " +
+                       tmp.file("bunny.pfm"));
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_NE(r.stderrText.find("1889 surfels"), std::string::npos) << r.stderrText;
     Image img = io::readPfm(tmp.file("bunny.pfm"));
     float brightest = 0;
     for (float v : img.rgb) brightest = std::max(brightest, v);
-    EXPECT_GT(brightest, 0.1f);  // the bunny is there and lit
+    EXPECT_GT(brightest, 0.1f);           // the bunny is there and lit
     EXPECT_EQ(img.pixel(0, 0)[0], 0.1f);  // the background is the ambient environment
 }
-
 
 TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
     // A coarse sphere lit from the camera: Lambert's closed form on the true sphere
@@ -319,9 +342,11 @@ TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
     TempDir tmp;
     writeSphere(tmp.file("sphere.xyz"), 600, 1.0f);
     auto scene = [](bool blend) {
-        return std::string(R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
-            <render width="48" height="48" illumination="hard" surfel_radius="0.14" blend=")") + (blend ? "true" : "false") +
-            R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5"/><light position="0 0 3" intensity="1 1 1"/></scene>)";
+        return std::string(
+                   R"(<scene><camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+            <render width="48" height="48" illumination="hard" surfel_radius="0.14" blend=")") +
+               (blend ? "true" : "false") +
+               R"("/><data d_path="sphere.xyz"/><material diffuse="0.5 0.5 0.5"/><light position="0 0 3" intensity="1 1 1"/></scene>)";
     };
     Image plain = render(tmp, scene(false)), blended = render(tmp, scene(true));
     CameraDesc cam;
@@ -336,45 +361,53 @@ TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
         const float t = -b - std::sqrt(b * b - c);
         const Eigen::Vector3f p = r.origin + t * r.direction;
         const Eigen::Vector3f toLight = Eigen::Vector3f(0, 0, 3) - p;
-        const double expected = 0.5 / M_PI * p.normalized().dot(toLight.normalized()) / toLight.squaredNorm();
+        const double expected =
+            0.5 / M_PI * p.normalized().dot(toLight.normalized()) / toLight.squaredNorm();
         errPlain += std::pow(plain.pixel(x, y)[0] - expected, 2);
         errBlend += std::pow(blended.pixel(x, y)[0] - expected, 2);
         ++count;
     }
     ASSERT_GT(count, 300);
-    EXPECT_LT(errBlend, 0.8 * errPlain) << "rms plain " << std::sqrt(errPlain / count) << ", blended "
-                                        << std::sqrt(errBlend / count);
+    EXPECT_LT(errBlend, 0.8 * errPlain) << "rms plain " << std::sqrt(errPlain / count)
+                                        << ", blended " << std::sqrt(errBlend / count);
 }
-
 
 TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 0.3f, 0.01f);
-    const std::string xml = std::string("<scene>") + kPlaneCamera +
+    const std::string xml =
+        std::string("<scene>") + kPlaneCamera +
         R"(<render width="16" height="16" surfel_radius="0.008" illumination="hard"/><data d_path="plane.xyz"/>
         <material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)";
     test::writeText(tmp.file("scene.xml"), xml);
-    ASSERT_EQ(test::run(test::toolPath("bde-kdbuild") + " " + tmp.file("scene.xml") + " -o " + tmp.file("s.kdt") + " -q").exitCode, 0);
-    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " --tree " + tmp.file("s.kdt") + " -o " + tmp.file("a.pfm"));
+    ASSERT_EQ(test::run(test::toolPath("bde-kdbuild") + " " + tmp.file("scene.xml") + " -o " +
+                        tmp.file("s.kdt") + " -q")
+                  .exitCode,
+              0);
+    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " --tree " + tmp.file("s.kdt") +
+                       " -o " + tmp.file("a.pfm"));
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_NE(r.stderrText.find("(loaded)"), std::string::npos) << r.stderrText;
     // Another radius makes other surfels: the saved tree no longer fits.
     std::string other = xml;
     other.replace(other.find("0.008"), 5, "0.009");
     test::writeText(tmp.file("other.xml"), other);
-    r = test::run(kRender + " " + tmp.file("other.xml") + " --tree " + tmp.file("s.kdt") + " -o " + tmp.file("b.pfm"));
+    r = test::run(kRender + " " + tmp.file("other.xml") + " --tree " + tmp.file("s.kdt") + " -o " +
+                  tmp.file("b.pfm"));
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-render: error: " + tmp.file("s.kdt") +
-                                ": cloud: built over a different cloud (positions, normals or radii differ); "
-                                "rebuild it with bde-kdbuild\n");
+    EXPECT_EQ(r.stderrText,
+              "bde-render: error: " + tmp.file("s.kdt") +
+                  ": cloud: built over a different cloud (positions, normals or radii differ); "
+                  "rebuild it with bde-kdbuild\n");
     EXPECT_FALSE(std::filesystem::exists(tmp.file("b.pfm")));
 }
-
 
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
-    Image img = render(tmp, R"(<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" model="orthographic" ortho_width="1.5"/>
+    Image img = render(
+        tmp,
+        R"(<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" model="orthographic" ortho_width="1.5"/>
         <render width="40" height="30" surfel_radius="0.008" illumination="hard"/><data d_path="plane.xyz"/>
         <material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)");
     CameraDesc cam = planeCamera();

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers shared by the test suites: data paths, temporary folders, bitwise comparison of
@@ -20,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "bde/core/point_cloud.h"
+
 #include "test_config.h"
 
 namespace bde::test {
@@ -33,7 +35,7 @@ inline std::string toolPath(const std::string& name) {
 
 /// A fresh empty folder, removed with everything in it when the object goes away.
 class TempDir {
-public:
+  public:
     TempDir() {
         std::string pattern = (std::filesystem::temp_directory_path() / "bde-test-XXXXXX").string();
         if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
@@ -55,7 +57,7 @@ public:
         return out;
     }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
@@ -113,8 +115,8 @@ inline PointCloud randomCloud(std::size_t n, unsigned seed) {
     c.curvature.resize(n);
     c.intensity.resize(n);
     c.extras.push_back({"confidence", std::vector<float>(n)});
-    const float specials[] = {0.0f, -0.0f, 1e-40f, -3.4e38f, 1.17549435e-38f, 123456789.0f,
-                              0.1f, 1.0f / 3.0f};
+    const float specials[] = {0.0f,         -0.0f, 1e-40f,     -3.4e38f, 1.17549435e-38f,
+                              123456789.0f, 0.1f,  1.0f / 3.0f};
     for (std::size_t i = 0; i < n; ++i) {
         for (int k = 0; k < 3; ++k) {
             c.positions[3 * i + k] = i < 8 && k == 0 ? specials[i] : u(rng) * 100.0f;

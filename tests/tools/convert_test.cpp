@@ -1,7 +1,9 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-convert and bde-info as a user runs them: exit codes, one-line messages, pipelines
 // through stdin/stdout, and no output file left behind by a failed run.
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde {
@@ -14,7 +16,9 @@ using test::TempDir;
 const std::string kConvert = test::toolPath("bde-convert");
 const std::string kInfo = test::toolPath("bde-info");
 
-int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int lineCount(const std::string& s) {
+    return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST(BdeConvert, PipelineThroughStdinAndStdoutKeepsEveryPoint) {
     TempDir tmp;
@@ -26,8 +30,10 @@ TEST(BdeConvert, PipelineThroughStdinAndStdoutKeepsEveryPoint) {
     test::expectSamePoints(original, back);
     // Two summaries, one per stage.
     EXPECT_EQ(lineCount(r.stderrText), 2) << r.stderrText;
-    EXPECT_NE(r.stderrText.find("read 397 points (pcd ascii), kept 397; fields: x y z nx ny nz curvature"),
-              std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find(
+                  "read 397 points (pcd ascii), kept 397; fields: x y z nx ny nz curvature"),
+              std::string::npos)
+        << r.stderrText;
 }
 
 TEST(BdeConvert, StdoutDefaultsToBdeAscii) {
@@ -42,8 +48,10 @@ TEST(BdeConvert, ReportsDroppedInvalidPointsAndKeepsThemOnRequest) {
     auto r = run(kConvert + " " + dataPath("table_scene_mug_stereo_textured.pcd") + " " +
                  tmp.file("t.pcd"));
     ASSERT_EQ(r.exitCode, 0);
-    EXPECT_NE(r.stderrText.find("read 307200 points (pcd binary_compressed), kept 209280, dropped 97920 invalid"),
-              std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find(
+                  "read 307200 points (pcd binary_compressed), kept 209280, dropped 97920 invalid"),
+              std::string::npos)
+        << r.stderrText;
     r = run(kConvert + " " + dataPath("table_scene_mug_stereo_textured.pcd") + " " +
             tmp.file("k.pcd") + " --keep-invalid");
     ASSERT_EQ(r.exitCode, 0);
@@ -54,8 +62,9 @@ TEST(BdeConvert, ReportsDroppedInvalidPointsAndKeepsThemOnRequest) {
 TEST(BdeConvert, BadInputExitsTwoWithOneLineAndNoOutputFile) {
     TempDir tmp;
     const std::string bad = tmp.file("bad.pcd");
-    test::writeText(bad, "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
-                         "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 five 6\n");
+    test::writeText(bad,
+                    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                    "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 five 6\n");
     const std::string out = tmp.file("out.ply");
     auto r = run(kConvert + " " + bad + " " + out);
     EXPECT_EQ(r.exitCode, 2);
@@ -95,9 +104,10 @@ TEST(BdeConvert, UsageErrorsExitOne) {
     const std::string in = dataPath("bunny.pcd");
     for (const std::string& args :
          {std::string(""), in, in + " " + tmp.file("o.pcd") + " --bogus",
-          in + " " + tmp.file("o.xyz") + " --binary", in + " " + tmp.file("o.ply") +
-          " --encoding binary_compressed", in + " " + tmp.file("o.las"),
-          in + " " + tmp.file("o.pcd") + " --ascii --binary", in + " " + tmp.file("o.pcd") + " --to las"}) {
+          in + " " + tmp.file("o.xyz") + " --binary",
+          in + " " + tmp.file("o.ply") + " --encoding binary_compressed",
+          in + " " + tmp.file("o.las"), in + " " + tmp.file("o.pcd") + " --ascii --binary",
+          in + " " + tmp.file("o.pcd") + " --to las"}) {
         SCOPED_TRACE(args);
         auto r = run(kConvert + " " + args);
         EXPECT_EQ(r.exitCode, 1) << r.stderrText;
@@ -119,8 +129,9 @@ TEST(BdeConvert, FromOverridesSniffing) {
     // "1 2 3" sniffs as XYZ; --from bde makes it a (bad) BDE file.
     auto r = run("printf '1 2 3\\n' | " + kConvert + " - - --from bde");
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-convert: error: <stdin>: line 1: version: expected end of line, "
-                            "found '2'\n");
+    EXPECT_EQ(r.stderrText,
+              "bde-convert: error: <stdin>: line 1: version: expected end of line, "
+              "found '2'\n");
 }
 
 TEST(BdeInfo, DescribesACloud) {

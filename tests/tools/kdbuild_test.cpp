@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-kdbuild as a user runs it: build, check, and refusals with exit code 2.
 #include "test_support.h"
@@ -27,27 +28,36 @@ TEST(BdeKdbuild, RefusesATamperedOrMismatchedTree) {
     const std::string tree = tmp.file("b.kdt");
     ASSERT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tree + " -q").exitCode, 0);
     // Another radius makes other surfels: the hash differs.
-    auto r = run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("r.kdt") + " --radius 0.01 -q");
+    auto r = run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("r.kdt") +
+                 " --radius 0.01 -q");
     ASSERT_EQ(r.exitCode, 0);
     r = run(kKdbuild + " --check " + tmp.file("r.kdt") + " " + dataPath("bun0.pcd"));
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;  // the file records its radius
-    r = run("cp " + dataPath("bun0.pcd") + " " + tmp.file("moved.pcd") + " && sed -i '12s/^0.005/0.006/' " +
-            tmp.file("moved.pcd") + " && " + kKdbuild + " --check " + tree + " " + tmp.file("moved.pcd"));
+    r = run("cp " + dataPath("bun0.pcd") + " " + tmp.file("moved.pcd") +
+            " && sed -i '12s/^0.005/0.006/' " + tmp.file("moved.pcd") + " && " + kKdbuild +
+            " --check " + tree + " " + tmp.file("moved.pcd"));
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-kdbuild: error: " + tree +
-                                ": cloud: built over a different cloud (positions, normals or radii "
-                                "differ); rebuild it with bde-kdbuild\n");
+    EXPECT_EQ(r.stderrText,
+              "bde-kdbuild: error: " + tree +
+                  ": cloud: built over a different cloud (positions, normals or radii "
+                  "differ); rebuild it with bde-kdbuild\n");
     r = run("printf 'X' | dd of=" + tree + " bs=1 seek=100 conv=notrunc 2>/dev/null; " + kKdbuild +
             " --check " + tree);
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-kdbuild: error: " + tree + ": checksum: checksum mismatch: the file is corrupt\n");
+    EXPECT_EQ(r.stderrText, "bde-kdbuild: error: " + tree +
+                                ": checksum: checksum mismatch: the file is corrupt\n");
 }
 
 TEST(BdeKdbuild, UsageErrorsExitOneAndBadCloudsTwo) {
     TempDir tmp;
     EXPECT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd")).exitCode, 1);  // no -o
-    EXPECT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("x.kdt") + " --radius big").exitCode, 1);
-    EXPECT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("x.kdt") + " --leaf 0").exitCode, 1);
+    EXPECT_EQ(
+        run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("x.kdt") + " --radius big")
+            .exitCode,
+        1);
+    EXPECT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("x.kdt") + " --leaf 0")
+                  .exitCode,
+              1);
     auto r = run(kKdbuild + " " + dataPath("bunny.pcd") + " -o " + tmp.file("x.kdt"));
     EXPECT_EQ(r.exitCode, 2);  // discs need normals
     EXPECT_NE(r.stderrText.find("disc surfels need normals"), std::string::npos);

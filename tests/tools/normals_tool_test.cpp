@@ -1,7 +1,9 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-normals as a user runs it: pipelines, every input field kept, invalid points,
 // backends that agree, the comparisons, and errors with their exit codes.
 #include "bde/io/cloud_io.h"
+
 #include "test_support.h"
 
 namespace bde {
@@ -16,15 +18,16 @@ const std::string kConvert = test::toolPath("bde-convert");
 
 TEST(BdeNormals, PipelineAddsNormalsAndCurvatureKeepingEveryField) {
     TempDir tmp;
-    auto r = run(kConvert + " " + dataPath("milk_color.pcd") + " - --to pcd -q | " + kNormals + " - " +
-                 tmp.file("n.pcd"));
+    auto r = run(kConvert + " " + dataPath("milk_color.pcd") + " - --to pcd -q | " + kNormals +
+                 " - " + tmp.file("n.pcd"));
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     PointCloud c = io::readCloud(tmp.file("n.pcd"));
     EXPECT_EQ(c.size(), 13704u);
     EXPECT_TRUE(c.hasColors());
     EXPECT_TRUE(c.hasNormals());
     EXPECT_TRUE(c.hasCurvature());
-    EXPECT_NE(r.stderrText.find("13704 points, k=16 (kdtree), 13704 normals estimated"), std::string::npos)
+    EXPECT_NE(r.stderrText.find("13704 points, k=16 (kdtree), 13704 normals estimated"),
+              std::string::npos)
         << r.stderrText;
 }
 
@@ -51,20 +54,25 @@ TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {
         auto r = run(kNormals + " " + in + " " + tmp.file("other.ply") + " --backend " + backend +
                      " --compare " + tmp.file("tree.ply"));
         ASSERT_EQ(r.exitCode, 0) << r.stderrText;
-        EXPECT_NE(r.stderrText.find("1889 of 1889 points matched by position"), std::string::npos) << r.stderrText;
-        EXPECT_NE(r.stderrText.find("1889 points compared: mean 0.0000"), std::string::npos) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("1889 of 1889 points matched by position"), std::string::npos)
+            << r.stderrText;
+        EXPECT_NE(r.stderrText.find("1889 points compared: mean 0.0000"), std::string::npos)
+            << r.stderrText;
         EXPECT_NE(r.stderrText.find("opposite sign 0.00%"), std::string::npos) << r.stderrText;
     }
     auto r = run(kNormals + " " + in + " " + tmp.file("p.ply") + " --compare-pcl");
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
-    EXPECT_NE(r.stderrText.find("against PCL NormalEstimationOMP: 1889 points compared: mean 0.0000"),
-              std::string::npos) << r.stderrText;
+    EXPECT_NE(
+        r.stderrText.find("against PCL NormalEstimationOMP: 1889 points compared: mean 0.0000"),
+        std::string::npos)
+        << r.stderrText;
     EXPECT_NE(r.stderrText.find("time: ours"), std::string::npos);
 }
 
 TEST(BdeNormals, HybridNeighbourhoodsWorkWherePclsToolCrashes) {
     TempDir tmp;
-    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + tmp.file("h.pcd") + " -k 12 --radius 0.01 --orient mst");
+    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + tmp.file("h.pcd") +
+                 " -k 12 --radius 0.01 --orient mst");
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_NE(r.stderrText.find("k=12 within radius 0.01"), std::string::npos) << r.stderrText;
     EXPECT_NE(r.stderrText.find("minimum spanning tree"), std::string::npos);
@@ -74,11 +82,17 @@ TEST(BdeNormals, ErrorsExitWithTheirCodesAndLeaveNothing) {
     TempDir tmp;
     const std::string out = tmp.file("o.pcd");
     EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " -k 0").exitCode, 1);
-    EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " -k 8 --radius 0.01 --compare-pcl").exitCode, 1);
-    EXPECT_EQ(run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --orient sideways").exitCode, 1);
-    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --compare " + dataPath("bunny.pcd"));
+    EXPECT_EQ(
+        run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " -k 8 --radius 0.01 --compare-pcl")
+            .exitCode,
+        1);
+    EXPECT_EQ(
+        run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --orient sideways").exitCode, 1);
+    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + out + " --compare " +
+                 dataPath("bunny.pcd"));
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.stderrText.find("the reference cloud has no normals"), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("the reference cloud has no normals"), std::string::npos)
+        << r.stderrText;
     EXPECT_FALSE(std::filesystem::exists(out));  // checked before any output is written
     EXPECT_EQ(run(kNormals + " " + tmp.file("missing.pcd") + " " + tmp.file("x.pcd")).exitCode, 2);
     EXPECT_FALSE(std::filesystem::exists(tmp.file("x.pcd")));

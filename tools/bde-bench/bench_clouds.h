@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Synthetic clouds the benchmarks share, seeded so that every run measures the same data.

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What every bde-bench case reports: our time and the peer's, measured in the same run,
@@ -19,7 +20,7 @@ struct Result {
     double oursSeconds;  ///< median over the repetitions
     std::string peer;    ///< "pcl", "flann", ...; empty: no peer measured
     double peerSeconds;
-    std::string note;    ///< throughput or caveats, table only
+    std::string note;  ///< throughput or caveats, table only
     double ratio() const { return peerSeconds / oursSeconds; }
 };
 
@@ -35,15 +36,16 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 
 inline void printJson(const Result& r) {
     if (r.peer.empty()) {  // measured alone: no peer runs this case
-        std::printf("{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": null, "
-                    "\"peer_s\": null, \"ratio\": null}\n",
-                    r.bench.c_str(), r.label.c_str(), r.oursSeconds);
+        std::printf(
+            "{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": null, "
+            "\"peer_s\": null, \"ratio\": null}\n",
+            r.bench.c_str(), r.label.c_str(), r.oursSeconds);
         return;
     }
-    std::printf("{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": \"%s\", "
-                "\"peer_s\": %.6f, \"ratio\": %.3f}\n",
-                r.bench.c_str(), r.label.c_str(), r.oursSeconds, r.peer.c_str(), r.peerSeconds,
-                r.ratio());
+    std::printf(
+        "{\"bench\": \"%s\", \"case\": \"%s\", \"ours_s\": %.6f, \"peer\": \"%s\", "
+        "\"peer_s\": %.6f, \"ratio\": %.3f}\n",
+        r.bench.c_str(), r.label.c_str(), r.oursSeconds, r.peer.c_str(), r.peerSeconds, r.ratio());
 }
 
 inline void printTable(const std::vector<Result>& results) {

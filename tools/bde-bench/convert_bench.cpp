@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "convert_bench.h"
 
@@ -11,6 +12,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+
 #include "bench_clouds.h"
 
 namespace bde::bench {
@@ -33,11 +35,13 @@ std::size_t fileSize(const std::string& path) {
 
 std::vector<Result> runConvertBench(const ConvertBenchOptions& options) {
     if (std::system("command -v pcl_converter >/dev/null 2>&1") != 0)
-        throw UsageError("pcl_converter not found (Debian package pcl-tools); ./setup.sh installs it");
+        throw UsageError(
+            "pcl_converter not found (Debian package pcl-tools); ./setup.sh installs it");
     std::string dir = options.workDir;
     bool ownDir = dir.empty();
     if (ownDir) {
-        std::string pattern = (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
         if (!::mkdtemp(pattern.data())) throw InternalError("mkdtemp failed");
         dir = pattern;
     }
@@ -68,8 +72,8 @@ std::vector<Result> runConvertBench(const ConvertBenchOptions& options) {
         Result res{"convert", c.label, median(tOurs), "pcl", median(tPeer), ""};
         const double mb = fileSize(c.asciiInput ? c.input : dir + "/o2.ply") / 1e6;
         char note[160];
-        std::snprintf(note, sizeof note, "%zu points, %.0f MB ASCII, ours %.0f MB/s", options.points,
-                      mb, mb / res.oursSeconds);
+        std::snprintf(note, sizeof note, "%zu points, %.0f MB ASCII, ours %.0f MB/s",
+                      options.points, mb, mb / res.oursSeconds);
         res.note = note;
         results.push_back(res);
     }

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // bde-bench convert: bde-convert against PCL's pcl_converter on the same files.

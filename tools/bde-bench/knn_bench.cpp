@@ -1,18 +1,21 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "knn_bench.h"
 
 #include <omp.h>
 
-#include <flann/flann.hpp>
 #include <functional>
 #include <map>
 #include <memory>
+
+#include <flann/flann.hpp>
 #include <nanoflann.hpp>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
 #include "bde/core/error.h"
 #include "bde/kdtree/point_tree.h"
+
 #include "bench_clouds.h"
 
 namespace bde::bench {
@@ -26,10 +29,13 @@ struct CloudAdaptor {
     std::size_t kdtree_get_point_count() const { return n; }
     float kdtree_get_pt(std::size_t i, std::size_t d) const { return xyz[3 * i + d]; }
     template <class Box>
-    bool kdtree_get_bbox(Box&) const { return false; }
+    bool kdtree_get_bbox(Box&) const {
+        return false;
+    }
 };
-using NanoTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, std::uint32_t>;
+using NanoTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
+                                        CloudAdaptor, 3, std::uint32_t>;
 
 // One library under test: build() makes its tree, query(threads) runs every point as a
 // query and returns the sum of all k-th distances (the same for every exact library).
@@ -60,7 +66,8 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
     CloudAdaptor adaptor{xyz, n};
     std::unique_ptr<NanoTree> nano;
     pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud(new pcl::PointCloud<pcl::PointXYZ>);
-    for (std::size_t i = 0; i < n; ++i) pclCloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+    for (std::size_t i = 0; i < n; ++i)
+        pclCloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
     pcl::KdTreeFLANN<pcl::PointXYZ> pclTree;
 
     std::vector<Contender> contenders = {
@@ -88,7 +95,8 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
          }},
         {"nanoflann",
          [&] {
-             nano = std::make_unique<NanoTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+             nano = std::make_unique<NanoTree>(3, adaptor,
+                                               nanoflann::KDTreeSingleIndexAdaptorParams(10));
              nano->buildIndex();
          },
          [&](int threads) {
@@ -109,7 +117,8 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
 #pragma omp for schedule(dynamic, 4096)
                  for (std::size_t i = 0; i < n; ++i) {
                      pclTree.nearestKSearch((*pclCloud)[i], static_cast<int>(k), pi, pd);
-                     std::copy(pd.begin(), pd.end(), dist.begin() + static_cast<std::ptrdiff_t>(i * k));
+                     std::copy(pd.begin(), pd.end(),
+                               dist.begin() + static_cast<std::ptrdiff_t>(i * k));
                  }
              }
              return kthSum();
@@ -133,16 +142,17 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
         }
     for (const auto& [name, sum] : answers)
         if (sum != answers["bde"])
-            throw InternalError("knn bench: " + name + " disagrees with bde (sum of k-th distances " +
-                                std::to_string(sum) + " vs " + std::to_string(answers["bde"]) + ")");
+            throw InternalError(
+                "knn bench: " + name + " disagrees with bde (sum of k-th distances " +
+                std::to_string(sum) + " vs " + std::to_string(answers["bde"]) + ")");
 
     std::vector<Result> results;
     char note[128];
     std::snprintf(note, sizeof note, "%zu points, k=%zu, same answers", n, k);
     for (const auto& c : contenders) {
         if (c.name == "bde") continue;
-        results.push_back({"knn", "build", median(buildTimes["bde"]), c.name,
-                           median(buildTimes[c.name]), note});
+        results.push_back(
+            {"knn", "build", median(buildTimes["bde"]), c.name, median(buildTimes[c.name]), note});
         for (int t : o.threads)
             results.push_back({"knn", "query_t" + std::to_string(t), median(queryTimes[{"bde", t}]),
                                c.name, median(queryTimes[{c.name, t}]), note});

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // bde-bench knn: the point tree against FLANN, nanoflann and PCL's KdTreeFLANN.
@@ -11,7 +12,7 @@ namespace bde::bench {
 struct KnnBenchOptions {
     std::size_t points = 1000000;  ///< cloud size; every point is also a query
     std::size_t k = 16;
-    int repeat = 3;                ///< runs per library (medians reported)
+    int repeat = 3;  ///< runs per library (medians reported)
     std::vector<int> threads = {1, 2};
 };
 

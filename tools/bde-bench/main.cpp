@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-bench: BDE side by side with its peers, in one run, with ratios (peer / ours).
 // Benchmarks report; the tests assert. Results go to docs/performance.md.
@@ -15,7 +16,8 @@ constexpr const char* kTool = "bde-bench";
 }
 
 int main(int argc, char** argv) {
-    CLI::App app{"Measure BDE against its peers (PCL, FLANN, nanoflann, Embree) in one run.", kTool};
+    CLI::App app{"Measure BDE against its peers (PCL, FLANN, nanoflann, Embree) in one run.",
+                 kTool};
     bde::tool::addVersionFlag(app, kTool);
     app.require_subcommand(1);
     bool json = false;
@@ -24,10 +26,13 @@ int main(int argc, char** argv) {
     bde::bench::ConvertBenchOptions convert;
     convert.toolsDir = BDE_TOOLS_DIR;
     CLI::App* c = app.add_subcommand("convert", "bde-convert against pcl_converter");
-    c->add_option("--points", convert.points, "points in the generated cloud")->capture_default_str();
+    c->add_option("--points", convert.points, "points in the generated cloud")
+        ->capture_default_str();
     c->add_option("--repeat", convert.repeat, "runs per tool and case; the median is reported")
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    c->add_option("--work-dir", convert.workDir, "keep the files here (default: a temporary folder)");
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    c->add_option("--work-dir", convert.workDir,
+                  "keep the files here (default: a temporary folder)");
     c->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::KnnBenchOptions knn;
@@ -35,36 +40,58 @@ int main(int argc, char** argv) {
     kc->add_option("--points", knn.points, "points (each is also a query)")->capture_default_str();
     kc->add_option("-k", knn.k, "neighbours per query")->capture_default_str();
     kc->add_option("--repeat", knn.repeat, "runs per library; the median is reported")
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    kc->add_option("--threads", knn.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    kc->add_option("--threads", knn.threads, "thread counts to measure")
+        ->delimiter(',')
+        ->capture_default_str();
     kc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::NormalsBenchOptions normals;
-    CLI::App* nc = app.add_subcommand("normals", "normals: estimateNormals against PCL NormalEstimationOMP");
+    CLI::App* nc =
+        app.add_subcommand("normals", "normals: estimateNormals against PCL NormalEstimationOMP");
     nc->add_option("--points", normals.points, "points")->capture_default_str();
     nc->add_option("-k", normals.k, "neighbours")->capture_default_str();
-    nc->add_option("--repeat", normals.repeat, "runs; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
-    nc->add_option("--threads", normals.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
+    nc->add_option("--repeat", normals.repeat, "runs; the median is reported")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    nc->add_option("--threads", normals.threads, "thread counts to measure")
+        ->delimiter(',')
+        ->capture_default_str();
     nc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RenderBenchOptions renderOpts;
     renderOpts.bunny = std::string(BDE_DATA_DIR) + "/bun_zipper.ply";
-    CLI::App* rb = app.add_subcommand("render", "the thesis's Table 6.1: the bunny at 148 to 33,028 surfels, with and without the tree");
+    CLI::App* rb = app.add_subcommand(
+        "render",
+        "the thesis's Table 6.1: the bunny at 148 to 33,028 surfels, with and without the tree");
     rb->add_option("--bunny", renderOpts.bunny, "bun_zipper.ply")->capture_default_str();
-    rb->add_option("--sizes", renderOpts.sizes, "surfel counts")->delimiter(',')->capture_default_str();
-    rb->add_option("--repeat", renderOpts.repeat, "runs; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
-    rb->add_option("--threads", renderOpts.threads, "threads (0: all cores)")->capture_default_str();
+    rb->add_option("--sizes", renderOpts.sizes, "surfel counts")
+        ->delimiter(',')
+        ->capture_default_str();
+    rb->add_option("--repeat", renderOpts.repeat, "runs; the median is reported")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    rb->add_option("--threads", renderOpts.threads, "threads (0: all cores)")
+        ->capture_default_str();
     rb->add_flag("!--no-brute", renderOpts.bruteForce, "skip the renders without the tree");
-    rb->add_flag("--curve", renderOpts.curve, "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
+    rb->add_flag("--curve", renderOpts.curve,
+                 "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
     rb->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RaysBenchOptions rays;
-    CLI::App* rc = app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
-    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")->delimiter(',')->capture_default_str();
+    CLI::App* rc =
+        app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
+    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")
+        ->delimiter(',')
+        ->capture_default_str();
     rc->add_option("--rays", rays.rays, "rays per kind")->capture_default_str();
-    rc->add_option("--threads", rays.threads, "thread counts to measure")->delimiter(',')->capture_default_str();
+    rc->add_option("--threads", rays.threads, "thread counts to measure")
+        ->delimiter(',')
+        ->capture_default_str();
     rc->add_option("--repeat", rays.repeat, "runs per tracer; the median is reported")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     rc->add_flag("--json", json, "one JSON object per line");
 
     return bde::tool::runTool(kTool, app, argc, argv, [&] {

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "normals_bench.h"
 
@@ -10,6 +11,7 @@
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
+
 #include "bench_clouds.h"
 
 namespace bde::bench {
@@ -19,7 +21,8 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
     const std::size_t n = cloud.size();
     pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud(new pcl::PointCloud<pcl::PointXYZ>);
     for (std::size_t i = 0; i < n; ++i)
-        pclCloud->push_back({cloud.positions[3 * i], cloud.positions[3 * i + 1], cloud.positions[3 * i + 2]});
+        pclCloud->push_back(
+            {cloud.positions[3 * i], cloud.positions[3 * i + 1], cloud.positions[3 * i + 2]});
 
     std::vector<Result> results;
     normals::NormalResult ours;
@@ -42,11 +45,13 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
             tPcl.push_back(secondsSince(start));
         }
         std::vector<float> pn;
-        for (const auto& p : theirs.points) pn.insert(pn.end(), {p.normal_x, p.normal_y, p.normal_z});
+        for (const auto& p : theirs.points)
+            pn.insert(pn.end(), {p.normal_x, p.normal_y, p.normal_z});
         normals::AngleStatistics s = normals::compareNormals(ours.normals.data(), pn.data(), n);
         char note[160];
-        std::snprintf(note, sizeof note, "%zu points, k=%zu (tree build included); vs PCL mean %.5f max %.3f deg",
-                      n, o.k, s.meanDegrees, s.maxDegrees);
+        std::snprintf(note, sizeof note,
+                      "%zu points, k=%zu (tree build included); vs PCL mean %.5f max %.3f deg", n,
+                      o.k, s.meanDegrees, s.maxDegrees);
         results.push_back({"normals", "estimate_t" + std::to_string(threads), median(tOurs), "pcl",
                            median(tPcl), note});
     }
@@ -59,7 +64,8 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
         tMst.push_back(secondsSince(start));
     }
     char note[120];
-    std::snprintf(note, sizeof note, "%zu points, k=10 graph, all threads; PCL has no consistent orientation", n);
+    std::snprintf(note, sizeof note,
+                  "%zu points, k=10 graph, all threads; PCL has no consistent orientation", n);
     results.push_back({"normals", "orient_mst", median(tMst), "", 0.0, note});
     return results;
 }

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // bde-bench normals: estimateNormals against PCL's NormalEstimationOMP, and the time of

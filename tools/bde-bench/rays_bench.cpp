@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rays_bench.h"
 
@@ -15,6 +16,7 @@
 
 #include "bde/core/error.h"
 #include "bde/kdtree/surfel_tree.h"
+
 #include "bench_clouds.h"
 
 namespace bde::bench {
@@ -41,7 +43,8 @@ RaySet primaryRays(std::size_t count) {
     const float half = std::tan(0.5f * 50.0f * float(M_PI) / 180.0f);
     for (std::size_t y = 0; y < side; ++y)
         for (std::size_t x = 0; x < side; ++x) {
-            const float px = (2 * (x + 0.5f) / side - 1) * half, py = (1 - 2 * (y + 0.5f) / side) * half;
+            const float px = (2 * (x + 0.5f) / side - 1) * half,
+                        py = (1 - 2 * (y + 0.5f) / side) * half;
             s.rays.push_back({eye, (w + px * u + py * v).normalized()});
             s.from.push_back(UINT32_MAX);
         }
@@ -59,9 +62,11 @@ RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
         Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * k]);
         if (n.z() < 0) n = -n;
         const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
-        Eigen::Vector3f t = std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+        Eigen::Vector3f t =
+            std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
         const Eigen::Vector3f b1 = n.cross(t).normalized(), b2 = n.cross(b1);
-        const Eigen::Vector3f d = (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n;
+        const Eigen::Vector3f d =
+            (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n;
         s.rays.push_back({cloud.position(k), d.normalized()});
         s.from.push_back(k);
     }
@@ -72,7 +77,9 @@ RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
 // (infinity for none) or, for any-hit, 1 or 0.
 struct Tracer {
     std::string name;
-    std::function<void(const RaySet&, std::size_t count, bool any, int threads, std::vector<float>&)> trace;
+    std::function<void(const RaySet&, std::size_t count, bool any, int threads,
+                       std::vector<float>&)>
+        trace;
     std::size_t maxRays = SIZE_MAX;  // brute force traces a sample only
 };
 
@@ -94,7 +101,8 @@ double agreement(const std::vector<float>& a, const std::vector<float>& b, std::
 // depth 3. `closest(ray, tMin, from)` returns the surfel hit (UINT32_MAX for none) and
 // its t; `occluded(ray, tMin, tMax, from)` the any-hit answer. Returns the rays traced.
 template <typename Closest, typename Occluded>
-std::size_t tracePaths(const PointCloud& cloud, const RaySet& camera, int threads, Closest closest, Occluded occluded) {
+std::size_t tracePaths(const PointCloud& cloud, const RaySet& camera, int threads, Closest closest,
+                       Occluded occluded) {
     const Eigen::Vector3f light(0.5f, 0.5f, 2.0f);
     std::size_t rays = 0;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(+ : rays)
@@ -109,14 +117,17 @@ std::size_t tracePaths(const PointCloud& cloud, const RaySet& camera, int thread
             const std::uint32_t hit = closest(ray, from == UINT32_MAX ? 0.0f : kTNear, from, t);
             if (hit == UINT32_MAX) break;
             const Eigen::Vector3f p = ray.origin + t * ray.direction;
-            Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * std::size_t(hit)]);
+            Eigen::Vector3f n =
+                Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * std::size_t(hit)]);
             if (n.dot(ray.direction) > 0) n = -n;
             ++rays;
             occluded(Ray{p, light - p}, kTNear, 1.0f, hit);
             const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
-            const Eigen::Vector3f a = std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+            const Eigen::Vector3f a =
+                std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
             const Eigen::Vector3f b1 = n.cross(a).normalized(), b2 = n.cross(b1);
-            ray = Ray{p, (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n};
+            ray = Ray{
+                p, (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n};
             from = hit;
         }
     }
@@ -131,34 +142,42 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
         // ---- the scene: a wavy height field of disc surfels, radius twice the mean spacing
         PointCloud cloud = wavySurface(size);
         const float radius = 2.0f / std::sqrt(float(size));
-        kdtree::SurfelView view{cloud.positions.data(), cloud.normals.data(), nullptr, radius, size,
-                                kdtree::SurfelShape::Disc};
+        kdtree::SurfelView view{
+            cloud.positions.data(),   cloud.normals.data(), nullptr, radius, size,
+            kdtree::SurfelShape::Disc};
         auto t0 = std::chrono::steady_clock::now();
         kdtree::SurfelTree tree = kdtree::buildSurfelTree(view, {});
         const double ourBuild = secondsSince(t0);
 
         std::vector<Tracer> tracers;
-        tracers.push_back({"bde", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+        tracers.push_back(
+            {"bde",
+             [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-            for (std::size_t i = 0; i < n; ++i) {
-                const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                if (any) {
-                    out[i] = kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
-                } else {
-                    auto h = kdtree::closestHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
-                    out[i] = h ? h->t : kMiss;
-                }
-            }
-        }});
+                 for (std::size_t i = 0; i < n; ++i) {
+                     const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                     if (any) {
+                         out[i] =
+                             kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
+                     } else {
+                         auto h = kdtree::closestHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
+                         out[i] = h ? h->t : kMiss;
+                     }
+                 }
+             }});
         if (size <= 50000)
-            tracers.push_back({"brute", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+            tracers.push_back({"brute",
+                               [&](const RaySet& s, std::size_t n, bool any, int threads,
+                                   std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
-                for (std::size_t i = 0; i < n; ++i) {
-                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                    auto h = kdtree::closestHitBruteForce(view, s.rays[i], tMin, 1e30f, s.from[i]);
-                    out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
-                }
-            }, 4096});
+                                   for (std::size_t i = 0; i < n; ++i) {
+                                       const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                                       auto h = kdtree::closestHitBruteForce(view, s.rays[i], tMin,
+                                                                             1e30f, s.from[i]);
+                                       out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
+                                   }
+                               },
+                               4096});
         double embreeBuild = 0;
 #ifdef BDE_HAVE_EMBREE
         RTCDevice device = rtcNewDevice(nullptr);
@@ -181,30 +200,34 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             rtcCommitScene(scene);
         }
         embreeBuild = secondsSince(t0);
-        tracers.push_back({"embree", [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+        tracers.push_back(
+            {"embree",
+             [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-            for (std::size_t i = 0; i < n; ++i) {
-                RTCIntersectContext ctx;
-                rtcInitIntersectContext(&ctx);
-                RTCRayHit rh;
-                const Ray& r = s.rays[i];
-                rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(), rh.ray.org_z = r.origin.z();
-                rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(), rh.ray.dir_z = r.direction.z();
-                rh.ray.tnear = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                rh.ray.tfar = 1e30f;
-                rh.ray.mask = 0xffffffffu;
-                rh.ray.flags = 0;
-                rh.ray.time = 0;
-                if (any) {
-                    rtcOccluded1(scene, &ctx, &rh.ray);
-                    out[i] = rh.ray.tfar < 0 ? 1.0f : 0.0f;
-                } else {
-                    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                    rtcIntersect1(scene, &ctx, &rh);
-                    out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kMiss : rh.ray.tfar;
-                }
-            }
-        }});
+                 for (std::size_t i = 0; i < n; ++i) {
+                     RTCIntersectContext ctx;
+                     rtcInitIntersectContext(&ctx);
+                     RTCRayHit rh;
+                     const Ray& r = s.rays[i];
+                     rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(),
+                     rh.ray.org_z = r.origin.z();
+                     rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(),
+                     rh.ray.dir_z = r.direction.z();
+                     rh.ray.tnear = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                     rh.ray.tfar = 1e30f;
+                     rh.ray.mask = 0xffffffffu;
+                     rh.ray.flags = 0;
+                     rh.ray.time = 0;
+                     if (any) {
+                         rtcOccluded1(scene, &ctx, &rh.ray);
+                         out[i] = rh.ray.tfar < 0 ? 1.0f : 0.0f;
+                     } else {
+                         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                         rtcIntersect1(scene, &ctx, &rh);
+                         out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kMiss : rh.ray.tfar;
+                     }
+                 }
+             }});
 #endif
         const RaySet sets[2] = {primaryRays(o.rays), bounceRays(cloud, o.rays)};
         for (const RaySet& set : sets)
@@ -220,20 +243,24 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                             auto start = std::chrono::steady_clock::now();
                             t.trace(set, n, any, threads, out);
                             // Seconds for the whole set (brute force: extrapolated).
-                            times[t.name].push_back(secondsSince(start) * double(set.rays.size()) / double(n));
+                            times[t.name].push_back(secondsSince(start) * double(set.rays.size()) /
+                                                    double(n));
                         }
                     const double ours = median(times["bde"]);
-                    const std::string label = std::to_string(size) + "_" + set.name + (any ? "_anyhit" : "_closest") +
-                                              "_t" + std::to_string(threads);
+                    const std::string label = std::to_string(size) + "_" + set.name +
+                                              (any ? "_anyhit" : "_closest") + "_t" +
+                                              std::to_string(threads);
                     for (const Tracer& t : tracers) {
                         if (t.name == "bde") continue;
                         const std::size_t n = std::min(t.maxRays, set.rays.size());
                         char note[200];
-                        std::snprintf(note, sizeof note, "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
+                        std::snprintf(note, sizeof note,
+                                      "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
                                       set.rays.size() / ours / 1e6, t.name.c_str(),
                                       set.rays.size() / median(times[t.name]) / 1e6,
                                       agreement(answers["bde"], answers[t.name], n), n);
-                        results.push_back({"rays", label, ours, t.name, median(times[t.name]), note});
+                        results.push_back(
+                            {"rays", label, ours, t.name, median(times[t.name]), note});
                     }
                 }
 #ifdef BDE_HAVE_EMBREE
@@ -244,7 +271,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                 std::size_t raysOurs = 0, raysEmbree = 0;
                 for (int r = 0; r < o.repeat; ++r) {
                     auto start = std::chrono::steady_clock::now();
-                    raysOurs = tracePaths(cloud, sets[0], threads,
+                    raysOurs = tracePaths(
+                        cloud, sets[0], threads,
                         [&](const Ray& ray, float tMin, std::uint32_t from, float& t) {
                             auto h = kdtree::closestHit(tree, ray, tMin, 1e30f, from);
                             if (!h) return UINT32_MAX;
@@ -256,14 +284,18 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                         });
                     tOurs.push_back(secondsSince(start));
                     start = std::chrono::steady_clock::now();
-                    raysEmbree = tracePaths(cloud, sets[0], threads,
+                    raysEmbree = tracePaths(
+                        cloud, sets[0], threads,
                         [&](const Ray& ray, float tMin, std::uint32_t, float& t) {
                             RTCIntersectContext ctx;
                             rtcInitIntersectContext(&ctx);
                             RTCRayHit rh;
-                            rh.ray.org_x = ray.origin.x(), rh.ray.org_y = ray.origin.y(), rh.ray.org_z = ray.origin.z();
-                            rh.ray.dir_x = ray.direction.x(), rh.ray.dir_y = ray.direction.y(), rh.ray.dir_z = ray.direction.z();
-                            rh.ray.tnear = tMin, rh.ray.tfar = 1e30f, rh.ray.mask = 0xffffffffu, rh.ray.flags = 0, rh.ray.time = 0;
+                            rh.ray.org_x = ray.origin.x(), rh.ray.org_y = ray.origin.y(),
+                            rh.ray.org_z = ray.origin.z();
+                            rh.ray.dir_x = ray.direction.x(), rh.ray.dir_y = ray.direction.y(),
+                            rh.ray.dir_z = ray.direction.z();
+                            rh.ray.tnear = tMin, rh.ray.tfar = 1e30f, rh.ray.mask = 0xffffffffu,
+                            rh.ray.flags = 0, rh.ray.time = 0;
                             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
                             rtcIntersect1(scene, &ctx, &rh);
                             if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return UINT32_MAX;
@@ -274,25 +306,35 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                             RTCIntersectContext ctx;
                             rtcInitIntersectContext(&ctx);
                             RTCRay rr;
-                            rr.org_x = ray.origin.x(), rr.org_y = ray.origin.y(), rr.org_z = ray.origin.z();
-                            rr.dir_x = ray.direction.x(), rr.dir_y = ray.direction.y(), rr.dir_z = ray.direction.z();
-                            rr.tnear = tMin, rr.tfar = tMax, rr.mask = 0xffffffffu, rr.flags = 0, rr.time = 0;
+                            rr.org_x = ray.origin.x(), rr.org_y = ray.origin.y(),
+                            rr.org_z = ray.origin.z();
+                            rr.dir_x = ray.direction.x(), rr.dir_y = ray.direction.y(),
+                            rr.dir_z = ray.direction.z();
+                            rr.tnear = tMin, rr.tfar = tMax, rr.mask = 0xffffffffu, rr.flags = 0,
+                            rr.time = 0;
                             rtcOccluded1(scene, &ctx, &rr);
                             return rr.tfar < 0;
                         });
                     tEmbree.push_back(secondsSince(start));
                 }
-                const double ours = median(tOurs), theirs = median(tEmbree) * double(raysOurs) / double(raysEmbree);
+                const double ours = median(tOurs),
+                             theirs = median(tEmbree) * double(raysOurs) / double(raysEmbree);
                 char pnote[200];
-                std::snprintf(pnote, sizeof pnote, "Monte Carlo paths (camera, shadow, 3 bounces): ours %.2f Mrays/s, embree %.2f; %zu vs %zu rays",
-                              raysOurs / ours / 1e6, raysEmbree / median(tEmbree) / 1e6, raysOurs, raysEmbree);
-                results.push_back({"rays", std::to_string(size) + "_paths_t" + std::to_string(threads), ours, "embree", theirs, pnote});
+                std::snprintf(pnote, sizeof pnote,
+                              "Monte Carlo paths (camera, shadow, 3 bounces): ours %.2f Mrays/s, "
+                              "embree %.2f; %zu vs %zu rays",
+                              raysOurs / ours / 1e6, raysEmbree / median(tEmbree) / 1e6, raysOurs,
+                              raysEmbree);
+                results.push_back({"rays",
+                                   std::to_string(size) + "_paths_t" + std::to_string(threads),
+                                   ours, "embree", theirs, pnote});
             }
 #endif
         char note[160];
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (ours one thread)", size);
 #ifdef BDE_HAVE_EMBREE
-        results.push_back({"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});
+        results.push_back(
+            {"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});
         rtcReleaseScene(scene);
         rtcReleaseDevice(device);
 #else

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "render_bench.h"
 
@@ -11,6 +12,7 @@
 #include "bde/normals/orientation.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
+
 #include "bench_clouds.h"
 
 namespace bde::bench {
@@ -18,8 +20,11 @@ namespace bde::bench {
 namespace {
 
 // The thesis's Table 6.1 (seconds, one thread of a 2011 laptop), by surfel count.
-const std::map<std::size_t, std::pair<double, double>> kThesis = {
-    {148, {0.29, 1.01}}, {548, {0.33, 2.74}}, {2116, {0.40, 9.46}}, {8324, {1.68, 35.9}}, {33028, {16.9, 152}}};
+const std::map<std::size_t, std::pair<double, double>> kThesis = {{148, {0.29, 1.01}},
+                                                                  {548, {0.33, 2.74}},
+                                                                  {2116, {0.40, 9.46}},
+                                                                  {8324, {1.68, 35.9}},
+                                                                  {33028, {16.9, 152}}};
 
 // A seeded subset of n bunny points, with normals estimated and oriented outwards.
 PointCloud bunnySubset(const PointCloud& bunny, std::size_t n) {
@@ -29,7 +34,8 @@ PointCloud bunnySubset(const PointCloud& bunny, std::size_t n) {
     std::shuffle(order.begin(), order.end(), rng);
     PointCloud c;
     for (std::size_t k = 0; k < std::min(n, order.size()); ++k)
-        c.positions.insert(c.positions.end(), &bunny.positions[3 * order[k]], &bunny.positions[3 * order[k]] + 3);
+        c.positions.insert(c.positions.end(), &bunny.positions[3 * order[k]],
+                           &bunny.positions[3 * order[k]] + 3);
     normals::NormalOptions no;
     no.k = 12;
     normals::NormalResult r = normals::estimateNormals(c.positions.data(), c.size(), no);
@@ -81,12 +87,15 @@ std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
         auto thesis = kThesis.count(n) ? kThesis.at(n) : std::pair<double, double>{0, 0};
         char note[240];
         std::snprintf(note, sizeof note,
-                      "%zu surfels, 640x360 hard; times include radii and tree; rendering alone %.3f s; thesis (2011, 1 thread): %.2f s with tree, %.1f s without",
+                      "%zu surfels, 640x360 hard; times include radii and tree; rendering alone "
+                      "%.3f s; thesis (2011, 1 thread): %.2f s with tree, %.1f s without",
                       clouds[0].size(), median(renderOnly), thesis.first, thesis.second);
         if (o.bruteForce)
-            results.push_back({"render", "table6.1_" + std::to_string(n), median(withTree), "brute", median(without), note});
+            results.push_back({"render", "table6.1_" + std::to_string(n), median(withTree), "brute",
+                               median(without), note});
         else
-            results.push_back({"render", "table6.1_" + std::to_string(n), median(withTree), "", 0.0, note});
+            results.push_back(
+                {"render", "table6.1_" + std::to_string(n), median(withTree), "", 0.0, note});
     }
     if (!o.curve) return results;
     // ---- Figure 9.9: time against samples per pixel
@@ -107,9 +116,11 @@ std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
             times.push_back(stats.seconds);
         }
         char note[160];
-        std::snprintf(note, sizeof note, "33028 surfels, 640x360 Monte Carlo depth 3, %d paths/pixel; %.2f Mrays/s",
+        std::snprintf(note, sizeof note,
+                      "33028 surfels, 640x360 Monte Carlo depth 3, %d paths/pixel; %.2f Mrays/s",
                       samples, double(stats.rays()) / median(times) / 1e6);
-        results.push_back({"render", "fig9.9_samples_" + std::to_string(samples), median(times), "", 0.0, note});
+        results.push_back(
+            {"render", "fig9.9_samples_" + std::to_string(samples), median(times), "", 0.0, note});
     }
     // ---- Monte Carlo throughput on 500,000 surfels (the wavy surface under a sky)
     {
@@ -135,7 +146,9 @@ std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
             times.push_back(stats.seconds);
         }
         char note[200];
-        std::snprintf(note, sizeof note, "500000 disc surfels, 640x360 MC 16 paths depth 3: %zu rays, %.2f Mrays/s (bench rays: same kinds vs Embree)",
+        std::snprintf(note, sizeof note,
+                      "500000 disc surfels, 640x360 MC 16 paths depth 3: %zu rays, %.2f Mrays/s "
+                      "(bench rays: same kinds vs Embree)",
                       stats.rays(), double(stats.rays()) / median(times) / 1e6);
         results.push_back({"render", "mc_500k", median(times), "", 0.0, note});
     }

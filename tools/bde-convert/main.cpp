@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-convert: any supported cloud format to any other (BDE, PCD, PLY, XYZ), "-" for
 // stdin/stdout, with a one-line summary of what was read and written.
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "bde/io/cloud_io.h"
+
 #include "tool_main.h"
 
 namespace {
@@ -14,8 +16,8 @@ constexpr const char* kTool = "bde-convert";
 
 struct Options {
     std::string input, output;
-    std::string from, to;          // empty: sniffed / from the extension
-    std::string encoding;          // ascii, binary, binary_compressed; empty: binary
+    std::string from, to;  // empty: sniffed / from the extension
+    std::string encoding;  // ascii, binary, binary_compressed; empty: binary
     bool ascii = false, binary = false;
     bool keepInvalid = false;
     bool quiet = false;
@@ -61,8 +63,9 @@ void run(const Options& o) {
     } else if (o.output != "-") {
         auto ext = formatFromExtension(o.output);
         if (!ext)
-            throw bde::UsageError(o.output + ": cannot tell the output format from the "
-                                             "extension; expected .bde .pcd .ply .xyz, or --to");
+            throw bde::UsageError(o.output +
+                                  ": cannot tell the output format from the "
+                                  "extension; expected .bde .pcd .ply .xyz, or --to");
         outFormat = *ext;
     }
     WriteOptions w;

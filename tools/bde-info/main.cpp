@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-info: what a cloud file holds: points, fields, bounds, spacing, invalid points.
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <limits>
 
 #include "bde/io/cloud_io.h"
+
 #include "tool_main.h"
 
 namespace {
@@ -66,8 +68,9 @@ void run(const Options& o) {
     }
     std::size_t used = 0;
     double spacing = meanSpacing(cloud, 256, used);
-    if (used > 0) std::printf("spacing:   %g (mean nearest-neighbour distance of %zu samples)\n",
-                              spacing, used);
+    if (used > 0)
+        std::printf("spacing:   %g (mean nearest-neighbour distance of %zu samples)\n", spacing,
+                    used);
     const auto& v = cloud.viewpoint;
     if (!v.isDefault())
         std::printf("viewpoint: %g %g %g, orientation %g %g %g %g (w x y z)\n", v.position.x(),

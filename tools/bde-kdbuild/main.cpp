@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-kdbuild: build the SAH k-d tree over a cloud's surfels and save it, or check a
 // saved tree file (and that it belongs to a cloud).
@@ -10,10 +11,11 @@
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/io/scene_xml.h"
-#include "bde/render/render_scene.h"
 #include "bde/kdtree/cloud_surfels.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
+#include "bde/render/render_scene.h"
+
 #include "tool_main.h"
 
 namespace {
@@ -29,18 +31,29 @@ struct Options {
 };
 
 void parseArgs(CLI::App& app, Options& o) {
-    app.add_option("IN", o.input, "cloud, or scene XML (the tree then covers every surfel bde-render makes of it); "
-                                  "with --check: what the tree must match");
+    app.add_option(
+        "IN", o.input,
+        "cloud, or scene XML (the tree then covers every surfel bde-render makes of it); "
+        "with --check: what the tree must match");
     app.add_option("-o,--output", o.output, "tree file to write, or - for stdout");
     app.add_option("--check", o.check, "verify this tree file instead of building one");
-    app.add_option("--shape", o.shape, "surfel shape")->check(CLI::IsMember({"disc", "sphere"}))->capture_default_str();
-    app.add_option("--radius", o.radius, "surfel radius, or auto (from the neighbour spacing); a "
-                                         "radius field in the cloud wins")->capture_default_str();
-    app.add_option("--leaf", o.sah.maxLeaf, "most surfels in a leaf (the scene's kd_nodes)")->capture_default_str();
-    app.add_option("--isect-cost", o.sah.intersectCost, "SAH cost of a ray-surfel test")->capture_default_str();
-    app.add_option("--trav-cost", o.sah.traversalCost, "SAH cost of a traversal step")->capture_default_str();
-    app.add_option("--empty-bonus", o.sah.emptyBonus, "SAH bonus for an empty child, in [0, 1]")->capture_default_str();
-    app.add_option("--max-depth", o.sah.maxDepth, "deepest level; -1: 8 + 1.3 log2 N")->capture_default_str();
+    app.add_option("--shape", o.shape, "surfel shape")
+        ->check(CLI::IsMember({"disc", "sphere"}))
+        ->capture_default_str();
+    app.add_option("--radius", o.radius,
+                   "surfel radius, or auto (from the neighbour spacing); a "
+                   "radius field in the cloud wins")
+        ->capture_default_str();
+    app.add_option("--leaf", o.sah.maxLeaf, "most surfels in a leaf (the scene's kd_nodes)")
+        ->capture_default_str();
+    app.add_option("--isect-cost", o.sah.intersectCost, "SAH cost of a ray-surfel test")
+        ->capture_default_str();
+    app.add_option("--trav-cost", o.sah.traversalCost, "SAH cost of a traversal step")
+        ->capture_default_str();
+    app.add_option("--empty-bonus", o.sah.emptyBonus, "SAH bonus for an empty child, in [0, 1]")
+        ->capture_default_str();
+    app.add_option("--max-depth", o.sah.maxDepth, "deepest level; -1: 8 + 1.3 log2 N")
+        ->capture_default_str();
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -58,12 +71,13 @@ std::optional<float> parseRadius(const std::string& text) {
 void printStatistics(const bde::kdtree::SurfelTree& tree, std::size_t surfels, double seconds,
                      const char* radiusSource) {
     auto s = bde::kdtree::statistics(tree, surfels);
-    std::fprintf(stderr,
-                 "%s: %zu surfels (radius: %s), %zu nodes, %zu leaves (%zu empty), depth %zu "
-                 "(limit %d), leaf mean %.2f largest %zu, SAH cost %.1f, %.1f bytes/surfel%s\n",
-                 kTool, surfels, radiusSource, s.nodes, s.leaves, s.emptyLeaves, s.depth,
-                 tree.options.maxDepth, s.meanLeaf, s.largestLeaf, s.sahCost, s.bytesPerSurfel,
-                 seconds < 0 ? "" : (", built in " + std::to_string(seconds).substr(0, 5) + " s").c_str());
+    std::fprintf(
+        stderr,
+        "%s: %zu surfels (radius: %s), %zu nodes, %zu leaves (%zu empty), depth %zu "
+        "(limit %d), leaf mean %.2f largest %zu, SAH cost %.1f, %.1f bytes/surfel%s\n",
+        kTool, surfels, radiusSource, s.nodes, s.leaves, s.emptyLeaves, s.depth,
+        tree.options.maxDepth, s.meanLeaf, s.largestLeaf, s.sahCost, s.bytesPerSurfel,
+        seconds < 0 ? "" : (", built in " + std::to_string(seconds).substr(0, 5) + " s").c_str());
 }
 
 bool isScene(const std::string& path) {
@@ -89,15 +103,18 @@ void check(const Options& o) {
         bde::kdtree::checkTreeMatches(info, scene.view, o.check);
     } else if (!o.input.empty()) {
         bde::PointCloud cloud = bde::io::readCloud(o.input);
-        auto surfels = bde::kdtree::surfelsOf(
-            cloud, info.shape, std::isnan(info.uniformRadius) ? std::nullopt : std::optional<float>(info.uniformRadius),
-            o.input);
+        auto surfels = bde::kdtree::surfelsOf(cloud, info.shape,
+                                              std::isnan(info.uniformRadius)
+                                                  ? std::nullopt
+                                                  : std::optional<float>(info.uniformRadius),
+                                              o.input);
         bde::kdtree::checkTreeMatches(info, surfels.view, o.check);
     }
     if (!o.quiet) {
         std::fprintf(stderr, "%s: %s: valid%s\n", kTool, o.check.c_str(),
                      o.input.empty() ? "" : (", matches " + o.input).c_str());
-        printStatistics(tree, info.surfelCount, -1.0, std::isnan(info.uniformRadius) ? "per point" : "uniform");
+        printStatistics(tree, info.surfelCount, -1.0,
+                        std::isnan(info.uniformRadius) ? "per point" : "uniform");
     }
 }
 
@@ -106,7 +123,8 @@ void run(const Options& o) {
     if (o.input.empty() || o.output.empty())
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
     const std::optional<float> radius = parseRadius(o.radius);
-    const auto shape = o.shape == "disc" ? bde::kdtree::SurfelShape::Disc : bde::kdtree::SurfelShape::Sphere;
+    const auto shape =
+        o.shape == "disc" ? bde::kdtree::SurfelShape::Disc : bde::kdtree::SurfelShape::Sphere;
     // The surfels: of a scene (as bde-render makes them), or of one cloud.
     bde::render::RenderScene scene;
     bde::PointCloud cloud;
@@ -126,13 +144,15 @@ void run(const Options& o) {
 
     auto start = std::chrono::steady_clock::now();
     bde::kdtree::SurfelTree tree = bde::kdtree::buildSurfelTree(*view, o.sah);
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     bde::kdtree::TreeFileInfo info;
     info.shape = view->shape;
     info.surfelCount = view->count;
     info.surfelHash = bde::kdtree::hashSurfels(*view);
-    info.uniformRadius = view->radii ? std::numeric_limits<float>::quiet_NaN() : view->uniformRadius;
+    info.uniformRadius =
+        view->radii ? std::numeric_limits<float>::quiet_NaN() : view->uniformRadius;
     bde::io::writeFileAtomically(o.output, bde::kdtree::encodeSurfelTree(tree, info));
     if (!o.quiet) printStatistics(tree, view->count, seconds, radiusSource);
 }
@@ -140,7 +160,9 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Build the SAH k-d tree over a cloud's surfels (for bde-render --tree), or check one.", kTool};
+    CLI::App app{
+        "Build the SAH k-d tree over a cloud's surfels (for bde-render --tree), or check one.",
+        kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options o;
     parseArgs(app, o);

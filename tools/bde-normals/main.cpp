@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-normals: estimate normals and curvature (weighted least squares), orient them, and
 // compare them with a reference cloud or with PCL's NormalEstimationOMP.
@@ -10,6 +11,7 @@
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
+
 #include "pcl_peer.h"
 #include "tool_main.h"
 
@@ -30,22 +32,41 @@ struct Options {
 
 void parseArgs(CLI::App& app, Options& o) {
     app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
-    app.add_option("OUT", o.output, "output cloud (every input field plus normals and curvature), or -")->required();
-    app.add_option("-k", o.k, "nearest neighbours, the point included (with --radius: at most k within it)")
-        ->capture_default_str()->each([&o](const std::string&) { o.kGiven = true; });
-    app.add_option("--radius", o.radius, "neighbour search radius (alone: every neighbour within it)");
+    app.add_option("OUT", o.output,
+                   "output cloud (every input field plus normals and curvature), or -")
+        ->required();
+    app.add_option("-k", o.k,
+                   "nearest neighbours, the point included (with --radius: at most k within it)")
+        ->capture_default_str()
+        ->each([&o](const std::string&) { o.kGiven = true; });
+    app.add_option("--radius", o.radius,
+                   "neighbour search radius (alone: every neighbour within it)");
     app.add_option("--min-dist", o.minDistance, "leave out neighbours closer than this");
-    app.add_option("--weight-exponent", o.weightExponent, "r of the weight d^-r (0: plain PCA)")->capture_default_str();
-    app.add_option("--centre", o.centre, "centre of the fit")->check(CLI::IsMember({"centroid", "point"}))->capture_default_str();
-    app.add_option("--orient", o.orient, "orientation")->check(CLI::IsMember({"none", "viewpoint", "mst"}))->capture_default_str();
-    app.add_option("--viewpoint", o.viewpoint, "x,y,z to face (default: the cloud's VIEWPOINT)")->delimiter(',')->expected(3);
-    app.add_option("--backend", o.backend, "neighbour search")->check(CLI::IsMember({"kdtree", "flann", "brute"}))->capture_default_str();
+    app.add_option("--weight-exponent", o.weightExponent, "r of the weight d^-r (0: plain PCA)")
+        ->capture_default_str();
+    app.add_option("--centre", o.centre, "centre of the fit")
+        ->check(CLI::IsMember({"centroid", "point"}))
+        ->capture_default_str();
+    app.add_option("--orient", o.orient, "orientation")
+        ->check(CLI::IsMember({"none", "viewpoint", "mst"}))
+        ->capture_default_str();
+    app.add_option("--viewpoint", o.viewpoint, "x,y,z to face (default: the cloud's VIEWPOINT)")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option("--backend", o.backend, "neighbour search")
+        ->check(CLI::IsMember({"kdtree", "flann", "brute"}))
+        ->capture_default_str();
     app.add_option("--threads", o.threads, "threads (0: all cores)")->capture_default_str();
-    app.add_flag("--drop-invalid", o.dropInvalid, "drop points with NaN/Inf coordinates (default: keep them, with NaN normals)");
-    app.add_option("--compare", o.compare, "report angular error against this cloud's normals (matched by position)");
-    app.add_flag("--compare-pcl", o.comparePcl, "also run PCL's NormalEstimationOMP and report the difference and both timings");
-    app.add_option("--from", o.from, "input format (default: sniffed)")->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
-    app.add_option("--to", o.to, "output format (default: from OUT; bde for -)")->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_flag("--drop-invalid", o.dropInvalid,
+                 "drop points with NaN/Inf coordinates (default: keep them, with NaN normals)");
+    app.add_option("--compare", o.compare,
+                   "report angular error against this cloud's normals (matched by position)");
+    app.add_flag("--compare-pcl", o.comparePcl,
+                 "also run PCL's NormalEstimationOMP and report the difference and both timings");
+    app.add_option("--from", o.from, "input format (default: sniffed)")
+        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_option("--to", o.to, "output format (default: from OUT; bde for -)")
+        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -56,12 +77,16 @@ bde::normals::NormalOptions validate(const Options& o) {
     n.radius = o.radius;
     n.minDistance = o.minDistance;
     n.weightExponent = o.weightExponent;
-    n.centering = o.centre == "point" ? bde::normals::Centering::Point : bde::normals::Centering::Centroid;
-    n.backend = o.backend == "brute" ? bde::normals::SearchBackend::BruteForce : bde::normals::SearchBackend::KdTree;
+    n.centering =
+        o.centre == "point" ? bde::normals::Centering::Point : bde::normals::Centering::Centroid;
+    n.backend = o.backend == "brute" ? bde::normals::SearchBackend::BruteForce
+                                     : bde::normals::SearchBackend::KdTree;
     n.threads = o.threads;
-    if (n.k == 0 && !(n.radius > 0)) throw bde::UsageError("-k must be at least 1 (or give --radius)");
+    if (n.k == 0 && !(n.radius > 0))
+        throw bde::UsageError("-k must be at least 1 (or give --radius)");
     if (o.comparePcl && n.k > 0 && n.radius > 0)
-        throw bde::UsageError("--compare-pcl: PCL has no hybrid (k within radius) search; give -k or --radius");
+        throw bde::UsageError(
+            "--compare-pcl: PCL has no hybrid (k within radius) search; give -k or --radius");
     return n;
 }
 
@@ -69,8 +94,8 @@ void printStatistics(const char* what, const bde::normals::AngleStatistics& s) {
     std::fprintf(stderr,
                  "%s: %s: %zu points compared: mean %.4f, median %.4f, 95th percentile %.4f, "
                  "largest %.4f degrees; opposite sign %.2f%%\n",
-                 kTool, what, s.compared, s.meanDegrees, s.medianDegrees, s.p95Degrees, s.maxDegrees,
-                 100.0 * s.signDisagreement);
+                 kTool, what, s.compared, s.meanDegrees, s.medianDegrees, s.p95Degrees,
+                 s.maxDegrees, 100.0 * s.signDisagreement);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -81,13 +106,15 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 bde::PointCloud readReference(const std::string& path) {
     bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
     if (!ref.hasNormals())
-        throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"}, "the reference cloud has no normals");
+        throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"},
+                              "the reference cloud has no normals");
     return ref;
 }
 
 // Reference normals for our points, matched by position (a reference point within a
 // millionth of the cloud's size); unmatched points get NaN.
-std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref, std::size_t& matched) {
+std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref,
+                                    std::size_t& matched) {
     bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(ref.positions.data(), ref.size());
     const float tolerance = 1e-6f * cloud.bounds().diagonal().norm();
     std::vector<float> out(3 * cloud.size(), NAN);
@@ -95,7 +122,8 @@ std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::Poi
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         std::uint32_t j;
         float d;
-        if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 1, &j, &d) == 1 && d <= tolerance * tolerance) {
+        if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 1, &j, &d) == 1 &&
+            d <= tolerance * tolerance) {
             std::copy_n(&ref.normals[3 * std::size_t(j)], 3, &out[3 * i]);
             ++matched;
         }
@@ -111,7 +139,8 @@ void run(const Options& o) {
     bde::io::ReadReport report;
     bde::PointCloud cloud = bde::io::readCloud(o.input, r, &report);
     const std::size_t n = cloud.size();
-    const bde::PointCloud reference = o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
+    const bde::PointCloud reference =
+        o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
 
     auto start = std::chrono::steady_clock::now();
     bde::normals::NormalResult result;
@@ -120,7 +149,8 @@ void run(const Options& o) {
         std::vector<std::uint32_t> neighbours;
         bde::tool::flannNeighbours(cloud.positions, options.k, options.radius,
                                    o.threads > 0 ? o.threads : 0, offsets, neighbours);
-        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets, neighbours, options);
+        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
+                                                             neighbours, options);
     } else {
         result = bde::normals::estimateNormals(cloud.positions.data(), n, options);
     }
@@ -128,14 +158,16 @@ void run(const Options& o) {
     start = std::chrono::steady_clock::now();
     std::string orientation = o.orient;
     if (o.orient == "viewpoint") {
-        Eigen::Vector3f vp = o.viewpoint.size() == 3 ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
-                                                     : cloud.viewpoint.position;
+        Eigen::Vector3f vp = o.viewpoint.size() == 3
+                                 ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
+                                 : cloud.viewpoint.position;
         bde::normals::orientTowardsViewpoint(cloud.positions.data(), n, result.normals.data(), vp);
         char text[96];
         std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
         orientation = text;
     } else if (o.orient == "mst") {
-        std::size_t parts = bde::normals::orientByMinimumSpanningTree(cloud.positions.data(), n, result.normals.data());
+        std::size_t parts = bde::normals::orientByMinimumSpanningTree(cloud.positions.data(), n,
+                                                                      result.normals.data());
         orientation = "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
     }
     const double orientSeconds = secondsSince(start);
@@ -151,37 +183,53 @@ void run(const Options& o) {
     if (o.quiet) return;
     for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
     std::string hood = options.k > 0 ? "k=" + std::to_string(options.k) : std::string();
-    if (options.radius > 0) hood += (hood.empty() ? "" : " within ") + std::string("radius ") + std::to_string(options.radius);
-    std::fprintf(stderr, "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few neighbours or invalid); oriented by %s in %.3f s\n",
+    if (options.radius > 0)
+        hood += (hood.empty() ? "" : " within ") + std::string("radius ") +
+                std::to_string(options.radius);
+    std::fprintf(stderr,
+                 "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few "
+                 "neighbours or invalid); oriented by %s in %.3f s\n",
                  kTool, n, hood.c_str(), o.backend.c_str(), n - result.failed, estimateSeconds,
                  result.failed, orientation.c_str(), orientSeconds);
 
     if (!o.compare.empty()) {
         std::size_t matched = 0;
         std::vector<float> ref = matchedReference(cloud, reference, matched);
-        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool, o.compare.c_str(), matched, n);
-        printStatistics(("against " + o.compare).c_str(), bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
+        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool,
+                     o.compare.c_str(), matched, n);
+        printStatistics(("against " + o.compare).c_str(),
+                        bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
     }
     if (o.comparePcl) {
-        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid || options.minDistance > 0)
-            std::fprintf(stderr, "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n", kTool);
+        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid ||
+            options.minDistance > 0)
+            std::fprintf(
+                stderr,
+                "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n",
+                kTool);
         std::vector<float> pn, pc;
         start = std::chrono::steady_clock::now();
         bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
         const double pclSeconds = secondsSince(start);
-        printStatistics("against PCL NormalEstimationOMP", bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
+        printStatistics("against PCL NormalEstimationOMP",
+                        bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
         if (o.orient != "viewpoint")
-            std::fprintf(stderr, "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
-                                 "differ by design (angles ignore the sign)\n", kTool, o.orient.c_str());
-        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds, pclSeconds,
-                     pclSeconds / estimateSeconds);
+            std::fprintf(
+                stderr,
+                "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
+                "differ by design (angles ignore the sign)\n",
+                kTool, o.orient.c_str());
+        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds,
+                     pclSeconds, pclSeconds / estimateSeconds);
     }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Estimate point normals and curvature, orient them, compare them with a reference or PCL.", kTool};
+    CLI::App app{
+        "Estimate point normals and curvature, orient them, compare them with a reference or PCL.",
+        kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options o;
     parseArgs(app, o);

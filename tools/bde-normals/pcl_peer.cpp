@@ -1,7 +1,9 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pcl_peer.h"
 
 #include <cmath>
+
 #include <flann/flann.hpp>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/point_types.h>
@@ -12,7 +14,8 @@ void pclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int 
                 std::vector<float>& normals, std::vector<float>& curvature) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
     cloud->reserve(xyz.size() / 3);
-    for (std::size_t i = 0; i < xyz.size(); i += 3) cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+    for (std::size_t i = 0; i < xyz.size(); i += 3)
+        cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
     pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
     ne.setInputCloud(cloud);
     if (k > 0)

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The PCL and FLANN parts of bde-normals, behind plain functions so that main.cpp (and the

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-render: scene XML + clouds (+ a saved tree) -> PNG or PFM, with a progress bar and a
 // summary of what was traced.
@@ -12,6 +13,7 @@
 #include "bde/kdtree/tree_file.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
+
 #include "tool_main.h"
 
 namespace {
@@ -41,7 +43,8 @@ struct ProgressBar {
         std::string bar(filled, '#');
         bar.resize(width, '.');
         const double eta = fraction > 0 ? t * (1 - fraction) / fraction : 0;
-        std::fprintf(stderr, "\r%s: [%s] %3d%%  %.1f s, ETA %.1f s ", kTool, bar.c_str(), int(100 * fraction), t, eta);
+        std::fprintf(stderr, "\r%s: [%s] %3d%%  %.1f s, ETA %.1f s ", kTool, bar.c_str(),
+                     int(100 * fraction), t, eta);
         if (fraction >= 1) std::fprintf(stderr, "\n");
     }
 };
@@ -53,15 +56,17 @@ void run(const Options& o) {
     if (o.samples > 0) scene.render.samples = o.samples;
     if (o.seed >= 0) scene.render.seed = static_cast<std::uint64_t>(o.seed);
     const std::string output = !o.output.empty() ? o.output : scene.render.output;
-    if (output.empty()) throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
-    {   // fail on a bad output name before the work, not after
+    if (output.empty())
+        throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
+    {  // fail on a bad output name before the work, not after
         auto dot = output.rfind('.');
         std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
         if (ext != "png" && ext != "pfm" && ext != "PNG" && ext != "PFM")
             throw bde::UsageError(output + ": expected an image path ending in .png or .pfm");
     }
     if (!o.quiet)
-        for (const auto& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+        for (const auto& w : scene.warnings)
+            std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
 
     std::vector<bde::PointCloud> clouds;
     std::size_t dropped = 0;
@@ -79,7 +84,8 @@ void run(const Options& o) {
     }
     const double loadSeconds = secondsSince(t0);
     bde::render::BuildReport build;
-    bde::render::RenderScene built = bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
+    bde::render::RenderScene built =
+        bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
     clouds.clear();
 
     bde::render::RenderStats stats;
@@ -92,13 +98,15 @@ void run(const Options& o) {
     const double writeSeconds = secondsSince(t1);
     if (o.quiet) return;
     std::fprintf(stderr,
-                 "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, radius %s), %zu lights; "
+                 "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, radius %s), "
+                 "%zu lights; "
                  "%zu rays (%zu camera, %zu shadow, %zu bounce), %.2f Mrays/s\n",
-                 kTool, build.surfels, dropped, build.normalsEstimated, build.radiusSource.c_str(), built.lights.size(),
-                 stats.rays(), stats.cameraRays, stats.shadowRays, stats.bounceRays,
-                 stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
+                 kTool, build.surfels, dropped, build.normalsEstimated, build.radiusSource.c_str(),
+                 built.lights.size(), stats.rays(), stats.cameraRays, stats.shadowRays,
+                 stats.bounceRays, stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
     std::fprintf(stderr,
-                 "%s: time: load %.3f s, normals %.3f s, radii %.3f s, tree %.3f s%s, render %.3f s, write %.3f s; wrote %s\n",
+                 "%s: time: load %.3f s, normals %.3f s, radii %.3f s, tree %.3f s%s, render %.3f "
+                 "s, write %.3f s; wrote %s\n",
                  kTool, loadSeconds, build.normalSeconds, build.radiusSeconds, build.treeSeconds,
                  build.treeLoaded ? " (loaded)" : "", stats.seconds, writeSeconds, output.c_str());
 }
@@ -110,12 +118,14 @@ int main(int argc, char** argv) {
     bde::tool::addVersionFlag(app, kTool);
     Options o;
     app.add_option("SCENE", o.scene, "scene XML file")->required();
-    app.add_option("-o,--output", o.output, "image (.png: 8-bit sRGB, .pfm: linear float); wins over output=");
+    app.add_option("-o,--output", o.output,
+                   "image (.png: 8-bit sRGB, .pfm: linear float); wins over output=");
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=");
     app.add_option("--samples", o.samples, "paths per pixel; wins over samples=");
     app.add_option("--seed", o.seed, "random seed; wins over seed=");
-    app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
+    app.add_flag("--progress", o.progress,
+                 "show the progress bar even when stderr is not a terminal");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
     return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
 }

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The skeleton every bde-* tool shares (PDAL's Kernel idea): parse with CLI11, run, and

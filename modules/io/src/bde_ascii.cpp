@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // BDE ASCII clouds, versions 1 (the thesis's layout) and 2 (keyword-tagged, several
 // objects). The grammar of both is specified in docs/formats.md.
@@ -5,6 +6,7 @@
 #include <cmath>
 
 #include "bde/version.h"
+
 #include "columns.h"
 #include "formats.h"
 #include "text_scanner.h"
@@ -27,12 +29,10 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
     struct Line {
         const char* field;
         Eigen::Vector3f* value;
-    } lines[] = {{"translation", &object.transform.translate},
-                 {"rotation", &object.transform.rotate},
-                 {"scale", &object.transform.scale},
-                 {"ambient", &object.material.ambient},
-                 {"diffuse", &object.material.diffuse},
-                 {"specular", &object.material.specular}};
+    } lines[] = {
+        {"translation", &object.transform.translate}, {"rotation", &object.transform.rotate},
+        {"scale", &object.transform.scale},           {"ambient", &object.material.ambient},
+        {"diffuse", &object.material.diffuse},        {"specular", &object.material.specular}};
     for (const Line& l : lines) {
         text.skipEmptyAndCommentLines();
         *l.value = readTriple(text, l.field);
@@ -69,8 +69,8 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
         const std::string field = "surfel " + std::to_string(i + 1);
         if (text.atEnd() || i == capacity)
             throw InputError(ErrorLocation{text.file(), countLine, -1, "point count"},
-                             "declares " + std::to_string(count) + " surfels, the file ends after " +
-                                 std::to_string(i));
+                             "declares " + std::to_string(count) +
+                                 " surfels, the file ends after " + std::to_string(i));
         float v[7];
         int k = 0;
         while (!text.atLineEnd()) {
@@ -138,7 +138,8 @@ void readTransform(TextScanner& text, Transform& t) {
         else if (key == "scale")
             t.scale = readTriple(text, "transform scale");
         else
-            text.fail("transform", "unknown key '" + key + "', expected translate, rotate or scale");
+            text.fail("transform",
+                      "unknown key '" + key + "', expected translate, rotate or scale");
     }
 }
 
@@ -178,9 +179,10 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
                 if (f == "object" || f == "rgb" || f == "rgba")
                     text.fail("fields", "field '" + f + "' is not allowed in version 2 (" +
                                             (f == "object" ? "objects are blocks"
-                                                           : "colour is red green blue") + ")");
+                                                           : "colour is red green blue") +
+                                            ")");
                 ScalarType type = (f == "red" || f == "green" || f == "blue") ? ScalarType::UInt8
-                                                                            : ScalarType::Float32;
+                                                                              : ScalarType::Float32;
                 columns.push_back({f, type, 0});
             }
             PointCloud probe;  // checks names now, with the line number at hand
@@ -205,8 +207,9 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
             object.name = std::string(text.restOfLine());
             if (object.name.empty()) text.fail("object", "expected an object name");
             if (sawPoints && !inObject)
-                text.fail("object", "points before the first object; put every points block "
-                                    "in an object, or use none");
+                text.fail("object",
+                          "points before the first object; put every points block "
+                          "in an object, or use none");
             cloud.objects.push_back(object);
             inObject = true;
             continue;  // restOfLine moved to the next line
@@ -257,8 +260,9 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
                 appendPoints(cloud, part);
             sawPoints = true;
         } else {
-            text.fail(key, "unknown keyword, expected fields, viewpoint, organized, object, "
-                           "transform, material or points");
+            text.fail(key,
+                      "unknown keyword, expected fields, viewpoint, organized, object, "
+                      "transform, material or points");
         }
     }
     if (columns.empty()) text.fail("", "expected a fields line and at least one points block");
@@ -301,8 +305,8 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
     long long version = 0;
     if (!text.tryNumber(version)) text.failExpected("version", "a BDE version number (1 or 2)");
     if (version != 1 && version != 2)
-        text.fail("version", "unknown BDE version " + std::to_string(version) +
-                                 ", expected 1 or 2");
+        text.fail("version",
+                  "unknown BDE version " + std::to_string(version) + ", expected 1 or 2");
     text.expectLineEnd("version");
     return version == 1 ? readVersion1(text, report) : readVersion2(text, report);
 }
@@ -326,14 +330,16 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
             out += ' ';
             appendFloatText(out, v.position[k]);
         }
-        for (float q : {v.orientation.w(), v.orientation.x(), v.orientation.y(), v.orientation.z()}) {
+        for (float q :
+             {v.orientation.w(), v.orientation.x(), v.orientation.y(), v.orientation.z()}) {
             out += ' ';
             appendFloatText(out, q);
         }
         out += '\n';
     }
     if (cloud.isOrganized())
-        out += "organized " + std::to_string(cloud.width) + ' ' + std::to_string(cloud.height) + '\n';
+        out +=
+            "organized " + std::to_string(cloud.width) + ' ' + std::to_string(cloud.height) + '\n';
 
     auto writeRows = [&](std::size_t count, auto&& pointAt) {
         out += "points " + std::to_string(count) + '\n';

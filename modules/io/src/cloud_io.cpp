@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Format names, sniffing and the dispatch from readCloud/writeCloud to the per-format
 // readers and writers (one table entry per format, as Open3D's PointCloudIO.cpp).
@@ -8,6 +9,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/file_util.h"
+
 #include "formats.h"
 #include "text_scanner.h"
 
@@ -18,10 +20,14 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 
 std::string formatName(Format format) {
     switch (format) {
-        case Format::Bde: return "bde";
-        case Format::Pcd: return "pcd";
-        case Format::Ply: return "ply";
-        case Format::Xyz: return "xyz";
+        case Format::Bde:
+            return "bde";
+        case Format::Pcd:
+            return "pcd";
+        case Format::Ply:
+            return "ply";
+        case Format::Xyz:
+            return "xyz";
     }
     return "?";
 }
@@ -71,10 +77,18 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
     r.format = format;
     PointCloud cloud;
     switch (format) {
-        case Format::Bde: cloud = detail::readBde(bytes, name, r); break;
-        case Format::Pcd: cloud = detail::readPcd(bytes, name, r); break;
-        case Format::Ply: cloud = detail::readPly(bytes, name, r); break;
-        case Format::Xyz: cloud = detail::readXyz(bytes, name, r); break;
+        case Format::Bde:
+            cloud = detail::readBde(bytes, name, r);
+            break;
+        case Format::Pcd:
+            cloud = detail::readPcd(bytes, name, r);
+            break;
+        case Format::Ply:
+            cloud = detail::readPly(bytes, name, r);
+            break;
+        case Format::Xyz:
+            cloud = detail::readXyz(bytes, name, r);
+            break;
     }
     // PCD and PLY carry an "object" index but not the objects: name them by number.
     if (cloud.hasObjectIndex() && cloud.objects.empty()) {
@@ -112,8 +126,8 @@ PointCloud readCloud(const std::string& path, const ReadOptions& options, ReadRe
 
 namespace {
 
-void encodeInto(const PointCloud& cloud, Format format, Encoding encoding,
-                detail::ByteSink& sink, std::vector<std::string>* notes) {
+void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detail::ByteSink& sink,
+                std::vector<std::string>* notes) {
     cloud.validate();
     std::vector<std::string> local;
     std::vector<std::string>& n = notes ? *notes : local;
@@ -122,10 +136,18 @@ void encodeInto(const PointCloud& cloud, Format format, Encoding encoding,
     if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
         throw UsageError("binary_compressed exists only for pcd");
     switch (format) {
-        case Format::Bde: detail::writeBde(cloud, sink, n); break;
-        case Format::Xyz: detail::writeXyz(cloud, sink, n); break;
-        case Format::Ply: detail::writePly(cloud, encoding == Encoding::Binary, sink, n); break;
-        case Format::Pcd: detail::writePcd(cloud, encoding, sink, n); break;
+        case Format::Bde:
+            detail::writeBde(cloud, sink, n);
+            break;
+        case Format::Xyz:
+            detail::writeXyz(cloud, sink, n);
+            break;
+        case Format::Ply:
+            detail::writePly(cloud, encoding == Encoding::Binary, sink, n);
+            break;
+        case Format::Pcd:
+            detail::writePcd(cloud, encoding, sink, n);
+            break;
     }
     sink.finish();
 }
@@ -147,8 +169,9 @@ void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOpt
     } else if (path != "-") {
         auto ext = formatFromExtension(path);
         if (!ext)
-            throw UsageError(path + ": cannot tell the output format from the extension; "
-                                    "expected .bde, .pcd, .ply or .xyz, or give --to");
+            throw UsageError(path +
+                             ": cannot tell the output format from the extension; "
+                             "expected .bde, .pcd, .ply or .xyz, or give --to");
         format = *ext;
     }
     Encoding encoding = options.encoding;

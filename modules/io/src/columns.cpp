@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "columns.h"
 
@@ -12,13 +13,17 @@ namespace bde::io::detail {
 std::size_t scalarSize(ScalarType type) {
     switch (type) {
         case ScalarType::Int8:
-        case ScalarType::UInt8: return 1;
+        case ScalarType::UInt8:
+            return 1;
         case ScalarType::Int16:
-        case ScalarType::UInt16: return 2;
+        case ScalarType::UInt16:
+            return 2;
         case ScalarType::Int32:
         case ScalarType::UInt32:
-        case ScalarType::Float32: return 4;
-        case ScalarType::Float64: return 8;
+        case ScalarType::Float32:
+            return 4;
+        case ScalarType::Float64:
+            return 8;
     }
     return 0;
 }
@@ -39,18 +44,30 @@ struct Role {
 const std::map<std::string, Role, std::less<>>& roles() {
     using W = Role::What;
     static const std::map<std::string, Role, std::less<>> table = {
-        {"x", {W::Position, 0}},        {"y", {W::Position, 1}},
-        {"z", {W::Position, 2}},        {"normal_x", {W::Normal, 0}},
-        {"normal_y", {W::Normal, 1}},   {"normal_z", {W::Normal, 2}},
-        {"nx", {W::Normal, 0}},         {"ny", {W::Normal, 1}},
-        {"nz", {W::Normal, 2}},         {"red", {W::Channel, 0}},
-        {"green", {W::Channel, 1}},     {"blue", {W::Channel, 2}},
-        {"r", {W::Channel, 0}},         {"g", {W::Channel, 1}},
-        {"b", {W::Channel, 2}},         {"diffuse_red", {W::Channel, 0}},
-        {"diffuse_green", {W::Channel, 1}}, {"diffuse_blue", {W::Channel, 2}},
-        {"rgb", {W::Packed, 0}},        {"rgba", {W::Packed, 0}},
-        {"radius", {W::Radius, 0}},     {"curvature", {W::Curvature, 0}},
-        {"intensity", {W::Intensity, 0}}, {"object", {W::Object, 0}},
+        {"x", {W::Position, 0}},
+        {"y", {W::Position, 1}},
+        {"z", {W::Position, 2}},
+        {"normal_x", {W::Normal, 0}},
+        {"normal_y", {W::Normal, 1}},
+        {"normal_z", {W::Normal, 2}},
+        {"nx", {W::Normal, 0}},
+        {"ny", {W::Normal, 1}},
+        {"nz", {W::Normal, 2}},
+        {"red", {W::Channel, 0}},
+        {"green", {W::Channel, 1}},
+        {"blue", {W::Channel, 2}},
+        {"r", {W::Channel, 0}},
+        {"g", {W::Channel, 1}},
+        {"b", {W::Channel, 2}},
+        {"diffuse_red", {W::Channel, 0}},
+        {"diffuse_green", {W::Channel, 1}},
+        {"diffuse_blue", {W::Channel, 2}},
+        {"rgb", {W::Packed, 0}},
+        {"rgba", {W::Packed, 0}},
+        {"radius", {W::Radius, 0}},
+        {"curvature", {W::Curvature, 0}},
+        {"intensity", {W::Intensity, 0}},
+        {"object", {W::Object, 0}},
     };
     return table;
 }
@@ -83,14 +100,14 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
             has[w] = true;
         }
     }
-    if (!has[int(W::Position)] || seen[int(W::Position)][0] + seen[int(W::Position)][1] +
-                                          seen[int(W::Position)][2] != 3)
+    if (!has[int(W::Position)] ||
+        seen[int(W::Position)][0] + seen[int(W::Position)][1] + seen[int(W::Position)][2] != 3)
         throw InputError(where, "expected fields x, y and z");
-    if (has[int(W::Normal)] && seen[int(W::Normal)][0] + seen[int(W::Normal)][1] +
-                                       seen[int(W::Normal)][2] != 3)
+    if (has[int(W::Normal)] &&
+        seen[int(W::Normal)][0] + seen[int(W::Normal)][1] + seen[int(W::Normal)][2] != 3)
         throw InputError(where, "expected all three normal components");
-    if (has[int(W::Channel)] && seen[int(W::Channel)][0] + seen[int(W::Channel)][1] +
-                                        seen[int(W::Channel)][2] != 3)
+    if (has[int(W::Channel)] &&
+        seen[int(W::Channel)][0] + seen[int(W::Channel)][1] + seen[int(W::Channel)][2] != 3)
         throw InputError(where, "expected all three colour channels red, green, blue");
 
     cloud.positions.assign(3 * n, 0.0f);
@@ -171,31 +188,47 @@ namespace {
 // The range of an integer column type (as long long).
 long long integerMin(ScalarType type) {
     switch (type) {
-        case ScalarType::Int8: return std::numeric_limits<std::int8_t>::min();
-        case ScalarType::Int16: return std::numeric_limits<std::int16_t>::min();
-        case ScalarType::Int32: return std::numeric_limits<std::int32_t>::min();
-        default: return 0;
+        case ScalarType::Int8:
+            return std::numeric_limits<std::int8_t>::min();
+        case ScalarType::Int16:
+            return std::numeric_limits<std::int16_t>::min();
+        case ScalarType::Int32:
+            return std::numeric_limits<std::int32_t>::min();
+        default:
+            return 0;
     }
 }
 long long integerMax(ScalarType type) {
     switch (type) {
-        case ScalarType::Int8: return std::numeric_limits<std::int8_t>::max();
-        case ScalarType::UInt8: return std::numeric_limits<std::uint8_t>::max();
-        case ScalarType::Int16: return std::numeric_limits<std::int16_t>::max();
-        case ScalarType::UInt16: return std::numeric_limits<std::uint16_t>::max();
-        case ScalarType::Int32: return std::numeric_limits<std::int32_t>::max();
-        default: return std::numeric_limits<std::uint32_t>::max();
+        case ScalarType::Int8:
+            return std::numeric_limits<std::int8_t>::max();
+        case ScalarType::UInt8:
+            return std::numeric_limits<std::uint8_t>::max();
+        case ScalarType::Int16:
+            return std::numeric_limits<std::int16_t>::max();
+        case ScalarType::UInt16:
+            return std::numeric_limits<std::uint16_t>::max();
+        case ScalarType::Int32:
+            return std::numeric_limits<std::int32_t>::max();
+        default:
+            return std::numeric_limits<std::uint32_t>::max();
     }
 }
 
 const char* integerTypeName(ScalarType type) {
     switch (type) {
-        case ScalarType::Int8: return "an integer in [-128, 127]";
-        case ScalarType::UInt8: return "an integer in [0, 255]";
-        case ScalarType::Int16: return "an integer in [-32768, 32767]";
-        case ScalarType::UInt16: return "an integer in [0, 65535]";
-        case ScalarType::Int32: return "a 32-bit signed integer";
-        default: return "a 32-bit unsigned integer";
+        case ScalarType::Int8:
+            return "an integer in [-128, 127]";
+        case ScalarType::UInt8:
+            return "an integer in [0, 255]";
+        case ScalarType::Int16:
+            return "an integer in [-32768, 32767]";
+        case ScalarType::UInt16:
+            return "an integer in [0, 65535]";
+        case ScalarType::Int32:
+            return "a 32-bit signed integer";
+        default:
+            return "a 32-bit unsigned integer";
     }
 }
 
@@ -251,7 +284,9 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
         if (!text.tryNumberIn(v, integerMin(b.type), integerMax(b.type)))
             text.failExpected(pointField(i, b), integerTypeName(b.type));
         switch (b.kind) {
-            case Binding::Kind::Byte: b.bytes[b.stride * i] = static_cast<std::uint8_t>(v); break;
+            case Binding::Kind::Byte:
+                b.bytes[b.stride * i] = static_cast<std::uint8_t>(v);
+                break;
             case Binding::Kind::UInt:
                 if (v < 0) text.failExpected(pointField(i, b), "a non-negative object index");
                 b.uints[i] = static_cast<std::uint32_t>(v);
@@ -260,7 +295,8 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
                 b.floats[b.stride * i] = static_cast<float>(v);
                 b.rounded += static_cast<long long>(b.floats[b.stride * i]) != v;
                 break;
-            default: break;
+            default:
+                break;
         }
     }
 }
@@ -281,22 +317,30 @@ T load(const unsigned char* p, bool bigEndian) {
 // occur as point attributes) or, for Float32, exactly as float.
 double loadAsDouble(const unsigned char* p, ScalarType type, bool be) {
     switch (type) {
-        case ScalarType::Int8: return load<std::int8_t>(p, be);
-        case ScalarType::UInt8: return load<std::uint8_t>(p, be);
-        case ScalarType::Int16: return load<std::int16_t>(p, be);
-        case ScalarType::UInt16: return load<std::uint16_t>(p, be);
-        case ScalarType::Int32: return load<std::int32_t>(p, be);
-        case ScalarType::UInt32: return load<std::uint32_t>(p, be);
-        case ScalarType::Float32: return load<float>(p, be);
-        case ScalarType::Float64: return load<double>(p, be);
+        case ScalarType::Int8:
+            return load<std::int8_t>(p, be);
+        case ScalarType::UInt8:
+            return load<std::uint8_t>(p, be);
+        case ScalarType::Int16:
+            return load<std::int16_t>(p, be);
+        case ScalarType::UInt16:
+            return load<std::uint16_t>(p, be);
+        case ScalarType::Int32:
+            return load<std::int32_t>(p, be);
+        case ScalarType::UInt32:
+            return load<std::uint32_t>(p, be);
+        case ScalarType::Float32:
+            return load<float>(p, be);
+        case ScalarType::Float64:
+            return load<double>(p, be);
     }
     return 0;
 }
 
 }  // namespace
 
-void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings,
-                     std::size_t i, bool bigEndian) {
+void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,
+                     bool bigEndian) {
     for (const Binding& b : bindings) {
         const unsigned char* p = row + b.offset;
         switch (b.kind) {
@@ -310,7 +354,8 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
                 }
                 break;
             case Binding::Kind::Byte:
-                b.bytes[b.stride * i] = static_cast<std::uint8_t>(loadAsDouble(p, b.type, bigEndian));
+                b.bytes[b.stride * i] =
+                    static_cast<std::uint8_t>(loadAsDouble(p, b.type, bigEndian));
                 break;
             case Binding::Kind::PackedRgb:
                 storePacked(b.bytes + 3 * i, load<std::uint32_t>(p, bigEndian));
@@ -318,7 +363,8 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
             case Binding::Kind::UInt:
                 b.uints[i] = static_cast<std::uint32_t>(loadAsDouble(p, b.type, bigEndian));
                 break;
-            case Binding::Kind::Skip: break;
+            case Binding::Kind::Skip:
+                break;
         }
     }
 }
@@ -340,7 +386,8 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) 
     };
     const char* axes[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; ++k)
-        add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr, 3);
+        add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr,
+            3);
     if (cloud.hasNormals())
         for (int k = 0; k < 3; ++k)
             add(std::string(pcd ? "normal_" : "n") + axes[k], ScalarType::Float32, S::Float,
@@ -355,11 +402,14 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) 
                     nullptr, 3);
         }
     }
-    if (cloud.hasRadii()) add("radius", ScalarType::Float32, S::Float, cloud.radii.data(), nullptr, nullptr, 1);
+    if (cloud.hasRadii())
+        add("radius", ScalarType::Float32, S::Float, cloud.radii.data(), nullptr, nullptr, 1);
     if (cloud.hasCurvature())
-        add("curvature", ScalarType::Float32, S::Float, cloud.curvature.data(), nullptr, nullptr, 1);
+        add("curvature", ScalarType::Float32, S::Float, cloud.curvature.data(), nullptr, nullptr,
+            1);
     if (cloud.hasIntensity())
-        add("intensity", ScalarType::Float32, S::Float, cloud.intensity.data(), nullptr, nullptr, 1);
+        add("intensity", ScalarType::Float32, S::Float, cloud.intensity.data(), nullptr, nullptr,
+            1);
     if (cloud.hasObjectIndex())
         add("object", ScalarType::UInt32, S::UInt, nullptr, nullptr, cloud.objectIndex.data(), 1);
     for (const auto& e : cloud.extras)
@@ -395,10 +445,18 @@ void appendFloatText(std::string& out, float value) {
 void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i) {
     using S = OutputColumn::Source;
     switch (c.source) {
-        case S::Float: appendFloatText(out, c.floats[c.stride * i]); break;
-        case S::Byte: appendText(out, unsigned(c.bytes[c.stride * i])); break;
-        case S::PackedRgb: appendText(out, packedBits(c, i)); break;
-        case S::UInt: appendText(out, c.uints[i]); break;
+        case S::Float:
+            appendFloatText(out, c.floats[c.stride * i]);
+            break;
+        case S::Byte:
+            appendText(out, unsigned(c.bytes[c.stride * i]));
+            break;
+        case S::PackedRgb:
+            appendText(out, packedBits(c, i));
+            break;
+        case S::UInt:
+            appendText(out, c.uints[i]);
+            break;
     }
 }
 
@@ -406,14 +464,20 @@ void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i) {
     using S = OutputColumn::Source;
     char bytes[4];
     switch (c.source) {
-        case S::Float: std::memcpy(bytes, &c.floats[c.stride * i], 4); break;
-        case S::Byte: out.push_back(static_cast<char>(c.bytes[c.stride * i])); return;
+        case S::Float:
+            std::memcpy(bytes, &c.floats[c.stride * i], 4);
+            break;
+        case S::Byte:
+            out.push_back(static_cast<char>(c.bytes[c.stride * i]));
+            return;
         case S::PackedRgb: {
             std::uint32_t bits = packedBits(c, i);
             std::memcpy(bytes, &bits, 4);
             break;
         }
-        case S::UInt: std::memcpy(bytes, &c.uints[i], 4); break;
+        case S::UInt:
+            std::memcpy(bytes, &c.uints[i], 4);
+            break;
     }
     out.append(bytes, 4);  // the host is little endian (checked in cloud_io.cpp)
 }

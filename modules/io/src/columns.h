@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Per-point columns of PCD and PLY files: their scalar types, how a column maps onto a
@@ -11,11 +12,21 @@
 #include <vector>
 
 #include "bde/core/point_cloud.h"
+
 #include "text_scanner.h"
 
 namespace bde::io::detail {
 
-enum class ScalarType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+enum class ScalarType : std::uint8_t {
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Float32,
+    Float64
+};
 
 std::size_t scalarSize(ScalarType type);
 bool isInteger(ScalarType type);
@@ -31,11 +42,11 @@ struct Column {
 struct Binding {
     enum class Kind : std::uint8_t { Float, Byte, PackedRgb, UInt, Skip } kind = Kind::Skip;
     ScalarType type = ScalarType::Float32;
-    std::size_t offset = 0;     ///< byte offset in a binary row
-    std::size_t stride = 1;     ///< elements per point in the destination array
-    float* floats = nullptr;    ///< Kind::Float
-    std::uint8_t* bytes = nullptr;  ///< Kind::Byte (one colour channel), Kind::PackedRgb
-    std::uint32_t* uints = nullptr; ///< Kind::UInt
+    std::size_t offset = 0;          ///< byte offset in a binary row
+    std::size_t stride = 1;          ///< elements per point in the destination array
+    float* floats = nullptr;         ///< Kind::Float
+    std::uint8_t* bytes = nullptr;   ///< Kind::Byte (one colour channel), Kind::PackedRgb
+    std::uint32_t* uints = nullptr;  ///< Kind::UInt
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
     mutable std::size_t rounded = 0;
@@ -56,8 +67,8 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
 void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes);
 
 /// Decodes point i from a binary row (little endian unless bigEndian).
-void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings,
-                     std::size_t i, bool bigEndian);
+void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,
+                     bool bigEndian);
 
 /// A column of an output file, and how to fetch its value for point i.
 struct OutputColumn {

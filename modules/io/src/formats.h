@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The per-format readers and writers behind cloud_io.h. Private to modules/io. Readers
@@ -43,7 +44,8 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
 void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
 
 PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report);
-void writePly(const PointCloud& cloud, bool binary, ByteSink& sink, std::vector<std::string>& notes);
+void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
+              std::vector<std::string>& notes);
 
 PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report);
 void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,

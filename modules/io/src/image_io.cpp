@@ -1,24 +1,25 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/io/image_io.h"
 
 #include <png.h>
 
-#include <csetjmp>
-
 #include <algorithm>
 #include <cmath>
+#include <csetjmp>
 #include <cstring>
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
 #include "bde/io/file_util.h"
+
 #include "text_scanner.h"
 
 namespace bde::io {
 
-
 void writePfm(const Image& image, const std::string& path) {
-    std::string out = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+    std::string out =
+        "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     const std::size_t row = 3 * std::size_t(image.width);
     out.reserve(out.size() + 4 * row * image.height);
     for (int y = image.height - 1; y >= 0; --y)  // PFM stores the bottom row first
@@ -61,7 +62,8 @@ Image readPfm(const std::string& path) {
 
 namespace {
 void pngWrite(png_structp png, png_bytep data, png_size_t length) {
-    static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+    static_cast<std::string*>(png_get_io_ptr(png))
+        ->append(reinterpret_cast<const char*>(data), length);
 }
 void pngFlush(png_structp) {}
 
@@ -93,14 +95,16 @@ void writePng(const Image& image, const std::string& path) {
     for (std::size_t i = 0; i < pixels.size(); ++i)
         pixels[i] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.rgb[i])));
     std::string out;
-    if (!encodePng(image, pixels, out)) throw InternalError(path + ": libpng failed to encode the image");
+    if (!encodePng(image, pixels, out))
+        throw InternalError(path + ": libpng failed to encode the image");
     writeFileAtomically(path, out);
 }
 
 void writeImage(const Image& image, const std::string& path) {
     auto dot = path.rfind('.');
     std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == "pfm") return writePfm(image, path);
     if (ext == "png") return writePng(image, path);
     throw UsageError(path + ": expected an image path ending in .png or .pfm");

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // PCD, PCL's point cloud format (header v.5 and 0.7; data ascii, binary and
 // binary_compressed). PCL's io does the binary work: pcl::PCDReader::readBodyBinary
@@ -29,14 +30,22 @@ struct PcdField {
 
 std::uint8_t pclDatatype(ScalarType t) {
     switch (t) {
-        case ScalarType::Int8: return pcl::PCLPointField::INT8;
-        case ScalarType::UInt8: return pcl::PCLPointField::UINT8;
-        case ScalarType::Int16: return pcl::PCLPointField::INT16;
-        case ScalarType::UInt16: return pcl::PCLPointField::UINT16;
-        case ScalarType::Int32: return pcl::PCLPointField::INT32;
-        case ScalarType::UInt32: return pcl::PCLPointField::UINT32;
-        case ScalarType::Float32: return pcl::PCLPointField::FLOAT32;
-        case ScalarType::Float64: return pcl::PCLPointField::FLOAT64;
+        case ScalarType::Int8:
+            return pcl::PCLPointField::INT8;
+        case ScalarType::UInt8:
+            return pcl::PCLPointField::UINT8;
+        case ScalarType::Int16:
+            return pcl::PCLPointField::INT16;
+        case ScalarType::UInt16:
+            return pcl::PCLPointField::UINT16;
+        case ScalarType::Int32:
+            return pcl::PCLPointField::INT32;
+        case ScalarType::UInt32:
+            return pcl::PCLPointField::UINT32;
+        case ScalarType::Float32:
+            return pcl::PCLPointField::FLOAT32;
+        case ScalarType::Float64:
+            return pcl::PCLPointField::FLOAT64;
     }
     return pcl::PCLPointField::FLOAT32;
 }
@@ -44,20 +53,28 @@ std::uint8_t pclDatatype(ScalarType t) {
 bool scalarTypeOf(char type, std::size_t size, ScalarType& out) {
     switch (type) {
         case 'F':
-            if (size == 4) out = ScalarType::Float32;
-            else if (size == 8) out = ScalarType::Float64;
-            else return false;
+            if (size == 4)
+                out = ScalarType::Float32;
+            else if (size == 8)
+                out = ScalarType::Float64;
+            else
+                return false;
             return true;
         case 'I':
         case 'U': {
             const bool u = type == 'U';
-            if (size == 1) out = u ? ScalarType::UInt8 : ScalarType::Int8;
-            else if (size == 2) out = u ? ScalarType::UInt16 : ScalarType::Int16;
-            else if (size == 4) out = u ? ScalarType::UInt32 : ScalarType::Int32;
-            else return false;
+            if (size == 1)
+                out = u ? ScalarType::UInt8 : ScalarType::Int8;
+            else if (size == 2)
+                out = u ? ScalarType::UInt16 : ScalarType::Int16;
+            else if (size == 4)
+                out = u ? ScalarType::UInt32 : ScalarType::Int32;
+            else
+                return false;
             return true;
         }
-        default: return false;
+        default:
+            return false;
     }
 }
 
@@ -96,8 +113,10 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             std::vector<std::string> v = values(what);
             if (fields.empty()) text.fail(key, "expected FIELDS before " + key);
             if (v.size() != fields.size())
-                text.fail(key, "expected " + std::to_string(fields.size()) + " values (one per "
-                               "field), found " + std::to_string(v.size()));
+                text.fail(key, "expected " + std::to_string(fields.size()) +
+                                   " values (one per "
+                                   "field), found " +
+                                   std::to_string(v.size()));
             return v;
         };
         if (key == "VERSION") {
@@ -154,10 +173,12 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
         } else if (key == "DATA") {
             data = std::string(text.token());
             if (data != "ascii" && data != "binary" && data != "binary_compressed")
-                text.fail("DATA", "expected ascii, binary or binary_compressed, found '" + data + "'");
+                text.fail("DATA",
+                          "expected ascii, binary or binary_compressed, found '" + data + "'");
         } else {
-            text.fail(key, "unknown PCD header keyword, expected VERSION, FIELDS, SIZE, TYPE, "
-                           "COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
+            text.fail(key,
+                      "unknown PCD header keyword, expected VERSION, FIELDS, SIZE, TYPE, "
+                      "COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
         }
         text.expectLineEnd(key);
     }
@@ -168,8 +189,8 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
     if (!sawPoints) points = width * height;
     if (points != width * height)
         throw InputError(ErrorLocation{name, pointsLine, -1, "POINTS"},
-                         "POINTS " + std::to_string(points) + " differs from WIDTH x HEIGHT = " +
-                             std::to_string(width * height));
+                         "POINTS " + std::to_string(points) +
+                             " differs from WIDTH x HEIGHT = " + std::to_string(width * height));
 
     // One column per scalar; a field with COUNT > 1 becomes name_0, name_1, ...
     std::vector<Column> columns;
@@ -181,8 +202,9 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
                                   std::to_string(f.size) + " for field '" + f.name + "'");
         for (std::size_t k = 0; k < f.count; ++k) {
             // PCL's padding field "_" stays "_" (skipped) whatever its COUNT.
-            columns.push_back({f.count == 1 || f.name == "_" ? f.name : f.name + "_" + std::to_string(k),
-                               t, pointStep});
+            columns.push_back(
+                {f.count == 1 || f.name == "_" ? f.name : f.name + "_" + std::to_string(k), t,
+                 pointStep});
             pointStep += f.size;
         }
     }
@@ -235,10 +257,10 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
                                      " exceeds the " + std::to_string(available - 8) +
                                      " bytes left in the file (truncated?)");
             if (uncompressedSize != dataSize)
-                throw InputError(ErrorLocation{name, -1, long(dataIdx + 4), "binary_compressed"},
-                                 "uncompressed size " + std::to_string(uncompressedSize) +
-                                     " differs from POINTS x point size = " +
-                                     std::to_string(dataSize));
+                throw InputError(
+                    ErrorLocation{name, -1, long(dataIdx + 4), "binary_compressed"},
+                    "uncompressed size " + std::to_string(uncompressedSize) +
+                        " differs from POINTS x point size = " + std::to_string(dataSize));
             // LZF expands at most about 88x (a 3-byte back reference copies 264 bytes).
             if (dataSize / 90 > compressedSize + 64)
                 throw InputError(headerAt, "declares " + std::to_string(dataSize) +
@@ -269,8 +291,9 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             int rc = reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()),
                                            blob, 7, compressed, static_cast<unsigned>(dataIdx));
             if (rc < 0)
-                throw InputError(ErrorLocation{name, -1, long(dataIdx), data},
-                                 "PCL could not decode the " + data + " data (corrupt LZF stream?)");
+                throw InputError(
+                    ErrorLocation{name, -1, long(dataIdx), data},
+                    "PCL could not decode the " + data + " data (corrupt LZF stream?)");
         }
         std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
         for (std::size_t i = 0; i < n; ++i)
@@ -287,8 +310,9 @@ void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
               std::vector<std::string>& notes) {
     quietPcl();
     if (!cloud.objects.empty())
-        notes.push_back("PCD has no objects; their names, transforms and materials are not "
-                        "written (use BDE for those)");
+        notes.push_back(
+            "PCD has no objects; their names, transforms and materials are not "
+            "written (use BDE for those)");
     std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Pcd);
     // ---- the PCL blob: fields and interleaved little-endian rows
     pcl::PCLPointCloud2 blob;

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // PLY (Turk's polygon file format): ascii, binary_little_endian and binary_big_endian.
 // The vertex element becomes the cloud; every other element (faces, a scanner's
@@ -9,6 +10,7 @@
 #include <cstring>
 
 #include "bde/version.h"
+
 #include "columns.h"
 #include "formats.h"
 #include "text_scanner.h"
@@ -36,10 +38,11 @@ bool parseScalarType(std::string_view s, ScalarType& t) {
         const char* a;
         const char* b;
         ScalarType type;
-    } kTypes[] = {{"char", "int8", ScalarType::Int8},       {"uchar", "uint8", ScalarType::UInt8},
-                  {"short", "int16", ScalarType::Int16},    {"ushort", "uint16", ScalarType::UInt16},
-                  {"int", "int32", ScalarType::Int32},      {"uint", "uint32", ScalarType::UInt32},
-                  {"float", "float32", ScalarType::Float32}, {"double", "float64", ScalarType::Float64}};
+    } kTypes[] = {
+        {"char", "int8", ScalarType::Int8},        {"uchar", "uint8", ScalarType::UInt8},
+        {"short", "int16", ScalarType::Int16},     {"ushort", "uint16", ScalarType::UInt16},
+        {"int", "int32", ScalarType::Int32},       {"uint", "uint32", ScalarType::UInt32},
+        {"float", "float32", ScalarType::Float32}, {"double", "float64", ScalarType::Float64}};
     for (const auto& k : kTypes)
         if (s == k.a || s == k.b) {
             t = k.type;
@@ -54,7 +57,8 @@ std::uint64_t loadCount(const unsigned char* p, ScalarType type, bool bigEndian)
     std::memcpy(b, p, n);
     if (bigEndian) std::reverse(b, b + n);
     switch (type) {
-        case ScalarType::Int8: return std::uint64_t(std::max<std::int8_t>(0, std::int8_t(b[0])));
+        case ScalarType::Int8:
+            return std::uint64_t(std::max<std::int8_t>(0, std::int8_t(b[0])));
         case ScalarType::Int16: {
             std::int16_t v;
             std::memcpy(&v, b, 2);
@@ -65,7 +69,8 @@ std::uint64_t loadCount(const unsigned char* p, ScalarType type, bool bigEndian)
             std::memcpy(&v, b, 4);
             return v < 0 ? 0 : std::uint64_t(v);
         }
-        case ScalarType::UInt8: return b[0];
+        case ScalarType::UInt8:
+            return b[0];
         case ScalarType::UInt16: {
             std::uint16_t v;
             std::memcpy(&v, b, 2);
@@ -139,13 +144,19 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         }
         if (key == "format") {
             std::string f(text.token());
-            if (f == "ascii") encoding = Ascii;
-            else if (f == "binary_little_endian") encoding = LittleEndian;
-            else if (f == "binary_big_endian") encoding = BigEndian;
-            else text.fail("format", "unknown format '" + f + "', expected ascii, "
-                                     "binary_little_endian or binary_big_endian");
+            if (f == "ascii")
+                encoding = Ascii;
+            else if (f == "binary_little_endian")
+                encoding = LittleEndian;
+            else if (f == "binary_big_endian")
+                encoding = BigEndian;
+            else
+                text.fail("format", "unknown format '" + f +
+                                        "', expected ascii, "
+                                        "binary_little_endian or binary_big_endian");
             std::string v(text.token());
-            if (v != "1.0") text.fail("format", "unsupported PLY version '" + v + "', expected 1.0");
+            if (v != "1.0")
+                text.fail("format", "unsupported PLY version '" + v + "', expected 1.0");
             text.expectLineEnd("format");
             sawFormat = true;
         } else if (key == "element") {
@@ -164,7 +175,8 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
                 p.isList = true;
                 std::string ct(text.token());
                 if (!parseScalarType(ct, p.countType) || !isInteger(p.countType))
-                    text.fail("property", "expected an integer list count type, found '" + ct + "'");
+                    text.fail("property",
+                              "expected an integer list count type, found '" + ct + "'");
                 t = std::string(text.token());
             }
             if (!parseScalarType(t, p.type))
@@ -227,7 +239,8 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         for (std::size_t i = 0; i < n; ++i) {
             if (rows.atEnd() || i == capacity)
                 throw InputError(headerAt, "declares " + std::to_string(n) +
-                                               " vertices, the file ends after " + std::to_string(i));
+                                               " vertices, the file ends after " +
+                                               std::to_string(i));
             parseAsciiRow(rows, bindings, i);
             rows.expectLineEnd("vertex " + std::to_string(i + 1));
         }
@@ -254,12 +267,15 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
     return cloud;
 }
 
-void writePly(const PointCloud& cloud, bool binary, ByteSink& sink, std::vector<std::string>& notes) {
+void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
+              std::vector<std::string>& notes) {
     if (!cloud.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
     if (!cloud.objects.empty())
-        notes.push_back("PLY has no objects; their names, transforms and materials are not "
-                        "written (use BDE for those)");
-    if (cloud.isOrganized()) notes.push_back("PLY output is unorganized (width x height not written)");
+        notes.push_back(
+            "PLY has no objects; their names, transforms and materials are not "
+            "written (use BDE for those)");
+    if (cloud.isOrganized())
+        notes.push_back("PLY output is unorganized (width x height not written)");
     std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
     std::string& out = sink.buffer;
     out += "ply\nformat ";
@@ -267,9 +283,9 @@ void writePly(const PointCloud& cloud, bool binary, ByteSink& sink, std::vector<
     out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
     out += std::to_string(cloud.size()) + '\n';
     for (const auto& c : columns) {
-        const char* type = c.type == ScalarType::UInt8   ? "uchar"
+        const char* type = c.type == ScalarType::UInt8    ? "uchar"
                            : c.type == ScalarType::UInt32 ? "uint"
-                                                         : "float";
+                                                          : "float";
         out += std::string("property ") + type + ' ' + c.name + '\n';
     }
     out += "end_header\n";

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/io/scene_xml.h"
 
@@ -11,6 +12,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/file_util.h"
+
 #include "text_scanner.h"
 
 namespace bde::io {
@@ -21,16 +23,18 @@ using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 
 class SceneParser {
-public:
+  public:
     SceneParser(std::string file, bool strict) : file_(std::move(file)), strict_(strict) {}
 
-    [[noreturn]] void fail(const XMLElement* e, const std::string& field, const std::string& what) const {
+    [[noreturn]] void fail(const XMLElement* e, const std::string& field,
+                           const std::string& what) const {
         throw InputError(ErrorLocation{file_, e ? long(e->GetLineNum()) : -1, -1, field}, what);
     }
-    void unknown(SceneDesc& scene, const XMLElement* e, const std::string& field, const std::string& what) const {
+    void unknown(SceneDesc& scene, const XMLElement* e, const std::string& field,
+                 const std::string& what) const {
         if (strict_) fail(e, field, what);
-        scene.warnings.push_back(formatLocation({file_, long(e->GetLineNum()), -1, field}) + ": " + what +
-                                 " (ignored: strict=\"false\")");
+        scene.warnings.push_back(formatLocation({file_, long(e->GetLineNum()), -1, field}) + ": " +
+                                 what + " (ignored: strict=\"false\")");
     }
 
     // ---- attribute values
@@ -44,21 +48,27 @@ public:
     }
     float positive(const XMLElement* e, const XMLAttribute* a) const {
         float x = number(e, a);
-        if (!(x > 0)) fail(e, field(e, a), "expected a positive number, found '" + std::string(a->Value()) + "'");
+        if (!(x > 0))
+            fail(e, field(e, a),
+                 "expected a positive number, found '" + std::string(a->Value()) + "'");
         return x;
     }
     float nonNegative(const XMLElement* e, const XMLAttribute* a) const {
         float x = number(e, a);
-        if (x < 0) fail(e, field(e, a), "expected zero or a positive number, found '" + std::string(a->Value()) + "'");
+        if (x < 0)
+            fail(e, field(e, a),
+                 "expected zero or a positive number, found '" + std::string(a->Value()) + "'");
         return x;
     }
-    long long integer(const XMLElement* e, const XMLAttribute* a, long long lo, long long hi) const {
+    long long integer(const XMLElement* e, const XMLAttribute* a, long long lo,
+                      long long hi) const {
         std::string_view v = trim(a->Value());
         long long x;
         auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
         if (ec != std::errc() || p != v.data() + v.size() || x < lo || x > hi)
-            fail(e, field(e, a), "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                     "], found '" + std::string(a->Value()) + "'");
+            fail(e, field(e, a),
+                 "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], found '" + std::string(a->Value()) + "'");
         return x;
     }
     bool boolean(const XMLElement* e, const XMLAttribute* a) const {
@@ -72,11 +82,14 @@ public:
         Eigen::Vector3f v;
         for (int k = 0; k < 3; ++k)
             if (!text.tryNumber(v[k]) || !std::isfinite(v[k]))
-                fail(e, field(e, a), "expected three numbers, found '" + std::string(a->Value()) + "'");
-        if (!text.atLineEnd()) fail(e, field(e, a), "expected three numbers, found '" + std::string(a->Value()) + "'");
+                fail(e, field(e, a),
+                     "expected three numbers, found '" + std::string(a->Value()) + "'");
+        if (!text.atLineEnd())
+            fail(e, field(e, a), "expected three numbers, found '" + std::string(a->Value()) + "'");
         return v;
     }
-    std::string choice(const XMLElement* e, const XMLAttribute* a, std::initializer_list<const char*> options) const {
+    std::string choice(const XMLElement* e, const XMLAttribute* a,
+                       std::initializer_list<const char*> options) const {
         std::string v(trim(a->Value())), list;
         for (const char* o : options) {
             if (v == o) return v;
@@ -89,28 +102,32 @@ public:
         if (v.empty()) fail(e, field(e, a), "expected a file path");
         if (v == "-") return v;
         std::filesystem::path p(v);
-        if (p.is_relative()) p = (std::filesystem::path(file_).parent_path() / p).lexically_normal();
+        if (p.is_relative())
+            p = (std::filesystem::path(file_).parent_path() / p).lexically_normal();
         if (mustExist && !std::filesystem::is_regular_file(p))
             fail(e, field(e, a), "cannot open '" + p.string() + "': no such file");
         return p.string();
     }
 
     /// Calls handler(attribute) for each attribute, which returns false for unknown names.
-    void attributes(SceneDesc& scene, const XMLElement* e, const std::function<bool(const XMLAttribute*)>& handler,
+    void attributes(SceneDesc& scene, const XMLElement* e,
+                    const std::function<bool(const XMLAttribute*)>& handler,
                     const char* expected) const {
         for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
             if (!handler(a))
-                unknown(scene, e, field(e, a), std::string("unknown attribute, expected ") + expected);
+                unknown(scene, e, field(e, a),
+                        std::string("unknown attribute, expected ") + expected);
     }
 
     static std::string field(const XMLElement* e, const XMLAttribute* a) {
         return std::string(e->Name()) + " " + a->Name();
     }
 
-private:
+  private:
     static std::string_view trim(const char* s) {
         std::string_view v(s);
-        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
+        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front())))
+            v.remove_prefix(1);
         while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.remove_suffix(1);
         return v;
     }
@@ -119,19 +136,31 @@ private:
     bool strict_;
 };
 
-void readMaterial(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Material& m, bool& diffuseGiven) {
-    p.attributes(scene, e, [&](const XMLAttribute* a) {
-        std::string n = a->Name();
-        if (n == "ambient") m.ambient = p.triple(e, a);
-        else if (n == "diffuse") m.diffuse = p.triple(e, a), diffuseGiven = true;
-        else if (n == "specular") m.specular = p.triple(e, a);
-        else if (n == "phong") m.phong = p.nonNegative(e, a);
-        else if (n == "emission") m.emission = p.triple(e, a);
-        else return false;
-        return true;
-    }, "ambient, diffuse, specular, phong or emission");
+void readMaterial(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Material& m,
+                  bool& diffuseGiven) {
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            std::string n = a->Name();
+            if (n == "ambient")
+                m.ambient = p.triple(e, a);
+            else if (n == "diffuse")
+                m.diffuse = p.triple(e, a), diffuseGiven = true;
+            else if (n == "specular")
+                m.specular = p.triple(e, a);
+            else if (n == "phong")
+                m.phong = p.nonNegative(e, a);
+            else if (n == "emission")
+                m.emission = p.triple(e, a);
+            else
+                return false;
+            return true;
+        },
+        "ambient, diffuse, specular, phong or emission");
     for (const char* n : {"ambient", "diffuse", "specular"}) {
-        const Eigen::Vector3f& v = std::string(n) == "ambient" ? m.ambient : std::string(n) == "diffuse" ? m.diffuse : m.specular;
+        const Eigen::Vector3f& v = std::string(n) == "ambient"   ? m.ambient
+                                   : std::string(n) == "diffuse" ? m.diffuse
+                                                                 : m.specular;
         if ((v.array() < 0).any() || (v.array() > 1).any())
             p.fail(e, std::string("material ") + n, "expected values in [0, 1]");
     }
@@ -139,72 +168,121 @@ void readMaterial(const SceneParser& p, SceneDesc& scene, const XMLElement* e, M
 
 void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
     CameraDesc& c = scene.camera;
-    p.attributes(scene, e, [&](const XMLAttribute* a) {
-        std::string n = a->Name();
-        static const std::map<std::string, std::pair<int, int>> coords = {
-            {"p_x", {0, 0}}, {"p_y", {0, 1}}, {"p_z", {0, 2}}, {"d_x", {1, 0}}, {"d_y", {1, 1}},
-            {"d_z", {1, 2}}, {"up_x", {2, 0}}, {"up_y", {2, 1}}, {"up_z", {2, 2}}};
-        auto it = coords.find(n);
-        if (it != coords.end()) {
-            Eigen::Vector3f* v[3] = {&c.position, &c.lookAt, &c.up};
-            (*v[it->second.first])[it->second.second] = p.number(e, a);
-        } else if (n == "hither") c.hither = p.nonNegative(e, a);
-        else if (n == "yon") c.yon = p.positive(e, a);
-        else if (n == "angle_x") c.angleX = p.positive(e, a);
-        else if (n == "angle_y") c.angleY = p.positive(e, a);
-        else if (n == "model") c.model = p.choice(e, a, {"perspective", "orthographic"}) == "perspective"
-                                              ? CameraDesc::Model::Perspective : CameraDesc::Model::Orthographic;
-        else if (n == "ortho_width") c.orthoWidth = p.positive(e, a);
-        else return false;
-        return true;
-    }, "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width");
-    if (c.angleX && *c.angleX >= 180) p.fail(e, "camera angle_x", "expected a field of view below 180 degrees");
-    if (c.angleY && *c.angleY >= 180) p.fail(e, "camera angle_y", "expected a field of view below 180 degrees");
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            std::string n = a->Name();
+            static const std::map<std::string, std::pair<int, int>> coords = {
+                {"p_x", {0, 0}},  {"p_y", {0, 1}},  {"p_z", {0, 2}},
+                {"d_x", {1, 0}},  {"d_y", {1, 1}},  {"d_z", {1, 2}},
+                {"up_x", {2, 0}}, {"up_y", {2, 1}}, {"up_z", {2, 2}}};
+            auto it = coords.find(n);
+            if (it != coords.end()) {
+                Eigen::Vector3f* v[3] = {&c.position, &c.lookAt, &c.up};
+                (*v[it->second.first])[it->second.second] = p.number(e, a);
+            } else if (n == "hither")
+                c.hither = p.nonNegative(e, a);
+            else if (n == "yon")
+                c.yon = p.positive(e, a);
+            else if (n == "angle_x")
+                c.angleX = p.positive(e, a);
+            else if (n == "angle_y")
+                c.angleY = p.positive(e, a);
+            else if (n == "model")
+                c.model = p.choice(e, a, {"perspective", "orthographic"}) == "perspective"
+                              ? CameraDesc::Model::Perspective
+                              : CameraDesc::Model::Orthographic;
+            else if (n == "ortho_width")
+                c.orthoWidth = p.positive(e, a);
+            else
+                return false;
+            return true;
+        },
+        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width");
+    if (c.angleX && *c.angleX >= 180)
+        p.fail(e, "camera angle_x", "expected a field of view below 180 degrees");
+    if (c.angleY && *c.angleY >= 180)
+        p.fail(e, "camera angle_y", "expected a field of view below 180 degrees");
     if (!(c.yon > c.hither)) p.fail(e, "camera yon", "expected yon beyond hither");
-    if ((c.lookAt - c.position).norm() == 0) p.fail(e, "camera d_x", "the point looked at equals the position");
-    if (c.up.cross(c.lookAt - c.position).norm() == 0) p.fail(e, "camera up_x", "the up vector is parallel to the view");
+    if ((c.lookAt - c.position).norm() == 0)
+        p.fail(e, "camera d_x", "the point looked at equals the position");
+    if (c.up.cross(c.lookAt - c.position).norm() == 0)
+        p.fail(e, "camera up_x", "the up vector is parallel to the view");
 }
 
 void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
     RenderSettings& r = scene.render;
-    p.attributes(scene, e, [&](const XMLAttribute* a) {
-        std::string n = a->Name();
-        if (n == "width") r.width = int(p.integer(e, a, 1, 16384));
-        else if (n == "height") r.height = int(p.integer(e, a, 1, 16384));
-        else if (n == "surfel") r.surfel = p.choice(e, a, {"disc", "sphere"}) == "disc" ? RenderSettings::Surfel::Disc : RenderSettings::Surfel::Sphere;
-        else if (n == "surfel_radius") {
-            if (std::string(a->Value()) == "auto") r.surfelRadius.reset();
-            else r.surfelRadius = p.positive(e, a);
-        } else if (n == "AA") r.antialias = p.boolean(e, a);
-        else if (n == "normal_est") r.normalEstimation = p.boolean(e, a);
-        else if (n == "est_accel") r.estimationAccelerated = p.boolean(e, a);
-        else if (n == "r_func") r.weightExponent = p.nonNegative(e, a);
-        else if (n == "max_dist") r.maxDistance = p.nonNegative(e, a);
-        else if (n == "min_dist") r.minDistance = p.nonNegative(e, a);
-        else if (n == "kd_accel") r.kdAccel = p.boolean(e, a);
-        else if (n == "kd_nodes") r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
-        else if (n == "illumination") {
-            std::string v = p.choice(e, a, {"unlit", "hard", "montecarlo"});
-            r.illumination = v == "unlit" ? RenderSettings::Illumination::Unlit
-                           : v == "hard" ? RenderSettings::Illumination::Hard : RenderSettings::Illumination::MonteCarlo;
-        } else if (n == "samples") r.samples = int(p.integer(e, a, 1, 1 << 20));
-        else if (n == "sampler") {
-            std::string v = p.choice(e, a, {"random", "deterministic", "qmc"});
-            r.sampler = v == "random" ? RenderSettings::Sampler::Random
-                      : v == "deterministic" ? RenderSettings::Sampler::Deterministic : RenderSettings::Sampler::Qmc;
-        } else if (n == "max_depth") r.maxDepth = int(p.integer(e, a, 0, 1000));
-        else if (n == "seed") r.seed = std::uint64_t(p.integer(e, a, 0, (1LL << 62)));
-        else if (n == "ambient") r.ambient = p.triple(e, a);
-        else if (n == "exposure") r.exposure = p.positive(e, a);
-        else if (n == "threads") r.threads = int(p.integer(e, a, 0, 1024));
-        else if (n == "roulette") r.roulette = p.boolean(e, a);
-        else if (n == "sample_emitters") r.sampleEmitters = p.boolean(e, a);
-        else if (n == "blend") r.blend = p.boolean(e, a);
-        else if (n == "output") r.output = p.path(e, a, false);
-        else return false;
-        return true;
-    }, "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist kd_accel "
-       "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette sample_emitters blend output");
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            std::string n = a->Name();
+            if (n == "width")
+                r.width = int(p.integer(e, a, 1, 16384));
+            else if (n == "height")
+                r.height = int(p.integer(e, a, 1, 16384));
+            else if (n == "surfel")
+                r.surfel = p.choice(e, a, {"disc", "sphere"}) == "disc"
+                               ? RenderSettings::Surfel::Disc
+                               : RenderSettings::Surfel::Sphere;
+            else if (n == "surfel_radius") {
+                if (std::string(a->Value()) == "auto")
+                    r.surfelRadius.reset();
+                else
+                    r.surfelRadius = p.positive(e, a);
+            } else if (n == "AA")
+                r.antialias = p.boolean(e, a);
+            else if (n == "normal_est")
+                r.normalEstimation = p.boolean(e, a);
+            else if (n == "est_accel")
+                r.estimationAccelerated = p.boolean(e, a);
+            else if (n == "r_func")
+                r.weightExponent = p.nonNegative(e, a);
+            else if (n == "max_dist")
+                r.maxDistance = p.nonNegative(e, a);
+            else if (n == "min_dist")
+                r.minDistance = p.nonNegative(e, a);
+            else if (n == "kd_accel")
+                r.kdAccel = p.boolean(e, a);
+            else if (n == "kd_nodes")
+                r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
+            else if (n == "illumination") {
+                std::string v = p.choice(e, a, {"unlit", "hard", "montecarlo"});
+                r.illumination = v == "unlit"  ? RenderSettings::Illumination::Unlit
+                                 : v == "hard" ? RenderSettings::Illumination::Hard
+                                               : RenderSettings::Illumination::MonteCarlo;
+            } else if (n == "samples")
+                r.samples = int(p.integer(e, a, 1, 1 << 20));
+            else if (n == "sampler") {
+                std::string v = p.choice(e, a, {"random", "deterministic", "qmc"});
+                r.sampler = v == "random"          ? RenderSettings::Sampler::Random
+                            : v == "deterministic" ? RenderSettings::Sampler::Deterministic
+                                                   : RenderSettings::Sampler::Qmc;
+            } else if (n == "max_depth")
+                r.maxDepth = int(p.integer(e, a, 0, 1000));
+            else if (n == "seed")
+                r.seed = std::uint64_t(p.integer(e, a, 0, (1LL << 62)));
+            else if (n == "ambient")
+                r.ambient = p.triple(e, a);
+            else if (n == "exposure")
+                r.exposure = p.positive(e, a);
+            else if (n == "threads")
+                r.threads = int(p.integer(e, a, 0, 1024));
+            else if (n == "roulette")
+                r.roulette = p.boolean(e, a);
+            else if (n == "sample_emitters")
+                r.sampleEmitters = p.boolean(e, a);
+            else if (n == "blend")
+                r.blend = p.boolean(e, a);
+            else if (n == "output")
+                r.output = p.path(e, a, false);
+            else
+                return false;
+            return true;
+        },
+        "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
+        "kd_accel "
+        "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
+        "sample_emitters blend output");
 }
 
 }  // namespace
@@ -235,12 +313,14 @@ SceneDesc readScene(const std::string& path) {
                          std::string("malformed XML: ") + doc.ErrorStr());
     const XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Name()) != "scene")
-        throw InputError(ErrorLocation{path, root ? root->GetLineNum() : -1, -1, ""}, "expected a <scene> element");
+        throw InputError(ErrorLocation{path, root ? root->GetLineNum() : -1, -1, ""},
+                         "expected a <scene> element");
     bool strict = true;
     for (const XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
         if (std::string(a->Name()) != "strict")
-            throw InputError(ErrorLocation{path, root->GetLineNum(), -1, std::string("scene ") + a->Name()},
-                             "unknown attribute, expected strict");
+            throw InputError(
+                ErrorLocation{path, root->GetLineNum(), -1, std::string("scene ") + a->Name()},
+                "unknown attribute, expected strict");
         strict = SceneParser(path, true).boolean(root, a);
     }
     SceneParser p(path, strict);
@@ -250,7 +330,8 @@ SceneDesc readScene(const std::string& path) {
     std::optional<SceneObjectDesc> data;
     std::vector<SceneObjectDesc> objects;
     auto once = [&](bool& seen, const XMLElement* e) {
-        if (seen) p.fail(e, e->Name(), "appears twice; expected one <" + std::string(e->Name()) + ">");
+        if (seen)
+            p.fail(e, e->Name(), "appears twice; expected one <" + std::string(e->Name()) + ">");
         seen = true;
     };
     for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -266,61 +347,87 @@ SceneDesc readScene(const std::string& path) {
             readMaterial(p, scene, e, scene.material, scene.materialDiffuseGiven);
         } else if (name == "data") {
             once(sawData, e);
-            p.attributes(scene, e, [&](const XMLAttribute* a) {
-                std::string n = a->Name();
-                if (n == "d_path") data = SceneObjectDesc{p.path(e, a, true), {}, std::nullopt, false, e->GetLineNum()};
-                else if (n == "l_path") {
-                    for (const PointLight& l : readLightFile(p.path(e, a, true))) scene.lights.push_back(l);
-                } else return false;
-                return true;
-            }, "d_path or l_path");
+            p.attributes(
+                scene, e,
+                [&](const XMLAttribute* a) {
+                    std::string n = a->Name();
+                    if (n == "d_path")
+                        data = SceneObjectDesc{
+                            p.path(e, a, true), {}, std::nullopt, false, e->GetLineNum()};
+                    else if (n == "l_path") {
+                        for (const PointLight& l : readLightFile(p.path(e, a, true)))
+                            scene.lights.push_back(l);
+                    } else
+                        return false;
+                    return true;
+                },
+                "d_path or l_path");
         } else if (name == "light") {
             PointLight l;
             bool hasPosition = false;
-            p.attributes(scene, e, [&](const XMLAttribute* a) {
-                std::string n = a->Name();
-                if (n == "position") l.position = p.triple(e, a), hasPosition = true;
-                else if (n == "intensity") l.intensity = p.triple(e, a);
-                else return false;
-                return true;
-            }, "position or intensity");
+            p.attributes(
+                scene, e,
+                [&](const XMLAttribute* a) {
+                    std::string n = a->Name();
+                    if (n == "position")
+                        l.position = p.triple(e, a), hasPosition = true;
+                    else if (n == "intensity")
+                        l.intensity = p.triple(e, a);
+                    else
+                        return false;
+                    return true;
+                },
+                "position or intensity");
             if (!hasPosition) p.fail(e, "light position", "expected a position");
             scene.lights.push_back(l);
         } else if (name == "object") {
             SceneObjectDesc o;
             o.line = e->GetLineNum();
-            p.attributes(scene, e, [&](const XMLAttribute* a) {
-                if (std::string(a->Name()) != "path") return false;
-                o.path = p.path(e, a, true);
-                return true;
-            }, "path");
+            p.attributes(
+                scene, e,
+                [&](const XMLAttribute* a) {
+                    if (std::string(a->Name()) != "path") return false;
+                    o.path = p.path(e, a, true);
+                    return true;
+                },
+                "path");
             if (o.path.empty()) p.fail(e, "object path", "expected a path");
             for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
                 const std::string child = c->Name();
                 if (child == "transform") {
-                    p.attributes(scene, c, [&](const XMLAttribute* a) {
-                        std::string n = a->Name();
-                        if (n == "translate") o.transform.translate = p.triple(c, a);
-                        else if (n == "rotate") o.transform.rotate = p.triple(c, a);
-                        else if (n == "scale") o.transform.scale = p.triple(c, a);
-                        else return false;
-                        return true;
-                    }, "translate, rotate or scale");
+                    p.attributes(
+                        scene, c,
+                        [&](const XMLAttribute* a) {
+                            std::string n = a->Name();
+                            if (n == "translate")
+                                o.transform.translate = p.triple(c, a);
+                            else if (n == "rotate")
+                                o.transform.rotate = p.triple(c, a);
+                            else if (n == "scale")
+                                o.transform.scale = p.triple(c, a);
+                            else
+                                return false;
+                            return true;
+                        },
+                        "translate, rotate or scale");
                 } else if (child == "material") {
                     o.material = Material{};
                     readMaterial(p, scene, c, *o.material, o.diffuseGiven);
                 } else {
-                    p.unknown(scene, c, child, "unknown element in <object>, expected transform or material");
+                    p.unknown(scene, c, child,
+                              "unknown element in <object>, expected transform or material");
                 }
             }
             objects.push_back(o);
         } else {
-            p.unknown(scene, e, name, "unknown element, expected camera, render, data, material, light or object");
+            p.unknown(scene, e, name,
+                      "unknown element, expected camera, render, data, material, light or object");
         }
     }
     if (data) scene.objects.push_back(*data);
     scene.objects.insert(scene.objects.end(), objects.begin(), objects.end());
-    if (scene.objects.empty()) throw InputError(inFile(path), "no cloud: expected <data d_path=...> or an <object>");
+    if (scene.objects.empty())
+        throw InputError(inFile(path), "no cloud: expected <data d_path=...> or an <object>");
     return scene;
 }
 

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A cursor over a text buffer for the ASCII readers: tokens, numbers through
@@ -14,11 +15,14 @@
 namespace bde::io::detail {
 
 class TextScanner {
-public:
+  public:
     /// `file` names the buffer in error messages; `firstLine` is the line number of text[0].
     TextScanner(std::string_view text, std::string file, long firstLine = 1)
-        : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()),
-          line_(firstLine), file_(std::move(file)) {}
+        : begin_(text.data()),
+          p_(text.data()),
+          end_(text.data() + text.size()),
+          line_(firstLine),
+          file_(std::move(file)) {}
 
     long line() const { return line_; }
     const std::string& file() const { return file_; }
@@ -121,8 +125,8 @@ public:
     [[noreturn]] void failExpected(const std::string& field, const std::string& what) {
         std::string_view t = peekToken();
         if (t.empty())
-            fail(field, "expected " + what + ", found " +
-                            (p_ == end_ ? "end of file" : "end of line"));
+            fail(field,
+                 "expected " + what + ", found " + (p_ == end_ ? "end of file" : "end of line"));
         constexpr std::size_t kShown = 40;
         std::string shown(t.substr(0, kShown));
         for (char& c : shown)
@@ -130,7 +134,7 @@ public:
         fail(field, "expected " + what + ", found '" + shown + (t.size() > kShown ? "...'" : "'"));
     }
 
-private:
+  private:
     static bool isDelimiter(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
     const char* begin_;

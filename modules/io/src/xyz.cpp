@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // XYZ text: one point per line, "x y z" or "x y z nx ny nz"; blank lines and lines
 // starting with '#' are skipped. The first point line fixes the layout for the file.
@@ -37,9 +38,9 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
                 text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
         }
         if (!text.atLineEnd())
-            text.fail("point " + std::to_string(i + 1),
-                      "expected " + std::to_string(columns) + " values, found more ('" +
-                          std::string(text.peekToken()) + "')");
+            text.fail("point " + std::to_string(i + 1), "expected " + std::to_string(columns) +
+                                                            " values, found more ('" +
+                                                            std::string(text.peekToken()) + "')");
         text.nextLine();
         cloud.positions.insert(cloud.positions.end(), v, v + 3);
         if (columns == 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Point k-d tree: sliding-midpoint build (Maneewongvatana & Mount, "It's okay to be
 // skinny, if your friends are fat", 1999) into flat 8-byte nodes, and exact k-NN and
@@ -49,8 +50,8 @@ struct Builder {
         // A leaf when small enough, or when all points coincide (no split separates them).
         if (count <= leafSize || !(hi[axis] > lo[axis])) {
             BDE_CHECK(count <= KdNode::kMaxIndex);
-            nodes.push_back(KdNode::leaf(static_cast<std::uint32_t>(begin),
-                                         static_cast<std::uint32_t>(count)));
+            nodes.push_back(
+                KdNode::leaf(static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(count)));
             return;
         }
         auto first = indices.begin() + static_cast<std::ptrdiff_t>(begin);
@@ -67,7 +68,8 @@ struct Builder {
             // is: points below the split <= split <= points above it.
             if (mid == first) {
                 split = lo[axis];
-                mid = std::partition(first, last, [&](std::uint32_t i) { return coord(i, axis) <= split; });
+                mid = std::partition(first, last,
+                                     [&](std::uint32_t i) { return coord(i, axis) <= split; });
             } else if (mid == last) {
                 split = hi[axis];
                 mid = std::partition(first, last, below(split));
@@ -128,7 +130,8 @@ void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit)
             const std::uint32_t nearChild = diff < 0 ? node + 1 : n.aboveChild();
             const std::uint32_t farChild = diff < 0 ? n.aboveChild() : node + 1;
             // Arya-Mount: the far cell differs from this one only along `axis`.
-            const float farDistance = p.cellDistance - p.offset[axis] * p.offset[axis] + diff * diff;
+            const float farDistance =
+                p.cellDistance - p.offset[axis] * p.offset[axis] + diff * diff;
             if (farDistance < bound()) {
                 Pending& far = stack[top++];
                 far = p;

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/kdtree/surfel_radius.h"
 
@@ -9,7 +10,8 @@
 
 namespace bde::kdtree {
 
-std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n, const RadiusOptions& options) {
+std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
+                                       const RadiusOptions& options) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<float> radii(n, nan);
     PointTree tree = buildPointTree(xyz, n);

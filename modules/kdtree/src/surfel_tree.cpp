@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // SAH k-d tree over surfels. The cost model, split candidates (the bounds of the
 // primitives' boxes), termination rules and traversal follow Physically Based Rendering
@@ -45,7 +46,9 @@ struct Edge {
 
 using EdgeLists = std::array<std::vector<Edge>, 3>;
 
-float surfaceArea(const Eigen::Vector3f& d) { return 2.0f * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x()); }
+float surfaceArea(const Eigen::Vector3f& d) {
+    return 2.0f * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x());
+}
 
 struct Builder {
     const SahOptions& o;
@@ -59,7 +62,8 @@ struct Builder {
             if (!e.isEnd()) indices.push_back(e.surfel());
         const std::size_t count = indices.size() - offset;
         BDE_CHECK(count <= KdNode::kMaxIndex && offset <= UINT32_MAX);
-        nodes.push_back(KdNode::leaf(static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(count)));
+        nodes.push_back(
+            KdNode::leaf(static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(count)));
     }
 
     void build(const Eigen::AlignedBox3f& box, EdgeLists& edges, int depth, int badRefines) {
@@ -87,9 +91,9 @@ struct Builder {
                     const float belowArea = 2 * (d[a1] * d[a2] + (t - lo) * (d[a1] + d[a2]));
                     const float aboveArea = 2 * (d[a1] * d[a2] + (hi - t) * (d[a1] + d[a2]));
                     const float bonus = (below == 0 || above == 0) ? o.emptyBonus : 0.0f;
-                    const float cost = o.traversalCost +
-                                       o.intersectCost * (1 - bonus) * invArea *
-                                           (belowArea * float(below) + aboveArea * float(above));
+                    const float cost =
+                        o.traversalCost + o.intersectCost * (1 - bonus) * invArea *
+                                              (belowArea * float(below) + aboveArea * float(above));
                     if (cost < bestCost) {
                         bestCost = cost;
                         bestAxis = axis;
@@ -164,7 +168,8 @@ void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Le
         float tMin, tMax;
     } todo[kMaxDepthLimit + 4];
     int top = 0;
-    const float invDir[3] = {1.0f / ray.direction.x(), 1.0f / ray.direction.y(), 1.0f / ray.direction.z()};
+    const float invDir[3] = {1.0f / ray.direction.x(), 1.0f / ray.direction.y(),
+                             1.0f / ray.direction.z()};
     std::uint32_t node = 0;
     const KdNode* nodes = tree.nodes.data();
     for (;;) {
@@ -219,7 +224,8 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options)
     tree.options = options;
     const std::size_t n = surfels.count;
     if (tree.options.maxDepth < 0)
-        tree.options.maxDepth = n == 0 ? 0 : static_cast<int>(std::lround(8 + 1.3 * std::log2(double(n))));
+        tree.options.maxDepth =
+            n == 0 ? 0 : static_cast<int>(std::lround(8 + 1.3 * std::log2(double(n))));
     tree.options.maxDepth = std::min(tree.options.maxDepth, kMaxDepthLimit);
 
     // ---- every surfel's box edges, sorted once per axis
@@ -334,7 +340,7 @@ std::optional<Hit> closestHitOf(const SurfelTree& tree, const Ray& ray, float tM
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (const float* rec = records + SurfelTree::kLeafRecord * begin,
+            for (const float *rec = records + SurfelTree::kLeafRecord * begin,
                              *last = records + SurfelTree::kLeafRecord * end;
                  rec != last; rec += SurfelTree::kLeafRecord) {
                 const float t = recordHit<kShape>(rec, ray, tMin, best);
@@ -353,13 +359,14 @@ std::optional<Hit> closestHitOf(const SurfelTree& tree, const Ray& ray, float tM
 }
 
 template <SurfelShape kShape>
-bool anyHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
+bool anyHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
+              std::uint32_t ignore) {
     bool found = false;
     const float* records = tree.leafSurfels.data();
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (const float* rec = records + SurfelTree::kLeafRecord * begin,
+            for (const float *rec = records + SurfelTree::kLeafRecord * begin,
                              *last = records + SurfelTree::kLeafRecord * end;
                  rec != last; rec += SurfelTree::kLeafRecord)
                 if (recordHit<kShape>(rec, ray, tMin, tMax) >= 0 && recordSurfel(rec) != ignore) {
@@ -378,14 +385,16 @@ std::optional<Hit> closestHit(const SurfelTree& tree, const Ray& ray, float tMin
                               std::uint32_t ignore) {
     BDE_DCHECK(tMin >= 0);
     BDE_DCHECK(tree.leafSurfels.size() == SurfelTree::kLeafRecord * tree.indices.size());
-    return tree.shape == SurfelShape::Disc ? closestHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
-                                           : closestHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
+    return tree.shape == SurfelShape::Disc
+               ? closestHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
+               : closestHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
 }
 
 bool anyHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
     BDE_DCHECK(tree.leafSurfels.size() == SurfelTree::kLeafRecord * tree.indices.size());
-    return tree.shape == SurfelShape::Disc ? anyHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
-                                           : anyHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
+    return tree.shape == SurfelShape::Disc
+               ? anyHitOf<SurfelShape::Disc>(tree, ray, tMin, tMax, ignore)
+               : anyHitOf<SurfelShape::Sphere>(tree, ray, tMin, tMax, ignore);
 }
 
 std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ray, float tMin,

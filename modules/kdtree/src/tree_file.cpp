@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Layout, all little endian:
 //   char[8]  magic "BDEKDTR\0"      u32 version (1)       u32 sizeof(KdNode) (8)
@@ -15,8 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <cstring>
+#include <vector>
 
 #include "bde/core/error.h"
 
@@ -53,7 +54,8 @@ struct Header {
 
 std::uint64_t hashSurfels(const SurfelView& s) {
     std::uint64_t h = fnv1a(s.centers, 3 * s.count * sizeof(float));
-    if (s.shape == SurfelShape::Disc && s.normals) h = fnv1a(s.normals, 3 * s.count * sizeof(float), h);
+    if (s.shape == SurfelShape::Disc && s.normals)
+        h = fnv1a(s.normals, 3 * s.count * sizeof(float), h);
     if (s.radii)
         h = fnv1a(s.radii, s.count * sizeof(float), h);
     else
@@ -83,7 +85,8 @@ std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info) {
     h.maxDepth = tree.options.maxDepth;
     h.badRefines = tree.options.badRefines;
     std::string out(reinterpret_cast<const char*>(&h), sizeof h);
-    out.append(reinterpret_cast<const char*>(tree.nodes.data()), tree.nodes.size() * sizeof(KdNode));
+    out.append(reinterpret_cast<const char*>(tree.nodes.data()),
+               tree.nodes.size() * sizeof(KdNode));
     out.append(reinterpret_cast<const char*>(tree.indices.data()),
                tree.indices.size() * sizeof(std::uint32_t));
     const std::uint64_t sum = fnv1a(out.data(), out.size());
@@ -91,17 +94,22 @@ std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info) {
     return out;
 }
 
-void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels, const std::string& name) {
-    auto fail = [&](const std::string& what) { throw InputError(ErrorLocation{name, -1, -1, "cloud"}, what); };
+void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels,
+                      const std::string& name) {
+    auto fail = [&](const std::string& what) {
+        throw InputError(ErrorLocation{name, -1, -1, "cloud"}, what);
+    };
     if (info.surfelCount != surfels.count)
         fail("built over " + std::to_string(info.surfelCount) + " surfels, the cloud has " +
              std::to_string(surfels.count) + " (rebuild it with bde-kdbuild)");
     if ((info.shape == SurfelShape::Disc) != (surfels.shape == SurfelShape::Disc))
         fail(std::string("built for ") + (info.shape == SurfelShape::Disc ? "disc" : "sphere") +
-             " surfels, the scene uses " + (surfels.shape == SurfelShape::Disc ? "discs" : "spheres"));
+             " surfels, the scene uses " +
+             (surfels.shape == SurfelShape::Disc ? "discs" : "spheres"));
     if (info.surfelHash != hashSurfels(surfels))
-        fail("built over a different cloud (positions, normals or radii differ); rebuild it with "
-             "bde-kdbuild");
+        fail(
+            "built over a different cloud (positions, normals or radii differ); rebuild it with "
+            "bde-kdbuild");
 }
 
 SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info) {
@@ -110,14 +118,17 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     };
     Header h;
     if (bytes.size() < sizeof h + 8)
-        fail("header", "file of " + std::to_string(bytes.size()) + " bytes is too short for a BDE tree file");
+        fail("header",
+             "file of " + std::to_string(bytes.size()) + " bytes is too short for a BDE tree file");
     std::memcpy(&h, bytes.data(), sizeof h);
-    if (std::memcmp(h.magic, kMagic, 8) != 0) fail("magic", "not a BDE tree file (expected magic BDEKDTR)");
+    if (std::memcmp(h.magic, kMagic, 8) != 0)
+        fail("magic", "not a BDE tree file (expected magic BDEKDTR)");
     if (h.version != kVersion)
         fail("version", "tree file version " + std::to_string(h.version) + ", expected " +
                             std::to_string(kVersion) + " (rebuild it with bde-kdbuild)");
     if (h.nodeSize != sizeof(KdNode))
-        fail("node size", std::to_string(h.nodeSize) + "-byte nodes, expected " + std::to_string(sizeof(KdNode)));
+        fail("node size", std::to_string(h.nodeSize) + "-byte nodes, expected " +
+                              std::to_string(sizeof(KdNode)));
     if (h.shape > 1) fail("shape", "unknown surfel shape " + std::to_string(h.shape));
     // Counts against the size, in a form that cannot overflow.
     const std::uint64_t body = bytes.size() - sizeof h - 8;
@@ -145,8 +156,8 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
         if (n.isLeaf()) {
             if (std::uint64_t(n.offset()) + n.count() > h.indexCount)
                 fail("node " + std::to_string(i), "leaf indices out of range");
-        } else if (n.aboveChild() <= i + 1 || n.aboveChild() >= h.nodeCount || i + 1 >= h.nodeCount ||
-                   !std::isfinite(n.split())) {
+        } else if (n.aboveChild() <= i + 1 || n.aboveChild() >= h.nodeCount ||
+                   i + 1 >= h.nodeCount || !std::isfinite(n.split())) {
             fail("node " + std::to_string(i), "bad child link or split");
         }
     }
@@ -157,8 +168,8 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
         const KdNode& n = tree.nodes[i];
         if (n.isLeaf() || depth[i] == 0) continue;
-        if (depth[i] > kMaxTreeDepth) fail("node " + std::to_string(i), "tree deeper than " +
-                                                                            std::to_string(kMaxTreeDepth));
+        if (depth[i] > kMaxTreeDepth)
+            fail("node " + std::to_string(i), "tree deeper than " + std::to_string(kMaxTreeDepth));
         const std::uint8_t next = static_cast<std::uint8_t>(depth[i] + 1);
         depth[i + 1] = std::max(depth[i + 1], next);
         depth[n.aboveChild()] = std::max(depth[n.aboveChild()], next);

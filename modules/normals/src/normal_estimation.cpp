@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Weighted least-squares normal estimation after the thesis (chapter 7) and, for r = 0
 // with centroid centring, exactly PCL's NormalEstimation (Rusu 2009, 4.3): the scatter
@@ -36,8 +37,8 @@ void validate(const NormalOptions& o) {
 }
 
 // Fits the normal of point q from its neighbours; false if fewer than 3 remain.
-bool fitNormal(const float* xyz, const float* q, const std::uint32_t* neighbours,
-               std::size_t count, const NormalOptions& o, float* normal, float& curvature) {
+bool fitNormal(const float* xyz, const float* q, const std::uint32_t* neighbours, std::size_t count,
+               const NormalOptions& o, float* normal, float& curvature) {
     const double r = o.weightExponent;
     const double minD2 = double(o.minDistance) * o.minDistance;
     const Eigen::Vector3d qd(q[0], q[1], q[2]);
@@ -99,7 +100,9 @@ bool isFinitePoint(const float* p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
-int threadCount(const NormalOptions& o) { return o.threads > 0 ? o.threads : omp_get_max_threads(); }
+int threadCount(const NormalOptions& o) {
+    return o.threads > 0 ? o.threads : omp_get_max_threads();
+}
 
 NormalResult emptyResult(std::size_t n) {
     NormalResult r;
@@ -123,7 +126,8 @@ std::size_t bruteNeighbours(const float* xyz, std::size_t n, const float* q, con
         scratch.push_back({d, static_cast<std::uint32_t>(j)});
     }
     if (o.k > 0 && scratch.size() > o.k) {
-        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(o.k), scratch.end());
+        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(o.k),
+                         scratch.end());
         scratch.resize(o.k);
     }
     out.clear();
@@ -150,7 +154,8 @@ NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOption
                     continue;
                 }
                 const std::size_t count = bruteNeighbours(xyz, n, q, o, scratch, nb);
-                if (!fitNormal(xyz, q, nb.data(), count, o, &result.normals[3 * i], result.curvature[i]))
+                if (!fitNormal(xyz, q, nb.data(), count, o, &result.normals[3 * i],
+                               result.curvature[i]))
                     ++failed;
             }
         }
@@ -208,8 +213,9 @@ NormalResult estimateNormalsFromNeighbours(const float* xyz, std::size_t n,
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threadCount(o)) reduction(+ : failed)
     for (long i = 0; i < long(n); ++i) {
         const float* q = xyz + 3 * i;
-        if (!isFinitePoint(q) || !fitNormal(xyz, q, neighbours.data() + offsets[i], offsets[i + 1] - offsets[i], o,
-                                            &result.normals[3 * i], result.curvature[i]))
+        if (!isFinitePoint(q) ||
+            !fitNormal(xyz, q, neighbours.data() + offsets[i], offsets[i + 1] - offsets[i], o,
+                       &result.normals[3 * i], result.curvature[i]))
             ++failed;
     }
     result.failed = failed;

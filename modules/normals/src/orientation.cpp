@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Normal orientation. The consistent one follows Hoppe et al. 1992 (section 3.3): a
 // minimum spanning tree of the k-NN graph under the cost 1 - |n_i . n_j| (which prefers
@@ -57,7 +58,8 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
     std::vector<std::uint32_t> slotOf(n, UINT32_MAX);
     for (std::size_t s = 0; s < m; ++s) slotOf[tree.indices[s]] = static_cast<std::uint32_t>(s);
     std::vector<float> nrm(3 * m);  // normals in slot order
-    for (std::size_t s = 0; s < m; ++s) std::copy_n(normals + 3 * std::size_t(tree.indices[s]), 3, &nrm[3 * s]);
+    for (std::size_t s = 0; s < m; ++s)
+        std::copy_n(normals + 3 * std::size_t(tree.indices[s]), 3, &nrm[3 * s]);
 
     // ---- the k-NN graph, symmetrised, as compressed rows
     const std::size_t k = options.k + 1;  // the point finds itself first
@@ -69,7 +71,8 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
 #pragma omp for schedule(dynamic, 4096)
         for (long s = 0; s < count; ++s) {
             std::uint32_t* row = &knn[std::size_t(s) * k];
-            const std::size_t found = kdtree::knnSearch(tree, &tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
+            const std::size_t found =
+                kdtree::knnSearch(tree, &tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
             for (std::size_t j = 0; j < found; ++j) row[j] = slotOf[row[j]];
         }
     }
@@ -95,11 +98,18 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
 
     // ---- seeds: points farthest from the centroid first
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (std::size_t s = 0; s < m; ++s) centroid += Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1], tree.leafPoints[3 * s + 2]);
+    for (std::size_t s = 0; s < m; ++s)
+        centroid += Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
+                                    tree.leafPoints[3 * s + 2]);
     centroid /= double(m);
-    auto away = [&](std::size_t s) -> Eigen::Vector3d { return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1], tree.leafPoints[3 * s + 2]) - centroid; };
+    auto away = [&](std::size_t s) -> Eigen::Vector3d {
+        return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
+                               tree.leafPoints[3 * s + 2]) -
+               centroid;
+    };
     std::vector<std::pair<float, std::uint32_t>> seeds(m);
-    for (std::size_t s = 0; s < m; ++s) seeds[s] = {-float(away(s).squaredNorm()), static_cast<std::uint32_t>(s)};
+    for (std::size_t s = 0; s < m; ++s)
+        seeds[s] = {-float(away(s).squaredNorm()), static_cast<std::uint32_t>(s)};
     std::sort(seeds.begin(), seeds.end());
 
     // ---- Prim's algorithm, orienting as it goes. The priority queue is a bucket queue
@@ -141,12 +151,14 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
             buckets[lowest].pop_back();
             --queued;
             if (done[c.vertex]) continue;
-            if (normalOf(c.vertex).dot(normalOf(c.from)) < 0) normalOf(c.vertex) = -normalOf(c.vertex);
+            if (normalOf(c.vertex).dot(normalOf(c.from)) < 0)
+                normalOf(c.vertex) = -normalOf(c.vertex);
             visit(c.vertex);
         }
         lowest = kBuckets;
     }
-    for (std::size_t s = 0; s < m; ++s) std::copy_n(&nrm[3 * s], 3, normals + 3 * std::size_t(tree.indices[s]));
+    for (std::size_t s = 0; s < m; ++s)
+        std::copy_n(&nrm[3 * s], 3, normals + 3 * std::size_t(tree.indices[s]));
     return parts;
 }
 

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/render/camera.h"
 
@@ -11,7 +12,8 @@ namespace {
 constexpr float kDegrees = float(M_PI) / 180.0f;
 }
 
-Camera::Camera(const CameraDesc& desc, int width, int height) : desc_(desc), width_(width), height_(height) {
+Camera::Camera(const CameraDesc& desc, int width, int height)
+    : desc_(desc), width_(width), height_(height) {
     const Eigen::Vector3f forward = desc.lookAt - desc.position;
     if (forward.norm() == 0) throw UsageError("camera: the point looked at equals the position");
     w_ = forward.normalized();
@@ -38,7 +40,7 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : desc_(desc), wid
 }
 
 kdtree::Ray Camera::ray(float px, float py) const {
-    const float sx = 2.0f * px / float(width_) - 1.0f;  // -1 left, +1 right
+    const float sx = 2.0f * px / float(width_) - 1.0f;   // -1 left, +1 right
     const float sy = 1.0f - 2.0f * py / float(height_);  // +1 top
     if (desc_.model == CameraDesc::Model::Orthographic)
         return {desc_.position + (sx * halfWidth_) * u_ + (sy * halfHeight_) * v_, w_};

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/render/render_scene.h"
 
@@ -23,7 +24,8 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
                              BuildReport& report, SavedTree* saved) {
-    if (clouds.size() != scene.objects.size()) throw InternalError("one cloud per scene object expected");
+    if (clouds.size() != scene.objects.size())
+        throw InternalError("one cloud per scene object expected");
     const RenderSettings& rs = scene.render;
     const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
     RenderScene out;
@@ -43,7 +45,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             out.materials.push_back(*od.material);
             useColours.push_back(!od.diffuseGiven);
             transforms.push_back({});
-            std::fill(pointMaterial.begin(), pointMaterial.end(), std::uint32_t(out.materials.size() - 1));
+            std::fill(pointMaterial.begin(), pointMaterial.end(),
+                      std::uint32_t(out.materials.size() - 1));
         } else if (!cloud.objects.empty()) {
             const std::uint32_t first = firstMaterial;
             for (const CloudObject& o : cloud.objects) {
@@ -57,7 +60,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             out.materials.push_back(scene.material);
             useColours.push_back(!scene.materialDiffuseGiven);
             transforms.push_back({});
-            std::fill(pointMaterial.begin(), pointMaterial.end(), std::uint32_t(out.materials.size() - 1));
+            std::fill(pointMaterial.begin(), pointMaterial.end(),
+                      std::uint32_t(out.materials.size() - 1));
         }
         // ---- positions (and given normals) into world space: the scene's transform after
         // the cloud's own object transform
@@ -66,12 +70,14 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         const bool haveNormals = cloud.hasNormals() && !rs.normalEstimation;
         if (haveNormals) nrm.resize(3 * n);
         for (std::size_t i = 0; i < n; ++i) {
-            const Eigen::Affine3f m = sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
+            const Eigen::Affine3f m =
+                sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
             Eigen::Map<Eigen::Vector3f> pw(&pos[3 * i]);
             pw = m * cloud.position(i);
             if (haveNormals) {
                 // Normals transform by the inverse transpose (non-uniform scale).
-                const Eigen::Vector3f nw = m.linear().inverse().transpose() * Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * i]);
+                const Eigen::Vector3f nw = m.linear().inverse().transpose() *
+                                           Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * i]);
                 Eigen::Map<Eigen::Vector3f> nwMap(&nrm[3 * i]);
                 nwMap = nw.normalized();
             }
@@ -84,7 +90,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             no.radius = rs.maxDistance;
             no.minDistance = rs.minDistance;
             no.weightExponent = rs.weightExponent;
-            no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree : normals::SearchBackend::BruteForce;
+            no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree
+                                                  : normals::SearchBackend::BruteForce;
             no.threads = rs.threads;
             normals::NormalResult r = normals::estimateNormals(pos.data(), n, no);
             nrm = std::move(r.normals);
@@ -118,7 +125,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
                         part.insert(part.end(), &pos[3 * i], &pos[3 * i] + 3);
                         members.push_back(i);
                     }
-                const std::vector<float> r = kdtree::estimateSurfelRadii(part.data(), members.size());
+                const std::vector<float> r =
+                    kdtree::estimateSurfelRadii(part.data(), members.size());
                 for (std::size_t j = 0; j < members.size(); ++j) rad[members[j]] = r[j];
             }
             radiusSources.push_back("auto per object");
@@ -145,11 +153,15 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
     }
     for (std::size_t s = 0; s < radiusSources.size(); ++s)
         report.radiusSource += (s ? "," : "") + radiusSources[s];
-    out.view = {out.positions.data(), discs ? out.normals.data() : nullptr, out.radii.data(), 0.0f,
-                out.radii.size(), discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
+    out.view = {
+        out.positions.data(), discs ? out.normals.data() : nullptr,
+        out.radii.data(),     0.0f,
+        out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
     report.surfels = out.size();
     Eigen::AlignedBox3f box;
-    for (std::size_t i = 0; i < out.size(); ++i) box.extend(Eigen::Vector3f(out.positions[3 * i], out.positions[3 * i + 1], out.positions[3 * i + 2]));
+    for (std::size_t i = 0; i < out.size(); ++i)
+        box.extend(Eigen::Vector3f(out.positions[3 * i], out.positions[3 * i + 1],
+                                   out.positions[3 * i + 2]));
     out.sceneSize = box.isEmpty() ? 1.0f : std::max(box.diagonal().norm(), 1e-6f);
 
     // ---- emitters: the area each emissive disc stands for is that of the emitting
@@ -160,7 +172,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         for (std::size_t i = 0; i < out.size(); ++i)
             if (out.materials[out.material[i]].emission.maxCoeff() > 0) {
                 out.emitters.push_back(static_cast<std::uint32_t>(i));
-                emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i], &out.positions[3 * i] + 3);
+                emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i],
+                                        &out.positions[3 * i] + 3);
             }
         const std::size_t m = out.emitters.size();
         constexpr std::size_t kNeighbours = 6;
@@ -171,7 +184,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         for (std::size_t e = 0; e < m; ++e) {
             const std::uint32_t i = out.emitters[e];
             float area = float(M_PI) * out.radii[i] * out.radii[i];
-            if (kdtree::knnSearch(tree, &emitterPositions[3 * e], kNeighbours + 1, idx, d2) == kNeighbours + 1)
+            if (kdtree::knnSearch(tree, &emitterPositions[3 * e], kNeighbours + 1, idx, d2) ==
+                kNeighbours + 1)
                 area = float(M_PI) * d2[kNeighbours] / float(kNeighbours);
             out.emitterArea.push_back(area);
             total += double(area) * out.materials[out.material[i]].emission.mean();

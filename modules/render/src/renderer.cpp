@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The integrators. Light transport follows docs/scene-xml.md: two-sided surfels shaded
 // with the normal turned towards the ray; BRDF f = kd / pi + ks (m + 8) / (8 pi)
@@ -17,6 +18,7 @@
 
 #include "bde/core/error.h"
 #include "bde/render/camera.h"
+
 #include "sampler.h"
 
 namespace bde::render {
@@ -66,15 +68,17 @@ bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hi
     if (h.t * ray.direction.norm() >= 2 * o.radius) return false;
     const Vec nh = s.view.shape == kdtree::SurfelShape::Disc
                        ? Vec(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h.surfel)]))
-                       : (ray.origin + h.t * ray.direction - Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)])).normalized();
+                       : (ray.origin + h.t * ray.direction -
+                          Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)]))
+                             .normalized();
     const float alignment = nh.dot(o.n);
     return std::abs(alignment) > 0.5f && alignment * nh.dot(ray.direction) > 0;
 }
 
 constexpr int kMaxNeighbourSteps = 8;
 
-std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray,
-                               float tMin, float tMax) {
+std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const Origin& o,
+                               const Ray& ray, float tMin, float tMax) {
     std::uint32_t ignore = o.surfel;
     for (int step = 0; step < kMaxNeighbourSteps; ++step) {
         auto hit = tracer.closest(ray, tMin, tMax, ignore);
@@ -85,8 +89,8 @@ std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const
     return tracer.closest(ray, tMin, tMax, ignore);
 }
 
-bool occludedFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray, float tMin,
-                  float tMax) {
+bool occludedFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray,
+                  float tMin, float tMax) {
     if (!tracer.occluded(ray, tMin, tMax, o.surfel)) return false;  // the common case: one query
     return closestFrom(s, tracer, o, ray, tMin, tMax).has_value();
 }
@@ -124,7 +128,8 @@ Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
 // normal then varies smoothly across the seams instead of jumping from disc to disc.
 constexpr int kMaxBlended = 8;
 
-void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, const Hit& first, Surface& f) {
+void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, const Hit& first,
+                  Surface& f) {
     auto weightOf = [&](std::uint32_t i, float t) {
         const Vec c = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(i)]);
         const float d = (ray.origin + t * ray.direction - c).norm();
@@ -173,7 +178,8 @@ Vec brdf(const Surface& f, const Vec& wo, const Vec& wi) {
 float leaveEpsilon(const Surface& f) { return 1e-3f * f.radius; }
 
 // Light from every point light at f, with shadow rays.
-Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo, Counters& c) {
+Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
+                Counters& c) {
     Vec sum = Vec::Zero();
     for (const PointLight& light : s.lights) {
         const Vec toLight = light.position - f.p;
@@ -185,8 +191,8 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
         if (cosine <= 0) continue;
         ++c.shadow;
         // t runs over [0, 1] from the point to the light along toLight.
-        if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight}, leaveEpsilon(f) / d,
-                         1.0f - 1e-5f))
+        if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
+                         leaveEpsilon(f) / d, 1.0f - 1e-5f))
             continue;
         sum += brdf(f, wo, wi).cwiseProduct(light.intensity) * (cosine / d2);
     }
@@ -200,7 +206,8 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
                  detail::PixelSampler& sampler, Counters& c) {
     const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
     const std::size_t e = std::min<std::size_t>(
-        std::lower_bound(s.emitterCdf.begin(), s.emitterCdf.end(), u) - s.emitterCdf.begin(), s.emitters.size() - 1);
+        std::lower_bound(s.emitterCdf.begin(), s.emitterCdf.end(), u) - s.emitterCdf.begin(),
+        s.emitters.size() - 1);
     const std::uint32_t j = s.emitters[e];
     if (j == f.surfel) return Vec::Zero();
     const float probability = s.emitterCdf[e] - (e ? s.emitterCdf[e - 1] : 0.0f);
@@ -218,11 +225,12 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     const float cosX = f.n.dot(wi), cosY = std::abs(nj.dot(wi));  // emitters are two-sided
     if (cosX <= 0 || cosY <= 0) return Vec::Zero();
     ++c.shadow;
-    if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight}, leaveEpsilon(f) / d,
-                     1.0f - 2 * s.radii[j] / d))
+    if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
+                     leaveEpsilon(f) / d, 1.0f - 2 * s.radii[j] / d))
         return Vec::Zero();
     const Vec emitted = s.materials[s.material[j]].emission;
-    return brdf(f, wo, wi).cwiseProduct(emitted) * (cosX * cosY / d2 * s.emitterArea[e] / probability);
+    return brdf(f, wo, wi).cwiseProduct(emitted) *
+           (cosX * cosY / d2 * s.emitterArea[e] / probability);
 }
 
 // A cosine-distributed direction about n (Malley's method: a uniform disc point lifted
@@ -231,7 +239,8 @@ Vec cosineDirection(const Vec& n, float u1, float u2) {
     const float r = std::sqrt(u1), phi = 2 * float(M_PI) * u2;
     const Vec t = std::abs(n.x()) > 0.5f ? Vec::UnitY() : Vec::UnitX();
     const Vec b1 = n.cross(t).normalized(), b2 = n.cross(b1);
-    return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 + std::sqrt(std::max(0.0f, 1 - u1)) * n;
+    return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 +
+           std::sqrt(std::max(0.0f, 1 - u1)) * n;
 }
 
 struct Integrator {
@@ -239,7 +248,8 @@ struct Integrator {
     const RenderSettings& rs;
     Tracer tracer;
 
-    Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c) const {
+    Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler,
+                 Counters& c) const {
         ++c.camera;
         return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c);
     }
@@ -248,14 +258,17 @@ struct Integrator {
     Vec shade(Ray ray, std::optional<Hit> hit, detail::PixelSampler& sampler, Counters& c) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
-        if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
+        if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc)
+            blendSurface(s, tracer, ray, *hit, f);
         const Vec wo = -ray.direction;
         switch (rs.illumination) {
-            case RenderSettings::Illumination::Unlit: return f.albedo;
+            case RenderSettings::Illumination::Unlit:
+                return f.albedo;
             case RenderSettings::Illumination::Hard:
                 return f.material->emission + directLight(s, tracer, f, wo, c) +
                        rs.ambient.cwiseProduct(f.material->ambient);
-            case RenderSettings::Illumination::MonteCarlo: break;
+            case RenderSettings::Illumination::MonteCarlo:
+                break;
         }
         Vec L = Vec::Zero(), beta = Vec::Ones();
         const bool emitterSampling = !s.emitters.empty();
@@ -305,15 +318,18 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Inte
     for (std::size_t i = 0; i < scene.size(); ++i) {
         const Eigen::Vector2f c = camera.project(Eigen::Map<const Vec>(&scene.positions[3 * i]));
         const float reach = scene.radii[i] / camera.pixelSize() + 1;
-        const int x0 = std::max(0, int(std::floor(c.x() - reach))), x1 = std::min(W - 1, int(std::ceil(c.x() + reach)));
-        const int y0 = std::max(0, int(std::floor(c.y() - reach))), y1 = std::min(H - 1, int(std::ceil(c.y() + reach)));
+        const int x0 = std::max(0, int(std::floor(c.x() - reach))),
+                  x1 = std::min(W - 1, int(std::ceil(c.x() + reach)));
+        const int y0 = std::max(0, int(std::floor(c.y() - reach))),
+                  y1 = std::min(H - 1, int(std::ceil(c.y() + reach)));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 const Ray ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
                 const std::size_t k = std::size_t(y) * W + x;
-                const float t = kdtree::intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
+                const float t =
+                    kdtree::intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
                 if (t >= 0) {
                     depth[k] = t;
                     front[k] = static_cast<std::uint32_t>(i);
@@ -332,7 +348,8 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Inte
 #pragma omp for schedule(dynamic, 4)
         for (int y = 0; y < rs.height; ++y)
             for (int x = 0; x < rs.width; ++x) {
-                detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples * ss * ss);
+                detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
+                                             samples * ss * ss);
                 Vec sum = Vec::Zero();
                 int n = 0;
                 for (int sy = 0; sy < ss; ++sy)
@@ -365,13 +382,15 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Inte
 
 }  // namespace
 
-Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats, const Progress& progress) {
+Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
+                  const Progress& progress) {
     const RenderSettings& rs = desc.render;
     const auto start = std::chrono::steady_clock::now();
     if (desc.camera.model == CameraDesc::Model::Orthographic) {
         const Integrator integrator{scene, rs, Tracer{scene}};
         Image image = renderSplatted(scene, desc, integrator, stats, progress);
-        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return image;
     }
     Image image(rs.width, rs.height);
@@ -394,7 +413,8 @@ Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& 
             const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
             for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
                 for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
-                    detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples);
+                    detail::PixelSampler sampler(rs.sampler, rs.seed,
+                                                 std::uint64_t(y) * rs.width + x, samples);
                     Vec sum = Vec::Zero();
                     for (int i = 0; i < samples; ++i) {
                         sampler.startSample(i);

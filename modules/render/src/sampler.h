@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Per-pixel sample streams (private to render). Every pixel's stream depends only on the
@@ -22,7 +23,7 @@ inline std::uint64_t splitmix64(std::uint64_t x) {
 
 /// O'Neill's PCG32 (XSH RR), the generator of pbrt-v4's RNG.
 class Pcg32 {
-public:
+  public:
     void seed(std::uint64_t stream, std::uint64_t state) {
         inc_ = (stream << 1u) | 1u;
         state_ = 0;
@@ -39,16 +40,18 @@ public:
     }
     float uniform() { return float(next() >> 8) * 0x1p-24f; }  // [0, 1)
 
-private:
+  private:
     std::uint64_t state_ = 0, inc_ = 1;
 };
 
 class PixelSampler {
-public:
+  public:
     static constexpr int kQmcDimensions = 32;
 
     PixelSampler(RenderSettings::Sampler kind, std::uint64_t seed, std::uint64_t pixel, int samples)
-        : kind_(kind), samples_(samples), pixelHash_(splitmix64(seed * 0x2545F4914F6CDD1Dull ^ splitmix64(pixel))) {
+        : kind_(kind),
+          samples_(samples),
+          pixelHash_(splitmix64(seed * 0x2545F4914F6CDD1Dull ^ splitmix64(pixel))) {
         rng_.seed(pixelHash_, splitmix64(pixelHash_));
     }
     /// Starts sample `index` of the pixel: dimensions count from 0 again.
@@ -60,7 +63,8 @@ public:
     float next() {
         const int d = dimension_++;
         switch (kind_) {
-            case RenderSettings::Sampler::Random: return rng_.uniform();
+            case RenderSettings::Sampler::Random:
+                return rng_.uniform();
             case RenderSettings::Sampler::Qmc: {
                 if (d >= kQmcDimensions) return rng_.uniform();
                 float u = radicalInverse(d, std::uint64_t(index_)) + rotation(d);
@@ -73,17 +77,19 @@ public:
                 const int side = std::max(1, int(std::ceil(std::sqrt(double(samples_)))));
                 if (d == 0) return (float(index_ % side) + 0.5f) / float(side);
                 if (d == 1) return (float((index_ / side) % side) + 0.5f) / float(side);
-                const std::uint64_t j = (std::uint64_t(index_) * 7919u + std::uint64_t(d) * 104729u) % std::uint64_t(samples_);
+                const std::uint64_t j =
+                    (std::uint64_t(index_) * 7919u + std::uint64_t(d) * 104729u) %
+                    std::uint64_t(samples_);
                 return (float(j) + 0.5f) / float(samples_);
             }
         }
         return 0.0f;
     }
 
-private:
-    static constexpr std::uint64_t kPrimes[kQmcDimensions] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31,
-                                                             37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79,
-                                                             83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
+  private:
+    static constexpr std::uint64_t kPrimes[kQmcDimensions] = {
+        2,  3,  5,  7,  11, 13, 17, 19, 23, 29,  31,  37,  41,  43,  47,  53,
+        59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
     static float radicalInverse(int d, std::uint64_t i) {
         const std::uint64_t base = kPrimes[d];
         const double inv = 1.0 / double(base);
@@ -96,7 +102,8 @@ private:
         return float(std::min(r, 0.99999994));
     }
     float rotation(int d) const {
-        return float(splitmix64(pixelHash_ + std::uint64_t(d) * 0x9E3779B97F4A7C15ull) >> 40) * 0x1p-24f;
+        return float(splitmix64(pixelHash_ + std::uint64_t(d) * 0x9E3779B97F4A7C15ull) >> 40) *
+               0x1p-24f;
     }
 
     RenderSettings::Sampler kind_;

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // sRGB transfer functions (IEC 61966-2-1): point colours are stored sRGB-encoded, the

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The error types of BDE: every failure says where it happened (file, line or field) and
@@ -22,32 +23,32 @@ inline ErrorLocation inFile(const std::string& file) { return ErrorLocation{file
 
 /// Base class of everything BDE throws. what() is one line, ready for stderr.
 class Error : public std::runtime_error {
-public:
+  public:
     explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// The input data is bad: a malformed, truncated or inconsistent file. Exit code 2.
 class InputError : public Error {
-public:
+  public:
     /// Message "<file>: line <n>: <field>: <what>"; missing parts are omitted.
     InputError(const ErrorLocation& where, const std::string& what);
     explicit InputError(const std::string& message) : Error(message) {}
     const ErrorLocation& where() const { return where_; }
 
-private:
+  private:
     ErrorLocation where_;
 };
 
 /// The caller asked for something impossible (bad option, unsupported combination).
 /// Exit code 1.
 class UsageError : public Error {
-public:
+  public:
     explicit UsageError(const std::string& message) : Error(message) {}
 };
 
 /// A broken invariant inside BDE, or a failing system call. Exit code 3.
 class InternalError : public Error {
-public:
+  public:
     explicit InternalError(const std::string& message) : Error(message) {}
 };
 

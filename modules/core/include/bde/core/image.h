@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A linear RGB float image: what the renderer makes and io writes as PFM or PNG.

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Objects of a scene or cloud file: a name, the thesis's transform and a Phong material.
@@ -30,8 +31,8 @@ struct Material {
     Eigen::Vector3f ambient = Eigen::Vector3f::Zero();
     Eigen::Vector3f diffuse = Eigen::Vector3f::Constant(0.8f);
     Eigen::Vector3f specular = Eigen::Vector3f::Zero();
-    float phong = 0.0f;                                     ///< Phong exponent
-    Eigen::Vector3f emission = Eigen::Vector3f::Zero();     ///< emitted radiance
+    float phong = 0.0f;                                  ///< Phong exponent
+    Eigen::Vector3f emission = Eigen::Vector3f::Zero();  ///< emitted radiance
 
     bool operator==(const Material& o) const;
 };

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // bde::PointCloud: a cloud as a structure of flat arrays (positions, optional normals,
@@ -32,14 +33,14 @@ struct ExtraField {
 /// A point cloud as one array per attribute (Open3D's rule: an optional array is either
 /// empty or full length). Only validate() enforces anything; algorithms take the arrays.
 struct PointCloud {
-    std::vector<float> positions;      ///< 3N, x y z packed, cloud coordinates
-    std::vector<float> normals;        ///< 3N or empty; unit length (NaN = unknown)
-    std::vector<std::uint8_t> colors;  ///< 3N or empty; 8-bit sRGB r g b
-    std::vector<float> radii;          ///< N or empty; surfel radius, cloud units
-    std::vector<float> curvature;      ///< N or empty; PCL's surface variation
-    std::vector<float> intensity;      ///< N or empty; scanner return intensity
+    std::vector<float> positions;            ///< 3N, x y z packed, cloud coordinates
+    std::vector<float> normals;              ///< 3N or empty; unit length (NaN = unknown)
+    std::vector<std::uint8_t> colors;        ///< 3N or empty; 8-bit sRGB r g b
+    std::vector<float> radii;                ///< N or empty; surfel radius, cloud units
+    std::vector<float> curvature;            ///< N or empty; PCL's surface variation
+    std::vector<float> intensity;            ///< N or empty; scanner return intensity
     std::vector<std::uint32_t> objectIndex;  ///< N or empty; index into objects
-    std::vector<ExtraField> extras;    ///< other per-point scalars, each N long
+    std::vector<ExtraField> extras;          ///< other per-point scalars, each N long
 
     std::vector<CloudObject> objects;  ///< empty: the cloud is one unnamed object
     Viewpoint viewpoint;

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The scene as plain data (pbrt's "describe" step): camera, render settings, the clouds to
@@ -45,17 +46,17 @@ struct RenderSettings {
     bool kdAccel = true;                ///< rays through the k-d tree (false: brute force)
     int kdNodes = 10;                   ///< most surfels in a leaf
     Illumination illumination = Illumination::Hard;
-    int samples = 16;                   ///< paths per pixel (montecarlo)
+    int samples = 16;  ///< paths per pixel (montecarlo)
     Sampler sampler = Sampler::Qmc;
-    int maxDepth = 4;                   ///< bounces after the first hit
+    int maxDepth = 4;  ///< bounces after the first hit
     std::uint64_t seed = 1;
     Eigen::Vector3f ambient = Eigen::Vector3f::Zero();  ///< environment radiance
     float exposure = 1.0f;
-    int threads = 0;                    ///< 0: all cores
-    bool roulette = false;              ///< Russian roulette after 3 bounces (unbiased)
-    bool sampleEmitters = false;        ///< next-event estimation to emissive disc surfels too
-    bool blend = false;                 ///< blend overlapping discs seen by camera rays (thesis 8.5)
-    std::string output;                 ///< image path (relative to the XML's folder)
+    int threads = 0;              ///< 0: all cores
+    bool roulette = false;        ///< Russian roulette after 3 bounces (unbiased)
+    bool sampleEmitters = false;  ///< next-event estimation to emissive disc surfels too
+    bool blend = false;           ///< blend overlapping discs seen by camera rays (thesis 8.5)
+    std::string output;           ///< image path (relative to the XML's folder)
 };
 
 /// A point light: position and radiant intensity per channel (W/sr).
@@ -66,11 +67,12 @@ struct PointLight {
 
 /// A cloud file to load into the scene, with its transform and (optional) material.
 struct SceneObjectDesc {
-    std::string path;                ///< resolved against the XML's folder; "-" is stdin
+    std::string path;  ///< resolved against the XML's folder; "-" is stdin
     Transform transform;
     std::optional<Material> material;  ///< unset: the scene's material, or the cloud's own
-    bool diffuseGiven = false;       ///< the material names a diffuse colour (else point colours may serve)
-    long line = 0;                   ///< where it was declared, for messages
+    bool diffuseGiven =
+        false;      ///< the material names a diffuse colour (else point colours may serve)
+    long line = 0;  ///< where it was declared, for messages
 };
 
 struct SceneDesc {
@@ -78,7 +80,7 @@ struct SceneDesc {
     CameraDesc camera;
     RenderSettings render;
     Material material;  ///< the top-level <material>: for d_path and objects without one
-    bool materialDiffuseGiven = false;  ///< the top-level material names a diffuse colour
+    bool materialDiffuseGiven = false;     ///< the top-level material names a diffuse colour
     std::vector<SceneObjectDesc> objects;  ///< d_path first (if any), then each <object>
     std::vector<PointLight> lights;        ///< <light> elements and l_path's lines
     std::vector<std::string> warnings;     ///< with strict="false": what was ignored

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading and writing point clouds: BDE ASCII (v1 read, v2 read and write), PCD (ascii,

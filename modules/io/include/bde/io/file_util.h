@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Whole-file reads (or standard input) and atomic writes: a temporary file beside the
@@ -12,7 +13,7 @@ namespace bde::io {
 /// The bytes of a whole file: memory-mapped for a regular file (no copy), read into memory
 /// for standard input or a pipe. Move-only; the view lives as long as the object.
 class FileBytes {
-public:
+  public:
     FileBytes() = default;
     explicit FileBytes(std::string bytes) : owned_(std::move(bytes)) {}
     FileBytes(const void* map, std::size_t size) : map_(map), size_(size) {}
@@ -26,7 +27,7 @@ public:
         return map_ ? std::string_view(static_cast<const char*>(map_), size_) : owned_;
     }
 
-private:
+  private:
     const void* map_ = nullptr;
     std::size_t size_ = 0;
     std::string owned_;
@@ -41,7 +42,7 @@ FileBytes readFileOrStdin(const std::string& path);
 /// object is destroyed uncommitted (an exception, say), the temporary file is removed and
 /// an existing file at `path` is left as it was. "-" writes straight to standard output.
 class AtomicOutput {
-public:
+  public:
     /// Throws UsageError when the temporary file cannot be created (missing folder, no
     /// permission).
     explicit AtomicOutput(const std::string& path);
@@ -54,7 +55,7 @@ public:
     /// Closes the file and renames it into place.
     void commit();
 
-private:
+  private:
     std::string path_, temp_;
     int fd_ = -1;
     int signalSlot_ = -1;  // registration for removeTemporaryFilesOnSignal

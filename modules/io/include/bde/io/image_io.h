@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Images out (and PFM back in, for tests and tools): PFM keeps linear float radiance;

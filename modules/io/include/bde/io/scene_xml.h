@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The scene file (docs/scene-xml.md): the thesis's attribute names and BDE's extensions,

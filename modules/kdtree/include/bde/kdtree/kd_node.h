@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The 8-byte node of BDE's flat k-d trees (pbrt-v3's KdAccelNode layout): one word holds

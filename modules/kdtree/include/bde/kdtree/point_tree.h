@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A k-d tree over points for neighbour queries: exact k-nearest and radius search, in

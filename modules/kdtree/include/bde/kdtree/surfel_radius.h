@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Surfel radii from the spacing of neighbours ("surfel_radius=auto"): large enough that

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The ray-casting k-d tree over surfels: surface-area-heuristic splits (Physically Based

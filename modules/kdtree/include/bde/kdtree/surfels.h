@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Surfels as ray-tracing primitives: oriented discs (centre, normal, radius) or spheres
@@ -62,7 +63,8 @@ inline float discHit(const float* c, const float* n, float r2, const Ray& ray, f
     if (denom == 0.0f) return -1.0f;  // parallel: a disc has no thickness
     const float t = (n[0] * (c[0] - o[0]) + n[1] * (c[1] - o[1]) + n[2] * (c[2] - o[2])) / denom;
     if (!(t > tMin && t < tMax)) return -1.0f;
-    const float px = o[0] + t * d[0] - c[0], py = o[1] + t * d[1] - c[1], pz = o[2] + t * d[2] - c[2];
+    const float px = o[0] + t * d[0] - c[0], py = o[1] + t * d[1] - c[1],
+                pz = o[2] + t * d[2] - c[2];
     return px * px + py * py + pz * pz <= r2 ? t : -1.0f;
 }
 

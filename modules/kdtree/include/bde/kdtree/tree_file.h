@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The SAH tree as a versioned binary file (what bde-kdbuild writes and bde-render loads):

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Weighted least-squares normals and curvature (the thesis, chapter 7): for a point q and
@@ -20,13 +21,13 @@ enum class Centering { Centroid, Point };
 enum class SearchBackend { KdTree, BruteForce };
 
 struct NormalOptions {
-    std::size_t k = 16;          ///< nearest neighbours (the point itself included); 0: none
-    float radius = 0.0f;         ///< search radius; 0: none. k and radius: at most k within radius
-    float minDistance = 0.0f;    ///< neighbours closer than this are left out
-    float weightExponent = 0.0f; ///< r in theta(d) = d^(-r); 0: plain PCA. r > 0 leaves out d = 0
+    std::size_t k = 16;           ///< nearest neighbours (the point itself included); 0: none
+    float radius = 0.0f;          ///< search radius; 0: none. k and radius: at most k within radius
+    float minDistance = 0.0f;     ///< neighbours closer than this are left out
+    float weightExponent = 0.0f;  ///< r in theta(d) = d^(-r); 0: plain PCA. r > 0 leaves out d = 0
     Centering centering = Centering::Centroid;
     SearchBackend backend = SearchBackend::KdTree;
-    int threads = 0;             ///< 0: all cores
+    int threads = 0;  ///< 0: all cores
 };
 
 /// Normals and curvature, one per point; NaN where there were fewer than 3 neighbours

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Giving normals a consistent sign: towards a viewpoint (PCL's flipNormalTowardsViewpoint),

@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The thesis's cameras: a perspective pinhole and an orthographic projection, both as ray
@@ -9,7 +10,7 @@
 namespace bde::render {
 
 class Camera {
-public:
+  public:
     /// Throws UsageError for a degenerate camera (checked by the scene reader as well).
     Camera(const CameraDesc& desc, int width, int height);
 
@@ -29,7 +30,7 @@ public:
     float angleX() const { return angleX_; }
     float angleY() const { return angleY_; }
 
-private:
+  private:
     CameraDesc desc_;
     int width_, height_;
     Eigen::Vector3f w_, u_, v_;  // forward, right, up (orthonormal)

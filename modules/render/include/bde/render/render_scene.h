@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The scene built for rendering (pbrt's "build" step): every cloud transformed into world
@@ -29,8 +30,8 @@ struct RenderScene {
     std::vector<float> emitterArea, emitterCdf;
     kdtree::SurfelView view;  ///< over the arrays above
     kdtree::SurfelTree tree;
-    bool useTree = true;      ///< kd_accel; false: every ray tests every surfel
-    float sceneSize = 1;      ///< bounding-box diagonal, for epsilons
+    bool useTree = true;  ///< kd_accel; false: every ray tests every surfel
+    float sceneSize = 1;  ///< bounding-box diagonal, for epsilons
 
     std::size_t size() const { return radii.size(); }
     RenderScene() = default;

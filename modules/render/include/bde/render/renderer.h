@@ -1,3 +1,4 @@
+// Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Rendering a built scene into a linear RGB image: unlit (point colours), hard (point
