@@ -49,7 +49,7 @@ add_executable(bde_kdtree_tests
   kdtree/surfel_tree_test.cpp
   kdtree/tree_file_test.cpp
 )
-target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree bde_test_support bde_warnings)
+target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree OpenMP::OpenMP_CXX bde_test_support bde_warnings)
 gtest_discover_tests(bde_kdtree_tests)
 
 add_executable(bde_normals_tests normals/normals_test.cpp)

@@ -5,6 +5,9 @@
 // through the seams of a disc-tiled plane.
 #include "bde/kdtree/surfel_tree.h"
 
+#include <omp.h>
+
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -204,6 +207,25 @@ TEST(SurfelTree, StatisticsDescribeTheTree) {
     EXPECT_LT(st.sahCost, 80.0 * 2000);     // better than testing everything
     EXPECT_GE(tree.indices.size(), 2000u);  // straddlers listed in both children
     EXPECT_EQ(tree.options.maxDepth, static_cast<int>(std::lround(8 + 1.3 * std::log2(2000.0))));
+}
+
+TEST(SurfelTree, TheParallelBuildMakesTheSameTreeOnAnyThreadCount) {
+    Surfels s = randomSurfels(60000, 5);  // large enough for the top levels to run as tasks
+    SurfelView v = s.view(SurfelShape::Disc);
+    omp_set_num_threads(1);
+    SurfelTree one = buildSurfelTree(v, {});
+    omp_set_num_threads(2);
+    SurfelTree two = buildSurfelTree(v, {});
+    ASSERT_EQ(one.nodes.size(), two.nodes.size());
+    EXPECT_EQ(std::memcmp(one.nodes.data(), two.nodes.data(), one.nodes.size() * sizeof(KdNode)),
+              0);
+    EXPECT_EQ(one.indices, two.indices);
+    std::mt19937 rng(4);
+    for (int i = 0; i < 500; ++i) {
+        Ray ray = randomRay(rng);
+        expectSameHit(closestHit(two, ray, 0.0f, 100.0f),
+                      closestHitBruteForce(v, ray, 0.0f, 100.0f));
+    }
 }
 
 }  // namespace

@@ -331,7 +331,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             }
 #endif
         char note[160];
-        std::snprintf(note, sizeof note, "%zu disc surfels, build time (ours one thread)", size);
+        std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)", size);
 #ifdef BDE_HAVE_EMBREE
         results.push_back(
             {"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});

@@ -8,10 +8,13 @@
 // ray tracing, and on doing that in O(N log N)", 2006), instead of sorted again per node.
 #include "bde/kdtree/surfel_tree.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 
 #include "bde/core/check.h"
@@ -50,11 +53,33 @@ float surfaceArea(const Eigen::Vector3f& d) {
     return 2.0f * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x());
 }
 
+// The top levels of the build run in parallel: the subtree above a split is built by an
+// OpenMP task into arrays of its own (with its own classification flags), then spliced in
+// after the subtree below, so the layout (and so the tree) is the same for any thread
+// count.
+constexpr int kParallelDepth = 4;
+constexpr std::size_t kParallelMinSurfels = 20000;
+
 struct Builder {
     const SahOptions& o;
-    std::vector<KdNode>& nodes;
-    std::vector<std::uint32_t>& indices;
+    std::size_t surfelCount;
+    std::vector<KdNode> nodes;
+    std::vector<std::uint32_t> indices;
     std::vector<std::uint8_t> side;  // per surfel: 1 below the split, 2 above, 3 both
+
+    // Appends a subtree built separately, moving its links and leaf offsets.
+    void splice(const Builder& sub) {
+        const std::size_t nodeBase = nodes.size(), indexBase = indices.size();
+        BDE_CHECK(nodeBase + sub.nodes.size() <= KdNode::kMaxIndex &&
+                  indexBase + sub.indices.size() <= UINT32_MAX);
+        for (const KdNode& n : sub.nodes)
+            nodes.push_back(
+                n.isLeaf()
+                    ? KdNode::leaf(static_cast<std::uint32_t>(n.offset() + indexBase), n.count())
+                    : KdNode::interior(n.axis(), n.split(),
+                                       static_cast<std::uint32_t>(n.aboveChild() + nodeBase)));
+        indices.insert(indices.end(), sub.indices.begin(), sub.indices.end());
+    }
 
     void makeLeaf(const std::vector<Edge>& edges) {
         const std::size_t offset = indices.size();
@@ -132,6 +157,27 @@ struct Builder {
         aboveBox.min()[bestAxis] = tSplit;
         const std::size_t self = nodes.size();
         nodes.emplace_back();
+        if (depth < kParallelDepth && n >= kParallelMinSurfels && omp_in_parallel()) {
+            Builder above{o, surfelCount, {}, {}, std::vector<std::uint8_t>(surfelCount, 0)};
+            std::exception_ptr failure;  // exceptions must not leave a task
+#pragma omp task default(shared) firstprivate(depth, badRefines)
+            {
+                try {
+                    above.build(aboveBox, aboveEdges, depth + 1, badRefines);
+                } catch (...) {
+                    failure = std::current_exception();
+                }
+            }
+            build(belowBox, belowEdges, depth + 1, badRefines);
+#pragma omp taskwait
+            if (failure) std::rethrow_exception(failure);
+            const std::size_t aboveChild = nodes.size();
+            BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
+            splice(above);
+            nodes[self] =
+                KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
+            return;
+        }
         build(belowBox, belowEdges, depth + 1, badRefines);
         const std::size_t aboveChild = nodes.size();
         BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
@@ -247,8 +293,20 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options)
         tree.nodes.push_back(KdNode::leaf(0, 0));
         return tree;
     }
-    Builder builder{tree.options, tree.nodes, tree.indices, std::vector<std::uint8_t>(n, 0)};
-    builder.build(tree.bounds, edges, 0, 0);
+    Builder builder{tree.options, n, {}, {}, std::vector<std::uint8_t>(n, 0)};
+    std::exception_ptr failure;
+#pragma omp parallel
+#pragma omp single
+    {
+        try {
+            builder.build(tree.bounds, edges, 0, 0);
+        } catch (...) {
+            failure = std::current_exception();
+        }
+    }
+    if (failure) std::rethrow_exception(failure);
+    tree.nodes = std::move(builder.nodes);
+    tree.indices = std::move(builder.indices);
     attachSurfels(tree, surfels);
     return tree;
 }
