@@ -4,6 +4,7 @@
 // and mismatched files are refused with a message that says which.
 #include "bde/kdtree/tree_file.h"
 
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -99,6 +100,36 @@ TEST(TreeFile, RefusesATreeBuiltOverOtherSurfels) {
     }
     Fixture g(400);
     EXPECT_THROW(checkTreeMatches(info, g.view, "t.kdt"), InputError);
+}
+
+TEST(TreeFile, PointTreesRoundTripAndAreTellableFromSurfelTrees) {
+    Fixture f(3000);
+    PointTree tree = buildPointTree(f.centers.data(), 3000);
+    std::string bytes = encodePointTree(tree, 3000, hashPoints(f.centers.data(), 3000));
+    PointTreeFileInfo info;
+    PointTree back = decodePointTree(bytes, "p.kdt", info);
+    attachPoints(back, info, f.centers.data(), 3000, "p.kdt");
+    EXPECT_EQ(back.indices, tree.indices);
+    EXPECT_EQ(back.leafPoints, tree.leafPoints);
+    EXPECT_EQ(back.depth, tree.depth);
+    std::uint32_t a[8], b[8];
+    float da[8], db[8];
+    ASSERT_EQ(knnSearch(tree, &f.centers[30], 8, a, da), 8u);
+    ASSERT_EQ(knnSearch(back, &f.centers[30], 8, b, db), 8u);
+    EXPECT_EQ(std::memcmp(a, b, sizeof a), 0);
+    // Each kind refuses the other, and a moved point is noticed.
+    EXPECT_EQ(errorOf(bytes),
+              "t.kdt: kind: this is a point tree (for bde-normals --tree), not a surfel tree");
+    try {
+        decodePointTree(encodeSurfelTree(f.tree, f.info), "s.kdt", info);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(
+            e.what(),
+            "s.kdt: kind: this is a surfel tree (for bde-render --tree), not a point tree");
+    }
+    f.centers[0] += 1e-4f;
+    EXPECT_THROW(attachPoints(back, info, f.centers.data(), 3000, "p.kdt"), InputError);
 }
 
 }  // namespace

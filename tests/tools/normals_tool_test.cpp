@@ -69,6 +69,28 @@ TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {
     EXPECT_NE(r.stderrText.find("time: ours"), std::string::npos);
 }
 
+TEST(BdeNormals, ASavedPointTreeGivesTheSameNormals) {
+    TempDir tmp;
+    const std::string in = dataPath("bun_zipper_res3.ply");
+    ASSERT_EQ(
+        run(test::toolPath("bde-kdbuild") + " " + in + " --points -o " + tmp.file("p.kdt") + " -q")
+            .exitCode,
+        0);
+    ASSERT_EQ(
+        run(kNormals + " " + in + " " + tmp.file("a.ply") + " --tree " + tmp.file("p.kdt") + " -q")
+            .exitCode,
+        0);
+    ASSERT_EQ(run(kNormals + " " + in + " " + tmp.file("b.ply") + " -q").exitCode, 0);
+    EXPECT_EQ(test::readText(tmp.file("a.ply")), test::readText(tmp.file("b.ply")));
+    auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + tmp.file("c.ply") + " --tree " +
+                 tmp.file("p.kdt"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-normals: error: " + tmp.file("p.kdt") +
+                                ": cloud: built over 1889 points, the cloud has 397 (rebuild it "
+                                "with bde-kdbuild --points)\n");
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("c.ply")));
+}
+
 TEST(BdeNormals, HybridNeighbourhoodsWorkWherePclsToolCrashes) {
     TempDir tmp;
     auto r = run(kNormals + " " + dataPath("bun0.pcd") + " " + tmp.file("h.pcd") +

@@ -27,7 +27,7 @@ struct Options {
     std::string shape = "disc";
     std::string radius = "auto";
     bde::kdtree::SahOptions sah;
-    bool quiet = false;
+    bool quiet = false, points = false;
 };
 
 void parseArgs(CLI::App& app, Options& o) {
@@ -54,6 +54,8 @@ void parseArgs(CLI::App& app, Options& o) {
         ->capture_default_str();
     app.add_option("--max-depth", o.sah.maxDepth, "deepest level; -1: 8 + 1.3 log2 N")
         ->capture_default_str();
+    app.add_flag("--points", o.points,
+                 "build the point tree for neighbour queries (bde-normals --tree) instead");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -118,10 +120,29 @@ void check(const Options& o) {
     }
 }
 
+// The point tree of a cloud, for bde-normals --tree.
+void buildPoints(const Options& o) {
+    bde::PointCloud cloud = bde::io::readCloud(o.input, {std::nullopt, true});
+    auto start = std::chrono::steady_clock::now();
+    bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bde::io::writeFileAtomically(
+        o.output,
+        bde::kdtree::encodePointTree(
+            tree, cloud.size(), bde::kdtree::hashPoints(cloud.positions.data(), cloud.size())));
+    if (!o.quiet)
+        std::fprintf(
+            stderr,
+            "%s: point tree over %zu of %zu points, %zu nodes, depth %zu, built in %.3f s\n", kTool,
+            tree.size(), cloud.size(), tree.nodes.size(), tree.depth, seconds);
+}
+
 void run(const Options& o) {
     if (!o.check.empty()) return check(o);
     if (o.input.empty() || o.output.empty())
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
+    if (o.points) return buildPoints(o);
     const std::optional<float> radius = parseRadius(o.radius);
     const auto shape =
         o.shape == "disc" ? bde::kdtree::SurfelShape::Disc : bde::kdtree::SurfelShape::Sphere;

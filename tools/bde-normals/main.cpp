@@ -7,7 +7,9 @@
 #include <cstdio>
 
 #include "bde/io/cloud_io.h"
+#include "bde/io/file_util.h"
 #include "bde/kdtree/point_tree.h"
+#include "bde/kdtree/tree_file.h"
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
@@ -27,7 +29,7 @@ struct Options {
     std::vector<float> viewpoint;
     int threads = 0;
     bool dropInvalid = false, comparePcl = false, quiet = false, kGiven = false;
-    std::string compare;
+    std::string compare, tree;
 };
 
 void parseArgs(CLI::App& app, Options& o) {
@@ -57,6 +59,8 @@ void parseArgs(CLI::App& app, Options& o) {
         ->check(CLI::IsMember({"kdtree", "flann", "brute"}))
         ->capture_default_str();
     app.add_option("--threads", o.threads, "threads (0: all cores)")->capture_default_str();
+    app.add_option("--tree", o.tree,
+                   "a point tree from bde-kdbuild --points over IN, instead of building one");
     app.add_flag("--drop-invalid", o.dropInvalid,
                  "drop points with NaN/Inf coordinates (default: keep them, with NaN normals)");
     app.add_option("--compare", o.compare,
@@ -142,6 +146,16 @@ void run(const Options& o) {
     const bde::PointCloud reference =
         o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
 
+    bde::kdtree::PointTree saved;
+    bde::normals::NormalOptions estimate = options;
+    if (!o.tree.empty()) {
+        if (o.backend != "kdtree") throw bde::UsageError("--tree needs --backend kdtree");
+        bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
+        bde::kdtree::PointTreeFileInfo info;
+        saved = bde::kdtree::decodePointTree(bytes.view(), o.tree, info);
+        bde::kdtree::attachPoints(saved, info, cloud.positions.data(), n, o.tree);
+        estimate.tree = &saved;
+    }
     auto start = std::chrono::steady_clock::now();
     bde::normals::NormalResult result;
     if (o.backend == "flann") {
@@ -152,7 +166,7 @@ void run(const Options& o) {
         result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
                                                              neighbours, options);
     } else {
-        result = bde::normals::estimateNormals(cloud.positions.data(), n, options);
+        result = bde::normals::estimateNormals(cloud.positions.data(), n, estimate);
     }
     const double estimateSeconds = secondsSince(start);
     start = std::chrono::steady_clock::now();

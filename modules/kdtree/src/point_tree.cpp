@@ -21,7 +21,7 @@ namespace {
 // adversarial inputs (points clustered at exponentially shrinking scales).
 constexpr std::size_t kMidpointDepth = 40;
 // The query stack holds at most one entry per level.
-constexpr std::size_t kMaxDepth = 120;
+constexpr std::size_t kMaxDepth = kMaxPointTreeDepth;
 
 struct Builder {
     const float* xyz;

@@ -112,7 +112,19 @@ void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels,
             "bde-kdbuild");
 }
 
-SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info) {
+namespace {
+
+// What both kinds of tree file share once checked: the header and the two arrays.
+struct DecodedTree {
+    Header h;
+    std::vector<KdNode> nodes;
+    std::vector<std::uint32_t> indices;
+};
+
+// Checks everything but the kind-specific fields: magic, version, node size, the kind
+// (shape 0/1: surfel tree, 2: point tree), sizes, checksum, links, depth, indices.
+DecodedTree decodeTree(std::string_view bytes, const std::string& name, bool pointTree,
+                       int maxDepth) {
     auto fail = [&](const std::string& field, const std::string& what) -> void {
         throw InputError(ErrorLocation{name, -1, -1, field}, what);
     };
@@ -129,7 +141,11 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     if (h.nodeSize != sizeof(KdNode))
         fail("node size", std::to_string(h.nodeSize) + "-byte nodes, expected " +
                               std::to_string(sizeof(KdNode)));
-    if (h.shape > 1) fail("shape", "unknown surfel shape " + std::to_string(h.shape));
+    if (h.shape > 2) fail("shape", "unknown tree kind " + std::to_string(h.shape));
+    if (pointTree && h.shape != 2)
+        fail("kind", "this is a surfel tree (for bde-render --tree), not a point tree");
+    if (!pointTree && h.shape == 2)
+        fail("kind", "this is a point tree (for bde-normals --tree), not a surfel tree");
     // Counts against the size, in a form that cannot overflow.
     const std::uint64_t body = bytes.size() - sizeof h - 8;
     if (h.nodeCount > body / sizeof(KdNode) ||
@@ -144,7 +160,8 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
         fail("checksum", "checksum mismatch: the file is corrupt");
     if (h.nodeCount == 0) fail("counts", "a tree has at least one node");
 
-    SurfelTree tree;
+    DecodedTree tree;
+    tree.h = h;
     tree.nodes.resize(h.nodeCount);
     tree.indices.resize(h.indexCount);
     std::memcpy(tree.nodes.data(), bytes.data() + sizeof h, h.nodeCount * sizeof(KdNode));
@@ -163,19 +180,30 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     }
     // Depth: links only point forward, so one pass finds every node's deepest path; the
     // traversal stack is sized for trees no deeper than the builder makes.
-    std::vector<std::uint8_t> depth(tree.nodes.size(), 0);
+    std::vector<int> depth(tree.nodes.size(), 0);
     depth[0] = 1;
     for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
         const KdNode& n = tree.nodes[i];
         if (n.isLeaf() || depth[i] == 0) continue;
-        if (depth[i] > kMaxTreeDepth)
-            fail("node " + std::to_string(i), "tree deeper than " + std::to_string(kMaxTreeDepth));
-        const std::uint8_t next = static_cast<std::uint8_t>(depth[i] + 1);
+        if (depth[i] > maxDepth)
+            fail("node " + std::to_string(i), "tree deeper than " + std::to_string(maxDepth));
+        const int next = depth[i] + 1;
         depth[i + 1] = std::max(depth[i + 1], next);
         depth[n.aboveChild()] = std::max(depth[n.aboveChild()], next);
     }
     for (std::uint32_t s : tree.indices)
         if (s >= h.surfelCount) fail("indices", "surfel index out of range");
+    return tree;
+}
+
+}  // namespace
+
+SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info) {
+    DecodedTree d = decodeTree(bytes, name, false, kMaxTreeDepth);
+    const Header& h = d.h;
+    SurfelTree tree;
+    tree.nodes = std::move(d.nodes);
+    tree.indices = std::move(d.indices);
     tree.bounds = Eigen::AlignedBox3f(Eigen::Vector3f(h.bounds[0], h.bounds[1], h.bounds[2]),
                                       Eigen::Vector3f(h.bounds[3], h.bounds[4], h.bounds[5]));
     tree.options.intersectCost = h.intersectCost;
@@ -189,6 +217,72 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     info.surfelHash = h.surfelHash;
     info.uniformRadius = h.uniformRadius;
     return tree;
+}
+
+std::uint64_t hashPoints(const float* xyz, std::size_t n) {
+    return fnv1a(xyz, 3 * n * sizeof(float));
+}
+
+std::string encodePointTree(const PointTree& tree, std::size_t pointCount,
+                            std::uint64_t pointHash) {
+    Header h{};
+    std::memcpy(h.magic, kMagic, 8);
+    h.version = kVersion;
+    h.nodeSize = sizeof(KdNode);
+    h.shape = 2;  // a point tree
+    h.surfelCount = pointCount;
+    h.nodeCount = tree.nodes.size();
+    h.indexCount = tree.indices.size();
+    h.surfelHash = pointHash;
+    for (int a = 0; a < 3; ++a) {
+        h.bounds[a] = tree.bounds.isEmpty() ? 0.0f : tree.bounds.min()[a];
+        h.bounds[3 + a] = tree.bounds.isEmpty() ? 0.0f : tree.bounds.max()[a];
+    }
+    h.maxDepth = static_cast<std::int32_t>(tree.depth);
+    std::string out(reinterpret_cast<const char*>(&h), sizeof h);
+    out.append(reinterpret_cast<const char*>(tree.nodes.data()),
+               tree.nodes.size() * sizeof(KdNode));
+    out.append(reinterpret_cast<const char*>(tree.indices.data()),
+               tree.indices.size() * sizeof(std::uint32_t));
+    const std::uint64_t sum = fnv1a(out.data(), out.size());
+    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    return out;
+}
+
+PointTree decodePointTree(std::string_view bytes, const std::string& name,
+                          PointTreeFileInfo& info) {
+    DecodedTree d = decodeTree(bytes, name, true, int(kMaxPointTreeDepth));
+    PointTree tree;
+    tree.nodes = std::move(d.nodes);
+    tree.indices = std::move(d.indices);
+    tree.depth = static_cast<std::size_t>(std::max(0, d.h.maxDepth));
+    if (tree.depth > kMaxPointTreeDepth)
+        throw InputError(ErrorLocation{name, -1, -1, "depth"},
+                         "point tree deeper than its search stack");
+    info.pointCount = d.h.surfelCount;
+    info.pointHash = d.h.surfelHash;
+    return tree;
+}
+
+void attachPoints(PointTree& tree, const PointTreeFileInfo& info, const float* xyz, std::size_t n,
+                  const std::string& name) {
+    auto fail = [&](const std::string& what) {
+        throw InputError(ErrorLocation{name, -1, -1, "cloud"}, what);
+    };
+    if (info.pointCount != n)
+        fail("built over " + std::to_string(info.pointCount) + " points, the cloud has " +
+             std::to_string(n) + " (rebuild it with bde-kdbuild --points)");
+    if (info.pointHash != hashPoints(xyz, n))
+        fail(
+            "built over a different cloud (positions differ); rebuild it with bde-kdbuild "
+            "--points");
+    tree.leafPoints.resize(3 * tree.indices.size());
+    tree.bounds = Eigen::AlignedBox3f();
+    for (std::size_t s = 0; s < tree.indices.size(); ++s) {
+        std::copy_n(xyz + 3 * std::size_t(tree.indices[s]), 3, tree.leafPoints.data() + 3 * s);
+        tree.bounds.extend(
+            Eigen::Map<const Eigen::Vector3f>(xyz + 3 * std::size_t(tree.indices[s])));
+    }
 }
 
 }  // namespace bde::kdtree

@@ -162,7 +162,9 @@ NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOption
         result.failed = failed;
         return result;
     }
-    const kdtree::PointTree tree = kdtree::buildPointTree(xyz, n);
+    kdtree::PointTree built;
+    if (!o.tree) built = kdtree::buildPointTree(xyz, n);
+    const kdtree::PointTree& tree = o.tree ? *o.tree : built;
     failed = n - tree.size();  // invalid points are not indexed
     // Queries go in the tree's leaf order: neighbouring queries touch the same nodes and
     // leaves, which keeps them in cache (2-5x faster than file order on large clouds).

@@ -16,6 +16,9 @@
 
 namespace bde::kdtree {
 
+/// The deepest point tree the builder makes (its search stack holds this many levels).
+constexpr std::size_t kMaxPointTreeDepth = 120;
+
 struct PointTreeOptions {
     std::uint32_t leafSize = 12;  ///< most points in a leaf (more when points coincide)
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_tree.h"
 
 namespace bde::kdtree {
@@ -36,5 +37,27 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
 /// Throws InputError (naming the tree file) unless the file's record matches `surfels`:
 /// count, shape and hash.
 void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels, const std::string& name);
+
+/// What a point-tree file records about its cloud (bde-kdbuild --points, bde-normals --tree).
+struct PointTreeFileInfo {
+    std::uint64_t pointCount = 0;
+    std::uint64_t pointHash = 0;  ///< hashPoints() of the positions
+};
+
+/// FNV-1a (64 bit) over the positions.
+std::uint64_t hashPoints(const float* xyz, std::size_t n);
+
+/// A point tree's file (same layout as the surfel tree's, kind "points"; the points in
+/// leaf order are not saved but copied back from the cloud by attachPoints).
+std::string encodePointTree(const PointTree& tree, std::size_t pointCount, std::uint64_t pointHash);
+
+/// Reads a point-tree file; InputError for anything wrong (as decodeSurfelTree), and for a
+/// surfel tree given where a point tree is expected.
+PointTree decodePointTree(std::string_view bytes, const std::string& name, PointTreeFileInfo& info);
+
+/// Checks the file's record against the cloud (InputError naming the tree file otherwise)
+/// and fills the tree's points in leaf order.
+void attachPoints(PointTree& tree, const PointTreeFileInfo& info, const float* xyz, std::size_t n,
+                  const std::string& name);
 
 }  // namespace bde::kdtree

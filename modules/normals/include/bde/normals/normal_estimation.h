@@ -10,6 +10,10 @@
 #include <cstdint>
 #include <vector>
 
+namespace bde::kdtree {
+struct PointTree;
+}
+
 namespace bde::normals {
 
 /// Where the scatter matrix is centred: the (weighted) centroid c of the neighbourhood,
@@ -28,6 +32,9 @@ struct NormalOptions {
     Centering centering = Centering::Centroid;
     SearchBackend backend = SearchBackend::KdTree;
     int threads = 0;  ///< 0: all cores
+    /// A point tree over the same points to search instead of building one (a saved tree
+    /// from bde-kdbuild --points); not owned. Ignored by the brute-force backend.
+    const kdtree::PointTree* tree = nullptr;
 };
 
 /// Normals and curvature, one per point; NaN where there were fewer than 3 neighbours
