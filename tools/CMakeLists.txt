@@ -7,7 +7,7 @@ add_executable(bde-convert bde-convert/main.cpp)
 target_link_libraries(bde-convert PRIVATE bde::io bde_tool_common bde_warnings)
 
 add_executable(bde-info bde-info/main.cpp)
-target_link_libraries(bde-info PRIVATE bde::io bde_tool_common bde_warnings)
+target_link_libraries(bde-info PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings)
 
 add_executable(bde-kdbuild bde-kdbuild/main.cpp)
 target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)

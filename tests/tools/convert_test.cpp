@@ -134,6 +134,21 @@ TEST(BdeConvert, FromOverridesSniffing) {
               "found '2'\n");
 }
 
+TEST(BdeInfo, SpacingOfARegularGridIsItsStep) {
+    TempDir tmp;
+    std::string grid;
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j)
+            grid += std::to_string(0.5 * i) + " " + std::to_string(0.5 * j) + " 0\n";
+    test::writeText(tmp.file("grid.xyz"), grid);
+    auto r = run(kInfo + " " + tmp.file("grid.xyz"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stdoutText.find(
+                  "spacing:   mean 0.5, median 0.5 (nearest-neighbour distance of 100 points)"),
+              std::string::npos)
+        << r.stdoutText;
+}
+
 TEST(BdeInfo, DescribesACloud) {
     auto r = run(kInfo + " " + dataPath("table_scene_mug_stereo_textured.pcd"));
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;

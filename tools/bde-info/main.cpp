@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "bde/io/cloud_io.h"
+#include "bde/kdtree/point_tree.h"
 
 #include "tool_main.h"
 
@@ -20,25 +21,27 @@ struct Options {
     std::string from;
 };
 
-// Mean distance from up to `samples` evenly spaced valid points to their nearest other
-// point, by brute force (O(samples x N)): an estimate of the sampling density that needs
-// no spatial index.
-double meanSpacing(const bde::PointCloud& cloud, std::size_t samples, std::size_t& used) {
-    std::vector<std::size_t> valid;
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-        if (!bde::isInvalidPoint(cloud, i)) valid.push_back(i);
-    used = 0;
-    if (valid.size() < 2) return std::numeric_limits<double>::quiet_NaN();
-    const std::size_t step = std::max<std::size_t>(1, valid.size() / samples);
-    double sum = 0;
-    for (std::size_t s = 0; s < valid.size() && used < samples; s += step, ++used) {
-        const Eigen::Vector3f q = cloud.position(valid[s]);
-        float best = std::numeric_limits<float>::infinity();
-        for (std::size_t j : valid)
-            if (j != valid[s]) best = std::min(best, (cloud.position(j) - q).squaredNorm());
-        sum += std::sqrt(best);
+// Mean and median distance from every valid point to its nearest other point, through
+// the point tree (duplicates count as distance 0).
+void spacing(const bde::PointCloud& cloud, double& mean, double& median, std::size_t& used) {
+    const bde::kdtree::PointTree tree =
+        bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
+    std::vector<float> nearest;
+    nearest.reserve(tree.size());
+    for (std::size_t i = 0; i < cloud.size() && tree.size() >= 2; ++i) {
+        if (bde::isInvalidPoint(cloud, i)) continue;
+        std::uint32_t idx[2];
+        float d[2];
+        if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 2, idx, d) == 2)
+            nearest.push_back(std::sqrt(d[1]));  // d[0] is the point itself
     }
-    return sum / double(used);
+    used = nearest.size();
+    if (nearest.empty()) return;
+    double sum = 0;
+    for (float x : nearest) sum += x;
+    mean = sum / double(nearest.size());
+    std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+    median = nearest[nearest.size() / 2];
 }
 
 void run(const Options& o) {
@@ -67,10 +70,11 @@ void run(const Options& o) {
         std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
     }
     std::size_t used = 0;
-    double spacing = meanSpacing(cloud, 256, used);
+    double mean = 0, median = 0;
+    spacing(cloud, mean, median, used);
     if (used > 0)
-        std::printf("spacing:   %g (mean nearest-neighbour distance of %zu samples)\n", spacing,
-                    used);
+        std::printf("spacing:   mean %g, median %g (nearest-neighbour distance of %zu points)\n",
+                    mean, median, used);
     const auto& v = cloud.viewpoint;
     if (!v.isDefault())
         std::printf("viewpoint: %g %g %g, orientation %g %g %g %g (w x y z)\n", v.position.x(),
