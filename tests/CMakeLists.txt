@@ -17,6 +17,7 @@ gtest_discover_tests(bde_core_tests)
 
 add_executable(bde_io_tests
   io/bad_input_test.cpp
+  io/georeferenced_test.cpp
   io/ply_test.cpp
   io/real_clouds_test.cpp
   io/round_trip_test.cpp

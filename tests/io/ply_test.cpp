@@ -54,7 +54,8 @@ TEST(Ply, ReadsBigEndianBodiesAfterAFaceElementWithLists) {
     ASSERT_EQ(report.notes.size(), 2u);
     EXPECT_EQ(report.notes[0], "skipped PLY element 'face' (2 entries)");
     EXPECT_EQ(report.notes[1],
-              "field 'x': 1 values rounded to float (BDE stores attributes as float)");
+              "coordinates: 1 values rounded to float relative to the origin (BDE stores positions "
+              "as float)");
 }
 
 TEST(Ply, TruncatedListElementBeforeTheVertices) {

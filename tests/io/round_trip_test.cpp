@@ -3,6 +3,7 @@
 // Every writer read back by its reader gives the same cloud, bit for bit: binary formats
 // copy the bytes, and the text formats print the shortest decimal that reads back to the
 // same float.
+#include <cmath>
 #include <limits>
 
 #include "bde/core/error.h"
@@ -37,6 +38,10 @@ TEST_P(EveryEncoding, KeepsEveryAttributeItHoldsBitForBit) {
     for (unsigned seed = 0; seed < 3; ++seed) {
         PointCloud cloud = randomCloud(200 + seed, seed);
         if (c.format == Format::Xyz) {
+            // XYZ text reads coordinates of 1024 and more as georeferenced doubles (kept
+            // relative to an origin, see georeferenced_test.cpp): keep these ones small.
+            for (float& v : cloud.positions)
+                if (std::abs(v) >= 1024) v = std::fmod(v, 1000.0f);
             cloud.colors.clear();
             cloud.radii.clear();
             cloud.curvature.clear();

@@ -64,6 +64,9 @@ void run(const Options& o) {
         for (const auto& obj : cloud.objects) std::printf("  - %s\n", obj.name.c_str());
     }
     auto box = cloud.bounds();
+    if (!cloud.origin.isZero(0))
+        std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n", cloud.origin.x(),
+                    cloud.origin.y(), cloud.origin.z());
     if (!box.isEmpty()) {
         std::printf("bounds:    [%g %g %g] .. [%g %g %g]\n", box.min().x(), box.min().y(),
                     box.min().z(), box.max().x(), box.max().y(), box.max().z());

@@ -3,6 +3,7 @@
 // BDE ASCII clouds, versions 1 (the thesis's layout) and 2 (keyword-tagged, several
 // objects). The grammar of both is specified in docs/formats.md.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "bde/version.h"
@@ -195,6 +196,10 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
             cloud.viewpoint.position = p;
             cloud.viewpoint.orientation = Eigen::Quaternionf(w, x, y, z);
             text.expectLineEnd("viewpoint");
+        } else if (key == "origin") {
+            for (int k = 0; k < 3; ++k) cloud.origin[k] = text.number<double>("origin");
+            if (!cloud.origin.allFinite()) text.fail("origin", "expected three finite numbers");
+            text.expectLineEnd("origin");
         } else if (key == "organized") {
             width = text.number<std::uint32_t>("organized", "a width");
             height = text.number<std::uint32_t>("organized", "a height");
@@ -254,6 +259,7 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
                     first.objects = std::move(cloud.objects);
                     first.objectIndex = std::move(cloud.objectIndex);
                     first.viewpoint = cloud.viewpoint;
+                    first.origin = cloud.origin;
                     return first;
                 }();
             else
@@ -261,7 +267,7 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
             sawPoints = true;
         } else {
             text.fail(key,
-                      "unknown keyword, expected fields, viewpoint, organized, object, "
+                      "unknown keyword, expected fields, viewpoint, origin, organized, object, "
                       "transform, material or points");
         }
     }
@@ -271,6 +277,7 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
         bindColumns(columns, 0, empty, inFile(text.file()));
         empty.objects = std::move(cloud.objects);
         empty.viewpoint = cloud.viewpoint;
+        empty.origin = cloud.origin;
         cloud = std::move(empty);
     }
     // One object: the index adds nothing (every point is in object 0).
@@ -317,7 +324,7 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
     out += "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
     out += BDE_VERSION_STRING;
     out += "\nfields";
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply, false);
     columns.erase(std::remove_if(columns.begin(), columns.end(),
                                  [](const OutputColumn& c) { return c.name == "object"; }),
                   columns.end());
@@ -334,6 +341,17 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
              {v.orientation.w(), v.orientation.x(), v.orientation.y(), v.orientation.z()}) {
             out += ' ';
             appendFloatText(out, q);
+        }
+        out += '\n';
+    }
+    if (!cloud.origin.isZero(0)) {
+        out += "origin";
+        for (int k = 0; k < 3; ++k) {
+            char buf[32];
+            auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, cloud.origin[k]);
+            (void)ec;
+            out += ' ';
+            out.append(buf, ptr);
         }
         out += '\n';
     }

@@ -75,7 +75,8 @@ const std::map<std::string, Role, std::less<>>& roles() {
 }  // namespace
 
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
-                                 PointCloud& cloud, const ErrorLocation& where) {
+                                 PointCloud& cloud, const ErrorLocation& where,
+                                 std::vector<double>* wide) {
     using W = Role::What;
     // Which roles are present decides which arrays exist; a colour channel or a packed
     // colour of a non-integer type (PLY "red" as float, say) is kept as an extra field.
@@ -111,6 +112,15 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         throw InputError(where, "expected all three colour channels red, green, blue");
 
     cloud.positions.assign(3 * n, 0.0f);
+    bool widePositions = false;
+    if (wide) {
+        for (const Column& c : columns) {
+            auto it = roles().find(c.name);
+            if (it != roles().end() && it->second.what == W::Position && c.type == ScalarType::Float64)
+                widePositions = true;
+        }
+        if (widePositions) wide->assign(3 * n, 0.0);
+    }
     if (has[int(W::Normal)]) cloud.normals.assign(3 * n, 0.0f);
     if (has[int(W::Channel)] || has[int(W::Packed)]) cloud.colors.assign(3 * n, 0);
     if (has[int(W::Radius)]) cloud.radii.assign(n, 0.0f);
@@ -141,8 +151,13 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         } else {
             switch (r->what) {
                 case W::Position:
-                    b.kind = Binding::Kind::Float;
-                    b.floats = cloud.positions.data() + r->component;
+                    if (widePositions) {
+                        b.kind = Binding::Kind::Double;
+                        b.doubles = wide->data() + r->component;
+                    } else {
+                        b.kind = Binding::Kind::Float;
+                        b.floats = cloud.positions.data() + r->component;
+                    }
                     b.stride = 3;
                     break;
                 case W::Normal:
@@ -249,6 +264,12 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
         if (b.kind == Binding::Kind::Skip) {
             double ignored;
             if (!text.tryNumber(ignored)) text.failExpected(pointField(i, b), "a number");
+            continue;
+        }
+        if (b.kind == Binding::Kind::Double) {
+            double d;
+            if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
+            b.doubles[b.stride * i] = d;
             continue;
         }
         if (b.kind == Binding::Kind::PackedRgb) {
@@ -363,10 +384,46 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
             case Binding::Kind::UInt:
                 b.uints[i] = static_cast<std::uint32_t>(loadAsDouble(p, b.type, bigEndian));
                 break;
+            case Binding::Kind::Double:
+                b.doubles[b.stride * i] = loadAsDouble(p, b.type, bigEndian);
+                break;
             case Binding::Kind::Skip:
                 break;
         }
     }
+}
+
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vector<std::string>& notes) {
+    if (wide.empty()) return;
+    const std::size_t n = wide.size() / 3;
+    // An origin only where float would lose precision: a float's step at 1024 is 0.12 mm in
+    // metres, so clouds within +-1024 of zero keep their coordinates as they are.
+    constexpr double kLargeCoordinate = 1024;
+    bool large = false;
+    for (double v : wide) large = large || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; large && i < n; ++i)
+        if (std::isfinite(wide[3 * i]) && std::isfinite(wide[3 * i + 1]) && std::isfinite(wide[3 * i + 2])) {
+            for (int a = 0; a < 3; ++a) origin[a] = std::floor(wide[3 * i + a]);
+            break;
+        }
+    std::size_t rounded = 0;
+    for (std::size_t k = 0; k < wide.size(); ++k) {
+        const double relative = wide[k] - origin[k % 3];
+        cloud.positions[k] = static_cast<float>(relative);
+        rounded += double(cloud.positions[k]) != relative && !std::isnan(relative);
+    }
+    cloud.origin = origin;
+    if (!origin.isZero(0)) {
+        char text[160];
+        std::snprintf(text, sizeof text, "double coordinates kept relative to the origin (%.17g %.17g %.17g)",
+                      origin.x(), origin.y(), origin.z());
+        notes.push_back(text);
+    }
+    if (rounded)
+        notes.push_back("coordinates: " + std::to_string(rounded) +
+                        " values rounded to float relative to the origin (BDE stores positions as float)");
+    std::vector<double>().swap(wide);
 }
 
 void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes) {
@@ -376,7 +433,7 @@ void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>
                             " values rounded to float (BDE stores attributes as float)");
 }
 
-std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) {
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, bool absolute) {
     using S = OutputColumn::Source;
     const bool pcd = naming == Naming::Pcd;
     std::vector<OutputColumn> out;
@@ -385,9 +442,15 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming) 
         out.push_back(OutputColumn{std::move(name), type, source, f, b, u, stride});
     };
     const char* axes[3] = {"x", "y", "z"};
-    for (int k = 0; k < 3; ++k)
-        add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr,
-            3);
+    for (int k = 0; k < 3; ++k) {
+        if (cloud.origin.isZero(0) || !absolute) {
+            add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr, 3);
+        } else {  // a georeferenced cloud: absolute coordinates, in double
+            add(axes[k], ScalarType::Float64, S::Position, cloud.positions.data() + k, nullptr, nullptr, 3);
+            out.back().axis = k;
+            out.back().origin = cloud.origin[k];
+        }
+    }
     if (cloud.hasNormals())
         for (int k = 0; k < 3; ++k)
             add(std::string(pcd ? "normal_" : "n") + axes[k], ScalarType::Float32, S::Float,
@@ -457,6 +520,9 @@ void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i) {
         case S::UInt:
             appendText(out, c.uints[i]);
             break;
+        case S::Position:
+            appendText(out, c.origin + double(c.floats[c.stride * i]));
+            break;
     }
 }
 
@@ -478,6 +544,13 @@ void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i) {
         case S::UInt:
             std::memcpy(bytes, &c.uints[i], 4);
             break;
+        case S::Position: {
+            const double v = c.origin + double(c.floats[c.stride * i]);
+            char wide[8];
+            std::memcpy(wide, &v, 8);
+            out.append(wide, 8);
+            return;
+        }
     }
     out.append(bytes, 4);  // the host is little endian (checked in cloud_io.cpp)
 }

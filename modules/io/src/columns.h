@@ -40,13 +40,14 @@ struct Column {
 
 /// Where a decoded column value goes.
 struct Binding {
-    enum class Kind : std::uint8_t { Float, Byte, PackedRgb, UInt, Skip } kind = Kind::Skip;
+    enum class Kind : std::uint8_t { Float, Byte, PackedRgb, UInt, Double, Skip } kind = Kind::Skip;
     ScalarType type = ScalarType::Float32;
     std::size_t offset = 0;          ///< byte offset in a binary row
     std::size_t stride = 1;          ///< elements per point in the destination array
     float* floats = nullptr;         ///< Kind::Float
     std::uint8_t* bytes = nullptr;   ///< Kind::Byte (one colour channel), Kind::PackedRgb
     std::uint32_t* uints = nullptr;  ///< Kind::UInt
+    double* doubles = nullptr;       ///< Kind::Double (positions of double-typed files)
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
     mutable std::size_t rounded = 0;
@@ -56,8 +57,17 @@ struct Binding {
 /// normal_x.. or nx.., rgb/rgba packed or red/green/blue, radius, curvature, intensity,
 /// object; anything else becomes an ExtraField) and returns one binding per column.
 /// Throws InputError (at `where`) when x, y or z is missing or a column name repeats.
+/// When `wide` is given and a coordinate column is double, x y z are decoded into `wide`
+/// (3n doubles) for finishWidePositions.
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
-                                 PointCloud& cloud, const ErrorLocation& where);
+                                 PointCloud& cloud, const ErrorLocation& where,
+                                 std::vector<double>* wide = nullptr);
+
+/// Moves double coordinates into the cloud. When any reaches 1024 in magnitude (float's
+/// step there is 1.2e-4), origin = the first finite point rounded down to whole units and
+/// positions = float(coordinate - origin); otherwise the origin stays zero. Notes the
+/// origin and any rounding. Does nothing if `wide` is empty.
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vector<std::string>& notes);
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
 /// must be integers in range; "nan"/"inf" are accepted for float columns.
@@ -74,18 +84,22 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
 struct OutputColumn {
     std::string name;
     ScalarType type;
-    enum class Source : std::uint8_t { Float, Byte, PackedRgb, UInt } source;
+    enum class Source : std::uint8_t { Float, Byte, PackedRgb, UInt, Position } source;
     const float* floats = nullptr;
     const std::uint8_t* bytes = nullptr;
     const std::uint32_t* uints = nullptr;
     std::size_t stride = 1;
+    int axis = 0;       ///< Source::Position: origin + position, written as double
+    double origin = 0;
 };
 
 /// Naming conventions of the output formats.
 enum class Naming { Pcd, Ply };
 /// The columns that represent every attribute of `cloud` (PCD: normal_x.., packed float
 /// rgb; PLY: nx.., uchar red green blue).
-std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming);
+/// With `absolute`, a cloud with an origin writes x y z as double absolute coordinates;
+/// without (BDE, which stores the origin itself), as the float positions.
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, bool absolute = true);
 
 /// Appends a float as the shortest text that reads back to the same bits ("nan" for NaN).
 void appendFloatText(std::string& out, float value);

@@ -221,7 +221,8 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
         // the line where it ends.
         const std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
         const std::size_t capacity = std::min(n, room + 1);
-        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt);
+        std::vector<double> wide;
+        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt, &wide);
         for (std::size_t i = 0; i < n; ++i) {
             text.skipEmptyAndCommentLines();
             if (text.atEnd() || i == capacity)
@@ -231,6 +232,7 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             text.expectLineEnd("point " + std::to_string(i + 1));
         }
         noteRounding(bindings, report.notes);
+        finishWidePositions(cloud, wide, report.notes);
     } else {
         // Check the sizes before PCL copies or decompresses anything: readBodyBinary
         // trusts the header.
@@ -295,10 +297,12 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
                     ErrorLocation{name, -1, long(dataIdx), data},
                     "PCL could not decode the " + data + " data (corrupt LZF stream?)");
         }
-        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
+        std::vector<double> wide;
+        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
         for (std::size_t i = 0; i < n; ++i)
             decodeBinaryRow(blob.data.data() + i * pointStep, bindings, i, false);
         noteRounding(bindings, report.notes);
+        finishWidePositions(cloud, wide, report.notes);
     }
     cloud.viewpoint = viewpoint;
     cloud.width = static_cast<std::uint32_t>(width);

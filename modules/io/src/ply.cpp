@@ -218,6 +218,7 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
     const std::size_t n = vertex->count;
     std::string_view body = bytes.substr(bodyStart);
     PointCloud cloud;
+    std::vector<double> wide;  // double coordinates, if the file has them
 
     if (encoding == Ascii) {
         report.encoding = "ascii";
@@ -235,7 +236,7 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         // the line where it ends.
         const std::size_t room = maxAsciiRows(rows.remaining().size(), columns.size());
         const std::size_t capacity = std::min(n, room + 1);
-        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt);
+        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt, &wide);
         for (std::size_t i = 0; i < n; ++i) {
             if (rows.atEnd() || i == capacity)
                 throw InputError(headerAt, "declares " + std::to_string(n) +
@@ -245,6 +246,7 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
             rows.expectLineEnd("vertex " + std::to_string(i + 1));
         }
         noteRounding(bindings, report.notes);
+        finishWidePositions(cloud, wide, report.notes);
     } else {
         const bool be = encoding == BigEndian;
         report.encoding = be ? "binary_big_endian" : "binary_little_endian";
@@ -258,10 +260,11 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
             throw InputError(headerAt, "declares " + std::to_string(n) + " vertices of " +
                                            std::to_string(recordSize) + " bytes, the file holds " +
                                            std::to_string(room) + " (truncated?)");
-        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt);
+        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
         const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
         for (std::size_t i = 0; i < n; ++i) decodeBinaryRow(data + i * recordSize, bindings, i, be);
         noteRounding(bindings, report.notes);
+        finishWidePositions(cloud, wide, report.notes);
     }
     cloud.width = static_cast<std::uint32_t>(n);
     return cloud;
@@ -283,9 +286,10 @@ void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
     out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
     out += std::to_string(cloud.size()) + '\n';
     for (const auto& c : columns) {
-        const char* type = c.type == ScalarType::UInt8    ? "uchar"
-                           : c.type == ScalarType::UInt32 ? "uint"
-                                                          : "float";
+        const char* type = c.type == ScalarType::UInt8     ? "uchar"
+                           : c.type == ScalarType::UInt32  ? "uint"
+                           : c.type == ScalarType::Float64 ? "double"
+                                                           : "float";
         out += std::string("property ") + type + ' ' + c.name + '\n';
     }
     out += "end_header\n";

@@ -101,6 +101,18 @@ class TextScanner {
         p_ = ptr;
         return true;
     }
+    /// Reads one number both as float and as double (the same text, each rounded once).
+    bool tryFloatAndDouble(float& f, double& d) {
+        skipBlanks();
+        const char* start = p_;
+        if (start != end_ && *start == '+') ++start;
+        auto [pf, ef] = std::from_chars(start, end_, f);
+        if (ef != std::errc() || (pf != end_ && !isDelimiter(*pf))) return false;
+        auto [pd, ed] = std::from_chars(start, end_, d);
+        if (ed != std::errc() || pd != pf) return false;
+        p_ = pf;
+        return true;
+    }
     /// Like tryNumber, but also false (consuming nothing) when the value is outside
     /// [lo, hi].
     template <typename T>

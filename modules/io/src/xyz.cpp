@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // XYZ text: one point per line, "x y z" or "x y z nx ny nz"; blank lines and lines
 // starting with '#' are skipped. The first point line fixes the layout for the file.
+#include <charconv>
 #include <cmath>
 
 #include "columns.h"
@@ -15,6 +16,8 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
     PointCloud cloud;
     TextScanner text(bytes, name);
     int columns = 0;  // 3 or 6, fixed by the first point line
+    std::vector<double> wide;  // coordinates in double once a large one appears
+    bool isWide = false;
     static const char* const kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
     std::size_t i = 0;
     for (;; ++i) {
@@ -33,10 +36,18 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
             columns = count;
         }
         float v[6];
+        double d[3];
         for (int k = 0; k < columns; ++k) {
-            if (!text.tryNumber(v[k]))
-                text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
+            const bool ok = k < 3 ? text.tryFloatAndDouble(v[k], d[k]) : text.tryNumber(v[k]);
+            if (!ok) text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
         }
+        // Large (georeferenced) coordinates switch the cloud to doubles, kept relative to an
+        // origin at the end; the points so far convert exactly.
+        if (!isWide && (std::abs(d[0]) >= 1024 || std::abs(d[1]) >= 1024 || std::abs(d[2]) >= 1024)) {
+            wide.assign(cloud.positions.begin(), cloud.positions.end());
+            isWide = true;
+        }
+        if (isWide) wide.insert(wide.end(), d, d + 3);
         if (!text.atLineEnd())
             text.fail("point " + std::to_string(i + 1), "expected " + std::to_string(columns) +
                                                             " values, found more ('" +
@@ -44,6 +55,10 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
         text.nextLine();
         cloud.positions.insert(cloud.positions.end(), v, v + 3);
         if (columns == 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);
+    }
+    if (isWide) {
+        cloud.positions.resize(wide.size());
+        finishWidePositions(cloud, wide, report.notes);
     }
     cloud.width = static_cast<std::uint32_t>(cloud.size());
     return cloud;
@@ -64,7 +79,14 @@ void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
         const float* p = cloud.positions.data() + 3 * i;
         for (int k = 0; k < 3; ++k) {
             if (k) out += ' ';
-            appendFloatText(out, p[k]);
+            if (cloud.origin.isZero(0)) {
+                appendFloatText(out, p[k]);
+            } else {  // absolute coordinates of a georeferenced cloud, in double
+                char buf[32];
+                auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, cloud.origin[k] + double(p[k]));
+                (void)ec;
+                out.append(buf, ptr);
+            }
         }
         if (cloud.hasNormals()) {
             const float* n = cloud.normals.data() + 3 * i;

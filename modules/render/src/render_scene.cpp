@@ -73,7 +73,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             const Eigen::Affine3f m =
                 sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
             Eigen::Map<Eigen::Vector3f> pw(&pos[3 * i]);
-            pw = m * cloud.position(i);
+            // A georeferenced cloud's origin joins in double, then world space is float.
+            pw = (m.cast<double>() * (cloud.origin + cloud.position(i).cast<double>())).cast<float>();
             if (haveNormals) {
                 // Normals transform by the inverse transpose (non-uniform scale).
                 const Eigen::Vector3f nw = m.linear().inverse().transpose() *

@@ -33,7 +33,7 @@ struct ExtraField {
 /// A point cloud as one array per attribute (Open3D's rule: an optional array is either
 /// empty or full length). Only validate() enforces anything; algorithms take the arrays.
 struct PointCloud {
-    std::vector<float> positions;            ///< 3N, x y z packed, cloud coordinates
+    std::vector<float> positions;      ///< 3N, x y z packed, relative to `origin`
     std::vector<float> normals;              ///< 3N or empty; unit length (NaN = unknown)
     std::vector<std::uint8_t> colors;        ///< 3N or empty; 8-bit sRGB r g b
     std::vector<float> radii;                ///< N or empty; surfel radius, cloud units
@@ -42,6 +42,9 @@ struct PointCloud {
     std::vector<std::uint32_t> objectIndex;  ///< N or empty; index into objects
     std::vector<ExtraField> extras;          ///< other per-point scalars, each N long
 
+    /// Cloud coordinates = origin + position. Files with double coordinates (georeferenced
+    /// scans) keep their precision this way: positions stay small floats.
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     std::vector<CloudObject> objects;  ///< empty: the cloud is one unnamed object
     Viewpoint viewpoint;
     /// Organized layout (rows of a range image): width * height == size(); height 1 means
