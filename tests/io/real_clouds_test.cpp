@@ -4,6 +4,7 @@
 // organized NaN layout of a stereo capture, and conversions between formats of them.
 #include "bde/io/cloud_io.h"
 
+#include "encodings.h"
 #include "test_support.h"
 
 namespace bde::io {
@@ -76,13 +77,10 @@ TEST(RealClouds, EveryCloudSurvivesEveryFormatBitForBit) {
                              "noisy_slice_displaced.pcd", "bun_zipper_res3.ply"}) {
         SCOPED_TRACE(name);
         PointCloud original = readCloud(dataPath(name));
-        for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii},
-                            {Format::Pcd, Encoding::Ascii},
-                            {Format::Pcd, Encoding::Binary},
-                            {Format::Pcd, Encoding::BinaryCompressed},
-                            {Format::Ply, Encoding::Ascii},
-                            {Format::Ply, Encoding::Binary}}) {
-            SCOPED_TRACE(formatName(f));
+        for (const auto& fe : test::allEncodings()) {
+            const Format f = fe.format;
+            const Encoding e = fe.encoding;
+            SCOPED_TRACE(fe.name());
             PointCloud back = readCloudFromMemory(encodeCloud(original, f, e), "again");
             test::expectSamePoints(original, back);
         }

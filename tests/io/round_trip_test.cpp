@@ -9,6 +9,7 @@
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
 
+#include "encodings.h"
 #include "test_support.h"
 
 namespace bde::io {
@@ -67,13 +68,10 @@ INSTANTIATE_TEST_SUITE_P(AllFormats, EveryEncoding,
 
 TEST(RoundTrip, EmptyCloudInEveryFormat) {
     PointCloud empty;
-    for (auto [f, e] : {std::pair{Format::Bde, Encoding::Ascii},
-                        {Format::Pcd, Encoding::Ascii},
-                        {Format::Pcd, Encoding::Binary},
-                        {Format::Pcd, Encoding::BinaryCompressed},
-                        {Format::Ply, Encoding::Ascii},
-                        {Format::Ply, Encoding::Binary}}) {
-        SCOPED_TRACE(formatName(f));
+    for (const auto& fe : test::allEncodings()) {
+        const Format f = fe.format;
+        const Encoding e = fe.encoding;
+        SCOPED_TRACE(fe.name());
         std::string bytes = encodeCloud(empty, f, e);
         PointCloud back = readCloudFromMemory(bytes, "empty", {f, true});
         EXPECT_EQ(back.size(), 0u);

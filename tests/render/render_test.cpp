@@ -98,6 +98,46 @@ TEST(Render, LitPlaneMatchesTheClosedFormInHardAndMonteCarloDepthZero) {
                             "<light position=\"0 0 1\" intensity=\"1 1 1\"/></scene>");
         expectLitPlane(img, planeCamera());
     }
+    // The thesis's unaccelerated path (every ray against every surfel) gives the same image.
+    auto scene = [](const char* accel) {
+        return std::string("<scene>") + kPlaneCamera +
+               "<render width=\"24\" height=\"24\" surfel_radius=\"0.008\" illumination=\"hard\" "
+               "kd_accel=\"" +
+               accel +
+               "\"/><data d_path=\"plane.xyz\"/><material diffuse=\"0.5 0.5 0.5\"/>"
+               "<light position=\"0 0 1\" intensity=\"1 1 1\"/></scene>";
+    };
+    Image tree = render(tmp, scene("true")), brute = render(tmp, scene("false"));
+    EXPECT_TRUE(test::sameBits(tree.rgb, brute.rgb, "pixels"));
+}
+
+TEST(Render, EstimatesMissingNormalsAndLeavesOutDiscsWithoutOne) {
+    // The plane without normals (x y z only) plus one point far from everything: with
+    // max_dist the plane gets its normals (two-sided, so the sign does not matter and the
+    // closed form still holds) and the lone point, with no neighbours, is left out.
+    TempDir tmp;
+    std::string xyz;
+    char line[64];
+    for (int i = -100; i <= 100; ++i)
+        for (int j = -100; j <= 100; ++j) {
+            std::snprintf(line, sizeof line, "%.3f %.3f 0\n", i * 0.01, j * 0.01);
+            xyz += line;
+        }
+    xyz += "5 5 5\n";
+    test::writeText(tmp.file("plane.xyz"), xyz);
+    test::writeText(
+        tmp.file("scene.xml"),
+        std::string("<scene>") + kPlaneCamera +
+            R"(<render width="32" height="32" surfel_radius="0.008" max_dist="0.03" illumination="hard"/>
+        <data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)");
+    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " + tmp.file("out.pfm"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find(
+                  "40401 surfels (0 invalid points dropped, 40401 normals estimated, 1 discs "
+                  "left out without a normal"),
+              std::string::npos)
+        << r.stderrText;
+    expectLitPlane(io::readPfm(tmp.file("out.pfm")), planeCamera());
 }
 
 TEST(Render, AnOccluderMakesTheShadowExactlyDark) {

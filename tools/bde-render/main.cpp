@@ -98,12 +98,13 @@ void run(const Options& o) {
     const double writeSeconds = secondsSince(t1);
     if (o.quiet) return;
     std::fprintf(stderr,
-                 "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, radius %s), "
-                 "%zu lights; "
+                 "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, %zu discs "
+                 "left out without a normal, radius %s), %zu lights; "
                  "%zu rays (%zu camera, %zu shadow, %zu bounce), %.2f Mrays/s\n",
-                 kTool, build.surfels, dropped, build.normalsEstimated, build.radiusSource.c_str(),
-                 built.lights.size(), stats.rays(), stats.cameraRays, stats.shadowRays,
-                 stats.bounceRays, stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
+                 kTool, build.surfels, dropped, build.normalsEstimated, build.normalsFailed,
+                 build.radiusSource.c_str(), built.lights.size(), stats.rays(), stats.cameraRays,
+                 stats.shadowRays, stats.bounceRays,
+                 stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
     std::fprintf(stderr,
                  "%s: time: load %.3f s, normals %.3f s, radii %.3f s, tree %.3f s%s, render %.3f "
                  "s, write %.3f s; wrote %s\n",

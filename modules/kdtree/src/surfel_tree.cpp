@@ -209,10 +209,11 @@ bool clipToBox(const Eigen::AlignedBox3f& box, const Ray& ray, float& tMin, floa
 template <typename Leaf, typename Far>
 void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Leaf leaf, Far tFar) {
     if (tree.nodes.empty() || !clipToBox(tree.bounds, ray, tMin, tMax)) return;
-    struct Todo {
+    // Far children still to visit, with their ray interval (pbrt's "todo" list).
+    struct PendingNode {
         std::uint32_t node;
         float tMin, tMax;
-    } todo[kMaxDepthLimit + 4];
+    } pending[kMaxDepthLimit + 4];
     int top = 0;
     const float invDir[3] = {1.0f / ray.direction.x(), 1.0f / ray.direction.y(),
                              1.0f / ray.direction.z()};
@@ -237,7 +238,7 @@ void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Le
             } else if (tPlane < tMin) {
                 node = second;
             } else {
-                todo[top++] = {second, tPlane, tMax};
+                pending[top++] = {second, tPlane, tMax};
                 node = first;
                 tMax = tPlane;
             }
@@ -246,9 +247,9 @@ void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Le
         if (leaf(n.offset(), n.offset() + n.count())) return;
         if (top == 0) break;
         --top;
-        node = todo[top].node;
-        tMin = todo[top].tMin;
-        tMax = todo[top].tMax;
+        node = pending[top].node;
+        tMin = pending[top].tMin;
+        tMax = pending[top].tMax;
     }
 }
 

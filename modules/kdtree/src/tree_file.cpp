@@ -50,6 +50,38 @@ struct Header {
 };
 #pragma pack(pop)
 
+// The fields every tree file fills alike; kind 0/1 is a disc/sphere surfel tree, 2 a
+// point tree. The kind-specific fields are the caller's.
+Header baseHeader(std::uint32_t kind, std::uint64_t count, std::uint64_t hash,
+                  const Eigen::AlignedBox3f& bounds) {
+    Header h{};
+    std::memcpy(h.magic, kMagic, 8);
+    h.version = kVersion;
+    h.nodeSize = sizeof(KdNode);
+    h.shape = kind;
+    h.surfelCount = count;
+    h.surfelHash = hash;
+    for (int a = 0; a < 3; ++a) {
+        h.bounds[a] = bounds.isEmpty() ? 0.0f : bounds.min()[a];
+        h.bounds[3 + a] = bounds.isEmpty() ? 0.0f : bounds.max()[a];
+    }
+    return h;
+}
+
+// Header, nodes, indices, then the checksum of all of it: the file either kind writes.
+std::string fileBytes(Header h, const std::vector<KdNode>& nodes,
+                      const std::vector<std::uint32_t>& indices) {
+    h.nodeCount = nodes.size();
+    h.indexCount = indices.size();
+    std::string out(reinterpret_cast<const char*>(&h), sizeof h);
+    out.append(reinterpret_cast<const char*>(nodes.data()), nodes.size() * sizeof(KdNode));
+    out.append(reinterpret_cast<const char*>(indices.data()),
+               indices.size() * sizeof(std::uint32_t));
+    const std::uint64_t sum = fnv1a(out.data(), out.size());
+    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    return out;
+}
+
 }  // namespace
 
 std::uint64_t hashSurfels(const SurfelView& s) {
@@ -64,19 +96,8 @@ std::uint64_t hashSurfels(const SurfelView& s) {
 }
 
 std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info) {
-    Header h{};
-    std::memcpy(h.magic, kMagic, 8);
-    h.version = kVersion;
-    h.nodeSize = sizeof(KdNode);
-    h.shape = info.shape == SurfelShape::Disc ? 0 : 1;
-    h.surfelCount = info.surfelCount;
-    h.nodeCount = tree.nodes.size();
-    h.indexCount = tree.indices.size();
-    h.surfelHash = info.surfelHash;
-    for (int a = 0; a < 3; ++a) {
-        h.bounds[a] = tree.bounds.min()[a];
-        h.bounds[3 + a] = tree.bounds.max()[a];
-    }
+    Header h = baseHeader(info.shape == SurfelShape::Disc ? 0 : 1, info.surfelCount,
+                          info.surfelHash, tree.bounds);
     h.uniformRadius = info.uniformRadius;
     h.intersectCost = tree.options.intersectCost;
     h.traversalCost = tree.options.traversalCost;
@@ -84,14 +105,7 @@ std::string encodeSurfelTree(const SurfelTree& tree, const TreeFileInfo& info) {
     h.maxLeaf = tree.options.maxLeaf;
     h.maxDepth = tree.options.maxDepth;
     h.badRefines = tree.options.badRefines;
-    std::string out(reinterpret_cast<const char*>(&h), sizeof h);
-    out.append(reinterpret_cast<const char*>(tree.nodes.data()),
-               tree.nodes.size() * sizeof(KdNode));
-    out.append(reinterpret_cast<const char*>(tree.indices.data()),
-               tree.indices.size() * sizeof(std::uint32_t));
-    const std::uint64_t sum = fnv1a(out.data(), out.size());
-    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-    return out;
+    return fileBytes(h, tree.nodes, tree.indices);
 }
 
 void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels,
@@ -225,28 +239,9 @@ std::uint64_t hashPoints(const float* xyz, std::size_t n) {
 
 std::string encodePointTree(const PointTree& tree, std::size_t pointCount,
                             std::uint64_t pointHash) {
-    Header h{};
-    std::memcpy(h.magic, kMagic, 8);
-    h.version = kVersion;
-    h.nodeSize = sizeof(KdNode);
-    h.shape = 2;  // a point tree
-    h.surfelCount = pointCount;
-    h.nodeCount = tree.nodes.size();
-    h.indexCount = tree.indices.size();
-    h.surfelHash = pointHash;
-    for (int a = 0; a < 3; ++a) {
-        h.bounds[a] = tree.bounds.isEmpty() ? 0.0f : tree.bounds.min()[a];
-        h.bounds[3 + a] = tree.bounds.isEmpty() ? 0.0f : tree.bounds.max()[a];
-    }
+    Header h = baseHeader(2, pointCount, pointHash, tree.bounds);
     h.maxDepth = static_cast<std::int32_t>(tree.depth);
-    std::string out(reinterpret_cast<const char*>(&h), sizeof h);
-    out.append(reinterpret_cast<const char*>(tree.nodes.data()),
-               tree.nodes.size() * sizeof(KdNode));
-    out.append(reinterpret_cast<const char*>(tree.indices.data()),
-               tree.indices.size() * sizeof(std::uint32_t));
-    const std::uint64_t sum = fnv1a(out.data(), out.size());
-    out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-    return out;
+    return fileBytes(h, tree.nodes, tree.indices);
 }
 
 PointTree decodePointTree(std::string_view bytes, const std::string& name,

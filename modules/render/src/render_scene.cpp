@@ -48,14 +48,14 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             std::fill(pointMaterial.begin(), pointMaterial.end(),
                       std::uint32_t(out.materials.size() - 1));
         } else if (!cloud.objects.empty()) {
-            const std::uint32_t first = firstMaterial;
             for (const CloudObject& o : cloud.objects) {
                 out.materials.push_back(o.material);
                 useColours.push_back(false);  // a BDE file's material names its diffuse
                 transforms.push_back(o.transform);
             }
             for (std::size_t i = 0; i < n; ++i)
-                pointMaterial[i] = first + (cloud.hasObjectIndex() ? cloud.objectIndex[i] : 0);
+                pointMaterial[i] =
+                    firstMaterial + (cloud.hasObjectIndex() ? cloud.objectIndex[i] : 0);
         } else {
             out.materials.push_back(scene.material);
             useColours.push_back(!scene.materialDiffuseGiven);
@@ -74,7 +74,8 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
                 sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
             Eigen::Map<Eigen::Vector3f> pw(&pos[3 * i]);
             // A georeferenced cloud's origin joins in double, then world space is float.
-            pw = (m.cast<double>() * (cloud.origin + cloud.position(i).cast<double>())).cast<float>();
+            pw = (m.cast<double>() * (cloud.origin + cloud.position(i).cast<double>()))
+                     .cast<float>();
             if (haveNormals) {
                 // Normals transform by the inverse transpose (non-uniform scale).
                 const Eigen::Vector3f nw = m.linear().inverse().transpose() *
@@ -159,11 +160,6 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         out.radii.data(),     0.0f,
         out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
     report.surfels = out.size();
-    Eigen::AlignedBox3f box;
-    for (std::size_t i = 0; i < out.size(); ++i)
-        box.extend(Eigen::Vector3f(out.positions[3 * i], out.positions[3 * i + 1],
-                                   out.positions[3 * i + 2]));
-    out.sceneSize = box.isEmpty() ? 1.0f : std::max(box.diagonal().norm(), 1e-6f);
 
     // ---- emitters: the area each emissive disc stands for is that of the emitting
     // surface per surfel, pi d_k^2 / k with d_k the distance to its k-th nearest emissive

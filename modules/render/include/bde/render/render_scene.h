@@ -31,7 +31,6 @@ struct RenderScene {
     kdtree::SurfelView view;  ///< over the arrays above
     kdtree::SurfelTree tree;
     bool useTree = true;  ///< kd_accel; false: every ray tests every surfel
-    float sceneSize = 1;  ///< bounding-box diagonal, for epsilons
 
     std::size_t size() const { return radii.size(); }
     RenderScene() = default;
@@ -43,8 +42,9 @@ struct RenderScene {
 
 /// What building took, for bde-render's summary.
 struct BuildReport {
-    std::size_t surfels = 0, normalsEstimated = 0, normalsFailed = 0;
-    std::string radiusSource;  ///< "cloud", "given", "auto" (per object, joined)
+    std::size_t surfels = 0, normalsEstimated = 0;
+    std::size_t normalsFailed = 0;  ///< discs left out: too few neighbours for a normal
+    std::string radiusSource;       ///< "cloud", "given", "auto" (per object, joined)
     double normalSeconds = 0, radiusSeconds = 0, treeSeconds = 0;
     bool treeLoaded = false;
 };
