@@ -16,6 +16,7 @@ target_link_libraries(bde_core_tests PRIVATE bde::core bde_test_support bde_warn
 gtest_discover_tests(bde_core_tests)
 
 add_executable(bde_io_tests
+  io/atomic_output_test.cpp
   io/bad_input_test.cpp
   io/georeferenced_test.cpp
   io/ply_test.cpp

@@ -2,6 +2,7 @@ add_library(bde_io
   src/bde_ascii.cpp
   src/cloud_io.cpp
   src/columns.cpp
+  src/atomic_output.cpp
   src/file_util.cpp
   src/image_io.cpp
   src/pcd.cpp

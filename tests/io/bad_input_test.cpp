@@ -2,12 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Malformed input is an InputError that names the file, the line (or byte) and what was
 // expected; no reader trusts a header's count before checking it against the file size.
-#include <csignal>
 #include <random>
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
-#include "bde/io/file_util.h"
 
 #include "test_support.h"
 
@@ -214,35 +212,6 @@ TEST(BadInput, RandomBytesNeverCrashAnyReader) {
                 }
             }
     }
-}
-
-TEST(AtomicWrite, FailureLeavesTheExistingFileUntouched) {
-    test::TempDir tmp;
-    std::string path = tmp.file("out.pcd");
-    test::writeText(path, "precious");
-    EXPECT_THROW(writeFileAtomically(tmp.file("missing/dir/out.pcd"), "x"), UsageError);
-    writeFileAtomically(path, "new contents");
-    EXPECT_EQ(test::readText(path), "new contents");
-    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});  // no temporary left
-}
-
-TEST(AtomicWrite, ASignalMidWriteLeavesNoTemporaryFile) {
-    test::TempDir tmp;
-    const std::string path = tmp.file("big.pcd");
-    pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        removeTemporaryFilesOnSignal();
-        AtomicOutput out(path);
-        out.write("half a file");
-        ::raise(SIGTERM);  // as if the user pressed Ctrl-C here
-        ::_exit(0);        // not reached
-    }
-    int status = 0;
-    ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFSIGNALED(status));
-    EXPECT_EQ(WTERMSIG(status), SIGTERM);
-    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/io/scene_xml.h"

@@ -17,7 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bde/core/error.h"
-#include "bde/io/file_util.h"
+#include "bde/io/atomic_output.h"
 #include "bde/version.h"
 
 namespace bde::tool {

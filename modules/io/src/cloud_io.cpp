@@ -8,6 +8,7 @@
 #include <cctype>
 
 #include "bde/core/error.h"
+#include "bde/io/atomic_output.h"
 #include "bde/io/file_util.h"
 
 #include "formats.h"

@@ -11,6 +11,7 @@
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
+#include "bde/io/atomic_output.h"
 #include "bde/io/file_util.h"
 
 #include "text_scanner.h"
