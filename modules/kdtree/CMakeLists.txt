@@ -1,5 +1,4 @@
 add_library(bde_kdtree
-  src/cloud_surfels.cpp
   src/point_tree.cpp
   src/surfel_radius.cpp
   src/surfel_tree.cpp

@@ -3,6 +3,8 @@
 // Output never destroys what it replaces: symlinks are followed, devices and FIFOs written
 // through, modes and owners kept, hard links refused, and no temporary file survives a
 // failure or a signal. Everything happens in a temporary folder: nothing here touches /dev.
+#include "bde/io/atomic_output.h"
+
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -13,7 +15,6 @@
 #include <thread>
 
 #include "bde/core/error.h"
-#include "bde/io/atomic_output.h"
 
 #include "test_support.h"
 
@@ -196,8 +197,8 @@ int statusOfChild(Body body) {
 }
 
 TEST(AtomicOutput, EveryEndingSignalLeavesNoTemporaryFile) {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE,
-                    SIGXFSZ}) {
+    for (int sig :
+         {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE, SIGXFSZ}) {
         SCOPED_TRACE(::strsignal(sig));
         test::TempDir tmp;
         test::writeText(tmp.file("big.pcd"), "old");

@@ -442,6 +442,120 @@ TEST(Render, ASavedTreeIsUsedWhenItMatchesAndRefusedWhenNot) {
     EXPECT_FALSE(std::filesystem::exists(tmp.file("b.pfm")));
 }
 
+// A tree bde-kdbuild builds from a cloud, by any path, is one bde-render accepts for the
+// scene that renders that cloud untransformed, and renders the same image as no tree.
+class TreeOfACloud : public ::testing::Test {
+  protected:
+    TempDir tmp;
+    const std::string kdbuild = test::toolPath("bde-kdbuild");
+
+    // The bunny scene around `cloud` (d_path), rendered with and without the tree built by
+    // `build` (a shell command writing tmp/t.kdt): both runs succeed, the tree is loaded
+    // and the images are identical.
+    void expectTreeFits(const std::string& cloud, const std::string& build,
+                        const std::string& renderAttributes = "") {
+        SCOPED_TRACE(build);
+        test::writeText(
+            tmp.file("scene.xml"),
+            R"(<scene><camera p_x="-0.02" p_y="0.11" p_z="0.45" d_x="-0.02" d_y="0.11" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="30"/>
+                <render width="48" height="27" illumination="hard" )" +
+                renderAttributes + R"(/><data d_path=")" + cloud + R"("/>
+                <material diffuse="0.8 0.7 0.6"/><light position="0.3 0.4 0.5" intensity="0.6 0.6 0.6"/></scene>)");
+        std::filesystem::remove(tmp.file("t.kdt"));
+        auto r = test::run(build);
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        r = test::run(kdbuild + " --check " + tmp.file("t.kdt") + " " + tmp.file("scene.xml"));
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        r = test::run(kRender + " " + tmp.file("scene.xml") + " --tree " + tmp.file("t.kdt") +
+                      " -o " + tmp.file("tree.pfm"));
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("(loaded)"), std::string::npos) << r.stderrText;
+        r = test::run(kRender + " " + tmp.file("scene.xml") + " -q -o " + tmp.file("own.pfm"));
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        const Image withTree = io::readPfm(tmp.file("tree.pfm"));
+        const Image ownTree = io::readPfm(tmp.file("own.pfm"));
+        EXPECT_TRUE(test::sameBits(withTree.rgb, ownTree.rgb, "pixels"));
+        EXPECT_GT(*std::max_element(withTree.rgb.begin(), withTree.rgb.end()), 0.1f);
+    }
+
+    // bde-normals' estimate of the small bunny, written to `name`.
+    std::string bunnyWithNormals(const std::string& name) {
+        const std::string path = tmp.file(name);
+        auto r = test::run(test::toolPath("bde-normals") + " " +
+                           test::dataPath("bun_zipper_res3.ply") + " " + path + " -q");
+        EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+        return path;
+    }
+};
+
+TEST_F(TreeOfACloud, FromTheCloudFile) {
+    const std::string cloud = bunnyWithNormals("bunny.ply");
+    expectTreeFits(cloud, kdbuild + " " + cloud + " -o " + tmp.file("t.kdt") + " -q");
+    // OUT as the second positional argument, as bde-convert and bde-normals take it.
+    expectTreeFits(cloud, kdbuild + " " + cloud + " " + tmp.file("t.kdt") + " -q");
+}
+
+TEST_F(TreeOfACloud, FromAPipe) {
+    const std::string cloud = bunnyWithNormals("bunny.ply");
+    expectTreeFits(cloud, test::toolPath("bde-convert") + " " +
+                              test::dataPath("bun_zipper_res3.ply") + " - -q | " +
+                              test::toolPath("bde-normals") + " - - -q | " + kdbuild + " - -o " +
+                              tmp.file("t.kdt") + " -q");
+}
+
+TEST_F(TreeOfACloud, FromTheSceneFile) {
+    const std::string cloud = bunnyWithNormals("bunny.ply");
+    expectTreeFits(cloud,
+                   kdbuild + " " + tmp.file("scene.xml") + " -o " + tmp.file("t.kdt") + " -q");
+}
+
+TEST_F(TreeOfACloud, WithUnnormalisedNormals) {
+    // Normals three times too long, as some exporters write them: both tools normalise.
+    std::string xyz;
+    for (float x = -0.1f; x <= 0.1f; x += 0.005f)
+        for (float y = 0.0f; y <= 0.2f; y += 0.005f) {
+            char line[96];
+            std::snprintf(line, sizeof line, "%.4f %.4f 0 0.3 0 3\n", x, y);
+            xyz += line;
+        }
+    test::writeText(tmp.file("long.xyz"), xyz);
+    expectTreeFits(tmp.file("long.xyz"),
+                   kdbuild + " " + tmp.file("long.xyz") + " -o " + tmp.file("t.kdt") + " -q");
+}
+
+TEST_F(TreeOfACloud, WithRadiiInTheCloudAndGivenRadii) {
+    const std::string cloud = bunnyWithNormals("bunny.ply");
+    // A radius field in the cloud (a PLY property, 0.004 on every vertex), which both tools
+    // take as it is.
+    auto r = test::run(test::toolPath("bde-convert") + " " + cloud + " " + tmp.file("r.ply") +
+                       " --ascii -q");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    const std::string ply = test::readText(tmp.file("r.ply"));
+    const std::size_t bodyStart = ply.find("end_header\n") + 11;
+    std::string withRadii = ply.substr(0, bodyStart - 11) + "property float radius\nend_header\n";
+    std::istringstream body(ply.substr(bodyStart));
+    for (std::string line; std::getline(body, line);) withRadii += line + " 0.004\n";
+    test::writeText(tmp.file("radii.ply"), withRadii);
+    expectTreeFits(tmp.file("radii.ply"),
+                   kdbuild + " " + tmp.file("radii.ply") + " -o " + tmp.file("t.kdt") + " -q");
+    // A radius given on both sides.
+    expectTreeFits(cloud, kdbuild + " " + cloud + " --radius 0.003 -o " + tmp.file("t.kdt") + " -q",
+                   R"(surfel_radius="0.003" )");
+    // And --check of that tree against the cloud alone remembers the radius.
+    r = test::run(kdbuild + " --check " + tmp.file("t.kdt") + " " + cloud);
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+}
+
+TEST_F(TreeOfACloud, WithoutNormalsEstimatesThemAsBdeRenderDoes) {
+    const std::string cloud = test::dataPath("bunny.pcd");  // 397 points, no normals
+    auto r = test::run(kdbuild + " " + cloud + " -o " + tmp.file("t.kdt"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("note: estimated the normals of 397 points as bde-render does"),
+              std::string::npos)
+        << r.stderrText;
+    expectTreeFits(cloud, kdbuild + " " + cloud + " -o " + tmp.file("t.kdt") + " -q");
+}
+
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);

@@ -58,10 +58,12 @@ TEST(BdeKdbuild, UsageErrorsExitOneAndBadCloudsTwo) {
     EXPECT_EQ(run(kKdbuild + " " + dataPath("bun0.pcd") + " -o " + tmp.file("x.kdt") + " --leaf 0")
                   .exitCode,
               1);
-    auto r = run(kKdbuild + " " + dataPath("bunny.pcd") + " -o " + tmp.file("x.kdt"));
-    EXPECT_EQ(r.exitCode, 2);  // discs need normals
-    EXPECT_NE(r.stderrText.find("disc surfels need normals"), std::string::npos);
-    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
+    test::writeText(tmp.file("bad.xyz"), "1 2 3\n4 5\n");
+    auto r = run(kKdbuild + " " + tmp.file("bad.xyz") + " -o " + tmp.file("x.kdt"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-kdbuild: error: " + tmp.file("bad.xyz") +
+                                ": line 2: point 2: z: expected a number, found end of line\n");
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"bad.xyz"});
 }
 
 }  // namespace

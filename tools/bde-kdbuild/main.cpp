@@ -12,11 +12,11 @@
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/io/scene_xml.h"
-#include "bde/kdtree/cloud_surfels.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
 #include "bde/render/render_scene.h"
 
+#include "scene_clouds.h"
 #include "tool_main.h"
 
 namespace {
@@ -36,6 +36,7 @@ void parseArgs(CLI::App& app, Options& o) {
         "IN", o.input,
         "cloud, or scene XML (the tree then covers every surfel bde-render makes of it); "
         "with --check: what the tree must match");
+    app.add_option("OUT", o.output, "tree file to write, or - for stdout (as -o)");
     app.add_option("-o,--output", o.output, "tree file to write, or - for stdout");
     app.add_option("--check", o.check, "verify this tree file instead of building one");
     app.add_option("--shape", o.shape, "surfel shape")
@@ -87,31 +88,41 @@ bool isScene(const std::string& path) {
     return path.size() > 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
 }
 
-// The surfels bde-render makes of a scene file, without its tree.
-bde::render::RenderScene sceneSurfels(const std::string& path) {
-    bde::SceneDesc scene = bde::io::readScene(path);
-    scene.render.kdAccel = false;
-    std::vector<bde::PointCloud> clouds;
-    for (const auto& obj : scene.objects) clouds.push_back(bde::io::readCloud(obj.path));
+// The surfels bde-render makes of IN, without their tree: of a scene file as it says, of
+// a cloud as bde-render renders it untransformed (render::sceneOfCloud), through the same
+// reading and the same buildRenderScene, so that a tree --check accepts is one bde-render
+// accepts.
+struct SurfelsOfInput {
+    bde::render::RenderScene scene;
     bde::render::BuildReport report;
-    return bde::render::buildRenderScene(scene, clouds, report);
+};
+
+SurfelsOfInput surfelsOf(const std::string& input, bde::RenderSettings::Surfel shape,
+                         std::optional<float> radius) {
+    bde::SceneDesc scene = isScene(input) ? bde::io::readScene(input)
+                                          : bde::render::sceneOfCloud(input, shape, radius);
+    scene.render.kdAccel = false;
+    const std::vector<bde::PointCloud> clouds = bde::tool::readSceneClouds(scene);
+    SurfelsOfInput out;
+    out.scene = bde::render::buildRenderScene(scene, clouds, out.report);
+    return out;
+}
+
+bde::RenderSettings::Surfel renderShape(bde::kdtree::SurfelShape shape) {
+    return shape == bde::kdtree::SurfelShape::Disc ? bde::RenderSettings::Surfel::Disc
+                                                   : bde::RenderSettings::Surfel::Sphere;
 }
 
 void check(const Options& o) {
     bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.check);
     bde::kdtree::TreeFileInfo info;
     bde::kdtree::SurfelTree tree = bde::kdtree::decodeSurfelTree(bytes.view(), o.check, info);
-    if (!o.input.empty() && isScene(o.input)) {
-        bde::render::RenderScene scene = sceneSurfels(o.input);
-        bde::kdtree::checkTreeMatches(info, scene.view, o.check);
-    } else if (!o.input.empty()) {
-        bde::PointCloud cloud = bde::io::readCloud(o.input);
-        auto surfels = bde::kdtree::surfelsOf(cloud, info.shape,
-                                              std::isnan(info.uniformRadius)
-                                                  ? std::nullopt
-                                                  : std::optional<float>(info.uniformRadius),
-                                              o.input);
-        bde::kdtree::checkTreeMatches(info, surfels.view, o.check);
+    if (!o.input.empty()) {
+        const std::optional<float> radius = std::isnan(info.uniformRadius)
+                                                ? std::nullopt
+                                                : std::optional<float>(info.uniformRadius);
+        const SurfelsOfInput surfels = surfelsOf(o.input, renderShape(info.shape), radius);
+        bde::kdtree::checkTreeMatches(info, surfels.scene.view, o.check);
     }
     if (!o.quiet) {
         std::fprintf(stderr, "%s: %s: valid%s\n", kTool, o.check.c_str(),
@@ -119,6 +130,19 @@ void check(const Options& o) {
         printStatistics(tree, info.surfelCount, -1.0,
                         std::isnan(info.uniformRadius) ? "per point" : "uniform");
     }
+}
+
+// What building the surfels did that the user did not ask for: normals estimated (the
+// cloud had none), points left out (no normal could be fitted).
+void printSurfelNotes(const bde::render::BuildReport& report) {
+    if (report.normalsEstimated > 0)
+        std::fprintf(stderr,
+                     "%s: note: estimated the normals of %zu points as bde-render does (16 "
+                     "nearest neighbours, or the scene's estimation settings)\n",
+                     kTool, report.normalsEstimated);
+    if (report.normalsFailed > 0)
+        std::fprintf(stderr, "%s: note: %zu points left out: too few neighbours for a normal\n",
+                     kTool, report.normalsFailed);
 }
 
 // The point tree of a cloud, for bde-normals --tree.
@@ -145,25 +169,11 @@ void run(const Options& o) {
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
     if (o.points) return buildPoints(o);
     const std::optional<float> radius = parseRadius(o.radius);
-    const auto shape =
-        o.shape == "disc" ? bde::kdtree::SurfelShape::Disc : bde::kdtree::SurfelShape::Sphere;
-    // The surfels: of a scene (as bde-render makes them), or of one cloud.
-    bde::render::RenderScene scene;
-    bde::PointCloud cloud;
-    bde::kdtree::CloudSurfels cloudSurfels;
-    const bde::kdtree::SurfelView* view;
-    const char* radiusSource;
-    if (isScene(o.input)) {
-        scene = sceneSurfels(o.input);
-        view = &scene.view;
-        radiusSource = "as bde-render makes them";
-    } else {
-        cloud = bde::io::readCloud(o.input);
-        cloudSurfels = bde::kdtree::surfelsOf(cloud, shape, radius, o.input);
-        view = &cloudSurfels.view;
-        radiusSource = cloudSurfels.radiusSource;
-    }
-
+    const SurfelsOfInput surfels = surfelsOf(
+        o.input,
+        o.shape == "disc" ? bde::RenderSettings::Surfel::Disc : bde::RenderSettings::Surfel::Sphere,
+        radius);
+    const bde::kdtree::SurfelView* view = &surfels.scene.view;
     auto start = std::chrono::steady_clock::now();
     bde::kdtree::SurfelTree tree = bde::kdtree::buildSurfelTree(*view, o.sah);
     double seconds =
@@ -173,10 +183,15 @@ void run(const Options& o) {
     info.shape = view->shape;
     info.surfelCount = view->count;
     info.surfelHash = bde::kdtree::hashSurfels(*view);
-    info.uniformRadius =
-        view->radii ? std::numeric_limits<float>::quiet_NaN() : view->uniformRadius;
+    // The radius the user gave a cloud, so that --check TREE CLOUD can make the same
+    // surfels again; NaN for radii from the cloud, from the spacing or from a scene file.
+    info.uniformRadius = !isScene(o.input) && surfels.report.radiusSource == "given"
+                             ? *radius
+                             : std::numeric_limits<float>::quiet_NaN();
     bde::io::writeFileAtomically(o.output, bde::kdtree::encodeSurfelTree(tree, info));
-    if (!o.quiet) printStatistics(tree, view->count, seconds, radiusSource);
+    if (o.quiet) return;
+    printSurfelNotes(surfels.report);
+    printStatistics(tree, view->count, seconds, surfels.report.radiusSource.c_str());
 }
 
 }  // namespace

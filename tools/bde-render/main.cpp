@@ -14,6 +14,7 @@
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
 
+#include "scene_clouds.h"
 #include "tool_main.h"
 
 namespace {
@@ -68,13 +69,8 @@ void run(const Options& o) {
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
 
-    std::vector<bde::PointCloud> clouds;
     std::size_t dropped = 0;
-    for (const auto& obj : scene.objects) {
-        bde::io::ReadReport report;
-        clouds.push_back(bde::io::readCloud(obj.path, {}, &report));
-        dropped += report.invalidDropped;
-    }
+    std::vector<bde::PointCloud> clouds = bde::tool::readSceneClouds(scene, &dropped);
     std::optional<bde::render::SavedTree> saved;
     if (!o.tree.empty()) {
         bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);

@@ -96,8 +96,8 @@ std::optional<int> descriptorNamedBy(const std::string& path) {
 
 // What an output path finally names once symlinks are followed.
 struct ResolvedOutput {
-    std::string path;            // the final target (may not exist yet)
-    std::optional<int> fd;       // a descriptor named by number
+    std::string path;       // the final target (may not exist yet)
+    std::optional<int> fd;  // a descriptor named by number
     std::optional<struct stat> existing;
 };
 

@@ -22,6 +22,18 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
+SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
+                       std::optional<float> radius) {
+    SceneDesc scene;
+    scene.file = path;
+    scene.render.surfel = shape;
+    scene.render.surfelRadius = radius;
+    SceneObjectDesc object;
+    object.path = path;
+    scene.objects.push_back(object);
+    return scene;
+}
+
 RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
                              BuildReport& report, SavedTree* saved) {
     if (clouds.size() != scene.objects.size())

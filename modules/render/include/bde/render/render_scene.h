@@ -6,6 +6,7 @@
 // radii, per-point linear albedo and material, the lights, and the k-d tree.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,14 @@ struct SavedTree {
     kdtree::TreeFileInfo info;
     std::string name;  ///< file, for messages
 };
+
+/// The scene bde-render makes of one cloud file (or "-") rendered as it is: one object,
+/// untransformed, with every default of docs/scene-xml.md but the surfel shape and
+/// radius (unset: auto). bde-kdbuild builds a cloud's tree over this scene's surfels
+/// (buildRenderScene, the one place surfels are made), so the tree fits every scene that
+/// renders the same cloud untransformed with that shape, radius and normal settings.
+SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
+                       std::optional<float> radius);
 
 /// Builds the render scene from the description and one loaded cloud per
 /// scene.objects entry (same order). Points with invalid coordinates must be gone

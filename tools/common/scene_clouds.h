@@ -1,0 +1,29 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The clouds of a scene, read one way for every tool that makes its surfels (bde-render,
+// bde-kdbuild), so that a tree built by one fits the scene the other renders.
+
+#include <cstddef>
+#include <vector>
+
+#include "bde/core/point_cloud.h"
+#include "bde/core/scene.h"
+#include "bde/io/cloud_io.h"
+
+namespace bde::tool {
+
+/// One cloud per scene object, in order, with invalid points dropped; adds their count to
+/// `dropped` when given.
+inline std::vector<PointCloud> readSceneClouds(const SceneDesc& scene,
+                                               std::size_t* dropped = nullptr) {
+    std::vector<PointCloud> clouds;
+    for (const auto& object : scene.objects) {
+        io::ReadReport report;
+        clouds.push_back(io::readCloud(object.path, {}, &report));
+        if (dropped) *dropped += report.invalidDropped;
+    }
+    return clouds;
+}
+
+}  // namespace bde::tool
