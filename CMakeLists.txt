@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.18)
 # C as well as C++: Debian's VTK config (pulled in by PCL) links VTK::mpi, which needs
-# MPI::MPI_C (see docs/pitfalls in ../shared/docs/PITFALLS.md).
+# MPI::MPI_C, found only with C enabled.
 project(bde VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -14,6 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(BDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BDE_BUILD_BENCH "Build bde-bench" ON)
+option(BDE_BUILD_VIEW "Build the VTK viewer (modules/view, bde-view)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -35,9 +36,19 @@ add_subdirectory(modules/io)
 add_subdirectory(modules/kdtree)
 add_subdirectory(modules/normals)
 add_subdirectory(modules/render)
+if(BDE_BUILD_VIEW)
+  set(BDE_VTK_LIBRARIES VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
+    VTK::InteractionStyle VTK::RenderingUI)
+  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore
+    RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle RenderingUI)
+  find_package(X11 REQUIRED)
+  add_subdirectory(modules/view)
+endif()
 if(BDE_BUILD_BENCH)
   find_package(nanoflann REQUIRED)
   find_package(embree 3 QUIET)
+  find_package(X11 REQUIRED)  # bde-bench view polls the X screen for first frames
   message(STATUS "Embree 3 for bde-bench rays: ${embree_FOUND}")
 endif()
 add_subdirectory(tools)

@@ -25,6 +25,9 @@ PACKAGES=(
   libflann-dev               # k-NN reference: cross-check tests, bde-bench knn
   libnanoflann-dev           # k-NN peer of bde-bench knn
   libembree-dev              # ray-casting peer of bde-bench rays (optional in CMake)
+  libvtk9-dev                # bde-view (modules/view)
+  xvfb xauth                 # an X server for bde-view's headless screenshots and tests
+  xdotool                    # drives bde-view's window in its tests
 )
 
 log() { echo "setup: $*" >&2; }
@@ -78,8 +81,21 @@ demo() {
   "$bin/bde-render" "$ROOT/scenes/cornell_hard.xml" --tree "$out/cornell.kdt"
   "$bin/bde-render" "$ROOT/scenes/cornell_mc.xml" --tree "$out/cornell.kdt"
   echo
+  echo "== Quick looks with bde-view (headless: xvfb-run gives it an X server)"
+  local xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+  "${xvfb[@]}" "$bin/bde-view" "$ROOT/data/table_scene_mug_stereo_textured.pcd" \
+    --size 960x540 --screenshot "$out/view_table.png"
+  "${xvfb[@]}" "$bin/bde-view" "$out/bunny_normals.ply" --camera-from "$ROOT/scenes/bunny.xml" \
+    --size 640x480 --color-by normal --normals --screenshot "$out/view_bunny_normals.png"
+  # PCL's own estimate (pcl_normal_estimation, k = 16) beside ours, as a heat map of the angle.
+  "$bin/bde-convert" "$ROOT/data/bun_zipper.ply" "$out/bunny.pcd" -q
+  pcl_normal_estimation "$out/bunny.pcd" "$out/bunny_pcl_normals.pcd" -k 16 >/dev/null
+  "${xvfb[@]}" "$bin/bde-view" "$out/bunny_normals.ply" --compare "$out/bunny_pcl_normals.pcd" \
+    --camera-from "$ROOT/scenes/bunny.xml" --size 640x480 --screenshot "$out/view_bunny_vs_pcl.png"
+  echo
   echo "Images: $out/cornell_mc.png (Monte Carlo global illumination)"
   echo "        $out/cornell_hard.png (hard shadows)"
+  echo "        $out/view_table.png, view_bunny_normals.png, view_bunny_vs_pcl.png (bde-view)"
   echo
   echo "All output in $out:"
   ls -l "$out"

@@ -63,3 +63,15 @@ add_executable(bde_render_tests render/render_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::io bde_test_support bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild)
 gtest_discover_tests(bde_render_tests)
+
+# bde-view through its binary, headless: an X server from DISPLAY, or an Xvfb the tests
+# start themselves (tests/view/x_server.h).
+if(BDE_BUILD_VIEW)
+  add_executable(bde_view_tests view/view_test.cpp)
+  target_link_libraries(bde_view_tests PRIVATE bde::view bde::io GTest::gtest
+    bde_warnings)
+  target_include_directories(bde_view_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+    ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_dependencies(bde_view_tests bde-view bde-render)
+  gtest_discover_tests(bde_view_tests)
+endif()

@@ -32,12 +32,14 @@ if(BDE_BUILD_BENCH)
     bde-bench/normals_bench.cpp
     bde-bench/rays_bench.cpp
     bde-bench/render_bench.cpp
+    bde-bench/view_bench.cpp
   )
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
   target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::render bde_tool_common bde_warnings
-    pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
+    pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX
+    X11::X11)
   # Embree is the state of the art the ray cases compare against; optional.
   if(embree_FOUND)
     target_compile_definitions(bde-bench PRIVATE BDE_HAVE_EMBREE)
@@ -45,4 +47,9 @@ if(BDE_BUILD_BENCH)
   endif()
   target_compile_definitions(bde-bench PRIVATE
     BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools" BDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
+if(BDE_BUILD_VIEW)
+  add_executable(bde-view bde-view/main.cpp)
+  target_link_libraries(bde-view PRIVATE bde::io bde::normals bde::render bde::view bde_tool_common bde_warnings)
 endif()

@@ -10,6 +10,7 @@
 #include "rays_bench.h"
 #include "render_bench.h"
 #include "tool_main.h"
+#include "view_bench.h"
 
 namespace {
 constexpr const char* kTool = "bde-bench";
@@ -94,6 +95,19 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     rc->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::ViewBenchOptions viewOpts;
+    viewOpts.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* vb = app.add_subcommand(
+        "view", "bde-view to a screenshot and to a first frame, against pcl_viewer (needs X)");
+    vb->add_option("--sizes", viewOpts.sizes, "points per cloud")
+        ->delimiter(',')
+        ->capture_default_str();
+    vb->add_option("--repeat", viewOpts.repeat, "runs; the median is reported")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    vb->add_flag("!--no-peer", viewOpts.peer, "skip pcl_viewer");
+    vb->add_flag("--json", json, "one JSON object per line");
+
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         std::vector<bde::bench::Result> results;
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
@@ -101,6 +115,7 @@ int main(int argc, char** argv) {
         if (rc->parsed()) results = bde::bench::runRaysBench(rays);
         if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
         if (rb->parsed()) results = bde::bench::runRenderBench(renderOpts);
+        if (vb->parsed()) results = bde::bench::runViewBench(viewOpts);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {

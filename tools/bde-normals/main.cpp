@@ -119,20 +119,9 @@ bde::PointCloud readReference(const std::string& path) {
 // millionth of the cloud's size); unmatched points get NaN.
 std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref,
                                     std::size_t& matched) {
-    bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(ref.positions.data(), ref.size());
-    const float tolerance = 1e-6f * cloud.bounds().diagonal().norm();
-    std::vector<float> out(3 * cloud.size(), NAN);
-    matched = 0;
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        std::uint32_t j;
-        float d;
-        if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 1, &j, &d) == 1 &&
-            d <= tolerance * tolerance) {
-            std::copy_n(&ref.normals[3 * std::size_t(j)], 3, &out[3 * i]);
-            ++matched;
-        }
-    }
-    return out;
+    return bde::normals::matchNormalsByPosition(
+        cloud.positions.data(), cloud.size(), ref.positions.data(), ref.normals.data(), ref.size(),
+        1e-6f * cloud.bounds().diagonal().norm(), matched);
 }
 
 void run(const Options& o) {

@@ -70,7 +70,7 @@ void pngFlush(png_structp) {}
 
 // libpng reports errors by longjmp to the setjmp below; nothing with a destructor is
 // created between the two.
-bool encodePng(const Image& image, const std::vector<unsigned char>& pixels, std::string& out) {
+bool encodePng(int width, int height, const std::vector<unsigned char>& pixels, std::string& out) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     if (!png) return false;
     png_infop info = png_create_info_struct(png);
@@ -79,12 +79,12 @@ bool encodePng(const Image& image, const std::vector<unsigned char>& pixels, std
         return false;
     }
     png_set_write_fn(png, &out, pngWrite, pngFlush);
-    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y)
-        png_write_row(png, const_cast<png_bytep>(pixels.data() + 3 * std::size_t(y) * image.width));
+    for (int y = 0; y < height; ++y)
+        png_write_row(png, const_cast<png_bytep>(pixels.data() + 3 * std::size_t(y) * width));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     return true;
@@ -92,13 +92,33 @@ bool encodePng(const Image& image, const std::vector<unsigned char>& pixels, std
 }  // namespace
 
 void writePng(const Image& image, const std::string& path) {
-    std::vector<unsigned char> pixels(3 * std::size_t(image.width) * image.height);
-    for (std::size_t i = 0; i < pixels.size(); ++i)
-        pixels[i] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.rgb[i])));
+    Image8 srgb(image.width, image.height);
+    for (std::size_t i = 0; i < srgb.rgb.size(); ++i)
+        srgb.rgb[i] = static_cast<unsigned char>(std::lround(255.0f * linearToSrgb(image.rgb[i])));
+    writePng(srgb, path);
+}
+
+void writePng(const Image8& image, const std::string& path) {
     std::string out;
-    if (!encodePng(image, pixels, out))
+    if (!encodePng(image.width, image.height, image.rgb, out))
         throw InternalError(path + ": libpng failed to encode the image");
     writeFileAtomically(path, out);
+}
+
+Image8 readPng(const std::string& path) {
+    const FileBytes file = readFileOrStdin(path);
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_memory(&png, file.view().data(), file.view().size()))
+        throw InputError(inFile(path), std::string("not a readable PNG: ") + png.message);
+    png.format = PNG_FORMAT_RGB;
+    Image8 image(int(png.width), int(png.height));
+    if (!png_image_finish_read(&png, nullptr, image.rgb.data(), 0, nullptr)) {
+        const std::string why = png.message;
+        png_image_free(&png);
+        throw InputError(inFile(path), "not a readable PNG: " + why);
+    }
+    return image;
 }
 
 void writeImage(const Image& image, const std::string& path) {

@@ -1,7 +1,8 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// A linear RGB float image: what the renderer makes and io writes as PFM or PNG.
+// A linear RGB float image (what the renderer makes and io writes as PFM or PNG), and an
+// 8-bit sRGB one (what a screenshot is).
 
 #include <cstddef>
 #include <vector>
@@ -17,6 +18,19 @@ struct Image {
     Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * std::size_t(h) * 3, 0.0f) {}
     float* pixel(int x, int y) { return rgb.data() + 3 * (std::size_t(y) * width + x); }
     const float* pixel(int x, int y) const { return rgb.data() + 3 * (std::size_t(y) * width + x); }
+};
+
+/// Row-major, top row first, 3 bytes per pixel of 8-bit sRGB.
+struct Image8 {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+
+    Image8() = default;
+    Image8(int w, int h) : width(w), height(h), rgb(std::size_t(w) * std::size_t(h) * 3, 0) {}
+    unsigned char* pixel(int x, int y) { return rgb.data() + 3 * (std::size_t(y) * width + x); }
+    const unsigned char* pixel(int x, int y) const {
+        return rgb.data() + 3 * (std::size_t(y) * width + x);
+    }
 };
 
 }  // namespace bde

@@ -19,6 +19,13 @@ Image readPfm(const std::string& path);
 /// Writes an 8-bit sRGB PNG of the clamped image through libpng.
 void writePng(const Image& image, const std::string& path);
 
+/// Writes an 8-bit sRGB image (a screenshot, say) as PNG, as it is.
+void writePng(const Image8& image, const std::string& path);
+
+/// Reads a PNG as 8-bit sRGB (grey, palette and alpha expanded or dropped, 16-bit reduced).
+/// Throws InputError naming the file.
+Image8 readPng(const std::string& path);
+
 /// Writes PFM or PNG by the path's extension (.pfm, .png); UsageError for others.
 void writeImage(const Image& image, const std::string& path);
 

@@ -1,0 +1,75 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// An X display for the viewer's tests: the one in DISPLAY if set, else an Xvfb
+// started for the test run (as xvfb-run -a would), else every test is skipped with the
+// reason printed. Never silently.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace bde::test {
+
+/// Set up once per test executable (see main in view_test.cpp).
+class XServer : public ::testing::Environment {
+  public:
+    void SetUp() override {
+        // A DISPLAY that does not answer fails the tests with bde-view's own message.
+        if (const char* d = std::getenv("DISPLAY"); d && *d) return;
+        startXvfb();
+    }
+    void TearDown() override {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+    /// Empty when a display is there; else why not, for GTEST_SKIP.
+    static const std::string& missing() { return missing_; }
+
+  private:
+    // Tries free display numbers (test processes run in parallel, and Xvfb's own
+    // -displayfd choice races between them) until one Xvfb comes up.
+    void startXvfb() {
+        for (int attempt = 0; attempt < 20; ++attempt) {
+            const int n = 100 + int((unsigned(::getpid()) * 7u + unsigned(attempt) * 131u) % 800u);
+            const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
+            const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
+            if (::access(lock.c_str(), F_OK) == 0) continue;
+            pid_ = ::fork();
+            if (pid_ == 0) {
+                const std::string display = ":" + std::to_string(n);
+                std::freopen("/dev/null", "w", stderr);
+                ::execlp("Xvfb", "Xvfb", display.c_str(), "-screen", "0", "1280x1024x24",
+                         "-nolisten", "tcp", static_cast<char*>(nullptr));
+                ::_exit(127);
+            }
+            for (int wait = 0; wait < 500; ++wait) {                   // up to 5 s
+                if (::waitpid(pid_, nullptr, WNOHANG) == pid_) break;  // it gave up
+                if (::access(socket.c_str(), F_OK) == 0) {
+                    ::setenv("DISPLAY", (":" + std::to_string(n)).c_str(), 1);
+                    return;
+                }
+                ::usleep(10000);
+            }
+            ::kill(pid_, SIGKILL);
+            ::waitpid(pid_, nullptr, 0);
+            pid_ = -1;
+        }
+        missing_ =
+            "no X display: DISPLAY is unset and Xvfb (Debian package xvfb) could not be "
+            "started";
+    }
+
+    pid_t pid_ = -1;
+    static inline std::string missing_;
+};
+
+}  // namespace bde::test
