@@ -13,6 +13,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+#include "bde/view/viewer.h"
 
 #include "bench_clouds.h"
 
@@ -155,6 +156,15 @@ std::vector<Result> runViewBench(const ViewBenchOptions& options) {
         results.push_back({"view", "screenshot_" + size, median(shot), "", 0, note});
         results.push_back({"view", "first_frame_" + size, median(ownFrame), peer ? "pcl" : "",
                            peer ? median(peerFrame) : 0, "window, polled on the X screen"});
+        // Frames of a turning camera in-process: during a drag, and once it stops.
+        const PointCloud loaded = io::readCloud(cloud);
+        const std::vector<view::ViewCloud> clouds{{&loaded, cloud, {}}};
+        view::ViewOptions vo;
+        const view::FrameTimes frames = view::timeFrames(clouds, vo, 10);
+        results.push_back({"view", "moving_frame_" + size, frames.moving, "", 0,
+                           "1280x720, the decimated stand-in"});
+        results.push_back({"view", "still_frame_" + size, frames.still, "", 0,
+                           "1280x720, visible points found and drawn"});
         std::filesystem::remove(cloud);
     }
     XCloseDisplay(display);

@@ -17,6 +17,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -173,6 +174,33 @@ Image8 renderScreenshot(const std::vector<ViewCloud>& clouds, const ViewOptions&
     scene.updateVisible(options.width, options.height);
     window->Render();
     return grabFrame(window);
+}
+
+FrameTimes timeFrames(const std::vector<ViewCloud>& clouds, const ViewOptions& options,
+                      int frames) {
+    detail::Scene scene(clouds, options);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->AddRenderer(scene.renderer());
+    window->SetSize(options.width, options.height);
+    scene.resetCamera();
+    scene.updateVisible(options.width, options.height);
+    window->Render();  // uploads and compiles outside the timing
+    FrameTimes t;
+    for (bool moving : {true, false}) {
+        scene.setMoving(moving);
+        window->Render();
+        const auto start = std::chrono::steady_clock::now();
+        for (int f = 0; f < frames; ++f) {
+            scene.renderer()->GetActiveCamera()->Azimuth(2.0);
+            scene.updateVisible(options.width, options.height);
+            window->Render();
+        }
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        (moving ? t.moving : t.still) = seconds / frames;
+    }
+    return t;
 }
 
 void showInteractive(const std::vector<ViewCloud>& clouds, const ViewOptions& options,

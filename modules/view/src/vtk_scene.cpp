@@ -25,12 +25,13 @@ namespace bde::view::detail {
 
 namespace {
 
-// Scenes above this many points draw only the points the view shows (visibility.h), and
-// a decimated stand-in of about this many while the camera moves. llvmpipe transforms
-// about 3M points a second, so this keeps ~10 frames a second while moving, and beyond it
-// finding the visible points costs less than drawing them all (docs/performance.md).
+// Scenes above this many points draw only the points the view shows (visibility.h): beyond
+// it finding them costs less than drawing all (llvmpipe transforms about 3M points a
+// second on one thread).
 constexpr std::size_t kDirectPoints = 300000;
-constexpr std::size_t kStandInPoints = 300000;
+// While the camera moves such scenes draw a decimated stand-in of about this many points:
+// 0.09 s a frame at 1280 x 720 here, 11 frames a second (docs/performance.md).
+constexpr std::size_t kStandInPoints = 100000;
 // Default cap on normal glyphs (--normal-every 0).
 constexpr std::size_t kMaxGlyphs = 200000;
 

@@ -60,6 +60,16 @@ Image8 renderScreenshot(const std::vector<ViewCloud>& clouds, const ViewOptions&
 void showInteractive(const std::vector<ViewCloud>& clouds, const ViewOptions& options,
                      const std::string& screenshotStem);
 
+/// Mean seconds per frame of an offscreen window of options' size while the camera turns
+/// (2 degrees a frame): `moving` as the window draws during a drag (the decimated stand-in
+/// of large scenes), `still` as after it (the visible points found again, then drawn).
+/// For bde-bench view.
+struct FrameTimes {
+    double moving = 0, still = 0;
+};
+FrameTimes timeFrames(const std::vector<ViewCloud>& clouds, const ViewOptions& options,
+                      int frames);
+
 /// The interactive keys, as --help and the `h` overlay print them.
 extern const char* const kKeyHelp;
 
