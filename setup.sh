@@ -28,6 +28,7 @@ PACKAGES=(
   libvtk9-dev                # bde-view (modules/view)
   xvfb xauth                 # an X server for bde-view's headless screenshots and tests
   xdotool                    # drives bde-view's window in its tests
+  blender python3-numpy      # the Blender add-on (blender/) and its tests; Cycles as reference
 )
 
 log() { echo "setup: $*" >&2; }
@@ -55,6 +56,7 @@ build() {
     { cat "$BUILD_DIR/configure.log"; exit 1; }
   log "building with $JOBS jobs"
   cmake --build "$BUILD_DIR" -j "$JOBS"
+  "$ROOT/scripts/package_blender_addon.sh" "$BUILD_DIR/bde_blender.zip"
 }
 
 demo() {

@@ -75,3 +75,31 @@ if(BDE_BUILD_VIEW)
   add_dependencies(bde_view_tests bde-view bde-render)
   gtest_discover_tests(bde_view_tests)
 endif()
+
+# The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
+# The add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
+set(BDE_BLENDER_CASES render_monkey export_matches cycles_units import_cloud missing_tools
+  bad_scene_reports)
+find_program(BLENDER_EXECUTABLE blender)
+set(BDE_BLENDER_SCRIPTS ${CMAKE_BINARY_DIR}/blender_scripts)
+file(MAKE_DIRECTORY ${BDE_BLENDER_SCRIPTS}/addons)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/blender/bde_blender
+  ${BDE_BLENDER_SCRIPTS}/addons/bde_blender SYMBOLIC)
+foreach(case ${BDE_BLENDER_CASES})
+  if(BLENDER_EXECUTABLE)
+    add_test(NAME Blender.${case} COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup
+      --addons bde_blender --python-exit-code 1
+      --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py
+      -- ${case} ${CMAKE_BINARY_DIR}/tools ${PROJECT_SOURCE_DIR}/data)
+    set_tests_properties(Blender.${case} PROPERTIES
+      ENVIRONMENT "BLENDER_USER_SCRIPTS=${BDE_BLENDER_SCRIPTS}" FAIL_REGULAR_EXPRESSION "Traceback")
+  else()
+    # Never skipped silently: without Blender these fail and say why.
+    add_test(NAME Blender.${case} COMMAND sh -c "echo 'blender is not installed (./setup.sh installs it)'; exit 1")
+  endif()
+endforeach()
+if(BLENDER_EXECUTABLE)
+  add_test(NAME Blender.install_zip COMMAND sh -c
+    "d=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/scripts/package_blender_addon.sh $d/bde_blender.zip && BLENDER_USER_SCRIPTS=$d ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_install.py -- $d/bde_blender.zip; r=$?; rm -rf $d; exit $r")
+  set_tests_properties(Blender.install_zip PROPERTIES FAIL_REGULAR_EXPRESSION "Traceback")
+endif()

@@ -1,0 +1,239 @@
+# Copyright 2026 the BDE authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""Blender's quantities in the scene contract's terms (docs/scene-xml.md), without bpy.
+
+Everything here takes plain numbers and numpy arrays, so that it can be tested outside
+Blender. The add-on's export gathers them from the scene and calls these.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+
+# ---- lights
+
+def point_light_intensity(power_w: float, color: Sequence[float]) -> tuple[float, float, float]:
+    """Radiant intensity (W/sr per channel) of a point light of `power_w` watts.
+
+    An isotropic point source spreads its power over 4 pi steradians: I = P / (4 pi), as
+    Cycles converts a point light's power.
+    """
+    scale = power_w / (4.0 * math.pi)
+    return tuple(float(c) * scale for c in color[:3])
+
+
+def area_light_radiance(power_w: float, color: Sequence[float], area: float) -> tuple[float, float, float]:
+    """Emitted radiance of a one-sided Lambertian area light of `power_w` watts over `area`.
+
+    Exitance M = P / A, radiance L = M / pi.
+    """
+    scale = power_w / (math.pi * max(area, 1e-12))
+    return tuple(float(c) * scale for c in color[:3])
+
+
+# ---- materials
+
+def roughness_to_phong(roughness: float) -> float:
+    """The Phong exponent whose lobe matches a microfacet roughness.
+
+    With Disney's alpha = roughness^2, the Blinn-Phong exponent of the same lobe width is
+    n = 2 / alpha^2 - 2 (Walter et al. 2007, section 5.2); clamped to [1, 10000].
+    """
+    alpha = max(float(roughness), 1e-3) ** 2
+    return float(min(10000.0, max(1.0, 2.0 / (alpha * alpha) - 2.0)))
+
+
+@dataclass
+class ContractMaterial:
+    """A <material> of the scene contract (linear RGB triples, the Phong exponent)."""
+
+    diffuse: tuple = (0.8, 0.8, 0.8)
+    specular: tuple = (0.0, 0.0, 0.0)
+    phong: float = 1.0
+    emission: tuple = (0.0, 0.0, 0.0)
+    ambient: tuple = (0.0, 0.0, 0.0)
+
+
+def principled_material(base_color, metallic: float, specular: float, roughness: float,
+                        emission_color, emission_strength: float) -> ContractMaterial:
+    """The contract's material of a Principled BSDF.
+
+    Diffuse is the base colour less its metallic share. The specular colour at normal
+    incidence is 0.08 x specular for dielectrics (Principled's convention: 0.5 is 4%) and
+    the base colour for metals. Emission is colour x strength.
+    """
+    base = np.asarray(base_color[:3], dtype=float)
+    dielectric = 0.08 * float(specular) * np.ones(3)
+    spec = (1.0 - metallic) * dielectric + metallic * base
+    return ContractMaterial(
+        diffuse=tuple((1.0 - metallic) * base),
+        specular=tuple(np.clip(spec, 0.0, 1.0)),
+        phong=roughness_to_phong(roughness),
+        emission=tuple(float(c) * emission_strength for c in emission_color[:3]),
+    )
+
+
+# ---- the camera
+
+def camera_angles(frame_corners: np.ndarray) -> tuple[float, float]:
+    """Full horizontal and vertical fields of view (degrees) of a camera frame.
+
+    `frame_corners`: the 4 corners of Camera.view_frame() in camera space (looking down
+    -z), which already account for lens, sensor size and sensor fit.
+    """
+    c = np.asarray(frame_corners, dtype=float)
+    depth = abs(c[0, 2])
+    half_x = (c[:, 0].max() - c[:, 0].min()) / 2.0
+    half_y = (c[:, 1].max() - c[:, 1].min()) / 2.0
+    return (math.degrees(2.0 * math.atan(half_x / depth)),
+            math.degrees(2.0 * math.atan(half_y / depth)))
+
+
+# ---- meshes to surfels
+
+def triangle_areas(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray) -> np.ndarray:
+    return 0.5 * np.linalg.norm(np.cross(p1 - p0, p2 - p0), axis=1)
+
+
+def sample_triangles(corners: np.ndarray, corner_normals: np.ndarray, density: float,
+                     rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Area-uniform, evenly spread samples of triangles with interpolated normals.
+
+    corners: T x 3 x 3 world positions; corner_normals: T x 3 x 3 world normals (as Blender
+    shades: split normals, so flat faces have one normal and smooth ones interpolate).
+    density: samples per square unit. Each triangle gets floor(area x density + u) samples
+    (u uniform), so the expected total is exactly area x density. Returns positions and
+    unit normals, N x 3 float32 each.
+    """
+    p0, p1, p2 = corners[:, 0], corners[:, 1], corners[:, 2]
+    areas = triangle_areas(p0, p1, p2)
+    counts = np.floor(areas * density + rng.random(len(areas))).astype(np.int64)
+    tri = np.repeat(np.arange(len(areas)), counts)
+    # Points of the R2 low-discrepancy sequence (Roberts 2018: steps 1/g, 1/g^2, g the
+    # plastic number) from a random start per triangle, so that samples spread evenly
+    # without the clumps and gaps of independent ones; then warped to uniform barycentrics
+    # by the square-root trick (Osada et al. 2002, eq. 1).
+    index = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
+    start = rng.random((len(areas), 2))[tri]
+    g = 1.32471795724474602596
+    u = np.mod(start + index[:, None] * np.array([1.0 / g, 1.0 / (g * g)]), 1.0)
+    r1 = np.sqrt(u[:, 0])
+    r2 = u[:, 1]
+    a = (1.0 - r1)[:, None]
+    b = (r1 * (1.0 - r2))[:, None]
+    c = (r1 * r2)[:, None]
+    positions = a * p0[tri] + b * p1[tri] + c * p2[tri]
+    n = (a * corner_normals[tri, 0] + b * corner_normals[tri, 1] + c * corner_normals[tri, 2])
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = np.where(length > 0, n / np.maximum(length, 1e-30), 0.0)
+    return positions.astype(np.float32), n.astype(np.float32)
+
+
+def write_ply(path: str, positions: np.ndarray, normals: np.ndarray) -> None:
+    """A binary little-endian PLY of x y z nx ny nz floats, which every BDE tool reads."""
+    n = len(positions)
+    header = ("ply\nformat binary_little_endian 1.0\ncomment written by the BDE Blender add-on\n"
+              f"element vertex {n}\nproperty float x\nproperty float y\nproperty float z\n"
+              "property float nx\nproperty float ny\nproperty float nz\nend_header\n")
+    body = np.empty((n, 6), dtype="<f4")
+    body[:, :3] = positions
+    body[:, 3:] = normals
+    with open(path, "wb") as f:
+        f.write(header.encode("ascii"))
+        f.write(body.tobytes())
+
+
+# ---- PLY and PFM back in
+
+_PLY_TYPES = {"char": "i1", "uchar": "u1", "short": "<i2", "ushort": "<u2", "int": "<i4",
+              "uint": "<u4", "float": "<f4", "double": "<f8", "int8": "i1", "uint8": "u1",
+              "int16": "<i2", "uint16": "<u2", "int32": "<i4", "uint32": "<u4",
+              "float32": "<f4", "float64": "<f8"}
+
+
+def read_ply_vertices(path: str) -> np.ndarray:
+    """The vertex element of a binary little-endian PLY (as bde-convert writes) as a
+    numpy structured array, one field per property."""
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.find(b"end_header\n")
+    if not data.startswith(b"ply\n") or end < 0:
+        raise ValueError(f"{path}: not a PLY file")
+    header = data[:end].decode("ascii").splitlines()
+    if "format binary_little_endian 1.0" not in header:
+        raise ValueError(f"{path}: expected binary_little_endian PLY")
+    fields, count, in_vertex = [], 0, False
+    for line in header:
+        words = line.split()
+        if words[:1] == ["element"]:
+            in_vertex = words[1] == "vertex"
+            if in_vertex:
+                count = int(words[2])
+        elif words[:1] == ["property"] and in_vertex:
+            fields.append((words[2], _PLY_TYPES[words[1]]))
+    return np.frombuffer(data, dtype=np.dtype(fields), count=count, offset=end + 11)
+
+
+def read_pfm(path: str) -> np.ndarray:
+    """A colour PFM as an H x W x 3 float32 array, rows bottom to top (as the file stores
+    them, and as Blender's render result wants them)."""
+    with open(path, "rb") as f:
+        magic = f.readline().strip()
+        if magic != b"PF":
+            raise ValueError(f"{path}: not a colour PFM")
+        width, height = (int(v) for v in f.readline().split())
+        scale = float(f.readline())
+        dtype = "<f4" if scale < 0 else ">f4"
+        pixels = np.frombuffer(f.read(width * height * 12), dtype=dtype)
+    return pixels.reshape(height, width, 3).astype(np.float32)
+
+
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """8-bit sRGB in [0, 1] to linear (IEC 61966-2-1)."""
+    c = np.asarray(c, dtype=np.float32)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+# ---- the scene XML
+
+def _triple(v) -> str:
+    return " ".join(f"{float(x):.9g}" for x in v)
+
+
+@dataclass
+class ContractScene:
+    """Everything the export writes into the scene XML."""
+
+    camera: dict = field(default_factory=dict)      # attribute -> value of <camera>
+    render: dict = field(default_factory=dict)      # attribute -> value of <render>
+    objects: list = field(default_factory=list)     # (path, ContractMaterial, name)
+    lights: list = field(default_factory=list)      # (position, intensity)
+
+    def to_xml(self) -> str:
+        def attributes(d: dict) -> str:
+            return " ".join(f"{k}={quoteattr(str(v))}" for k, v in d.items())
+        lines = ['<?xml version="1.0"?>', "<!-- written by the BDE Blender add-on -->", "<scene>",
+                 f"  <camera {attributes(self.camera)}/>", f"  <render {attributes(self.render)}/>"]
+        for path, m, name in self.objects:
+            lines.append(f"  <!-- {name} -->")
+            lines.append(f"  <object path={quoteattr(path)}>")
+            lines.append(f'    <material ambient="{_triple(m.ambient)}" diffuse="{_triple(m.diffuse)}" '
+                         f'specular="{_triple(m.specular)}" phong="{m.phong:.6g}" '
+                         f'emission="{_triple(m.emission)}"/>')
+            lines.append("  </object>")
+        for position, intensity in self.lights:
+            lines.append(f'  <light position="{_triple(position)}" intensity="{_triple(intensity)}"/>')
+        lines.append("</scene>")
+        return "\n".join(lines) + "\n"
+
+
+def triple(v) -> str:
+    """A triple as the contract writes it: "x y z"."""
+    return _triple(v)
+

@@ -1,0 +1,96 @@
+# Copyright 2026 the BDE authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""BDE's render settings on every scene (scene.bde), with the scene contract's words as
+their tooltips (docs/scene-xml.md), and the add-on's preferences."""
+
+from __future__ import annotations
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
+
+
+class BDERenderSettings(bpy.types.PropertyGroup):
+    illumination: EnumProperty(
+        name="Illumination",
+        items=[("hard", "Hard shadows", "Point lights with shadow rays, Phong shading, plus the "
+                "ambient and emission terms"),
+               ("montecarlo", "Monte Carlo", "Global illumination by path tracing"),
+               ("unlit", "Unlit", "The cloud's own colours, no lighting")],
+        default="hard")
+    samples: IntProperty(name="Samples", min=1, max=1 << 20, default=16,
+                         description="Paths per pixel in montecarlo")
+    sampler: EnumProperty(
+        name="Sampler",
+        items=[("qmc", "QMC", "A low-discrepancy sequence"),
+               ("random", "Random", "Independent random samples"),
+               ("deterministic", "Deterministic", "A fixed regular pattern")],
+        default="qmc")
+    max_depth: IntProperty(name="Max depth", min=0, max=64, default=4,
+                           description="The most bounces after the first hit (0 = the first "
+                           "hit lit by point lights only, plus its own emission)")
+    antialias: BoolProperty(name="Anti-aliasing", default=False,
+                            description="4x supersampling (four sub-pixel rays per pixel, averaged)")
+    surfel: EnumProperty(
+        name="Surfel", items=[("disc", "Disc", "Oriented discs (need normals)"),
+                              ("sphere", "Sphere", "Spheres")], default="disc")
+    surfel_radius_auto: BoolProperty(
+        name="Auto radius", default=True,
+        description="Estimate the surfel radius from the spacing of neighbours")
+    surfel_radius: FloatProperty(name="Radius", min=1e-6, default=0.01, subtype="DISTANCE",
+                                 description="The surfel radius in world units")
+    blend: BoolProperty(name="Blend", default=False,
+                        description="Blend overlapping surfels seen by camera rays (the "
+                        "thesis's section 8.5)")
+    sample_emitters: BoolProperty(name="Sample emitters", default=False,
+                                  description="Next-event estimation to emissive surfels as "
+                                  "well as to point lights (small emitters converge faster)")
+    roulette: BoolProperty(name="Russian roulette", default=False,
+                           description="Russian roulette after 3 bounces (unbiased)")
+    seed: IntProperty(name="Seed", min=0, default=1,
+                      description="The same seed gives the same image whatever the threads")
+    exposure: FloatProperty(name="Exposure", min=0.0, default=1.0,
+                            description="Multiplies radiance before output")
+    threads: IntProperty(name="Threads", min=0, max=1024, default=0,
+                         description="0 = all cores")
+    density_mode: EnumProperty(
+        name="Surfels",
+        items=[("DENSITY", "Per area", "A number of surfels per square unit of surface"),
+               ("BUDGET", "Total", "A total number of surfels, spread by area")],
+        default="DENSITY")
+    density: FloatProperty(name="Density", min=1e-6, default=20000.0,
+                           description="Surfels per square unit (area-uniform samples)")
+    budget: IntProperty(name="Budget", min=1, default=500000,
+                        description="Surfels in the whole scene")
+
+
+class BDEPreferences(bpy.types.AddonPreferences):
+    bl_idname = __package__
+
+    tools_dir: StringProperty(
+        name="BDE tools folder", subtype="DIR_PATH", default="",
+        description="Folder holding bde-render and bde-convert (empty: found on PATH, else "
+        "in the project's build/tools)")
+
+    def draw(self, context):
+        self.layout.prop(self, "tools_dir")
+
+
+def tools_folder(context) -> str:
+    addon = context.preferences.addons.get(__package__)
+    folder = addon.preferences.tools_dir if addon else ""
+    return bpy.path.abspath(folder) if folder else ""
+
+
+classes = (BDERenderSettings, BDEPreferences)
+
+
+def register():
+    for c in classes:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.bde = bpy.props.PointerProperty(type=BDERenderSettings)
+
+
+def unregister():
+    del bpy.types.Scene.bde
+    for c in reversed(classes):
+        bpy.utils.unregister_class(c)

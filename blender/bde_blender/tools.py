@@ -1,0 +1,90 @@
+# Copyright 2026 the BDE authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""Finding the BDE command-line tools and running them."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import threading
+import time
+from typing import Callable, Optional
+
+
+class BDEError(Exception):
+    """A problem to show in Blender's report: one line, no traceback."""
+
+
+# The project's build folder, when the add-on is loaded from a clone (blender/bde_blender).
+_BUILD_TOOLS = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..",
+                                            "build", "tools"))
+
+
+def find_tool(name: str, folder: str = "") -> str:
+    """The path of BDE tool `name`: in `folder` when one is set (the add-on's preference;
+    no fallback then, so a wrong setting is never hidden), else on PATH, else in the
+    project's build folder."""
+    if folder:
+        path = os.path.join(folder, name)
+        if os.access(path, os.X_OK):
+            return path
+        raise BDEError(f"{name} not found in the BDE tools folder '{folder}' "
+                       "(Edit > Preferences > Add-ons > BDE)")
+    found = shutil.which(name)
+    if found:
+        return found
+    path = os.path.join(_BUILD_TOOLS, name)
+    if os.access(path, os.X_OK):
+        return path
+    raise BDEError(f"{name} not found: set the BDE tools folder in the add-on's preferences "
+                   "(Edit > Preferences > Add-ons > BDE), put the tools on PATH, or build them "
+                   "with ./setup.sh build")
+
+
+def last_error_line(stderr: str) -> str:
+    lines = [line.strip() for line in stderr.replace("\r", "\n").splitlines() if line.strip()]
+    errors = [line for line in lines if ": error: " in line]
+    return (errors or lines or ["no message"])[-1]
+
+
+_PERCENT = re.compile(rb"(\d+)%")
+
+
+def run_with_progress(command: list[str], progress: Callable[[float], None],
+                      cancelled: Callable[[], bool]) -> Optional[str]:
+    """Runs a BDE tool that prints a progress bar (--progress) on stderr: reports its
+    fraction done, ends it when `cancelled()` turns true (then returns None), raises
+    BDEError with the tool's error line when it fails, and returns its stderr."""
+    try:
+        process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    except OSError as e:
+        raise BDEError(f"cannot run {command[0]}: {e.strerror}") from None
+    chunks: list[bytes] = []
+
+    def read() -> None:
+        while True:
+            chunk = process.stderr.read1(4096)
+            if not chunk:
+                return
+            chunks.append(chunk)
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    while process.poll() is None:
+        if cancelled():
+            process.terminate()
+            process.wait()
+            reader.join()
+            return None
+        tail = b"".join(chunks[-4:])
+        found = _PERCENT.findall(tail)
+        if found:
+            progress(int(found[-1]) / 100.0)
+        time.sleep(0.05)
+    reader.join()
+    stderr = b"".join(chunks).decode("utf-8", "replace")
+    if process.returncode != 0:
+        raise BDEError(last_error_line(stderr))
+    return stderr

@@ -1,0 +1,298 @@
+# Copyright 2026 the BDE authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""The Blender add-on in headless Blender, one case per run:
+
+    blender -b --factory-startup --addons bde_blender --python-exit-code 1 \
+        --python test_addon.py -- CASE TOOLS_DIR DATA_DIR
+
+with BLENDER_USER_SCRIPTS holding addons/bde_blender. A failed check raises, and Blender
+exits 1. CTest runs every case (tests/CMakeLists.txt).
+"""
+
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+
+import addon_utils
+import bpy
+import numpy as np
+from bpy_extras.object_utils import world_to_camera_view
+from mathutils import Vector
+
+from bde_blender import conversion, export
+
+CASE, TOOLS, DATA = sys.argv[sys.argv.index("--") + 1:][:3]
+SCRATCH = tempfile.mkdtemp(prefix="bde-blender-test-")
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+    print(f"ok: {message}")
+
+
+# --addons loads the add-on without listing it in the preferences, where its settings live.
+addon_utils.enable("bde_blender", default_set=True)
+
+
+def use_tools(folder):
+    bpy.context.preferences.addons["bde_blender"].preferences.tools_dir = folder
+
+
+def empty_scene():
+    # Not read_factory_settings: it would disable the add-on again.
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    use_tools(TOOLS)
+    scene = bpy.context.scene
+    scene.world = bpy.data.worlds.new("black")
+    scene.world.color = (0, 0, 0)
+    return scene
+
+
+def principled(name, color, roughness=0.5, specular=0.5):
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    bsdf = m.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (*color, 1)
+    bsdf.inputs["Roughness"].default_value = roughness
+    bsdf.inputs["Specular"].default_value = specular
+    return m
+
+
+def diffuse(name, color):
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    nodes = m.node_tree.nodes
+    nodes.remove(nodes["Principled BSDF"])
+    d = nodes.new("ShaderNodeBsdfDiffuse")
+    d.inputs["Color"].default_value = (*color, 1)
+    m.node_tree.links.new(d.outputs["BSDF"], nodes["Material Output"].inputs["Surface"])
+    return m
+
+
+def add_camera(scene, location, target, lens=35.0):
+    cam = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    scene.collection.objects.link(cam)
+    cam.location = location
+    direction = Vector(np.subtract(target, location))
+    cam.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
+    cam.data.lens = lens
+    scene.camera = cam
+    return cam
+
+
+def add_point_light(scene, location, power, color=(1, 1, 1)):
+    data = bpy.data.lights.new("lamp", "POINT")
+    data.energy = power
+    data.color = color
+    data.shadow_soft_size = 0.0
+    lamp = bpy.data.objects.new("lamp", data)
+    scene.collection.objects.link(lamp)
+    lamp.location = location
+    return lamp
+
+
+def monkey_scene():
+    """A green plane, a red monkey above it, a point light and a camera."""
+    scene = empty_scene()
+    bpy.ops.mesh.primitive_plane_add(size=4, location=(0, 0, 0))
+    plane = bpy.context.object
+    plane.data.materials.append(principled("green", (0.1, 0.6, 0.1)))
+    bpy.ops.mesh.primitive_monkey_add(size=1.2, location=(0, 0, 1))
+    monkey = bpy.context.object
+    monkey.data.materials.append(principled("red", (0.7, 0.05, 0.05)))
+    add_point_light(scene, (2, -3, 4), 800)
+    add_camera(scene, (0, -5, 1.6), (0, 0, 1))
+    scene.render.resolution_x, scene.render.resolution_y = 80, 60
+    scene.render.resolution_percentage = 100
+    scene.render.engine = "BDE"
+    scene.bde.density = 4000
+    return scene, plane, monkey
+
+
+def render_to_array(scene, name):
+    """Renders with the scene's engine and reads the image back (linear, via OpenEXR: the
+    Render Result's pixels are not readable from Python). Rows bottom first."""
+    scene.render.filepath = os.path.join(SCRATCH, name + ".exr")
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.view_settings.view_transform = "Standard"
+    bpy.ops.render.render(write_still=True)
+    image = bpy.data.images.load(scene.render.filepath)
+    w, h = image.size
+    return np.array(image.pixels[:], dtype=np.float32).reshape(h, w, 4)[:, :, :3]
+
+
+def case_render_monkey():
+    scene, plane, monkey = monkey_scene()
+    start = time.time()
+    pixels = render_to_array(scene, "monkey")
+    print(f"BDE render through Blender: {time.time() - start:.2f} s")
+    check(pixels.shape == (60, 80, 3), f"the result has the scene's resolution: {pixels.shape}")
+    check(pixels.max() > 0.05, f"the image is not blank (max {pixels.max():.3f})")
+    lit = pixels[:, :, 0] > 0.02
+    check(lit.mean() > 0.2, f"{lit.mean():.0%} of the pixels are lit")
+    # The silhouette, unlit (each surfel its albedo, so shadow does not hide it), against
+    # where Blender's own projection puts the monkey's vertices.
+    scene.bde.illumination = "unlit"
+    pixels = render_to_array(scene, "monkey_unlit")
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    mesh = monkey.evaluated_get(depsgraph).to_mesh()
+    cols, rows = [], []
+    for v in mesh.vertices:
+        p = world_to_camera_view(scene, scene.camera, monkey.matrix_world @ v.co)
+        cols.append(min(79, int(p.x * 80)))
+        rows.append(min(59, int(p.y * 60)))
+    cols, rows = np.array(cols), np.array(rows)
+    red = (pixels[:, :, 0] > 1.5 * pixels[:, :, 1]) & (pixels[:, :, 0] > 0.01)
+    on_monkey = red[rows, cols].mean()
+    check(on_monkey > 0.85, f"{on_monkey:.0%} of the monkey's projected vertices land on red pixels")
+    inside = np.zeros_like(red)
+    inside[max(0, rows.min() - 1):rows.max() + 2, max(0, cols.min() - 1):cols.max() + 2] = True
+    outside = (red & ~inside).sum()
+    check(outside <= 0.02 * red.sum(), f"red pixels outside the monkey's projected box: {outside}")
+
+
+def case_export_matches():
+    scene, plane, monkey = monkey_scene()
+    folder = tempfile.mkdtemp(prefix="bde-export-", dir=SCRATCH)
+    result = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
+    root = ET.parse(result.scene_xml).getroot()
+    cam = root.find("camera").attrib
+    position = np.array([float(cam[k]) for k in ("p_x", "p_y", "p_z")])
+    check(np.allclose(position, scene.camera.location, atol=1e-5), f"camera position {position}")
+    look = np.array([float(cam[k]) for k in ("d_x", "d_y", "d_z")]) - position
+    target = np.subtract((0, 0, 1), scene.camera.location)
+    check(np.allclose(look / np.linalg.norm(look), target / np.linalg.norm(target), atol=1e-5),
+          "camera looks at the target")
+    # Sensor fit AUTO, landscape: the sensor width spans the image width.
+    data = scene.camera.data
+    angle_x = math.degrees(2 * math.atan(data.sensor_width / (2 * data.lens)))
+    angle_y = math.degrees(2 * math.atan(math.tan(math.radians(angle_x) / 2) * 60 / 80))
+    check(abs(float(cam["angle_x"]) - angle_x) < 1e-4, f"angle_x {cam['angle_x']} = {angle_x:.5f}")
+    check(abs(float(cam["angle_y"]) - angle_y) < 1e-4, f"angle_y {cam['angle_y']} = {angle_y:.5f}")
+    render = root.find("render").attrib
+    check((render["width"], render["height"]) == ("80", "60"), "resolution")
+    lights = root.findall("light")
+    check(len(lights) == 1, "one light")
+    intensity = [float(v) for v in lights[0].attrib["intensity"].split()]
+    check(np.allclose(intensity, 800 / (4 * math.pi)), f"point light 800 W = {intensity[0]:.4f} W/sr")
+    objects = root.findall("object")
+    check(len(objects) == 2, "one <object> per mesh and material")
+    # Surfel counts against the density: the plane's 16 m^2, the monkey's world area.
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    corners, _, _ = export.world_triangles(monkey.evaluated_get(depsgraph), monkey.matrix_world)
+    monkey_area = conversion.triangle_areas(corners[:, 0], corners[:, 1], corners[:, 2]).sum()
+    for obj, area in zip(objects, (16.0, monkey_area)):
+        v = conversion.read_ply_vertices(obj.attrib["path"])
+        expected = area * scene.bde.density
+        check(abs(len(v) - expected) < 4 * math.sqrt(expected) + 2,
+              f"{len(v)} surfels for {area:.3f} m^2 at {scene.bde.density}/m^2 ({expected:.0f})")
+        n = np.column_stack([v["nx"], v["ny"], v["nz"]])
+        check(np.allclose(np.linalg.norm(n, axis=1), 1, atol=1e-5), "unit normals")
+    plane_normals = conversion.read_ply_vertices(objects[0].attrib["path"])
+    check(np.allclose(plane_normals["nz"], 1), "the plane's normals are +z")
+    material = objects[1].find("material").attrib
+    check(np.allclose([float(x) for x in material["diffuse"].split()], (0.7, 0.05, 0.05), atol=1e-6),
+          "the monkey's diffuse is its base colour")
+    check(abs(float(material["phong"]) - conversion.roughness_to_phong(0.5)) < 1e-3, "phong from roughness")
+
+
+def case_cycles_units():
+    """A diffuse plane under one point light: Cycles and BDE agree on the mean radiance."""
+    scene = empty_scene()
+    bpy.ops.mesh.primitive_plane_add(size=8, location=(0, 0, 0))
+    bpy.context.object.data.materials.append(diffuse("grey", (0.5, 0.5, 0.5)))
+    add_point_light(scene, (0.3, -0.2, 1.2), 100)
+    add_camera(scene, (0, 0, 3), (0, 0, 0), lens=50)
+    scene.render.resolution_x = scene.render.resolution_y = 48
+    scene.render.resolution_percentage = 100
+    scene.render.engine = "CYCLES"
+    scene.cycles.use_denoising = False
+    scene.cycles.samples = 256
+    scene.cycles.device = "CPU"
+    cycles = render_to_array(scene, "cycles")
+    scene.render.engine = "BDE"
+    scene.bde.density = 20000
+    bde = render_to_array(scene, "bde")
+    # The closed form at the point under the light: L = 0.5 / pi * I / h^2.
+    print(f"closed form under the light: {0.5 / math.pi * 100 / (4 * math.pi) / 1.44:.4f}")
+    mc, mb = cycles.mean(), bde.mean()
+    check(abs(mb - mc) < 0.05 * mc, f"mean radiance: Cycles {mc:.5f}, BDE {mb:.5f} "
+                                    f"({100 * (mb - mc) / mc:+.2f}%)")
+
+
+def case_import_cloud():
+    empty_scene()
+    path = os.path.join(DATA, "milk_color.pcd")
+    check(bpy.ops.import_scene.bde_cloud(filepath=path) == {"FINISHED"}, "import finished")
+    obj = bpy.context.scene.collection.objects.get("milk_color") or bpy.data.objects["milk_color"]
+    mesh = obj.data
+    check(len(mesh.vertices) == 13704, f"{len(mesh.vertices)} points")
+    # The file's colours, read independently as BDE ASCII text.
+    text = os.path.join(SCRATCH, "milk.bde")
+    subprocess.run([os.path.join(TOOLS, "bde-convert"), path, text, "-q"], check=True)
+    rows = [line.split() for line in open(text) if line[:1] not in ("#", "f", "p", "v", "o", "2")]
+    rgb = np.array([[float(x) for x in r[3:6]] for r in rows[:100]])
+    colors = np.empty(len(mesh.vertices) * 4, dtype=np.float32)
+    mesh.color_attributes["Col"].data.foreach_get("color", colors)
+    colors = colors.reshape(-1, 4)[:100, :3]
+    check(np.allclose(colors, conversion.srgb_to_linear(rgb / 255), atol=1e-5),
+          "the first 100 colours are the file's, in linear RGB")
+    # The file's normals as segments, one per point.
+    normals = os.path.join(SCRATCH, "bunny_normals.ply")
+    subprocess.run([os.path.join(TOOLS, "bde-normals"), os.path.join(DATA, "bun_zipper_res3.ply"),
+                    normals, "-q"], check=True)
+    check(bpy.ops.object.bde_show_normals(filepath=normals) == {"FINISHED"}, "show normals finished")
+    segments = bpy.data.objects["bunny_normals normals"].data
+    v = conversion.read_ply_vertices(normals)
+    finite = np.isfinite(v["nx"]).sum()
+    check(len(segments.edges) == finite == 1889, f"{len(segments.edges)} segments for {finite} normals")
+    # As spheres through Geometry Nodes: every point gets one.
+    check(bpy.ops.import_scene.bde_cloud(filepath=path, as_spheres=True) == {"FINISHED"}, "spheres")
+    spheres = [o for o in bpy.data.objects if o.modifiers.get("BDE spheres")][0]
+    evaluated = spheres.evaluated_get(bpy.context.evaluated_depsgraph_get()).to_mesh()
+    check(len(evaluated.vertices) >= 13704 * 20, f"{len(evaluated.vertices)} sphere vertices")
+
+
+def case_missing_tools():
+    scene, _, _ = monkey_scene()
+    use_tools(tempfile.mkdtemp(prefix="no-tools-", dir=SCRATCH))
+    try:
+        bpy.ops.render.render()
+        raise AssertionError("the render should have reported an error")
+    except RuntimeError as e:
+        check("bde-render not found in the BDE tools folder" in str(e), f"report: {e}")
+    try:
+        bpy.ops.import_scene.bde_cloud(filepath=os.path.join(DATA, "bunny.pcd"))
+        raise AssertionError("the import should have reported an error")
+    except RuntimeError as e:
+        check("bde-convert not found in the BDE tools folder" in str(e), f"report: {e}")
+
+
+def case_bad_scene_reports():
+    """A failing bde-render (here: a scene without faces) is a one-line report."""
+    scene = empty_scene()
+    add_camera(scene, (0, -5, 1), (0, 0, 0))
+    scene.render.engine = "BDE"
+    try:
+        bpy.ops.render.render()
+        raise AssertionError("expected a report")
+    except RuntimeError as e:
+        check("nothing to render" in str(e), f"report: {e}")
+
+
+try:
+    globals()["case_" + CASE]()
+finally:
+    shutil.rmtree(SCRATCH, ignore_errors=True)
+print(f"case {CASE}: passed")
+# Blender's exit code counts every error report, the expected ones of these cases too; the
+# outcome is this script's (an exception exits 1 through --python-exit-code).
+sys.exit(0)
