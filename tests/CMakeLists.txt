@@ -78,8 +78,8 @@ endif()
 
 # The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
 # The add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
-set(BDE_BLENDER_CASES render_monkey export_matches cycles_units import_cloud missing_tools
-  bad_scene_reports)
+set(BDE_BLENDER_CASES render_monkey export_matches cycles_units cycles_area_light
+  progress_and_cancel import_cloud missing_tools bad_scene_reports)
 find_program(BLENDER_EXECUTABLE blender)
 set(BDE_BLENDER_SCRIPTS ${CMAKE_BINARY_DIR}/blender_scripts)
 file(MAKE_DIRECTORY ${BDE_BLENDER_SCRIPTS}/addons)

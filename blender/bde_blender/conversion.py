@@ -29,11 +29,13 @@ def point_light_intensity(power_w: float, color: Sequence[float]) -> tuple[float
 
 
 def area_light_radiance(power_w: float, color: Sequence[float], area: float) -> tuple[float, float, float]:
-    """Emitted radiance of a one-sided Lambertian area light of `power_w` watts over `area`.
+    """Emitted radiance of a Blender area light of `power_w` watts over `area`, one-sided.
 
-    Exitance M = P / A, radiance L = M / pi.
+    Cycles gives an area light the radiance L = P / (4 A) (its eval factor 1/4 x 1/area),
+    not the P / (pi A) of a Lambertian emitter that radiates P watts; BDE matches Cycles,
+    so that a scene looks the same in both (tests/blender: within 5% of Cycles).
     """
-    scale = power_w / (math.pi * max(area, 1e-12))
+    scale = power_w / (4.0 * max(area, 1e-12))
     return tuple(float(c) * scale for c in color[:3])
 
 
@@ -101,37 +103,37 @@ def triangle_areas(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray) -> np.ndarray
     return 0.5 * np.linalg.norm(np.cross(p1 - p0, p2 - p0), axis=1)
 
 
-def sample_triangles(corners: np.ndarray, corner_normals: np.ndarray, density: float,
-                     rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+def sample_triangles(vertices: np.ndarray, triangles: np.ndarray, corner_normals: np.ndarray,
+                     density: float, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Area-uniform, evenly spread samples of triangles with interpolated normals.
 
-    corners: T x 3 x 3 world positions; corner_normals: T x 3 x 3 world normals (as Blender
-    shades: split normals, so flat faces have one normal and smooth ones interpolate).
-    density: samples per square unit. Each triangle gets floor(area x density + u) samples
-    (u uniform), so the expected total is exactly area x density. Returns positions and
-    unit normals, N x 3 float32 each.
+    vertices: V x 3 world positions; triangles: T x 3 vertex indices; corner_normals:
+    T x 3 x 3 world normals at the corners (as Blender shades: split normals, so flat faces
+    have one normal and smooth ones interpolate). density: samples per square unit. Each
+    triangle gets floor(area x density + u) samples (u uniform), so the expected total is
+    exactly area x density. Returns positions and unit normals, N x 3 float32 each.
     """
-    p0, p1, p2 = corners[:, 0], corners[:, 1], corners[:, 2]
+    p0, p1, p2 = (vertices[triangles[:, k]] for k in range(3))
     areas = triangle_areas(p0, p1, p2)
-    counts = np.floor(areas * density + rng.random(len(areas))).astype(np.int64)
+    counts = np.floor(areas * density + rng.random(len(areas), dtype=np.float32)).astype(np.int64)
     tri = np.repeat(np.arange(len(areas)), counts)
     # Points of the R2 low-discrepancy sequence (Roberts 2018: steps 1/g, 1/g^2, g the
     # plastic number) from a random start per triangle, so that samples spread evenly
     # without the clumps and gaps of independent ones; then warped to uniform barycentrics
     # by the square-root trick (Osada et al. 2002, eq. 1).
-    index = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
+    index = (np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)).astype(np.float64)
     start = rng.random((len(areas), 2))[tri]
     g = 1.32471795724474602596
-    u = np.mod(start + index[:, None] * np.array([1.0 / g, 1.0 / (g * g)]), 1.0)
+    u = np.mod(start + index[:, None] * np.array([1.0 / g, 1.0 / (g * g)]), 1.0).astype(np.float32)
     r1 = np.sqrt(u[:, 0])
-    r2 = u[:, 1]
     a = (1.0 - r1)[:, None]
-    b = (r1 * (1.0 - r2))[:, None]
-    c = (r1 * r2)[:, None]
+    b = (r1 * (1.0 - u[:, 1]))[:, None]
+    c = (r1 * u[:, 1])[:, None]
     positions = a * p0[tri] + b * p1[tri] + c * p2[tri]
-    n = (a * corner_normals[tri, 0] + b * corner_normals[tri, 1] + c * corner_normals[tri, 2])
+    n = corner_normals[tri]
+    n = a * n[:, 0] + b * n[:, 1] + c * n[:, 2]
     length = np.linalg.norm(n, axis=1, keepdims=True)
-    n = np.where(length > 0, n / np.maximum(length, 1e-30), 0.0)
+    n /= np.maximum(length, np.float32(1e-30))
     return positions.astype(np.float32), n.astype(np.float32)
 
 

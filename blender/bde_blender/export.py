@@ -87,25 +87,26 @@ def _array(collection, attribute, count, width, dtype):
 
 
 def world_triangles(obj, matrix):
-    """The evaluated mesh of `obj` as world-space triangles: corners (T x 3 x 3), their
-    split normals (T x 3 x 3, as Blender shades) and material slot indices (T)."""
+    """The evaluated mesh of `obj` in world space: vertices (V x 3), triangles (T x 3
+    vertex indices), their corners' split normals (T x 3 x 3, as Blender shades) and
+    material slot indices (T). float32, as the surfel files store them."""
     mesh = obj.to_mesh()
     try:
         mesh.calc_loop_triangles()
         mesh.calc_normals_split()
         nt, nv = len(mesh.loop_triangles), len(mesh.vertices)
-        co = _array(mesh.vertices, "co", nv, 3, np.float32).astype(np.float64)
+        co = _array(mesh.vertices, "co", nv, 3, np.float32)
         tri = _array(mesh.loop_triangles, "vertices", nt, 3, np.int32)
         split = _array(mesh.loop_triangles, "split_normals", nt, 9, np.float32).reshape(nt, 3, 3)
         slots = _array(mesh.loop_triangles, "material_index", nt, 1, np.int32)
     finally:
         obj.to_mesh_clear()
     m = np.array(matrix, dtype=np.float64)
-    world = co @ m[:3, :3].T + m[:3, 3]
+    world = (co @ m[:3, :3].T.astype(np.float32)) + m[:3, 3].astype(np.float32)
     # Normals by the inverse transpose (non-uniform scale).
-    normal_matrix = np.linalg.inv(m[:3, :3]).T
-    normals = split.astype(np.float64) @ normal_matrix.T
-    return world[tri], normals, slots
+    normal_matrix = np.linalg.inv(m[:3, :3]).T.astype(np.float32)
+    normals = split @ normal_matrix.T
+    return world, tri, normals, slots
 
 
 # ---- lights
@@ -197,14 +198,15 @@ def export_scene(depsgraph, folder: str) -> ExportResult:
     warned_default = set()
 
     # Gather the triangles first: a total budget needs the total area.
-    parts = []  # (name, corners, normals, material)
+    parts = []  # (name, vertices, triangles, corner normals, material)
     for instance in depsgraph.object_instances:
         obj = instance.object
         if obj.type not in ("MESH", "CURVE", "SURFACE", "META", "FONT"):
             continue
-        corners, normals, slots = world_triangles(obj, instance.matrix_world)
+        vertices, triangles, normals, slots = world_triangles(obj, instance.matrix_world)
         materials = [s.material for s in obj.material_slots] or [None]
-        for slot in np.unique(slots) if len(slots) else []:
+        used = np.unique(slots) if len(slots) else []
+        for slot in used:
             mat = materials[min(int(slot), len(materials) - 1)]
             converted = contract_material(mat, result.warnings)
             if converted is None:
@@ -215,17 +217,18 @@ def export_scene(depsgraph, folder: str) -> ExportResult:
                     result.warnings.append(f"object '{obj.name}': {what} BDE can read "
                                            "(Principled, Diffuse or Emission): default material")
                 converted = cv.ContractMaterial()
-            keep = slots == slot
+            keep = slots == slot if len(used) > 1 else slice(None)
             parts.append((f"{obj.name}" + (f" [{mat.name}]" if mat else ""),
-                          corners[keep], normals[keep], converted))
+                          vertices, triangles[keep], normals[keep], converted))
 
     density = settings.density
     if settings.density_mode == "BUDGET":
-        area = sum(cv.triangle_areas(c[:, 0], c[:, 1], c[:, 2]).sum() for _, c, _, _ in parts)
+        area = sum(cv.triangle_areas(*(v[t[:, k]] for k in range(3))).sum()
+                   for _, v, t, _, _ in parts)
         density = settings.budget / max(area, 1e-12)
 
-    for name, corners, normals, material in parts:
-        positions, unit_normals = cv.sample_triangles(corners, normals, density, rng)
+    for name, vertices, triangles, normals, material in parts:
+        positions, unit_normals = cv.sample_triangles(vertices, triangles, normals, density, rng)
         if len(positions) == 0:
             continue
         _add_cloud(out, result, folder, name, positions, unit_normals, material)

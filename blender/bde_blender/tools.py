@@ -84,6 +84,9 @@ def run_with_progress(command: list[str], progress: Callable[[float], None],
             progress(int(found[-1]) / 100.0)
         time.sleep(0.05)
     reader.join()
+    found = _PERCENT.findall(b"".join(chunks[-4:]))
+    if found:
+        progress(int(found[-1]) / 100.0)
     stderr = b"".join(chunks).decode("utf-8", "replace")
     if process.returncode != 0:
         raise BDEError(last_error_line(stderr))

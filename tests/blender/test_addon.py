@@ -187,8 +187,9 @@ def case_export_matches():
     check(len(objects) == 2, "one <object> per mesh and material")
     # Surfel counts against the density: the plane's 16 m^2, the monkey's world area.
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    corners, _, _ = export.world_triangles(monkey.evaluated_get(depsgraph), monkey.matrix_world)
-    monkey_area = conversion.triangle_areas(corners[:, 0], corners[:, 1], corners[:, 2]).sum()
+    vertices, triangles, _, _ = export.world_triangles(monkey.evaluated_get(depsgraph),
+                                                       monkey.matrix_world)
+    monkey_area = conversion.triangle_areas(*(vertices[triangles[:, k]] for k in range(3))).sum()
     for obj, area in zip(objects, (16.0, monkey_area)):
         v = conversion.read_ply_vertices(obj.attrib["path"])
         expected = area * scene.bde.density
@@ -198,6 +199,14 @@ def case_export_matches():
         check(np.allclose(np.linalg.norm(n, axis=1), 1, atol=1e-5), "unit normals")
     plane_normals = conversion.read_ply_vertices(objects[0].attrib["path"])
     check(np.allclose(plane_normals["nz"], 1), "the plane's normals are +z")
+    # What BDE cannot take is said, once each: a sun, an object without a material.
+    sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
+    scene.collection.objects.link(sun)
+    bpy.ops.mesh.primitive_cube_add(size=0.2, location=(1.5, 1.5, 0.1))
+    again = export.export_scene(bpy.context.evaluated_depsgraph_get(), tempfile.mkdtemp(dir=SCRATCH))
+    check(any("light 'sun': sun lights are not supported" in w for w in again.warnings), "sun warned")
+    check(sum("object 'Cube': no material" in w for w in again.warnings) == 1, "default material warned")
+    check(again.objects == 3, "the cube is rendered with the default material")
     material = objects[1].find("material").attrib
     check(np.allclose([float(x) for x in material["diffuse"].split()], (0.7, 0.05, 0.05), atol=1e-6),
           "the monkey's diffuse is its base colour")
@@ -226,6 +235,56 @@ def case_cycles_units():
     mc, mb = cycles.mean(), bde.mean()
     check(abs(mb - mc) < 0.05 * mc, f"mean radiance: Cycles {mc:.5f}, BDE {mb:.5f} "
                                     f"({100 * (mb - mc) / mc:+.2f}%)")
+
+
+def case_cycles_area_light():
+    """An area light over a diffuse plane: Cycles and BDE (Monte Carlo with emitter
+    sampling) agree on the mean radiance, so the area light's power converts right."""
+    scene = empty_scene()
+    bpy.ops.mesh.primitive_plane_add(size=8, location=(0, 0, 0))
+    bpy.context.object.data.materials.append(diffuse("grey", (0.5, 0.5, 0.5)))
+    data = bpy.data.lights.new("panel", "AREA")
+    data.energy, data.size = 60, 0.5
+    lamp = bpy.data.objects.new("panel", data)
+    scene.collection.objects.link(lamp)
+    lamp.location = (0.2, 0.1, 1.0)  # an area light emits down its local -z
+    # The camera under the panel, so that neither image shows the light itself.
+    add_camera(scene, (0, 0, 0.8), (0, 0, 0), lens=35)
+    scene.render.resolution_x = scene.render.resolution_y = 48
+    scene.render.resolution_percentage = 100
+    scene.render.engine = "CYCLES"
+    scene.cycles.use_denoising = False
+    scene.cycles.samples = 256
+    scene.cycles.max_bounces = 0  # direct light only, as BDE's max_depth 0
+    cycles = render_to_array(scene, "cycles_area")
+    scene.render.engine = "BDE"
+    s = scene.bde
+    s.illumination, s.samples, s.max_depth, s.sample_emitters = "montecarlo", 256, 0, True
+    s.density = 20000
+    bde = render_to_array(scene, "bde_area")
+    mc, mb = cycles.mean(), bde.mean()
+    check(abs(mb - mc) < 0.05 * mc, f"mean radiance under the area light: Cycles {mc:.5f}, "
+                                    f"BDE {mb:.5f} ({100 * (mb - mc) / mc:+.2f}%)")
+
+
+def case_progress_and_cancel():
+    """bde-render's progress reaches 1, and a cancel ends it early without an image."""
+    from bde_blender import tools
+    scene, _, _ = monkey_scene()
+    scene.bde.illumination, scene.bde.samples = "montecarlo", 64
+    folder = tempfile.mkdtemp(prefix="bde-progress-", dir=SCRATCH)
+    exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
+    command = [os.path.join(TOOLS, "bde-render"), exported.scene_xml, "-o", exported.image, "--progress"]
+    seen = []
+    tools.run_with_progress(command, seen.append, lambda: False)
+    check(seen and seen[-1] == 1.0 and seen == sorted(seen), f"progress {seen[:3]} ... {seen[-1:]}")
+    os.remove(exported.image)
+    scene.bde.samples = 4096
+    exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
+    start = time.time()
+    result = tools.run_with_progress(command, lambda f: None, lambda: time.time() - start > 0.5)
+    check(result is None and time.time() - start < 3, f"cancelled after {time.time() - start:.2f} s")
+    check(not os.path.exists(exported.image), "no image after a cancel")
 
 
 def case_import_cloud():
