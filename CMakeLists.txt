@@ -53,6 +53,13 @@ if(BDE_BUILD_BENCH)
 endif()
 add_subdirectory(tools)
 
+# The Blender add-on (blender/bde_blender, Python) loadable from the build tree:
+# BLENDER_USER_SCRIPTS=build/blender_scripts blender --addons bde_blender
+set(BDE_BLENDER_SCRIPTS ${CMAKE_BINARY_DIR}/blender_scripts)
+file(MAKE_DIRECTORY ${BDE_BLENDER_SCRIPTS}/addons)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/blender/bde_blender
+  ${BDE_BLENDER_SCRIPTS}/addons/bde_blender SYMBOLIC)
+
 if(BDE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

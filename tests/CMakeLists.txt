@@ -81,10 +81,6 @@ endif()
 set(BDE_BLENDER_CASES render_monkey export_matches cycles_units cycles_area_light
   progress_and_cancel import_cloud missing_tools bad_scene_reports)
 find_program(BLENDER_EXECUTABLE blender)
-set(BDE_BLENDER_SCRIPTS ${CMAKE_BINARY_DIR}/blender_scripts)
-file(MAKE_DIRECTORY ${BDE_BLENDER_SCRIPTS}/addons)
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/blender/bde_blender
-  ${BDE_BLENDER_SCRIPTS}/addons/bde_blender SYMBOLIC)
 foreach(case ${BDE_BLENDER_CASES})
   if(BLENDER_EXECUTABLE)
     add_test(NAME Blender.${case} COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup
