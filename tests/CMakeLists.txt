@@ -54,7 +54,7 @@ add_executable(bde_kdtree_tests
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree OpenMP::OpenMP_CXX bde_test_support bde_warnings)
 gtest_discover_tests(bde_kdtree_tests)
 
-add_executable(bde_normals_tests normals/normals_test.cpp)
+add_executable(bde_normals_tests normals/normals_test.cpp normals/weighted_fit_test.cpp)
 target_link_libraries(bde_normals_tests PRIVATE bde::normals bde_test_support bde_warnings)
 gtest_discover_tests(bde_normals_tests)
 

@@ -140,6 +140,58 @@ TEST(Render, EstimatesMissingNormalsAndLeavesOutDiscsWithoutOne) {
     expectLitPlane(io::readPfm(tmp.file("out.pfm")), planeCamera());
 }
 
+TEST(Render, APhongLobeOnAGlossyPlaneFollowsTheContractsBrdfPerPixel) {
+    // f = diffuse / pi + specular (phong + 8) / (8 pi) max(0, n.h)^phong, lit by a point
+    // light off to one side, so that the highlight moves across the image.
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.7f, 0.01f);
+    const Eigen::Vector3d light(0.25, 0.1, 0.6);
+    const double kd = 0.2, ks = 0.3, phong = 20;
+    const Image img = render(
+        tmp, std::string("<scene>") + kPlaneCamera +
+                 R"(<render width="32" height="32" illumination="hard"/><data d_path="plane.xyz"/>
+                    <material diffuse="0.2 0.2 0.2" specular="0.3 0.3 0.3" phong="20"/>
+                    <light position="0.25 0.1 0.6" intensity="1 1 1"/></scene>)");
+    Camera camera(planeCamera(), img.width, img.height);
+    double highest = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            const float t = -ray.origin.z() / ray.direction.z();
+            const Eigen::Vector3d p = (ray.origin + t * ray.direction).cast<double>();
+            const Eigen::Vector3d n(0, 0, 1), l = (light - p).normalized(),
+                                              v = (Eigen::Vector3d(0, 0, 1) - p).normalized();
+            const double specular = ks * (phong + 8) / (8 * M_PI) *
+                                    std::pow(std::max(0.0, n.dot((l + v).normalized())), phong);
+            const double expected = (kd / M_PI + specular) * n.dot(l) / (light - p).squaredNorm();
+            ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected) << "pixel " << x << "," << y;
+            highest = std::max(highest, specular / (kd / M_PI));
+        }
+    EXPECT_GT(highest, 3.0);  // the highlight dominates somewhere: a wrong lobe shows
+}
+
+TEST(Render, RussianRouletteKeepsTheMean) {
+    // Inside an emissive sphere of albedo 0.8 at depth 12, the series sums to
+    // E (1 - 0.8^13) / 0.2: most of it after the third bounce, where roulette starts, so
+    // survivors not weighted by 1/q would fall far short.
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 20000, 1.0f);
+    const double expected = 1.0 * (1 - std::pow(0.8, 13)) / (1 - 0.8);
+    for (const char* roulette : {"false", "true"}) {
+        SCOPED_TRACE(roulette);
+        const Image img = render(
+            tmp,
+            std::string(
+                R"(<scene><camera p_x="0" p_y="0" p_z="0" d_x="0" d_y="0" d_z="-1" up_x="0" up_y="1" up_z="0" angle_y="60"/>
+            <render width="16" height="16" illumination="montecarlo" samples="64" surfel_radius="0.03" max_depth="12" roulette=")") +
+                roulette +
+                R"("/><data d_path="sphere.xyz"/><material diffuse="0.8 0.8 0.8" emission="1 1 1"/></scene>)");
+        double sum = 0;
+        for (int i = 0; i < img.width * img.height; ++i) sum += img.rgb[3 * i];
+        EXPECT_NEAR(sum / (img.width * img.height), expected, 0.02 * expected);
+    }
+}
+
 TEST(Render, AnOccluderMakesTheShadowExactlyDark) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);

@@ -112,6 +112,51 @@ TEST(BdeView, EachPatchIsWhereTheCameraProjectsIt) {
     EXPECT_TRUE(is(img.pixel(col, row), kBackground));
 }
 
+TEST(BdeView, CloudsWithoutColoursEachGetTheirOwn) {
+    REQUIRE_DISPLAY();
+    TempDir tmp;
+    PointCloud left, right;
+    const std::uint8_t grey[3] = {90, 90, 90};
+    addPatch(left, -0.3f, 0.0f, 0.02f, grey);
+    addPatch(right, 0.3f, 0.0f, 0.02f, grey);
+    left.colors.clear();
+    right.colors.clear();
+    io::writeCloud(left, tmp.file("left.xyz"));
+    io::writeCloud(right, tmp.file("right.xyz"));
+    const Image8 img =
+        screenshot(tmp, tmp.file("left.xyz") + " " + tmp.file("right.xyz") + kCamera);
+    std::uint8_t first[3], second[3];
+    view::paletteColor(0, first);
+    view::paletteColor(1, second);
+    int col, row;
+    project(-0.3f, 0.0f, col, row);
+    EXPECT_TRUE(is(img.pixel(col, row), first)) << rgbText(img.pixel(col, row));
+    project(0.3f, 0.0f, col, row);
+    EXPECT_TRUE(is(img.pixel(col, row), second)) << rgbText(img.pixel(col, row));
+}
+
+TEST(BdeView, HeightModeSpansTheLegendsColoursAlongTheAxis) {
+    REQUIRE_DISPLAY();
+    TempDir tmp;
+    PointCloud ramp;  // a strip along y, coloured by its y
+    const std::uint8_t grey[3] = {90, 90, 90};
+    for (float y = -0.3f; y <= 0.3f; y += 0.05f) addPatch(ramp, 0.0f, y, 0.02f, grey);
+    io::writeCloud(ramp, tmp.file("ramp.ply"));
+    const Image8 img =
+        screenshot(tmp, tmp.file("ramp.ply") + kCamera + " --color-by height --axis y");
+    // Viridis runs from dark purple (low) to yellow (high): the top patch is the
+    // brightest, the bottom one the darkest, and the colours change monotonically.
+    double previous = -1;
+    for (float y = -0.3f; y <= 0.3f; y += 0.1f) {
+        int col, row;
+        project(0.0f, y, col, row);
+        const unsigned char* p = img.pixel(col, row);
+        const double luma = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+        EXPECT_GT(luma, previous) << "at y = " << y << ": " << rgbText(p);
+        previous = luma;
+    }
+}
+
 TEST(BdeView, APlaneFacingZColoredByItsNormalIsOneColour) {
     REQUIRE_DISPLAY();
     TempDir tmp;

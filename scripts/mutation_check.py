@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""A small mutation check: plants plausible bugs one at a time into a copy of the tree,
+builds it, runs the test suites that should notice, and reports the mutants that every
+test let through (survivors). Run before resolving a test issue:
+
+    scripts/mutation_check.py [--build-dir DIR] [--keep]
+
+The copy is the working tree (without build/, out/, .git) under a temporary folder (or
+--build-dir), built once; each mutant then costs one incremental build.
+"""
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# (name, file, pattern, replacement, test executables that must catch it)
+MUTANTS = [
+    ("weight exponent ignored", "modules/normals/src/normal_estimation.cpp",
+     r"const double r = o\.weightExponent;", "const double r = 0;", ["bde_normals_tests"]),
+    ("point centring ignored (centroid used)", "modules/normals/src/normal_estimation.cpp",
+     r"o\.centering == Centering::Centroid \?", "true ?", ["bde_normals_tests"]),
+    ("min_dist ignored", "modules/normals/src/normal_estimation.cpp",
+     r"if \(d2 < minD2\) return false;", "", ["bde_normals_tests"]),
+    ("Phong lobe normalised as (phong + 2) / 2 pi", "modules/render/src/renderer.cpp",
+     r"\(m\.phong \+ 8\) / \(8 \* float\(M_PI\)\)", "(m.phong + 2) / (2 * float(M_PI))",
+     ["bde_render_tests"]),
+    ("roulette survivors not divided by q", "modules/render/src/renderer.cpp",
+     r"beta /= q;", "", ["bde_render_tests"]),
+    ("the emitter's own cosine dropped", "modules/render/src/renderer.cpp",
+     r"cosY = std::abs\(nj\.dot\(wi\)\)", "cosY = 1.0f", ["bde_render_tests"]),
+]
+
+
+def run(cmd, cwd, quiet=True):
+    return subprocess.run(cmd, cwd=cwd, shell=True, capture_output=quiet, text=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--build-dir", default="")
+    ap.add_argument("--keep", action="store_true")
+    args = ap.parse_args()
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    work = args.build_dir or tempfile.mkdtemp(prefix="bde-mutants-")
+    src = os.path.join(work, "src")
+    if not os.path.exists(src):
+        shutil.copytree(root, src, ignore=shutil.ignore_patterns("build", "out", ".git"))
+    build = os.path.join(work, "build")
+    if run(f"cmake -S {src} -B {build} -DCMAKE_BUILD_TYPE=Release -DBDE_BUILD_BENCH=OFF",
+           work).returncode != 0:
+        sys.exit("mutation_check: configure failed")
+    targets = sorted({t for m in MUTANTS for t in m[4]} | {"bde-render", "bde-normals", "bde-kdbuild"})
+    print(f"mutation_check: building the unmutated copy in {build}", file=sys.stderr)
+    if run(f"cmake --build {build} -j2 --target {' '.join(targets)}", work).returncode != 0:
+        sys.exit("mutation_check: the unmutated copy does not build")
+    survivors = []
+    for name, path, pattern, replacement, tests in MUTANTS:
+        file = os.path.join(src, path)
+        original = open(file).read()
+        mutated, count = re.subn(pattern, replacement, original, count=1)
+        if count != 1:
+            print(f"  {name}: pattern not found in {path} (update the mutant)")
+            survivors.append(name + " (not planted)")
+            continue
+        open(file, "w").write(mutated)
+        try:
+            built = run(f"cmake --build {build} -j2 --target {' '.join(targets)}", work)
+            if built.returncode != 0:
+                print(f"  {name}: does not compile (update the mutant)")
+                survivors.append(name + " (not compiled)")
+                continue
+            failed = [t for t in tests
+                      if run(f"{build}/tests/{t} --gtest_brief=1", work).returncode != 0]
+            print(f"  {name}: {'caught by ' + ', '.join(failed) if failed else 'SURVIVED'}")
+            if not failed:
+                survivors.append(name)
+        finally:
+            open(file, "w").write(original)
+    run(f"cmake --build {build} -j2 --target {' '.join(targets)}", work)
+    print(f"mutation_check: {len(MUTANTS) - len(survivors)} of {len(MUTANTS)} mutants caught"
+          + (f"; survivors: {'; '.join(survivors)}" if survivors else ""))
+    if not args.keep and not args.build_dir:
+        shutil.rmtree(work, ignore_errors=True)
+    sys.exit(1 if survivors else 0)
+
+
+if __name__ == "__main__":
+    main()
