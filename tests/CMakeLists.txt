@@ -41,9 +41,10 @@ target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree bde::norm
 gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
-add_executable(bde_tools_tests tools/convert_test.cpp tools/kdbuild_test.cpp tools/normals_tool_test.cpp)
+add_executable(bde_tools_tests tools/conventions_test.cpp tools/convert_test.cpp tools/kdbuild_test.cpp
+  tools/normals_tool_test.cpp)
 target_link_libraries(bde_tools_tests PRIVATE bde::io bde_test_support bde_warnings)
-add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals)
+add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals bde-render)
 gtest_discover_tests(bde_tools_tests)
 
 add_executable(bde_kdtree_tests

@@ -19,6 +19,7 @@ constexpr const char* kTool = "bde-info";
 struct Options {
     std::string input;
     std::string from;
+    bool quiet = false;
 };
 
 // Mean and median distance from every valid point to its nearest other point, through
@@ -65,8 +66,8 @@ void run(const Options& o) {
     }
     auto box = cloud.bounds();
     if (!cloud.origin.isZero(0))
-        std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n", cloud.origin.x(),
-                    cloud.origin.y(), cloud.origin.z());
+        std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n",
+                    cloud.origin.x(), cloud.origin.y(), cloud.origin.z());
     if (!box.isEmpty()) {
         std::printf("bounds:    [%g %g %g] .. [%g %g %g]\n", box.min().x(), box.min().y(),
                     box.min().z(), box.max().x(), box.max().y(), box.max().z());
@@ -83,6 +84,7 @@ void run(const Options& o) {
         std::printf("viewpoint: %g %g %g, orientation %g %g %g %g (w x y z)\n", v.position.x(),
                     v.position.y(), v.position.z(), v.orientation.w(), v.orientation.x(),
                     v.orientation.y(), v.orientation.z());
+    if (o.quiet) return;
     for (const auto& n : report.notes) std::printf("note:      %s\n", n.c_str());
 }
 
@@ -95,5 +97,7 @@ int main(int argc, char** argv) {
     app.add_option("FILE", o.input, "cloud file, or - for stdin")->required();
     app.add_option("--from", o.from, "input format (default: sniffed)")
         ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    app.add_flag("-q,--quiet", o.quiet,
+                 "leave out the notes (what the file held that BDE skipped)");
     return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
 }

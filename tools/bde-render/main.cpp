@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-render: scene XML + clouds (+ a saved tree) -> PNG or PFM, with a progress bar and a
 // summary of what was traced.
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +23,7 @@ namespace {
 constexpr const char* kTool = "bde-render";
 
 struct Options {
-    std::string scene, output, tree;
+    std::string scene, output, tree, format;
     int threads = -1, samples = -1;
     long long seed = -1;
     bool progress = false, quiet = false;
@@ -59,12 +60,20 @@ void run(const Options& o) {
     const std::string output = !o.output.empty() ? o.output : scene.render.output;
     if (output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
-    {  // fail on a bad output name before the work, not after
+    // The image format, checked before the work, not after: --format, else the
+    // extension; PNG for standard output.
+    std::string format = o.format;
+    if (format.empty() && output != "-") {
         auto dot = output.rfind('.');
         std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
-        if (ext != "png" && ext != "pfm" && ext != "PNG" && ext != "PFM")
-            throw bde::UsageError(output + ": expected an image path ending in .png or .pfm");
+        for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (ext != "png" && ext != "pfm")
+            throw bde::UsageError(output +
+                                  ": expected an image path ending in .png or .pfm, or "
+                                  "--format png|pfm");
+        format = ext;
     }
+    if (format.empty()) format = "png";
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
@@ -90,7 +99,10 @@ void run(const Options& o) {
     if (!o.quiet && (o.progress || bde::tool::stderrIsTerminal())) progress = std::ref(bar);
     bde::Image image = bde::render::renderImage(built, scene, stats, progress);
     auto t1 = std::chrono::steady_clock::now();
-    bde::io::writeImage(image, output);
+    if (format == "pfm")
+        bde::io::writePfm(image, output);
+    else
+        bde::io::writePng(image, output);
     const double writeSeconds = secondsSince(t1);
     if (o.quiet) return;
     std::fprintf(stderr,
@@ -116,7 +128,10 @@ int main(int argc, char** argv) {
     Options o;
     app.add_option("SCENE", o.scene, "scene XML file")->required();
     app.add_option("-o,--output", o.output,
-                   "image (.png: 8-bit sRGB, .pfm: linear float); wins over output=");
+                   "image (.png: 8-bit sRGB, .pfm: linear float; - for stdout); wins over "
+                   "output=");
+    app.add_option("--format", o.format, "image format (default: from OUT's extension; png for -)")
+        ->check(CLI::IsMember({"png", "pfm"}));
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=");
     app.add_option("--samples", o.samples, "paths per pixel; wins over samples=");

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -39,9 +40,23 @@ inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 /// Parses argv into app, then calls run(); maps every outcome to an exit code. CLI11's own
 /// codes (100 and up) never escape: help and version are 0, any parse error is 1.
+/// PCL's tools take long options with one dash (-radius 0.01); BDE's take two. Returns the
+/// option a single-dash argument means ("--radius"), or "" when it is not one.
+inline std::string pclStyleOption(CLI::App& app, const std::string& arg) {
+    if (arg.size() < 3 || arg[0] != '-' || arg[1] == '-' || !std::isalpha((unsigned char)arg[1]))
+        return "";
+    const std::string name = "--" + arg.substr(1, arg.find('=') - 1);
+    return app.get_option_no_throw(name) ? name : "";
+}
+
 inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv,
                    const std::function<void()>& run) {
     io::removeTemporaryFilesOnSignal();
+    for (int k = 1; k < argc; ++k)
+        if (const std::string option = pclStyleOption(app, argv[k]); !option.empty()) {
+            printError(tool, std::string(argv[k]) + ": BDE options take two dashes: " + option);
+            return kUsage;
+        }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -54,8 +69,7 @@ inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv
         app.exit(e);
         return kSuccess;
     } catch (const CLI::ParseError& e) {
-        printError(tool, e.what());
-        std::cerr << "Run with --help for more information.\n";
+        printError(tool, std::string(e.what()) + " (see " + tool + " --help)");
         return kUsage;
     }
     try {
