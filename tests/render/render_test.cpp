@@ -608,6 +608,59 @@ TEST_F(TreeOfACloud, WithoutNormalsEstimatesThemAsBdeRenderDoes) {
     expectTreeFits(cloud, kdbuild + " " + cloud + " -o " + tmp.file("t.kdt") + " -q");
 }
 
+// Runs bde-render on `xml` (in tmp) and returns its stderr; the run must succeed.
+std::string warningsOf(const TempDir& tmp, const std::string& xml) {
+    test::writeText(tmp.file("w.xml"), xml);
+    auto r = test::run(kRender + " " + tmp.file("w.xml") + " -o " + tmp.file("w.pfm"));
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;  // still exit 0: the image is what was asked
+    return r.stderrText;
+}
+
+TEST(Render, ABlackImageSaysWhy) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.3f, 0.01f);
+    const std::string plane = R"(<data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>)";
+    // Hard shadows and nothing to light them.
+    std::string err = warningsOf(tmp, std::string("<scene>") + kPlaneCamera +
+                                          R"(<render width="8" height="8" illumination="hard"/>)" +
+                                          plane + "</scene>");
+    EXPECT_NE(err.find("bde-render: warning: hard illumination with no light, no emission and no "
+                       "ambient: the image will be black"),
+              std::string::npos)
+        << err;
+    EXPECT_NE(err.find("bde-render: warning: every pixel is black\n"), std::string::npos) << err;
+    // The camera looking away from every surfel.
+    err = warningsOf(
+        tmp,
+        R"(<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="2" up_x="0" up_y="1" up_z="0" angle_y="60"/>
+        <render width="8" height="8" illumination="hard"/>)" +
+            plane + R"(<light position="0 0 1" intensity="1 1 1"/></scene>)");
+    EXPECT_NE(err.find("bde-render: warning: no surfel is in front of the camera (camera at 0 0 1 "
+                       "looking at 0 0 2; the surfels lie in [-0.3 -0.3 0] .. [0.3 0.3 0])"),
+              std::string::npos)
+        << err;
+    // A good scene: no warning at all.
+    err = warningsOf(tmp, std::string("<scene>") + kPlaneCamera +
+                              R"(<render width="8" height="8" illumination="hard"/>)" + plane +
+                              R"(<light position="0 0 1" intensity="1 1 1"/></scene>)");
+    EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+}
+
+TEST(Render, StandardInputCanBeReadOnce) {
+    TempDir tmp;
+    test::writeText(
+        tmp.file("two.xml"),
+        std::string("<scene>") + kPlaneCamera +
+            R"(<render width="8" height="8"/><object path="-"/><object path="-"/></scene>)");
+    auto r = test::run(kRender + " " + tmp.file("two.xml") + " -o " + tmp.file("x.pfm") +
+                       " < /dev/null");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.stderrText.find("line 1: object path: standard input can be read once: only "
+                                "one cloud can be -"),
+              std::string::npos)
+        << r.stderrText;
+}
+
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);

@@ -120,5 +120,20 @@ TEST(BdeNormals, ErrorsExitWithTheirCodesAndLeaveNothing) {
     EXPECT_FALSE(std::filesystem::exists(tmp.file("x.pcd")));
 }
 
+TEST(BdeNormalsTool, MostlyNaNNormalsSayWhyAndWhatTheSpacingIs) {
+    test::TempDir tmp;
+    auto r = test::run(test::toolPath("bde-normals") + " " + test::dataPath("bunny.pcd") + " " +
+                       tmp.file("n.ply") + " --radius 0.001");
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("bde-normals: warning: 397 of 397 normals are NaN (fewer than 3 "
+                                "neighbours). --radius 0.001000 holds few neighbours; the median "
+                                "spacing is 0.0060"),
+              std::string::npos)
+        << r.stderrText;
+    r = test::run(test::toolPath("bde-normals") + " " + test::dataPath("bunny.pcd") + " " +
+                  tmp.file("n.ply") + " -k 16");
+    EXPECT_EQ(r.stderrText.find("warning"), std::string::npos) << r.stderrText;
+}
+
 }  // namespace
 }  // namespace bde

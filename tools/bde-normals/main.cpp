@@ -106,6 +106,23 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Most normals left NaN: say how many and what the spacing is, so that the next -k or
+// --radius is right.
+void warnMostlyNaN(const bde::PointCloud& cloud, const bde::normals::NormalOptions& options,
+                   std::size_t failed) {
+    const bde::kdtree::PointTree tree =
+        bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
+    const float spacing = bde::kdtree::medianNeighbourDistance(
+        tree, cloud.positions.data(), cloud.size(), std::max<std::size_t>(1, cloud.size() / 10000));
+    std::string why = options.k > 0 && options.k < 3 ? "-k is below 3; " : "";
+    if (options.radius > 0 && options.radius < 2 * spacing)
+        why += "--radius " + std::to_string(options.radius) + " holds few neighbours; ";
+    std::fprintf(stderr,
+                 "%s: warning: %zu of %zu normals are NaN (fewer than 3 neighbours). %sthe median "
+                 "spacing is %g: try -k 16, or --radius of a few spacings (%g)\n",
+                 kTool, failed, cloud.size(), why.c_str(), spacing, 4 * spacing);
+}
+
 // The reference cloud of --compare, read (and checked) before any work is done.
 bde::PointCloud readReference(const std::string& path) {
     bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
@@ -194,6 +211,7 @@ void run(const Options& o) {
                  "neighbours or invalid); oriented by %s in %.3f s\n",
                  kTool, n, hood.c_str(), o.backend.c_str(), n - result.failed, estimateSeconds,
                  result.failed, orientation.c_str(), orientSeconds);
+    if (result.failed * 2 > n) warnMostlyNaN(cloud, options, result.failed);
 
     if (!o.compare.empty()) {
         std::size_t matched = 0;

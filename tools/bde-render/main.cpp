@@ -12,6 +12,7 @@
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
+#include "bde/render/diagnostics.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
 
@@ -92,6 +93,7 @@ void run(const Options& o) {
     bde::render::RenderScene built =
         bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
     clouds.clear();
+    std::vector<std::string> warnings = bde::render::sceneWarnings(built, scene);
 
     bde::render::RenderStats stats;
     bde::render::Progress progress;
@@ -105,6 +107,8 @@ void run(const Options& o) {
         bde::io::writePng(image, output);
     const double writeSeconds = secondsSince(t1);
     if (o.quiet) return;
+    // After the summary's progress bar: why the image may be black, if it is.
+    for (const std::string& w : bde::render::imageWarnings(image)) warnings.push_back(w);
     std::fprintf(stderr,
                  "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, %zu discs "
                  "left out without a normal, radius %s), %zu lights; "
@@ -118,6 +122,8 @@ void run(const Options& o) {
                  "s, write %.3f s; wrote %s\n",
                  kTool, loadSeconds, build.normalSeconds, build.radiusSeconds, build.treeSeconds,
                  build.treeLoaded ? " (loaded)" : "", stats.seconds, writeSeconds, output.c_str());
+    for (const std::string& w : warnings)
+        std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
 }
 
 }  // namespace

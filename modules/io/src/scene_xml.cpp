@@ -100,7 +100,12 @@ class SceneParser {
     std::string path(const XMLElement* e, const XMLAttribute* a, bool mustExist) const {
         std::string v(a->Value());
         if (v.empty()) fail(e, field(e, a), "expected a file path");
-        if (v == "-") return v;
+        if (v == "-") {
+            if (stdinTaken_)
+                fail(e, field(e, a), "standard input can be read once: only one cloud can be -");
+            stdinTaken_ = true;
+            return v;
+        }
         std::filesystem::path p(v);
         if (p.is_relative())
             p = (std::filesystem::path(file_).parent_path() / p).lexically_normal();
@@ -133,6 +138,7 @@ class SceneParser {
     }
 
     std::string file_;
+    mutable bool stdinTaken_ = false;  // a path "-" was given: stdin is read once
     bool strict_;
 };
 

@@ -226,22 +226,10 @@ void showInteractive(const std::vector<ViewCloud>& clouds, const ViewOptions& op
 }
 
 float medianSpacing(const PointCloud& cloud) {
-    const std::size_t n = cloud.size();
-    if (n < 2) return 0;
-    const kdtree::PointTree tree = kdtree::buildPointTree(cloud.positions.data(), n);
-    constexpr std::size_t kSample = 10000;
-    const std::size_t step = std::max<std::size_t>(1, n / kSample);
-    std::vector<float> nearest;
-    for (std::size_t i = 0; i < n; i += step) {
-        std::uint32_t idx[2];
-        float d2[2];
-        if (kdtree::knnSearch(tree, &cloud.positions[3 * i], 2, idx, d2) == 2)
-            nearest.push_back(std::sqrt(d2[1]));
-    }
-    if (nearest.empty()) return 0;
-    std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2),
-                     nearest.end());
-    return nearest[nearest.size() / 2];
+    const kdtree::PointTree tree = kdtree::buildPointTree(cloud.positions.data(), cloud.size());
+    constexpr std::size_t kSample = 10000;  // queries; the tree holds every point
+    return kdtree::medianNeighbourDistance(tree, cloud.positions.data(), cloud.size(),
+                                           std::max<std::size_t>(1, cloud.size() / kSample));
 }
 
 }  // namespace bde::view

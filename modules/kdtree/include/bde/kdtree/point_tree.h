@@ -57,4 +57,10 @@ std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k
 void radiusSearch(const PointTree& tree, const float query[3], float radius,
                   std::vector<Neighbor>& out);
 
+/// The median distance from every `step`-th point of xyz (n points, those `tree` indexes)
+/// to its nearest other point: the spacing of a cloud, for messages and default lengths.
+/// 0 when fewer than two points are indexed.
+float medianNeighbourDistance(const PointTree& tree, const float* xyz, std::size_t n,
+                              std::size_t step = 1);
+
 }  // namespace bde::kdtree

@@ -1,0 +1,77 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "bde/render/diagnostics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "bde/render/camera.h"
+
+namespace bde::render {
+
+namespace {
+
+std::string triple(const Eigen::Vector3f& v) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%g %g %g", v.x(), v.y(), v.z());
+    return text;
+}
+
+// True when some surfel centre lies between the clipping planes within the field of view
+// (its disc could still reach in from outside: this errs on the side of no warning).
+bool anySurfelInView(const RenderScene& scene, const SceneDesc& desc) {
+    const CameraDesc& c = desc.camera;
+    const Camera camera(c, desc.render.width, desc.render.height);
+    const Eigen::Vector3f forward = (c.lookAt - c.position).normalized();
+    const Eigen::Vector3f right = forward.cross(c.up).normalized(), up = right.cross(forward);
+    const float tanX = std::tan(camera.angleX() * float(M_PI) / 360),
+                tanY = std::tan(camera.angleY() * float(M_PI) / 360);
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const Eigen::Vector3f v =
+            Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]) - c.position;
+        const float depth = v.dot(forward), r = scene.radii[i];
+        if (depth + r < c.hither || depth - r > c.yon) continue;
+        if (camera.orthographic()) return true;  // the splatting pass clips by itself
+        const float slackDepth = std::max(depth, 1e-6f);
+        if (std::abs(v.dot(right)) - r <= slackDepth * tanX &&
+            std::abs(v.dot(up)) - r <= slackDepth * tanY)
+            return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::vector<std::string> sceneWarnings(const RenderScene& scene, const SceneDesc& desc) {
+    std::vector<std::string> out;
+    const RenderSettings& rs = desc.render;
+    const bool emits = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                   [](const Material& m) { return m.emission.maxCoeff() > 0; });
+    if (rs.illumination == RenderSettings::Illumination::Hard && scene.lights.empty() && !emits &&
+        rs.ambient.maxCoeff() <= 0)
+        out.push_back(
+            "hard illumination with no light, no emission and no ambient: the image "
+            "will be black (add a <light>, an l_path file, emission or ambient)");
+    if (scene.size() == 0) {
+        out.push_back("no surfels to render (every cloud empty, or no normal could be estimated)");
+    } else if (!anySurfelInView(scene, desc)) {
+        Eigen::AlignedBox3f box;
+        for (std::size_t i = 0; i < scene.size(); ++i)
+            box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]));
+        out.push_back("no surfel is in front of the camera (camera at " +
+                      triple(desc.camera.position) + " looking at " + triple(desc.camera.lookAt) +
+                      "; the surfels lie in [" + triple(box.min()) + "] .. [" + triple(box.max()) +
+                      "])");
+    }
+    return out;
+}
+
+std::vector<std::string> imageWarnings(const Image& image) {
+    const bool black =
+        std::all_of(image.rgb.begin(), image.rgb.end(), [](float v) { return !(v > 0); });
+    if (black && !image.rgb.empty()) return {"every pixel is black"};
+    return {};
+}
+
+}  // namespace bde::render
