@@ -62,7 +62,7 @@ gtest_discover_tests(bde_normals_tests)
 # Renders through the real bde-render binary, checked against closed-form radiance.
 add_executable(bde_render_tests render/render_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::io bde_test_support bde_warnings)
-add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild)
+add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)
 gtest_discover_tests(bde_render_tests)
 
 # bde-view through its binary, headless: an X server from DISPLAY, or an Xvfb the tests

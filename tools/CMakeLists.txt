@@ -7,7 +7,7 @@ add_executable(bde-convert bde-convert/main.cpp)
 target_link_libraries(bde-convert PRIVATE bde::io bde_tool_common bde_warnings)
 
 add_executable(bde-info bde-info/main.cpp)
-target_link_libraries(bde-info PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings)
+target_link_libraries(bde-info PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
 
 add_executable(bde-kdbuild bde-kdbuild/main.cpp)
 target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
@@ -20,7 +20,7 @@ target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
   pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
 
-add_executable(bde-render bde-render/main.cpp)
+add_executable(bde-render bde-render/main.cpp bde-render/init_scene.cpp)
 target_link_libraries(bde-render PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
 
 if(BDE_BUILD_BENCH)

@@ -8,7 +8,7 @@ add_library(bde_view
 )
 add_library(bde::view ALIAS bde_view)
 target_include_directories(bde_view PUBLIC include)
-target_link_libraries(bde_view PUBLIC bde::core PRIVATE bde::io bde::kdtree ${BDE_VTK_LIBRARIES}
+target_link_libraries(bde_view PUBLIC bde::core PRIVATE bde::io bde::kdtree bde::render ${BDE_VTK_LIBRARIES}
   X11::X11 OpenMP::OpenMP_CXX bde_warnings)
 # VTK's object factories (OpenGL render window, FreeType text) register through autoinit.
 vtk_module_autoinit(TARGETS bde_view MODULES ${BDE_VTK_LIBRARIES})

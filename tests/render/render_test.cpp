@@ -661,6 +661,94 @@ TEST(Render, StandardInputCanBeReadOnce) {
         << r.stderrText;
 }
 
+TEST(Camera, FramingFitsEveryCornerTightly) {
+    const Eigen::AlignedBox3f box(Eigen::Vector3f(-1, -0.5f, -0.2f),
+                                  Eigen::Vector3f(3, 1.5f, 0.6f));
+    CameraDesc base;
+    base.angleY = 40;
+    for (const Viewpoint& sensor :
+         {Viewpoint{}, Viewpoint{{0, 0, 0}, Eigen::Quaternionf(0, 1, 0, 0)}}) {
+        const CameraDesc c = frameCamera(base, box, 640, 480, &sensor);
+        const Camera camera(c, 640, 480);
+        const Eigen::Vector3f f = (c.lookAt - c.position).normalized();
+        const Eigen::Vector3f r = f.cross(c.up).normalized(), u = r.cross(f);
+        const float tanX = std::tan(camera.angleX() * float(M_PI) / 360),
+                    tanY = std::tan(camera.angleY() * float(M_PI) / 360);
+        float widest = 0;
+        for (int k = 0; k < 8; ++k) {
+            const Eigen::Vector3f v =
+                box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(k)) - c.position;
+            const float depth = v.dot(f);
+            EXPECT_GT(depth, c.hither);
+            EXPECT_LT(depth, c.yon);
+            const float x = std::abs(v.dot(r)) / (depth * tanX),
+                        y = std::abs(v.dot(u)) / (depth * tanY);
+            EXPECT_LE(x, 1.0f);
+            EXPECT_LE(y, 1.0f);
+            widest = std::max({widest, x, y});
+        }
+        EXPECT_NEAR(widest, 1 / 1.05f, 1e-3f);  // the 5% margin, no more
+    }
+}
+
+// The fraction of pixels that differ from the background pixel (0, 0), and the widest
+// extent of those, as a fraction of the image's width or height.
+void coverage(const Image& img, double& covered, double& extent) {
+    const float bg = img.pixel(0, 0)[0];
+    int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1, n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            if (std::abs(img.pixel(x, y)[0] - bg) > 1e-4f) {
+                ++n;
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
+                y1 = std::max(y1, y);
+            }
+    covered = double(n) / (img.width * img.height);
+    extent = std::max(double(x1 - x0 + 1) / img.width, double(y1 - y0 + 1) / img.height);
+}
+
+TEST(Render, WithoutACameraTheSurfelsAreFramed) {
+    TempDir tmp;
+    const Image img = render(
+        tmp, R"(<scene><render width="64" height="48" illumination="hard" ambient="0.1 0.1 0.1"/>
+                <object path=")" +
+                 test::dataPath("bun_zipper_res3.ply") +
+                 R"("/><light position="0.3 0.4 0.5" intensity="0.6 0.6 0.6"/></scene>)");
+    double covered, extent;
+    coverage(img, covered, extent);
+    EXPECT_GT(covered, 0.3);
+    EXPECT_GT(extent, 0.8);  // fills the frame (the box's corners within a 5% margin), not a dot
+    EXPECT_LE(extent, 1.0);
+}
+
+TEST(Render, InitWritesASceneThatRendersAGoodFirstPicture) {
+    TempDir tmp;
+    const std::string cloud = test::dataPath("bun_zipper_res3.ply");
+    auto r = test::run(kRender + " --init " + cloud + " -o " + tmp.file("first.pfm") + " > " +
+                       tmp.file("first.xml"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    r = test::run(kRender + " " + tmp.file("first.xml"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_EQ(r.stderrText.find("warning"), std::string::npos) << r.stderrText;
+    const Image img = io::readPfm(tmp.file("first.pfm"));
+    EXPECT_EQ(img.width, 640);
+    double covered, extent;
+    coverage(img, covered, extent);
+    EXPECT_GT(covered, 0.3);
+    EXPECT_GT(extent, 0.8);
+    float brightest = 0;
+    for (float v : img.rgb) brightest = std::max(brightest, v);
+    EXPECT_GT(brightest, 0.4f);  // lit, not black ...
+    EXPECT_LT(brightest, 1.2f);  // ... nor burnt out
+    // bde-info suggests the very camera --init wrote.
+    r = test::run(test::toolPath("bde-info") + " " + cloud);
+    const std::string text = test::readText(tmp.file("first.xml"));
+    const auto p = r.stdoutText.find("camera:    p_x=\"");
+    ASSERT_NE(p, std::string::npos) << r.stdoutText;
+    const std::string px = r.stdoutText.substr(p + 11, r.stdoutText.find(' ', p + 11) - p - 11);
+    EXPECT_NE(text.find(px), std::string::npos) << px << " in\n" << text;
+}
+
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);

@@ -9,6 +9,7 @@
 
 #include "bde/io/cloud_io.h"
 #include "bde/kdtree/point_tree.h"
+#include "bde/render/camera.h"
 
 #include "tool_main.h"
 
@@ -45,6 +46,24 @@ void spacing(const bde::PointCloud& cloud, double& mean, double& median, std::si
     median = nearest[nearest.size() / 2];
 }
 
+// The centre and the camera bde-render would frame the cloud with (no <camera>), in cloud
+// coordinates (the origin of a georeferenced cloud included).
+void printSuggestedCamera(const bde::PointCloud& cloud) {
+    const Eigen::AlignedBox3f b = cloud.bounds();
+    const Eigen::AlignedBox3f box((cloud.origin + b.min().cast<double>()).cast<float>(),
+                                  (cloud.origin + b.max().cast<double>()).cast<float>());
+    bde::CameraDesc base;
+    base.angleY = 40.0f;
+    const bde::CameraDesc c = bde::render::frameCamera(base, box, 640, 480, &cloud.viewpoint);
+    std::printf("centre:    %g %g %g\n", box.center().x(), box.center().y(), box.center().z());
+    std::printf(
+        "camera:    p_x=\"%g\" p_y=\"%g\" p_z=\"%g\" d_x=\"%g\" d_y=\"%g\" d_z=\"%g\" "
+        "up_x=\"%g\" up_y=\"%g\" up_z=\"%g\" angle_y=\"40\" (640 x 480; what bde-render "
+        "frames without <camera>)\n",
+        c.position.x(), c.position.y(), c.position.z(), c.lookAt.x(), c.lookAt.y(), c.lookAt.z(),
+        c.up.x(), c.up.y(), c.up.z());
+}
+
 void run(const Options& o) {
     using namespace bde::io;
     ReadOptions r;
@@ -72,6 +91,7 @@ void run(const Options& o) {
         std::printf("bounds:    [%g %g %g] .. [%g %g %g]\n", box.min().x(), box.min().y(),
                     box.min().z(), box.max().x(), box.max().y(), box.max().z());
         std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
+        printSuggestedCamera(cloud);
     }
     std::size_t used = 0;
     double mean = 0, median = 0;

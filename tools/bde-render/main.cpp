@@ -12,10 +12,12 @@
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
+#include "bde/render/camera.h"
 #include "bde/render/diagnostics.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
 
+#include "init_scene.h"
 #include "scene_clouds.h"
 #include "tool_main.h"
 
@@ -24,7 +26,9 @@ namespace {
 constexpr const char* kTool = "bde-render";
 
 struct Options {
+    std::vector<std::string> inputs;
     std::string scene, output, tree, format;
+    bool init = false;
     int threads = -1, samples = -1;
     long long seed = -1;
     bool progress = false, quiet = false;
@@ -52,7 +56,35 @@ struct ProgressBar {
     }
 };
 
-void run(const Options& o) {
+// No <camera> (or auto="true"): frame the surfels as render::frameCamera does, from the
+// first cloud's sensor when it has one and is placed as it is; say where the camera went.
+void frameAutomatically(bde::SceneDesc& scene, const bde::render::RenderScene& built,
+                        const std::vector<bde::PointCloud>& clouds, bool quiet) {
+    const bool asScanned = !clouds.empty() && scene.objects.front().transform.isIdentity();
+    const bde::Viewpoint* sensor = asScanned ? &clouds.front().viewpoint : nullptr;
+    scene.camera = bde::render::frameCamera(scene.camera, bde::render::surfelBounds(built),
+                                            scene.render.width, scene.render.height, sensor);
+    if (quiet) return;
+    const bde::CameraDesc& c = scene.camera;
+    std::fprintf(stderr,
+                 "%s: note: no <camera>: framed the surfels from %g %g %g looking at %g %g %g "
+                 "(bde-render --init writes a scene with it)\n",
+                 kTool, c.position.x(), c.position.y(), c.position.z(), c.lookAt.x(), c.lookAt.y(),
+                 c.lookAt.z());
+}
+
+void run(const Options& given) {
+    if (given.init) {
+        if (given.inputs.empty()) throw bde::UsageError("--init: expected one or more CLOUDs");
+        std::fputs(bde::tool::initialScene(given.inputs,
+                                           given.output.empty() ? "render.png" : given.output)
+                       .c_str(),
+                   stdout);
+        return;
+    }
+    if (given.inputs.size() != 1) throw bde::UsageError("expected one SCENE (or --init CLOUD...)");
+    Options o = given;
+    o.scene = given.inputs.front();
     auto t0 = std::chrono::steady_clock::now();
     bde::SceneDesc scene = bde::io::readScene(o.scene);
     if (o.threads >= 0) scene.render.threads = o.threads;
@@ -92,6 +124,7 @@ void run(const Options& o) {
     bde::render::BuildReport build;
     bde::render::RenderScene built =
         bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
+    if (scene.camera.automatic) frameAutomatically(scene, built, clouds, o.quiet);
     clouds.clear();
     std::vector<std::string> warnings = bde::render::sceneWarnings(built, scene);
 
@@ -132,7 +165,11 @@ int main(int argc, char** argv) {
     CLI::App app{"Ray trace a scene of surfels (docs/scene-xml.md) to a PNG or PFM.", kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options o;
-    app.add_option("SCENE", o.scene, "scene XML file")->required();
+    app.add_option("SCENE", o.inputs,
+                   "scene XML file; with --init, the clouds to write a scene for");
+    app.add_flag("--init", o.init,
+                 "write a complete, commented scene for the CLOUDs to stdout (camera framed, "
+                 "one light, every default spelled out): bde-render --init scan.ply > scene.xml");
     app.add_option("-o,--output", o.output,
                    "image (.png: 8-bit sRGB, .pfm: linear float; - for stdout); wins over "
                    "output=");

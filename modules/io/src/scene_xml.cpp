@@ -200,11 +200,13 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                               : CameraDesc::Model::Orthographic;
             else if (n == "ortho_width")
                 c.orthoWidth = p.positive(e, a);
+            else if (n == "auto")
+                c.automatic = p.choice(e, a, {"true", "false"}) == "true";
             else
                 return false;
             return true;
         },
-        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width");
+        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width auto");
     if (c.angleX && *c.angleX >= 180)
         p.fail(e, "camera angle_x", "expected a field of view below 180 degrees");
     if (c.angleY && *c.angleY >= 180)
@@ -430,6 +432,7 @@ SceneDesc readScene(const std::string& path) {
                       "unknown element, expected camera, render, data, material, light or object");
         }
     }
+    if (!sawCamera) scene.camera.automatic = true;  // framed on the surfels by bde-render
     if (data) scene.objects.push_back(*data);
     scene.objects.insert(scene.objects.end(), objects.begin(), objects.end());
     if (scene.objects.empty())

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bde/core/error.h"
@@ -59,6 +60,50 @@ void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
     const float c = ray.direction.dot(w_);
     tMin = desc_.hither / c;
     tMax = desc_.yon / c;
+}
+
+CameraDesc frameCamera(const CameraDesc& base, const Eigen::AlignedBox3f& box, int width,
+                       int height, const Viewpoint* sensor) {
+    constexpr float kMargin = 1.05f;
+    CameraDesc c = base;
+    c.automatic = false;
+    Eigen::Vector3f forward(0, 0, -1), up(0, 1, 0);
+    if (sensor && !sensor->isDefault()) {
+        forward = sensor->orientation * Eigen::Vector3f(0, 0, 1);
+        up = sensor->orientation * Eigen::Vector3f(0, -1, 0);
+    }
+    const Eigen::Vector3f right = forward.cross(up).normalized();
+    up = right.cross(forward).normalized();
+    const Eigen::Vector3f centre =
+        box.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Zero()) : Eigen::Vector3f(box.center());
+    // Tangents of the half angles as the camera will see them (one angle given: the other
+    // from the aspect ratio).
+    CameraDesc probe = c;
+    probe.position = centre - forward;
+    probe.lookAt = centre;
+    probe.up = up;
+    const Camera camera(probe, width, height);
+    const float tanX = std::tan(0.5f * camera.angleX() * kDegrees) / kMargin;
+    const float tanY = std::tan(0.5f * camera.angleY() * kDegrees) / kMargin;
+    float distance = 0, nearest = 0, farthest = 0;
+    for (int corner = 0; corner < 8 && !box.isEmpty(); ++corner) {
+        const Eigen::Vector3f rel =
+            box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)) - centre;
+        // Seen from centre - t forward, a corner is rel.forward + t deep.
+        distance = std::max({distance, std::abs(rel.dot(right)) / tanX - rel.dot(forward),
+                             std::abs(rel.dot(up)) / tanY - rel.dot(forward)});
+        nearest = std::min(nearest, rel.dot(forward));
+        farthest = std::max(farthest, rel.dot(forward));
+    }
+    if (!(distance > 0)) distance = 1;  // one point, or none
+    c.position = centre - distance * forward;
+    c.lookAt = centre;
+    c.up = up;
+    c.hither = std::max(1e-4f * distance, 0.5f * (distance + nearest));
+    c.yon = 2 * (distance + farthest) + 1e-3f;
+    if (c.model == CameraDesc::Model::Orthographic)
+        c.orthoWidth = kMargin * 2 * std::max(box.isEmpty() ? 1.0f : box.sizes().maxCoeff(), 1e-6f);
+    return c;
 }
 
 }  // namespace bde::render

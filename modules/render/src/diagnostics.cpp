@@ -56,9 +56,7 @@ std::vector<std::string> sceneWarnings(const RenderScene& scene, const SceneDesc
     if (scene.size() == 0) {
         out.push_back("no surfels to render (every cloud empty, or no normal could be estimated)");
     } else if (!anySurfelInView(scene, desc)) {
-        Eigen::AlignedBox3f box;
-        for (std::size_t i = 0; i < scene.size(); ++i)
-            box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]));
+        const Eigen::AlignedBox3f box = surfelBounds(scene);
         out.push_back("no surfel is in front of the camera (camera at " +
                       triple(desc.camera.position) + " looking at " + triple(desc.camera.lookAt) +
                       "; the surfels lie in [" + triple(box.min()) + "] .. [" + triple(box.max()) +

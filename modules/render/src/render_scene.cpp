@@ -22,6 +22,13 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
+Eigen::AlignedBox3f surfelBounds(const RenderScene& scene) {
+    Eigen::AlignedBox3f box;
+    for (std::size_t i = 0; i < scene.size(); ++i)
+        box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]));
+    return box;
+}
+
 SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
                        std::optional<float> radius) {
     SceneDesc scene;

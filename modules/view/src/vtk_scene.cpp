@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "bde/core/error.h"
+#include "bde/render/camera.h"
 #include "bde/view/visibility.h"
 
 namespace bde::view::detail {
@@ -393,44 +394,19 @@ void Scene::resetCamera() {
         renderer_->ResetCameraClippingRange(bounds_);
         return;
     }
-    // From the first cloud's sensor when it has a viewpoint (as pcl_viewer does: looking
-    // along the sensor's +z, up its -y), else down -z with y up; framed on the bounds.
-    const Viewpoint& sensor = clouds_.front().source->cloud->viewpoint;
-    Eigen::Vector3d forward(0, 0, -1), up(0, 1, 0);
-    if (!sensor.isDefault()) {
-        forward = (sensor.orientation * Eigen::Vector3f(0, 0, 1)).cast<double>();
-        up = (sensor.orientation * Eigen::Vector3f(0, -1, 0)).cast<double>();
-    }
-    frameBounds(forward, up.normalized());
-}
-
-void Scene::frameBounds(const Eigen::Vector3d& forward, const Eigen::Vector3d& upHint) {
-    // The nearest camera on the line through the bounds' centre along `forward` that sees
-    // all 8 corners of the bounds (VTK's ResetCamera fits the bounding sphere instead,
-    // which leaves a flat scan small in the frame), with a 5% margin.
-    constexpr double kAngleY = 30, kMargin = 1.05;
-    const Eigen::Vector3d f = forward.normalized();
-    const Eigen::Vector3d right = f.cross(upHint).normalized(), up = right.cross(f);
-    const Eigen::Vector3d centre(0.5 * (bounds_[0] + bounds_[1]), 0.5 * (bounds_[2] + bounds_[3]),
-                                 0.5 * (bounds_[4] + bounds_[5]));
-    const double aspect = double(options_.width) / options_.height;
-    const double tanY = std::tan(kAngleY * M_PI / 360) / kMargin, tanX = tanY * aspect;
-    double distance = 0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d x(bounds_[corner & 1], bounds_[2 + ((corner >> 1) & 1)],
-                                bounds_[4 + ((corner >> 2) & 1)]);
-        const Eigen::Vector3d rel = x - centre;
-        // Depth along f from a camera at centre - t f is rel.f + t.
-        distance = std::max({distance, std::abs(rel.dot(right)) / tanX - rel.dot(f),
-                             std::abs(rel.dot(up)) / tanY - rel.dot(f)});
-    }
-    if (!(distance > 0)) distance = 1;  // a single point
-    const Eigen::Vector3d position = centre - distance * f;
-    vtkCamera* camera = renderer_->GetActiveCamera();
-    camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
-    camera->SetPosition(position.x(), position.y(), position.z());
-    camera->SetViewUp(up.x(), up.y(), up.z());
-    camera->SetViewAngle(kAngleY);
+    // Framed as bde-render frames a scene without <camera> (render::frameCamera: from the
+    // first cloud's sensor when it has one, else down -z with y up), 30 degrees tall.
+    Eigen::AlignedBox3f box;
+    box.extend(Eigen::Vector3f(float(bounds_[0]), float(bounds_[2]), float(bounds_[4])));
+    box.extend(Eigen::Vector3f(float(bounds_[1]), float(bounds_[3]), float(bounds_[5])));
+    CameraDesc base;
+    base.angleY = 30.0f;
+    const CameraDesc c = render::frameCamera(base, box, options_.width, options_.height,
+                                             &clouds_.front().source->cloud->viewpoint);
+    camera->SetFocalPoint(c.lookAt.x(), c.lookAt.y(), c.lookAt.z());
+    camera->SetPosition(c.position.x(), c.position.y(), c.position.z());
+    camera->SetViewUp(c.up.x(), c.up.y(), c.up.z());
+    camera->SetViewAngle(30);
     camera->SetParallelProjection(false);
     renderer_->ResetCameraClippingRange(bounds_);  // all points, not only those drawn last
 }

@@ -74,7 +74,6 @@ class Scene {
     void buildGlyphs(CloudActors& actors, float length);
     void updateLegend();
     Eigen::Vector3d shiftOf(const CloudActors& actors) const;
-    void frameBounds(const Eigen::Vector3d& forward, const Eigen::Vector3d& upHint);
 
     const ViewOptions options_;
     Eigen::Vector3d origin_;  ///< the first cloud's origin: VTK's world origin

@@ -27,6 +27,9 @@ struct CameraDesc {
     std::optional<float> angleX, angleY;  ///< degrees; neither given: angle_y 40
     Model model = Model::Perspective;
     float orthoWidth = 2.0f;  ///< orthographic: world units across the image
+    /// Frame the scene's surfels (render::frameCamera) instead of position / lookAt / up:
+    /// no <camera> element, or auto="true" on it.
+    bool automatic = false;
 };
 
 /// How to render (the <render> element).

@@ -4,6 +4,7 @@
 // The thesis's cameras: a perspective pinhole and an orthographic projection, both as ray
 // generators over the image plane (pixel (0, 0) is the top left corner).
 
+#include "bde/core/point_cloud.h"
 #include "bde/core/scene.h"
 #include "bde/kdtree/surfels.h"
 
@@ -37,5 +38,15 @@ class Camera {
     float tanX_ = 0, tanY_ = 0, angleX_ = 0, angleY_ = 0;
     float halfWidth_ = 0, halfHeight_ = 0;  // orthographic
 };
+
+/// The camera that frames a box: from the sensor when `sensor` is given and not the
+/// default (looking along its +z with its -y up, as PCL's sensors write clouds and
+/// pcl_viewer shows them), else from the +z side looking down -z with y up; placed on the
+/// line through the box's centre at the nearest distance from which all 8 corners fit in
+/// the field of view (base's angle_y, 40 degrees unless given) with a 5% margin; hither and
+/// yon around the box. Everything else of `base` is kept. The one framing rule of BDE:
+/// bde-render without <camera>, --init, bde-info's suggestion and bde-view's default.
+CameraDesc frameCamera(const CameraDesc& base, const Eigen::AlignedBox3f& box, int width,
+                       int height, const Viewpoint* sensor = nullptr);
 
 }  // namespace bde::render

@@ -57,6 +57,9 @@ struct SavedTree {
     std::string name;  ///< file, for messages
 };
 
+/// The bounding box of the built surfels' centres (world space).
+Eigen::AlignedBox3f surfelBounds(const RenderScene& scene);
+
 /// The scene bde-render makes of one cloud file (or "-") rendered as it is: one object,
 /// untransformed, with every default of docs/scene-xml.md but the surfel shape and
 /// radius (unset: auto). bde-kdbuild builds a cloud's tree over this scene's surfels
