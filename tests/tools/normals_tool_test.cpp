@@ -31,18 +31,32 @@ TEST(BdeNormals, PipelineAddsNormalsAndCurvatureKeepingEveryField) {
         << r.stderrText;
 }
 
-TEST(BdeNormals, KeepsInvalidPointsUnlessAskedToDropThem) {
+TEST(BdeNormals, DropsInvalidPointsAsBdeConvertDoesUnlessAskedToKeepThem) {
     TempDir tmp;
     const std::string in = dataPath("table_scene_mug_stereo_textured.pcd");
-    auto r = run(kNormals + " " + in + " " + tmp.file("k.pcd"));
+    auto r = run(kNormals + " " + in + " " + tmp.file("d.pcd"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("bde-normals: note: 97920 points with NaN/Inf coordinates dropped "
+                                "(--keep-invalid keeps them)"),
+              std::string::npos)
+        << r.stderrText;
+    const PointCloud dropped = io::readCloud(tmp.file("d.pcd"), {std::nullopt, true});
+    EXPECT_EQ(dropped.size(), 209280u);
+    EXPECT_FALSE(dropped.isOrganized());
+    EXPECT_EQ(countInvalid(dropped), 0u);
+    r = run(kNormals + " " + in + " " + tmp.file("k.pcd") + " --keep-invalid");
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_NE(r.stderrText.find("97920 left NaN"), std::string::npos) << r.stderrText;
-    PointCloud kept = io::readCloud(tmp.file("k.pcd"), {std::nullopt, true});
+    const PointCloud kept = io::readCloud(tmp.file("k.pcd"), {std::nullopt, true});
     EXPECT_EQ(kept.size(), 307200u);
+    EXPECT_EQ(kept.width, 640u);
     EXPECT_EQ(kept.height, 480u);
-    r = run(kNormals + " " + in + " " + tmp.file("d.pcd") + " --drop-invalid -q");
-    ASSERT_EQ(r.exitCode, 0);
-    EXPECT_EQ(io::readCloud(tmp.file("d.pcd")).size(), 209280u);
+    // The old spelling of the default still works.
+    EXPECT_EQ(run(kNormals + " " + in + " " + tmp.file("o.pcd") + " --drop-invalid -q").exitCode,
+              0);
+    EXPECT_EQ(run(kNormals + " " + in + " " + tmp.file("x.pcd") + " --drop-invalid --keep-invalid")
+                  .exitCode,
+              1);
 }
 
 TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {

@@ -28,7 +28,8 @@ struct Options {
     std::string centre = "centroid", orient = "viewpoint", backend = "kdtree";
     std::vector<float> viewpoint;
     int threads = 0;
-    bool dropInvalid = false, comparePcl = false, quiet = false, kGiven = false;
+    bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
+         kGiven = false;
     std::string compare, tree;
 };
 
@@ -61,8 +62,11 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_option("--threads", o.threads, "threads (0: all cores)")->capture_default_str();
     app.add_option("--tree", o.tree,
                    "a point tree from bde-kdbuild --points over IN, instead of building one");
-    app.add_flag("--drop-invalid", o.dropInvalid,
-                 "drop points with NaN/Inf coordinates (default: keep them, with NaN normals)");
+    app.add_flag("--keep-invalid", o.keepInvalid,
+                 "keep points with NaN/Inf coordinates (with NaN normals) and an organized "
+                 "width x height, as bde-convert --keep-invalid (default: dropped, counted)");
+    app.add_flag("--drop-invalid", o.dropInvalid, "the default; accepted for old scripts")
+        ->group("");
     app.add_option("--compare", o.compare,
                    "report angular error against this cloud's normals (matched by position)");
     app.add_flag("--compare-pcl", o.comparePcl,
@@ -145,7 +149,9 @@ void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
     bde::io::ReadOptions r;
     if (!o.from.empty()) r.format = bde::io::parseFormat(o.from);
-    r.keepInvalid = !o.dropInvalid;
+    if (o.keepInvalid && o.dropInvalid)
+        throw bde::UsageError("give --keep-invalid or --drop-invalid, not both");
+    r.keepInvalid = o.keepInvalid;
     bde::io::ReadReport report;
     bde::PointCloud cloud = bde::io::readCloud(o.input, r, &report);
     const std::size_t n = cloud.size();
@@ -196,6 +202,9 @@ void run(const Options& o) {
     cloud.curvature = std::move(result.curvature);
 
     std::vector<std::string> notes = report.notes;
+    if (report.invalidDropped > 0)
+        notes.push_back(std::to_string(report.invalidDropped) +
+                        " points with NaN/Inf coordinates dropped (--keep-invalid keeps them)");
     if (replaced) notes.push_back("the input's normals were replaced");
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
