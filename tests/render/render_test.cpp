@@ -749,6 +749,23 @@ TEST(Render, InitWritesASceneThatRendersAGoodFirstPicture) {
     EXPECT_NE(text.find(px), std::string::npos) << px << " in\n" << text;
 }
 
+TEST(Render, TheSceneDocsExampleIsTheOneInScenesAndRenders) {
+    // docs/scene-xml.md's example, word for word, with stand-in files beside it.
+    const std::string doc = test::readText(std::string(BDE_TEST_DOCS_DIR) + "/scene-xml.md");
+    const auto start = doc.find("```xml\n") + 7;
+    const std::string example = doc.substr(start, doc.find("```", start) - start);
+    const std::string folder = std::string(BDE_TEST_SCENES_DIR) + "/contract_example";
+    EXPECT_EQ(test::readText(folder + "/scene.xml"), example);
+    TempDir tmp;
+    auto r = test::run(kRender + " " + folder + "/scene.xml --samples 1 -o " + tmp.file("e.pfm"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_EQ(r.stderrText.find("warning"), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("3 lights"), std::string::npos) << r.stderrText;  // l_path's two
+    const Image img = io::readPfm(tmp.file("e.pfm"));
+    EXPECT_EQ(img.width, 640);
+    EXPECT_EQ(img.height, 360);
+}
+
 TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     TempDir tmp;
     writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
