@@ -75,5 +75,49 @@ TEST(ToolConventions, BdeRenderWritesItsImageToStandardOutput) {
               ".pfm, or --format png|pfm\n");
 }
 
+// One test per class of bad option value: each is one line and exit 1 before any work,
+// never a crash, an abort inside a library or a silently ignored value.
+TEST(ToolConventions, CountsOutOfRangeAreRefusedBeforeAnyWork) {
+    TempDir tmp;
+    const std::string cloud = dataPath("bunny.pcd"), out = " " + tmp.file("o.ply");
+    test::writeText(tmp.file("s.xml"), R"(<scene><render width="8" height="8"/><data d_path=")" +
+                                           dataPath("bun_zipper_res3.ply") + R"("/></scene>)");
+    const std::string scene = tmp.file("s.xml") + " -o " + tmp.file("o.png");
+    struct Case {
+        std::string command, message;
+    } cases[] = {
+        {"bde-normals " + cloud + out + " -k -1", "-k: Value -1 not in range 1 to 65536"},
+        {"bde-normals " + cloud + out + " -k 5000000000", "-k: Value 5000000000 not in range"},
+        {"bde-normals " + cloud + out + " --threads 100000",
+         "--threads: Value 100000 not in range"},
+        {"bde-normals " + cloud + out + " --threads -5", "--threads: Value -5 not in range"},
+        {"bde-render " + scene + " --samples 0", "--samples: Value 0 not in range 1 to 1048576"},
+        {"bde-render " + scene + " --samples -5", "--samples: Value -5 not in range"},
+        {"bde-render " + scene + " --samples 1000000000",
+         "--samples: Value 1000000000 not in range"},
+        {"bde-render " + scene + " --threads -5", "--threads: Value -5 not in range 0 to 1024"},
+        {"bde-render " + scene + " --threads 100000", "--threads: Value 100000 not in range"},
+        {"bde-render " + scene + " --seed -7", "--seed: expected a seed of 0 or more, found -7"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.command);
+        auto r = run(toolPath(c.command.substr(0, c.command.find(' '))) +
+                     c.command.substr(c.command.find(' ')));
+        EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+        EXPECT_EQ(std::count(r.stderrText.begin(), r.stderrText.end(), '\n'), 1) << r.stderrText;
+        EXPECT_NE(r.stderrText.find(c.message), std::string::npos) << r.stderrText;
+    }
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"s.xml"});
+    // A -k above the cloud's size is all of its points: the same normals as -k 397.
+    ASSERT_EQ(
+        run(toolPath("bde-normals") + " " + cloud + " " + tmp.file("all.ply") + " -k 65536 -q")
+            .exitCode,
+        0);
+    ASSERT_EQ(run(toolPath("bde-normals") + " " + cloud + " " + tmp.file("397.ply") + " -k 397 -q")
+                  .exitCode,
+              0);
+    EXPECT_EQ(test::readText(tmp.file("all.ply")), test::readText(tmp.file("397.ply")));
+}
+
 }  // namespace
 }  // namespace bde

@@ -23,7 +23,7 @@ constexpr const char* kTool = "bde-normals";
 
 struct Options {
     std::string input, output, from, to;
-    std::size_t k = 16;
+    long long k = 16;
     float radius = 0, minDistance = 0, weightExponent = 0;
     std::string centre = "centroid", orient = "viewpoint", backend = "kdtree";
     std::vector<float> viewpoint;
@@ -40,6 +40,7 @@ void parseArgs(CLI::App& app, Options& o) {
         ->required();
     app.add_option("-k", o.k,
                    "nearest neighbours, the point included (with --radius: at most k within it)")
+        ->check(CLI::Range(1LL, bde::kMaxNeighbours).description(""))
         ->capture_default_str()
         ->each([&o](const std::string&) { o.kGiven = true; });
     app.add_option("--radius", o.radius,
@@ -59,7 +60,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_option("--backend", o.backend, "neighbour search")
         ->check(CLI::IsMember({"kdtree", "flann", "brute"}))
         ->capture_default_str();
-    app.add_option("--threads", o.threads, "threads (0: all cores)")->capture_default_str();
+    bde::tool::addThreadsOption(app, o.threads, "threads (0: all cores)");
     app.add_option("--tree", o.tree,
                    "a point tree from bde-kdbuild --points over IN, instead of building one");
     app.add_flag("--keep-invalid", o.keepInvalid,
@@ -81,7 +82,7 @@ void parseArgs(CLI::App& app, Options& o) {
 bde::normals::NormalOptions validate(const Options& o) {
     bde::normals::NormalOptions n;
     // -k alone, --radius alone, or both (hybrid); PCL's tool crashes on the last.
-    n.k = (o.radius > 0 && !o.kGiven) ? 0 : o.k;
+    n.k = (o.radius > 0 && !o.kGiven) ? 0 : std::size_t(o.k);
     n.radius = o.radius;
     n.minDistance = o.minDistance;
     n.weightExponent = o.weightExponent;
@@ -160,6 +161,8 @@ void run(const Options& o) {
 
     bde::kdtree::PointTree saved;
     bde::normals::NormalOptions estimate = options;
+    // More neighbours than points is all of them: no buffer sized by an absurd -k.
+    if (n > 0 && estimate.k > n) estimate.k = n;
     if (!o.tree.empty()) {
         if (o.backend != "kdtree") throw bde::UsageError("--tree needs --backend kdtree");
         bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
@@ -173,7 +176,7 @@ void run(const Options& o) {
     if (o.backend == "flann") {
         std::vector<std::size_t> offsets;
         std::vector<std::uint32_t> neighbours;
-        bde::tool::flannNeighbours(cloud.positions, options.k, options.radius,
+        bde::tool::flannNeighbours(cloud.positions, estimate.k, options.radius,
                                    o.threads > 0 ? o.threads : 0, offsets, neighbours);
         result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
                                                              neighbours, options);

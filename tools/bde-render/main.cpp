@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
@@ -29,8 +30,8 @@ struct Options {
     std::vector<std::string> inputs;
     std::string scene, output, tree, format;
     bool init = false;
-    int threads = -1, samples = -1;
-    long long seed = -1;
+    std::optional<int> threads, samples;
+    std::optional<long long> seed;
     bool progress = false, quiet = false;
 };
 
@@ -87,9 +88,9 @@ void run(const Options& given) {
     o.scene = given.inputs.front();
     auto t0 = std::chrono::steady_clock::now();
     bde::SceneDesc scene = bde::io::readScene(o.scene);
-    if (o.threads >= 0) scene.render.threads = o.threads;
-    if (o.samples > 0) scene.render.samples = o.samples;
-    if (o.seed >= 0) scene.render.seed = static_cast<std::uint64_t>(o.seed);
+    if (o.threads) scene.render.threads = *o.threads;
+    if (o.samples) scene.render.samples = *o.samples;
+    if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
     const std::string output = !o.output.empty() ? o.output : scene.render.output;
     if (output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
@@ -176,9 +177,17 @@ int main(int argc, char** argv) {
     app.add_option("--format", o.format, "image format (default: from OUT's extension; png for -)")
         ->check(CLI::IsMember({"png", "pfm"}));
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
-    app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=");
-    app.add_option("--samples", o.samples, "paths per pixel; wins over samples=");
-    app.add_option("--seed", o.seed, "random seed; wins over seed=");
+    app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
+        ->check(CLI::Range(0, bde::kMaxThreads).description(""));
+    app.add_option("--samples", o.samples, "paths per pixel; wins over samples=")
+        ->check(CLI::Range(1, bde::kMaxSamples).description(""));
+    app.add_option("--seed", o.seed, "random seed, 0 or more; wins over seed=")
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                return v.rfind('-', 0) == 0 ? "expected a seed of 0 or more, found " + v
+                                            : std::string();
+            },
+            ""));
     app.add_flag("--progress", o.progress,
                  "show the progress bar even when stderr is not a terminal");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bde/core/error.h"
+#include "bde/core/limits.h"
 #include "bde/io/atomic_output.h"
 #include "bde/version.h"
 
@@ -33,6 +34,13 @@ inline void printError(const std::string& tool, const std::string& message) {
 /// Adds --version to app (printing "<tool> <version>").
 inline void addVersionFlag(CLI::App& app, const std::string& tool) {
     app.set_version_flag("--version", tool + " " + BDE_VERSION_STRING);
+}
+
+/// --threads N with the one range every tool takes: 0 (all cores) to kMaxThreads.
+inline CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::string& what) {
+    return app.add_option("--threads", threads, what)
+        ->check(CLI::Range(0, kMaxThreads).description(""))
+        ->capture_default_str();
 }
 
 /// True when stderr is a terminal (progress bars and colours only then).

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "bde/core/error.h"
+#include "bde/core/limits.h"
 #include "bde/io/file_util.h"
 
 #include "text_scanner.h"
@@ -259,7 +260,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                                  : v == "hard" ? RenderSettings::Illumination::Hard
                                                : RenderSettings::Illumination::MonteCarlo;
             } else if (n == "samples")
-                r.samples = int(p.integer(e, a, 1, 1 << 20));
+                r.samples = int(p.integer(e, a, 1, kMaxSamples));
             else if (n == "sampler") {
                 std::string v = p.choice(e, a, {"random", "deterministic", "qmc"});
                 r.sampler = v == "random"          ? RenderSettings::Sampler::Random
@@ -274,7 +275,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
             else if (n == "exposure")
                 r.exposure = p.positive(e, a);
             else if (n == "threads")
-                r.threads = int(p.integer(e, a, 0, 1024));
+                r.threads = int(p.integer(e, a, 0, kMaxThreads));
             else if (n == "roulette")
                 r.roulette = p.boolean(e, a);
             else if (n == "sample_emitters")
