@@ -149,5 +149,38 @@ TEST(BdeNormalsTool, MostlyNaNNormalsSayWhyAndWhatTheSpacingIs) {
     EXPECT_EQ(r.stderrText.find("warning"), std::string::npos) << r.stderrText;
 }
 
+TEST(BdeNormalsTool, SmallAndInvalidCloudsNeverCrashAnyBackendOrPcl) {
+    test::TempDir tmp;
+    test::writeText(tmp.file("one.xyz"), "1 2 3\n");
+    test::writeText(tmp.file("two.xyz"), "1 2 3\n1 2 4\n");
+    test::writeText(tmp.file("nan.xyz"),
+                    "0 0 0\n1 0 0\n0 1 0\nnan 0 0\n1 1 0\n0.5 0.5 0.1\n0.2 0.7 0\n");
+    const std::string normals = test::toolPath("bde-normals");
+    for (const char* backend : {"kdtree", "flann", "brute"})
+        for (const char* cloud : {"one.xyz", "two.xyz"}) {
+            SCOPED_TRACE(std::string(backend) + " " + cloud);
+            auto r = test::run(normals + " " + tmp.file(cloud) + " " + tmp.file("o.ply") +
+                               " -q --compare-pcl --backend " + backend);
+            EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+            const PointCloud out = io::readCloud(tmp.file("o.ply"));
+            EXPECT_TRUE(std::isnan(out.normals[0]));  // too few neighbours: NaN, not a crash
+        }
+    // A NaN point kept: every backend estimates the others, and PCL (which would abort on
+    // it) is given only the finite points; the output is written after the comparison.
+    for (const char* backend : {"kdtree", "flann"}) {
+        SCOPED_TRACE(backend);
+        auto r = test::run(normals + " " + tmp.file("nan.xyz") + " " +
+                           tmp.file(std::string(backend) + ".ply") +
+                           " --keep-invalid -k 4 --compare-pcl --backend " + backend);
+        EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("6 points compared"), std::string::npos) << r.stderrText;
+        const PointCloud out =
+            io::readCloud(tmp.file(std::string(backend) + ".ply"), {std::nullopt, true});
+        ASSERT_EQ(out.size(), 7u);
+        for (std::size_t i = 0; i < 7; ++i)
+            EXPECT_EQ(std::isfinite(out.normals[3 * i]), i != 3) << "point " << i;
+    }
+}
+
 }  // namespace
 }  // namespace bde

@@ -146,6 +146,54 @@ std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::Poi
         1e-6f * cloud.bounds().diagonal().norm(), matched);
 }
 
+// The summary, the warnings and the comparisons with --compare and --compare-pcl.
+void printReport(const Options& o, const bde::normals::NormalOptions& options,
+                 const bde::PointCloud& cloud, const bde::PointCloud& reference, std::size_t failed,
+                 double estimateSeconds, const std::string& orientation, double orientSeconds) {
+    const std::size_t n = cloud.size();
+    std::string hood = options.k > 0 ? "k=" + std::to_string(options.k) : std::string();
+    if (options.radius > 0)
+        hood += (hood.empty() ? "" : " within ") + std::string("radius ") +
+                std::to_string(options.radius);
+    std::fprintf(stderr,
+                 "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few "
+                 "neighbours or invalid); oriented by %s in %.3f s\n",
+                 kTool, n, hood.c_str(), o.backend.c_str(), n - failed, estimateSeconds, failed,
+                 orientation.c_str(), orientSeconds);
+    if (failed * 2 > n) warnMostlyNaN(cloud, options, failed);
+
+    if (!o.compare.empty()) {
+        std::size_t matched = 0;
+        std::vector<float> ref = matchedReference(cloud, reference, matched);
+        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool,
+                     o.compare.c_str(), matched, n);
+        printStatistics(("against " + o.compare).c_str(),
+                        bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
+    }
+    if (o.comparePcl) {
+        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid ||
+            options.minDistance > 0)
+            std::fprintf(
+                stderr,
+                "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n",
+                kTool);
+        std::vector<float> pn, pc;
+        const auto start = std::chrono::steady_clock::now();
+        bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
+        const double pclSeconds = secondsSince(start);
+        printStatistics("against PCL NormalEstimationOMP",
+                        bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
+        if (o.orient != "viewpoint")
+            std::fprintf(
+                stderr,
+                "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
+                "differ by design (angles ignore the sign)\n",
+                kTool, o.orient.c_str());
+        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds,
+                     pclSeconds, pclSeconds / estimateSeconds);
+    }
+}
+
 void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
     bde::io::ReadOptions r;
@@ -211,50 +259,13 @@ void run(const Options& o) {
     if (replaced) notes.push_back("the input's normals were replaced");
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
+    // The output goes last, once every comparison has run: a failure leaves no file.
+    if (!o.quiet)
+        printReport(o, options, cloud, reference, result.failed, estimateSeconds, orientation,
+                    orientSeconds);
     bde::io::writeCloud(cloud, o.output, w, &notes);
     if (o.quiet) return;
     for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
-    std::string hood = options.k > 0 ? "k=" + std::to_string(options.k) : std::string();
-    if (options.radius > 0)
-        hood += (hood.empty() ? "" : " within ") + std::string("radius ") +
-                std::to_string(options.radius);
-    std::fprintf(stderr,
-                 "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few "
-                 "neighbours or invalid); oriented by %s in %.3f s\n",
-                 kTool, n, hood.c_str(), o.backend.c_str(), n - result.failed, estimateSeconds,
-                 result.failed, orientation.c_str(), orientSeconds);
-    if (result.failed * 2 > n) warnMostlyNaN(cloud, options, result.failed);
-
-    if (!o.compare.empty()) {
-        std::size_t matched = 0;
-        std::vector<float> ref = matchedReference(cloud, reference, matched);
-        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool,
-                     o.compare.c_str(), matched, n);
-        printStatistics(("against " + o.compare).c_str(),
-                        bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
-    }
-    if (o.comparePcl) {
-        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid ||
-            options.minDistance > 0)
-            std::fprintf(
-                stderr,
-                "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n",
-                kTool);
-        std::vector<float> pn, pc;
-        start = std::chrono::steady_clock::now();
-        bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
-        const double pclSeconds = secondsSince(start);
-        printStatistics("against PCL NormalEstimationOMP",
-                        bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
-        if (o.orient != "viewpoint")
-            std::fprintf(
-                stderr,
-                "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
-                "differ by design (angles ignore the sign)\n",
-                kTool, o.orient.c_str());
-        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds,
-                     pclSeconds, pclSeconds / estimateSeconds);
-    }
 }
 
 }  // namespace

@@ -12,23 +12,31 @@ namespace bde::tool {
 
 void pclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
                 std::vector<float>& normals, std::vector<float>& curvature) {
+    // Only the finite points go to PCL (its search asserts on NaN and aborts the process);
+    // the others get NaN, as BDE gives them.
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+    std::vector<std::size_t> original;
     cloud->reserve(xyz.size() / 3);
     for (std::size_t i = 0; i < xyz.size(); i += 3)
-        cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+        if (std::isfinite(xyz[i]) && std::isfinite(xyz[i + 1]) && std::isfinite(xyz[i + 2])) {
+            cloud->push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+            original.push_back(i / 3);
+        }
+    normals.assign(xyz.size(), NAN);
+    curvature.assign(xyz.size() / 3, NAN);
+    if (cloud->size() < 3) return;
     pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
     ne.setInputCloud(cloud);
     if (k > 0)
-        ne.setKSearch(static_cast<int>(k));
+        ne.setKSearch(static_cast<int>(std::min(k, cloud->size())));
     else
         ne.setRadiusSearch(radius);
     pcl::PointCloud<pcl::Normal> out;
     ne.compute(out);
-    normals.clear();
-    curvature.clear();
-    for (const auto& p : out.points) {
-        normals.insert(normals.end(), {p.normal_x, p.normal_y, p.normal_z});
-        curvature.push_back(p.curvature);
+    for (std::size_t j = 0; j < out.size(); ++j) {
+        const pcl::Normal& p = out.points[j];
+        std::copy_n(&p.normal_x, 3, &normals[3 * original[j]]);
+        curvature[original[j]] = p.curvature;
     }
 }
 
