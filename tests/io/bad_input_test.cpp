@@ -180,6 +180,23 @@ TEST(BadInput, BdeVersion1CountsAndLayout) {
               "v1.bde: line 2: translation: expected a number, found end of line");
 }
 
+TEST(BadInput, NumbersBeyondFloatAreRoundedOrRefusedByName) {
+    // An underflow is its rounding (0 here); an overflow is refused as what it is.
+    const PointCloud tiny = readCloudFromMemory("1e-50 0 0\n-1e-46 1 2\n", "tiny.xyz");
+    EXPECT_EQ(tiny.positions[0], 0.0f);
+    EXPECT_EQ(tiny.positions[3], -0.0f);
+    EXPECT_EQ(errorOf("1 2 3\n1e39 0 0\n", "huge.xyz"),
+              "huge.xyz: line 2: point 2: x: expected a number within float range (magnitude up "
+              "to 3.4e38), found '1e39'");
+    // A material value must be a finite number (a NaN colour would make an all-NaN image).
+    EXPECT_EQ(errorOf("2\nfields x y z\nobject a\nmaterial diffuse 0.5 nan 0.5\npoints 1\n0 0 0\n",
+                      "nan.bde"),
+              "nan.bde: line 4: material diffuse: expected a finite number, found 'nan'");
+    EXPECT_EQ(errorOf("2\nfields x y z\nobject a\nmaterial emission inf 0 0\npoints 1\n0 0 0\n",
+                      "inf.bde"),
+              "inf.bde: line 4: material emission: expected a finite number, found 'inf'");
+}
+
 TEST(BadInput, XyzRowsMustAgree) {
     EXPECT_EQ(errorOf("1 2 3\n4 5 6 7\n", "p.xyz"),
               "p.xyz: line 2: point 2: expected 3 values, found more ('7')");

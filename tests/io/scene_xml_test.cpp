@@ -157,5 +157,19 @@ TEST(Images, PfmRoundTripsBitForBitAndPngIsWritten) {
     EXPECT_NEAR(srgbToLinear(linearToSrgb(0.2f)), 0.2f, 1e-6f);
 }
 
+TEST(SceneXml, ADirectoryAsACloudIsSaidToBeOne) {
+    test::TempDir tmp;
+    test::writeText(tmp.file("d.xml"), R"(<scene><data d_path="."/></scene>)");
+    try {
+        readScene(tmp.file("d.xml"));
+        FAIL() << "expected an error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  tmp.file("d.xml") + ": line 1: data d_path: '" +
+                      std::filesystem::path(tmp.file("")).lexically_normal().string() +
+                      "' is a directory, expected a cloud file");
+    }
+}
+
 }  // namespace
 }  // namespace bde::io

@@ -18,7 +18,7 @@ namespace {
 
 Eigen::Vector3f readTriple(TextScanner& text, const std::string& field) {
     Eigen::Vector3f v;
-    for (int k = 0; k < 3; ++k) v[k] = text.number<float>(field);
+    for (int k = 0; k < 3; ++k) v[k] = text.finiteNumber<float>(field);
     return v;
 }
 
@@ -41,13 +41,13 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
     }
     // "phong emission": the emission is one grey value (the thesis) or an RGB triple.
     text.skipEmptyAndCommentLines();
-    object.material.phong = text.number<float>("phong exponent");
-    float e0 = text.number<float>("emission");
+    object.material.phong = text.finiteNumber<float>("phong exponent");
+    float e0 = text.finiteNumber<float>("emission");
     if (text.atLineEnd()) {
         object.material.emission.setConstant(e0);
     } else {
-        object.material.emission = {e0, text.number<float>("emission"),
-                                    text.number<float>("emission")};
+        object.material.emission = {e0, text.finiteNumber<float>("emission"),
+                                    text.finiteNumber<float>("emission")};
     }
     text.expectLineEnd("emission");
 
@@ -154,7 +154,7 @@ void readMaterial(TextScanner& text, Material& m) {
         else if (key == "specular")
             m.specular = readTriple(text, "material specular");
         else if (key == "phong")
-            m.phong = text.number<float>("material phong");
+            m.phong = text.finiteNumber<float>("material phong");
         else if (key == "emission")
             m.emission = readTriple(text, "material emission");
         else

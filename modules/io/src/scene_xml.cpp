@@ -110,7 +110,10 @@ class SceneParser {
         std::filesystem::path p(v);
         if (p.is_relative())
             p = (std::filesystem::path(file_).parent_path() / p).lexically_normal();
-        if (mustExist && !std::filesystem::is_regular_file(p))
+        std::error_code ec;
+        if (mustExist && std::filesystem::is_directory(p, ec))
+            fail(e, field(e, a), "'" + p.string() + "' is a directory, expected a cloud file");
+        if (mustExist && !std::filesystem::exists(p, ec))
             fail(e, field(e, a), "cannot open '" + p.string() + "': no such file");
         return p.string();
     }

@@ -6,6 +6,9 @@
 // Private to modules/io.
 
 #include <charconv>
+#include <type_traits>
+#include <limits>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -94,22 +97,62 @@ class TextScanner {
     template <typename T>
     bool tryNumber(T& value) {
         skipBlanks();
+        outOfFloatRange_ = false;
         const char* start = p_;
         if (start != end_ && *start == '+') ++start;  // from_chars rejects a leading '+'
         auto [ptr, ec] = std::from_chars(start, end_, value);
+        if constexpr (std::is_floating_point_v<T>) {
+            // Beyond T's range from_chars gives up; read the text as long double and
+            // take an underflow (1e-50) as its rounding (0 or a subnormal), refusing an
+            // overflow (1e39 for float) with its own message (see failExpected).
+            if (ec == std::errc::result_out_of_range) {
+                long double wide;
+                auto [pw, ew] = std::from_chars(start, end_, wide);
+                if (ew != std::errc() || pw != ptr) return false;
+                if (std::abs(wide) > std::numeric_limits<T>::max()) {
+                    outOfFloatRange_ = true;
+                    return false;
+                }
+                value = static_cast<T>(wide);
+                ec = std::errc();
+            }
+        }
         if (ec != std::errc() || (ptr != end_ && !isDelimiter(*ptr))) return false;
         p_ = ptr;
         return true;
+    }
+    /// A number that must be finite (a material or transform value, not a coordinate, for
+    /// which NaN marks an invalid point).
+    template <typename T>
+    T finiteNumber(const std::string& field) {
+        const char* saved = p_;
+        const T value = number<T>(field);
+        if (!std::isfinite(value)) {
+            p_ = saved;
+            failExpected(field, "a finite number");
+        }
+        return value;
     }
     /// Reads one number both as float and as double (the same text, each rounded once).
     bool tryFloatAndDouble(float& f, double& d) {
         skipBlanks();
         const char* start = p_;
         if (start != end_ && *start == '+') ++start;
-        auto [pf, ef] = std::from_chars(start, end_, f);
-        if (ef != std::errc() || (pf != end_ && !isDelimiter(*pf))) return false;
+        outOfFloatRange_ = false;
         auto [pd, ed] = std::from_chars(start, end_, d);
-        if (ed != std::errc() || pd != pf) return false;
+        if (ed != std::errc() || (pd != end_ && !isDelimiter(*pd))) return false;
+        auto [pf, ef] = std::from_chars(start, end_, f);
+        if (ef == std::errc::result_out_of_range) {
+            // As tryNumber: an underflow is its rounding, an overflow refused.
+            if (std::abs(d) > std::numeric_limits<float>::max()) {
+                outOfFloatRange_ = true;
+                return false;
+            }
+            f = static_cast<float>(d);
+            pf = pd;
+        } else if (ef != std::errc() || pf != pd) {
+            return false;
+        }
         p_ = pf;
         return true;
     }
@@ -134,11 +177,12 @@ class TextScanner {
         throw InputError(ErrorLocation{file_, line_, -1, field}, what);
     }
     /// Throws "expected <what>, found '<next token>'" (or "found end of line").
-    [[noreturn]] void failExpected(const std::string& field, const std::string& what) {
+    [[noreturn]] void failExpected(const std::string& field, std::string what) {
         std::string_view t = peekToken();
         if (t.empty())
             fail(field,
                  "expected " + what + ", found " + (p_ == end_ ? "end of file" : "end of line"));
+        if (outOfFloatRange_) what = "a number within float range (magnitude up to 3.4e38)";
         constexpr std::size_t kShown = 40;
         std::string shown(t.substr(0, kShown));
         for (char& c : shown)
@@ -147,6 +191,7 @@ class TextScanner {
     }
 
   private:
+    bool outOfFloatRange_ = false;  // the last tryNumber met a value beyond float
     static bool isDelimiter(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
     const char* begin_;
