@@ -197,6 +197,42 @@ TEST(BadInput, NumbersBeyondFloatAreRoundedOrRefusedByName) {
               "inf.bde: line 4: material emission: expected a finite number, found 'inf'");
 }
 
+TEST(BadInput, HeadersThatDeclareHugeFieldListsAreRefusedNamingTheLimit) {
+    // Each of these took seconds to minutes (a quadratic name check) or gigabytes before.
+    std::string pcd =
+        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 100000 "
+        "100000\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n";
+    EXPECT_EQ(errorOf(pcd, "count.pcd"),
+              "count.pcd: line 6: COUNT: expected a count in [1, 4096] for field 'x', found "
+              "'100000'");
+    pcd =
+        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z a\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 "
+        "4094\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n";
+    EXPECT_EQ(errorOf(pcd, "sum.pcd"),
+              "sum.pcd: line 6: COUNT: the fields hold more than 4096 values per point; BDE "
+              "reads at most 4096");
+    std::string names;
+    for (int k = 0; k < 100000; ++k) names += " f" + std::to_string(k);
+    EXPECT_EQ(errorOf("# .PCD v0.7\nVERSION 0.7\nFIELDS" + names + "\n", "fields.pcd"),
+              "fields.pcd: line 3: FIELDS: more than 4096 values; BDE reads at most 4096 fields");
+    std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\n";
+    for (int k = 0; k < 100000; ++k) ply += "property float p" + std::to_string(k) + "\n";
+    EXPECT_EQ(errorOf(ply + "end_header\n", "props.ply"),
+              "props.ply: line 4100: property: more than 4096 properties in element 'vertex'; "
+              "BDE reads at most 4096");
+    EXPECT_EQ(errorOf("2\nfields x y z" + names + "\npoints 0\n", "names.bde"),
+              "names.bde: line 2: fields: more than 4096 fields; BDE reads at most 4096");
+    // Just below the limit, thousands of distinct extra fields read fine (and quickly).
+    std::string many = "2\nfields x y z";
+    for (int k = 0; k < 4000; ++k) many += " e" + std::to_string(k);
+    many += "\npoints 1\n0 0 0";
+    for (int k = 0; k < 4000; ++k) many += " 1";
+    const PointCloud wide = readCloudFromMemory(many + "\n", "many.bde");
+    EXPECT_EQ(wide.extras.size(), 4000u);
+    EXPECT_EQ(errorOf("2\nfields x y z e e\npoints 0\n", "twice.bde"),
+              "twice.bde: line 2: fields: field 'e' appears twice");
+}
+
 TEST(BadInput, XyzRowsMustAgree) {
     EXPECT_EQ(errorOf("1 2 3\n4 5 6 7\n", "p.xyz"),
               "p.xyz: line 2: point 2: expected 3 values, found more ('7')");

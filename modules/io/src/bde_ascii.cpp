@@ -176,6 +176,10 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
         if (key == "fields") {
             if (!columns.empty()) text.fail("fields", "the fields line appears twice");
             while (!text.atLineEnd()) {
+                if (columns.size() == kMaxColumns)
+                    text.fail("fields", "more than " + std::to_string(kMaxColumns) +
+                                            " fields; BDE reads at most " +
+                                            std::to_string(kMaxColumns));
                 std::string f(text.token());
                 if (f == "object" || f == "rgb" || f == "rgba")
                     text.fail("fields", "field '" + f + "' is not allowed in version 2 (" +

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "columns.h"
 
+#include <unordered_set>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -77,6 +79,9 @@ const std::map<std::string, Role, std::less<>>& roles() {
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
                                  PointCloud& cloud, const ErrorLocation& where,
                                  std::vector<double>* wide) {
+    if (columns.size() > kMaxColumns)
+        throw InputError(where, std::to_string(columns.size()) + " fields; BDE reads at most " +
+                                    std::to_string(kMaxColumns));
     using W = Role::What;
     // Which roles are present decides which arrays exist; a colour channel or a packed
     // colour of a non-integer type (PLY "red" as float, say) is kept as an extra field.
@@ -133,6 +138,7 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 
     std::vector<Binding> bindings;
     bindings.reserve(columns.size());
+    std::unordered_set<std::string> extraNames;  // a linear check: headers may be huge
     for (const Column& c : columns) {
         Binding b;
         b.type = c.type;
@@ -142,9 +148,8 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         if (c.name == "_") {  // PCL's alignment padding: no data
             b.kind = Binding::Kind::Skip;
         } else if (!r) {
-            for (const auto& e : cloud.extras)
-                if (e.name == c.name)
-                    throw InputError(where, "field '" + c.name + "' appears twice");
+            if (!extraNames.insert(c.name).second)
+                throw InputError(where, "field '" + c.name + "' appears twice");
             cloud.extras.push_back({c.name, std::vector<float>(n, 0.0f)});
             b.kind = Binding::Kind::Float;
             b.floats = cloud.extras.back().values.data();

@@ -31,6 +31,11 @@ enum class ScalarType : std::uint8_t {
 std::size_t scalarSize(ScalarType type);
 bool isInteger(ScalarType type);
 
+/// The most scalar columns a cloud file may declare (PCD FIELDS with their COUNTs, PLY
+/// vertex properties, BDE fields): far above any scanner's, low enough that a lying header
+/// costs milliseconds, not minutes or gigabytes.
+constexpr std::size_t kMaxColumns = 4096;
+
 /// One scalar column of a file's point rows. `offset` is its byte offset in a binary row.
 struct Column {
     std::string name;

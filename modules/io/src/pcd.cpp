@@ -99,13 +99,20 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
     long pointsLine = 0;
     Viewpoint viewpoint;
     std::string data;
+    long countLine = -1;  // where COUNT was, for errors found once the header is whole
     while (data.empty()) {
         text.skipEmptyAndCommentLines();
         if (text.atEnd()) text.fail("header", "expected a DATA line, found end of file");
         std::string key(text.token());
         auto values = [&](const std::string& what) {
             std::vector<std::string> v;
-            while (!text.atLineEnd()) v.emplace_back(text.token());
+            while (!text.atLineEnd()) {
+                if (v.size() == kMaxColumns)
+                    text.fail(key, "more than " + std::to_string(kMaxColumns) +
+                                       " values; BDE reads at most " +
+                                       std::to_string(kMaxColumns) + " fields");
+                v.emplace_back(text.token());
+            }
             if (v.empty()) text.fail(key, "expected " + what);
             return v;
         };
@@ -143,13 +150,15 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             }
             sawType = true;
         } else if (key == "COUNT") {
+            countLine = text.line();
             auto v = perField("field counts");
             for (std::size_t k = 0; k < v.size(); ++k) {
                 std::size_t c = 0;
                 TextScanner num(v[k], name, text.line());
-                if (!num.tryNumber(c) || c == 0 || c > 100000)
-                    text.fail("COUNT", "expected a count in [1, 100000] for field '" +
-                                           fields[k].name + "', found '" + v[k] + "'");
+                if (!num.tryNumber(c) || c == 0 || c > kMaxColumns)
+                    text.fail("COUNT", "expected a count in [1, " + std::to_string(kMaxColumns) +
+                                           "] for field '" + fields[k].name + "', found '" + v[k] +
+                                           "'");
                 fields[k].count = c;
             }
         } else if (key == "WIDTH") {
@@ -200,6 +209,11 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
         if (!scalarTypeOf(f.type, f.size, t))
             text.fail("TYPE", "unsupported type " + std::string(1, f.type) + " of size " +
                                   std::to_string(f.size) + " for field '" + f.name + "'");
+        if (columns.size() + f.count > kMaxColumns)
+            throw InputError(ErrorLocation{name, countLine, -1, "COUNT"},
+                             "the fields hold more than " + std::to_string(kMaxColumns) +
+                                 " values per point; BDE reads at most " +
+                                 std::to_string(kMaxColumns));
         for (std::size_t k = 0; k < f.count; ++k) {
             // PCL's padding field "_" stays "_" (skipped) whatever its COUNT.
             columns.push_back(

@@ -169,6 +169,10 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
             elements.push_back(std::move(e));
         } else if (key == "property") {
             if (elements.empty()) text.fail("property", "property before any element");
+            if (elements.back().properties.size() == kMaxColumns)
+                text.fail("property", "more than " + std::to_string(kMaxColumns) +
+                                          " properties in element '" + elements.back().name +
+                                          "'; BDE reads at most " + std::to_string(kMaxColumns));
             Property p;
             std::string t(text.token());
             if (t == "list") {
