@@ -84,6 +84,73 @@ TEST(TreeFile, RefusesTruncatedTamperedAndForeignFiles) {
               "t.kdt: version: tree file version 9, expected 1 (rebuild it with bde-kdbuild)");
 }
 
+TEST(TreeFile, RefusesFilesWhoseChecksumIsRightButWhoseClaimsAreNot) {
+    // Tampered trees written with a correct checksum (re-encoded): each must be refused
+    // before it can render a wrong picture.
+    Fixture f;
+    auto tampered = [&](auto change) {
+        SurfelTree t = f.tree;
+        change(t);
+        return errorOf(encodeSurfelTree(t, f.info));
+    };
+    std::size_t interior = 0;
+    while (f.tree.nodes[interior].isLeaf()) ++interior;
+    EXPECT_EQ(tampered([&](SurfelTree& t) {
+                  const KdNode n = t.nodes[interior];
+                  t.nodes[interior] = KdNode::interior(n.axis(), 1e30f, n.aboveChild());
+              }),
+              "t.kdt: node " + std::to_string(interior) +
+                  ": split outside its node's box (the bounds or the splits were changed)");
+    // Bounds shrunk below the root's split, or moved away entirely.
+    EXPECT_NE(tampered([](SurfelTree& t) {
+                  t.bounds = Eigen::AlignedBox3f(t.bounds.min(),
+                                                 t.bounds.min() + Eigen::Vector3f::Constant(1e-3f));
+              }).find("split outside its node's box"),
+              std::string::npos);
+    EXPECT_EQ(tampered([](SurfelTree& t) { t.bounds.min().x() = NAN; }),
+              "t.kdt: bounds: the tree's bounds are not a box");
+    // An index duplicated over another: that surfel is in no leaf any more.
+    std::string duplicated = tampered([](SurfelTree& t) {
+        const std::uint32_t lost = t.indices[0];
+        for (auto& i : t.indices)
+            if (i == lost) i = t.indices[0] == lost ? (lost + 1) % 500 : t.indices[0];
+    });
+    EXPECT_NE(duplicated.find("is in no leaf"), std::string::npos) << duplicated;
+    // Bounds grown on one side keep every split inside but must still hold every centre:
+    // checked when the tree meets its surfels.
+    SurfelTree moved = f.tree;
+    moved.bounds.min().x() = moved.bounds.max().x() - 1e-6f;  // no split below: still a box
+    TreeFileInfo info;
+    const std::string bytes = encodeSurfelTree(moved, f.info);
+    const std::string decoded = errorOf(bytes);
+    if (decoded.empty()) {
+        decodeSurfelTree(bytes, "t.kdt", info);
+        EXPECT_THROW(checkTreeMatches(info, f.view, "t.kdt"), InputError);
+    } else {
+        EXPECT_NE(decoded.find("split outside"), std::string::npos) << decoded;
+    }
+    // The untampered tree passes every check.
+    EXPECT_EQ(errorOf(encodeSurfelTree(f.tree, f.info)), "");
+    decodeSurfelTree(encodeSurfelTree(f.tree, f.info), "t.kdt", info);
+    EXPECT_NO_THROW(checkTreeMatches(info, f.view, "t.kdt"));
+}
+
+TEST(TreeFile, BoundsThatLeaveOutASurfelAreRefusedWithTheSurfels) {
+    // A one-leaf tree has no split to betray a changed box: the surfels do.
+    Fixture f(5);
+    SurfelTree t = f.tree;
+    ASSERT_EQ(t.nodes.size(), 1u);
+    t.bounds = Eigen::AlignedBox3f(Eigen::Vector3f::Constant(5), Eigen::Vector3f::Constant(6));
+    TreeFileInfo info;
+    decodeSurfelTree(encodeSurfelTree(t, f.info), "t.kdt", info);
+    try {
+        checkTreeMatches(info, f.view, "t.kdt");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "t.kdt: bounds: the tree's bounds leave out surfel 0");
+    }
+}
+
 TEST(TreeFile, RefusesATreeBuiltOverOtherSurfels) {
     Fixture f;
     std::string bytes = encodeSurfelTree(f.tree, f.info);

@@ -124,6 +124,13 @@ void checkTreeMatches(const TreeFileInfo& info, const SurfelView& surfels,
         fail(
             "built over a different cloud (positions, normals or radii differ); rebuild it with "
             "bde-kdbuild");
+    // The surfels are the tree's; its bounds must then hold every centre (a file whose
+    // bounds were changed would send rays past surfels).
+    if (!info.bounds.isEmpty())
+        for (std::size_t i = 0; i < surfels.count; ++i)
+            if (!info.bounds.contains(surfels.center(i)))
+                throw InputError(ErrorLocation{name, -1, -1, "bounds"},
+                                 "the tree's bounds leave out surfel " + std::to_string(i));
 }
 
 namespace {
@@ -210,10 +217,51 @@ DecodedTree decodeTree(std::string_view bytes, const std::string& name, bool poi
     return tree;
 }
 
+// What a surfel tree's file claims beyond its structure, checked because a checksum only
+// proves that nobody changed the bytes by accident: the bounds hold every split (each
+// inside its node's box), and every surfel appears in some leaf.
+void checkSurfelTreeClaims(const DecodedTree& d, const std::string& name) {
+    auto fail = [&](const std::string& field, const std::string& what) {
+        throw InputError(ErrorLocation{name, -1, -1, field}, what);
+    };
+    const Header& h = d.h;
+    const Eigen::Vector3f lo(h.bounds[0], h.bounds[1], h.bounds[2]),
+        hi(h.bounds[3], h.bounds[4], h.bounds[5]);
+    if (!lo.allFinite() || !hi.allFinite() || (lo.array() > hi.array()).any())
+        fail("bounds", "the tree's bounds are not a box");
+    if (h.surfelCount > h.indexCount)
+        fail("indices", "fewer indices than surfels: some surfel is in no leaf");
+    std::vector<Eigen::AlignedBox3f> box(d.nodes.size());
+    std::vector<bool> reached(d.nodes.size(), false), seen(h.surfelCount, false);
+    box[0] = Eigen::AlignedBox3f(lo, hi);
+    reached[0] = true;
+    for (std::size_t i = 0; i < d.nodes.size(); ++i) {  // links point forward only
+        if (!reached[i]) continue;
+        const KdNode& n = d.nodes[i];
+        if (n.isLeaf()) {
+            for (std::uint32_t k = 0; k < n.count(); ++k) seen[d.indices[n.offset() + k]] = true;
+            continue;
+        }
+        const int a = n.axis();
+        const float split = n.split();
+        if (split < box[i].min()[a] || split > box[i].max()[a])
+            fail("node " + std::to_string(i),
+                 "split outside its node's box (the bounds or the splits were changed)");
+        box[i + 1] = box[n.aboveChild()] = box[i];
+        box[i + 1].max()[a] = split;
+        box[n.aboveChild()].min()[a] = split;
+        reached[i + 1] = reached[n.aboveChild()] = true;
+    }
+    const auto missing = std::find(seen.begin(), seen.end(), false);
+    if (missing != seen.end())
+        fail("indices", "surfel " + std::to_string(missing - seen.begin()) + " is in no leaf");
+}
+
 }  // namespace
 
 SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, TreeFileInfo& info) {
     DecodedTree d = decodeTree(bytes, name, false, kMaxTreeDepth);
+    checkSurfelTreeClaims(d, name);
     const Header& h = d.h;
     SurfelTree tree;
     tree.nodes = std::move(d.nodes);
@@ -230,6 +278,7 @@ SurfelTree decodeSurfelTree(std::string_view bytes, const std::string& name, Tre
     info.surfelCount = h.surfelCount;
     info.surfelHash = h.surfelHash;
     info.uniformRadius = h.uniformRadius;
+    info.bounds = tree.bounds;
     return tree;
 }
 

@@ -21,6 +21,7 @@ struct TreeFileInfo {
     std::uint64_t surfelCount = 0;
     std::uint64_t surfelHash = 0;  ///< hashSurfels() of the surfels the tree indexes
     float uniformRadius = 0.0f;    ///< the radius of every surfel, or NaN if per point
+    Eigen::AlignedBox3f bounds;    ///< the tree's bounds as the file states them
 };
 
 /// FNV-1a (64 bit) over the centres, normals (discs) and radii of the surfels: a tree is
