@@ -33,6 +33,11 @@ MUTANTS = [
      r"beta /= q;", "", ["bde_render_tests"]),
     ("the emitter's own cosine dropped", "modules/render/src/renderer.cpp",
      r"cosY = std::abs\(nj\.dot\(wi\)\)", "cosY = 1.0f", ["bde_render_tests"]),
+    ("sRGB decoded as a 2.2 gamma", "modules/core/include/bde/core/color.h",
+     r"return v <= 0\.04045f \? v / 12\.92f : std::pow\(\(v \+ 0\.055f\) / 1\.055f, 2\.4f\);",
+     "return std::pow(v, 2.2f);", ["bde_render_tests"]),
+    ("exposure ignored in Monte Carlo and hard shading", "modules/render/src/renderer.cpp",
+     r"\(rs\.exposure / float\(samples\)\)", "(1.0f / float(samples))", ["bde_render_tests"]),
 ]
 
 

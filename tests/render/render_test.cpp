@@ -306,11 +306,88 @@ TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
         <render width="40" height="30" illumination="montecarlo" samples="8" max_depth="3" AA="true" ambient="0.3 0.3 0.3" sampler="random" seed="7"/>
         <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20"/>
         <light position="2 2 2" intensity="3 3 3"/></scene>)";
-    Image one = render(tmp, xml, "--threads 1");
-    Image two = render(tmp, xml, "--threads 2");
-    EXPECT_TRUE(test::sameBits(one.rgb, two.rgb, "pixels"));
-    Image other = render(tmp, xml, "--threads 2 --seed 8");
-    EXPECT_FALSE(test::sameBits(one.rgb, other.rgb, "pixels"));
+    for (const char* sampler : {"random", "deterministic", "qmc"}) {
+        SCOPED_TRACE(sampler);
+        std::string scene = xml;
+        scene.replace(scene.find("random"), 6, sampler);
+        Image one = render(tmp, scene, "--threads 1");
+        Image two = render(tmp, scene, "--threads 2");
+        EXPECT_TRUE(test::sameBits(one.rgb, two.rgb, "pixels"));
+        Image other = render(tmp, scene, "--threads 2 --seed 8");
+        if (std::string(sampler) != "deterministic")  // the same grid whatever the seed
+            EXPECT_FALSE(test::sameBits(one.rgb, other.rgb, "pixels"));
+    }
+}
+
+TEST(Render, HardModeAddsAmbientTimesMaterialAmbientAndEmission) {
+    // No light: every pixel on the plane is exactly ambient x material ambient + emission,
+    // per channel; the background is the ambient environment.
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.7f, 0.01f);
+    const Image img = render(
+        tmp, std::string("<scene>") + kPlaneCamera +
+                 R"(<render width="16" height="16" illumination="hard" ambient="0.2 0.4 0.8"/>
+                <data d_path="plane.xyz"/><material ambient="0.5 0.25 1" emission="0.1 0.2 0.3"/></scene>)");
+    const float expected[3] = {0.2f * 0.5f + 0.1f, 0.4f * 0.25f + 0.2f, 0.8f * 1.0f + 0.3f};
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(img.pixel(x, y)[c], expected[c], 1e-6f)
+                    << x << "," << y << " channel " << c;
+}
+
+TEST(Render, UnlitShowsThePointsSrgbColoursAsLinearAlbedo) {
+    TempDir tmp;
+    std::string s;
+    for (int i = -70; i <= 70; ++i)
+        for (int j = -70; j <= 70; ++j) {
+            char line[96];
+            std::snprintf(line, sizeof line, "%.3f %.3f 0 0 0 1 200 64 9\n", i * 0.01, j * 0.01);
+            s += line;
+        }
+    // A BDE v2 cloud: positions, normals and 8-bit sRGB colours.
+    test::writeText(tmp.file("c.bde"), "2\nfields x y z nx ny nz red green blue\npoints " +
+                                           std::to_string(141 * 141) + "\n" + s);
+    const Image img = render(
+        tmp,
+        std::string("<scene>") + kPlaneCamera +
+            R"(<render width="8" height="8" illumination="unlit"/><data d_path="c.bde"/></scene>)");
+    // sRGB decoded exactly (IEC 61966-2-1), each channel on its own.
+    auto linear = [](double c) {
+        c /= 255;
+        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            ASSERT_NEAR(img.pixel(x, y)[0], linear(200), 1e-5);
+            ASSERT_NEAR(img.pixel(x, y)[1], linear(64), 1e-5);
+            ASSERT_NEAR(img.pixel(x, y)[2], linear(9), 1e-5);
+        }
+}
+
+TEST(Render, ExposureScalesRadianceAndPngEncodesSrgbClamped) {
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 0.7f, 0.01f);
+    const std::string xml =
+        std::string("<scene>") + kPlaneCamera +
+        R"(<render width="16" height="16" illumination="hard"/><data d_path="plane.xyz"/>
+        <material diffuse="0.5 0.5 0.5"/><light position="0 0 1" intensity="1 1 1"/></scene>)";
+    const Image once = render(tmp, xml);
+    std::string doubled = xml;
+    doubled.replace(doubled.find("illumination"), 12, "exposure=\"2\" illumination");
+    const Image twice = render(tmp, doubled);
+    for (std::size_t i = 0; i < once.rgb.size(); ++i) ASSERT_EQ(twice.rgb[i], 2 * once.rgb[i]);
+    // PNG: 8-bit sRGB of clamp(value, 0, 1), at values the sRGB curve pins down.
+    Image known(4, 1);
+    const float values[4] = {0.5f, 0.002f, 1.5f, -0.2f};
+    const unsigned char encoded[4] = {188, 7, 255, 0};  // 0.7354 x 255, 0.02584 x 255
+    for (int x = 0; x < 4; ++x)
+        for (int c = 0; c < 3; ++c) known.pixel(x, 0)[c] = values[x];
+    io::writePng(known, tmp.file("k.png"));
+    const Image8 back = io::readPng(tmp.file("k.png"));
+    for (int x = 0; x < 4; ++x)
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(back.pixel(x, 0)[c], encoded[x]) << "value " << values[x];
 }
 
 TEST(Render, QmcHasLowerErrorThanRandomAtEqualSamples) {
