@@ -30,7 +30,8 @@ struct Fixture {
         }
         view = {centers.data(), normals.data(), radii.data(), 0.0f, n, SurfelShape::Disc};
         tree = buildSurfelTree(view, {});
-        info = {SurfelShape::Disc, n, hashSurfels(view), std::numeric_limits<float>::quiet_NaN()};
+        info = {SurfelShape::Disc, n, hashSurfels(view), std::numeric_limits<float>::quiet_NaN(),
+                tree.bounds};
     }
 };
 

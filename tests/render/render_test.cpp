@@ -314,8 +314,9 @@ TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
         Image two = render(tmp, scene, "--threads 2");
         EXPECT_TRUE(test::sameBits(one.rgb, two.rgb, "pixels"));
         Image other = render(tmp, scene, "--threads 2 --seed 8");
-        if (std::string(sampler) != "deterministic")  // the same grid whatever the seed
+        if (std::string(sampler) != "deterministic") {  // the same grid whatever the seed
             EXPECT_FALSE(test::sameBits(one.rgb, other.rgb, "pixels"));
+        }
     }
 }
 
