@@ -213,36 +213,49 @@ def case_export_matches():
     check(abs(float(material["phong"]) - conversion.roughness_to_phong(0.5)) < 1e-3, "phong from roughness")
 
 
-def case_cycles_units():
-    """A diffuse plane under one point light: Cycles and BDE agree on the mean radiance."""
+def grey_plane_scene():
+    """A diffuse plane of albedo 0.5 (Diffuse BSDF), 8 m across, in a black world, 48 x 48."""
     scene = empty_scene()
     bpy.ops.mesh.primitive_plane_add(size=8, location=(0, 0, 0))
     bpy.context.object.data.materials.append(diffuse("grey", (0.5, 0.5, 0.5)))
-    add_point_light(scene, (0.3, -0.2, 1.2), 100)
-    add_camera(scene, (0, 0, 3), (0, 0, 0), lens=50)
     scene.render.resolution_x = scene.render.resolution_y = 48
     scene.render.resolution_percentage = 100
+    return scene
+
+
+def check_same_mean_as_cycles(scene, name, bde_settings, cycles_bounces=None):
+    """Renders with Cycles (CPU, 256 samples, no denoiser) and with BDE, and checks that
+    the images' mean radiance agrees within 5%."""
     scene.render.engine = "CYCLES"
     scene.cycles.use_denoising = False
     scene.cycles.samples = 256
     scene.cycles.device = "CPU"
-    cycles = render_to_array(scene, "cycles")
+    if cycles_bounces is not None:
+        scene.cycles.max_bounces = cycles_bounces
+    cycles = render_to_array(scene, "cycles_" + name)
     scene.render.engine = "BDE"
-    scene.bde.density = 20000
-    bde = render_to_array(scene, "bde")
+    for key, value in bde_settings.items():
+        setattr(scene.bde, key, value)
+    bde = render_to_array(scene, "bde_" + name)
+    mc, mb = cycles.mean(), bde.mean()
+    check(abs(mb - mc) < 0.05 * mc, f"{name}: mean radiance: Cycles {mc:.5f}, BDE {mb:.5f} "
+                                    f"({100 * (mb - mc) / mc:+.2f}%)")
+
+
+def case_cycles_units():
+    """A diffuse plane under one point light: Cycles and BDE agree on the mean radiance."""
+    scene = grey_plane_scene()
+    add_point_light(scene, (0.3, -0.2, 1.2), 100)
+    add_camera(scene, (0, 0, 3), (0, 0, 0), lens=50)
     # The closed form at the point under the light: L = 0.5 / pi * I / h^2.
     print(f"closed form under the light: {0.5 / math.pi * 100 / (4 * math.pi) / 1.44:.4f}")
-    mc, mb = cycles.mean(), bde.mean()
-    check(abs(mb - mc) < 0.05 * mc, f"mean radiance: Cycles {mc:.5f}, BDE {mb:.5f} "
-                                    f"({100 * (mb - mc) / mc:+.2f}%)")
+    check_same_mean_as_cycles(scene, "point light", {"density": 20000})
 
 
 def case_cycles_area_light():
     """An area light over a diffuse plane: Cycles and BDE (Monte Carlo with emitter
     sampling) agree on the mean radiance, so the area light's power converts right."""
-    scene = empty_scene()
-    bpy.ops.mesh.primitive_plane_add(size=8, location=(0, 0, 0))
-    bpy.context.object.data.materials.append(diffuse("grey", (0.5, 0.5, 0.5)))
+    scene = grey_plane_scene()
     data = bpy.data.lights.new("panel", "AREA")
     data.energy, data.size = 60, 0.5
     lamp = bpy.data.objects.new("panel", data)
@@ -250,21 +263,11 @@ def case_cycles_area_light():
     lamp.location = (0.2, 0.1, 1.0)  # an area light emits down its local -z
     # The camera under the panel, so that neither image shows the light itself.
     add_camera(scene, (0, 0, 0.8), (0, 0, 0), lens=35)
-    scene.render.resolution_x = scene.render.resolution_y = 48
-    scene.render.resolution_percentage = 100
-    scene.render.engine = "CYCLES"
-    scene.cycles.use_denoising = False
-    scene.cycles.samples = 256
-    scene.cycles.max_bounces = 0  # direct light only, as BDE's max_depth 0
-    cycles = render_to_array(scene, "cycles_area")
-    scene.render.engine = "BDE"
-    s = scene.bde
-    s.illumination, s.samples, s.max_depth, s.sample_emitters = "montecarlo", 256, 0, True
-    s.density = 20000
-    bde = render_to_array(scene, "bde_area")
-    mc, mb = cycles.mean(), bde.mean()
-    check(abs(mb - mc) < 0.05 * mc, f"mean radiance under the area light: Cycles {mc:.5f}, "
-                                    f"BDE {mb:.5f} ({100 * (mb - mc) / mc:+.2f}%)")
+    # Direct light only in both: Cycles without bounces, BDE at max_depth 0.
+    check_same_mean_as_cycles(scene, "area light",
+                              {"illumination": "montecarlo", "samples": 256, "max_depth": 0,
+                               "sample_emitters": True, "density": 20000},
+                              cycles_bounces=0)
 
 
 def case_progress_and_cancel():

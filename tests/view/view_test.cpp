@@ -25,10 +25,12 @@ const std::string kView = test::toolPath("bde-view");
 constexpr int kWidth = 320, kHeight = 240;
 const std::uint8_t kBackground[3] = {26, 26, 31};  // the default 0.1, 0.1, 0.12
 
-#define REQUIRE_DISPLAY()                                            \
-    do {                                                             \
-        if (!test::XServer::missing().empty())                       \
-            GTEST_SKIP() << "skipped: " << test::XServer::missing(); \
+// Every case needs an X server; when none could be started it fails saying why (setup.sh
+// installs Xvfb), never passes unseen.
+#define REQUIRE_DISPLAY()                                                              \
+    do {                                                                               \
+        if (!test::XServer::missing().empty())                                         \
+            GTEST_FAIL() << test::XServer::missing() << " (./setup.sh installs xvfb)"; \
     } while (0)
 
 // A square patch of points on the z = 0 plane, spacing 1 mm, one colour, normals +z.

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // An X display for the viewer's tests: the one in DISPLAY if set, else an Xvfb
-// started for the test run (as xvfb-run -a would), else every test is skipped with the
-// reason printed. Never silently.
+// started for the test run (as xvfb-run -a would); without either every test fails with
+// the reason, so the suite never passes without having run them.
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -31,7 +31,7 @@ class XServer : public ::testing::Environment {
             ::waitpid(pid_, nullptr, 0);
         }
     }
-    /// Empty when a display is there; else why not, for GTEST_SKIP.
+    /// Empty when a display is there; else why not, for the tests' failure message.
     static const std::string& missing() { return missing_; }
 
   private:
