@@ -60,8 +60,10 @@ target_link_libraries(bde_normals_tests PRIVATE bde::normals bde_test_support bd
 gtest_discover_tests(bde_normals_tests)
 
 # Renders through the real bde-render binary, checked against closed-form radiance.
-add_executable(bde_render_tests render/render_test.cpp)
-target_link_libraries(bde_render_tests PRIVATE bde::render bde::io bde_test_support bde_warnings)
+add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.cpp
+  render/sphere_and_aa_test.cpp render/light_transport_test.cpp)
+target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::io bde_test_support
+  bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)
 gtest_discover_tests(bde_render_tests)
 

@@ -137,15 +137,21 @@ def sample_triangles(vertices: np.ndarray, triangles: np.ndarray, corner_normals
     return positions.astype(np.float32), n.astype(np.float32)
 
 
-def write_ply(path: str, positions: np.ndarray, normals: np.ndarray) -> None:
-    """A binary little-endian PLY of x y z nx ny nz floats, which every BDE tool reads."""
+def write_ply(path: str, positions: np.ndarray, normals: np.ndarray,
+              radii: np.ndarray | None = None) -> None:
+    """A binary little-endian PLY of x y z nx ny nz (and radius, when given) floats, which
+    every BDE tool reads."""
     n = len(positions)
+    columns = 6 if radii is None else 7
     header = ("ply\nformat binary_little_endian 1.0\ncomment written by the BDE Blender add-on\n"
               f"element vertex {n}\nproperty float x\nproperty float y\nproperty float z\n"
-              "property float nx\nproperty float ny\nproperty float nz\nend_header\n")
-    body = np.empty((n, 6), dtype="<f4")
+              "property float nx\nproperty float ny\nproperty float nz\n"
+              + ("" if radii is None else "property float radius\n") + "end_header\n")
+    body = np.empty((n, columns), dtype="<f4")
     body[:, :3] = positions
-    body[:, 3:] = normals
+    body[:, 3:6] = normals
+    if radii is not None:
+        body[:, 6] = radii
     with open(path, "wb") as f:
         f.write(header.encode("ascii"))
         f.write(body.tobytes())

@@ -111,22 +111,37 @@ def world_triangles(obj, matrix):
 
 # ---- lights
 
-def _area_light_samples(light, matrix, density, rng):
-    """Emissive surfels of an area light's shape, facing its emitting side (local -z)."""
+def _area_light_samples(light, matrix, density):
+    """Emissive surfels of an area light's shape, facing its emitting side (local -z): one
+    at the centre of each cell of a regular grid over the light (about area x density of
+    them; for a disk or ellipse the cells whose centre is inside), each with the radius of
+    half the cell's diagonal so that the discs' union closes the shape. Random points with
+    neighbour-spacing radii would leave holes (about a tenth of the area for uniform
+    points), which both bounce rays and emitter sampling would see as a dimmer light.
+    Returns positions, unit normals and radii (world units) and the shape's area."""
     sx = light.size
     sy = light.size_y if light.shape in ("RECTANGLE", "ELLIPSE") else light.size
     round_shape = light.shape in ("DISK", "ELLIPSE")
     area = sx * sy * (math.pi / 4 if round_shape else 1.0)
-    n = max(64, int(area * density))
-    u = rng.random((n * 2 if round_shape else n, 2)) - 0.5
+    per_unit = math.sqrt(max(density, 1e-12))
+    nx, ny = max(8, round(sx * per_unit)), max(8, round(sy * per_unit))
+    u = (np.arange(nx) + 0.5) / nx - 0.5
+    v = (np.arange(ny) + 0.5) / ny - 0.5
+    uu, vv = (g.ravel() for g in np.meshgrid(u, v))
     if round_shape:
-        u = u[(u ** 2).sum(axis=1) <= 0.25][:n]
-    local = np.column_stack([u[:, 0] * sx, u[:, 1] * sy, np.zeros(len(u))])
+        inside = uu ** 2 + vv ** 2 <= 0.25
+        uu, vv = uu[inside], vv[inside]
+    local = np.column_stack([uu * sx, vv * sy, np.zeros(len(uu))])
     m = np.array(matrix, dtype=np.float64)
     positions = local @ m[:3, :3].T + m[:3, 3]
     facing = np.linalg.inv(m[:3, :3]).T @ np.array([0.0, 0.0, -1.0])
-    normals = np.tile(facing / np.linalg.norm(facing), (len(u), 1))
-    return positions.astype(np.float32), normals.astype(np.float32), area
+    normals = np.tile(facing / np.linalg.norm(facing), (len(uu), 1))
+    cell_x = np.linalg.norm(m[:3, 0]) * sx / nx
+    cell_y = np.linalg.norm(m[:3, 1]) * sy / ny
+    # 1% above half the diagonal, so that float rounding leaves no pinholes at the corners.
+    radius = 0.505 * math.hypot(cell_x, cell_y)
+    radii = np.full(len(uu), radius, dtype=np.float32)
+    return positions.astype(np.float32), normals.astype(np.float32), radii, area
 
 
 # ---- the scene
@@ -242,10 +257,12 @@ def export_scene(depsgraph, folder: str) -> ExportResult:
         if light.type == "POINT":
             out.lights.append((m[:3, 3], cv.point_light_intensity(light.energy, light.color)))
         elif light.type == "AREA":
-            positions, normals, area = _area_light_samples(light, instance.matrix_world, density, rng)
+            positions, normals, radii, area = _area_light_samples(light, instance.matrix_world,
+                                                                  density)
             emission = cv.area_light_radiance(light.energy, light.color, area)
             material = cv.ContractMaterial(diffuse=(0.0, 0.0, 0.0), emission=emission)
-            _add_cloud(out, result, folder, f"{obj.name} (area light)", positions, normals, material)
+            _add_cloud(out, result, folder, f"{obj.name} (area light)", positions, normals,
+                       material, radii)
         else:
             result.warnings.append(f"light '{obj.name}': {light.type.lower()} lights are not "
                                    "supported by BDE (point and area lights are); left out")
@@ -256,9 +273,9 @@ def export_scene(depsgraph, folder: str) -> ExportResult:
     return result
 
 
-def _add_cloud(out, result, folder, name, positions, normals, material):
+def _add_cloud(out, result, folder, name, positions, normals, material, radii=None):
     path = os.path.join(folder, f"object{len(out.objects)}.ply")
-    cv.write_ply(path, positions, normals)
+    cv.write_ply(path, positions, normals, radii)
     out.objects.append((path, material, name))
     result.surfels += len(positions)
     result.objects += 1

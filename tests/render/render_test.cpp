@@ -9,80 +9,12 @@
 #include "bde/io/image_io.h"
 #include "bde/render/camera.h"
 
-#include "test_support.h"
+#include "render_support.h"
 
 namespace bde::render {
 namespace {
 
 using test::TempDir;
-
-const std::string kRender = test::toolPath("bde-render");
-
-// A z = 0 plane of discs facing +z on a grid of spacing h over [-half, half]^2.
-void writePlane(const std::string& path, float half, float h) {
-    std::string s;
-    const int n = int(std::lround(half / h));
-    char line[96];
-    for (int i = -n; i <= n; ++i)
-        for (int j = -n; j <= n; ++j) {
-            std::snprintf(line, sizeof line, "%.5f %.5f 0 0 0 1\n", i * h, j * h);
-            s += line;
-        }
-    test::writeText(path, s);
-}
-
-// A Fibonacci sphere of radius r with outward normals.
-void writeSphere(const std::string& path, std::size_t n, float r) {
-    std::string s;
-    const double golden = M_PI * (3 - std::sqrt(5.0));
-    char line[160];
-    for (std::size_t i = 0; i < n; ++i) {
-        double y = 1 - 2 * (i + 0.5) / n, rr = std::sqrt(1 - y * y), phi = golden * i;
-        double x = rr * std::cos(phi), z = rr * std::sin(phi);
-        std::snprintf(line, sizeof line, "%.7f %.7f %.7f %.7f %.7f %.7f\n", r * x, r * y, r * z, x,
-                      y, z);
-        s += line;
-    }
-    test::writeText(path, s);
-}
-
-Image render(const TempDir& tmp, const std::string& xml, const std::string& extra = "") {
-    test::writeText(tmp.file("scene.xml"), xml);
-    auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " + tmp.file("out.pfm") +
-                       " -q " + extra);
-    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
-    return io::readPfm(tmp.file("out.pfm"));
-}
-
-const char* kPlaneCamera =
-    R"(<camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="60"/>)";
-
-// The plane's closed form: light of intensity 1 at (0, 0, 1), albedo 0.5; a pixel sees
-// p = (x, y, 0) at distance d from the light, so L = 0.5 / pi * cos / d^2 = 0.5 / pi / d^3.
-void expectLitPlane(const Image& img, const CameraDesc& cam) {
-    Camera camera(cam, img.width, img.height);
-    int checked = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
-            const float t = -ray.origin.z() / ray.direction.z();
-            const Eigen::Vector3f p = ray.origin + t * ray.direction;
-            const double d = std::sqrt(1.0 + p.x() * p.x() + p.y() * p.y());
-            const double expected = 0.5 / M_PI / (d * d * d);
-            ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected) << "pixel " << x << "," << y;
-            ++checked;
-        }
-    EXPECT_EQ(checked, img.width * img.height);
-}
-
-CameraDesc planeCamera() {
-    CameraDesc c;
-    c.position = {0, 0, 1};
-    c.lookAt = {0, 0, 0};
-    c.up = {0, 1, 0};
-    c.angleY = 60;
-    return c;
-}
 
 TEST(Render, LitPlaneMatchesTheClosedFormInHardAndMonteCarloDepthZero) {
     TempDir tmp;
@@ -404,7 +336,8 @@ TEST(Render, QmcHasLowerErrorThanRandomAtEqualSamples) {
             <data d_path="plane.xyz"/><material diffuse="0.5 0.5 0.5"/>
             <object path="ball.xyz"><transform translate="0 0 0.3"/><material diffuse="0.7 0.7 0.7"/></object></scene>)";
     };
-    Image reference = render(tmp, scene("qmc", 1024));
+    // The reference: many random paths, not qmc's own (which would share its errors).
+    Image reference = render(tmp, scene("random", 1024));
     auto rmse = [&](const Image& img) {
         double sum = 0;
         for (std::size_t i = 0; i < img.rgb.size(); ++i)
@@ -458,32 +391,6 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     EXPECT_NEAR(r.origin.x(), 2.0f, 1e-6f);
     EXPECT_NEAR(r.origin.y(), 1.0f, 1e-6f);
     EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
-}
-
-TEST(Render, SamplingEmittersDirectlyConvergesToTheSameLight) {
-    // A floor under an emissive square: light reached only by bounce rays (slow to
-    // converge) must match light reached by next-event estimation to the emitters.
-    TempDir tmp;
-    writePlane(tmp.file("floor.xyz"), 1.0f, 0.02f);
-    std::string lamp;
-    for (int i = -5; i <= 5; ++i)
-        for (int j = -5; j <= 5; ++j)
-            lamp += std::to_string(i * 0.02f) + " " + std::to_string(j * 0.02f) + " 0.5 0 0 -1\n";
-    test::writeText(tmp.file("lamp.xyz"), lamp);
-    auto scene = [](bool emitters, int samples) {
-        return std::string(
-                   R"(<scene><camera p_x="0" p_y="-0.3" p_z="1.2" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="50"/>
-            <render width="16" height="16" illumination="montecarlo" max_depth="1" sampler="qmc" sample_emitters=")") +
-               (emitters ? "true" : "false") + "\" samples=\"" + std::to_string(samples) + R"("/>
-            <data d_path="floor.xyz"/><material diffuse="0.5 0.5 0.5"/>
-            <object path="lamp.xyz"><material diffuse="0 0 0" emission="20 20 20"/></object></scene>)";
-    };
-    Image bounces = render(tmp, scene(false, 4096));
-    Image direct = render(tmp, scene(true, 64));
-    double a = 0, b = 0;
-    for (std::size_t i = 0; i < bounces.rgb.size(); ++i) a += bounces.rgb[i], b += direct.rgb[i];
-    EXPECT_NEAR(b / a, 1.0, 0.03) << "bounce-only mean " << a / bounces.rgb.size()
-                                  << ", with emitters " << b / direct.rgb.size();
 }
 
 TEST(Render, ACloudFromStdinThroughAPipeline) {

@@ -180,34 +180,22 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
     report.surfels = out.size();
 
-    // ---- emitters: the area each emissive disc stands for is that of the emitting
-    // surface per surfel, pi d_k^2 / k with d_k the distance to its k-th nearest emissive
-    // neighbour (k points fill a disc of radius d_k), not the disc's own pi r^2.
+    // ---- emitters, chosen in proportion to their discs' power; the renderer divides
+    // each draw by the number of discs covering the drawn point (emitterCover).
     if (discs && rs.sampleEmitters) {
         std::vector<float> emitterPositions;
-        for (std::size_t i = 0; i < out.size(); ++i)
-            if (out.materials[out.material[i]].emission.maxCoeff() > 0) {
-                out.emitters.push_back(static_cast<std::uint32_t>(i));
-                emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i],
-                                        &out.positions[3 * i] + 3);
-            }
-        const std::size_t m = out.emitters.size();
-        constexpr std::size_t kNeighbours = 6;
-        kdtree::PointTree tree = kdtree::buildPointTree(emitterPositions.data(), m);
-        std::uint32_t idx[kNeighbours + 1];
-        float d2[kNeighbours + 1];
         double total = 0;
-        for (std::size_t e = 0; e < m; ++e) {
-            const std::uint32_t i = out.emitters[e];
-            float area = float(M_PI) * out.radii[i] * out.radii[i];
-            if (kdtree::knnSearch(tree, &emitterPositions[3 * e], kNeighbours + 1, idx, d2) ==
-                kNeighbours + 1)
-                area = float(M_PI) * d2[kNeighbours] / float(kNeighbours);
-            out.emitterArea.push_back(area);
-            total += double(area) * out.materials[out.material[i]].emission.mean();
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            const float emission = out.materials[out.material[i]].emission.mean();
+            if (!(out.materials[out.material[i]].emission.maxCoeff() > 0)) continue;
+            out.emitters.push_back(static_cast<std::uint32_t>(i));
+            emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i],
+                                    &out.positions[3 * i] + 3);
+            total += M_PI * double(out.radii[i]) * out.radii[i] * emission;
             out.emitterCdf.push_back(float(total));
         }
         for (float& c : out.emitterCdf) c = float(c / total);
+        out.emitterTree = kdtree::buildPointTree(emitterPositions.data(), out.emitters.size());
     }
 
     // ---- the tree

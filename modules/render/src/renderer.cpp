@@ -199,9 +199,32 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
     return sum;
 }
 
-// Light from one emissive disc chosen in proportion to its power, at a point chosen
-// uniformly on it: f L_e cos_x cos_y / d^2 x (area / probability). The shadow ray stops
-// two radii short of the emitter, whose overlapping neighbours would otherwise hide it.
+// How many emissive discs contain y, a point drawn on one of them (so at least 1): discs
+// whose plane passes within half a radius of y and whose rim encloses it. Drawing from
+// each disc and counting 1 / cover sums every point of the discs' union once, so that
+// overlapping surfels give the emitting surface's light, not a multiple of it. The
+// covering discs are among the kMaxCover emitters nearest y (surfels of a sampled surface
+// overlap a few times, not tens).
+int emitterCover(const RenderScene& s, const Vec& y) {
+    constexpr std::size_t kMaxCover = 16;
+    constexpr float kSameSurface = 0.5f;  // plane distance / radius still on the disc
+    std::uint32_t found[kMaxCover];
+    float d2[kMaxCover];
+    const std::size_t m = kdtree::knnSearch(s.emitterTree, y.data(), kMaxCover, found, d2);
+    int cover = 0;
+    for (std::size_t q = 0; q < m; ++q) {
+        const std::size_t k = s.emitters[found[q]];
+        const Vec v = y - Eigen::Map<const Vec>(&s.positions[3 * k]);
+        const float along = Eigen::Map<const Vec>(&s.normals[3 * k]).dot(v), r = s.radii[k];
+        cover += std::abs(along) <= kSameSurface * r && v.squaredNorm() - along * along <= r * r;
+    }
+    return std::max(cover, 1);
+}
+
+// Light from one emissive disc chosen in proportion to its power, at a point y chosen
+// uniformly on it: f L_e cos_x cos_y / d^2 x pi r^2 / (probability x cover(y)). The
+// shadow ray stops two radii short of the emitter, whose overlapping neighbours would
+// otherwise hide it.
 Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
                  detail::PixelSampler& sampler, Counters& c) {
     const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
@@ -230,7 +253,8 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
         return Vec::Zero();
     const Vec emitted = s.materials[s.material[j]].emission;
     return brdf(f, wo, wi).cwiseProduct(emitted) *
-           (cosX * cosY / d2 * s.emitterArea[e] / probability);
+           (cosX * cosY / d2 * float(M_PI) * s.radii[j] * s.radii[j] /
+            (probability * float(emitterCover(s, y))));
 }
 
 // A cosine-distributed direction about n (Malley's method: a uniform disc point lifted

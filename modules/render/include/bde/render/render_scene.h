@@ -12,6 +12,7 @@
 
 #include "bde/core/point_cloud.h"
 #include "bde/core/scene.h"
+#include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
 
@@ -24,11 +25,13 @@ struct RenderScene {
     std::vector<Material> materials;
     std::vector<PointLight> lights;
     /// Emissive disc surfels for next-event estimation (sample_emitters): their indices,
-    /// the surface area each stands for (overlapping discs cover a point several times,
-    /// so this is the area per surfel of the emitting surface, from its sampling density,
-    /// not pi r^2) and the cumulative distribution of their power.
+    /// the cumulative distribution of their power (pi r^2 x mean emission), and a point
+    /// tree over their centres (entry e is emitters[e]) that finds the discs covering a
+    /// sampled point: overlapping discs cover the emitting surface several times, and a
+    /// point drawn on one of them counts 1 / (discs covering it).
     std::vector<std::uint32_t> emitters;
-    std::vector<float> emitterArea, emitterCdf;
+    std::vector<float> emitterCdf;
+    kdtree::PointTree emitterTree;
     kdtree::SurfelView view;  ///< over the arrays above
     kdtree::SurfelTree tree;
     bool useTree = true;  ///< kd_accel; false: every ray tests every surfel
