@@ -38,6 +38,40 @@ MUTANTS = [
      "return std::pow(v, 2.2f);", ["bde_render_tests"]),
     ("exposure ignored in Monte Carlo and hard shading", "modules/render/src/renderer.cpp",
      r"\(rs\.exposure / float\(samples\)\)", "(1.0f / float(samples))", ["bde_render_tests"]),
+    ("bounces uniform over the hemisphere but weighted as cosine", "modules/render/src/renderer.cpp",
+     r"(?s)const float r = std::sqrt\(u1\), phi = 2 \* float\(M_PI\) \* u2;(.*?)"
+     r"std::sqrt\(std::max\(0\.0f, 1 - u1\)\) \* n;",
+     r"const float r = std::sqrt(1 - u1 * u1), phi = 2 * float(M_PI) * u2;\1u1 * n;",
+     ["bde_render_tests"]),
+    ("overlapping emitters not divided by their cover", "modules/render/src/renderer.cpp",
+     r"float\(emitterCover\(s, y\)\)", "1.0f", ["bde_render_tests"]),
+    ("AA's 2 x 2 grid collapsed to the pixel centre", "modules/render/src/renderer.cpp",
+     r"dx = 0\.25f \+ 0\.5f \* float\(i % 2\)", "dx = 0.5f", ["bde_render_tests"]),
+    ("sphere surfels shaded with an unnormalised normal", "modules/render/src/renderer.cpp",
+     r"f\.n = \(f\.p - Eigen::Map<const Vec>\(&s\.positions\[3 \* i\]\)\)\.normalized\(\);",
+     "f.n = (f.p - Eigen::Map<const Vec>(&s.positions[3 * i])) * 1.5f;", ["bde_render_tests"]),
+    ("the deterministic sampler off its grid", "modules/render/src/sampler.h",
+     r"if \(d == 0\) return \(float\(index_ % side\) \+ 0\.5f\)",
+     "if (d == 0) return (float(index_ % side) + 0.25f)", ["bde_render_tests"]),
+    ("yon along each ray instead of the view direction", "modules/render/src/camera.cpp",
+     r"tMax = desc_\.yon / c;", "tMax = desc_.yon;", ["bde_render_tests"]),
+    ("normals transformed as points (no inverse transpose)", "modules/render/src/render_scene.cpp",
+     r"m\.linear\(\)\.inverse\(\)\.transpose\(\) \*", "m.linear() *", ["bde_render_tests"]),
+    ("auto radii over the whole cloud, not per object", "modules/render/src/render_scene.cpp",
+     r"else if \(!cloud\.hasObjectIndex\(\) \|\| cloud\.objects\.size\(\) <= 1\)",
+     "else if (true)", ["bde_render_tests"]),
+    ("bde-render's min_dist not passed to the estimation", "modules/render/src/render_scene.cpp",
+     r"no\.minDistance = rs\.minDistance;", "", ["bde_render_tests"]),
+    ("bde-normals --weight-exponent not passed on", "tools/bde-normals/main.cpp",
+     r"n\.weightExponent = o\.weightExponent;", "", ["bde_tools_tests"]),
+    ("bde-normals --centre not passed on", "tools/bde-normals/main.cpp",
+     r'o\.centre == "point" \?', 'false ?', ["bde_tools_tests"]),
+    ("PCL's padding field read as a value", "modules/io/src/pcd.cpp",
+     r'f\.count == 1 \|\| f\.name == "_" \? f\.name', 'f.count == 1 ? f.name',
+     ["bde_io_tests"]),
+    ("the seed attribute ignored", "modules/io/src/scene_xml.cpp",
+     r"r\.seed = std::uint64_t\(p\.integer\(e, a, 0, \(1LL << 62\)\)\);",
+     "p.integer(e, a, 0, (1LL << 62));", ["bde_render_tests"]),
 ]
 
 
@@ -59,7 +93,8 @@ def main():
     if run(f"cmake -S {src} -B {build} -DCMAKE_BUILD_TYPE=Release -DBDE_BUILD_BENCH=OFF",
            work).returncode != 0:
         sys.exit("mutation_check: configure failed")
-    targets = sorted({t for m in MUTANTS for t in m[4]} | {"bde-render", "bde-normals", "bde-kdbuild"})
+    targets = sorted({t for m in MUTANTS for t in m[4]} |
+                     {"bde-render", "bde-normals", "bde-kdbuild", "bde-convert", "bde-info"})
     print(f"mutation_check: building the unmutated copy in {build}", file=sys.stderr)
     if run(f"cmake --build {build} -j2 --target {' '.join(targets)}", work).returncode != 0:
         sys.exit("mutation_check: the unmutated copy does not build")
@@ -80,7 +115,7 @@ def main():
                 survivors.append(name + " (not compiled)")
                 continue
             failed = [t for t in tests
-                      if run(f"{build}/tests/{t} --gtest_brief=1", work).returncode != 0]
+                      if run(f"{build}/tests/{t} --gtest_brief=1 --gtest_fail_fast", work).returncode != 0]
             print(f"  {name}: {'caught by ' + ', '.join(failed) if failed else 'SURVIVED'}")
             if not failed:
                 survivors.append(name)

@@ -18,6 +18,7 @@ gtest_discover_tests(bde_core_tests)
 add_executable(bde_io_tests
   io/atomic_output_test.cpp
   io/bad_input_test.cpp
+  io/field_names_test.cpp
   io/georeferenced_test.cpp
   io/ply_test.cpp
   io/real_clouds_test.cpp
@@ -42,8 +43,9 @@ gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
 add_executable(bde_tools_tests tools/conventions_test.cpp tools/convert_test.cpp tools/kdbuild_test.cpp
-  tools/normals_tool_test.cpp)
-target_link_libraries(bde_tools_tests PRIVATE bde::io bde_test_support bde_warnings)
+  tools/normals_tool_test.cpp tools/options_effect_test.cpp)
+target_link_libraries(bde_tools_tests PRIVATE bde::io bde::normals bde::kdtree bde_test_support
+  bde_warnings)
 add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals bde-render)
 gtest_discover_tests(bde_tools_tests)
 
@@ -61,7 +63,7 @@ gtest_discover_tests(bde_normals_tests)
 
 # Renders through the real bde-render binary, checked against closed-form radiance.
 add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.cpp
-  render/sphere_and_aa_test.cpp render/light_transport_test.cpp)
+  render/sphere_and_aa_test.cpp render/light_transport_test.cpp render/scene_attributes_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::io bde_test_support
   bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)

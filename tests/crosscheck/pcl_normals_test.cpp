@@ -129,10 +129,10 @@ TEST(NormalsMatchPcl, BunnyAgainstItsMeshAtLeastAsWellAsPcl) {
     AngleStatistics sPcl = compareNormals(theirs.normals.data(), truth.data(), n);
     EXPECT_LE(sOurs.meanDegrees, sPcl.meanDegrees + 1e-3);
     EXPECT_LT(sOurs.meanDegrees, 10.0) << sOurs.meanDegrees;  // a sanity bound
-    // Consistent orientation: outwards like the mesh on at least 99% of the points.
+    // Consistent orientation: every normal outwards, as the mesh's (docs/architecture.md).
     orientByMinimumSpanningTree(cloud.positions.data(), n, ours.normals.data());
     AngleStatistics oriented = compareNormals(ours.normals.data(), truth.data(), n);
-    EXPECT_LT(oriented.signDisagreement, 0.01) << oriented.signDisagreement;
+    EXPECT_EQ(oriented.signDisagreement, 0.0) << oriented.signDisagreement;
     std::printf(
         "bunny k=16: ours mean %.3f median %.3f, PCL mean %.3f; MST sign disagreement %.4f\n",
         sOurs.meanDegrees, sOurs.medianDegrees, sPcl.meanDegrees, oriented.signDisagreement);

@@ -253,6 +253,7 @@ TEST(BadInput, RandomBytesNeverCrashAnyReader) {
                                    std::string(kPcdHeader) + "DATA binary_compressed\n",
                                    "2\n",
                                    "1\n"};
+    std::size_t refused = 0, read = 0;
     for (unsigned seed = 0; seed < 200; ++seed) {
         std::mt19937 rng(seed);
         std::string noise(rng() % 200, '\0');
@@ -260,11 +261,20 @@ TEST(BadInput, RandomBytesNeverCrashAnyReader) {
         for (const auto& h : headers)
             for (Format f : {Format::Bde, Format::Pcd, Format::Ply, Format::Xyz}) {
                 try {
-                    readCloudFromMemory(h + noise, "noise", {f, false});
-                } catch (const InputError&) {
+                    const PointCloud c = readCloudFromMemory(h + noise, "noise", {f, false});
+                    EXPECT_EQ(c.positions.size(), 3 * c.size());
+                    ++read;
+                } catch (const InputError& e) {
+                    // One line, naming the input.
+                    const std::string message = e.what();
+                    ASSERT_EQ(message.rfind("noise", 0), 0u) << message;
+                    ASSERT_EQ(message.find('\n'), std::string::npos) << message;
+                    ++refused;
                 }
             }
     }
+    EXPECT_EQ(refused + read, 200u * 6 * 4);
+    EXPECT_GT(refused, read);  // noise is mostly refused; what reads is a well-formed cloud
 }
 
 }  // namespace

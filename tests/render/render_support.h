@@ -55,9 +55,11 @@ inline Image render(const TempDir& tmp, const std::string& xml, const std::strin
 inline const char* kPlaneCamera =
     R"(<camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="60"/>)";
 
-// The plane's closed form: light of intensity 1 at (0, 0, 1), albedo 0.5; a pixel sees
-// p = (x, y, 0) at distance d from the light, so L = 0.5 / pi * cos / d^2 = 0.5 / pi / d^3.
-inline void expectLitPlane(const Image& img, const CameraDesc& cam) {
+// The plane's closed form: light of intensity I at (0, 0, 1), albedo a (per channel;
+// 0.5 and 1 unless given); a pixel sees p = (x, y, 0) at distance d from the light, so
+// L = a I / pi * cos / d^2 = a I / pi / d^3 in each channel.
+inline void expectLitPlane(const Image& img, const CameraDesc& cam,
+                           const Eigen::Vector3d& albedoTimesIntensity = {0.5, 0.5, 0.5}) {
     Camera camera(cam, img.width, img.height);
     int checked = 0;
     for (int y = 0; y < img.height; ++y)
@@ -66,8 +68,11 @@ inline void expectLitPlane(const Image& img, const CameraDesc& cam) {
             const float t = -ray.origin.z() / ray.direction.z();
             const Eigen::Vector3f p = ray.origin + t * ray.direction;
             const double d = std::sqrt(1.0 + p.x() * p.x() + p.y() * p.y());
-            const double expected = 0.5 / M_PI / (d * d * d);
-            ASSERT_NEAR(img.pixel(x, y)[0], expected, 0.02 * expected) << "pixel " << x << "," << y;
+            for (int c = 0; c < 3; ++c) {
+                const double expected = albedoTimesIntensity[c] / M_PI / (d * d * d);
+                ASSERT_NEAR(img.pixel(x, y)[c], expected, 0.02 * expected)
+                    << "pixel " << x << "," << y << " channel " << c;
+            }
             ++checked;
         }
     EXPECT_EQ(checked, img.width * img.height);

@@ -43,6 +43,18 @@ TEST(Render, LitPlaneMatchesTheClosedFormInHardAndMonteCarloDepthZero) {
     EXPECT_TRUE(test::sameBits(tree.rgb, brute.rgb, "pixels"));
 }
 
+TEST(Render, EachChannelCarriesItsOwnAlbedoAndIntensity) {
+    // A coloured material under a coloured light: every channel its own product, so a
+    // swapped, dropped or averaged channel shows.
+    TempDir tmp;
+    writePlane(tmp.file("plane.xyz"), 1.0f, 0.01f);
+    const Image img = render(tmp, std::string("<scene>") + kPlaneCamera +
+                                      R"(<render width="24" height="24" surfel_radius="0.008"
+                illumination="hard"/><data d_path="plane.xyz"/><material diffuse="0.2 0.5 0.8"/>
+                <light position="0 0 1" intensity="3 1 0.5"/></scene>)");
+    expectLitPlane(img, planeCamera(), {0.6, 0.5, 0.4});
+}
+
 TEST(Render, EstimatesMissingNormalsAndLeavesOutDiscsWithoutOne) {
     // The plane without normals (x y z only) plus one point far from everything: with
     // max_dist the plane gets its normals (two-sided, so the sign does not matter and the

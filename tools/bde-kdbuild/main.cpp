@@ -46,7 +46,9 @@ void parseArgs(CLI::App& app, Options& o) {
                    "surfel radius, or auto (from the neighbour spacing); a "
                    "radius field in the cloud wins")
         ->capture_default_str();
-    app.add_option("--leaf", o.sah.maxLeaf, "most surfels in a leaf (the scene's kd_nodes)")
+    app.add_option("--leaf", o.sah.maxLeaf,
+                   "leaf size: nodes of at most this many surfels become leaves, larger ones split "
+                   "while the SAH pays (the scene's kd_nodes)")
         ->capture_default_str();
     app.add_option("--isect-cost", o.sah.intersectCost, "SAH cost of a ray-surfel test")
         ->capture_default_str();

@@ -47,7 +47,7 @@ struct RenderSettings {
     float maxDistance = 0.0f;           ///< max_dist: neighbour radius (0: 16 nearest)
     float minDistance = 0.0f;           ///< min_dist
     bool kdAccel = true;                ///< rays through the k-d tree (false: brute force)
-    int kdNodes = 10;                   ///< most surfels in a leaf
+    int kdNodes = 10;                   ///< leaf size: at most this many surfels make a leaf
     Illumination illumination = Illumination::Hard;
     int samples = 16;  ///< paths per pixel (montecarlo)
     Sampler sampler = Sampler::Qmc;
