@@ -114,6 +114,30 @@ TEST(BdeConvertOptions, ToSetsTheFormatTheNextStageReads) {
     }
 }
 
+TEST(BdeConvertOptions, EncodingsAreWhatTheFileSaysAndReadBackBitForBit) {
+    TempDir tmp;
+    const PointCloud original = io::readCloud(dataPath("milk_color.pcd"));
+    const struct {
+        const char* file;
+        const char* options;
+        const char* header;
+    } cases[] = {{"a.pcd", "--ascii", "\nDATA ascii\n"},
+                 {"b.pcd", "--binary", "\nDATA binary\n"},
+                 {"c.pcd", "--encoding binary_compressed", "\nDATA binary_compressed\n"},
+                 {"d.pcd", "", "\nDATA binary\n"},
+                 {"a.ply", "--ascii", "\nformat ascii 1.0\n"},
+                 {"b.ply", "--encoding binary", "\nformat binary_little_endian 1.0\n"}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(std::string(c.file) + " " + c.options);
+        auto r = run(kConvert + " " + dataPath("milk_color.pcd") + " " + tmp.file(c.file) + " -q " +
+                     c.options);
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        const std::string bytes = test::readText(tmp.file(c.file));
+        EXPECT_NE(bytes.substr(0, 400).find(c.header), std::string::npos);
+        test::expectSamePoints(io::readCloud(tmp.file(c.file)), original);
+    }
+}
+
 TEST(BdeKdbuildOptions, LeafSetsTheSizeBelowWhichNodesAreNotSplit) {
     // Decoded from the saved tree: a smaller --leaf splits further (more, smaller leaves;
     // the SAH still leaves a larger one where no split pays), a larger one allows leaves

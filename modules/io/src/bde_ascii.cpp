@@ -61,17 +61,15 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
     // the first one fixes the layout.
     PointCloud cloud;
     std::size_t n = static_cast<std::size_t>(count);
-    // Never reserve more than the text can hold: a row takes at least 6 bytes.
-    const std::size_t room = maxAsciiRows(text.remaining().size(), 3);
-    const std::size_t capacity = std::min(n, room + 1);
+    // Never reserve more than the text can hold: a row has at least 3 values.
+    const std::size_t capacity = asciiRowCapacity(n, text.remaining().size(), 3);
     int columns = 0;
     for (std::size_t i = 0; i < n; ++i) {
         text.skipEmptyAndCommentLines();
         const std::string field = "surfel " + std::to_string(i + 1);
         if (text.atEnd() || i == capacity)
-            throw InputError(ErrorLocation{text.file(), countLine, -1, "point count"},
-                             "declares " + std::to_string(count) +
-                                 " surfels, the file ends after " + std::to_string(i));
+            throwEndsEarly(ErrorLocation{text.file(), countLine, -1, "point count"}, n, "surfels",
+                           i);
         float v[7];
         int k = 0;
         while (!text.atLineEnd()) {
@@ -163,138 +161,162 @@ void readMaterial(TextScanner& text, Material& m) {
     }
 }
 
-PointCloud readVersion2(TextScanner& text, ReadReport& report) {
-    PointCloud cloud;
-    std::vector<Column> columns;
-    bool inObject = false, sawPoints = false, organized = false;
-    std::uint32_t width = 0, height = 1;
-    long organizedLine = 0;
-    for (;;) {
-        text.skipEmptyAndCommentLines();
-        if (text.atEnd()) break;
-        std::string key(text.token());
-        if (key == "fields") {
-            if (!columns.empty()) text.fail("fields", "the fields line appears twice");
-            while (!text.atLineEnd()) {
-                if (columns.size() == kMaxColumns)
-                    text.fail("fields", "more than " + std::to_string(kMaxColumns) +
-                                            " fields; BDE reads at most " +
-                                            std::to_string(kMaxColumns));
-                std::string f(text.token());
-                if (f == "object" || f == "rgb" || f == "rgba")
-                    text.fail("fields", "field '" + f + "' is not allowed in version 2 (" +
-                                            (f == "object" ? "objects are blocks"
-                                                           : "colour is red green blue") +
-                                            ")");
-                ScalarType type = (f == "red" || f == "green" || f == "blue") ? ScalarType::UInt8
-                                                                              : ScalarType::Float32;
-                columns.push_back({f, type, 0});
-            }
-            PointCloud probe;  // checks names now, with the line number at hand
-            bindColumns(columns, 0, probe, ErrorLocation{text.file(), text.line(), -1, "fields"});
-            text.nextLine();
-        } else if (key == "viewpoint") {
-            Eigen::Vector3f p = readTriple(text, "viewpoint");
-            float w = text.number<float>("viewpoint"), x = text.number<float>("viewpoint"),
-                  y = text.number<float>("viewpoint"), z = text.number<float>("viewpoint");
-            cloud.viewpoint.position = p;
-            cloud.viewpoint.orientation = Eigen::Quaternionf(w, x, y, z);
-            text.expectLineEnd("viewpoint");
-        } else if (key == "origin") {
-            for (int k = 0; k < 3; ++k) cloud.origin[k] = text.number<double>("origin");
-            if (!cloud.origin.allFinite()) text.fail("origin", "expected three finite numbers");
-            text.expectLineEnd("origin");
-        } else if (key == "organized") {
-            width = text.number<std::uint32_t>("organized", "a width");
-            height = text.number<std::uint32_t>("organized", "a height");
-            if (width == 0 || height == 0) text.fail("organized", "expected width and height >= 1");
-            organized = true;
-            organizedLine = text.line();
-            text.expectLineEnd("organized");
-        } else if (key == "object") {
-            CloudObject object;
-            object.name = std::string(text.restOfLine());
-            if (object.name.empty()) text.fail("object", "expected an object name");
-            if (sawPoints && !inObject)
-                text.fail("object",
-                          "points before the first object; put every points block "
-                          "in an object, or use none");
-            cloud.objects.push_back(object);
-            inObject = true;
-            continue;  // restOfLine moved to the next line
-        } else if (key == "transform" || key == "material") {
-            if (!inObject) text.fail(key, "expected an object line before " + key);
-            if (key == "transform")
-                readTransform(text, cloud.objects.back().transform);
+// Version 2, one method per keyword; points blocks append to the cloud, each in the
+// object declared last (if any).
+class Version2Reader {
+  public:
+    explicit Version2Reader(TextScanner& text) : text_(text) {}
+
+    PointCloud read() {
+        for (;;) {
+            text_.skipEmptyAndCommentLines();
+            if (text_.atEnd()) break;
+            const std::string key(text_.token());
+            if (key == "fields")
+                fields();
+            else if (key == "viewpoint")
+                viewpoint();
+            else if (key == "origin")
+                origin();
+            else if (key == "organized")
+                organized();
+            else if (key == "object")
+                object();
+            else if (key == "transform" || key == "material")
+                objectProperty(key);
+            else if (key == "points")
+                points();
             else
-                readMaterial(text, cloud.objects.back().material);
-            text.nextLine();
-        } else if (key == "points") {
-            if (columns.empty()) text.fail("points", "expected a fields line before points");
-            long long count = text.number<long long>("points", "a point count");
-            if (count < 0) text.fail("points", "expected a non-negative point count");
-            text.expectLineEnd("points");
-            const long countLine = text.line() - 1;
-            std::size_t n = static_cast<std::size_t>(count);
-            // Allocate no more rows than the text can hold; a shorter file then fails
-            // with the line where it ends.
-            const std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
-            const std::size_t capacity = std::min(n, room + 1);
-            PointCloud part;
-            std::vector<Binding> bindings = bindColumns(
-                columns, capacity, part, ErrorLocation{text.file(), countLine, -1, "fields"});
-            for (std::size_t i = 0; i < n; ++i) {
-                text.skipEmptyAndCommentLines();
-                if (text.atEnd() || i == capacity)
-                    throw InputError(ErrorLocation{text.file(), countLine, -1, "points"},
-                                     "declares " + std::to_string(count) +
-                                         " points, the file ends after " + std::to_string(i));
-                parseAsciiRow(text, bindings, i);
-                text.expectLineEnd("point " + std::to_string(i + 1));
-            }
-            if (inObject) {
-                part.objectIndex.assign(n, static_cast<std::uint32_t>(cloud.objects.size() - 1));
-                cloud.objectIndex.insert(cloud.objectIndex.end(), part.objectIndex.begin(),
-                                         part.objectIndex.end());
-            }
-            if (!sawPoints)
-                cloud = [&] {  // the first block sets the attribute arrays
-                    PointCloud first = std::move(part);
-                    first.objects = std::move(cloud.objects);
-                    first.objectIndex = std::move(cloud.objectIndex);
-                    first.viewpoint = cloud.viewpoint;
-                    first.origin = cloud.origin;
-                    return first;
-                }();
-            else
-                appendPoints(cloud, part);
-            sawPoints = true;
-        } else {
-            text.fail(key,
-                      "unknown keyword, expected fields, viewpoint, origin, organized, object, "
-                      "transform, material or points");
+                text_.fail(key,
+                           "unknown keyword, expected fields, viewpoint, origin, organized, "
+                           "object, transform, material or points");
         }
+        return finish();
     }
-    if (columns.empty()) text.fail("", "expected a fields line and at least one points block");
-    if (!sawPoints) {
-        PointCloud empty;
-        bindColumns(columns, 0, empty, inFile(text.file()));
-        empty.objects = std::move(cloud.objects);
-        empty.viewpoint = cloud.viewpoint;
-        empty.origin = cloud.origin;
-        cloud = std::move(empty);
+
+  private:
+    void fields() {
+        if (!columns_.empty()) text_.fail("fields", "the fields line appears twice");
+        while (!text_.atLineEnd()) {
+            if (columns_.size() == kMaxColumns)
+                text_.fail("fields", "more than " + std::to_string(kMaxColumns) +
+                                         " fields; BDE reads at most " +
+                                         std::to_string(kMaxColumns));
+            const std::string f(text_.token());
+            if (f == "object" || f == "rgb" || f == "rgba")
+                text_.fail("fields",
+                           "field '" + f + "' is not allowed in version 2 (" +
+                               (f == "object" ? "objects are blocks" : "colour is red green blue") +
+                               ")");
+            const bool channel = f == "red" || f == "green" || f == "blue";
+            columns_.push_back({f, channel ? ScalarType::UInt8 : ScalarType::Float32, 0});
+        }
+        PointCloud probe;  // checks names now, with the line number at hand
+        bindColumns(columns_, 0, probe, ErrorLocation{text_.file(), text_.line(), -1, "fields"});
+        text_.nextLine();
     }
-    // One object: the index adds nothing (every point is in object 0).
-    if (cloud.objects.size() <= 1) cloud.objectIndex.clear();
-    cloud.width = static_cast<std::uint32_t>(cloud.size());
-    if (organized) {
-        if (std::size_t(width) * height != cloud.size())
-            throw InputError(ErrorLocation{text.file(), organizedLine, -1, "organized"},
-                             "width x height = " + std::to_string(std::size_t(width) * height) +
-                                 " differs from the " + std::to_string(cloud.size()) + " points");
-        cloud.width = width;
-        cloud.height = height;
+    void viewpoint() {
+        const Eigen::Vector3f p = readTriple(text_, "viewpoint");
+        float q[4];
+        for (float& v : q) v = text_.number<float>("viewpoint");
+        cloud_.viewpoint.position = p;
+        cloud_.viewpoint.orientation = Eigen::Quaternionf(q[0], q[1], q[2], q[3]);
+        text_.expectLineEnd("viewpoint");
     }
+    void origin() {
+        for (int k = 0; k < 3; ++k) cloud_.origin[k] = text_.number<double>("origin");
+        if (!cloud_.origin.allFinite()) text_.fail("origin", "expected three finite numbers");
+        text_.expectLineEnd("origin");
+    }
+    void organized() {
+        width_ = text_.number<std::uint32_t>("organized", "a width");
+        height_ = text_.number<std::uint32_t>("organized", "a height");
+        if (width_ == 0 || height_ == 0) text_.fail("organized", "expected width and height >= 1");
+        organizedLine_ = text_.line();
+        text_.expectLineEnd("organized");
+    }
+    void object() {
+        CloudObject object;
+        object.name = std::string(text_.restOfLine());  // moves to the next line
+        if (object.name.empty()) text_.fail("object", "expected an object name");
+        if (sawPoints_ && !inObject_)
+            text_.fail("object",
+                       "points before the first object; put every points block in an object, "
+                       "or use none");
+        cloud_.objects.push_back(object);
+        inObject_ = true;
+    }
+    void objectProperty(const std::string& key) {
+        if (!inObject_) text_.fail(key, "expected an object line before " + key);
+        if (key == "transform")
+            readTransform(text_, cloud_.objects.back().transform);
+        else
+            readMaterial(text_, cloud_.objects.back().material);
+        text_.nextLine();
+    }
+    void points() {
+        if (columns_.empty()) text_.fail("points", "expected a fields line before points");
+        const long long count = text_.number<long long>("points", "a point count");
+        if (count < 0) text_.fail("points", "expected a non-negative point count");
+        text_.expectLineEnd("points");
+        const long countLine = text_.line() - 1;
+        const std::size_t n = static_cast<std::size_t>(count);
+        PointCloud part;
+        readAsciiRows(
+            text_, columns_,
+            {n, ErrorLocation{text_.file(), countLine, -1, "points"},
+             ErrorLocation{text_.file(), countLine, -1, "fields"}, "point", "points", true},
+            part);
+        if (inObject_)
+            cloud_.objectIndex.insert(cloud_.objectIndex.end(), n,
+                                      static_cast<std::uint32_t>(cloud_.objects.size() - 1));
+        if (!sawPoints_)
+            adoptArrays(std::move(part));  // the first block sets the attribute arrays
+        else
+            appendPoints(cloud_, part);
+        sawPoints_ = true;
+    }
+    // The cloud takes `first`'s attribute arrays, keeping what the header lines set.
+    void adoptArrays(PointCloud first) {
+        first.objects = std::move(cloud_.objects);
+        first.objectIndex = std::move(cloud_.objectIndex);
+        first.viewpoint = cloud_.viewpoint;
+        first.origin = cloud_.origin;
+        cloud_ = std::move(first);
+    }
+    PointCloud finish() {
+        if (columns_.empty())
+            text_.fail("", "expected a fields line and at least one points block");
+        if (!sawPoints_) {
+            PointCloud empty;
+            bindColumns(columns_, 0, empty, inFile(text_.file()));
+            adoptArrays(std::move(empty));
+        }
+        // One object: the index adds nothing (every point is in object 0).
+        if (cloud_.objects.size() <= 1) cloud_.objectIndex.clear();
+        cloud_.width = static_cast<std::uint32_t>(cloud_.size());
+        if (organizedLine_ > 0) {
+            if (std::size_t(width_) * height_ != cloud_.size())
+                throw InputError(
+                    ErrorLocation{text_.file(), organizedLine_, -1, "organized"},
+                    "width x height = " + std::to_string(std::size_t(width_) * height_) +
+                        " differs from the " + std::to_string(cloud_.size()) + " points");
+            cloud_.width = width_;
+            cloud_.height = height_;
+        }
+        return std::move(cloud_);
+    }
+
+    TextScanner& text_;
+    PointCloud cloud_;
+    std::vector<Column> columns_;
+    bool inObject_ = false, sawPoints_ = false;
+    std::uint32_t width_ = 0, height_ = 1;
+    long organizedLine_ = 0;  // > 0: an organized line was read
+};
+
+PointCloud readVersion2(TextScanner& text, ReadReport& report) {
+    PointCloud cloud = Version2Reader(text).read();
     report.encoding = "ascii v2";
     return cloud;
 }

@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "columns.h"
 
-#include <unordered_set>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <map>
+#include <unordered_set>
 
 namespace bde::io::detail {
 
@@ -39,6 +39,7 @@ namespace {
 // The attribute a column name stands for, and which component of it.
 struct Role {
     enum class What { Position, Normal, Channel, Packed, Radius, Curvature, Intensity, Object };
+    static constexpr std::size_t kWhats = std::size_t(What::Object) + 1;
     What what;
     int component;
 };
@@ -74,6 +75,129 @@ const std::map<std::string, Role, std::less<>>& roles() {
     return table;
 }
 
+// The role a column plays; none (an extra field) for a colour channel or object index of a
+// non-integer type (PLY "red" as float, say) and a packed colour of another width.
+const Role* roleOf(const Column& c) {
+    using W = Role::What;
+    auto it = roles().find(c.name);
+    if (it == roles().end()) return nullptr;
+    const Role& r = it->second;
+    if ((r.what == W::Channel || r.what == W::Object) && !isInteger(c.type)) return nullptr;
+    if (r.what == W::Packed && c.type != ScalarType::Float32 && c.type != ScalarType::UInt32 &&
+        c.type != ScalarType::Int32)
+        return nullptr;
+    return &r;
+}
+
+// How many columns name each component of each attribute.
+class RoleCounts {
+  public:
+    using W = Role::What;
+    int count(W what, int component) const { return seen_[std::size_t(what)][component]; }
+    int components(W what) const { return count(what, 0) + count(what, 1) + count(what, 2); }
+    bool has(W what) const { return components(what) > 0; }
+    void add(const Role& r) { ++seen_[std::size_t(r.what)][r.component]; }
+
+  private:
+    std::array<std::array<int, 3>, Role::kWhats> seen_{};
+};
+
+// Counts the roles the columns name; refuses a repeated one (a packed colour and colour
+// channels repeat each other) and incomplete positions, normals or channels.
+RoleCounts countRoles(const std::vector<Column>& columns, const ErrorLocation& where) {
+    using W = Role::What;
+    RoleCounts counts;
+    for (const Column& c : columns) {
+        const Role* r = roleOf(c);
+        if (!r) continue;
+        if (counts.count(r->what, r->component) > 0 ||
+            (r->what == W::Packed && counts.has(W::Channel)) ||
+            (r->what == W::Channel && counts.has(W::Packed)))
+            throw InputError(where, "field '" + c.name + "' repeats an attribute given before");
+        counts.add(*r);
+    }
+    if (counts.components(W::Position) != 3) throw InputError(where, "expected fields x, y and z");
+    if (counts.has(W::Normal) && counts.components(W::Normal) != 3)
+        throw InputError(where, "expected all three normal components");
+    if (counts.has(W::Channel) && counts.components(W::Channel) != 3)
+        throw InputError(where, "expected all three colour channels red, green, blue");
+    return counts;
+}
+
+// Sizes the cloud's arrays for n points of the attributes present (positions always);
+// double coordinates (any x, y or z column of type double) go to `wide`. Returns whether
+// they do.
+bool allocateArrays(const std::vector<Column>& columns, const RoleCounts& counts, std::size_t n,
+                    PointCloud& cloud, std::vector<double>* wide) {
+    using W = Role::What;
+    cloud.positions.assign(3 * n, 0.0f);
+    bool widePositions = false;
+    if (wide) {
+        for (const Column& c : columns) {
+            const Role* r = roleOf(c);
+            widePositions |= r && r->what == W::Position && c.type == ScalarType::Float64;
+        }
+        if (widePositions) wide->assign(3 * n, 0.0);
+    }
+    if (counts.has(W::Normal)) cloud.normals.assign(3 * n, 0.0f);
+    if (counts.has(W::Channel) || counts.has(W::Packed)) cloud.colors.assign(3 * n, 0);
+    if (counts.has(W::Radius)) cloud.radii.assign(n, 0.0f);
+    if (counts.has(W::Curvature)) cloud.curvature.assign(n, 0.0f);
+    if (counts.has(W::Intensity)) cloud.intensity.assign(n, 0.0f);
+    if (counts.has(W::Object)) cloud.objectIndex.assign(n, 0);
+    std::size_t extraCount = 0;
+    for (const Column& c : columns) extraCount += roleOf(c) == nullptr && c.name != "_";
+    cloud.extras.reserve(extraCount);  // pointers into extras stay valid while binding
+    return widePositions;
+}
+
+// Where the values of a column with role r go.
+void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
+    using W = Role::What;
+    using K = Binding::Kind;
+    const bool perComponent = r.what == W::Position || r.what == W::Normal || r.what == W::Channel;
+    b.stride = perComponent || r.what == W::Packed ? 3 : 1;
+    switch (r.what) {
+        case W::Position:
+            if (wide) {
+                b.kind = K::Double;
+                b.doubles = wide + r.component;
+            } else {
+                b.kind = K::Float;
+                b.floats = cloud.positions.data() + r.component;
+            }
+            break;
+        case W::Normal:
+            b.kind = K::Float;
+            b.floats = cloud.normals.data() + r.component;
+            break;
+        case W::Channel:
+            b.kind = K::Byte;
+            b.bytes = cloud.colors.data() + r.component;
+            break;
+        case W::Packed:
+            b.kind = K::PackedRgb;
+            b.bytes = cloud.colors.data();
+            break;
+        case W::Radius:
+            b.kind = K::Float;
+            b.floats = cloud.radii.data();
+            break;
+        case W::Curvature:
+            b.kind = K::Float;
+            b.floats = cloud.curvature.data();
+            break;
+        case W::Intensity:
+            b.kind = K::Float;
+            b.floats = cloud.intensity.data();
+            break;
+        case W::Object:
+            b.kind = K::UInt;
+            b.uints = cloud.objectIndex.data();
+            break;
+    }
+}
+
 }  // namespace
 
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
@@ -82,60 +206,8 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
     if (columns.size() > kMaxColumns)
         throw InputError(where, std::to_string(columns.size()) + " fields; BDE reads at most " +
                                     std::to_string(kMaxColumns));
-    using W = Role::What;
-    // Which roles are present decides which arrays exist; a colour channel or a packed
-    // colour of a non-integer type (PLY "red" as float, say) is kept as an extra field.
-    bool has[8] = {};
-    int seen[8][3] = {};
-    auto roleOf = [&](const Column& c) -> const Role* {
-        auto it = roles().find(c.name);
-        if (it == roles().end()) return nullptr;
-        const Role& r = it->second;
-        if ((r.what == W::Channel || r.what == W::Object) && !isInteger(c.type)) return nullptr;
-        if (r.what == W::Packed && c.type != ScalarType::Float32 && c.type != ScalarType::UInt32 &&
-            c.type != ScalarType::Int32)
-            return nullptr;
-        return &r;
-    };
-    for (const Column& c : columns) {
-        if (const Role* r = roleOf(c)) {
-            int w = static_cast<int>(r->what);
-            if (++seen[w][r->component] > 1 || (r->what == W::Packed && has[int(W::Channel)]) ||
-                (r->what == W::Channel && has[int(W::Packed)]))
-                throw InputError(where, "field '" + c.name + "' repeats an attribute given before");
-            has[w] = true;
-        }
-    }
-    if (!has[int(W::Position)] ||
-        seen[int(W::Position)][0] + seen[int(W::Position)][1] + seen[int(W::Position)][2] != 3)
-        throw InputError(where, "expected fields x, y and z");
-    if (has[int(W::Normal)] &&
-        seen[int(W::Normal)][0] + seen[int(W::Normal)][1] + seen[int(W::Normal)][2] != 3)
-        throw InputError(where, "expected all three normal components");
-    if (has[int(W::Channel)] &&
-        seen[int(W::Channel)][0] + seen[int(W::Channel)][1] + seen[int(W::Channel)][2] != 3)
-        throw InputError(where, "expected all three colour channels red, green, blue");
-
-    cloud.positions.assign(3 * n, 0.0f);
-    bool widePositions = false;
-    if (wide) {
-        for (const Column& c : columns) {
-            auto it = roles().find(c.name);
-            if (it != roles().end() && it->second.what == W::Position && c.type == ScalarType::Float64)
-                widePositions = true;
-        }
-        if (widePositions) wide->assign(3 * n, 0.0);
-    }
-    if (has[int(W::Normal)]) cloud.normals.assign(3 * n, 0.0f);
-    if (has[int(W::Channel)] || has[int(W::Packed)]) cloud.colors.assign(3 * n, 0);
-    if (has[int(W::Radius)]) cloud.radii.assign(n, 0.0f);
-    if (has[int(W::Curvature)]) cloud.curvature.assign(n, 0.0f);
-    if (has[int(W::Intensity)]) cloud.intensity.assign(n, 0.0f);
-    if (has[int(W::Object)]) cloud.objectIndex.assign(n, 0);
-    std::size_t extraCount = 0;
-    for (const Column& c : columns) extraCount += roleOf(c) == nullptr && c.name != "_";
-    cloud.extras.reserve(extraCount);  // pointers into extras stay valid below
-
+    const RoleCounts counts = countRoles(columns, where);
+    const bool widePositions = allocateArrays(columns, counts, n, cloud, wide);
     std::vector<Binding> bindings;
     bindings.reserve(columns.size());
     std::unordered_set<std::string> extraNames;  // a linear check: headers may be huge
@@ -144,59 +216,16 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         b.type = c.type;
         b.offset = c.offset;
         b.name = &c.name;
-        const Role* r = roleOf(c);
         if (c.name == "_") {  // PCL's alignment padding: no data
             b.kind = Binding::Kind::Skip;
-        } else if (!r) {
+        } else if (const Role* r = roleOf(c)) {
+            bindRole(*r, cloud, widePositions ? wide->data() : nullptr, b);
+        } else {
             if (!extraNames.insert(c.name).second)
                 throw InputError(where, "field '" + c.name + "' appears twice");
             cloud.extras.push_back({c.name, std::vector<float>(n, 0.0f)});
             b.kind = Binding::Kind::Float;
             b.floats = cloud.extras.back().values.data();
-        } else {
-            switch (r->what) {
-                case W::Position:
-                    if (widePositions) {
-                        b.kind = Binding::Kind::Double;
-                        b.doubles = wide->data() + r->component;
-                    } else {
-                        b.kind = Binding::Kind::Float;
-                        b.floats = cloud.positions.data() + r->component;
-                    }
-                    b.stride = 3;
-                    break;
-                case W::Normal:
-                    b.kind = Binding::Kind::Float;
-                    b.floats = cloud.normals.data() + r->component;
-                    b.stride = 3;
-                    break;
-                case W::Channel:
-                    b.kind = Binding::Kind::Byte;
-                    b.bytes = cloud.colors.data() + r->component;
-                    b.stride = 3;
-                    break;
-                case W::Packed:
-                    b.kind = Binding::Kind::PackedRgb;
-                    b.bytes = cloud.colors.data();
-                    b.stride = 3;
-                    break;
-                case W::Radius:
-                    b.kind = Binding::Kind::Float;
-                    b.floats = cloud.radii.data();
-                    break;
-                case W::Curvature:
-                    b.kind = Binding::Kind::Float;
-                    b.floats = cloud.curvature.data();
-                    break;
-                case W::Intensity:
-                    b.kind = Binding::Kind::Float;
-                    b.floats = cloud.intensity.data();
-                    break;
-                case W::Object:
-                    b.kind = Binding::Kind::UInt;
-                    b.uints = cloud.objectIndex.data();
-                    break;
-            }
         }
         bindings.push_back(b);
     }
@@ -398,7 +427,8 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
     }
 }
 
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vector<std::string>& notes) {
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
+                         std::vector<std::string>& notes) {
     if (wide.empty()) return;
     const std::size_t n = wide.size() / 3;
     // An origin only where float would lose precision: a float's step at 1024 is 0.12 mm in
@@ -408,7 +438,8 @@ void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vect
     for (double v : wide) large = large || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; large && i < n; ++i)
-        if (std::isfinite(wide[3 * i]) && std::isfinite(wide[3 * i + 1]) && std::isfinite(wide[3 * i + 2])) {
+        if (std::isfinite(wide[3 * i]) && std::isfinite(wide[3 * i + 1]) &&
+            std::isfinite(wide[3 * i + 2])) {
             for (int a = 0; a < 3; ++a) origin[a] = std::floor(wide[3 * i + a]);
             break;
         }
@@ -421,14 +452,38 @@ void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vect
     cloud.origin = origin;
     if (!origin.isZero(0)) {
         char text[160];
-        std::snprintf(text, sizeof text, "double coordinates kept relative to the origin (%.17g %.17g %.17g)",
+        std::snprintf(text, sizeof text,
+                      "double coordinates kept relative to the origin (%.17g %.17g %.17g)",
                       origin.x(), origin.y(), origin.z());
         notes.push_back(text);
     }
     if (rounded)
-        notes.push_back("coordinates: " + std::to_string(rounded) +
-                        " values rounded to float relative to the origin (BDE stores positions as float)");
+        notes.push_back(
+            "coordinates: " + std::to_string(rounded) +
+            " values rounded to float relative to the origin (BDE stores positions as float)");
     std::vector<double>().swap(wide);
+}
+
+void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared, const std::string& rows,
+                    std::size_t read) {
+    throw InputError(declaredAt, "declares " + std::to_string(declared) + " " + rows +
+                                     ", the file ends after " + std::to_string(read));
+}
+
+std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>& columns,
+                                   const AsciiRows& rows, PointCloud& cloud,
+                                   std::vector<double>* wide) {
+    const std::size_t capacity =
+        asciiRowCapacity(rows.count, text.remaining().size(), columns.size());
+    std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, rows.fieldsAt, wide);
+    for (std::size_t i = 0; i < rows.count; ++i) {
+        if (rows.skipComments) text.skipEmptyAndCommentLines();
+        if (text.atEnd() || i == capacity)
+            throwEndsEarly(rows.declaredAt, rows.count, rows.rows, i);
+        parseAsciiRow(text, bindings, i);
+        text.expectLineEnd(rows.row + " " + std::to_string(i + 1));
+    }
+    return bindings;
 }
 
 void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes) {
@@ -449,9 +504,11 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, 
     const char* axes[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; ++k) {
         if (cloud.origin.isZero(0) || !absolute) {
-            add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr, nullptr, 3);
+            add(axes[k], ScalarType::Float32, S::Float, cloud.positions.data() + k, nullptr,
+                nullptr, 3);
         } else {  // a georeferenced cloud: absolute coordinates, in double
-            add(axes[k], ScalarType::Float64, S::Position, cloud.positions.data() + k, nullptr, nullptr, 3);
+            add(axes[k], ScalarType::Float64, S::Position, cloud.positions.data() + k, nullptr,
+                nullptr, 3);
             out.back().axis = k;
             out.back().origin = cloud.origin[k];
         }

@@ -5,6 +5,7 @@
 // PointCloud attribute, and the row decoders shared by the ASCII and binary readers.
 // Private to modules/io.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "bde/core/point_cloud.h"
 
+#include "formats.h"
 #include "text_scanner.h"
 
 namespace bde::io::detail {
@@ -72,11 +74,39 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 /// step there is 1.2e-4), origin = the first finite point rounded down to whole units and
 /// positions = float(coordinate - origin); otherwise the origin stays zero. Notes the
 /// origin and any rounding. Does nothing if `wide` is empty.
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, std::vector<std::string>& notes);
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
+                         std::vector<std::string>& notes);
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
 /// must be integers in range; "nan"/"inf" are accepted for float columns.
 void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i);
+
+/// The rows of an ASCII body as its header declares them, for readAsciiRows.
+struct AsciiRows {
+    std::size_t count = 0;     ///< rows declared
+    ErrorLocation declaredAt;  ///< where the count is, for "the file ends after" errors
+    ErrorLocation fieldsAt;    ///< where the columns are named, for bindColumns' errors
+    std::string row, rows;     ///< what one row is and what several are: "vertex", "vertices"
+    bool skipComments = true;  ///< skip empty and '#' lines between rows (not PLY)
+};
+
+/// Rows a reader may allocate for `declared` rows of `columns` values when `bytes` of text
+/// remain: at most maxAsciiRows + 1 (the extra row lets a short file fail at its own
+/// line), so a count that lies never makes a reader allocate what it declares.
+inline std::size_t asciiRowCapacity(std::size_t declared, std::size_t bytes, std::size_t columns) {
+    return std::min(declared, maxAsciiRows(bytes, columns) + 1);
+}
+
+/// The error of a body shorter than its count: "declares N <rows>, the file ends after i".
+[[noreturn]] void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared,
+                                 const std::string& rows, std::size_t read);
+
+/// Binds `columns` into `cloud` (bindColumns) and parses rows.count ASCII rows, one per
+/// line, allocating no more than asciiRowCapacity allows. Returns the bindings (for
+/// noteRounding); double coordinates go to `wide` as bindColumns says.
+std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>& columns,
+                                   const AsciiRows& rows, PointCloud& cloud,
+                                   std::vector<double>* wide = nullptr);
 
 /// Adds a note for every column whose values were rounded to float (none when exact).
 void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes);
@@ -94,7 +124,7 @@ struct OutputColumn {
     const std::uint8_t* bytes = nullptr;
     const std::uint32_t* uints = nullptr;
     std::size_t stride = 1;
-    int axis = 0;       ///< Source::Position: origin + position, written as double
+    int axis = 0;  ///< Source::Position: origin + position, written as double
     double origin = 0;
 };
 
@@ -104,7 +134,8 @@ enum class Naming { Pcd, Ply };
 /// rgb; PLY: nx.., uchar red green blue).
 /// With `absolute`, a cloud with an origin writes x y z as double absolute coordinates;
 /// without (BDE, which stores the origin itself), as the float positions.
-std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, bool absolute = true);
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming,
+                                        bool absolute = true);
 
 /// Appends a float as the shortest text that reads back to the same bits ("nan" for NaN).
 void appendFloatText(std::string& out, float value);

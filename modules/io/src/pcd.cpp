@@ -87,130 +87,169 @@ void quietPcl() {
     (void)done;
 }
 
-}  // namespace
-
-PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report) {
-    quietPcl();
-    // ---- header
-    TextScanner text(bytes, name);
+// What the header says.
+struct PcdHeader {
     std::vector<PcdField> fields;
-    bool sawSize = false, sawType = false, sawWidth = false, sawPoints = false;
     std::uint64_t width = 0, height = 1, points = 0;
+    bool sawSize = false, sawType = false, sawWidth = false, sawPoints = false;
     long pointsLine = 0;
-    Viewpoint viewpoint;
-    std::string data;
     long countLine = -1;  // where COUNT was, for errors found once the header is whole
-    while (data.empty()) {
-        text.skipEmptyAndCommentLines();
-        if (text.atEnd()) text.fail("header", "expected a DATA line, found end of file");
-        std::string key(text.token());
-        auto values = [&](const std::string& what) {
-            std::vector<std::string> v;
-            while (!text.atLineEnd()) {
-                if (v.size() == kMaxColumns)
-                    text.fail(key, "more than " + std::to_string(kMaxColumns) +
-                                       " values; BDE reads at most " +
-                                       std::to_string(kMaxColumns) + " fields");
-                v.emplace_back(text.token());
-            }
-            if (v.empty()) text.fail(key, "expected " + what);
-            return v;
-        };
-        auto perField = [&](const std::string& what) {
-            std::vector<std::string> v = values(what);
-            if (fields.empty()) text.fail(key, "expected FIELDS before " + key);
-            if (v.size() != fields.size())
-                text.fail(key, "expected " + std::to_string(fields.size()) +
-                                   " values (one per "
-                                   "field), found " +
-                                   std::to_string(v.size()));
-            return v;
-        };
-        if (key == "VERSION") {
-            text.restOfLine();
-            continue;
-        } else if (key == "FIELDS" || key == "COLUMNS") {
-            for (auto& f : values("field names")) fields.push_back({f, 4, 'F', 1});
-        } else if (key == "SIZE") {
-            auto v = perField("field sizes");
-            for (std::size_t k = 0; k < v.size(); ++k) {
-                if (v[k] != "1" && v[k] != "2" && v[k] != "4" && v[k] != "8")
-                    text.fail("SIZE", "expected 1, 2, 4 or 8 bytes for field '" + fields[k].name +
-                                          "', found '" + v[k] + "'");
-                fields[k].size = std::stoul(v[k]);
-            }
-            sawSize = true;
-        } else if (key == "TYPE") {
-            auto v = perField("field types");
-            for (std::size_t k = 0; k < v.size(); ++k) {
-                if (v[k] != "F" && v[k] != "I" && v[k] != "U")
-                    text.fail("TYPE", "expected F, I or U for field '" + fields[k].name +
-                                          "', found '" + v[k] + "'");
-                fields[k].type = v[k][0];
-            }
-            sawType = true;
-        } else if (key == "COUNT") {
-            countLine = text.line();
-            auto v = perField("field counts");
-            for (std::size_t k = 0; k < v.size(); ++k) {
-                std::size_t c = 0;
-                TextScanner num(v[k], name, text.line());
-                if (!num.tryNumber(c) || c == 0 || c > kMaxColumns)
-                    text.fail("COUNT", "expected a count in [1, " + std::to_string(kMaxColumns) +
-                                           "] for field '" + fields[k].name + "', found '" + v[k] +
-                                           "'");
-                fields[k].count = c;
-            }
-        } else if (key == "WIDTH") {
-            width = text.number<std::uint32_t>("WIDTH", "a width");
-            sawWidth = true;
-            text.expectLineEnd("WIDTH");
-            continue;
-        } else if (key == "HEIGHT") {
-            height = text.number<std::uint32_t>("HEIGHT", "a height");
-            text.expectLineEnd("HEIGHT");
-            continue;
-        } else if (key == "VIEWPOINT") {
-            float v[7];
-            for (float& x : v) x = text.number<float>("VIEWPOINT");
-            viewpoint.position = {v[0], v[1], v[2]};
-            viewpoint.orientation = Eigen::Quaternionf(v[3], v[4], v[5], v[6]);
-        } else if (key == "POINTS") {
-            points = text.number<std::uint64_t>("POINTS", "a point count");
-            sawPoints = true;
-            pointsLine = text.line();
-        } else if (key == "DATA") {
-            data = std::string(text.token());
-            if (data != "ascii" && data != "binary" && data != "binary_compressed")
-                text.fail("DATA",
-                          "expected ascii, binary or binary_compressed, found '" + data + "'");
-        } else {
-            text.fail(key,
-                      "unknown PCD header keyword, expected VERSION, FIELDS, SIZE, TYPE, "
-                      "COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
-        }
-        text.expectLineEnd(key);
-    }
-    if (fields.empty()) text.fail("header", "expected a FIELDS line");
-    if (!sawSize || !sawType) text.fail("header", "expected SIZE and TYPE lines");
-    if (!sawWidth) text.fail("header", "expected a WIDTH line");
-    if (height == 0) height = 1;
-    if (!sawPoints) points = width * height;
-    if (points != width * height)
-        throw InputError(ErrorLocation{name, pointsLine, -1, "POINTS"},
-                         "POINTS " + std::to_string(points) +
-                             " differs from WIDTH x HEIGHT = " + std::to_string(width * height));
+    Viewpoint viewpoint;
+    std::string data;  // ascii, binary or binary_compressed
+};
 
-    // One column per scalar; a field with COUNT > 1 becomes name_0, name_1, ...
+// The header, one method per keyword (as PDAL's PlyReader reads PLY's), up to DATA.
+class PcdHeaderReader {
+  public:
+    explicit PcdHeaderReader(TextScanner& text) : text_(text) {}
+
+    PcdHeader read() {
+        while (h_.data.empty()) {
+            text_.skipEmptyAndCommentLines();
+            if (text_.atEnd()) text_.fail("header", "expected a DATA line, found end of file");
+            key_ = std::string(text_.token());
+            keyword();
+        }
+        checkComplete();
+        return std::move(h_);
+    }
+
+  private:
+    void keyword() {
+        if (key_ == "VERSION") {
+            text_.restOfLine();
+            return;  // the rest of the line is the version, whatever it says
+        }
+        if (key_ == "FIELDS" || key_ == "COLUMNS")
+            fieldNames();
+        else if (key_ == "SIZE")
+            sizes();
+        else if (key_ == "TYPE")
+            types();
+        else if (key_ == "COUNT")
+            counts();
+        else if (key_ == "WIDTH")
+            h_.width = text_.number<std::uint32_t>("WIDTH", "a width"), h_.sawWidth = true;
+        else if (key_ == "HEIGHT")
+            h_.height = text_.number<std::uint32_t>("HEIGHT", "a height");
+        else if (key_ == "VIEWPOINT")
+            viewpoint();
+        else if (key_ == "POINTS")
+            points();
+        else if (key_ == "DATA")
+            dataKind();
+        else
+            text_.fail(key_,
+                       "unknown PCD header keyword, expected VERSION, FIELDS, SIZE, TYPE, "
+                       "COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
+        text_.expectLineEnd(key_);
+    }
+
+    // The rest of the line's tokens (at least one, at most kMaxColumns).
+    std::vector<std::string> values(const std::string& what) {
+        std::vector<std::string> v;
+        while (!text_.atLineEnd()) {
+            if (v.size() == kMaxColumns)
+                text_.fail(key_, "more than " + std::to_string(kMaxColumns) +
+                                     " values; BDE reads at most " + std::to_string(kMaxColumns) +
+                                     " fields");
+            v.emplace_back(text_.token());
+        }
+        if (v.empty()) text_.fail(key_, "expected " + what);
+        return v;
+    }
+    // One value per field named by FIELDS.
+    std::vector<std::string> perField(const std::string& what) {
+        std::vector<std::string> v = values(what);
+        if (h_.fields.empty()) text_.fail(key_, "expected FIELDS before " + key_);
+        if (v.size() != h_.fields.size())
+            text_.fail(key_, "expected " + std::to_string(h_.fields.size()) +
+                                 " values (one per field), found " + std::to_string(v.size()));
+        return v;
+    }
+    void fieldNames() {
+        for (auto& f : values("field names")) h_.fields.push_back({f, 4, 'F', 1});
+    }
+    void sizes() {
+        const auto v = perField("field sizes");
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            if (v[k] != "1" && v[k] != "2" && v[k] != "4" && v[k] != "8")
+                text_.fail("SIZE", "expected 1, 2, 4 or 8 bytes for field '" + h_.fields[k].name +
+                                       "', found '" + v[k] + "'");
+            h_.fields[k].size = std::stoul(v[k]);
+        }
+        h_.sawSize = true;
+    }
+    void types() {
+        const auto v = perField("field types");
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            if (v[k] != "F" && v[k] != "I" && v[k] != "U")
+                text_.fail("TYPE", "expected F, I or U for field '" + h_.fields[k].name +
+                                       "', found '" + v[k] + "'");
+            h_.fields[k].type = v[k][0];
+        }
+        h_.sawType = true;
+    }
+    void counts() {
+        h_.countLine = text_.line();
+        const auto v = perField("field counts");
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            std::size_t c = 0;
+            TextScanner number(v[k], text_.file(), text_.line());
+            if (!number.tryNumber(c) || c == 0 || c > kMaxColumns)
+                text_.fail("COUNT", "expected a count in [1, " + std::to_string(kMaxColumns) +
+                                        "] for field '" + h_.fields[k].name + "', found '" + v[k] +
+                                        "'");
+            h_.fields[k].count = c;
+        }
+    }
+    void viewpoint() {
+        float v[7];
+        for (float& x : v) x = text_.number<float>("VIEWPOINT");
+        h_.viewpoint.position = {v[0], v[1], v[2]};
+        h_.viewpoint.orientation = Eigen::Quaternionf(v[3], v[4], v[5], v[6]);
+    }
+    void points() {
+        h_.points = text_.number<std::uint64_t>("POINTS", "a point count");
+        h_.sawPoints = true;
+        h_.pointsLine = text_.line();
+    }
+    void dataKind() {
+        h_.data = std::string(text_.token());
+        if (h_.data != "ascii" && h_.data != "binary" && h_.data != "binary_compressed")
+            text_.fail("DATA",
+                       "expected ascii, binary or binary_compressed, found '" + h_.data + "'");
+    }
+    void checkComplete() {
+        if (h_.fields.empty()) text_.fail("header", "expected a FIELDS line");
+        if (!h_.sawSize || !h_.sawType) text_.fail("header", "expected SIZE and TYPE lines");
+        if (!h_.sawWidth) text_.fail("header", "expected a WIDTH line");
+        if (h_.height == 0) h_.height = 1;
+        if (!h_.sawPoints) h_.points = h_.width * h_.height;
+        if (h_.points != h_.width * h_.height)
+            throw InputError(
+                ErrorLocation{text_.file(), h_.pointsLine, -1, "POINTS"},
+                "POINTS " + std::to_string(h_.points) +
+                    " differs from WIDTH x HEIGHT = " + std::to_string(h_.width * h_.height));
+    }
+
+    TextScanner& text_;
+    PcdHeader h_;
+    std::string key_;  // the keyword of the line being read
+};
+
+// One column per scalar, at its byte offset in a binary row (pointStep: the row's size);
+// a field with COUNT > 1 becomes name_0, name_1, ...
+std::vector<Column> columnsOf(const PcdHeader& h, TextScanner& text, std::size_t& pointStep) {
     std::vector<Column> columns;
-    std::size_t pointStep = 0;
-    for (const auto& f : fields) {
+    pointStep = 0;
+    for (const auto& f : h.fields) {
         ScalarType t;
         if (!scalarTypeOf(f.type, f.size, t))
             text.fail("TYPE", "unsupported type " + std::string(1, f.type) + " of size " +
                                   std::to_string(f.size) + " for field '" + f.name + "'");
         if (columns.size() + f.count > kMaxColumns)
-            throw InputError(ErrorLocation{name, countLine, -1, "COUNT"},
+            throw InputError(ErrorLocation{text.file(), h.countLine, -1, "COUNT"},
                              "the fields hold more than " + std::to_string(kMaxColumns) +
                                  " values per point; BDE reads at most " +
                                  std::to_string(kMaxColumns));
@@ -222,105 +261,113 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
             pointStep += f.size;
         }
     }
-    for (const auto& f : fields)
-        if (f.name == "rgba") report.notes.push_back("the alpha of field 'rgba' is not kept");
-    const std::size_t n = static_cast<std::size_t>(points);
-    const std::size_t dataIdx = text.offset();
-    ErrorLocation headerAt{name, pointsLine > 0 ? pointsLine : -1, -1, "POINTS"};
-    PointCloud cloud;
-    report.encoding = data;
+    return columns;
+}
 
-    if (data == "ascii") {
-        // Allocate no more rows than the text can hold; a shorter file then fails with
-        // the line where it ends.
-        const std::size_t room = maxAsciiRows(text.remaining().size(), columns.size());
-        const std::size_t capacity = std::min(n, room + 1);
-        std::vector<double> wide;
-        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt, &wide);
-        for (std::size_t i = 0; i < n; ++i) {
-            text.skipEmptyAndCommentLines();
-            if (text.atEnd() || i == capacity)
-                throw InputError(headerAt, "declares " + std::to_string(n) +
-                                               " points, the file ends after " + std::to_string(i));
-            parseAsciiRow(text, bindings, i);
-            text.expectLineEnd("point " + std::to_string(i + 1));
-        }
-        noteRounding(bindings, report.notes);
-        finishWidePositions(cloud, wide, report.notes);
-    } else {
-        // Check the sizes before PCL copies or decompresses anything: readBodyBinary
-        // trusts the header.
-        const std::size_t available = bytes.size() - dataIdx;
-        const bool compressed = data == "binary_compressed";
-        if (pointStep == 0 || n > std::numeric_limits<std::uint32_t>::max() / pointStep)
-            throw InputError(headerAt, "POINTS x point size exceeds the 4 GiB PCD limit");
-        const std::size_t dataSize = n * pointStep;
-        if (!compressed && dataSize > available)
-            throw InputError(headerAt, "declares " + std::to_string(n) + " points of " +
-                                           std::to_string(pointStep) + " bytes (" +
-                                           std::to_string(dataSize) + " bytes), the file holds " +
-                                           std::to_string(available) + " (truncated?)");
-        if (compressed && n > 0) {
-            if (available < 8)
-                throw InputError(ErrorLocation{name, -1, long(dataIdx), "binary_compressed"},
-                                 "expected the 8-byte compressed and uncompressed sizes");
-            std::uint32_t compressedSize, uncompressedSize;
-            std::memcpy(&compressedSize, bytes.data() + dataIdx, 4);
-            std::memcpy(&uncompressedSize, bytes.data() + dataIdx + 4, 4);
-            if (compressedSize > available - 8)
-                throw InputError(ErrorLocation{name, -1, long(dataIdx), "binary_compressed"},
-                                 "compressed size " + std::to_string(compressedSize) +
-                                     " exceeds the " + std::to_string(available - 8) +
-                                     " bytes left in the file (truncated?)");
-            if (uncompressedSize != dataSize)
-                throw InputError(
-                    ErrorLocation{name, -1, long(dataIdx + 4), "binary_compressed"},
-                    "uncompressed size " + std::to_string(uncompressedSize) +
-                        " differs from POINTS x point size = " + std::to_string(dataSize));
-            // LZF expands at most about 88x (a 3-byte back reference copies 264 bytes).
-            if (dataSize / 90 > compressedSize + 64)
-                throw InputError(headerAt, "declares " + std::to_string(dataSize) +
-                                               " bytes of points, more than " +
-                                               std::to_string(compressedSize) +
-                                               " compressed bytes can hold");
-        }
-        pcl::PCLPointCloud2 blob;
-        blob.width = static_cast<std::uint32_t>(width);
-        blob.height = static_cast<std::uint32_t>(height);
-        blob.point_step = static_cast<std::uint32_t>(pointStep);
-        blob.row_step = blob.point_step * blob.width;
-        std::size_t offset = 0;
-        for (const auto& f : fields) {
-            pcl::PCLPointField pf;
-            pf.name = f.name;
-            pf.offset = static_cast<std::uint32_t>(offset);
-            ScalarType t = ScalarType::Float32;
-            scalarTypeOf(f.type, f.size, t);  // checked when the columns were made
-            pf.datatype = pclDatatype(t);
-            pf.count = static_cast<std::uint32_t>(f.count);
-            offset += f.size * f.count;
-            blob.fields.push_back(pf);
-        }
-        blob.data.resize(dataSize);
-        if (n > 0) {
-            pcl::PCDReader reader;
-            int rc = reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           blob, 7, compressed, static_cast<unsigned>(dataIdx));
-            if (rc < 0)
-                throw InputError(
-                    ErrorLocation{name, -1, long(dataIdx), data},
-                    "PCL could not decode the " + data + " data (corrupt LZF stream?)");
-        }
-        std::vector<double> wide;
-        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
-        for (std::size_t i = 0; i < n; ++i)
-            decodeBinaryRow(blob.data.data() + i * pointStep, bindings, i, false);
-        noteRounding(bindings, report.notes);
-        finishWidePositions(cloud, wide, report.notes);
+// Refuses binary sizes the file cannot back before PCL copies or decompresses anything
+// (readBodyBinary trusts the header).
+void checkBinarySizes(std::string_view bytes, std::size_t dataIdx, std::size_t n,
+                      std::size_t pointStep, bool compressed, const std::string& name,
+                      const ErrorLocation& headerAt) {
+    const std::size_t available = bytes.size() - dataIdx;
+    if (pointStep == 0 || n > std::numeric_limits<std::uint32_t>::max() / pointStep)
+        throw InputError(headerAt, "POINTS x point size exceeds the 4 GiB PCD limit");
+    const std::size_t dataSize = n * pointStep;
+    if (!compressed && dataSize > available)
+        throw InputError(headerAt, "declares " + std::to_string(n) + " points of " +
+                                       std::to_string(pointStep) + " bytes (" +
+                                       std::to_string(dataSize) + " bytes), the file holds " +
+                                       std::to_string(available) + " (truncated?)");
+    if (!compressed || n == 0) return;
+    const ErrorLocation sizesAt{name, -1, long(dataIdx), "binary_compressed"};
+    if (available < 8)
+        throw InputError(sizesAt, "expected the 8-byte compressed and uncompressed sizes");
+    std::uint32_t compressedSize, uncompressedSize;
+    std::memcpy(&compressedSize, bytes.data() + dataIdx, 4);
+    std::memcpy(&uncompressedSize, bytes.data() + dataIdx + 4, 4);
+    if (compressedSize > available - 8)
+        throw InputError(sizesAt, "compressed size " + std::to_string(compressedSize) +
+                                      " exceeds the " + std::to_string(available - 8) +
+                                      " bytes left in the file (truncated?)");
+    if (uncompressedSize != dataSize)
+        throw InputError(ErrorLocation{name, -1, long(dataIdx + 4), "binary_compressed"},
+                         "uncompressed size " + std::to_string(uncompressedSize) +
+                             " differs from POINTS x point size = " + std::to_string(dataSize));
+    // LZF expands at most about 88x (a 3-byte back reference copies 264 bytes).
+    if (dataSize / 90 > compressedSize + 64)
+        throw InputError(headerAt,
+                         "declares " + std::to_string(dataSize) + " bytes of points, more than " +
+                             std::to_string(compressedSize) + " compressed bytes can hold");
+}
+
+// The binary body de-interleaved into rows of pointStep bytes by PCL's reader (which also
+// undoes binary_compressed's LZF and field-major layout).
+std::vector<std::uint8_t> decodeBinaryBody(std::string_view bytes, std::size_t dataIdx,
+                                           const PcdHeader& h, std::size_t pointStep,
+                                           const std::string& name) {
+    pcl::PCLPointCloud2 blob;
+    blob.width = static_cast<std::uint32_t>(h.width);
+    blob.height = static_cast<std::uint32_t>(h.height);
+    blob.point_step = static_cast<std::uint32_t>(pointStep);
+    blob.row_step = blob.point_step * blob.width;
+    std::size_t offset = 0;
+    for (const auto& f : h.fields) {
+        pcl::PCLPointField pf;
+        pf.name = f.name;
+        pf.offset = static_cast<std::uint32_t>(offset);
+        ScalarType t = ScalarType::Float32;
+        scalarTypeOf(f.type, f.size, t);  // checked when the columns were made
+        pf.datatype = pclDatatype(t);
+        pf.count = static_cast<std::uint32_t>(f.count);
+        offset += f.size * f.count;
+        blob.fields.push_back(pf);
     }
-    cloud.viewpoint = viewpoint;
-    cloud.width = static_cast<std::uint32_t>(width);
-    cloud.height = static_cast<std::uint32_t>(height);
+    blob.data.resize(std::size_t(h.points) * pointStep);
+    if (h.points == 0) return std::move(blob.data);
+    pcl::PCDReader reader;
+    const int rc =
+        reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()), blob, 7,
+                              h.data == "binary_compressed", static_cast<unsigned>(dataIdx));
+    if (rc < 0)
+        throw InputError(ErrorLocation{name, -1, long(dataIdx), h.data},
+                         "PCL could not decode the " + h.data + " data (corrupt LZF stream?)");
+    return std::move(blob.data);
+}
+
+}  // namespace
+
+PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report) {
+    quietPcl();
+    TextScanner text(bytes, name);
+    const PcdHeader h = PcdHeaderReader(text).read();
+    std::size_t pointStep = 0;
+    const std::vector<Column> columns = columnsOf(h, text, pointStep);
+    for (const auto& f : h.fields)
+        if (f.name == "rgba") report.notes.push_back("the alpha of field 'rgba' is not kept");
+    const std::size_t n = static_cast<std::size_t>(h.points);
+    const ErrorLocation headerAt{name, h.pointsLine > 0 ? h.pointsLine : -1, -1, "POINTS"};
+    report.encoding = h.data;
+
+    PointCloud cloud;
+    std::vector<double> wide;
+    std::vector<Binding> bindings;
+    if (h.data == "ascii") {
+        bindings = readAsciiRows(text, columns, {n, headerAt, headerAt, "point", "points", true},
+                                 cloud, &wide);
+    } else {
+        const std::size_t dataIdx = text.offset();
+        checkBinarySizes(bytes, dataIdx, n, pointStep, h.data == "binary_compressed", name,
+                         headerAt);
+        const std::vector<std::uint8_t> rows = decodeBinaryBody(bytes, dataIdx, h, pointStep, name);
+        bindings = bindColumns(columns, n, cloud, headerAt, &wide);
+        for (std::size_t i = 0; i < n; ++i)
+            decodeBinaryRow(rows.data() + i * pointStep, bindings, i, false);
+    }
+    noteRounding(bindings, report.notes);
+    finishWidePositions(cloud, wide, report.notes);
+    cloud.viewpoint = h.viewpoint;
+    cloud.width = static_cast<std::uint32_t>(h.width);
+    cloud.height = static_cast<std::uint32_t>(h.height);
     return cloud;
 }
 

@@ -120,86 +120,109 @@ std::size_t skipBinaryElement(std::string_view body, std::size_t pos, const Elem
     return pos;
 }
 
-}  // namespace
+enum class PlyEncoding { Ascii, LittleEndian, BigEndian };
 
-PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report) {
-    // ---- header
-    TextScanner text(bytes, name);
-    if (text.token() != "ply") text.fail("", "expected the PLY magic 'ply' on the first line");
-    text.expectLineEnd("magic");
-    enum { Ascii, LittleEndian, BigEndian } encoding = Ascii;
-    bool sawFormat = false;
+struct PlyHeader {
+    PlyEncoding encoding = PlyEncoding::Ascii;
     std::vector<Element> elements;
-    for (;;) {
-        if (text.atEnd()) text.fail("header", "expected 'end_header', found end of file");
-        std::string key(text.token());
-        if (key == "end_header") {
-            // The body starts right after this line's newline.
-            text.expectLineEnd("end_header");
-            break;
-        }
-        if (key == "comment" || key == "obj_info" || key.empty()) {
-            text.restOfLine();
-            continue;
-        }
-        if (key == "format") {
-            std::string f(text.token());
-            if (f == "ascii")
-                encoding = Ascii;
-            else if (f == "binary_little_endian")
-                encoding = LittleEndian;
-            else if (f == "binary_big_endian")
-                encoding = BigEndian;
-            else
-                text.fail("format", "unknown format '" + f +
-                                        "', expected ascii, "
-                                        "binary_little_endian or binary_big_endian");
-            std::string v(text.token());
-            if (v != "1.0")
-                text.fail("format", "unsupported PLY version '" + v + "', expected 1.0");
-            text.expectLineEnd("format");
-            sawFormat = true;
-        } else if (key == "element") {
-            Element e;
-            e.name = std::string(text.token());
-            if (e.name.empty()) text.fail("element", "expected an element name");
-            e.count = text.number<std::size_t>("element " + e.name, "an element count");
-            e.line = text.line();
-            text.expectLineEnd("element " + e.name);
-            elements.push_back(std::move(e));
-        } else if (key == "property") {
-            if (elements.empty()) text.fail("property", "property before any element");
-            if (elements.back().properties.size() == kMaxColumns)
-                text.fail("property", "more than " + std::to_string(kMaxColumns) +
-                                          " properties in element '" + elements.back().name +
-                                          "'; BDE reads at most " + std::to_string(kMaxColumns));
-            Property p;
-            std::string t(text.token());
-            if (t == "list") {
-                p.isList = true;
-                std::string ct(text.token());
-                if (!parseScalarType(ct, p.countType) || !isInteger(p.countType))
-                    text.fail("property",
-                              "expected an integer list count type, found '" + ct + "'");
-                t = std::string(text.token());
-            }
-            if (!parseScalarType(t, p.type))
-                text.fail("property", "unknown property type '" + t + "'");
-            p.name = std::string(text.token());
-            if (p.name.empty()) text.fail("property", "expected a property name");
-            text.expectLineEnd("property " + p.name);
-            elements.back().properties.push_back(std::move(p));
-        } else {
-            text.fail("header", "unknown header keyword '" + key + "'");
-        }
-    }
-    if (!sawFormat) text.fail("header", "expected a 'format' line");
-    const std::size_t bodyStart = text.offset();
-    const long bodyLine = text.line();
+    std::size_t bodyStart = 0;  // byte offset of the body
+    long bodyLine = 0;          // its first line, for ASCII errors
+};
 
-    // ---- find the vertex element; note the rest
+// The header, one method per keyword (as PDAL's PlyReader), up to end_header.
+class PlyHeaderReader {
+  public:
+    explicit PlyHeaderReader(TextScanner& text) : text_(text) {}
+
+    PlyHeader read() {
+        if (text_.token() != "ply")
+            text_.fail("", "expected the PLY magic 'ply' on the first line");
+        text_.expectLineEnd("magic");
+        for (;;) {
+            if (text_.atEnd()) text_.fail("header", "expected 'end_header', found end of file");
+            const std::string key(text_.token());
+            if (key == "end_header") {
+                text_.expectLineEnd("end_header");  // the body starts after its newline
+                break;
+            }
+            if (key == "comment" || key == "obj_info" || key.empty())
+                text_.restOfLine();
+            else if (key == "format")
+                format();
+            else if (key == "element")
+                element();
+            else if (key == "property")
+                property();
+            else
+                text_.fail("header", "unknown header keyword '" + key + "'");
+        }
+        if (!sawFormat_) text_.fail("header", "expected a 'format' line");
+        h_.bodyStart = text_.offset();
+        h_.bodyLine = text_.line();
+        return std::move(h_);
+    }
+
+  private:
+    void format() {
+        const std::string f(text_.token());
+        if (f == "ascii")
+            h_.encoding = PlyEncoding::Ascii;
+        else if (f == "binary_little_endian")
+            h_.encoding = PlyEncoding::LittleEndian;
+        else if (f == "binary_big_endian")
+            h_.encoding = PlyEncoding::BigEndian;
+        else
+            text_.fail("format",
+                       "unknown format '" + f +
+                           "', expected ascii, binary_little_endian or binary_big_endian");
+        const std::string v(text_.token());
+        if (v != "1.0") text_.fail("format", "unsupported PLY version '" + v + "', expected 1.0");
+        text_.expectLineEnd("format");
+        sawFormat_ = true;
+    }
+    void element() {
+        Element e;
+        e.name = std::string(text_.token());
+        if (e.name.empty()) text_.fail("element", "expected an element name");
+        e.count = text_.number<std::size_t>("element " + e.name, "an element count");
+        e.line = text_.line();
+        text_.expectLineEnd("element " + e.name);
+        h_.elements.push_back(std::move(e));
+    }
+    void property() {
+        if (h_.elements.empty()) text_.fail("property", "property before any element");
+        Element& e = h_.elements.back();
+        if (e.properties.size() == kMaxColumns)
+            text_.fail("property", "more than " + std::to_string(kMaxColumns) +
+                                       " properties in element '" + e.name +
+                                       "'; BDE reads at most " + std::to_string(kMaxColumns));
+        Property p;
+        std::string t(text_.token());
+        if (t == "list") {
+            p.isList = true;
+            const std::string ct(text_.token());
+            if (!parseScalarType(ct, p.countType) || !isInteger(p.countType))
+                text_.fail("property", "expected an integer list count type, found '" + ct + "'");
+            t = std::string(text_.token());
+        }
+        if (!parseScalarType(t, p.type))
+            text_.fail("property", "unknown property type '" + t + "'");
+        p.name = std::string(text_.token());
+        if (p.name.empty()) text_.fail("property", "expected a property name");
+        text_.expectLineEnd("property " + p.name);
+        e.properties.push_back(std::move(p));
+    }
+
+    TextScanner& text_;
+    PlyHeader h_;
+    bool sawFormat_ = false;
+};
+
+// The first element named "vertex" (without list properties); the others are noted as
+// skipped.
+const Element& vertexElement(const PlyHeader& h, const std::string& name, ReadReport& report) {
     const Element* vertex = nullptr;
-    for (const auto& e : elements) {
+    for (const auto& e : h.elements) {
         if (e.name == "vertex" && !vertex) {
             vertex = &e;
             for (const auto& p : e.properties)
@@ -212,65 +235,81 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         }
     }
     if (!vertex) throw InputError(ErrorLocation{name, -1, -1, "header"}, "no 'vertex' element");
+    return *vertex;
+}
+
+// ASCII: elements before the vertex element take one line per record; then the vertices.
+std::vector<Binding> readAsciiVertices(std::string_view body, const PlyHeader& h,
+                                       const Element& vertex, const std::vector<Column>& columns,
+                                       const std::string& name, PointCloud& cloud,
+                                       std::vector<double>& wide) {
+    TextScanner rows(body, name, h.bodyLine);
+    for (const auto& e : h.elements) {
+        if (&e == &vertex) break;
+        for (std::size_t r = 0; r < e.count; ++r) {
+            if (rows.atEnd())
+                rows.fail("element " + e.name, "file ends inside element '" + e.name + "'");
+            rows.nextLine();
+        }
+    }
+    const ErrorLocation headerAt{name, vertex.line, -1, "element vertex"};
+    return readAsciiRows(rows, columns,
+                         {vertex.count, headerAt, headerAt, "vertex", "vertices", false}, cloud,
+                         &wide);
+}
+
+// Binary: the elements before the vertex element skipped record by record (their lists
+// make their size known only then), the vertex records checked against the bytes left.
+std::vector<Binding> readBinaryVertices(std::string_view body, const PlyHeader& h,
+                                        const Element& vertex, const std::vector<Column>& columns,
+                                        std::size_t recordSize, const std::string& name,
+                                        PointCloud& cloud, std::vector<double>& wide) {
+    const bool bigEndian = h.encoding == PlyEncoding::BigEndian;
+    std::size_t pos = 0;
+    for (const auto& e : h.elements) {
+        if (&e == &vertex) break;
+        pos = skipBinaryElement(body, pos, e, bigEndian, name, h.bodyStart);
+    }
+    const ErrorLocation headerAt{name, vertex.line, -1, "element vertex"};
+    const std::size_t n = vertex.count, room = recordSize ? (body.size() - pos) / recordSize : 0;
+    if (n > room)
+        throw InputError(headerAt, "declares " + std::to_string(n) + " vertices of " +
+                                       std::to_string(recordSize) + " bytes, the file holds " +
+                                       std::to_string(room) + " (truncated?)");
+    std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
+    const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
+    for (std::size_t i = 0; i < n; ++i)
+        decodeBinaryRow(data + i * recordSize, bindings, i, bigEndian);
+    return bindings;
+}
+
+}  // namespace
+
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report) {
+    TextScanner text(bytes, name);
+    const PlyHeader h = PlyHeaderReader(text).read();
+    const Element& vertex = vertexElement(h, name, report);
     std::vector<Column> columns;
     std::size_t recordSize = 0;
-    for (const auto& p : vertex->properties) {
+    for (const auto& p : vertex.properties) {
         columns.push_back({p.name, p.type, recordSize});
         recordSize += scalarSize(p.type);
     }
-    ErrorLocation headerAt{name, vertex->line, -1, "element vertex"};
-    const std::size_t n = vertex->count;
-    std::string_view body = bytes.substr(bodyStart);
+    const std::string_view body = bytes.substr(h.bodyStart);
     PointCloud cloud;
     std::vector<double> wide;  // double coordinates, if the file has them
-
-    if (encoding == Ascii) {
+    std::vector<Binding> bindings;
+    if (h.encoding == PlyEncoding::Ascii) {
         report.encoding = "ascii";
-        TextScanner rows(body, name, bodyLine);
-        // Elements before the vertex element take one line per record.
-        for (const auto& e : elements) {
-            if (&e == vertex) break;
-            for (std::size_t r = 0; r < e.count; ++r) {
-                if (rows.atEnd())
-                    rows.fail("element " + e.name, "file ends inside element '" + e.name + "'");
-                rows.nextLine();
-            }
-        }
-        // Allocate no more rows than the text can hold; a shorter file then fails with
-        // the line where it ends.
-        const std::size_t room = maxAsciiRows(rows.remaining().size(), columns.size());
-        const std::size_t capacity = std::min(n, room + 1);
-        std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, headerAt, &wide);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (rows.atEnd() || i == capacity)
-                throw InputError(headerAt, "declares " + std::to_string(n) +
-                                               " vertices, the file ends after " +
-                                               std::to_string(i));
-            parseAsciiRow(rows, bindings, i);
-            rows.expectLineEnd("vertex " + std::to_string(i + 1));
-        }
-        noteRounding(bindings, report.notes);
-        finishWidePositions(cloud, wide, report.notes);
+        bindings = readAsciiVertices(body, h, vertex, columns, name, cloud, wide);
     } else {
-        const bool be = encoding == BigEndian;
-        report.encoding = be ? "binary_big_endian" : "binary_little_endian";
-        std::size_t pos = 0;
-        for (const auto& e : elements) {
-            if (&e == vertex) break;
-            pos = skipBinaryElement(body, pos, e, be, name, bodyStart);
-        }
-        std::size_t room = recordSize ? (body.size() - pos) / recordSize : 0;
-        if (n > room)
-            throw InputError(headerAt, "declares " + std::to_string(n) + " vertices of " +
-                                           std::to_string(recordSize) + " bytes, the file holds " +
-                                           std::to_string(room) + " (truncated?)");
-        std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
-        const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
-        for (std::size_t i = 0; i < n; ++i) decodeBinaryRow(data + i * recordSize, bindings, i, be);
-        noteRounding(bindings, report.notes);
-        finishWidePositions(cloud, wide, report.notes);
+        report.encoding =
+            h.encoding == PlyEncoding::BigEndian ? "binary_big_endian" : "binary_little_endian";
+        bindings = readBinaryVertices(body, h, vertex, columns, recordSize, name, cloud, wide);
     }
-    cloud.width = static_cast<std::uint32_t>(n);
+    noteRounding(bindings, report.notes);
+    finishWidePositions(cloud, wide, report.notes);
+    cloud.width = static_cast<std::uint32_t>(vertex.count);
     return cloud;
 }
 
