@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "bde/core/timing.h"
+
 namespace bde::bench {
 
 struct Result {
@@ -30,9 +32,7 @@ inline double median(std::vector<double> v) {
     return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
-inline double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using bde::secondsSince;  // every case times itself with the one clock (core/timing.h)
 
 inline void printJson(const Result& r) {
     if (r.peer.empty()) {  // measured alone: no peer runs this case

@@ -20,7 +20,7 @@ namespace bde::bench {
 namespace {
 
 double timeCommand(const std::string& command) {
-    auto start = std::chrono::steady_clock::now();
+    auto start = bde::Clock::now();
     int status = std::system((command + " >/dev/null 2>&1").c_str());
     double t = secondsSince(start);
     if (status != 0) throw InternalError("benchmark command failed: " + command);

@@ -131,11 +131,11 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
     std::map<std::string, double> answers;
     for (int r = 0; r < o.repeat; ++r)
         for (auto& c : contenders) {
-            auto t0 = std::chrono::steady_clock::now();
+            auto t0 = bde::Clock::now();
             c.build();
             buildTimes[c.name].push_back(secondsSince(t0));
             for (int t : o.threads) {
-                auto t1 = std::chrono::steady_clock::now();
+                auto t1 = bde::Clock::now();
                 answers[c.name] = c.query(t);
                 queryTimes[{c.name, t}].push_back(secondsSince(t1));
             }

@@ -33,14 +33,14 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
             normals::NormalOptions options;
             options.k = o.k;
             options.threads = threads;
-            auto start = std::chrono::steady_clock::now();
+            auto start = bde::Clock::now();
             ours = normals::estimateNormals(cloud.positions.data(), n, options);
             tOurs.push_back(secondsSince(start));
 
             pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
             ne.setInputCloud(pclCloud);
             ne.setKSearch(static_cast<int>(o.k));
-            start = std::chrono::steady_clock::now();  // PCL builds its search tree in compute()
+            start = bde::Clock::now();  // PCL builds its search tree in compute()
             ne.compute(theirs);
             tPcl.push_back(secondsSince(start));
         }
@@ -59,7 +59,7 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
     std::vector<double> tMst;
     for (int r = 0; r < o.repeat; ++r) {
         std::vector<float> normals = ours.normals;
-        auto start = std::chrono::steady_clock::now();
+        auto start = bde::Clock::now();
         normals::orientByMinimumSpanningTree(cloud.positions.data(), n, normals.data());
         tMst.push_back(secondsSince(start));
     }

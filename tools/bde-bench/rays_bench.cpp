@@ -145,7 +145,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
         kdtree::SurfelView view{
             cloud.positions.data(),   cloud.normals.data(), nullptr, radius, size,
             kdtree::SurfelShape::Disc};
-        auto t0 = std::chrono::steady_clock::now();
+        auto t0 = bde::Clock::now();
         kdtree::SurfelTree tree = kdtree::buildSurfelTree(view, {});
         const double ourBuild = secondsSince(t0);
 
@@ -182,7 +182,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
 #ifdef BDE_HAVE_EMBREE
         RTCDevice device = rtcNewDevice(nullptr);
         RTCScene scene = rtcNewScene(device);
-        t0 = std::chrono::steady_clock::now();
+        t0 = bde::Clock::now();
         {
             RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
             auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
@@ -240,7 +240,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                             const std::size_t n = std::min(t.maxRays, set.rays.size());
                             auto& out = answers[t.name];
                             out.assign(set.rays.size(), 0);
-                            auto start = std::chrono::steady_clock::now();
+                            auto start = bde::Clock::now();
                             t.trace(set, n, any, threads, out);
                             // Seconds for the whole set (brute force: extrapolated).
                             times[t.name].push_back(secondsSince(start) * double(set.rays.size()) /
@@ -270,7 +270,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                 std::vector<double> tOurs, tEmbree;
                 std::size_t raysOurs = 0, raysEmbree = 0;
                 for (int r = 0; r < o.repeat; ++r) {
-                    auto start = std::chrono::steady_clock::now();
+                    auto start = bde::Clock::now();
                     raysOurs = tracePaths(
                         cloud, sets[0], threads,
                         [&](const Ray& ray, float tMin, std::uint32_t from, float& t) {
@@ -283,7 +283,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                             return kdtree::anyHit(tree, ray, tMin, tMax, from);
                         });
                     tOurs.push_back(secondsSince(start));
-                    start = std::chrono::steady_clock::now();
+                    start = bde::Clock::now();
                     raysEmbree = tracePaths(
                         cloud, sets[0], threads,
                         [&](const Ray& ray, float tMin, std::uint32_t, float& t) {
@@ -331,7 +331,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
             }
 #endif
         char note[160];
-        std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)", size);
+        std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
+                      size);
 #ifdef BDE_HAVE_EMBREE
         results.push_back(
             {"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});

@@ -76,7 +76,7 @@ std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
             for (bool tree : {true, false}) {
                 if (!tree && !o.bruteForce) continue;
                 SceneDesc desc = tableScene(tree, o.threads);
-                auto start = std::chrono::steady_clock::now();  // build (radii, tree) and render
+                auto start = bde::Clock::now();  // build (radii, tree) and render
                 render::BuildReport report;
                 render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
                 render::RenderStats stats;

@@ -50,7 +50,7 @@ pid_t spawn(const std::vector<std::string>& argv) {
     return pid;
 }
 
-ChildRun waitFor(pid_t pid, std::chrono::steady_clock::time_point start, const std::string& what) {
+ChildRun waitFor(pid_t pid, bde::Clock::time_point start, const std::string& what) {
     int status = 0;
     struct rusage usage {};
     ::wait4(pid, &status, 0, &usage);
@@ -83,7 +83,7 @@ bool screenShowsMarker(Display* display) {
 // Seconds from starting `argv` to the first screen image with the cloud on it; the viewer
 // is then ended. Throws if nothing shows within `limit` seconds.
 double timeToFirstFrame(Display* display, const std::vector<std::string>& argv, double limit) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = bde::Clock::now();
     const pid_t pid = spawn(argv);
     double seconds = -1;
     while (secondsSince(start) < limit) {
@@ -129,7 +129,7 @@ std::vector<Result> runViewBench(const ViewBenchOptions& options) {
 
     // What bde-view needs without a cloud to speak of: VTK, Mesa, X.
     const std::string tiny = writeMarkerCloud(dir, 1000);
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = bde::Clock::now();
     const long baseKiB =
         waitFor(spawn({view, tiny, "--screenshot", dir + "/s.png", "-q"}), t0, "bde-view").peakKiB;
 
@@ -138,7 +138,7 @@ std::vector<Result> runViewBench(const ViewBenchOptions& options) {
         std::vector<double> shot, ownFrame, peerFrame;
         long peakKiB = 0;
         for (int r = 0; r < options.repeat; ++r) {  // interleaved: drift hits all alike
-            const auto start = std::chrono::steady_clock::now();
+            const auto start = bde::Clock::now();
             const ChildRun run = waitFor(spawn({view, cloud, "--screenshot", dir + "/s.png", "-q"}),
                                          start, "bde-view");
             shot.push_back(run.seconds);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bde/core/timing.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/kdtree/point_tree.h"
@@ -107,9 +108,7 @@ void printStatistics(const char* what, const bde::normals::AngleStatistics& s) {
                  s.maxDegrees, 100.0 * s.signDisagreement);
 }
 
-double secondsSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using bde::secondsSince;
 
 // Most normals left NaN: say how many and what the spacing is, so that the next -k or
 // --radius is right.
@@ -178,7 +177,7 @@ void printReport(const Options& o, const bde::normals::NormalOptions& options,
                 "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n",
                 kTool);
         std::vector<float> pn, pc;
-        const auto start = std::chrono::steady_clock::now();
+        const auto start = bde::Clock::now();
         bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
         const double pclSeconds = secondsSince(start);
         printStatistics("against PCL NormalEstimationOMP",
@@ -219,7 +218,7 @@ void run(const Options& o) {
         bde::kdtree::attachPoints(saved, info, cloud.positions.data(), n, o.tree);
         estimate.tree = &saved;
     }
-    auto start = std::chrono::steady_clock::now();
+    auto start = bde::Clock::now();
     bde::normals::NormalResult result;
     if (o.backend == "flann") {
         std::vector<std::size_t> offsets;
@@ -232,7 +231,7 @@ void run(const Options& o) {
         result = bde::normals::estimateNormals(cloud.positions.data(), n, estimate);
     }
     const double estimateSeconds = secondsSince(start);
-    start = std::chrono::steady_clock::now();
+    start = bde::Clock::now();
     std::string orientation = o.orient;
     if (o.orient == "viewpoint") {
         Eigen::Vector3f vp = o.viewpoint.size() == 3

@@ -3,24 +3,16 @@
 #include "bde/render/render_scene.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
+#include "bde/core/timing.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_radius.h"
 #include "bde/normals/normal_estimation.h"
 
 namespace bde::render {
-
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-}  // namespace
 
 Eigen::AlignedBox3f surfelBounds(const RenderScene& scene) {
     Eigen::AlignedBox3f box;
@@ -41,166 +33,155 @@ SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
     return scene;
 }
 
-RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
-                             BuildReport& report, SavedTree* saved) {
-    if (clouds.size() != scene.objects.size())
-        throw InternalError("one cloud per scene object expected");
-    const RenderSettings& rs = scene.render;
-    const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
-    RenderScene out;
-    out.lights = scene.lights;
-    std::vector<std::string> radiusSources;
+namespace {
 
-    for (std::size_t k = 0; k < clouds.size(); ++k) {
-        const PointCloud& cloud = clouds[k];
-        const SceneObjectDesc& od = scene.objects[k];
-        const std::size_t n = cloud.size();
-        // ---- materials: the object's, else the cloud's own objects', else the scene's
-        std::vector<std::uint32_t> pointMaterial(n);
-        std::vector<bool> useColours;  // per material of this object: diffuse from point colours
-        std::vector<Transform> transforms;
-        const std::uint32_t firstMaterial = static_cast<std::uint32_t>(out.materials.size());
-        if (od.material) {
-            out.materials.push_back(*od.material);
-            useColours.push_back(!od.diffuseGiven);
-            transforms.push_back({});
-            std::fill(pointMaterial.begin(), pointMaterial.end(),
-                      std::uint32_t(out.materials.size() - 1));
-        } else if (!cloud.objects.empty()) {
-            for (const CloudObject& o : cloud.objects) {
-                out.materials.push_back(o.material);
-                useColours.push_back(false);  // a BDE file's material names its diffuse
-                transforms.push_back(o.transform);
-            }
-            for (std::size_t i = 0; i < n; ++i)
-                pointMaterial[i] =
-                    firstMaterial + (cloud.hasObjectIndex() ? cloud.objectIndex[i] : 0);
-        } else {
-            out.materials.push_back(scene.material);
-            useColours.push_back(!scene.materialDiffuseGiven);
-            transforms.push_back({});
-            std::fill(pointMaterial.begin(), pointMaterial.end(),
-                      std::uint32_t(out.materials.size() - 1));
+// The materials of one scene object's points: the object's own, else the cloud's objects'
+// (BDE files), else the scene's. Appends them to `materials`.
+struct ObjectMaterials {
+    std::vector<std::uint32_t> pointMaterial;  // per point, into the scene's materials
+    std::uint32_t first = 0;                   // this object's first material
+    std::vector<bool> useColours;       // per material of this object: diffuse from point colours
+    std::vector<Transform> transforms;  // per material: the cloud object's own transform
+};
+
+ObjectMaterials materialsOf(const SceneDesc& scene, const SceneObjectDesc& od,
+                            const PointCloud& cloud, std::vector<Material>& materials) {
+    ObjectMaterials m;
+    m.first = static_cast<std::uint32_t>(materials.size());
+    m.pointMaterial.assign(cloud.size(), m.first);
+    if (od.material) {
+        materials.push_back(*od.material);
+        m.useColours.push_back(!od.diffuseGiven);
+        m.transforms.push_back({});
+    } else if (!cloud.objects.empty()) {
+        for (const CloudObject& o : cloud.objects) {
+            materials.push_back(o.material);
+            m.useColours.push_back(false);  // a BDE file's material names its diffuse
+            m.transforms.push_back(o.transform);
         }
-        // ---- positions (and given normals) into world space: the scene's transform after
-        // the cloud's own object transform
-        const Eigen::Affine3f sceneM = od.transform.matrix();
-        std::vector<float> pos(3 * n), nrm;
-        const bool haveNormals = cloud.hasNormals() && !rs.normalEstimation;
-        if (haveNormals) nrm.resize(3 * n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const Eigen::Affine3f m =
-                sceneM * transforms[pointMaterial[i] - firstMaterial].matrix();
-            Eigen::Map<Eigen::Vector3f> pw(&pos[3 * i]);
-            // A georeferenced cloud's origin joins in double, then world space is float.
-            pw = (m.cast<double>() * (cloud.origin + cloud.position(i).cast<double>()))
-                     .cast<float>();
-            if (haveNormals) {
-                // Normals transform by the inverse transpose (non-uniform scale).
-                const Eigen::Vector3f nw = m.linear().inverse().transpose() *
-                                           Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * i]);
-                Eigen::Map<Eigen::Vector3f> nwMap(&nrm[3 * i]);
-                nwMap = nw.normalized();
-            }
-        }
-        // ---- normals where missing (discs need them to be discs at all)
-        if (discs && !haveNormals) {
-            auto t0 = std::chrono::steady_clock::now();
-            normals::NormalOptions no;
-            no.k = rs.maxDistance > 0 ? 0 : 16;
-            no.radius = rs.maxDistance;
-            no.minDistance = rs.minDistance;
-            no.weightExponent = rs.weightExponent;
-            no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree
-                                                  : normals::SearchBackend::BruteForce;
-            no.threads = rs.threads;
-            normals::NormalResult r = normals::estimateNormals(pos.data(), n, no);
-            nrm = std::move(r.normals);
-            report.normalsEstimated += n - r.failed;
-            report.normalsFailed += r.failed;
-            report.normalSeconds += secondsSince(t0);
-        }
-        // ---- radii: the cloud's field (scaled), a given radius, or from the spacing
-        std::vector<float> rad;
-        auto t0 = std::chrono::steady_clock::now();
-        if (cloud.hasRadii()) {
-            const float s = od.transform.scale.cwiseAbs().maxCoeff();
-            rad.resize(n);
-            for (std::size_t i = 0; i < n; ++i) rad[i] = cloud.radii[i] * s;
-            radiusSources.push_back("cloud");
-        } else if (rs.surfelRadius) {
-            rad.assign(n, *rs.surfelRadius);
-            radiusSources.push_back("given");
-        } else if (!cloud.hasObjectIndex() || cloud.objects.size() <= 1) {
-            rad = kdtree::estimateSurfelRadii(pos.data(), n);
-            radiusSources.push_back("auto");
-        } else {
-            // From the spacing within each of the cloud's objects: a nearby parallel
-            // surface of another object (a lamp under a ceiling) must not shrink them.
-            rad.assign(n, 0.0f);
-            for (std::uint32_t obj = 0; obj < cloud.objects.size(); ++obj) {
-                std::vector<float> part;
-                std::vector<std::size_t> members;
-                for (std::size_t i = 0; i < n; ++i)
-                    if (cloud.objectIndex[i] == obj) {
-                        part.insert(part.end(), &pos[3 * i], &pos[3 * i] + 3);
-                        members.push_back(i);
-                    }
-                const std::vector<float> r =
-                    kdtree::estimateSurfelRadii(part.data(), members.size());
-                for (std::size_t j = 0; j < members.size(); ++j) rad[members[j]] = r[j];
-            }
-            radiusSources.push_back("auto per object");
-        }
-        report.radiusSeconds += secondsSince(t0);
-        // ---- albedo
-        std::vector<float> alb(3 * n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::uint32_t mi = pointMaterial[i];
-            for (int a = 0; a < 3; ++a)
-                alb[3 * i + a] = (useColours[mi - firstMaterial] && cloud.hasColors())
-                                     ? srgbToLinear(float(cloud.colors[3 * i + a]) / 255.0f)
-                                     : out.materials[mi].diffuse[a];
-        }
-        // ---- append, leaving out surfels without a normal (a disc needs one)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (discs && !std::isfinite(nrm[3 * i])) continue;
-            out.positions.insert(out.positions.end(), &pos[3 * i], &pos[3 * i] + 3);
-            if (discs) out.normals.insert(out.normals.end(), &nrm[3 * i], &nrm[3 * i] + 3);
-            out.radii.push_back(rad[i]);
-            out.albedo.insert(out.albedo.end(), &alb[3 * i], &alb[3 * i] + 3);
-            out.material.push_back(pointMaterial[i]);
-        }
+        if (cloud.hasObjectIndex())
+            for (std::size_t i = 0; i < cloud.size(); ++i)
+                m.pointMaterial[i] = m.first + cloud.objectIndex[i];
+    } else {
+        materials.push_back(scene.material);
+        m.useColours.push_back(!scene.materialDiffuseGiven);
+        m.transforms.push_back({});
     }
-    for (std::size_t s = 0; s < radiusSources.size(); ++s)
-        report.radiusSource += (s ? "," : "") + radiusSources[s];
-    out.view = {
-        out.positions.data(), discs ? out.normals.data() : nullptr,
-        out.radii.data(),     0.0f,
-        out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
-    report.surfels = out.size();
+    return m;
+}
 
-    // ---- emitters, chosen in proportion to their discs' power; the renderer divides
-    // each draw by the number of discs covering the drawn point (emitterCover).
-    if (discs && rs.sampleEmitters) {
-        std::vector<float> emitterPositions;
-        double total = 0;
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            const float emission = out.materials[out.material[i]].emission.mean();
-            if (!(out.materials[out.material[i]].emission.maxCoeff() > 0)) continue;
-            out.emitters.push_back(static_cast<std::uint32_t>(i));
-            emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i],
-                                    &out.positions[3 * i] + 3);
-            total += M_PI * double(out.radii[i]) * out.radii[i] * emission;
-            out.emitterCdf.push_back(float(total));
-        }
-        for (float& c : out.emitterCdf) c = float(c / total);
-        out.emitterTree = kdtree::buildPointTree(emitterPositions.data(), out.emitters.size());
+// Positions (and the file's normals, when they are used) in world space: the scene's
+// transform after the cloud's own object transform; normals by the inverse transpose
+// (non-uniform scale), normalised.
+void toWorld(const PointCloud& cloud, const Transform& sceneTransform, const ObjectMaterials& m,
+             bool withNormals, std::vector<float>& pos, std::vector<float>& nrm) {
+    const std::size_t n = cloud.size();
+    const Eigen::Affine3f sceneM = sceneTransform.matrix();
+    pos.resize(3 * n);
+    if (withNormals) nrm.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Affine3f world = sceneM * m.transforms[m.pointMaterial[i] - m.first].matrix();
+        // A georeferenced cloud's origin joins in double, then world space is float.
+        Eigen::Map<Eigen::Vector3f> p(&pos[3 * i]);
+        p = (world.cast<double>() * (cloud.origin + cloud.position(i).cast<double>()))
+                .cast<float>();
+        if (!withNormals) continue;
+        const Eigen::Vector3f nw = world.linear().inverse().transpose() *
+                                   Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * i]);
+        Eigen::Map<Eigen::Vector3f>{&nrm[3 * i]} = nw.normalized();
     }
+}
 
-    // ---- the tree
+// Normals of world-space points with the scene's estimation settings (16 nearest, or all
+// within max_dist; min_dist, r_func, est_accel).
+normals::NormalResult estimateWorldNormals(const std::vector<float>& pos,
+                                           const RenderSettings& rs) {
+    normals::NormalOptions no;
+    no.k = rs.maxDistance > 0 ? 0 : 16;
+    no.radius = rs.maxDistance;
+    no.minDistance = rs.minDistance;
+    no.weightExponent = rs.weightExponent;
+    no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree
+                                          : normals::SearchBackend::BruteForce;
+    no.threads = rs.threads;
+    return normals::estimateNormals(pos.data(), pos.size() / 3, no);
+}
+
+// Radii: the cloud's field (scaled by the largest |scale|), a given radius, or from the
+// spacing (per cloud object when the cloud has several). `source` says which.
+std::vector<float> radiiOf(const PointCloud& cloud, const SceneObjectDesc& od,
+                           const RenderSettings& rs, const std::vector<float>& pos,
+                           std::string& source) {
+    const std::size_t n = cloud.size();
+    if (cloud.hasRadii()) {
+        const float s = od.transform.scale.cwiseAbs().maxCoeff();
+        std::vector<float> rad(n);
+        for (std::size_t i = 0; i < n; ++i) rad[i] = cloud.radii[i] * s;
+        source = "cloud";
+        return rad;
+    }
+    if (rs.surfelRadius) {
+        source = "given";
+        return std::vector<float>(n, *rs.surfelRadius);
+    }
+    if (!cloud.hasObjectIndex() || cloud.objects.size() <= 1) {
+        source = "auto";
+        return kdtree::estimateSurfelRadii(pos.data(), n);
+    }
+    // From the spacing within each of the cloud's objects: a nearby parallel surface of
+    // another object (a lamp under a ceiling) must not shrink them.
+    std::vector<float> rad(n, 0.0f);
+    for (std::uint32_t obj = 0; obj < cloud.objects.size(); ++obj) {
+        std::vector<float> part;
+        std::vector<std::size_t> members;
+        for (std::size_t i = 0; i < n; ++i)
+            if (cloud.objectIndex[i] == obj) {
+                part.insert(part.end(), &pos[3 * i], &pos[3 * i] + 3);
+                members.push_back(i);
+            }
+        const std::vector<float> r = kdtree::estimateSurfelRadii(part.data(), members.size());
+        for (std::size_t j = 0; j < members.size(); ++j) rad[members[j]] = r[j];
+    }
+    source = "auto per object";
+    return rad;
+}
+
+// Linear albedo per point: the sRGB point colour decoded where the material names no
+// diffuse colour, else the material's diffuse.
+std::vector<float> albedoOf(const PointCloud& cloud, const ObjectMaterials& m,
+                            const std::vector<Material>& materials) {
+    std::vector<float> alb(3 * cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const std::uint32_t mi = m.pointMaterial[i];
+        const bool colour = m.useColours[mi - m.first] && cloud.hasColors();
+        for (int a = 0; a < 3; ++a)
+            alb[3 * i + a] = colour ? srgbToLinear(float(cloud.colors[3 * i + a]) / 255.0f)
+                                    : materials[mi].diffuse[a];
+    }
+    return alb;
+}
+
+// Emitters for sample_emitters, chosen in proportion to their discs' power; the renderer
+// divides each draw by the number of discs covering the drawn point (emitterCover).
+void collectEmitters(RenderScene& out) {
+    std::vector<float> emitterPositions;
+    double total = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const Eigen::Vector3f& emission = out.materials[out.material[i]].emission;
+        if (!(emission.maxCoeff() > 0)) continue;
+        out.emitters.push_back(static_cast<std::uint32_t>(i));
+        emitterPositions.insert(emitterPositions.end(), &out.positions[3 * i],
+                                &out.positions[3 * i] + 3);
+        total += M_PI * double(out.radii[i]) * out.radii[i] * emission.mean();
+        out.emitterCdf.push_back(float(total));
+    }
+    for (float& c : out.emitterCdf) c = float(c / total);
+    out.emitterTree = kdtree::buildPointTree(emitterPositions.data(), out.emitters.size());
+}
+
+// The saved tree, checked against the surfels, or one built with the scene's leaf size.
+void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report) {
     out.useTree = rs.kdAccel;
-    auto t1 = std::chrono::steady_clock::now();
     if (saved) {
         kdtree::checkTreeMatches(saved->info, out.view, saved->name);
         out.tree = std::move(saved->tree);
@@ -212,6 +193,57 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
         out.tree = kdtree::buildSurfelTree(out.view, so);
     }
+}
+
+}  // namespace
+
+RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
+                             BuildReport& report, SavedTree* saved) {
+    if (clouds.size() != scene.objects.size())
+        throw InternalError("one cloud per scene object expected");
+    const RenderSettings& rs = scene.render;
+    const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
+    RenderScene out;
+    out.lights = scene.lights;
+    for (std::size_t k = 0; k < clouds.size(); ++k) {
+        const PointCloud& cloud = clouds[k];
+        const SceneObjectDesc& od = scene.objects[k];
+        const ObjectMaterials m = materialsOf(scene, od, cloud, out.materials);
+        std::vector<float> pos, nrm;
+        const bool fileNormals = cloud.hasNormals() && !rs.normalEstimation;
+        toWorld(cloud, od.transform, m, fileNormals, pos, nrm);
+        if (discs && !fileNormals) {  // a disc needs a normal to be a disc at all
+            const auto t0 = Clock::now();
+            normals::NormalResult r = estimateWorldNormals(pos, rs);
+            nrm = std::move(r.normals);
+            report.normalsEstimated += cloud.size() - r.failed;
+            report.normalsFailed += r.failed;
+            report.normalSeconds += secondsSince(t0);
+        }
+        const auto t0 = Clock::now();
+        std::string radiusSource;
+        const std::vector<float> rad = radiiOf(cloud, od, rs, pos, radiusSource);
+        report.radiusSource += (k ? "," : "") + radiusSource;
+        report.radiusSeconds += secondsSince(t0);
+        const std::vector<float> alb = albedoOf(cloud, m, out.materials);
+        // Append, leaving out surfels without a normal (a disc needs one).
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            if (discs && !std::isfinite(nrm[3 * i])) continue;
+            out.positions.insert(out.positions.end(), &pos[3 * i], &pos[3 * i] + 3);
+            if (discs) out.normals.insert(out.normals.end(), &nrm[3 * i], &nrm[3 * i] + 3);
+            out.radii.push_back(rad[i]);
+            out.albedo.insert(out.albedo.end(), &alb[3 * i], &alb[3 * i] + 3);
+            out.material.push_back(m.pointMaterial[i]);
+        }
+    }
+    out.view = {
+        out.positions.data(), discs ? out.normals.data() : nullptr,
+        out.radii.data(),     0.0f,
+        out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
+    report.surfels = out.size();
+    if (discs && rs.sampleEmitters) collectEmitters(out);
+    const auto t1 = Clock::now();
+    attachTree(out, rs, saved, report);
     report.treeSeconds = secondsSince(t1);
     return out;
 }

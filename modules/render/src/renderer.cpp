@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "bde/core/error.h"
+#include "bde/core/timing.h"
 #include "bde/render/camera.h"
 
 #include "sampler.h"
@@ -409,12 +410,11 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Inte
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress) {
     const RenderSettings& rs = desc.render;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     if (desc.camera.model == CameraDesc::Model::Orthographic) {
         const Integrator integrator{scene, rs, Tracer{scene}};
         Image image = renderSplatted(scene, desc, integrator, stats, progress);
-        stats.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats.seconds = secondsSince(start);
         return image;
     }
     Image image(rs.width, rs.height);
@@ -472,7 +472,7 @@ Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& 
     stats.cameraRays = total.camera;
     stats.shadowRays = total.shadow;
     stats.bounceRays = total.bounce;
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = secondsSince(start);
     return image;
 }
 

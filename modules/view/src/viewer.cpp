@@ -24,6 +24,7 @@
 #include <functional>
 
 #include "bde/core/error.h"
+#include "bde/core/timing.h"
 #include "bde/io/image_io.h"
 #include "bde/kdtree/point_tree.h"
 
@@ -190,14 +191,13 @@ FrameTimes timeFrames(const std::vector<ViewCloud>& clouds, const ViewOptions& o
     for (bool moving : {true, false}) {
         scene.setMoving(moving);
         window->Render();
-        const auto start = std::chrono::steady_clock::now();
+        const auto start = bde::Clock::now();
         for (int f = 0; f < frames; ++f) {
             scene.renderer()->GetActiveCamera()->Azimuth(2.0);
             scene.updateVisible(options.width, options.height);
             window->Render();
         }
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds = secondsSince(start);
         (moving ? t.moving : t.still) = seconds / frames;
     }
     return t;
