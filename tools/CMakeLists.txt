@@ -28,6 +28,7 @@ if(BDE_BUILD_BENCH)
     bde-bench/main.cpp
     bde-bench/bench_clouds.cpp
     bde-bench/convert_bench.cpp
+    bde-bench/embree_discs.cpp
     bde-bench/knn_bench.cpp
     bde-bench/normals_bench.cpp
     bde-bench/rays_bench.cpp

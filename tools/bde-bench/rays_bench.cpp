@@ -10,14 +10,13 @@
 #include <map>
 #include <random>
 
-#ifdef BDE_HAVE_EMBREE
-#include <embree3/rtcore.h>
-#endif
-
 #include "bde/core/error.h"
 #include "bde/kdtree/surfel_tree.h"
+#include "bde/render/render_scene.h"
+#include "bde/render/renderer.h"
 
 #include "bench_clouds.h"
+#include "embree_discs.h"
 
 namespace bde::bench {
 
@@ -62,11 +61,9 @@ RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
         Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * k]);
         if (n.z() < 0) n = -n;
         const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
-        Eigen::Vector3f t =
-            std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
-        const Eigen::Vector3f b1 = n.cross(t).normalized(), b2 = n.cross(b1);
+        const kdtree::TangentFrame f = kdtree::tangentFrame(n);
         const Eigen::Vector3f d =
-            (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n;
+            (sr * std::cos(phi)) * f.b1 + (sr * std::sin(phi)) * f.b2 + std::sqrt(1 - r2) * n;
         s.rays.push_back({cloud.position(k), d.normalized()});
         s.from.push_back(k);
     }
@@ -96,251 +93,187 @@ double agreement(const std::vector<float>& a, const std::vector<float>& b, std::
     return n ? 100.0 * double(same) / double(n) : 100.0;
 }
 
-// The rays of a Monte Carlo render, traced by any tracer: camera rays, then at every
-// vertex a shadow ray to a point light and a cosine bounce (per-path PCG stream), to
-// depth 3. `closest(ray, tMin, from)` returns the surfel hit (UINT32_MAX for none) and
-// its t; `occluded(ray, tMin, tMax, from)` the any-hit answer. Returns the rays traced.
-template <typename Closest, typename Occluded>
-std::size_t tracePaths(const PointCloud& cloud, const RaySet& camera, int threads, Closest closest,
-                       Occluded occluded) {
-    const Eigen::Vector3f light(0.5f, 0.5f, 2.0f);
-    std::size_t rays = 0;
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(+ : rays)
-    for (std::size_t i = 0; i < camera.rays.size(); ++i) {
-        std::mt19937 rng(static_cast<unsigned>(i));
-        std::uniform_real_distribution<float> u(0, 1);
-        Ray ray = camera.rays[i];
-        std::uint32_t from = UINT32_MAX;
-        for (int depth = 0; depth <= 3; ++depth) {
-            float t;
-            ++rays;
-            const std::uint32_t hit = closest(ray, from == UINT32_MAX ? 0.0f : kTNear, from, t);
-            if (hit == UINT32_MAX) break;
-            const Eigen::Vector3f p = ray.origin + t * ray.direction;
-            Eigen::Vector3f n =
-                Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * std::size_t(hit)]);
-            if (n.dot(ray.direction) > 0) n = -n;
-            ++rays;
-            occluded(Ray{p, light - p}, kTNear, 1.0f, hit);
-            const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
-            const Eigen::Vector3f a =
-                std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
-            const Eigen::Vector3f b1 = n.cross(a).normalized(), b2 = n.cross(b1);
-            ray = Ray{
-                p, (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n};
-            from = hit;
-        }
-    }
-    return rays;
+}  // namespace
+
+namespace {
+
+// One scene of the bench: the wavy height field of disc surfels (radius twice the mean
+// spacing) and BDE's tree over it.
+struct DiscScene {
+    PointCloud cloud;
+    float radius;
+    kdtree::SurfelView view;
+    kdtree::SurfelTree tree;
+    double buildSeconds;
+};
+
+DiscScene discScene(std::size_t size) {
+    DiscScene d;
+    d.cloud = wavySurface(size);
+    d.radius = 2.0f / std::sqrt(float(size));
+    d.view = {d.cloud.positions.data(), d.cloud.normals.data(), nullptr, d.radius, size,
+              kdtree::SurfelShape::Disc};
+    const auto start = Clock::now();
+    d.tree = kdtree::buildSurfelTree(d.view, {});
+    d.buildSeconds = secondsSince(start);
+    return d;
 }
+
+Tracer treeTracer(const DiscScene& d) {
+    return {"bde",
+            [&d](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+                for (std::size_t i = 0; i < n; ++i) {
+                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                    if (any) {
+                        out[i] =
+                            kdtree::anyHit(d.tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
+                    } else {
+                        auto h = kdtree::closestHit(d.tree, s.rays[i], tMin, 1e30f, s.from[i]);
+                        out[i] = h ? h->t : kMiss;
+                    }
+                }
+            }};
+}
+
+Tracer bruteTracer(const DiscScene& d) {
+    return {"brute",
+            [&d](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+#pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
+                for (std::size_t i = 0; i < n; ++i) {
+                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                    auto h =
+                        kdtree::closestHitBruteForce(d.view, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
+                }
+            },
+            4096};
+}
+
+#ifdef BDE_HAVE_EMBREE
+Tracer embreeTracer(const EmbreeDiscs& embree) {
+    return {"embree", [&embree](const RaySet& s, std::size_t n, bool any, int threads,
+                                std::vector<float>& out) {
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
+                for (std::size_t i = 0; i < n; ++i) {
+                    // The same tMin as BDE's; no filter (the offset keeps the origin out).
+                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                    if (any) {
+                        out[i] = embree.occluded(s.rays[i], tMin, 1e30f, UINT32_MAX) ? 1.0f : 0.0f;
+                    } else {
+                        auto h = embree.closest(s.rays[i], tMin, 1e30f, UINT32_MAX);
+                        out[i] = h ? h->t : kMiss;
+                    }
+                }
+            }};
+}
+#endif
+
+// Every tracer on one ray set (closest or any hit), interleaved over the repetitions;
+// one result per peer against "bde".
+void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool any, int threads,
+                     int repeat, const std::string& label, std::vector<Result>& results) {
+    std::map<std::string, std::vector<double>> times;
+    std::map<std::string, std::vector<float>> answers;
+    for (int r = 0; r < repeat; ++r)
+        for (const Tracer& t : tracers) {
+            const std::size_t n = std::min(t.maxRays, set.rays.size());
+            auto& out = answers[t.name];
+            out.assign(set.rays.size(), 0);
+            const auto start = Clock::now();
+            t.trace(set, n, any, threads, out);
+            // Seconds for the whole set (brute force: extrapolated).
+            times[t.name].push_back(secondsSince(start) * double(set.rays.size()) / double(n));
+        }
+    const double ours = median(times["bde"]);
+    for (const Tracer& t : tracers) {
+        if (t.name == "bde") continue;
+        const std::size_t n = std::min(t.maxRays, set.rays.size());
+        char note[200];
+        std::snprintf(note, sizeof note,
+                      "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
+                      set.rays.size() / ours / 1e6, t.name.c_str(),
+                      set.rays.size() / median(times[t.name]) / 1e6,
+                      agreement(answers["bde"], answers[t.name], n), n);
+        results.push_back({"rays", label, ours, t.name, median(times[t.name]), note});
+    }
+}
+
+#ifdef BDE_HAVE_EMBREE
+// The renderer's own Monte Carlo paths (camera rays, a shadow ray per vertex, cosine
+// bounces to depth 3) over the scene, traced once by BDE's tree and once by Embree through
+// render::RayQueries: the same integrator, so the two cannot drift apart.
+void comparePaths(const DiscScene& d, std::size_t rays, int threads, int repeat,
+                  std::vector<Result>& results) {
+    SceneDesc desc;
+    desc.camera.position = {0, -2.2f, 2.2f};
+    desc.camera.angleY = 50;
+    desc.camera.up = Eigen::Vector3f::UnitZ();
+    desc.render.samples = 4;  // one camera ray per path, rays paths in all
+    const int side = std::max(16, int(std::sqrt(double(rays) / desc.render.samples)));
+    desc.render.width = desc.render.height = side;
+    desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
+    desc.render.maxDepth = 3;
+    desc.render.surfelRadius = d.radius;
+    desc.render.threads = threads;
+    desc.lights.push_back({{0.5f, 0.5f, 2.0f}, Eigen::Vector3f::Constant(4)});
+    desc.objects.resize(1);
+    render::BuildReport report;
+    const render::RenderScene scene = render::buildRenderScene(desc, {d.cloud}, report);
+    const EmbreeDiscs embree(scene.view);
+    std::vector<double> tOurs, tEmbree;
+    render::RenderStats ours, theirs;
+    Image a, b;
+    for (int r = 0; r < repeat; ++r) {
+        a = render::renderImage(scene, desc, ours);
+        tOurs.push_back(ours.seconds);
+        b = render::renderImage(scene, desc, embree, theirs);
+        tEmbree.push_back(theirs.seconds);
+    }
+    double difference = 0, total = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        difference += std::abs(a.rgb[i] - b.rgb[i]), total += a.rgb[i];
+    char note[220];
+    std::snprintf(note, sizeof note,
+                  "the renderer's paths: ours %.2f Mrays/s, embree %.2f; %zu vs %zu rays, images "
+                  "differ by %.3f%%",
+                  ours.rays() / median(tOurs) / 1e6, theirs.rays() / median(tEmbree) / 1e6,
+                  ours.rays(), theirs.rays(), total > 0 ? 100 * difference / total : 0.0);
+    results.push_back({"rays",
+                       std::to_string(d.cloud.size()) + "_paths_t" + std::to_string(threads),
+                       median(tOurs), "embree", median(tEmbree), note});
+}
+#endif
 
 }  // namespace
 
 std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
-        // ---- the scene: a wavy height field of disc surfels, radius twice the mean spacing
-        PointCloud cloud = wavySurface(size);
-        const float radius = 2.0f / std::sqrt(float(size));
-        kdtree::SurfelView view{
-            cloud.positions.data(),   cloud.normals.data(), nullptr, radius, size,
-            kdtree::SurfelShape::Disc};
-        auto t0 = bde::Clock::now();
-        kdtree::SurfelTree tree = kdtree::buildSurfelTree(view, {});
-        const double ourBuild = secondsSince(t0);
-
-        std::vector<Tracer> tracers;
-        tracers.push_back(
-            {"bde",
-             [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-                 for (std::size_t i = 0; i < n; ++i) {
-                     const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                     if (any) {
-                         out[i] =
-                             kdtree::anyHit(tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
-                     } else {
-                         auto h = kdtree::closestHit(tree, s.rays[i], tMin, 1e30f, s.from[i]);
-                         out[i] = h ? h->t : kMiss;
-                     }
-                 }
-             }});
-        if (size <= 50000)
-            tracers.push_back({"brute",
-                               [&](const RaySet& s, std::size_t n, bool any, int threads,
-                                   std::vector<float>& out) {
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
-                                   for (std::size_t i = 0; i < n; ++i) {
-                                       const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                                       auto h = kdtree::closestHitBruteForce(view, s.rays[i], tMin,
-                                                                             1e30f, s.from[i]);
-                                       out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
-                                   }
-                               },
-                               4096});
-        double embreeBuild = 0;
+        const DiscScene d = discScene(size);
+        std::vector<Tracer> tracers{treeTracer(d)};
+        if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
-        RTCDevice device = rtcNewDevice(nullptr);
-        RTCScene scene = rtcNewScene(device);
-        t0 = bde::Clock::now();
-        {
-            RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
-            auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                                  RTC_FORMAT_FLOAT4, 16, size));
-            auto* nrm = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_NORMAL, 0,
-                                                                    RTC_FORMAT_FLOAT3, 12, size));
-            for (std::size_t i = 0; i < size; ++i) {
-                for (int a = 0; a < 3; ++a) v[4 * i + a] = cloud.positions[3 * i + a];
-                v[4 * i + 3] = radius;
-                for (int a = 0; a < 3; ++a) nrm[3 * i + a] = cloud.normals[3 * i + a];
-            }
-            rtcCommitGeometry(geom);
-            rtcAttachGeometry(scene, geom);
-            rtcReleaseGeometry(geom);
-            rtcCommitScene(scene);
-        }
-        embreeBuild = secondsSince(t0);
-        tracers.push_back(
-            {"embree",
-             [&](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-                 for (std::size_t i = 0; i < n; ++i) {
-                     RTCIntersectContext ctx;
-                     rtcInitIntersectContext(&ctx);
-                     RTCRayHit rh;
-                     const Ray& r = s.rays[i];
-                     rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(),
-                     rh.ray.org_z = r.origin.z();
-                     rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(),
-                     rh.ray.dir_z = r.direction.z();
-                     rh.ray.tnear = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                     rh.ray.tfar = 1e30f;
-                     rh.ray.mask = 0xffffffffu;
-                     rh.ray.flags = 0;
-                     rh.ray.time = 0;
-                     if (any) {
-                         rtcOccluded1(scene, &ctx, &rh.ray);
-                         out[i] = rh.ray.tfar < 0 ? 1.0f : 0.0f;
-                     } else {
-                         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                         rtcIntersect1(scene, &ctx, &rh);
-                         out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kMiss : rh.ray.tfar;
-                     }
-                 }
-             }});
+        const EmbreeDiscs embree(d.view);
+        tracers.push_back(embreeTracer(embree));
 #endif
-        const RaySet sets[2] = {primaryRays(o.rays), bounceRays(cloud, o.rays)};
+        const RaySet sets[2] = {primaryRays(o.rays), bounceRays(d.cloud, o.rays)};
         for (const RaySet& set : sets)
             for (bool any : {false, true})
-                for (int threads : o.threads) {
-                    std::map<std::string, std::vector<double>> times;
-                    std::map<std::string, std::vector<float>> answers;
-                    for (int r = 0; r < o.repeat; ++r)
-                        for (const Tracer& t : tracers) {
-                            const std::size_t n = std::min(t.maxRays, set.rays.size());
-                            auto& out = answers[t.name];
-                            out.assign(set.rays.size(), 0);
-                            auto start = bde::Clock::now();
-                            t.trace(set, n, any, threads, out);
-                            // Seconds for the whole set (brute force: extrapolated).
-                            times[t.name].push_back(secondsSince(start) * double(set.rays.size()) /
-                                                    double(n));
-                        }
-                    const double ours = median(times["bde"]);
-                    const std::string label = std::to_string(size) + "_" + set.name +
-                                              (any ? "_anyhit" : "_closest") + "_t" +
-                                              std::to_string(threads);
-                    for (const Tracer& t : tracers) {
-                        if (t.name == "bde") continue;
-                        const std::size_t n = std::min(t.maxRays, set.rays.size());
-                        char note[200];
-                        std::snprintf(note, sizeof note,
-                                      "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
-                                      set.rays.size() / ours / 1e6, t.name.c_str(),
-                                      set.rays.size() / median(times[t.name]) / 1e6,
-                                      agreement(answers["bde"], answers[t.name], n), n);
-                        results.push_back(
-                            {"rays", label, ours, t.name, median(times[t.name]), note});
-                    }
-                }
+                for (int threads : o.threads)
+                    compareOnRaySet(tracers, set, any, threads, o.repeat,
+                                    std::to_string(size) + "_" + set.name +
+                                        (any ? "_anyhit" : "_closest") + "_t" +
+                                        std::to_string(threads),
+                                    results);
 #ifdef BDE_HAVE_EMBREE
-        // ---- the rays of a Monte Carlo render, traced by both
         if (size >= 500000)
-            for (int threads : o.threads) {
-                std::vector<double> tOurs, tEmbree;
-                std::size_t raysOurs = 0, raysEmbree = 0;
-                for (int r = 0; r < o.repeat; ++r) {
-                    auto start = bde::Clock::now();
-                    raysOurs = tracePaths(
-                        cloud, sets[0], threads,
-                        [&](const Ray& ray, float tMin, std::uint32_t from, float& t) {
-                            auto h = kdtree::closestHit(tree, ray, tMin, 1e30f, from);
-                            if (!h) return UINT32_MAX;
-                            t = h->t;
-                            return h->surfel;
-                        },
-                        [&](const Ray& ray, float tMin, float tMax, std::uint32_t from) {
-                            return kdtree::anyHit(tree, ray, tMin, tMax, from);
-                        });
-                    tOurs.push_back(secondsSince(start));
-                    start = bde::Clock::now();
-                    raysEmbree = tracePaths(
-                        cloud, sets[0], threads,
-                        [&](const Ray& ray, float tMin, std::uint32_t, float& t) {
-                            RTCIntersectContext ctx;
-                            rtcInitIntersectContext(&ctx);
-                            RTCRayHit rh;
-                            rh.ray.org_x = ray.origin.x(), rh.ray.org_y = ray.origin.y(),
-                            rh.ray.org_z = ray.origin.z();
-                            rh.ray.dir_x = ray.direction.x(), rh.ray.dir_y = ray.direction.y(),
-                            rh.ray.dir_z = ray.direction.z();
-                            rh.ray.tnear = tMin, rh.ray.tfar = 1e30f, rh.ray.mask = 0xffffffffu,
-                            rh.ray.flags = 0, rh.ray.time = 0;
-                            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                            rtcIntersect1(scene, &ctx, &rh);
-                            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return UINT32_MAX;
-                            t = rh.ray.tfar;
-                            return rh.hit.primID;
-                        },
-                        [&](const Ray& ray, float tMin, float tMax, std::uint32_t) {
-                            RTCIntersectContext ctx;
-                            rtcInitIntersectContext(&ctx);
-                            RTCRay rr;
-                            rr.org_x = ray.origin.x(), rr.org_y = ray.origin.y(),
-                            rr.org_z = ray.origin.z();
-                            rr.dir_x = ray.direction.x(), rr.dir_y = ray.direction.y(),
-                            rr.dir_z = ray.direction.z();
-                            rr.tnear = tMin, rr.tfar = tMax, rr.mask = 0xffffffffu, rr.flags = 0,
-                            rr.time = 0;
-                            rtcOccluded1(scene, &ctx, &rr);
-                            return rr.tfar < 0;
-                        });
-                    tEmbree.push_back(secondsSince(start));
-                }
-                const double ours = median(tOurs),
-                             theirs = median(tEmbree) * double(raysOurs) / double(raysEmbree);
-                char pnote[200];
-                std::snprintf(pnote, sizeof pnote,
-                              "Monte Carlo paths (camera, shadow, 3 bounces): ours %.2f Mrays/s, "
-                              "embree %.2f; %zu vs %zu rays",
-                              raysOurs / ours / 1e6, raysEmbree / median(tEmbree) / 1e6, raysOurs,
-                              raysEmbree);
-                results.push_back({"rays",
-                                   std::to_string(size) + "_paths_t" + std::to_string(threads),
-                                   ours, "embree", theirs, pnote});
-            }
-#endif
+            for (int threads : o.threads) comparePaths(d, o.rays, threads, o.repeat, results);
         char note[160];
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
                       size);
-#ifdef BDE_HAVE_EMBREE
-        results.push_back(
-            {"rays", std::to_string(size) + "_build", ourBuild, "embree", embreeBuild, note});
-        rtcReleaseScene(scene);
-        rtcReleaseDevice(device);
-#else
-        (void)embreeBuild;
-        (void)ourBuild;
+        results.push_back({"rays", std::to_string(size) + "_build", d.buildSeconds, "embree",
+                           embree.buildSeconds(), note});
 #endif
     }
     return results;

@@ -37,8 +37,10 @@ struct Counters {
     std::size_t camera = 0, shadow = 0, bounce = 0;
 };
 
-// Ray queries through the tree, or by brute force when kd_accel is off.
-struct Tracer {
+// Ray queries through the tree, or by brute force when kd_accel is off. Every function
+// below that traces is a template over its tracer, so that renderImage with RayQueries
+// (bde-bench's Embree) runs the very same paths.
+struct TreeTracer {
     const RenderScene& s;
 
     std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
@@ -78,6 +80,7 @@ bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hi
 
 constexpr int kMaxNeighbourSteps = 8;
 
+template <class Tracer>
 std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const Origin& o,
                                const Ray& ray, float tMin, float tMax) {
     std::uint32_t ignore = o.surfel;
@@ -90,6 +93,7 @@ std::optional<Hit> closestFrom(const RenderScene& s, const Tracer& tracer, const
     return tracer.closest(ray, tMin, tMax, ignore);
 }
 
+template <class Tracer>
 bool occludedFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, const Ray& ray,
                   float tMin, float tMax) {
     if (!tracer.occluded(ray, tMin, tMax, o.surfel)) return false;  // the common case: one query
@@ -129,6 +133,7 @@ Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
 // normal then varies smoothly across the seams instead of jumping from disc to disc.
 constexpr int kMaxBlended = 8;
 
+template <class Tracer>
 void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, const Hit& first,
                   Surface& f) {
     auto weightOf = [&](std::uint32_t i, float t) {
@@ -179,6 +184,7 @@ Vec brdf(const Surface& f, const Vec& wo, const Vec& wi) {
 float leaveEpsilon(const Surface& f) { return 1e-3f * f.radius; }
 
 // Light from every point light at f, with shadow rays.
+template <class Tracer>
 Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
                 Counters& c) {
     Vec sum = Vec::Zero();
@@ -226,6 +232,7 @@ int emitterCover(const RenderScene& s, const Vec& y) {
 // uniformly on it: f L_e cos_x cos_y / d^2 x pi r^2 / (probability x cover(y)). The
 // shadow ray stops two radii short of the emitter, whose overlapping neighbours would
 // otherwise hide it.
+template <class Tracer>
 Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
                  detail::PixelSampler& sampler, Counters& c) {
     const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
@@ -239,9 +246,8 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     const Vec centre = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(j)]);
     const Vec nj = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]);
     const float r = s.radii[j] * std::sqrt(u1), phi = 2 * float(M_PI) * u2;
-    const Vec t = std::abs(nj.x()) > 0.5f ? Vec::UnitY() : Vec::UnitX();
-    const Vec b1 = nj.cross(t).normalized(), b2 = nj.cross(b1);
-    const Vec y = centre + (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2;
+    const kdtree::TangentFrame frame = kdtree::tangentFrame(nj);
+    const Vec y = centre + (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2;
     const Vec toLight = y - f.p;
     const float d2 = toLight.squaredNorm(), d = std::sqrt(d2);
     if (!(d > 2 * s.radii[j])) return Vec::Zero();
@@ -262,12 +268,12 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
 // to the hemisphere).
 Vec cosineDirection(const Vec& n, float u1, float u2) {
     const float r = std::sqrt(u1), phi = 2 * float(M_PI) * u2;
-    const Vec t = std::abs(n.x()) > 0.5f ? Vec::UnitY() : Vec::UnitX();
-    const Vec b1 = n.cross(t).normalized(), b2 = n.cross(b1);
-    return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 +
+    const kdtree::TangentFrame frame = kdtree::tangentFrame(n);
+    return (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2 +
            std::sqrt(std::max(0.0f, 1 - u1)) * n;
 }
 
+template <class Tracer>
 struct Integrator {
     const RenderScene& s;
     const RenderSettings& rs;
@@ -329,12 +335,57 @@ struct Integrator {
     }
 };
 
+// Every pixel over OpenMP tiles of kTile x kTile (dynamic: costs vary across the image):
+// `pixelSum(x, y, counters)` returns the sum of the pixel's samples and their number; the
+// pixel is exposure x their mean. Counters merge into stats; progress runs from `from`
+// to 1 on the calling thread. The result does not depend on the thread count.
+template <class PixelSum>
+Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& progress,
+                  double from, PixelSum pixelSum) {
+    Image image(rs.width, rs.height);
+    const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
+    const int tiles = tilesX * tilesY;
+    std::atomic<int> finished{0};
+    Counters total;
+    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+    {
+        Counters c;
+#pragma omp for schedule(dynamic, 1)
+        for (int t = 0; t < tiles; ++t) {
+            const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
+            for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
+                for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
+                    const auto [sum, count] = pixelSum(x, y, c);
+                    const Vec value = (rs.exposure / float(count)) * sum;
+                    std::copy_n(value.data(), 3, image.pixel(x, y));
+                }
+            const int done = ++finished;
+            if (progress && omp_get_thread_num() == 0)
+                progress(from + (1 - from) * double(done) / tiles);
+        }
+#pragma omp critical
+        {
+            total.camera += c.camera;
+            total.shadow += c.shadow;
+            total.bounce += c.bounce;
+        }
+    }
+    if (progress) progress(1.0);
+    stats.cameraRays = total.camera;
+    stats.shadowRays = total.shadow;
+    stats.bounceRays = total.bounce;
+    return image;
+}
+
 // The thesis's projective camera: every surfel is splatted into a depth buffer (the
 // pixels its footprint covers, each tested against the surfel exactly as a ray would
-// be), then every pixel's front-most surfel is shaded. With AA the buffer has 2 x 2
-// samples per pixel.
-Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Integrator& integrator,
-                     RenderStats& stats, const Progress& progress) {
+// be), then every pixel's front-most surfel is shaded (no camera rays). With AA the
+// buffer has 2 x 2 samples per pixel.
+template <class Tracer>
+Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
+                     const Integrator<Tracer>& integrator, RenderStats& stats,
+                     const Progress& progress) {
     const RenderSettings& rs = desc.render;
     const int ss = rs.antialias ? 2 : 1, W = rs.width * ss, H = rs.height * ss;
     const Camera camera(desc.camera, W, H);
@@ -362,118 +413,95 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc, const Inte
             }
     }
     if (progress) progress(0.5);
-    Image image(rs.width, rs.height);
     const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
     const int samples = mc ? rs.samples : 1;
-    Counters total;
-    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
-#pragma omp parallel num_threads(threads)
-    {
-        Counters c;
-#pragma omp for schedule(dynamic, 4)
-        for (int y = 0; y < rs.height; ++y)
-            for (int x = 0; x < rs.width; ++x) {
-                detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
-                                             samples * ss * ss);
-                Vec sum = Vec::Zero();
-                int n = 0;
-                for (int sy = 0; sy < ss; ++sy)
-                    for (int sx = 0; sx < ss; ++sx) {
-                        const int X = x * ss + sx, Y = y * ss + sy;
-                        const std::size_t k = std::size_t(Y) * W + X;
-                        const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
-                        std::optional<Hit> hit;
-                        if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
-                        for (int i = 0; i < samples; ++i, ++n) {
-                            sampler.startSample(n);
-                            sum += integrator.shade(ray, hit, sampler, c);
-                        }
-                    }
-                const Vec value = (rs.exposure / float(n)) * sum;
-                std::copy_n(value.data(), 3, image.pixel(x, y));
+    return shadePixels(rs, stats, progress, 0.5, [&](int x, int y, Counters& c) {
+        detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
+                                     samples * ss * ss);
+        Vec sum = Vec::Zero();
+        int n = 0;
+        for (int sy = 0; sy < ss; ++sy)
+            for (int sx = 0; sx < ss; ++sx) {
+                const int X = x * ss + sx, Y = y * ss + sy;
+                const std::size_t k = std::size_t(Y) * W + X;
+                const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
+                std::optional<Hit> hit;
+                if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
+                for (int i = 0; i < samples; ++i, ++n) {
+                    sampler.startSample(n);
+                    sum += integrator.shade(ray, hit, sampler, c);
+                }
             }
-#pragma omp critical
-        {
-            total.shadow += c.shadow;
-            total.bounce += c.bounce;
+        return std::make_pair(sum, n);
+    });
+}
+
+// Ray casting from the perspective camera: MC paths per pixel (spread over the pixel with
+// AA, through its centre without), or one ray per pixel (four on a 2 x 2 grid with AA).
+template <class Tracer>
+Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, RenderStats& stats,
+                 const Progress& progress) {
+    const RenderSettings& rs = desc.render;
+    const Camera camera(desc.camera, rs.width, rs.height);
+    const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
+    const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
+    return shadePixels(rs, stats, progress, 0.0, [&](int x, int y, Counters& c) {
+        detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples);
+        Vec sum = Vec::Zero();
+        for (int i = 0; i < samples; ++i) {
+            sampler.startSample(i);
+            float dx = 0.5f, dy = 0.5f;
+            if (rs.antialias) {
+                if (mc) {
+                    dx = sampler.next(), dy = sampler.next();
+                } else {
+                    dx = 0.25f + 0.5f * float(i % 2), dy = 0.25f + 0.5f * float(i / 2);
+                }
+            }
+            const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
+            float tMin, tMax;
+            camera.clip(ray, tMin, tMax);
+            sum += integrator.radiance(ray, tMin, tMax, sampler, c);
         }
-    }
-    if (progress) progress(1.0);
-    stats.cameraRays = 0;  // splatted: no camera rays
-    stats.shadowRays = total.shadow;
-    stats.bounceRays = total.bounce;
+        return std::make_pair(sum, samples);
+    });
+}
+
+template <class Tracer>
+Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& tracer,
+                 RenderStats& stats, const Progress& progress) {
+    const auto start = Clock::now();
+    const Integrator<Tracer> integrator{scene, desc.render, tracer};
+    Image image = desc.camera.model == CameraDesc::Model::Orthographic
+                      ? renderSplatted(scene, desc, integrator, stats, progress)
+                      : renderCast(desc, integrator, stats, progress);
+    stats.seconds = secondsSince(start);
     return image;
 }
 
+// An outside tracer's answers, in the shape the integrator asks for them.
+struct QueriesTracer {
+    const RayQueries& queries;
+    std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
+        return queries.closest(r, tMin, tMax, ignore);
+    }
+    bool occluded(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
+        return queries.occluded(r, tMin, tMax, ignore);
+    }
+};
+
 }  // namespace
+
+RayQueries::~RayQueries() = default;
 
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress) {
-    const RenderSettings& rs = desc.render;
-    const auto start = Clock::now();
-    if (desc.camera.model == CameraDesc::Model::Orthographic) {
-        const Integrator integrator{scene, rs, Tracer{scene}};
-        Image image = renderSplatted(scene, desc, integrator, stats, progress);
-        stats.seconds = secondsSince(start);
-        return image;
-    }
-    Image image(rs.width, rs.height);
-    const Camera camera(desc.camera, rs.width, rs.height);
-    const Integrator integrator{scene, rs, Tracer{scene}};
-    const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
-    // Samples per pixel: MC paths (spread over the pixel with AA, through its centre
-    // without), or one ray per pixel (four on a 2x2 grid with AA).
-    const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
-    const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
-    const int tiles = tilesX * tilesY;
-    std::atomic<int> finished{0};
-    Counters total;
-    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
-#pragma omp parallel num_threads(threads)
-    {
-        Counters c;
-#pragma omp for schedule(dynamic, 1)
-        for (int t = 0; t < tiles; ++t) {
-            const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
-            for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
-                for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
-                    detail::PixelSampler sampler(rs.sampler, rs.seed,
-                                                 std::uint64_t(y) * rs.width + x, samples);
-                    Vec sum = Vec::Zero();
-                    for (int i = 0; i < samples; ++i) {
-                        sampler.startSample(i);
-                        float dx = 0.5f, dy = 0.5f;
-                        if (rs.antialias) {
-                            if (mc) {
-                                dx = sampler.next(), dy = sampler.next();
-                            } else {
-                                dx = 0.25f + 0.5f * float(i % 2), dy = 0.25f + 0.5f * float(i / 2);
-                            }
-                        }
-                        const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
-                        float tMin, tMax;
-                        camera.clip(ray, tMin, tMax);
-                        sum += integrator.radiance(ray, tMin, tMax, sampler, c);
-                    }
-                    const Vec value = (rs.exposure / float(samples)) * sum;
-                    std::copy_n(value.data(), 3, image.pixel(x, y));
-                }
-            const int done = ++finished;
-            if (progress && omp_get_thread_num() == 0) progress(double(done) / tiles);
-        }
-#pragma omp critical
-        {
-            total.camera += c.camera;
-            total.shadow += c.shadow;
-            total.bounce += c.bounce;
-        }
-    }
-    if (progress) progress(1.0);
-    stats.cameraRays = total.camera;
-    stats.shadowRays = total.shadow;
-    stats.bounceRays = total.bounce;
-    stats.seconds = secondsSince(start);
-    return image;
+    return renderWith(scene, desc, TreeTracer{scene}, stats, progress);
+}
+
+Image renderImage(const RenderScene& scene, const SceneDesc& desc, const RayQueries& queries,
+                  RenderStats& stats, const Progress& progress) {
+    return renderWith(scene, desc, QueriesTracer{queries}, stats, progress);
 }
 
 }  // namespace bde::render

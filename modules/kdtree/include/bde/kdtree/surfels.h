@@ -45,6 +45,20 @@ struct Ray {
     Eigen::Vector3f direction;
 };
 
+/// Unit vectors b1, b2 that complete the unit normal n to a right-handed orthonormal frame
+/// (b1, b2, n), for sampling directions about n and points on a disc: b1 = n x a
+/// normalised, a the y axis when |n.x| > 0.5 and the x axis otherwise, so that n x a is
+/// never shorter than 1/2.
+struct TangentFrame {
+    Eigen::Vector3f b1, b2;
+};
+inline TangentFrame tangentFrame(const Eigen::Vector3f& n) {
+    const Eigen::Vector3f a =
+        std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+    const Eigen::Vector3f b1 = n.cross(a).normalized();
+    return {b1, n.cross(b1)};
+}
+
 /// The closest intersection found: parameter t along the ray and the surfel's index.
 struct Hit {
     float t;

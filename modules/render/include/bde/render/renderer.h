@@ -7,7 +7,9 @@
 // whatever the thread count. The light transport is docs/scene-xml.md's.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "bde/core/image.h"
 #include "bde/core/scene.h"
@@ -28,5 +30,23 @@ using Progress = std::function<void(double)>;
 /// UsageError for settings it cannot honour.
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress = {});
+
+/// Ray queries answered by another tracer over the same surfels (bde-bench's Embree
+/// discs), so that it traces exactly the renderer's paths. Both calls must return what
+/// kdtree::closestHit / anyHit would: the nearest hit in (tMin, tMax) other than surfel
+/// `ignore` (UINT32_MAX: none), and whether there is any.
+class RayQueries {
+  public:
+    virtual ~RayQueries();
+    virtual std::optional<kdtree::Hit> closest(const kdtree::Ray& ray, float tMin, float tMax,
+                                               std::uint32_t ignore) const = 0;
+    virtual bool occluded(const kdtree::Ray& ray, float tMin, float tMax,
+                          std::uint32_t ignore) const = 0;
+};
+
+/// renderImage with every ray traced by `queries` instead of the scene's tree: one
+/// virtual call per ray, for measuring, not for production renders.
+Image renderImage(const RenderScene& scene, const SceneDesc& desc, const RayQueries& queries,
+                  RenderStats& stats, const Progress& progress = {});
 
 }  // namespace bde::render
