@@ -297,6 +297,108 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         "sample_emitters blend output");
 }
 
+void readData(const SceneParser& p, SceneDesc& scene, const XMLElement* e,
+              std::optional<SceneObjectDesc>& data) {
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            const std::string n = a->Name();
+            if (n == "d_path")
+                data =
+                    SceneObjectDesc{p.path(e, a, true), {}, std::nullopt, false, e->GetLineNum()};
+            else if (n == "l_path")
+                for (const PointLight& l : readLightFile(p.path(e, a, true)))
+                    scene.lights.push_back(l);
+            else
+                return false;
+            return true;
+        },
+        "d_path or l_path");
+}
+
+PointLight readLight(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
+    PointLight l;
+    bool hasPosition = false;
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            const std::string n = a->Name();
+            if (n == "position")
+                l.position = p.triple(e, a), hasPosition = true;
+            else if (n == "intensity")
+                l.intensity = p.triple(e, a);
+            else
+                return false;
+            return true;
+        },
+        "position or intensity");
+    if (!hasPosition) p.fail(e, "light position", "expected a position");
+    return l;
+}
+
+void readTransform(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Transform& t) {
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            const std::string n = a->Name();
+            if (n == "translate")
+                t.translate = p.triple(e, a);
+            else if (n == "rotate")
+                t.rotate = p.triple(e, a);
+            else if (n == "scale")
+                t.scale = p.triple(e, a);
+            else
+                return false;
+            return true;
+        },
+        "translate, rotate or scale");
+}
+
+SceneObjectDesc readObject(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
+    SceneObjectDesc o;
+    o.line = e->GetLineNum();
+    p.attributes(
+        scene, e,
+        [&](const XMLAttribute* a) {
+            if (std::string(a->Name()) != "path") return false;
+            o.path = p.path(e, a, true);
+            return true;
+        },
+        "path");
+    if (o.path.empty()) p.fail(e, "object path", "expected a path");
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string child = c->Name();
+        if (child == "transform") {
+            readTransform(p, scene, c, o.transform);
+        } else if (child == "material") {
+            o.material = Material{};
+            readMaterial(p, scene, c, *o.material, o.diffuseGiven);
+        } else {
+            p.unknown(scene, c, child,
+                      "unknown element in <object>, expected transform or material");
+        }
+    }
+    return o;
+}
+
+// The <scene> root and its one attribute, strict (true unless said otherwise).
+const XMLElement* sceneRoot(const tinyxml2::XMLDocument& doc, const std::string& path,
+                            bool& strict) {
+    const XMLElement* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "scene")
+        throw InputError(ErrorLocation{path, root ? root->GetLineNum() : -1, -1, ""},
+                         "expected a <scene> element");
+    strict = true;
+    for (const XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
+        if (std::string(a->Name()) != "strict")
+            throw InputError(
+                ErrorLocation{path, root->GetLineNum(), -1, std::string("scene ") + a->Name()},
+                "unknown attribute, expected strict");
+        strict = SceneParser(path, true).boolean(root, a);
+    }
+    return root;
+}
+
 }  // namespace
 
 std::vector<PointLight> readLightFile(const std::string& path) {
@@ -323,19 +425,9 @@ SceneDesc readScene(const std::string& path) {
     if (doc.Parse(file.view().data(), file.view().size()) != tinyxml2::XML_SUCCESS)
         throw InputError(ErrorLocation{path, doc.ErrorLineNum(), -1, ""},
                          std::string("malformed XML: ") + doc.ErrorStr());
-    const XMLElement* root = doc.RootElement();
-    if (!root || std::string(root->Name()) != "scene")
-        throw InputError(ErrorLocation{path, root ? root->GetLineNum() : -1, -1, ""},
-                         "expected a <scene> element");
     bool strict = true;
-    for (const XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
-        if (std::string(a->Name()) != "strict")
-            throw InputError(
-                ErrorLocation{path, root->GetLineNum(), -1, std::string("scene ") + a->Name()},
-                "unknown attribute, expected strict");
-        strict = SceneParser(path, true).boolean(root, a);
-    }
-    SceneParser p(path, strict);
+    const XMLElement* root = sceneRoot(doc, path, strict);
+    const SceneParser p(path, strict);
     SceneDesc scene;
     scene.file = path;
     bool sawCamera = false, sawRender = false, sawData = false, sawMaterial = false;
@@ -359,78 +451,11 @@ SceneDesc readScene(const std::string& path) {
             readMaterial(p, scene, e, scene.material, scene.materialDiffuseGiven);
         } else if (name == "data") {
             once(sawData, e);
-            p.attributes(
-                scene, e,
-                [&](const XMLAttribute* a) {
-                    std::string n = a->Name();
-                    if (n == "d_path")
-                        data = SceneObjectDesc{
-                            p.path(e, a, true), {}, std::nullopt, false, e->GetLineNum()};
-                    else if (n == "l_path") {
-                        for (const PointLight& l : readLightFile(p.path(e, a, true)))
-                            scene.lights.push_back(l);
-                    } else
-                        return false;
-                    return true;
-                },
-                "d_path or l_path");
+            readData(p, scene, e, data);
         } else if (name == "light") {
-            PointLight l;
-            bool hasPosition = false;
-            p.attributes(
-                scene, e,
-                [&](const XMLAttribute* a) {
-                    std::string n = a->Name();
-                    if (n == "position")
-                        l.position = p.triple(e, a), hasPosition = true;
-                    else if (n == "intensity")
-                        l.intensity = p.triple(e, a);
-                    else
-                        return false;
-                    return true;
-                },
-                "position or intensity");
-            if (!hasPosition) p.fail(e, "light position", "expected a position");
-            scene.lights.push_back(l);
+            scene.lights.push_back(readLight(p, scene, e));
         } else if (name == "object") {
-            SceneObjectDesc o;
-            o.line = e->GetLineNum();
-            p.attributes(
-                scene, e,
-                [&](const XMLAttribute* a) {
-                    if (std::string(a->Name()) != "path") return false;
-                    o.path = p.path(e, a, true);
-                    return true;
-                },
-                "path");
-            if (o.path.empty()) p.fail(e, "object path", "expected a path");
-            for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-                const std::string child = c->Name();
-                if (child == "transform") {
-                    p.attributes(
-                        scene, c,
-                        [&](const XMLAttribute* a) {
-                            std::string n = a->Name();
-                            if (n == "translate")
-                                o.transform.translate = p.triple(c, a);
-                            else if (n == "rotate")
-                                o.transform.rotate = p.triple(c, a);
-                            else if (n == "scale")
-                                o.transform.scale = p.triple(c, a);
-                            else
-                                return false;
-                            return true;
-                        },
-                        "translate, rotate or scale");
-                } else if (child == "material") {
-                    o.material = Material{};
-                    readMaterial(p, scene, c, *o.material, o.diffuseGiven);
-                } else {
-                    p.unknown(scene, c, child,
-                              "unknown element in <object>, expected transform or material");
-                }
-            }
-            objects.push_back(o);
+            objects.push_back(readObject(p, scene, e));
         } else {
             p.unknown(scene, e, name,
                       "unknown element, expected camera, render, data, material, light or object");

@@ -37,32 +37,50 @@ bool usable(const float* xyz, const float* normals, std::size_t i) {
     return true;
 }
 
-}  // namespace
+// Everything below works in the k-d tree's leaf order ("slots"): neighbours then have
+// nearby slot numbers, so the graph, the normals and the flags are read with few cache
+// misses (the same trick as the normal estimation's query order).
+struct Slots {
+    kdtree::PointTree tree;             // over the usable points; tree.indices: slot -> point
+    std::vector<std::uint32_t> slotOf;  // point -> slot (UINT32_MAX: not usable)
+    std::vector<float> normals;         // 3 per slot
+    std::size_t size() const { return tree.size(); }
+    Eigen::Map<Eigen::Vector3f> normal(std::size_t s) {
+        return Eigen::Map<Eigen::Vector3f>(&normals[3 * s]);
+    }
+    Eigen::Vector3d position(std::size_t s) const {
+        return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
+                               tree.leafPoints[3 * s + 2]);
+    }
+};
 
-std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* normals,
-                                        const MstOptions& options) {
-    if (n == 0) return 0;
-    // Everything below works in the k-d tree's leaf order ("slots"): neighbours then have
-    // nearby slot numbers, so the graph, the normals and the flags are read with few cache
-    // misses (the same trick as the normal estimation's query order).
-    std::vector<std::uint8_t> ok(n);
+Slots slotsOf(const float* xyz, std::size_t n, const float* normals) {
+    Slots slots;
     std::vector<float> finite(3 * n);
     for (std::size_t i = 0; i < n; ++i) {
-        ok[i] = usable(xyz, normals, i);
-        for (int a = 0; a < 3; ++a) finite[3 * i + a] = ok[i] ? xyz[3 * i + a] : NAN;
+        const bool ok = usable(xyz, normals, i);
+        for (int a = 0; a < 3; ++a) finite[3 * i + a] = ok ? xyz[3 * i + a] : NAN;
     }
-    const kdtree::PointTree tree = kdtree::buildPointTree(finite.data(), n);
-    std::vector<float>().swap(finite);
-    const std::size_t m = tree.size();
-    if (m == 0) return 0;
-    std::vector<std::uint32_t> slotOf(n, UINT32_MAX);
-    for (std::size_t s = 0; s < m; ++s) slotOf[tree.indices[s]] = static_cast<std::uint32_t>(s);
-    std::vector<float> nrm(3 * m);  // normals in slot order
-    for (std::size_t s = 0; s < m; ++s)
-        std::copy_n(normals + 3 * std::size_t(tree.indices[s]), 3, &nrm[3 * s]);
+    slots.tree = kdtree::buildPointTree(finite.data(), n);
+    const std::size_t m = slots.size();
+    slots.slotOf.assign(n, UINT32_MAX);
+    slots.normals.resize(3 * m);
+    for (std::size_t s = 0; s < m; ++s) {
+        slots.slotOf[slots.tree.indices[s]] = static_cast<std::uint32_t>(s);
+        std::copy_n(normals + 3 * std::size_t(slots.tree.indices[s]), 3, &slots.normals[3 * s]);
+    }
+    return slots;
+}
 
-    // ---- the k-NN graph, symmetrised, as compressed rows
-    const std::size_t k = options.k + 1;  // the point finds itself first
+// The symmetrised k-NN graph over the slots as compressed rows: the neighbours of slot s
+// are adjacent[offsets[s] .. offsets[s + 1]).
+struct Graph {
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> adjacent;
+};
+
+Graph knnGraph(const Slots& slots, std::size_t neighbours) {
+    const std::size_t m = slots.size(), k = neighbours + 1;  // the point finds itself first
     std::vector<std::uint32_t> knn(m * k, UINT32_MAX);
     const long count = static_cast<long>(m);
 #pragma omp parallel
@@ -71,12 +89,11 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
 #pragma omp for schedule(dynamic, 4096)
         for (long s = 0; s < count; ++s) {
             std::uint32_t* row = &knn[std::size_t(s) * k];
-            const std::size_t found =
-                kdtree::knnSearch(tree, &tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
-            for (std::size_t j = 0; j < found; ++j) row[j] = slotOf[row[j]];
+            const std::size_t found = kdtree::knnSearch(
+                slots.tree, &slots.tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
+            for (std::size_t j = 0; j < found; ++j) row[j] = slots.slotOf[row[j]];
         }
     }
-    std::vector<std::size_t> offsets(m + 1, 0);
     auto forEachEdge = [&](auto&& f) {
         for (std::size_t s = 0; s < m; ++s)
             for (std::size_t j = 0; j < k; ++j) {
@@ -84,81 +101,103 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
                 if (v != UINT32_MAX && v != s) f(static_cast<std::uint32_t>(s), v);
             }
     };
-    forEachEdge([&](std::uint32_t a, std::uint32_t b) { ++offsets[a + 1], ++offsets[b + 1]; });
-    for (std::size_t s = 0; s < m; ++s) offsets[s + 1] += offsets[s];
-    std::vector<std::uint32_t> adjacent(offsets[m]);
-    {
-        std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-        forEachEdge([&](std::uint32_t a, std::uint32_t b) {
-            adjacent[fill[a]++] = b;
-            adjacent[fill[b]++] = a;
-        });
+    Graph g;
+    g.offsets.assign(m + 1, 0);
+    forEachEdge([&](std::uint32_t a, std::uint32_t b) { ++g.offsets[a + 1], ++g.offsets[b + 1]; });
+    for (std::size_t s = 0; s < m; ++s) g.offsets[s + 1] += g.offsets[s];
+    g.adjacent.resize(g.offsets[m]);
+    std::vector<std::size_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+    forEachEdge([&](std::uint32_t a, std::uint32_t b) {
+        g.adjacent[fill[a]++] = b;
+        g.adjacent[fill[b]++] = a;
+    });
+    return g;
+}
+
+// Prim's algorithm over the graph, orienting each point as it is reached. The priority
+// queue is a bucket queue over sqrt(cost) (about the angle between the normals, 0.02
+// degree per bucket): O(1) per edge where a binary heap pays log E, and ties within a
+// bucket do not matter for orientation.
+class PrimOrientation {
+  public:
+    PrimOrientation(Slots& slots, const Graph& graph)
+        : slots_(slots), graph_(graph), done_(slots.size(), 0), buckets_(kBuckets) {}
+
+    bool reached(std::uint32_t s) const { return done_[s] != 0; }
+
+    // Grows the tree of one connected part from `seed` (already oriented).
+    void growFrom(std::uint32_t seed) {
+        visit(seed);
+        while (queued_ > 0) {
+            while (buckets_[lowest_].empty()) ++lowest_;
+            const Candidate c = buckets_[lowest_].back();
+            buckets_[lowest_].pop_back();
+            --queued_;
+            if (done_[c.vertex]) continue;
+            if (slots_.normal(c.vertex).dot(slots_.normal(c.from)) < 0)
+                slots_.normal(c.vertex) = -slots_.normal(c.vertex);
+            visit(c.vertex);
+        }
+        lowest_ = kBuckets;
     }
-    std::vector<std::uint32_t>().swap(knn);
 
-    // ---- seeds: points farthest from the centroid first
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (std::size_t s = 0; s < m; ++s)
-        centroid += Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
-                                    tree.leafPoints[3 * s + 2]);
-    centroid /= double(m);
-    auto away = [&](std::size_t s) -> Eigen::Vector3d {
-        return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
-                               tree.leafPoints[3 * s + 2]) -
-               centroid;
-    };
-    std::vector<std::pair<float, std::uint32_t>> seeds(m);
-    for (std::size_t s = 0; s < m; ++s)
-        seeds[s] = {-float(away(s).squaredNorm()), static_cast<std::uint32_t>(s)};
-    std::sort(seeds.begin(), seeds.end());
-
-    // ---- Prim's algorithm, orienting as it goes. The priority queue is a bucket queue
-    // over sqrt(cost) (about the angle between the normals, 0.02 degree per bucket): O(1)
-    // per edge where a binary heap pays log E, and ties within a bucket do not matter for
-    // orientation.
-    constexpr int kBuckets = 4096;
+  private:
+    static constexpr int kBuckets = 4096;
     struct Candidate {
         std::uint32_t vertex, from;
     };
-    std::vector<std::vector<Candidate>> buckets(kBuckets);
-    int lowest = kBuckets;  // no bucket below this one holds anything
-    std::size_t queued = 0;
-    std::vector<std::uint8_t> done(m, 0);
-    auto normalOf = [&](std::size_t s) { return Eigen::Map<Eigen::Vector3f>(&nrm[3 * s]); };
-    auto visit = [&](std::uint32_t v) {
-        done[v] = 1;
-        const Eigen::Vector3f nv = normalOf(v);
-        for (std::size_t e = offsets[v]; e < offsets[v + 1]; ++e) {
-            const std::uint32_t w = adjacent[e];
-            if (done[w]) continue;
-            const float cost = std::max(0.0f, 1.0f - std::abs(nv.dot(normalOf(w))));
+    // Marks v reached and queues its unreached neighbours at cost 1 - |n_v . n_w|.
+    void visit(std::uint32_t v) {
+        done_[v] = 1;
+        const Eigen::Vector3f nv = slots_.normal(v);
+        for (std::size_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+            const std::uint32_t w = graph_.adjacent[e];
+            if (done_[w]) continue;
+            const float cost = std::max(0.0f, 1.0f - std::abs(nv.dot(slots_.normal(w))));
             const int b = std::min(kBuckets - 1, static_cast<int>(std::sqrt(cost) * kBuckets));
-            buckets[b].push_back({w, v});
-            lowest = std::min(lowest, b);
-            ++queued;
+            buckets_[b].push_back({w, v});
+            lowest_ = std::min(lowest_, b);
+            ++queued_;
         }
-    };
+    }
+
+    Slots& slots_;
+    const Graph& graph_;
+    std::vector<std::uint8_t> done_;
+    std::vector<std::vector<Candidate>> buckets_;
+    int lowest_ = kBuckets;  // no bucket below this one holds anything
+    std::size_t queued_ = 0;
+};
+
+}  // namespace
+
+std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* normals,
+                                        const MstOptions& options) {
+    if (n == 0) return 0;
+    Slots slots = slotsOf(xyz, n, normals);
+    const std::size_t m = slots.size();
+    if (m == 0) return 0;
+    const Graph graph = knnGraph(slots, options.k);
+    // Seeds: the points farthest from the centroid first; each starts a part not yet
+    // reached, its normal turned away from the centroid (the outward side there).
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t s = 0; s < m; ++s) centroid += slots.position(s);
+    centroid /= double(m);
+    std::vector<std::pair<float, std::uint32_t>> seeds(m);
+    for (std::size_t s = 0; s < m; ++s)
+        seeds[s] = {-float((slots.position(s) - centroid).squaredNorm()), std::uint32_t(s)};
+    std::sort(seeds.begin(), seeds.end());
+    PrimOrientation prim(slots, graph);
     std::size_t parts = 0;
     for (const auto& [key, seed] : seeds) {
-        if (done[seed]) continue;
+        if (prim.reached(seed)) continue;
         ++parts;
-        // The farthest point from the centroid: its outward normal points away from it.
-        if (normalOf(seed).cast<double>().dot(away(seed)) < 0) normalOf(seed) = -normalOf(seed);
-        visit(seed);
-        while (queued > 0) {
-            while (buckets[lowest].empty()) ++lowest;
-            const Candidate c = buckets[lowest].back();
-            buckets[lowest].pop_back();
-            --queued;
-            if (done[c.vertex]) continue;
-            if (normalOf(c.vertex).dot(normalOf(c.from)) < 0)
-                normalOf(c.vertex) = -normalOf(c.vertex);
-            visit(c.vertex);
-        }
-        lowest = kBuckets;
+        if (slots.normal(seed).cast<double>().dot(slots.position(seed) - centroid) < 0)
+            slots.normal(seed) = -slots.normal(seed);
+        prim.growFrom(seed);
     }
     for (std::size_t s = 0; s < m; ++s)
-        std::copy_n(&nrm[3 * s], 3, normals + 3 * std::size_t(tree.indices[s]));
+        std::copy_n(&slots.normals[3 * s], 3, normals + 3 * std::size_t(slots.tree.indices[s]));
     return parts;
 }
 
