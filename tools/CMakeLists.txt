@@ -14,7 +14,7 @@ target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde::render bde_to
 
 # bde-normals links PCL's features and FLANN for --compare-pcl and --backend flann; they
 # stay in pcl_peer.cpp.
-add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer.cpp)
+add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer.cpp bde-normals/report.cpp)
 target_include_directories(bde-normals SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings

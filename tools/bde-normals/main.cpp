@@ -15,24 +15,14 @@
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
 
+#include "options.h"
 #include "pcl_peer.h"
+#include "report.h"
 #include "tool_main.h"
 
 namespace {
 
-constexpr const char* kTool = "bde-normals";
-
-struct Options {
-    std::string input, output, from, to;
-    long long k = 16;
-    float radius = 0, minDistance = 0, weightExponent = 0;
-    std::string centre = "centroid", orient = "viewpoint", backend = "kdtree";
-    std::vector<float> viewpoint;
-    int threads = 0;
-    bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
-         kGiven = false;
-    std::string compare, tree;
-};
+using namespace bde::tool::normals;
 
 void parseArgs(CLI::App& app, Options& o) {
     app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
@@ -92,6 +82,8 @@ bde::normals::NormalOptions validate(const Options& o) {
     n.backend = o.backend == "brute" ? bde::normals::SearchBackend::BruteForce
                                      : bde::normals::SearchBackend::KdTree;
     n.threads = o.threads;
+    if (o.keepInvalid && o.dropInvalid)
+        throw bde::UsageError("give --keep-invalid or --drop-invalid, not both");
     if (n.k == 0 && !(n.radius > 0))
         throw bde::UsageError("-k must be at least 1 (or give --radius)");
     if (o.comparePcl && n.k > 0 && n.radius > 0)
@@ -100,168 +92,93 @@ bde::normals::NormalOptions validate(const Options& o) {
     return n;
 }
 
-void printStatistics(const char* what, const bde::normals::AngleStatistics& s) {
-    std::fprintf(stderr,
-                 "%s: %s: %zu points compared: mean %.4f, median %.4f, 95th percentile %.4f, "
-                 "largest %.4f degrees; opposite sign %.2f%%\n",
-                 kTool, what, s.compared, s.meanDegrees, s.medianDegrees, s.p95Degrees,
-                 s.maxDegrees, 100.0 * s.signDisagreement);
+// The saved point tree of --tree, checked against the cloud it must index.
+bde::kdtree::PointTree savedTree(const Options& o, const bde::PointCloud& cloud) {
+    if (o.backend != "kdtree") throw bde::UsageError("--tree needs --backend kdtree");
+    bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
+    bde::kdtree::PointTreeFileInfo info;
+    bde::kdtree::PointTree tree = bde::kdtree::decodePointTree(bytes.view(), o.tree, info);
+    bde::kdtree::attachPoints(tree, info, cloud.positions.data(), cloud.size(), o.tree);
+    return tree;
 }
 
-using bde::secondsSince;
-
-// Most normals left NaN: say how many and what the spacing is, so that the next -k or
-// --radius is right.
-void warnMostlyNaN(const bde::PointCloud& cloud, const bde::normals::NormalOptions& options,
-                   std::size_t failed) {
-    const bde::kdtree::PointTree tree =
-        bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
-    const float spacing = bde::kdtree::medianNeighbourDistance(
-        tree, cloud.positions.data(), cloud.size(), std::max<std::size_t>(1, cloud.size() / 10000));
-    std::string why = options.k > 0 && options.k < 3 ? "-k is below 3; " : "";
-    if (options.radius > 0 && options.radius < 2 * spacing)
-        why += "--radius " + std::to_string(options.radius) + " holds few neighbours; ";
-    std::fprintf(stderr,
-                 "%s: warning: %zu of %zu normals are NaN (fewer than 3 neighbours). %sthe median "
-                 "spacing is %g: try -k 16, or --radius of a few spacings (%g)\n",
-                 kTool, failed, cloud.size(), why.c_str(), spacing, 4 * spacing);
-}
-
-// The reference cloud of --compare, read (and checked) before any work is done.
-bde::PointCloud readReference(const std::string& path) {
-    bde::PointCloud ref = bde::io::readCloud(path, {std::nullopt, true});
-    if (!ref.hasNormals())
-        throw bde::InputError(bde::ErrorLocation{path, -1, -1, "normals"},
-                              "the reference cloud has no normals");
-    return ref;
-}
-
-// Reference normals for our points, matched by position (a reference point within a
-// millionth of the cloud's size); unmatched points get NaN.
-std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref,
-                                    std::size_t& matched) {
-    return bde::normals::matchNormalsByPosition(
-        cloud.positions.data(), cloud.size(), ref.positions.data(), ref.normals.data(), ref.size(),
-        1e-6f * cloud.bounds().diagonal().norm(), matched);
-}
-
-// The summary, the warnings and the comparisons with --compare and --compare-pcl.
-void printReport(const Options& o, const bde::normals::NormalOptions& options,
-                 const bde::PointCloud& cloud, const bde::PointCloud& reference, std::size_t failed,
-                 double estimateSeconds, const std::string& orientation, double orientSeconds) {
+// Normals and curvature by the chosen backend (FLANN's neighbours, or the module's own).
+bde::normals::NormalResult estimate(const Options& o, const bde::normals::NormalOptions& options,
+                                    const bde::PointCloud& cloud, RunSummary& summary) {
     const std::size_t n = cloud.size();
-    std::string hood = options.k > 0 ? "k=" + std::to_string(options.k) : std::string();
-    if (options.radius > 0)
-        hood += (hood.empty() ? "" : " within ") + std::string("radius ") +
-                std::to_string(options.radius);
-    std::fprintf(stderr,
-                 "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few "
-                 "neighbours or invalid); oriented by %s in %.3f s\n",
-                 kTool, n, hood.c_str(), o.backend.c_str(), n - failed, estimateSeconds, failed,
-                 orientation.c_str(), orientSeconds);
-    if (failed * 2 > n) warnMostlyNaN(cloud, options, failed);
+    bde::normals::NormalOptions e = options;
+    // More neighbours than points is all of them: no buffer sized by an absurd -k.
+    if (n > 0 && e.k > n) e.k = n;
+    bde::kdtree::PointTree saved;
+    if (!o.tree.empty()) {
+        saved = savedTree(o, cloud);
+        e.tree = &saved;
+    }
+    const auto start = bde::Clock::now();
+    bde::normals::NormalResult result;
+    if (o.backend == "flann") {
+        std::vector<std::size_t> offsets;
+        std::vector<std::uint32_t> neighbours;
+        bde::tool::flannNeighbours(cloud.positions, e.k, options.radius, o.threads, offsets,
+                                   neighbours);
+        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
+                                                             neighbours, options);
+    } else {
+        result = bde::normals::estimateNormals(cloud.positions.data(), n, e);
+    }
+    summary.estimateSeconds = bde::secondsSince(start);
+    summary.failed = result.failed;
+    return result;
+}
 
-    if (!o.compare.empty()) {
-        std::size_t matched = 0;
-        std::vector<float> ref = matchedReference(cloud, reference, matched);
-        std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool,
-                     o.compare.c_str(), matched, n);
-        printStatistics(("against " + o.compare).c_str(),
-                        bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
+// Orients the normals as --orient says: towards the viewpoint (--viewpoint, else the
+// cloud's), consistently by a minimum spanning tree, or not at all.
+void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& normals,
+            RunSummary& summary) {
+    const auto start = bde::Clock::now();
+    summary.orientation = o.orient;
+    if (o.orient == "viewpoint") {
+        const Eigen::Vector3f vp =
+            o.viewpoint.size() == 3
+                ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
+                : cloud.viewpoint.position;
+        bde::normals::orientTowardsViewpoint(cloud.positions.data(), cloud.size(), normals.data(),
+                                             vp);
+        char text[96];
+        std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
+        summary.orientation = text;
+    } else if (o.orient == "mst") {
+        const std::size_t parts = bde::normals::orientByMinimumSpanningTree(
+            cloud.positions.data(), cloud.size(), normals.data());
+        summary.orientation =
+            "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
     }
-    if (o.comparePcl) {
-        if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid ||
-            options.minDistance > 0)
-            std::fprintf(
-                stderr,
-                "%s: note: PCL computes plain PCA about the centroid; the settings here differ\n",
-                kTool);
-        std::vector<float> pn, pc;
-        const auto start = bde::Clock::now();
-        bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
-        const double pclSeconds = secondsSince(start);
-        printStatistics("against PCL NormalEstimationOMP",
-                        bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));
-        if (o.orient != "viewpoint")
-            std::fprintf(
-                stderr,
-                "%s: note: PCL turns normals towards the viewpoint; with --orient %s the signs "
-                "differ by design (angles ignore the sign)\n",
-                kTool, o.orient.c_str());
-        std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds,
-                     pclSeconds, pclSeconds / estimateSeconds);
-    }
+    summary.orientSeconds = bde::secondsSince(start);
 }
 
 void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
     bde::io::ReadOptions r;
     if (!o.from.empty()) r.format = bde::io::parseFormat(o.from);
-    if (o.keepInvalid && o.dropInvalid)
-        throw bde::UsageError("give --keep-invalid or --drop-invalid, not both");
     r.keepInvalid = o.keepInvalid;
-    bde::io::ReadReport report;
-    bde::PointCloud cloud = bde::io::readCloud(o.input, r, &report);
-    const std::size_t n = cloud.size();
+    bde::io::ReadReport read;
+    bde::PointCloud cloud = bde::io::readCloud(o.input, r, &read);
     const bde::PointCloud reference =
         o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
-
-    bde::kdtree::PointTree saved;
-    bde::normals::NormalOptions estimate = options;
-    // More neighbours than points is all of them: no buffer sized by an absurd -k.
-    if (n > 0 && estimate.k > n) estimate.k = n;
-    if (!o.tree.empty()) {
-        if (o.backend != "kdtree") throw bde::UsageError("--tree needs --backend kdtree");
-        bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
-        bde::kdtree::PointTreeFileInfo info;
-        saved = bde::kdtree::decodePointTree(bytes.view(), o.tree, info);
-        bde::kdtree::attachPoints(saved, info, cloud.positions.data(), n, o.tree);
-        estimate.tree = &saved;
-    }
-    auto start = bde::Clock::now();
-    bde::normals::NormalResult result;
-    if (o.backend == "flann") {
-        std::vector<std::size_t> offsets;
-        std::vector<std::uint32_t> neighbours;
-        bde::tool::flannNeighbours(cloud.positions, estimate.k, options.radius,
-                                   o.threads > 0 ? o.threads : 0, offsets, neighbours);
-        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
-                                                             neighbours, options);
-    } else {
-        result = bde::normals::estimateNormals(cloud.positions.data(), n, estimate);
-    }
-    const double estimateSeconds = secondsSince(start);
-    start = bde::Clock::now();
-    std::string orientation = o.orient;
-    if (o.orient == "viewpoint") {
-        Eigen::Vector3f vp = o.viewpoint.size() == 3
-                                 ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
-                                 : cloud.viewpoint.position;
-        bde::normals::orientTowardsViewpoint(cloud.positions.data(), n, result.normals.data(), vp);
-        char text[96];
-        std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
-        orientation = text;
-    } else if (o.orient == "mst") {
-        std::size_t parts = bde::normals::orientByMinimumSpanningTree(cloud.positions.data(), n,
-                                                                      result.normals.data());
-        orientation = "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
-    }
-    const double orientSeconds = secondsSince(start);
-    const bool replaced = cloud.hasNormals();
+    RunSummary summary;
+    bde::normals::NormalResult result = estimate(o, options, cloud, summary);
+    orient(o, cloud, result.normals, summary);
+    std::vector<std::string> notes = read.notes;
+    if (read.invalidDropped > 0)
+        notes.push_back(std::to_string(read.invalidDropped) +
+                        " points with NaN/Inf coordinates dropped (--keep-invalid keeps them)");
+    if (cloud.hasNormals()) notes.push_back("the input's normals were replaced");
     cloud.normals = std::move(result.normals);
     cloud.curvature = std::move(result.curvature);
-
-    std::vector<std::string> notes = report.notes;
-    if (report.invalidDropped > 0)
-        notes.push_back(std::to_string(report.invalidDropped) +
-                        " points with NaN/Inf coordinates dropped (--keep-invalid keeps them)");
-    if (replaced) notes.push_back("the input's normals were replaced");
+    // The output goes last, once every comparison has run: a failure leaves no file.
+    if (!o.quiet) printReport(o, options, cloud, reference, summary);
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
-    // The output goes last, once every comparison has run: a failure leaves no file.
-    if (!o.quiet)
-        printReport(o, options, cloud, reference, result.failed, estimateSeconds, orientation,
-                    orientSeconds);
     bde::io::writeCloud(cloud, o.output, w, &notes);
     if (o.quiet) return;
     for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());

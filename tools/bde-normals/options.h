@@ -1,0 +1,25 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// bde-normals' command line, as parsed (main.cpp) and reported on (report.cpp).
+
+#include <string>
+#include <vector>
+
+namespace bde::tool::normals {
+
+struct Options {
+    std::string input, output, from, to;
+    long long k = 16;
+    float radius = 0, minDistance = 0, weightExponent = 0;
+    std::string centre = "centroid", orient = "viewpoint", backend = "kdtree";
+    std::vector<float> viewpoint;
+    int threads = 0;
+    bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
+         kGiven = false;
+    std::string compare, tree;
+};
+
+inline constexpr const char* kTool = "bde-normals";
+
+}  // namespace bde::tool::normals
