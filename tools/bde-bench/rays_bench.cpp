@@ -98,24 +98,35 @@ double agreement(const std::vector<float>& a, const std::vector<float>& b, std::
 namespace {
 
 // One scene of the bench: the wavy height field of disc surfels (radius twice the mean
-// spacing) and BDE's tree over it.
+// spacing), made into surfels and a tree by buildRenderScene as bde-render makes them,
+// and the scene description its Monte Carlo paths render (comparePaths).
 struct DiscScene {
     PointCloud cloud;
-    float radius;
-    kdtree::SurfelView view;
-    kdtree::SurfelTree tree;
-    double buildSeconds;
+    SceneDesc desc;
+    render::RenderScene scene;
+    const kdtree::SurfelView& view() const { return scene.view; }
+    const kdtree::SurfelTree& tree() const { return scene.tree; }
+    double buildSeconds = 0;  // the tree's
 };
 
-DiscScene discScene(std::size_t size) {
+DiscScene discScene(std::size_t size, std::size_t rays) {
     DiscScene d;
     d.cloud = wavySurface(size);
-    d.radius = 2.0f / std::sqrt(float(size));
-    d.view = {d.cloud.positions.data(), d.cloud.normals.data(), nullptr, d.radius, size,
-              kdtree::SurfelShape::Disc};
-    const auto start = Clock::now();
-    d.tree = kdtree::buildSurfelTree(d.view, {});
-    d.buildSeconds = secondsSince(start);
+    SceneDesc& desc = d.desc;
+    desc.camera.position = {0, -2.2f, 2.2f};
+    desc.camera.angleY = 50;
+    desc.camera.up = Eigen::Vector3f::UnitZ();
+    desc.render.samples = 4;  // one camera ray per path, `rays` paths in all
+    const int side = std::max(16, int(std::sqrt(double(rays) / desc.render.samples)));
+    desc.render.width = desc.render.height = side;
+    desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
+    desc.render.maxDepth = 3;
+    desc.render.surfelRadius = 2.0f / std::sqrt(float(size));
+    desc.lights.push_back({{0.5f, 0.5f, 2.0f}, Eigen::Vector3f::Constant(4)});
+    desc.objects.resize(1);
+    render::BuildReport report;
+    d.scene = render::buildRenderScene(desc, {d.cloud}, report);
+    d.buildSeconds = report.treeSeconds;
     return d;
 }
 
@@ -126,10 +137,10 @@ Tracer treeTracer(const DiscScene& d) {
                 for (std::size_t i = 0; i < n; ++i) {
                     const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
                     if (any) {
-                        out[i] =
-                            kdtree::anyHit(d.tree, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
+                        out[i] = kdtree::anyHit(d.tree(), s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f
+                                                                                             : 0.0f;
                     } else {
-                        auto h = kdtree::closestHit(d.tree, s.rays[i], tMin, 1e30f, s.from[i]);
+                        auto h = kdtree::closestHit(d.tree(), s.rays[i], tMin, 1e30f, s.from[i]);
                         out[i] = h ? h->t : kMiss;
                     }
                 }
@@ -143,7 +154,7 @@ Tracer bruteTracer(const DiscScene& d) {
                 for (std::size_t i = 0; i < n; ++i) {
                     const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
                     auto h =
-                        kdtree::closestHitBruteForce(d.view, s.rays[i], tMin, 1e30f, s.from[i]);
+                        kdtree::closestHitBruteForce(d.view(), s.rays[i], tMin, 1e30f, s.from[i]);
                     out[i] = any ? float(h.has_value()) : (h ? h->t : kMiss);
                 }
             },
@@ -203,24 +214,11 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
 // The renderer's own Monte Carlo paths (camera rays, a shadow ray per vertex, cosine
 // bounces to depth 3) over the scene, traced once by BDE's tree and once by Embree through
 // render::RayQueries: the same integrator, so the two cannot drift apart.
-void comparePaths(const DiscScene& d, std::size_t rays, int threads, int repeat,
+void comparePaths(const DiscScene& d, const EmbreeDiscs& embree, int threads, int repeat,
                   std::vector<Result>& results) {
-    SceneDesc desc;
-    desc.camera.position = {0, -2.2f, 2.2f};
-    desc.camera.angleY = 50;
-    desc.camera.up = Eigen::Vector3f::UnitZ();
-    desc.render.samples = 4;  // one camera ray per path, rays paths in all
-    const int side = std::max(16, int(std::sqrt(double(rays) / desc.render.samples)));
-    desc.render.width = desc.render.height = side;
-    desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
-    desc.render.maxDepth = 3;
-    desc.render.surfelRadius = d.radius;
+    SceneDesc desc = d.desc;
     desc.render.threads = threads;
-    desc.lights.push_back({{0.5f, 0.5f, 2.0f}, Eigen::Vector3f::Constant(4)});
-    desc.objects.resize(1);
-    render::BuildReport report;
-    const render::RenderScene scene = render::buildRenderScene(desc, {d.cloud}, report);
-    const EmbreeDiscs embree(scene.view);
+    const render::RenderScene& scene = d.scene;
     std::vector<double> tOurs, tEmbree;
     render::RenderStats ours, theirs;
     Image a, b;
@@ -250,11 +248,11 @@ void comparePaths(const DiscScene& d, std::size_t rays, int threads, int repeat,
 std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
-        const DiscScene d = discScene(size);
+        const DiscScene d = discScene(size, o.rays);
         std::vector<Tracer> tracers{treeTracer(d)};
         if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
-        const EmbreeDiscs embree(d.view);
+        const EmbreeDiscs embree(d.view());
         tracers.push_back(embreeTracer(embree));
 #endif
         const RaySet sets[2] = {primaryRays(o.rays), bounceRays(d.cloud, o.rays)};
@@ -268,7 +266,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                                     results);
 #ifdef BDE_HAVE_EMBREE
         if (size >= 500000)
-            for (int threads : o.threads) comparePaths(d, o.rays, threads, o.repeat, results);
+            for (int threads : o.threads) comparePaths(d, embree, threads, o.repeat, results);
         char note[160];
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
                       size);

@@ -1,7 +1,8 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // Format names, sniffing and the dispatch from readCloud/writeCloud to the per-format
-// readers and writers (one table entry per format, as Open3D's PointCloudIO.cpp).
+// readers and writers (formats.h): a switch over Format in each direction, so that the
+// compiler names every place a new format must be added.
 #include "bde/io/cloud_io.h"
 
 #include <algorithm>

@@ -431,9 +431,7 @@ void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
                          std::vector<std::string>& notes) {
     if (wide.empty()) return;
     const std::size_t n = wide.size() / 3;
-    // An origin only where float would lose precision: a float's step at 1024 is 0.12 mm in
-    // metres, so clouds within +-1024 of zero keep their coordinates as they are.
-    constexpr double kLargeCoordinate = 1024;
+    // An origin only where float would lose precision (kLargeCoordinate).
     bool large = false;
     for (double v : wide) large = large || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();

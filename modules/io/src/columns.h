@@ -70,6 +70,11 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
                                  PointCloud& cloud, const ErrorLocation& where,
                                  std::vector<double>* wide = nullptr);
 
+/// Coordinates from this magnitude on are kept relative to an origin (georeferenced
+/// clouds): a float's step at 1024 is 0.12 mm in metres, so clouds within +-1024 of zero
+/// keep their coordinates as they are. The one rule for every reader.
+inline constexpr double kLargeCoordinate = 1024;
+
 /// Moves double coordinates into the cloud. When any reaches 1024 in magnitude (float's
 /// step there is 1.2e-4), origin = the first finite point rounded down to whole units and
 /// positions = float(coordinate - origin); otherwise the origin stays zero. Notes the

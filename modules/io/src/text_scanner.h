@@ -6,12 +6,12 @@
 // Private to modules/io.
 
 #include <charconv>
-#include <type_traits>
-#include <limits>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "bde/core/error.h"
 

@@ -15,7 +15,7 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
     report.encoding = "ascii";
     PointCloud cloud;
     TextScanner text(bytes, name);
-    int columns = 0;  // 3 or 6, fixed by the first point line
+    int columns = 0;           // 3 or 6, fixed by the first point line
     std::vector<double> wide;  // coordinates in double once a large one appears
     bool isWide = false;
     static const char* const kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
@@ -39,11 +39,13 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
         double d[3];
         for (int k = 0; k < columns; ++k) {
             const bool ok = k < 3 ? text.tryFloatAndDouble(v[k], d[k]) : text.tryNumber(v[k]);
-            if (!ok) text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
+            if (!ok)
+                text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
         }
         // Large (georeferenced) coordinates switch the cloud to doubles, kept relative to an
         // origin at the end; the points so far convert exactly.
-        if (!isWide && (std::abs(d[0]) >= 1024 || std::abs(d[1]) >= 1024 || std::abs(d[2]) >= 1024)) {
+        if (!isWide && (std::abs(d[0]) >= kLargeCoordinate || std::abs(d[1]) >= kLargeCoordinate ||
+                        std::abs(d[2]) >= kLargeCoordinate)) {
             wide.assign(cloud.positions.begin(), cloud.positions.end());
             isWide = true;
         }
@@ -83,7 +85,8 @@ void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
                 appendFloatText(out, p[k]);
             } else {  // absolute coordinates of a georeferenced cloud, in double
                 char buf[32];
-                auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, cloud.origin[k] + double(p[k]));
+                auto [ptr, ec] =
+                    std::to_chars(buf, buf + sizeof buf, cloud.origin[k] + double(p[k]));
                 (void)ec;
                 out.append(buf, ptr);
             }

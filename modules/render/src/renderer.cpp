@@ -32,6 +32,16 @@ using Vec = Eigen::Vector3f;
 
 constexpr int kTile = 16;
 constexpr float kInvPi = float(1.0 / M_PI);
+// Two surfels are "nearly parallel", parts of one sheet of surface, when their normals'
+// |cos| exceeds this (60 degrees): the two faces of a thin object (|cos| near 1, but
+// facing apart) are told apart by the sign, a crease by the angle.
+constexpr float kNearlyParallel = 0.5f;
+// How far (in radii of the surfel a ray leaves) another surfel still counts as its
+// overlapping neighbour on the same surface: discs whose centres are closer than 2 r overlap.
+constexpr float kNeighbourReach = 2.0f;
+// A shadow ray to a point light stops this fraction short of it (the light is a point; a
+// surfel through it must not shadow the light from itself).
+constexpr float kShortOfLight = 1e-5f;
 
 struct Counters {
     std::size_t camera = 0, shadow = 0, bounce = 0;
@@ -68,14 +78,14 @@ struct Origin {
 };
 
 bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hit& h) {
-    if (h.t * ray.direction.norm() >= 2 * o.radius) return false;
+    if (h.t * ray.direction.norm() >= kNeighbourReach * o.radius) return false;
     const Vec nh = s.view.shape == kdtree::SurfelShape::Disc
                        ? Vec(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h.surfel)]))
                        : (ray.origin + h.t * ray.direction -
                           Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)]))
                              .normalized();
     const float alignment = nh.dot(o.n);
-    return std::abs(alignment) > 0.5f && alignment * nh.dot(ray.direction) > 0;
+    return std::abs(alignment) > kNearlyParallel && alignment * nh.dot(ray.direction) > 0;
 }
 
 constexpr int kMaxNeighbourSteps = 8;
@@ -156,7 +166,7 @@ void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, co
         last = h->surfel;
         const Vec ni = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h->surfel)]);
         const float alignment = ni.dot(n0);
-        if (std::abs(alignment) <= 0.5f) continue;
+        if (std::abs(alignment) <= kNearlyParallel) continue;
         w = weightOf(h->surfel, h->t);
         normal += (alignment < 0 ? -w : w) * ni;
         albedo += w * Vec(Eigen::Map<const Vec>(&s.albedo[3 * std::size_t(h->surfel)]));
@@ -199,7 +209,7 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
         ++c.shadow;
         // t runs over [0, 1] from the point to the light along toLight.
         if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
-                         leaveEpsilon(f) / d, 1.0f - 1e-5f))
+                         leaveEpsilon(f) / d, 1.0f - kShortOfLight))
             continue;
         sum += brdf(f, wo, wi).cwiseProduct(light.intensity) * (cosine / d2);
     }
@@ -250,13 +260,13 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     const Vec y = centre + (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2;
     const Vec toLight = y - f.p;
     const float d2 = toLight.squaredNorm(), d = std::sqrt(d2);
-    if (!(d > 2 * s.radii[j])) return Vec::Zero();
+    if (!(d > kNeighbourReach * s.radii[j])) return Vec::Zero();
     const Vec wi = toLight / d;
     const float cosX = f.n.dot(wi), cosY = std::abs(nj.dot(wi));  // emitters are two-sided
     if (cosX <= 0 || cosY <= 0) return Vec::Zero();
     ++c.shadow;
     if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
-                     leaveEpsilon(f) / d, 1.0f - 2 * s.radii[j] / d))
+                     leaveEpsilon(f) / d, 1.0f - kNeighbourReach * s.radii[j] / d))
         return Vec::Zero();
     const Vec emitted = s.materials[s.material[j]].emission;
     return brdf(f, wo, wi).cwiseProduct(emitted) *
