@@ -15,6 +15,22 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(BDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BDE_BUILD_BENCH "Build bde-bench" ON)
 option(BDE_BUILD_VIEW "Build the VTK viewer (modules/view, bde-view)" ON)
+option(BDE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BDE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies the sanitizers)" OFF)
+
+# The sanitizer build (.ci/run builds one beside the release build): -O1 keeps it fast to
+# compile and the reports readable; any undefined behaviour stops the process.
+if(BDE_SANITIZE OR BDE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BDE_FUZZ needs clang: CC=clang CXX=clang++ cmake -DBDE_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -52,6 +68,9 @@ if(BDE_BUILD_BENCH)
   message(STATUS "Embree 3 for bde-bench rays: ${embree_FOUND}")
 endif()
 add_subdirectory(tools)
+if(BDE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The Blender add-on (blender/bde_blender, Python) loadable from the build tree:
 # BLENDER_USER_SCRIPTS=build/blender_scripts blender --addons bde_blender

@@ -4,6 +4,9 @@
 #   ./setup.sh demo   install what is missing, build, run the demo on the bundled data
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build only
+#   ./setup.sh sanitize  the test suite again, built with AddressSanitizer and UBSan
+#                        (build-asan/), then every fuzz target over its kept inputs and
+#                        for FUZZ_SECONDS (default 60) each (scripts/fuzz.sh, build-fuzz/)
 # The build goes to build/ (override with BUILD_DIR=...), demo output to out/.
 set -euo pipefail
 
@@ -29,6 +32,7 @@ PACKAGES=(
   xvfb xauth                 # an X server for bde-view's headless screenshots and tests
   xdotool                    # drives bde-view's window in its tests
   blender python3-numpy      # the Blender add-on (blender/) and its tests; Cycles as reference
+  clang libclang-rt-14-dev   # libFuzzer and its sanitizers (fuzz/, scripts/fuzz.sh)
 )
 
 log() { echo "setup: $*" >&2; }
@@ -118,9 +122,27 @@ tests() {
   (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
 }
 
+# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the
+# test that triggered it), then the fuzz targets. Leak checking is off for bde-view's
+# cases only: VTK and Mesa keep allocations until exit by design.
+sanitize() {
+  local dir="$ROOT/build-asan"
+  log "configuring the sanitizer build in $dir"
+  mkdir -p "$dir"
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBDE_SANITIZE=ON -DBDE_BUILD_BENCH=OFF \
+    >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
+  cmake --build "$dir" -j "$JOBS"
+  log "running the test suite under ASan and UBSan"
+  (cd "$dir" && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j "$JOBS")
+  log "fuzzing: every kept input, then ${FUZZ_SECONDS:-60} s per target"
+  "$ROOT/scripts/fuzz.sh" regressions
+  "$ROOT/scripts/fuzz.sh" all "${FUZZ_SECONDS:-60}"
+}
+
 case "${1:-}" in
   demo) install_missing; build; demo ;;
   test) install_missing; build; tests ;;
   build) install_missing; build ;;
-  *) echo "usage: $0 demo|test|build" >&2; exit 1 ;;
+  sanitize) install_missing; sanitize ;;
+  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 1 ;;
 esac

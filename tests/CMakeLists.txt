@@ -19,6 +19,8 @@ add_executable(bde_io_tests
   io/atomic_output_test.cpp
   io/bad_input_test.cpp
   io/field_names_test.cpp
+  io/fuzz_regressions_test.cpp
+  io/write_what_we_read_test.cpp
   io/georeferenced_test.cpp
   io/ply_test.cpp
   io/real_clouds_test.cpp
@@ -26,7 +28,7 @@ add_executable(bde_io_tests
   io/scene_xml_test.cpp
   io/sniff_test.cpp
 )
-target_link_libraries(bde_io_tests PRIVATE bde::io bde_test_support bde_warnings)
+target_link_libraries(bde_io_tests PRIVATE bde::io bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_io_tests)
 
 # The only test executable that links PCL: our readers and writers against PCL's.

@@ -18,9 +18,26 @@ std::string formatLocation(const ErrorLocation& where) {
     return out;
 }
 
+namespace {
+
+// An error message is one line a terminal shows as it is: control bytes (a newline from a
+// file's header, an escape sequence) become '?', and text quoted from a file is cut, so
+// that a 100 MB token never becomes a 100 MB message.
+std::string oneLine(std::string message) {
+    constexpr std::size_t kMaxLength = 1000;
+    if (message.size() > kMaxLength) message = message.substr(0, kMaxLength) + "...";
+    for (char& c : message)
+        if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+    return message;
+}
+
+}  // namespace
+
 InputError::InputError(const ErrorLocation& where, const std::string& what)
-    : Error(formatLocation(where).empty() ? what : formatLocation(where) + ": " + what),
+    : Error(oneLine(formatLocation(where).empty() ? what : formatLocation(where) + ": " + what)),
       where_(where) {}
+
+InputError::InputError(const std::string& message) : Error(oneLine(message)) {}
 
 namespace detail {
 void checkFailed(const char* expr, const char* file, int line) {

@@ -345,12 +345,11 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
 }
 
 void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
-    (void)notes;  // version 2 represents every attribute of a PointCloud
     std::string& out = sink.buffer;
     out += "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
     out += BDE_VERSION_STRING;
     out += "\nfields";
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply, false);
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Bde, notes, false);
     columns.erase(std::remove_if(columns.begin(), columns.end(),
                                  [](const OutputColumn& c) { return c.name == "object"; }),
                   columns.end());

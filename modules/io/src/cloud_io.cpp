@@ -12,6 +12,7 @@
 #include "bde/io/atomic_output.h"
 #include "bde/io/file_util.h"
 
+#include "columns.h"
 #include "formats.h"
 #include "text_scanner.h"
 
@@ -95,9 +96,11 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
     // PCD and PLY carry an "object" index but not the objects: name them by number.
     if (cloud.hasObjectIndex() && cloud.objects.empty()) {
         std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
-        if (most >= 65536)
+        if (most > detail::maxObjectIndex(cloud.size()))
             throw InputError(ErrorLocation{name, -1, -1, "object"},
-                             "object index " + std::to_string(most) + " exceeds 65535");
+                             "object index " + std::to_string(most) + " exceeds " +
+                                 std::to_string(detail::maxObjectIndex(cloud.size())) +
+                                 " (the larger of 65535 and the point count)");
         for (std::uint32_t k = 0; k <= most; ++k)
             cloud.objects.push_back(CloudObject{"object " + std::to_string(k), {}, {}});
     }

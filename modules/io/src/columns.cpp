@@ -491,7 +491,46 @@ void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>
                             " values rounded to float (BDE stores attributes as float)");
 }
 
-std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, bool absolute) {
+namespace {
+
+// Whether the reader of `naming`'s format would bind an extra field called `name` (written
+// as float) to an attribute: BDE v2 fixes each attribute name's type (red, green, blue are
+// bytes; object and rgb are refused), PCD and PLY go by the column's type.
+bool readBackAsAttribute(const std::string& name, Naming naming) {
+    if (naming == Naming::Bde) return roles().count(name) > 0;
+    return roleOf(Column{name, ScalarType::Float32, 0}) != nullptr;
+}
+
+// The name an extra field is written under: its own, or "<name>_value" (then
+// "<name>_value_value", ...) when that would read back as an attribute or is taken.
+std::string extraName(const ExtraField& e, const PointCloud& cloud, Naming naming,
+                      std::vector<std::string>& notes) {
+    if (!readBackAsAttribute(e.name, naming)) return e.name;
+    auto taken = [&](const std::string& n) {
+        return std::any_of(cloud.extras.begin(), cloud.extras.end(),
+                           [&](const ExtraField& x) { return x.name == n; });
+    };
+    std::string name = e.name + "_value";
+    while (taken(name)) name += "_value";
+    notes.push_back("extra field '" + e.name + "' written as '" + name + "' ('" + e.name +
+                    "' would read back as an attribute, not as this field's values)");
+    return name;
+}
+
+}  // namespace
+
+void checkObjectIndexWritable(const PointCloud& cloud, const char* format) {
+    if (!cloud.hasObjectIndex()) return;
+    const std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
+    if (most > maxObjectIndex(cloud.size()))
+        throw UsageError(std::string(format) + " keeps objects as an index only, read back up to " +
+                         std::to_string(maxObjectIndex(cloud.size())) + " for " +
+                         std::to_string(cloud.size()) + " points; this cloud uses index " +
+                         std::to_string(most) + ": write BDE, which keeps every object");
+}
+
+std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming,
+                                        std::vector<std::string>& notes, bool absolute) {
     using S = OutputColumn::Source;
     const bool pcd = naming == Naming::Pcd;
     std::vector<OutputColumn> out;
@@ -536,7 +575,8 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming, 
     if (cloud.hasObjectIndex())
         add("object", ScalarType::UInt32, S::UInt, nullptr, nullptr, cloud.objectIndex.data(), 1);
     for (const auto& e : cloud.extras)
-        add(e.name, ScalarType::Float32, S::Float, e.values.data(), nullptr, nullptr, 1);
+        add(extraName(e, cloud, naming, notes), ScalarType::Float32, S::Float, e.values.data(),
+            nullptr, nullptr, 1);
     return out;
 }
 

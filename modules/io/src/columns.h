@@ -134,13 +134,27 @@ struct OutputColumn {
 };
 
 /// Naming conventions of the output formats.
-enum class Naming { Pcd, Ply };
+enum class Naming { Pcd, Ply, Bde };
 /// The columns that represent every attribute of `cloud` (PCD: normal_x.., packed float
-/// rgb; PLY: nx.., uchar red green blue).
+/// rgb; PLY and BDE: nx.., uchar red green blue). An extra field whose name the reader of
+/// that format would take for an attribute (a float "rgb" in PCD, "red" or "object" in
+/// BDE) is written as "<name>_value", with a note in `notes`, so that what BDE writes it
+/// reads back with the same meaning.
 /// With `absolute`, a cloud with an origin writes x y z as double absolute coordinates;
 /// without (BDE, which stores the origin itself), as the float positions.
 std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming,
-                                        bool absolute = true);
+                                        std::vector<std::string>& notes, bool absolute = true);
+
+/// The largest object index a PCD or PLY file of `points` points may hold: their objects
+/// are made from the index alone (named by number), so it is bounded by the input's
+/// size, and by 65535 for clouds smaller than that.
+inline std::size_t maxObjectIndex(std::size_t points) {
+    return std::max<std::size_t>(65535, points > 0 ? points - 1 : 0);
+}
+
+/// Refuses (UsageError, naming the format) to write an object index that the format's
+/// reader would refuse: more objects than maxObjectIndex allows (write BDE instead).
+void checkObjectIndexWritable(const PointCloud& cloud, const char* format);
 
 /// Appends a float as the shortest text that reads back to the same bits ("nan" for NaN).
 void appendFloatText(std::string& out, float value);

@@ -378,7 +378,8 @@ void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
         notes.push_back(
             "PCD has no objects; their names, transforms and materials are not "
             "written (use BDE for those)");
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Pcd);
+    checkObjectIndexWritable(cloud, "PCD");
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Pcd, notes);
     // ---- the PCL blob: fields and interleaved little-endian rows
     pcl::PCLPointCloud2 blob;
     std::size_t pointStep = 0;

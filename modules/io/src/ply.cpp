@@ -322,7 +322,8 @@ void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
             "written (use BDE for those)");
     if (cloud.isOrganized())
         notes.push_back("PLY output is unorganized (width x height not written)");
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply);
+    checkObjectIndexWritable(cloud, "PLY");
+    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply, notes);
     std::string& out = sink.buffer;
     out += "ply\nformat ";
     out += binary ? "binary_little_endian" : "ascii";

@@ -403,16 +403,20 @@ const XMLElement* sceneRoot(const tinyxml2::XMLDocument& doc, const std::string&
 
 std::vector<PointLight> readLightFile(const std::string& path) {
     FileBytes file = readFileOrStdin(path);
-    detail::TextScanner text(file.view(), path);
+    return readLightsFromMemory(file.view(), path);
+}
+
+std::vector<PointLight> readLightsFromMemory(std::string_view bytes, const std::string& name) {
+    detail::TextScanner text(bytes, name);
     std::vector<PointLight> lights;
     for (;;) {
         text.skipEmptyAndCommentLines();
         if (text.atEnd()) break;
         const std::string field = "light " + std::to_string(lights.size() + 1);
         PointLight l;
-        for (int k = 0; k < 3; ++k) l.position[k] = text.number<float>(field);
+        for (int k = 0; k < 3; ++k) l.position[k] = text.finiteNumber<float>(field);
         if (!text.atLineEnd())
-            for (int k = 0; k < 3; ++k) l.intensity[k] = text.number<float>(field);
+            for (int k = 0; k < 3; ++k) l.intensity[k] = text.finiteNumber<float>(field);
         text.expectLineEnd(field);
         lights.push_back(l);
     }
@@ -421,10 +425,15 @@ std::vector<PointLight> readLightFile(const std::string& path) {
 
 SceneDesc readScene(const std::string& path) {
     FileBytes file = readFileOrStdin(path);
+    return readSceneFromMemory(file.view(), path);
+}
+
+SceneDesc readSceneFromMemory(std::string_view xml, const std::string& path) {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(file.view().data(), file.view().size()) != tinyxml2::XML_SUCCESS)
+    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
         throw InputError(ErrorLocation{path, doc.ErrorLineNum(), -1, ""},
-                         std::string("malformed XML: ") + doc.ErrorStr());
+                         // ErrorStr() quotes the file's raw text; the name says what broke.
+                         std::string("malformed XML: ") + doc.ErrorName() + " (tinyxml2)");
     bool strict = true;
     const XMLElement* root = sceneRoot(doc, path, strict);
     const SceneParser p(path, strict);

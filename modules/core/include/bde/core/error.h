@@ -30,9 +30,10 @@ class Error : public std::runtime_error {
 /// The input data is bad: a malformed, truncated or inconsistent file. Exit code 2.
 class InputError : public Error {
   public:
-    /// Message "<file>: line <n>: <field>: <what>"; missing parts are omitted.
+    /// Message "<file>: line <n>: <field>: <what>"; missing parts are omitted. Always one
+    /// line: control bytes become '?', and a message is cut after 1000 characters.
     InputError(const ErrorLocation& where, const std::string& what);
-    explicit InputError(const std::string& message) : Error(message) {}
+    explicit InputError(const std::string& message);
     const ErrorLocation& where() const { return where_; }
 
   private:
