@@ -13,16 +13,16 @@
 
 #include "bde/core/error.h"
 
-#define BDE_FUZZ_TARGET(body)                                                               \
-    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {     \
-        const std::string_view bytes(reinterpret_cast<const char*>(data), size);            \
-        try {                                                                               \
-            body;                                                                           \
-        } catch (const bde::InputError& e) {                                                \
-            if (std::string_view(e.what()).find('\n') != std::string_view::npos) {          \
+#define BDE_FUZZ_TARGET(body)                                                                \
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {      \
+        const std::string_view bytes(reinterpret_cast<const char*>(data), size);             \
+        try {                                                                                \
+            body;                                                                            \
+        } catch (const bde::InputError& e) {                                                 \
+            if (std::string_view(e.what()).find('\n') != std::string_view::npos) {           \
                 std::fprintf(stderr, "error message of more than one line: %s\n", e.what()); \
-                std::abort();                                                               \
-            }                                                                               \
-        }                                                                                   \
-        return 0;                                                                           \
+                std::abort();                                                                \
+            }                                                                                \
+        }                                                                                    \
+        return 0;                                                                            \
     }

@@ -7,6 +7,9 @@ add_library(bde_test_support INTERFACE)
 target_include_directories(bde_test_support INTERFACE
   ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(bde_test_support INTERFACE GTest::gtest_main)
+if(BDE_SANITIZE)
+  target_compile_definitions(bde_test_support INTERFACE BDE_SANITIZE)
+endif()
 
 add_executable(bde_core_tests
   core/object_test.cpp

@@ -21,10 +21,22 @@ using Parser = std::function<void(std::string_view bytes, const std::string& nam
 
 const std::map<std::string, Parser>& parsers() {
     static const std::map<std::string, Parser> table = {
-        {"bde", [](auto b, auto& n) { readCloudFromMemory(b, n, {Format::Bde, false}); }},
-        {"pcd", [](auto b, auto& n) { readCloudFromMemory(b, n, {Format::Pcd, false}); }},
-        {"ply", [](auto b, auto& n) { readCloudFromMemory(b, n, {Format::Ply, false}); }},
-        {"xyz", [](auto b, auto& n) { readCloudFromMemory(b, n, {Format::Xyz, false}); }},
+        {"bde",
+         [](auto b, auto& n) {
+             readCloudFromMemory(b, n, {Format::Bde, false});
+         }},
+        {"pcd",
+         [](auto b, auto& n) {
+             readCloudFromMemory(b, n, {Format::Pcd, false});
+         }},
+        {"ply",
+         [](auto b, auto& n) {
+             readCloudFromMemory(b, n, {Format::Ply, false});
+         }},
+        {"xyz",
+         [](auto b, auto& n) {
+             readCloudFromMemory(b, n, {Format::Xyz, false});
+         }},
         {"scene_xml", [](auto b, auto&) { readSceneFromMemory(b, "/nonexistent/scene.xml"); }},
         {"light_file", [](auto b, auto& n) { readLightsFromMemory(b, n); }},
         {"surfel_tree",
@@ -72,7 +84,8 @@ TEST(FuzzRegressions, MessagesAreOneLineWhateverTheFileHolds) {
         readCloudFromMemory("1 2 \x1b[31m\n", "p.xyz", {Format::Xyz, false});
         FAIL() << "expected an error";
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), "p.xyz: line 1: point 1: z: expected a number, found '?[31m'");
+        EXPECT_EQ(std::string(e.what()),
+                  "p.xyz: line 1: point 1: z: expected a number, found '?[31m'");
     }
     const std::string huge(200000, 'x');
     try {

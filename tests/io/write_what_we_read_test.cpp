@@ -54,8 +54,8 @@ TEST(WhatBdeWritesItReads, FieldsNamedLikeAttributesKeepTheirValues) {
                 ASSERT_TRUE(same || renamed) << e.name;
                 EXPECT_EQ((same ? same : renamed)->values, e.values) << e.name;
                 if (renamed) {
-                    const std::string note = "extra field '" + e.name + "' written as '" +
-                                             e.name + "_value'";
+                    const std::string note =
+                        "extra field '" + e.name + "' written as '" + e.name + "_value'";
                     EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [&](auto& n) {
                         return n.rfind(note, 0) == 0;
                     })) << note;

@@ -119,5 +119,67 @@ TEST(ToolConventions, CountsOutOfRangeAreRefusedBeforeAnyWork) {
     EXPECT_EQ(test::readText(tmp.file("all.ply")), test::readText(tmp.file("397.ply")));
 }
 
+// The other classes: numbers that must be finite, lengths that must be positive, lists of
+// the wrong length, names outside their set; every tool, one line, exit 1, nothing written.
+TEST(ToolConventions, NonFiniteLengthsAndListsAreRefusedBeforeAnyWork) {
+    TempDir tmp;
+    const std::string cloud = dataPath("bunny.pcd"), out = " " + tmp.file("o.ply");
+    struct Case {
+        std::string command, message;
+    } cases[] = {
+        {"bde-normals " + cloud + out + " --viewpoint 1,nan,2",
+         "--viewpoint: expected three finite numbers"},
+        {"bde-normals " + cloud + out + " --radius nan", "the radius must be positive"},
+        {"bde-normals " + cloud + out + " --weight-exponent -2",
+         "the weight exponent must be zero"},
+        {"bde-normals " + cloud + out + " --min-dist -1", "the minimum distance must be zero"},
+        {"bde-kdbuild " + cloud + " " + tmp.file("t.kdt") + " --isect-cost inf",
+         "costs must be positive and finite"},
+        {"bde-kdbuild " + cloud + " " + tmp.file("t.kdt") + " --radius -1",
+         "--radius: expected a positive number or auto, found '-1'"},
+        {"bde-kdbuild " + cloud + " " + tmp.file("t.kdt") + " --leaf -1", "--leaf"},
+        {"bde-kdbuild " + cloud + " " + tmp.file("t.kdt") + " --max-depth 1000",
+         "the maximum depth must be at most 60"},
+        {"bde-convert " + cloud + out + " --encoding foo", "--encoding: foo not in"},
+        {"bde-view " + cloud + " --point-size -3 --screenshot " + tmp.file("v.png"),
+         "--point-size: expected 1 to 64 pixels"},
+        {"bde-view " + cloud + " --camera 1,2 --screenshot " + tmp.file("v.png"),
+         "--camera: expected 9 comma-separated numbers, found 2"},
+        {"bde-view " + cloud + " --normals --normal-scale -1 --screenshot " + tmp.file("v.png"),
+         "--normal-scale: expected a positive length"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.command);
+        auto r = run(toolPath(c.command.substr(0, c.command.find(' '))) +
+                     c.command.substr(c.command.find(' ')));
+        EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+        EXPECT_EQ(std::count(r.stderrText.begin(), r.stderrText.end(), '\n'), 1) << r.stderrText;
+        EXPECT_NE(r.stderrText.find(c.message), std::string::npos) << r.stderrText;
+    }
+    EXPECT_TRUE(tmp.entries().empty());
+}
+
+TEST(ToolConventions, ALibraryEndingTheRunIsExitThreeInTheToolsWords) {
+#ifdef BDE_SANITIZE
+    GTEST_SKIP() << "needs an address-space limit, which AddressSanitizer's shadow memory "
+                    "cannot run under; the release build runs this test";
+#endif
+    // 1024 threads need 8 GB of stacks: under a 1.5 GB address-space limit libgomp cannot
+    // start them, prints its message and calls exit(1).
+    TempDir tmp;
+    test::writeText(tmp.file("o.ply"), "precious");
+    auto r = run("ulimit -v 1500000; " + toolPath("bde-normals") + " " + dataPath("bun0.pcd") +
+                 " " + tmp.file("o.ply") + " --threads 1024");
+    EXPECT_EQ(r.exitCode, 3) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("libgomp: Thread creation failed"), std::string::npos)
+        << r.stderrText;
+    EXPECT_NE(r.stderrText.find("bde-normals: error: a library ended the run (its message is "
+                                "above; after libgomp's, try fewer --threads)"),
+              std::string::npos)
+        << r.stderrText;
+    EXPECT_EQ(test::readText(tmp.file("o.ply")), "precious");
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{"o.ply"});
+}
+
 }  // namespace
 }  // namespace bde

@@ -170,6 +170,10 @@ TEST(BdeKdbuildOptions, LeafSetsTheSizeBelowWhichNodesAreNotSplit) {
 }
 
 TEST(ExitCodes, AnAllocationThatFailsIsThreeWithNothingWritten) {
+#ifdef BDE_SANITIZE
+    GTEST_SKIP() << "needs an address-space limit, which AddressSanitizer's shadow memory "
+                    "cannot run under; the release build runs this test";
+#endif
     // bde-convert under an address-space limit: first the least limit it starts under
     // (--version), then a cloud whose positions alone need 36 MB more than that.
     TempDir tmp;

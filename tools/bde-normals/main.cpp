@@ -82,6 +82,8 @@ bde::normals::NormalOptions validate(const Options& o) {
     n.backend = o.backend == "brute" ? bde::normals::SearchBackend::BruteForce
                                      : bde::normals::SearchBackend::KdTree;
     n.threads = o.threads;
+    for (float v : o.viewpoint)
+        if (!std::isfinite(v)) throw bde::UsageError("--viewpoint: expected three finite numbers");
     if (o.keepInvalid && o.dropInvalid)
         throw bde::UsageError("give --keep-invalid or --drop-invalid, not both");
     if (n.k == 0 && !(n.radius > 0))

@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -57,9 +58,30 @@ inline std::string pclStyleOption(CLI::App& app, const std::string& arg) {
     return app.get_option_no_throw(name) ? name : "";
 }
 
+// The tool whose run() is under way, for endedDuringRun.
+inline std::string& runningTool() {
+    static std::string name;
+    return name;
+}
+
+// At exit() during run(): a library ended the process (libgomp prints "Thread creation
+// failed" and calls exit(1)). Say so in the tools' own words, remove what was being
+// written, and end with the internal-failure code.
+inline void endedDuringRun() {
+    if (runningTool().empty()) return;
+    io::removeOpenTemporaryFiles();
+    const std::string line = runningTool() +
+                             ": error: a library ended the run (its message is above; after "
+                             "libgomp's, try fewer --threads)\n";
+    [[maybe_unused]] const ssize_t written = ::write(2, line.data(), line.size());
+    ::_exit(kInternal);
+}
+
 inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv,
                    const std::function<void()>& run) {
     io::removeTemporaryFilesOnSignal();
+    static const bool atExit = std::atexit(endedDuringRun) == 0;
+    (void)atExit;
     for (int k = 1; k < argc; ++k)
         if (const std::string option = pclStyleOption(app, argv[k]); !option.empty()) {
             printError(tool, std::string(argv[k]) + ": BDE options take two dashes: " + option);
@@ -81,18 +103,24 @@ inline int runTool(const std::string& tool, CLI::App& app, int argc, char** argv
         return kUsage;
     }
     try {
+        runningTool() = tool;
         run();
+        runningTool().clear();
         return kSuccess;
     } catch (const UsageError& e) {
+        runningTool().clear();
         printError(tool, e.what());
         return kUsage;
     } catch (const InputError& e) {
+        runningTool().clear();
         printError(tool, e.what());
         return kBadInput;
     } catch (const std::bad_alloc&) {
+        runningTool().clear();
         printError(tool, "out of memory");
         return kInternal;
     } catch (const std::exception& e) {
+        runningTool().clear();
         printError(tool, e.what());
         return kInternal;
     }

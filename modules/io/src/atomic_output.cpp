@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -51,8 +52,7 @@ void unregisterTempFile(int slot) {
 }
 
 extern "C" void removeTempFilesAndReraise(int sig) {
-    for (int k = 0; k < kSignalSlots; ++k)
-        if (gSlotUsed[k].load()) ::unlink(gTempPaths[k]);
+    removeOpenTemporaryFiles();
     ::signal(sig, SIG_DFL);
     ::raise(sig);
 }
@@ -209,7 +209,14 @@ AtomicOutput::~AtomicOutput() {
     }
 }
 
+void removeOpenTemporaryFiles() {
+    for (int k = 0; k < kSignalSlots; ++k)
+        if (gSlotUsed[k].load()) ::unlink(gTempPaths[k]);
+}
+
 void removeTemporaryFilesOnSignal() {
+    static const bool atExit = std::atexit([] { removeOpenTemporaryFiles(); }) == 0;
+    (void)atExit;
     struct sigaction action {};
     action.sa_handler = removeTempFilesAndReraise;
     sigemptyset(&action.sa_mask);

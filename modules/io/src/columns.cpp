@@ -155,25 +155,28 @@ bool allocateArrays(const std::vector<Column>& columns, const RoleCounts& counts
 void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
     using W = Role::What;
     using K = Binding::Kind;
+    // Component k of an interleaved array; an empty array's data() may be null, and null
+    // plus an offset is undefined even when nothing is ever read through it.
+    auto component = [&r](auto* base) { return base ? base + r.component : base; };
     const bool perComponent = r.what == W::Position || r.what == W::Normal || r.what == W::Channel;
     b.stride = perComponent || r.what == W::Packed ? 3 : 1;
     switch (r.what) {
         case W::Position:
             if (wide) {
                 b.kind = K::Double;
-                b.doubles = wide + r.component;
+                b.doubles = component(wide);
             } else {
                 b.kind = K::Float;
-                b.floats = cloud.positions.data() + r.component;
+                b.floats = component(cloud.positions.data());
             }
             break;
         case W::Normal:
             b.kind = K::Float;
-            b.floats = cloud.normals.data() + r.component;
+            b.floats = component(cloud.normals.data());
             break;
         case W::Channel:
             b.kind = K::Byte;
-            b.bytes = cloud.colors.data() + r.component;
+            b.bytes = component(cloud.colors.data());
             break;
         case W::Packed:
             b.kind = K::PackedRgb;
@@ -521,7 +524,8 @@ std::string extraName(const ExtraField& e, const PointCloud& cloud, Naming namin
 
 void checkObjectIndexWritable(const PointCloud& cloud, const char* format) {
     if (!cloud.hasObjectIndex()) return;
-    const std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
+    const std::uint32_t most =
+        *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
     if (most > maxObjectIndex(cloud.size()))
         throw UsageError(std::string(format) + " keeps objects as an index only, read back up to " +
                          std::to_string(maxObjectIndex(cloud.size())) + " for " +

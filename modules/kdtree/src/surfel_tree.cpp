@@ -257,8 +257,9 @@ void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Le
 
 SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options) {
     if (options.maxLeaf < 1) throw UsageError("the leaf size must be at least 1");
-    if (!(options.intersectCost > 0) || !(options.traversalCost > 0))
-        throw UsageError("intersection and traversal costs must be positive");
+    if (!(options.intersectCost > 0) || !(options.traversalCost > 0) ||
+        !std::isfinite(options.intersectCost) || !std::isfinite(options.traversalCost))
+        throw UsageError("intersection and traversal costs must be positive and finite");
     if (!(options.emptyBonus >= 0 && options.emptyBonus <= 1))
         throw UsageError("the empty bonus must be in [0, 1]");
     if (options.maxDepth > kMaxDepthLimit)

@@ -55,9 +55,15 @@ class AtomicOutput {
 
 /// Installs handlers for every catchable signal whose default ends the process (INT, TERM,
 /// HUP, QUIT, USR1, USR2, ALRM, PIPE, XFSZ) that remove the temporary files of every
-/// AtomicOutput still open, then end the process by the same signal. A signal the process
-/// was started with ignored (nohup's HUP, say) stays ignored. The tools call this first.
+/// AtomicOutput still open, then end the process by the same signal; and does the same
+/// at exit() (a library ending the process: libgomp does when it cannot start a thread).
+/// A signal the process was started with ignored (nohup's HUP, say) stays ignored. The
+/// tools call this first.
 void removeTemporaryFilesOnSignal();
+
+/// Removes the temporary files of every AtomicOutput still open (async-signal-safe), for
+/// handlers that end the process another way.
+void removeOpenTemporaryFiles();
 
 /// Writes `bytes` to `path` as AtomicOutput does. On any failure whatever was at `path` is
 /// left as it was, and UsageError (bad path) or InternalError (disk full, say) is thrown.
