@@ -233,6 +233,27 @@ TEST(BadInput, HeadersThatDeclareHugeFieldListsAreRefusedNamingTheLimit) {
               "twice.bde: line 2: fields: field 'e' appears twice");
 }
 
+TEST(BadInput, DoublesBeyondFloatAreRefusedNotMadeInfinite) {
+    // A PLY double that float cannot hold: an attribute (ASCII, with its line; binary, with
+    // its field) or a coordinate even relative to the origin. Never an infinity, never a
+    // point silently dropped as invalid.
+    const std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+        "property double z\nproperty double intensity\nend_header\n";
+    EXPECT_EQ(errorOf(head + "1 2 3 1e300\n1 2 3 4\n", "a.ply"),
+              "a.ply: line 9: point 1: intensity: beyond float range (magnitude up to 3.4e38)");
+    std::string binary =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
+        "property double y\nproperty double z\nproperty double intensity\nend_header\n";
+    const double row[4] = {1, 2, 3, -1e300};
+    binary.append(reinterpret_cast<const char*>(row), sizeof row);
+    EXPECT_EQ(errorOf(binary, "b.ply"),
+              "b.ply: intensity: 1 values beyond float range (magnitude up to 3.4e38)");
+    EXPECT_EQ(errorOf(head + "1 2 3 4\n1e300 2 3 4\n", "c.ply"),
+              "c.ply: x: point 2: 1.0000000000000001e+300 is 1e+300 from the origin (1), beyond "
+              "float range (magnitude up to 3.4e38)");
+}
+
 TEST(BadInput, XyzRowsMustAgree) {
     EXPECT_EQ(errorOf("1 2 3\n4 5 6 7\n", "p.xyz"),
               "p.xyz: line 2: point 2: expected 3 values, found more ('7')");

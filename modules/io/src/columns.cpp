@@ -333,6 +333,8 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
                 double d;
                 if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
                 v = static_cast<float>(d);
+                if (std::isfinite(d) && !std::isfinite(v))
+                    text.fail(pointField(i, b), kBeyondFloat);
                 b.rounded += static_cast<double>(v) != d && !std::isnan(d);
             }
             b.floats[b.stride * i] = v;
@@ -409,6 +411,7 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
                     const double d = loadAsDouble(p, b.type, bigEndian);
                     b.floats[b.stride * i] = static_cast<float>(d);
                     b.rounded += static_cast<double>(b.floats[b.stride * i]) != d && !std::isnan(d);
+                    b.overflowed += std::isfinite(d) && !std::isfinite(b.floats[b.stride * i]);
                 }
                 break;
             case Binding::Kind::Byte:
@@ -430,7 +433,7 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
     }
 }
 
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
                          std::vector<std::string>& notes) {
     if (wide.empty()) return;
     const std::size_t n = wide.size() / 3;
@@ -449,6 +452,14 @@ void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
         const double relative = wide[k] - origin[k % 3];
         cloud.positions[k] = static_cast<float>(relative);
         rounded += double(cloud.positions[k]) != relative && !std::isnan(relative);
+        if (std::isfinite(relative) && !std::isfinite(cloud.positions[k])) {
+            char text[200];
+            std::snprintf(text, sizeof text,
+                          "point %zu: %.17g is %.3g from the origin (%.17g), beyond float range "
+                          "(magnitude up to 3.4e38)",
+                          k / 3 + 1, wide[k], relative, origin[k % 3]);
+            throw InputError(ErrorLocation{file, -1, -1, "xyz"[k % 3] + std::string()}, text);
+        }
     }
     cloud.origin = origin;
     if (!origin.isZero(0)) {
@@ -487,7 +498,12 @@ std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>&
     return bindings;
 }
 
-void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes) {
+void noteRounding(const std::vector<Binding>& bindings, const std::string& file,
+                  std::vector<std::string>& notes) {
+    for (const Binding& b : bindings)
+        if (b.overflowed)
+            throw InputError(ErrorLocation{file, -1, -1, *b.name},
+                             std::to_string(b.overflowed) + " values " + kBeyondFloat);
     for (const Binding& b : bindings)
         if (b.rounded)
             notes.push_back("field '" + *b.name + "': " + std::to_string(b.rounded) +

@@ -58,6 +58,8 @@ struct Binding {
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
     mutable std::size_t rounded = 0;
+    /// Finite values (doubles) beyond float's range: the read is refused (noteRounding).
+    mutable std::size_t overflowed = 0;
 };
 
 /// Prepares `cloud` for `n` points with the attributes the columns name (x y z, normals as
@@ -79,7 +81,8 @@ inline constexpr double kLargeCoordinate = 1024;
 /// step there is 1.2e-4), origin = the first finite point rounded down to whole units and
 /// positions = float(coordinate - origin); otherwise the origin stays zero. Notes the
 /// origin and any rounding. Does nothing if `wide` is empty.
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide,
+/// A coordinate beyond float's range relative to the origin is an InputError in `file`.
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
                          std::vector<std::string>& notes);
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
@@ -113,8 +116,13 @@ std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>&
                                    const AsciiRows& rows, PointCloud& cloud,
                                    std::vector<double>* wide = nullptr);
 
-/// Adds a note for every column whose values were rounded to float (none when exact).
-void noteRounding(const std::vector<Binding>& bindings, std::vector<std::string>& notes);
+/// How a finite double that float cannot hold is refused.
+inline constexpr const char* kBeyondFloat = "beyond float range (magnitude up to 3.4e38)";
+
+/// Adds a note for every column whose values were rounded to float (none when exact);
+/// refuses (InputError in `file`) a column with finite values beyond float's range.
+void noteRounding(const std::vector<Binding>& bindings, const std::string& file,
+                  std::vector<std::string>& notes);
 
 /// Decodes point i from a binary row (little endian unless bigEndian).
 void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,

@@ -363,8 +363,8 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
         for (std::size_t i = 0; i < n; ++i)
             decodeBinaryRow(rows.data() + i * pointStep, bindings, i, false);
     }
-    noteRounding(bindings, report.notes);
-    finishWidePositions(cloud, wide, report.notes);
+    noteRounding(bindings, name, report.notes);
+    finishWidePositions(cloud, wide, name, report.notes);
     cloud.viewpoint = h.viewpoint;
     cloud.width = static_cast<std::uint32_t>(h.width);
     cloud.height = static_cast<std::uint32_t>(h.height);

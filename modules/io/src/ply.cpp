@@ -307,8 +307,8 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
             h.encoding == PlyEncoding::BigEndian ? "binary_big_endian" : "binary_little_endian";
         bindings = readBinaryVertices(body, h, vertex, columns, recordSize, name, cloud, wide);
     }
-    noteRounding(bindings, report.notes);
-    finishWidePositions(cloud, wide, report.notes);
+    noteRounding(bindings, name, report.notes);
+    finishWidePositions(cloud, wide, name, report.notes);
     cloud.width = static_cast<std::uint32_t>(vertex.count);
     return cloud;
 }

@@ -60,7 +60,7 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
     }
     if (isWide) {
         cloud.positions.resize(wide.size());
-        finishWidePositions(cloud, wide, report.notes);
+        finishWidePositions(cloud, wide, name, report.notes);
     }
     cloud.width = static_cast<std::uint32_t>(cloud.size());
     return cloud;
