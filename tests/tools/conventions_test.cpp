@@ -147,6 +147,14 @@ TEST(ToolConventions, NonFiniteLengthsAndListsAreRefusedBeforeAnyWork) {
          "--camera: expected 9 comma-separated numbers, found 2"},
         {"bde-view " + cloud + " --normals --normal-scale -1 --screenshot " + tmp.file("v.png"),
          "--normal-scale: expected a positive length"},
+        {"bde-view " + cloud + " --normals --normal-scale inf --screenshot " + tmp.file("v.png"),
+         "--normal-scale: expected a positive length"},
+        {"bde-view " + cloud + " --range 5,nan --screenshot " + tmp.file("v.png"),
+         "--range: expected a number, found 'nan'"},
+        {"bde-view " + cloud + " --size 0x10 --screenshot " + tmp.file("v.png"),
+         "--size: expected WxH with 16 <= W, H <= 16384"},
+        {"bde-view " + cloud + " --background 2,0,0 --screenshot " + tmp.file("v.png"),
+         "--background: expected R,G,B in 0..1"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.command);

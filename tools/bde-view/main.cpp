@@ -140,7 +140,8 @@ bde::view::ViewOptions validate(const Options& o) {
         throw bde::UsageError("--color-by error needs --compare REF");
     if (!(o.pointSize >= 1 && o.pointSize <= 64))
         throw bde::UsageError("--point-size: expected 1 to 64 pixels");
-    if (o.normalScale < 0) throw bde::UsageError("--normal-scale: expected a positive length");
+    if (!(o.normalScale >= 0) || !std::isfinite(o.normalScale))
+        throw bde::UsageError("--normal-scale: expected a positive length");
     if ((o.normalScale > 0 || o.normalEvery > 0) && !o.normals)
         throw bde::UsageError("--normal-scale and --normal-every need --normals");
     v.pointSize = o.pointSize;
