@@ -35,4 +35,39 @@ TEST(ParseFormat, RejectsUnknownNames) {
 }
 
 }  // namespace
+// Formats people bring that BDE does not read are named, with what to do, instead of the
+// XYZ fallback's "line 1: expected 3 values".
+TEST(ForeignFormats, AreNamedWithWhatToDo) {
+    auto errorOf = [](const std::string& bytes, const std::string& name) {
+        try {
+            readCloudFromMemory(bytes, name);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    std::string las = "LASF" + std::string(300, '\0');
+    EXPECT_EQ(errorOf(las, "scan.las"),
+              "scan.las: a LAS file: BDE does not read LAS yet; convert it first, e.g. pdal "
+              "translate in.las out.ply (Debian's pdal)");
+    las[104] = char(0x83);  // point format 3, compressed
+    EXPECT_NE(errorOf(las, "scan.laz").find("scan.laz: a LAZ (compressed LAS) file"),
+              std::string::npos);
+    EXPECT_NE(errorOf("ASTM-E57" + std::string(100, '\0'), "s.e57").find("s.e57: an E57 file"),
+              std::string::npos);
+    EXPECT_NE(errorOf("BDEKDTR" + std::string(100, '\0'), "t.kdt").find("a BDE tree file"),
+              std::string::npos);
+    std::string stl(84 + 50, '\0');
+    stl[80] = 1;  // one triangle
+    EXPECT_NE(errorOf(stl, "m.stl").find("m.stl: a binary STL mesh, not a point cloud"),
+              std::string::npos);
+    EXPECT_NE(errorOf("solid cube\nfacet normal 0 0 1\n", "c.stl").find("an ASCII STL mesh"),
+              std::string::npos);
+    EXPECT_NE(errorOf("# Blender\nmtllib a.mtl\nv 1 2 3\nf 1 2 3\n", "m.obj")
+                  .find("m.obj: a Wavefront OBJ mesh, not a point cloud"),
+              std::string::npos);
+    // XYZ itself still reads.
+    EXPECT_EQ(readCloudFromMemory("1 2 3\n4 5 6\n", "p.xyz").size(), 2u);
+}
+
 }  // namespace bde::io

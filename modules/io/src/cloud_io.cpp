@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 
 #include "bde/core/error.h"
 #include "bde/io/atomic_output.h"
@@ -70,12 +71,72 @@ Format sniffFormat(std::string_view head) {
     return Format::Xyz;
 }
 
+namespace {
+
+bool endsWith(const std::string& name, const char* extension) {
+    const std::size_t n = std::strlen(extension);
+    if (name.size() < n) return false;
+    std::string tail = name.substr(name.size() - n);
+    std::transform(tail.begin(), tail.end(), tail.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return tail == extension;
+}
+
+// Files people bring that BDE does not read, recognised by their magic bytes (or, for the
+// text meshes, their first keyword) and named with what to do instead: otherwise the XYZ
+// fallback would answer "line 1: expected 3 values".
+void refuseForeignFormats(std::string_view bytes, const std::string& name) {
+    auto refuse = [&](const std::string& what) { throw InputError(inFile(name), what); };
+    auto startsWith = [&](std::string_view magic) {
+        return bytes.substr(0, magic.size()) == magic;
+    };
+    if (startsWith("LASF")) {
+        // LAZ is LAS with its point format's compression bit (0x80, byte 104) set.
+        const bool laz = endsWith(name, ".laz") ||
+                         (bytes.size() > 104 && (static_cast<unsigned char>(bytes[104]) & 0x80));
+        refuse(std::string(laz ? "a LAZ (compressed LAS) file" : "a LAS file") +
+               ": BDE does not read LAS yet; convert it first, e.g. pdal translate in." +
+               (laz ? "laz" : "las") + " out.ply (Debian's pdal)");
+    }
+    if (startsWith("ASTM-E57"))
+        refuse(
+            "an E57 file: BDE does not read E57; convert it first, e.g. pdal translate "
+            "in.e57 out.ply, or export PLY from CloudCompare");
+    if (startsWith("BDEKDTR"))
+        refuse(
+            "a BDE tree file (bde-kdbuild), not a cloud: give it to bde-render --tree, "
+            "bde-normals --tree or bde-kdbuild --check");
+    // Binary STL: an 80-byte header, a triangle count, 50 bytes per triangle.
+    if (bytes.size() >= 84) {
+        std::uint32_t triangles;
+        std::memcpy(&triangles, bytes.data() + 80, 4);
+        if (bytes.size() == 84 + 50 * std::uint64_t(triangles) && triangles > 0)
+            refuse(
+                "a binary STL mesh, not a point cloud: sample its surface into points "
+                "first (CloudCompare's Sample Points on a Mesh, or export its vertices as PLY)");
+    }
+    detail::TextScanner text(bytes.substr(0, 4096), name);
+    text.skipEmptyAndCommentLines();
+    const std::string_view first = text.peekToken();
+    if (first == "solid" && endsWith(name, ".stl"))
+        refuse("an ASCII STL mesh, not a point cloud: sample its surface into points first");
+    if (first == "v" || first == "vn" || first == "vt" || first == "f" || first == "mtllib" ||
+        first == "o" || first == "g" || first == "usemtl")
+        refuse(
+            "a Wavefront OBJ mesh, not a point cloud: export its vertices as PLY (MeshLab, "
+            "Blender) or sample its surface into points (CloudCompare)");
+}
+
+}  // namespace
+
 PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
                                const ReadOptions& options, ReadReport* report) {
     ReadReport local;
     ReadReport& r = report ? *report : local;
     r = ReadReport{};
     Format format = options.format ? *options.format : sniffFormat(bytes.substr(0, 4096));
+    // Wherever XYZ would read it (sniffed or asked for): these bytes are never XYZ.
+    if (format == Format::Xyz) refuseForeignFormats(bytes, name);
     if (bytes.empty()) throw InputError(inFile(name), "empty file, expected a point cloud");
     r.format = format;
     PointCloud cloud;
