@@ -123,20 +123,20 @@ tests() {
 }
 
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the
-# test that triggered it), then the fuzz targets. Leak checking is off for bde-view's
-# cases only: VTK and Mesa keep allocations until exit by design.
+# test that triggered it), every tool built as in the release build, then the fuzz targets.
 sanitize() {
   local dir="$ROOT/build-asan"
   log "configuring the sanitizer build in $dir"
   mkdir -p "$dir"
-  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBDE_SANITIZE=ON -DBDE_BUILD_BENCH=OFF \
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBDE_SANITIZE=ON \
     >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
   cmake --build "$dir" -j "$JOBS"
   log "running the test suite under ASan and UBSan"
   (cd "$dir" && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j "$JOBS")
   log "fuzzing: every kept input, then ${FUZZ_SECONDS:-60} s per target"
   "$ROOT/scripts/fuzz.sh" regressions
-  "$ROOT/scripts/fuzz.sh" all "${FUZZ_SECONDS:-60}"
+  # A fixed seed: the same mutations on every machine, so a CI failure reproduces.
+  "$ROOT/scripts/fuzz.sh" all "${FUZZ_SECONDS:-60}" -seed=1
 }
 
 case "${1:-}" in

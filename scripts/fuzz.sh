@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Runs BDE's libFuzzer targets (fuzz/) under AddressSanitizer and UBSan:
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   one target
-#   scripts/fuzz.sh all SECONDS                             every target, one after another
+#   scripts/fuzz.sh all SECONDS [libFuzzer options...]      every target, one after another
 #   scripts/fuzz.sh regressions                             every kept input once, no fuzzing
 # TARGET: bde pcd ply xyz scene_xml light_file surfel_tree point_tree.
 # Builds build-fuzz/ with clang on first use (FUZZ_BUILD_DIR overrides). The corpus of a
@@ -63,7 +63,9 @@ case "$1" in
   all)
     [ $# -ge 2 ] || usage
     status=0
-    for t in "${TARGETS[@]}"; do run_target "$t" "$2" || status=1; done
+    seconds=$2
+    shift 2
+    for t in "${TARGETS[@]}"; do run_target "$t" "$seconds" "$@" || status=1; done
     exit $status ;;
   regressions)
     status=0

@@ -83,7 +83,14 @@ if(BDE_BUILD_VIEW)
   target_include_directories(bde_view_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
     ${CMAKE_CURRENT_SOURCE_DIR}/support)
   add_dependencies(bde_view_tests bde-view bde-render)
-  gtest_discover_tests(bde_view_tests)
+  if(BDE_SANITIZE)
+    # VTK, Qt (VTK's plugins) and Mesa keep allocations until exit, which LeakSanitizer
+    # reports on every bde-view run; address and UB checks stay on, leaks are checked in
+    # every other suite.
+    gtest_discover_tests(bde_view_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  else()
+    gtest_discover_tests(bde_view_tests)
+  endif()
 endif()
 
 # The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
