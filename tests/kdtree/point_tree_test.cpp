@@ -168,6 +168,29 @@ TEST(PointTree, LeavesRespectTheLeafSizeAndNodesAreEightBytes) {
     static_assert(sizeof(KdNode) == 8);
 }
 
+// Scanners write one position many times (0,0,0 for a missed return, a stopped scan
+// head): all copies land in one leaf. k-NN there takes the first k copies in leaf order,
+// and stops once it has them, so a query costs about k visits, not the leaf's size (all
+// of these queries scanning every copy would take minutes; bde-info did).
+TEST(PointTree, CoincidingPointsAreTakenInLeafOrderWithoutScanningThemAll) {
+    constexpr std::size_t kCopies = 200000, kOthers = 1000;
+    std::vector<float> xyz(3 * kCopies, 0.0f);
+    const std::vector<float> others = makeCloud(Shape::Uniform, kOthers, 5);
+    xyz.insert(xyz.end(), others.begin(), others.end());
+    const PointTree tree = buildPointTree(xyz.data(), xyz.size() / 3);
+    std::vector<std::uint32_t> copiesInLeafOrder;
+    for (std::uint32_t index : tree.indices)
+        if (index < kCopies) copiesInLeafOrder.push_back(index);
+    std::uint32_t idx[16];
+    float d[16];
+    for (std::size_t i = 0; i < kCopies; ++i) {
+        ASSERT_EQ(knnSearch(tree, &xyz[3 * i], 16, idx, d), 16u);
+        ASSERT_EQ(d[15], 0.0f);
+        ASSERT_TRUE(std::equal(idx, idx + 16, copiesInLeafOrder.begin())) << "query " << i;
+    }
+    expectKnnMatches(xyz, tree, &xyz[3 * kCopies], 16);  // a point away from the copies
+}
+
 TEST(PointTree, ExponentiallyClusteredPointsKeepTheDepthBounded) {
     // Each point halves the distance to the origin: midpoint splits alone would peel one
     // point per level; the median fallback keeps the depth logarithmic past level 40.

@@ -100,9 +100,13 @@ struct Pending {
     float offset[3];
 };
 
-// Walks the tree front to back. `accept(d)` says whether a point at squared distance d is
-// still of interest, `bound()` is the current pruning distance and `visit(slot, d)` takes
-// a point.
+// Points of a leaf scanned between two looks at the bound (see traverse).
+constexpr std::uint32_t kLeafBlock = 32;
+
+// Walks the tree front to back: `bound()` is the current pruning distance (cells at or
+// beyond it are skipped; at 0 the walk ends) and `visit(slot, d)` takes a point at
+// squared distance d.
+
 template <typename Bound, typename Visit>
 void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit) {
     Pending stack[kMaxDepth + 2];
@@ -117,11 +121,19 @@ void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit)
         for (;;) {
             const KdNode n = nodes[node];
             if (n.isLeaf()) {
-                const std::uint32_t begin = n.offset(), end = begin + n.count();
-                for (std::uint32_t s = begin; s < end; ++s) {
-                    const float* x = points + 3 * std::size_t(s);
-                    const float dx = x[0] - q[0], dy = x[1] - q[1], dz = x[2] - q[2];
-                    visit(s, dx * dx + dy * dy + dz * dz);
+                // Only coinciding points make a leaf larger than leafSize: a million
+                // copies of one point are one leaf. It is scanned in blocks and left once
+                // the bound is 0, since nothing more can be taken (ties keep the point
+                // found first): k-NN there costs about k visits, not the leaf's size.
+                const std::uint32_t end = n.offset() + n.count();
+                for (std::uint32_t block = n.offset(); block < end; block += kLeafBlock) {
+                    const std::uint32_t blockEnd = std::min(end, block + kLeafBlock);
+                    for (std::uint32_t s = block; s < blockEnd; ++s) {
+                        const float* x = points + 3 * std::size_t(s);
+                        const float dx = x[0] - q[0], dy = x[1] - q[1], dz = x[2] - q[2];
+                        visit(s, dx * dx + dy * dy + dz * dz);
+                    }
+                    if (!(bound() > 0)) return;
                 }
                 break;
             }
