@@ -14,6 +14,7 @@ endif()
 add_executable(bde_core_tests
   core/object_test.cpp
   core/point_cloud_test.cpp
+  core/progress_test.cpp
 )
 target_link_libraries(bde_core_tests PRIVATE bde::core bde_test_support bde_warnings)
 gtest_discover_tests(bde_core_tests)
@@ -26,6 +27,7 @@ add_executable(bde_io_tests
   io/write_what_we_read_test.cpp
   io/georeferenced_test.cpp
   io/ply_test.cpp
+  io/progress_test.cpp
   io/real_clouds_test.cpp
   io/round_trip_test.cpp
   io/scene_xml_test.cpp
@@ -48,7 +50,7 @@ gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
 add_executable(bde_tools_tests tools/conventions_test.cpp tools/convert_test.cpp tools/kdbuild_test.cpp
-  tools/normals_tool_test.cpp tools/options_effect_test.cpp)
+  tools/normals_tool_test.cpp tools/options_effect_test.cpp tools/progress_bars_test.cpp)
 target_link_libraries(bde_tools_tests PRIVATE bde::io bde::normals bde::kdtree bde_test_support
   bde_warnings)
 add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals bde-render)
@@ -68,8 +70,9 @@ gtest_discover_tests(bde_normals_tests)
 
 # Renders through the real bde-render binary, checked against closed-form radiance.
 add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.cpp
-  render/sphere_and_aa_test.cpp render/light_transport_test.cpp render/scene_attributes_test.cpp)
-target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::io bde_test_support
+  render/sphere_and_aa_test.cpp render/light_transport_test.cpp render/scene_attributes_test.cpp
+  render/progress_test.cpp)
+target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::normals bde::io bde_test_support
   bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)
 gtest_discover_tests(bde_render_tests)

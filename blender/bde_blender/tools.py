@@ -49,14 +49,13 @@ def last_error_line(stderr: str) -> str:
     return (errors or lines or ["no message"])[-1]
 
 
-_PERCENT = re.compile(rb"(\d+)%")
-
-
 def run_with_progress(command: list[str], progress: Callable[[float], None],
-                      cancelled: Callable[[], bool]) -> Optional[str]:
-    """Runs a BDE tool that prints a progress bar (--progress) on stderr: reports its
-    fraction done, ends it when `cancelled()` turns true (then returns None), raises
-    BDEError with the tool's error line when it fails, and returns its stderr."""
+                      cancelled: Callable[[], bool], phase: str = "rendering") -> Optional[str]:
+    """Runs a BDE tool that prints progress bars (--progress) on stderr, one per phase
+    ("<tool>: <phase> [####....]  37%"): reports the fraction done of `phase`, ends the
+    tool when `cancelled()` turns true (then returns None), raises BDEError with the
+    tool's error line when it fails, and returns its stderr."""
+    percent = re.compile(re.escape(phase.encode()) + rb" \[[#.]*\] +(\d+)%")
     try:
         process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     except OSError as e:
@@ -79,12 +78,12 @@ def run_with_progress(command: list[str], progress: Callable[[float], None],
             reader.join()
             return None
         tail = b"".join(chunks[-4:])
-        found = _PERCENT.findall(tail)
+        found = percent.findall(tail)
         if found:
             progress(int(found[-1]) / 100.0)
         time.sleep(0.05)
     reader.join()
-    found = _PERCENT.findall(b"".join(chunks[-4:]))
+    found = percent.findall(b"".join(chunks[-4:]))
     if found:
         progress(int(found[-1]) / 100.0)
     stderr = b"".join(chunks).decode("utf-8", "replace")

@@ -20,7 +20,7 @@ struct Options {
     std::string encoding;  // ascii, binary, binary_compressed; empty: binary
     bool ascii = false, binary = false;
     bool keepInvalid = false;
-    bool quiet = false;
+    bool quiet = false, progress = false;
 };
 
 void parseArgs(CLI::App& app, Options& o) {
@@ -36,6 +36,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_flag("--binary", o.binary, "same as --encoding binary");
     app.add_flag("--keep-invalid", o.keepInvalid,
                  "keep points with NaN/Inf coordinates (and an organized width x height)");
+    bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -68,13 +69,16 @@ void run(const Options& o) {
                                   "extension; expected .bde .pcd .ply .xyz, or --to");
         outFormat = *ext;
     }
+    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
     WriteOptions w;
     w.format = outFormat;
     w.encoding = validate(o, outFormat);
+    w.progress = bars.phase("writing");
 
     ReadOptions r;
     if (!o.from.empty()) r.format = parseFormat(o.from);
     r.keepInvalid = o.keepInvalid;
+    r.progress = bars.phase("reading");
     ReadReport report;
     bde::PointCloud cloud = readCloud(o.input, r, &report);
 

@@ -20,30 +20,41 @@ constexpr const char* kTool = "bde-info";
 struct Options {
     std::string input;
     std::string from;
-    bool quiet = false;
+    bool quiet = false, progress = false;
 };
 
 // Mean and median distance from every valid point to its nearest other point, through
 // the point tree (duplicates count as distance 0).
-void spacing(const bde::PointCloud& cloud, double& mean, double& median, std::size_t& used) {
+struct Spacing {
+    double mean = 0, median = 0;
+    std::size_t used = 0;  ///< points measured
+};
+
+Spacing spacingOf(const bde::PointCloud& cloud, const bde::Progress& progress) {
+    if (progress) progress(0.0);
     const bde::kdtree::PointTree tree =
         bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
+    bde::ProgressMeter meter(bde::progressPart(progress, 0.15, 1), cloud.size());  // the tree: ~15%
     std::vector<float> nearest;
     nearest.reserve(tree.size());
     for (std::size_t i = 0; i < cloud.size() && tree.size() >= 2; ++i) {
+        meter.reached(i);
         if (bde::isInvalidPoint(cloud, i)) continue;
         std::uint32_t idx[2];
         float d[2];
         if (bde::kdtree::knnSearch(tree, &cloud.positions[3 * i], 2, idx, d) == 2)
             nearest.push_back(std::sqrt(d[1]));  // d[0] is the point itself
     }
-    used = nearest.size();
-    if (nearest.empty()) return;
+    meter.finish();
+    Spacing s;
+    s.used = nearest.size();
+    if (nearest.empty()) return s;
     double sum = 0;
     for (float x : nearest) sum += x;
-    mean = sum / double(nearest.size());
+    s.mean = sum / double(nearest.size());
     std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
-    median = nearest[nearest.size() / 2];
+    s.median = nearest[nearest.size() / 2];
+    return s;
 }
 
 // The centre and the camera bde-render would frame the cloud with (no <camera>), in cloud
@@ -66,11 +77,14 @@ void printSuggestedCamera(const bde::PointCloud& cloud) {
 
 void run(const Options& o) {
     using namespace bde::io;
+    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
     ReadOptions r;
     if (!o.from.empty()) r.format = parseFormat(o.from);
     r.keepInvalid = true;  // count them, drop nothing
+    r.progress = bars.phase("reading");
     ReadReport report;
     bde::PointCloud cloud = readCloud(o.input, r, &report);
+    const Spacing spacing = spacingOf(cloud, bars.phase("spacing"));
     std::string fields;
     for (const auto& f : cloud.fieldNames()) fields += (fields.empty() ? "" : " ") + f;
     std::printf("file:      %s\n", o.input.c_str());
@@ -93,12 +107,9 @@ void run(const Options& o) {
         std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
         printSuggestedCamera(cloud);
     }
-    std::size_t used = 0;
-    double mean = 0, median = 0;
-    spacing(cloud, mean, median, used);
-    if (used > 0)
+    if (spacing.used > 0)
         std::printf("spacing:   mean %g, median %g (nearest-neighbour distance of %zu points)\n",
-                    mean, median, used);
+                    spacing.mean, spacing.median, spacing.used);
     const auto& v = cloud.viewpoint;
     if (!v.isDefault())
         std::printf("viewpoint: %g %g %g, orientation %g %g %g %g (w x y z)\n", v.position.x(),
@@ -117,7 +128,8 @@ int main(int argc, char** argv) {
     app.add_option("FILE", o.input, "cloud file, or - for stdin")->required();
     app.add_option("--from", o.from, "input format (default: sniffed)")
         ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet,
-                 "leave out the notes (what the file held that BDE skipped)");
+                 "leave out the notes (what the file held that BDE skipped) and progress bars");
     return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
 }

@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-kdbuild: build the SAH k-d tree over a cloud's surfels and save it, or check a
 // saved tree file (and that it belongs to a cloud).
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -28,7 +27,7 @@ struct Options {
     std::string shape = "disc";
     std::string radius = "auto";
     bde::kdtree::SahOptions sah;
-    bool quiet = false, points = false;
+    bool quiet = false, points = false, progress = false;
 };
 
 void parseArgs(CLI::App& app, Options& o) {
@@ -60,6 +59,7 @@ void parseArgs(CLI::App& app, Options& o) {
         ->capture_default_str();
     app.add_flag("--points", o.points,
                  "build the point tree for neighbour queries (bde-normals --tree) instead");
+    bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -100,13 +100,16 @@ struct SurfelsOfInput {
 };
 
 SurfelsOfInput surfelsOf(const std::string& input, bde::RenderSettings::Surfel shape,
-                         std::optional<float> radius) {
+                         std::optional<float> radius, const bde::tool::ProgressBars& bars) {
     bde::SceneDesc scene = isScene(input) ? bde::io::readScene(input)
                                           : bde::render::sceneOfCloud(input, shape, radius);
     scene.render.kdAccel = false;
-    const std::vector<bde::PointCloud> clouds = bde::tool::readSceneClouds(scene);
+    const std::vector<bde::PointCloud> clouds =
+        bde::tool::readSceneClouds(scene, nullptr, bars.phase("reading"));
     SurfelsOfInput out;
-    out.scene = bde::render::buildRenderScene(scene, clouds, out.report);
+    out.scene = bde::render::buildRenderScene(
+        scene, clouds, out.report, nullptr,
+        {bars.phase("estimating normals"), bars.phase("surfel radii"), {}});
     return out;
 }
 
@@ -123,7 +126,9 @@ void check(const Options& o) {
         const std::optional<float> radius = std::isnan(info.uniformRadius)
                                                 ? std::nullopt
                                                 : std::optional<float>(info.uniformRadius);
-        const SurfelsOfInput surfels = surfelsOf(o.input, renderShape(info.shape), radius);
+        const SurfelsOfInput surfels =
+            surfelsOf(o.input, renderShape(info.shape), radius,
+                      bde::tool::progressBars(kTool, o.progress, o.quiet));
         bde::kdtree::checkTreeMatches(info, surfels.scene.view, o.check);
     }
     if (!o.quiet) {
@@ -149,11 +154,13 @@ void printSurfelNotes(const bde::render::BuildReport& report) {
 
 // The point tree of a cloud, for bde-normals --tree.
 void buildPoints(const Options& o) {
-    bde::PointCloud cloud = bde::io::readCloud(o.input, {std::nullopt, true});
-    auto start = std::chrono::steady_clock::now();
+    bde::io::ReadOptions read;
+    read.keepInvalid = true;
+    read.progress = bde::tool::progressBars(kTool, o.progress, o.quiet).phase("reading");
+    bde::PointCloud cloud = bde::io::readCloud(o.input, read);
+    const auto start = bde::Clock::now();
     bde::kdtree::PointTree tree = bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = bde::secondsSince(start);
     bde::io::writeFileAtomically(
         o.output,
         bde::kdtree::encodePointTree(
@@ -171,15 +178,16 @@ void run(const Options& o) {
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
     if (o.points) return buildPoints(o);
     const std::optional<float> radius = parseRadius(o.radius);
+    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
     const SurfelsOfInput surfels = surfelsOf(
         o.input,
         o.shape == "disc" ? bde::RenderSettings::Surfel::Disc : bde::RenderSettings::Surfel::Sphere,
-        radius);
+        radius, bars);
     const bde::kdtree::SurfelView* view = &surfels.scene.view;
-    auto start = std::chrono::steady_clock::now();
-    bde::kdtree::SurfelTree tree = bde::kdtree::buildSurfelTree(*view, o.sah);
-    double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto start = bde::Clock::now();
+    bde::kdtree::SurfelTree tree =
+        bde::kdtree::buildSurfelTree(*view, o.sah, bars.phase("building the tree"));
+    const double seconds = bde::secondsSince(start);
 
     bde::kdtree::TreeFileInfo info;
     info.shape = view->shape;

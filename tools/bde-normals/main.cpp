@@ -23,6 +23,8 @@
 namespace {
 
 using namespace bde::tool::normals;
+using bde::tool::ProgressBars;
+using bde::tool::progressBars;
 
 void parseArgs(CLI::App& app, Options& o) {
     app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
@@ -67,6 +69,7 @@ void parseArgs(CLI::App& app, Options& o) {
         ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
     app.add_option("--to", o.to, "output format (default: from OUT; bde for -)")
         ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+    bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 
@@ -106,9 +109,11 @@ bde::kdtree::PointTree savedTree(const Options& o, const bde::PointCloud& cloud)
 
 // Normals and curvature by the chosen backend (FLANN's neighbours, or the module's own).
 bde::normals::NormalResult estimate(const Options& o, const bde::normals::NormalOptions& options,
-                                    const bde::PointCloud& cloud, RunSummary& summary) {
+                                    const bde::PointCloud& cloud, const ProgressBars& bars,
+                                    RunSummary& summary) {
     const std::size_t n = cloud.size();
     bde::normals::NormalOptions e = options;
+    e.progress = bars.phase("estimating normals");
     // More neighbours than points is all of them: no buffer sized by an absurd -k.
     if (n > 0 && e.k > n) e.k = n;
     bde::kdtree::PointTree saved;
@@ -136,7 +141,7 @@ bde::normals::NormalResult estimate(const Options& o, const bde::normals::Normal
 // Orients the normals as --orient says: towards the viewpoint (--viewpoint, else the
 // cloud's), consistently by a minimum spanning tree, or not at all.
 void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& normals,
-            RunSummary& summary) {
+            const ProgressBars& bars, RunSummary& summary) {
     const auto start = bde::Clock::now();
     summary.orientation = o.orient;
     if (o.orient == "viewpoint") {
@@ -150,8 +155,10 @@ void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& 
         std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
         summary.orientation = text;
     } else if (o.orient == "mst") {
+        bde::normals::MstOptions mst;
+        mst.progress = bars.phase("orienting");
         const std::size_t parts = bde::normals::orientByMinimumSpanningTree(
-            cloud.positions.data(), cloud.size(), normals.data());
+            cloud.positions.data(), cloud.size(), normals.data(), mst);
         summary.orientation =
             "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
     }
@@ -160,16 +167,18 @@ void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& 
 
 void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
+    const ProgressBars bars = progressBars(kTool, o.progress, o.quiet);
     bde::io::ReadOptions r;
     if (!o.from.empty()) r.format = bde::io::parseFormat(o.from);
     r.keepInvalid = o.keepInvalid;
+    r.progress = bars.phase("reading");
     bde::io::ReadReport read;
     bde::PointCloud cloud = bde::io::readCloud(o.input, r, &read);
     const bde::PointCloud reference =
         o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
     RunSummary summary;
-    bde::normals::NormalResult result = estimate(o, options, cloud, summary);
-    orient(o, cloud, result.normals, summary);
+    bde::normals::NormalResult result = estimate(o, options, cloud, bars, summary);
+    orient(o, cloud, result.normals, bars, summary);
     std::vector<std::string> notes = read.notes;
     if (read.invalidDropped > 0)
         notes.push_back(std::to_string(read.invalidDropped) +
@@ -181,6 +190,7 @@ void run(const Options& o) {
     if (!o.quiet) printReport(o, options, cloud, reference, summary);
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
+    w.progress = bars.phase("writing");
     bde::io::writeCloud(cloud, o.output, w, &notes);
     if (o.quiet) return;
     for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());

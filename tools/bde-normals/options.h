@@ -16,7 +16,7 @@ struct Options {
     std::vector<float> viewpoint;
     int threads = 0;
     bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
-         kGiven = false;
+         kGiven = false, progress = false;
     std::string compare, tree;
 };
 

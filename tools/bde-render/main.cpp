@@ -3,7 +3,6 @@
 // bde-render: scene XML + clouds (+ a saved tree) -> PNG or PFM, with a progress bar and a
 // summary of what was traced.
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -28,33 +27,11 @@ constexpr const char* kTool = "bde-render";
 
 struct Options {
     std::vector<std::string> inputs;
-    std::string scene, output, tree, format;
+    std::string output, tree, format;
     bool init = false;
     std::optional<int> threads, samples;
     std::optional<long long> seed;
     bool progress = false, quiet = false;
-};
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// "\r[#######.......]  47%  1.2 s, ETA 1.4 s" on stderr.
-struct ProgressBar {
-    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-    double lastDrawn = -1;
-    void operator()(double fraction) {
-        if (lastDrawn >= 1 || (fraction < 1 && fraction - lastDrawn < 0.01)) return;
-        lastDrawn = fraction;
-        const double t = secondsSince(start);
-        const int width = 30, filled = int(fraction * width);
-        std::string bar(filled, '#');
-        bar.resize(width, '.');
-        const double eta = fraction > 0 ? t * (1 - fraction) / fraction : 0;
-        std::fprintf(stderr, "\r%s: [%s] %3d%%  %.1f s, ETA %.1f s ", kTool, bar.c_str(),
-                     int(100 * fraction), t, eta);
-        if (fraction >= 1) std::fprintf(stderr, "\n");
-    }
 };
 
 // No <camera> (or auto="true"): frame the surfels as render::frameCamera does, from the
@@ -74,72 +51,76 @@ void frameAutomatically(bde::SceneDesc& scene, const bde::render::RenderScene& b
                  c.lookAt.z());
 }
 
-void run(const Options& given) {
-    if (given.init) {
-        if (given.inputs.empty()) throw bde::UsageError("--init: expected one or more CLOUDs");
-        std::fputs(bde::tool::initialScene(given.inputs,
-                                           given.output.empty() ? "render.png" : given.output)
-                       .c_str(),
-                   stdout);
-        return;
-    }
-    if (given.inputs.size() != 1) throw bde::UsageError("expected one SCENE (or --init CLOUD...)");
-    Options o = given;
-    o.scene = given.inputs.front();
-    auto t0 = std::chrono::steady_clock::now();
-    bde::SceneDesc scene = bde::io::readScene(o.scene);
+// The image format, checked before the work, not after: --format, else the output's
+// extension; PNG for standard output.
+std::string imageFormat(const std::string& format, const std::string& output) {
+    if (!format.empty()) return format;
+    if (output == "-") return "png";
+    auto dot = output.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != "png" && ext != "pfm")
+        throw bde::UsageError(output +
+                              ": expected an image path ending in .png or .pfm, or "
+                              "--format png|pfm");
+    return ext;
+}
+
+std::optional<bde::render::SavedTree> readSavedTree(const std::string& path) {
+    if (path.empty()) return std::nullopt;
+    bde::io::FileBytes bytes = bde::io::readFileOrStdin(path);
+    std::optional<bde::render::SavedTree> saved(std::in_place);
+    saved->name = path;
+    saved->tree = bde::kdtree::decodeSurfelTree(bytes.view(), path, saved->info);
+    return saved;
+}
+
+void writeInit(const Options& o) {
+    if (o.inputs.empty()) throw bde::UsageError("--init: expected one or more CLOUDs");
+    const std::string output = o.output.empty() ? "render.png" : o.output;
+    std::fputs(bde::tool::initialScene(o.inputs, output).c_str(), stdout);
+}
+
+void run(const Options& o) {
+    if (o.init) return writeInit(o);
+    if (o.inputs.size() != 1) throw bde::UsageError("expected one SCENE (or --init CLOUD...)");
+    const auto t0 = bde::Clock::now();
+    bde::SceneDesc scene = bde::io::readScene(o.inputs.front());
     if (o.threads) scene.render.threads = *o.threads;
     if (o.samples) scene.render.samples = *o.samples;
     if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
     const std::string output = !o.output.empty() ? o.output : scene.render.output;
     if (output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
-    // The image format, checked before the work, not after: --format, else the
-    // extension; PNG for standard output.
-    std::string format = o.format;
-    if (format.empty() && output != "-") {
-        auto dot = output.rfind('.');
-        std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
-        for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (ext != "png" && ext != "pfm")
-            throw bde::UsageError(output +
-                                  ": expected an image path ending in .png or .pfm, or "
-                                  "--format png|pfm");
-        format = ext;
-    }
-    if (format.empty()) format = "png";
+    const std::string format = imageFormat(o.format, output);
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
 
+    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
     std::size_t dropped = 0;
-    std::vector<bde::PointCloud> clouds = bde::tool::readSceneClouds(scene, &dropped);
-    std::optional<bde::render::SavedTree> saved;
-    if (!o.tree.empty()) {
-        bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
-        saved.emplace();
-        saved->name = o.tree;
-        saved->tree = bde::kdtree::decodeSurfelTree(bytes.view(), o.tree, saved->info);
-    }
-    const double loadSeconds = secondsSince(t0);
+    std::vector<bde::PointCloud> clouds =
+        bde::tool::readSceneClouds(scene, &dropped, bars.phase("reading"));
+    std::optional<bde::render::SavedTree> saved = readSavedTree(o.tree);
+    const double loadSeconds = bde::secondsSince(t0);
     bde::render::BuildReport build;
+    const bde::render::BuildProgress building{bars.phase("estimating normals"),
+                                              bars.phase("surfel radii"),
+                                              bars.phase("building the tree")};
     bde::render::RenderScene built =
-        bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr);
+        bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr, building);
     if (scene.camera.automatic) frameAutomatically(scene, built, clouds, o.quiet);
     clouds.clear();
     std::vector<std::string> warnings = bde::render::sceneWarnings(built, scene);
 
     bde::render::RenderStats stats;
-    bde::render::Progress progress;
-    ProgressBar bar;
-    if (!o.quiet && (o.progress || bde::tool::stderrIsTerminal())) progress = std::ref(bar);
-    bde::Image image = bde::render::renderImage(built, scene, stats, progress);
-    auto t1 = std::chrono::steady_clock::now();
+    bde::Image image = bde::render::renderImage(built, scene, stats, bars.phase("rendering"));
+    const auto t1 = bde::Clock::now();
     if (format == "pfm")
         bde::io::writePfm(image, output);
     else
         bde::io::writePng(image, output);
-    const double writeSeconds = secondsSince(t1);
+    const double writeSeconds = bde::secondsSince(t1);
     if (o.quiet) return;
     // After the summary's progress bar: why the image may be black, if it is.
     for (const std::string& w : bde::render::imageWarnings(image)) warnings.push_back(w);
@@ -188,8 +169,7 @@ int main(int argc, char** argv) {
                                             : std::string();
             },
             ""));
-    app.add_flag("--progress", o.progress,
-                 "show the progress bar even when stderr is not a terminal");
+    bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
     return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });
 }

@@ -23,12 +23,15 @@
 #include "bde/io/atomic_output.h"
 #include "bde/version.h"
 
+#include "progress_bar.h"
+
 namespace bde::tool {
 
 enum ExitCode { kSuccess = 0, kUsage = 1, kBadInput = 2, kInternal = 3 };
 
 /// Prints "<tool>: error: <message>" on stderr.
 inline void printError(const std::string& tool, const std::string& message) {
+    endProgressLine();
     std::cerr << tool << ": error: " << message << '\n';
 }
 
@@ -46,6 +49,18 @@ inline CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::str
 
 /// True when stderr is a terminal (progress bars and colours only then).
 inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+/// --progress, as every tool with long phases takes it.
+inline CLI::Option* addProgressFlag(CLI::App& app, bool& progress) {
+    return app.add_flag("--progress", progress,
+                        "progress bars on stderr even when it is not a terminal (on one, "
+                        "phases longer than half a second show one anyway)");
+}
+
+/// The progress bars of this run: with --progress, or on a terminal; never with -q.
+inline ProgressBars progressBars(const std::string& tool, bool forced, bool quiet) {
+    return ProgressBars(tool, forced, quiet, stderrIsTerminal());
+}
 
 /// Parses argv into app, then calls run(); maps every outcome to an exit code. CLI11's own
 /// codes (100 and up) never escape: help and version are 0, any parse error is 1.

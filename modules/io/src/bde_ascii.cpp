@@ -332,8 +332,11 @@ void appendTriple(std::string& out, const char* key, const Eigen::Vector3f& v) {
 
 }  // namespace
 
-PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report) {
+PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
     TextScanner text(bytes, name);
+    ProgressMeter meter(progress, bytes.size());
+    text.reportTo(&meter);
     text.skipEmptyAndCommentLines();
     long long version = 0;
     if (!text.tryNumber(version)) text.failExpected("version", "a BDE version number (1 or 2)");
@@ -341,7 +344,9 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
         text.fail("version",
                   "unknown BDE version " + std::to_string(version) + ", expected 1 or 2");
     text.expectLineEnd("version");
-    return version == 1 ? readVersion1(text, report) : readVersion2(text, report);
+    PointCloud cloud = version == 1 ? readVersion1(text, report) : readVersion2(text, report);
+    meter.finish();
+    return cloud;
 }
 
 void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {

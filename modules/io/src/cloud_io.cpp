@@ -142,16 +142,16 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
     PointCloud cloud;
     switch (format) {
         case Format::Bde:
-            cloud = detail::readBde(bytes, name, r);
+            cloud = detail::readBde(bytes, name, r, options.progress);
             break;
         case Format::Pcd:
-            cloud = detail::readPcd(bytes, name, r);
+            cloud = detail::readPcd(bytes, name, r, options.progress);
             break;
         case Format::Ply:
-            cloud = detail::readPly(bytes, name, r);
+            cloud = detail::readPly(bytes, name, r, options.progress);
             break;
         case Format::Xyz:
-            cloud = detail::readXyz(bytes, name, r);
+            cloud = detail::readXyz(bytes, name, r, options.progress);
             break;
     }
     // PCD and PLY carry an "object" index but not the objects: name them by number.
@@ -193,7 +193,7 @@ PointCloud readCloud(const std::string& path, const ReadOptions& options, ReadRe
 namespace {
 
 void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detail::ByteSink& sink,
-                std::vector<std::string>* notes) {
+                std::vector<std::string>* notes, const Progress& progress = {}) {
     cloud.validate();
     std::vector<std::string> local;
     std::vector<std::string>& n = notes ? *notes : local;
@@ -201,6 +201,8 @@ void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detai
         throw UsageError(formatName(format) + " is a text format; binary output needs pcd or ply");
     if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
         throw UsageError("binary_compressed exists only for pcd");
+    ProgressMeter meter(progress, cloud.size());
+    sink.meter = &meter;
     switch (format) {
         case Format::Bde:
             detail::writeBde(cloud, sink, n);
@@ -216,6 +218,8 @@ void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detai
             break;
     }
     sink.finish();
+    sink.meter = nullptr;
+    meter.finish();
 }
 
 }  // namespace
@@ -247,7 +251,7 @@ void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOpt
     detail::ByteSink sink;
     sink.flush = [&out](std::string_view chunk) { out.write(chunk); };
     sink.buffer.reserve(detail::ByteSink::kChunk + 4096);
-    encodeInto(cloud, format, encoding, sink, notes);
+    encodeInto(cloud, format, encoding, sink, notes, options.progress);
     out.commit();
 }
 

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The per-format readers and writers behind cloud_io.h. Private to modules/io. Readers
-// take the whole file in memory and its display name; writers return the file's bytes.
+// take the whole file in memory, its display name and a Progress (over the bytes or rows
+// parsed); writers put the file's bytes into a ByteSink.
 
 #include <functional>
 #include <string>
@@ -10,19 +11,24 @@
 #include <vector>
 
 #include "bde/core/point_cloud.h"
+#include "bde/core/progress.h"
 #include "bde/io/cloud_io.h"
 
 namespace bde::io::detail {
 
 /// Where writers put their bytes: a buffer that is handed on in chunks of about 1 MiB
-/// (to a file, say) when `flush` is set, or keeps everything otherwise.
+/// (to a file, say) when `flush` is set, or keeps everything otherwise. The rows written
+/// are reported to `meter` when set.
 struct ByteSink {
     static constexpr std::size_t kChunk = 1 << 20;
     std::string buffer;
     std::function<void(std::string_view)> flush;
+    ProgressMeter* meter = nullptr;
+    std::size_t rows = 0;
 
     /// Called by writers after each row: passes a full chunk on.
     void rowDone() {
+        if (meter) meter->reached(++rows);
         if (flush && buffer.size() >= kChunk) {
             flush(buffer);
             buffer.clear();
@@ -37,17 +43,21 @@ struct ByteSink {
     }
 };
 
-PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report);
+PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress);
 void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
 
-PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report);
+PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress);
 void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
 
-PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report);
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress);
 void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
               std::vector<std::string>& notes);
 
-PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report);
+PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress);
 void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
               std::vector<std::string>& notes);
 

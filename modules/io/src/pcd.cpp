@@ -336,7 +336,8 @@ std::vector<std::uint8_t> decodeBinaryBody(std::string_view bytes, std::size_t d
 
 }  // namespace
 
-PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report) {
+PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
     quietPcl();
     TextScanner text(bytes, name);
     const PcdHeader h = PcdHeaderReader(text).read();
@@ -351,7 +352,10 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
     PointCloud cloud;
     std::vector<double> wide;
     std::vector<Binding> bindings;
+    // Over the bytes of text, or the rows of a binary body.
+    ProgressMeter meter(progress, h.data == "ascii" ? bytes.size() : n);
     if (h.data == "ascii") {
+        text.reportTo(&meter);
         bindings = readAsciiRows(text, columns, {n, headerAt, headerAt, "point", "points", true},
                                  cloud, &wide);
     } else {
@@ -360,9 +364,12 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
                          headerAt);
         const std::vector<std::uint8_t> rows = decodeBinaryBody(bytes, dataIdx, h, pointStep, name);
         bindings = bindColumns(columns, n, cloud, headerAt, &wide);
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n; ++i) {
             decodeBinaryRow(rows.data() + i * pointStep, bindings, i, false);
+            meter.reached(i);
+        }
     }
+    meter.finish();
     noteRounding(bindings, name, report.notes);
     finishWidePositions(cloud, wide, name, report.notes);
     cloud.viewpoint = h.viewpoint;

@@ -242,8 +242,9 @@ const Element& vertexElement(const PlyHeader& h, const std::string& name, ReadRe
 std::vector<Binding> readAsciiVertices(std::string_view body, const PlyHeader& h,
                                        const Element& vertex, const std::vector<Column>& columns,
                                        const std::string& name, PointCloud& cloud,
-                                       std::vector<double>& wide) {
+                                       std::vector<double>& wide, ProgressMeter& meter) {
     TextScanner rows(body, name, h.bodyLine);
+    rows.reportTo(&meter);
     for (const auto& e : h.elements) {
         if (&e == &vertex) break;
         for (std::size_t r = 0; r < e.count; ++r) {
@@ -263,7 +264,8 @@ std::vector<Binding> readAsciiVertices(std::string_view body, const PlyHeader& h
 std::vector<Binding> readBinaryVertices(std::string_view body, const PlyHeader& h,
                                         const Element& vertex, const std::vector<Column>& columns,
                                         std::size_t recordSize, const std::string& name,
-                                        PointCloud& cloud, std::vector<double>& wide) {
+                                        PointCloud& cloud, std::vector<double>& wide,
+                                        ProgressMeter& meter) {
     const bool bigEndian = h.encoding == PlyEncoding::BigEndian;
     std::size_t pos = 0;
     for (const auto& e : h.elements) {
@@ -278,14 +280,17 @@ std::vector<Binding> readBinaryVertices(std::string_view body, const PlyHeader& 
                                        std::to_string(room) + " (truncated?)");
     std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
     const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
         decodeBinaryRow(data + i * recordSize, bindings, i, bigEndian);
+        meter.reached(pos + i * recordSize);
+    }
     return bindings;
 }
 
 }  // namespace
 
-PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report) {
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
     TextScanner text(bytes, name);
     const PlyHeader h = PlyHeaderReader(text).read();
     const Element& vertex = vertexElement(h, name, report);
@@ -299,14 +304,17 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
     PointCloud cloud;
     std::vector<double> wide;  // double coordinates, if the file has them
     std::vector<Binding> bindings;
+    ProgressMeter meter(progress, body.size());
     if (h.encoding == PlyEncoding::Ascii) {
         report.encoding = "ascii";
-        bindings = readAsciiVertices(body, h, vertex, columns, name, cloud, wide);
+        bindings = readAsciiVertices(body, h, vertex, columns, name, cloud, wide, meter);
     } else {
         report.encoding =
             h.encoding == PlyEncoding::BigEndian ? "binary_big_endian" : "binary_little_endian";
-        bindings = readBinaryVertices(body, h, vertex, columns, recordSize, name, cloud, wide);
+        bindings =
+            readBinaryVertices(body, h, vertex, columns, recordSize, name, cloud, wide, meter);
     }
+    meter.finish();
     noteRounding(bindings, name, report.notes);
     finishWidePositions(cloud, wide, name, report.notes);
     cloud.width = static_cast<std::uint32_t>(vertex.count);

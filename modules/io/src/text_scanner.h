@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "bde/core/error.h"
+#include "bde/core/progress.h"
 
 namespace bde::io::detail {
 
@@ -26,6 +27,9 @@ class TextScanner {
           end_(text.data() + text.size()),
           line_(firstLine),
           file_(std::move(file)) {}
+
+    /// Reports the offset reached to `meter` at every line (not owned; null: none).
+    void reportTo(ProgressMeter* meter) { meter_ = meter; }
 
     long line() const { return line_; }
     const std::string& file() const { return file_; }
@@ -55,6 +59,7 @@ class TextScanner {
             ++p_;
             ++line_;
         }
+        if (meter_) meter_->reached(offset());
     }
     /// Skips lines that are empty or whose first non-blank character is '#'.
     void skipEmptyAndCommentLines() {
@@ -199,6 +204,7 @@ class TextScanner {
     const char* end_;
     long line_;
     std::string file_;
+    ProgressMeter* meter_ = nullptr;
 };
 
 }  // namespace bde::io::detail

@@ -11,10 +11,13 @@
 
 namespace bde::io::detail {
 
-PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report) {
+PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
     report.encoding = "ascii";
     PointCloud cloud;
     TextScanner text(bytes, name);
+    ProgressMeter meter(progress, bytes.size());
+    text.reportTo(&meter);
     int columns = 0;           // 3 or 6, fixed by the first point line
     std::vector<double> wide;  // coordinates in double once a large one appears
     bool isWide = false;
@@ -58,6 +61,7 @@ PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& 
         cloud.positions.insert(cloud.positions.end(), v, v + 3);
         if (columns == 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);
     }
+    meter.finish();
     if (isWide) {
         cloud.positions.resize(wide.size());
         finishWidePositions(cloud, wide, name, report.notes);

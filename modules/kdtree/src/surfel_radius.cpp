@@ -17,12 +17,15 @@ std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
     PointTree tree = buildPointTree(xyz, n);
     const std::size_t k = options.neighbours + 1;  // the point finds itself first
     const long count = static_cast<long>(n);
+    constexpr long kChunk = 4096;
+    ProgressMeter meter(options.progress, n);
 #pragma omp parallel
     {
         std::vector<std::uint32_t> idx(k);
         std::vector<float> d(k);
-#pragma omp for schedule(dynamic, 4096)
+#pragma omp for schedule(dynamic, kChunk)
         for (long i = 0; i < count; ++i) {
+            if (i % kChunk == kChunk - 1) meter.add(kChunk);
             const float* p = xyz + 3 * i;
             if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) continue;
             if (knnSearch(tree, p, k, idx.data(), d.data()) == k)
@@ -41,6 +44,7 @@ std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
     }
     for (float& r : radii)
         if (r < 0) r = median;
+    meter.finish();
     return radii;
 }
 

@@ -60,12 +60,18 @@ float surfaceArea(const Eigen::Vector3f& d) {
 constexpr int kParallelDepth = 4;
 constexpr std::size_t kParallelMinSurfels = 20000;
 
+// Progress of a build: the root holds kBuildUnits of work, each split hands its
+// children shares in proportion to their surfels, and a leaf's share is done when it is
+// made (so a subtree counts in proportion to its size, as its build time does).
+constexpr double kBuildUnits = 1099511627776.0;  // 2^40: a leaf's share is never below 1
+
 struct Builder {
     const SahOptions& o;
     std::size_t surfelCount;
     std::vector<KdNode> nodes;
     std::vector<std::uint32_t> indices;
     std::vector<std::uint8_t> side;  // per surfel: 1 below the split, 2 above, 3 both
+    ProgressMeter* meter = nullptr;
 
     // Appends a subtree built separately, moving its links and leaf offsets.
     void splice(const Builder& sub) {
@@ -91,12 +97,18 @@ struct Builder {
             KdNode::leaf(static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(count)));
     }
 
-    void build(const Eigen::AlignedBox3f& box, EdgeLists& edges, int depth, int badRefines) {
+    void makeLeaf(const std::vector<Edge>& edges, double share) {
+        makeLeaf(edges);
+        meter->add(std::size_t(share));
+    }
+
+    void build(const Eigen::AlignedBox3f& box, EdgeLists& edges, int depth, int badRefines,
+               double share) {
         const std::size_t n = edges[0].size() / 2;
         const Eigen::Vector3f d = box.sizes();
         const float totalArea = surfaceArea(d);
         if (n <= o.maxLeaf || depth >= o.maxDepth || !(totalArea > 0.0f)) {
-            makeLeaf(edges[0]);
+            makeLeaf(edges[0], share);
             return;
         }
         // ---- choose the split: every box edge inside the node, on every axis
@@ -131,7 +143,7 @@ struct Builder {
         const float oldCost = o.intersectCost * float(n);
         if (bestCost > oldCost) ++badRefines;
         if ((bestCost > 4 * oldCost && n < 16) || bestAxis < 0 || badRefines >= o.badRefines) {
-            makeLeaf(edges[0]);
+            makeLeaf(edges[0], share);
             return;
         }
         // ---- classify: starts before the split go below, ends after it go above
@@ -155,20 +167,23 @@ struct Builder {
         Eigen::AlignedBox3f belowBox = box, aboveBox = box;
         belowBox.max()[bestAxis] = tSplit;
         aboveBox.min()[bestAxis] = tSplit;
+        const double belowShare = share * double(belowEdges[0].size()) /
+                                  double(belowEdges[0].size() + aboveEdges[0].size());
+        const double aboveShare = share - belowShare;
         const std::size_t self = nodes.size();
         nodes.emplace_back();
         if (depth < kParallelDepth && n >= kParallelMinSurfels && omp_in_parallel()) {
-            Builder above{o, surfelCount, {}, {}, std::vector<std::uint8_t>(surfelCount, 0)};
+            Builder above{o, surfelCount, {}, {}, std::vector<std::uint8_t>(surfelCount, 0), meter};
             std::exception_ptr failure;  // exceptions must not leave a task
-#pragma omp task default(shared) firstprivate(depth, badRefines)
+#pragma omp task default(shared) firstprivate(depth, badRefines, aboveShare)
             {
                 try {
-                    above.build(aboveBox, aboveEdges, depth + 1, badRefines);
+                    above.build(aboveBox, aboveEdges, depth + 1, badRefines, aboveShare);
                 } catch (...) {
                     failure = std::current_exception();
                 }
             }
-            build(belowBox, belowEdges, depth + 1, badRefines);
+            build(belowBox, belowEdges, depth + 1, badRefines, belowShare);
 #pragma omp taskwait
             if (failure) std::rethrow_exception(failure);
             const std::size_t aboveChild = nodes.size();
@@ -178,10 +193,10 @@ struct Builder {
                 KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
             return;
         }
-        build(belowBox, belowEdges, depth + 1, badRefines);
+        build(belowBox, belowEdges, depth + 1, badRefines, belowShare);
         const std::size_t aboveChild = nodes.size();
         BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
-        build(aboveBox, aboveEdges, depth + 1, badRefines);
+        build(aboveBox, aboveEdges, depth + 1, badRefines, aboveShare);
         nodes[self] = KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
     }
 };
@@ -255,7 +270,8 @@ void traverse(const SurfelTree& tree, const Ray& ray, float tMin, float tMax, Le
 
 }  // namespace
 
-SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options) {
+SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options,
+                           const Progress& progress) {
     if (options.maxLeaf < 1) throw UsageError("the leaf size must be at least 1");
     if (!(options.intersectCost > 0) || !(options.traversalCost > 0) ||
         !std::isfinite(options.intersectCost) || !std::isfinite(options.traversalCost))
@@ -290,18 +306,27 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options)
             edges[a].push_back({b.max()[a], code | 1});
         }
     }
-    for (auto& e : edges) std::sort(e.begin(), e.end());
+    // Sorting the edges takes about a quarter of the build (2M surfels, 2 cores).
+    const Progress sorting = progressPart(progress, 0, 0.25);
+    if (sorting) sorting(0.0);
+    for (int a = 0; a < 3; ++a) {
+        std::sort(edges[a].begin(), edges[a].end());
+        if (sorting) sorting((a + 1) / 3.0);
+    }
     if (edges[0].empty()) {
         tree.nodes.push_back(KdNode::leaf(0, 0));
         return tree;
     }
-    Builder builder{tree.options, n, {}, {}, std::vector<std::uint8_t>(n, 0)};
+    ProgressMeter meter(progressPart(progress, 0.25, 1), std::size_t(kBuildUnits));
+    Builder builder{tree.options, n, {}, {}, std::vector<std::uint8_t>(n, 0), &meter};
     std::exception_ptr failure;
+    // The master thread starts the build (and so reports its progress); the team takes
+    // the tasks.
 #pragma omp parallel
-#pragma omp single
+#pragma omp master
     {
         try {
-            builder.build(tree.bounds, edges, 0, 0);
+            builder.build(tree.bounds, edges, 0, 0, kBuildUnits);
         } catch (...) {
             failure = std::current_exception();
         }
@@ -310,6 +335,7 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options)
     tree.nodes = std::move(builder.nodes);
     tree.indices = std::move(builder.indices);
     attachSurfels(tree, surfels);
+    meter.finish();
     return tree;
 }
 

@@ -135,37 +135,45 @@ std::size_t bruteNeighbours(const float* xyz, std::size_t n, const float* q, con
     return out.size();
 }
 
-}  // namespace
+// Reports the chunk of kChunk queries that index s ends (the loops' OpenMP chunks).
+constexpr long kChunk = 1024;
+void chunkDone(ProgressMeter& meter, long s) {
+    if (s % kChunk == kChunk - 1) meter.add(kChunk);
+}
 
-NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOptions& o) {
-    validate(o);
+NormalResult bruteForceNormals(const float* xyz, std::size_t n, const NormalOptions& o,
+                               ProgressMeter& meter) {
     NormalResult result = emptyResult(n);
     std::size_t failed = 0;
-    if (o.backend == SearchBackend::BruteForce) {
 #pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
-        {
-            std::vector<std::pair<float, std::uint32_t>> scratch;
-            std::vector<std::uint32_t> nb;
-#pragma omp for schedule(dynamic, 64)
-            for (long i = 0; i < long(n); ++i) {
-                const float* q = xyz + 3 * i;
-                if (!isFinitePoint(q)) {
-                    ++failed;
-                    continue;
-                }
-                const std::size_t count = bruteNeighbours(xyz, n, q, o, scratch, nb);
-                if (!fitNormal(xyz, q, nb.data(), count, o, &result.normals[3 * i],
-                               result.curvature[i]))
-                    ++failed;
+    {
+        std::vector<std::pair<float, std::uint32_t>> scratch;
+        std::vector<std::uint32_t> nb;
+#pragma omp for schedule(dynamic, kChunk)
+        for (long i = 0; i < long(n); ++i) {
+            const float* q = xyz + 3 * i;
+            chunkDone(meter, i);
+            if (!isFinitePoint(q)) {
+                ++failed;
+                continue;
             }
+            const std::size_t count = bruteNeighbours(xyz, n, q, o, scratch, nb);
+            if (!fitNormal(xyz, q, nb.data(), count, o, &result.normals[3 * i],
+                           result.curvature[i]))
+                ++failed;
         }
-        result.failed = failed;
-        return result;
     }
+    result.failed = failed;
+    return result;
+}
+
+NormalResult treeNormals(const float* xyz, std::size_t n, const NormalOptions& o,
+                         ProgressMeter& meter) {
+    NormalResult result = emptyResult(n);
     kdtree::PointTree built;
     if (!o.tree) built = kdtree::buildPointTree(xyz, n);
     const kdtree::PointTree& tree = o.tree ? *o.tree : built;
-    failed = n - tree.size();  // invalid points are not indexed
+    std::size_t failed = n - tree.size();  // invalid points are not indexed
     // Queries go in the tree's leaf order: neighbouring queries touch the same nodes and
     // leaves, which keeps them in cache (2-5x faster than file order on large clouds).
     const std::uint32_t* order = tree.indices.data();
@@ -176,10 +184,11 @@ NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOption
         std::vector<float> dist(o.k);
         std::vector<kdtree::Neighbor> found;
         std::vector<std::uint32_t> nb;
-#pragma omp for schedule(dynamic, 1024)
+#pragma omp for schedule(dynamic, kChunk)
         for (long s = 0; s < queries; ++s) {
             const std::uint32_t i = order[s];
             const float* q = xyz + 3 * std::size_t(i);
+            chunkDone(meter, s);
             const std::uint32_t* neighbours = idx.data();
             std::size_t count = 0;
             if (o.k > 0) {
@@ -201,6 +210,18 @@ NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOption
         }
     }
     result.failed = failed;
+    return result;
+}
+
+}  // namespace
+
+NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOptions& o) {
+    validate(o);
+    ProgressMeter meter(o.progress, n);
+    NormalResult result = o.backend == SearchBackend::BruteForce
+                              ? bruteForceNormals(xyz, n, o, meter)
+                              : treeNormals(xyz, n, o, meter);
+    meter.finish();
     return result;
 }
 

@@ -79,15 +79,19 @@ struct Graph {
     std::vector<std::uint32_t> adjacent;
 };
 
-Graph knnGraph(const Slots& slots, std::size_t neighbours) {
+// The queries take about 40% of the graph's time, symmetrising the rest (2M points).
+Graph knnGraph(const Slots& slots, std::size_t neighbours, const Progress& progress) {
+    constexpr long kChunk = 4096;
+    ProgressMeter meter(progressPart(progress, 0, 0.4), slots.size());
     const std::size_t m = slots.size(), k = neighbours + 1;  // the point finds itself first
     std::vector<std::uint32_t> knn(m * k, UINT32_MAX);
     const long count = static_cast<long>(m);
 #pragma omp parallel
     {
         std::vector<float> d(k);
-#pragma omp for schedule(dynamic, 4096)
+#pragma omp for schedule(dynamic, kChunk)
         for (long s = 0; s < count; ++s) {
+            if (s % kChunk == kChunk - 1) meter.add(kChunk);
             std::uint32_t* row = &knn[std::size_t(s) * k];
             const std::size_t found = kdtree::knnSearch(
                 slots.tree, &slots.tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
@@ -103,7 +107,9 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours) {
     };
     Graph g;
     g.offsets.assign(m + 1, 0);
+    meter.finish();
     forEachEdge([&](std::uint32_t a, std::uint32_t b) { ++g.offsets[a + 1], ++g.offsets[b + 1]; });
+    if (progress) progress(0.7);
     for (std::size_t s = 0; s < m; ++s) g.offsets[s + 1] += g.offsets[s];
     g.adjacent.resize(g.offsets[m]);
     std::vector<std::size_t> fill(g.offsets.begin(), g.offsets.end() - 1);
@@ -111,6 +117,7 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours) {
         g.adjacent[fill[a]++] = b;
         g.adjacent[fill[b]++] = a;
     });
+    if (progress) progress(1.0);
     return g;
 }
 
@@ -120,8 +127,12 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours) {
 // bucket do not matter for orientation.
 class PrimOrientation {
   public:
-    PrimOrientation(Slots& slots, const Graph& graph)
-        : slots_(slots), graph_(graph), done_(slots.size(), 0), buckets_(kBuckets) {}
+    PrimOrientation(Slots& slots, const Graph& graph, const Progress& progress)
+        : slots_(slots),
+          graph_(graph),
+          done_(slots.size(), 0),
+          buckets_(kBuckets),
+          meter_(progress, slots.size()) {}
 
     bool reached(std::uint32_t s) const { return done_[s] != 0; }
 
@@ -149,6 +160,7 @@ class PrimOrientation {
     // Marks v reached and queues its unreached neighbours at cost 1 - |n_v . n_w|.
     void visit(std::uint32_t v) {
         done_[v] = 1;
+        meter_.reached(++visited_);
         const Eigen::Vector3f nv = slots_.normal(v);
         for (std::size_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
             const std::uint32_t w = graph_.adjacent[e];
@@ -167,6 +179,8 @@ class PrimOrientation {
     std::vector<std::vector<Candidate>> buckets_;
     int lowest_ = kBuckets;  // no bucket below this one holds anything
     std::size_t queued_ = 0;
+    ProgressMeter meter_;
+    std::size_t visited_ = 0;
 };
 
 }  // namespace
@@ -177,7 +191,8 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
     Slots slots = slotsOf(xyz, n, normals);
     const std::size_t m = slots.size();
     if (m == 0) return 0;
-    const Graph graph = knnGraph(slots, options.k);
+    // The graph takes about two thirds of the time, Prim's walk the rest (2M points).
+    const Graph graph = knnGraph(slots, options.k, progressPart(options.progress, 0, 0.65));
     // Seeds: the points farthest from the centroid first; each starts a part not yet
     // reached, its normal turned away from the centroid (the outward side there).
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -187,7 +202,7 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
     for (std::size_t s = 0; s < m; ++s)
         seeds[s] = {-float((slots.position(s) - centroid).squaredNorm()), std::uint32_t(s)};
     std::sort(seeds.begin(), seeds.end());
-    PrimOrientation prim(slots, graph);
+    PrimOrientation prim(slots, graph, progressPart(options.progress, 0.65, 1));
     std::size_t parts = 0;
     for (const auto& [key, seed] : seeds) {
         if (prim.reached(seed)) continue;
@@ -198,6 +213,7 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
     }
     for (std::size_t s = 0; s < m; ++s)
         std::copy_n(&slots.normals[3 * s], 3, normals + 3 * std::size_t(slots.tree.indices[s]));
+    if (options.progress) options.progress(1.0);
     return parts;
 }
 

@@ -94,8 +94,8 @@ void toWorld(const PointCloud& cloud, const Transform& sceneTransform, const Obj
 
 // Normals of world-space points with the scene's estimation settings (16 nearest, or all
 // within max_dist; min_dist, r_func, est_accel).
-normals::NormalResult estimateWorldNormals(const std::vector<float>& pos,
-                                           const RenderSettings& rs) {
+normals::NormalResult estimateWorldNormals(const std::vector<float>& pos, const RenderSettings& rs,
+                                           const Progress& progress) {
     normals::NormalOptions no;
     no.k = rs.maxDistance > 0 ? 0 : 16;
     no.radius = rs.maxDistance;
@@ -104,14 +104,22 @@ normals::NormalResult estimateWorldNormals(const std::vector<float>& pos,
     no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree
                                           : normals::SearchBackend::BruteForce;
     no.threads = rs.threads;
+    no.progress = progress;
     return normals::estimateNormals(pos.data(), pos.size() / 3, no);
+}
+
+// The default spacing radii, reporting to `progress`.
+kdtree::RadiusOptions reporting(const Progress& progress) {
+    kdtree::RadiusOptions o;
+    o.progress = progress;
+    return o;
 }
 
 // Radii: the cloud's field (scaled by the largest |scale|), a given radius, or from the
 // spacing (per cloud object when the cloud has several). `source` says which.
 std::vector<float> radiiOf(const PointCloud& cloud, const SceneObjectDesc& od,
                            const RenderSettings& rs, const std::vector<float>& pos,
-                           std::string& source) {
+                           const Progress& progress, std::string& source) {
     const std::size_t n = cloud.size();
     if (cloud.hasRadii()) {
         const float s = od.transform.scale.cwiseAbs().maxCoeff();
@@ -126,7 +134,7 @@ std::vector<float> radiiOf(const PointCloud& cloud, const SceneObjectDesc& od,
     }
     if (!cloud.hasObjectIndex() || cloud.objects.size() <= 1) {
         source = "auto";
-        return kdtree::estimateSurfelRadii(pos.data(), n);
+        return kdtree::estimateSurfelRadii(pos.data(), n, reporting(progress));
     }
     // From the spacing within each of the cloud's objects: a nearby parallel surface of
     // another object (a lamp under a ceiling) must not shrink them.
@@ -139,7 +147,10 @@ std::vector<float> radiiOf(const PointCloud& cloud, const SceneObjectDesc& od,
                 part.insert(part.end(), &pos[3 * i], &pos[3 * i] + 3);
                 members.push_back(i);
             }
-        const std::vector<float> r = kdtree::estimateSurfelRadii(part.data(), members.size());
+        const std::vector<float> r = kdtree::estimateSurfelRadii(
+            part.data(), members.size(),
+            reporting(progressPart(progress, double(obj) / double(cloud.objects.size()),
+                                   double(obj + 1) / double(cloud.objects.size()))));
         for (std::size_t j = 0; j < members.size(); ++j) rad[members[j]] = r[j];
     }
     source = "auto per object";
@@ -180,7 +191,8 @@ void collectEmitters(RenderScene& out) {
 }
 
 // The saved tree, checked against the surfels, or one built with the scene's leaf size.
-void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report) {
+void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report,
+                const Progress& progress) {
     out.useTree = rs.kdAccel;
     if (saved) {
         kdtree::checkTreeMatches(saved->info, out.view, saved->name);
@@ -191,20 +203,28 @@ void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, Bu
     } else if (out.useTree) {
         kdtree::SahOptions so;
         so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
-        out.tree = kdtree::buildSurfelTree(out.view, so);
+        out.tree = kdtree::buildSurfelTree(out.view, so, progress);
     }
 }
 
 }  // namespace
 
 RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
-                             BuildReport& report, SavedTree* saved) {
+                             BuildReport& report, SavedTree* saved, const BuildProgress& progress) {
     if (clouds.size() != scene.objects.size())
         throw InternalError("one cloud per scene object expected");
     const RenderSettings& rs = scene.render;
     const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
     RenderScene out;
     out.lights = scene.lights;
+    // Each object's phases report their part of all the points.
+    std::size_t allPoints = 0, pointsBefore = 0;
+    for (const PointCloud& cloud : clouds) allPoints += cloud.size();
+    const auto partOf = [&](const Progress& phase, std::size_t n) {
+        return progressPart(phase, double(pointsBefore) / double(allPoints),
+                            double(pointsBefore + n) / double(allPoints));
+    };
+    bool estimated = false, spaced = false;
     for (std::size_t k = 0; k < clouds.size(); ++k) {
         const PointCloud& cloud = clouds[k];
         const SceneObjectDesc& od = scene.objects[k];
@@ -214,7 +234,9 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         toWorld(cloud, od.transform, m, fileNormals, pos, nrm);
         if (discs && !fileNormals) {  // a disc needs a normal to be a disc at all
             const auto t0 = Clock::now();
-            normals::NormalResult r = estimateWorldNormals(pos, rs);
+            normals::NormalResult r =
+                estimateWorldNormals(pos, rs, partOf(progress.normals, cloud.size()));
+            estimated = true;
             nrm = std::move(r.normals);
             report.normalsEstimated += cloud.size() - r.failed;
             report.normalsFailed += r.failed;
@@ -222,7 +244,10 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         }
         const auto t0 = Clock::now();
         std::string radiusSource;
-        const std::vector<float> rad = radiiOf(cloud, od, rs, pos, radiusSource);
+        const std::vector<float> rad =
+            radiiOf(cloud, od, rs, pos, partOf(progress.radii, cloud.size()), radiusSource);
+        spaced = spaced || radiusSource.rfind("auto", 0) == 0;
+        pointsBefore += cloud.size();
         report.radiusSource += (k ? "," : "") + radiusSource;
         report.radiusSeconds += secondsSince(t0);
         const std::vector<float> alb = albedoOf(cloud, m, out.materials);
@@ -242,8 +267,10 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
     report.surfels = out.size();
     if (discs && rs.sampleEmitters) collectEmitters(out);
+    if (estimated && progress.normals) progress.normals(1.0);
+    if (spaced && progress.radii) progress.radii(1.0);
     const auto t1 = Clock::now();
-    attachTree(out, rs, saved, report);
+    attachTree(out, rs, saved, report, progress.tree);
     report.treeSeconds = secondsSince(t1);
     return out;
 }

@@ -11,7 +11,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -348,14 +347,14 @@ struct Integrator {
 // Every pixel over OpenMP tiles of kTile x kTile (dynamic: costs vary across the image):
 // `pixelSum(x, y, counters)` returns the sum of the pixel's samples and their number; the
 // pixel is exposure x their mean. Counters merge into stats; progress runs from `from`
-// to 1 on the calling thread. The result does not depend on the thread count.
+// to 1 by tiles done. The result does not depend on the thread count.
 template <class PixelSum>
 Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& progress,
                   double from, PixelSum pixelSum) {
     Image image(rs.width, rs.height);
     const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
     const int tiles = tilesX * tilesY;
-    std::atomic<int> finished{0};
+    ProgressMeter meter(progressPart(progress, from, 1), std::size_t(tiles));
     Counters total;
     const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
 #pragma omp parallel num_threads(threads)
@@ -370,9 +369,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
                     const Vec value = (rs.exposure / float(count)) * sum;
                     std::copy_n(value.data(), 3, image.pixel(x, y));
                 }
-            const int done = ++finished;
-            if (progress && omp_get_thread_num() == 0)
-                progress(from + (1 - from) * double(done) / tiles);
+            meter.add(1);
         }
 #pragma omp critical
         {
@@ -381,7 +378,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
             total.bounce += c.bounce;
         }
     }
-    if (progress) progress(1.0);
+    meter.finish();
     stats.cameraRays = total.camera;
     stats.shadowRays = total.shadow;
     stats.bounceRays = total.bounce;

@@ -33,7 +33,7 @@ struct ExtraField {
 /// A point cloud as one array per attribute (Open3D's rule: an optional array is either
 /// empty or full length). Only validate() enforces anything; algorithms take the arrays.
 struct PointCloud {
-    std::vector<float> positions;      ///< 3N, x y z packed, relative to `origin`
+    std::vector<float> positions;            ///< 3N, x y z packed, relative to `origin`
     std::vector<float> normals;              ///< 3N or empty; unit length (NaN = unknown)
     std::vector<std::uint8_t> colors;        ///< 3N or empty; 8-bit sRGB r g b
     std::vector<float> radii;                ///< N or empty; surfel radius, cloud units

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bde/core/point_cloud.h"
+#include "bde/core/progress.h"
 
 namespace bde::io {
 
@@ -33,6 +34,7 @@ Format sniffFormat(std::string_view head);
 struct ReadOptions {
     std::optional<Format> format;  ///< unset: from the extension, else sniffed
     bool keepInvalid = false;      ///< keep NaN/Inf points (and an organized layout)
+    Progress progress = {};        ///< how far the parsing is (see bde/core/progress.h)
 };
 
 /// What a read found, for the tools' one-line summaries.
@@ -58,6 +60,7 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
 struct WriteOptions {
     std::optional<Format> format;          ///< unset: from the extension (stdout: BDE)
     Encoding encoding = Encoding::Binary;  ///< for PCD and PLY
+    Progress progress = {};                ///< how far the writing is, by rows
 };
 
 /// Encodes a cloud in memory. Throws UsageError for an encoding the format lacks

@@ -7,11 +7,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "bde/core/progress.h"
+
 namespace bde::kdtree {
 
 struct RadiusOptions {
     std::size_t neighbours = 6;  ///< the k-th nearest neighbour sets the local spacing
     float scale = 0.6f;          ///< radius = scale x distance to that neighbour
+    Progress progress = {};      ///< how many points are done (bde/core/progress.h)
 };
 
 /// One radius per point: scale x the distance to its k-th nearest other point. On a square

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "bde/core/progress.h"
 #include "bde/kdtree/kd_node.h"
 #include "bde/kdtree/surfels.h"
 
@@ -55,8 +56,10 @@ struct SurfelTree {
 void attachSurfels(SurfelTree& tree, const SurfelView& surfels);
 
 /// Builds the tree over every surfel of `surfels` (a surfel with a non-finite centre is
-/// left out). Throws UsageError for options out of range.
-SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options = {});
+/// left out), reporting how far it is to `progress`. Throws UsageError for options out
+/// of range.
+SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options = {},
+                           const Progress& progress = {});
 
 /// Computes the statistics of a tree.
 SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount);

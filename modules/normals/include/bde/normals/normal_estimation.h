@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "bde/core/progress.h"
+
 namespace bde::kdtree {
 struct PointTree;
 }
@@ -35,6 +37,7 @@ struct NormalOptions {
     /// A point tree over the same points to search instead of building one (a saved tree
     /// from bde-kdbuild --points); not owned. Ignored by the brute-force backend.
     const kdtree::PointTree* tree = nullptr;
+    Progress progress = {};  ///< how many points are done (see bde/core/progress.h)
 };
 
 /// Normals and curvature, one per point; NaN where there were fewer than 3 neighbours

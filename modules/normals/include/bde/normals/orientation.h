@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "bde/core/progress.h"
+
 namespace bde::normals {
 
 /// Flips each normal so that it faces `viewpoint`: n . (viewpoint - p) >= 0.
@@ -17,7 +19,8 @@ void orientTowardsViewpoint(const float* xyz, std::size_t n, float* normals,
                             const Eigen::Vector3f& viewpoint);
 
 struct MstOptions {
-    std::size_t k = 10;  ///< neighbours per point in the graph
+    std::size_t k = 10;      ///< neighbours per point in the graph
+    Progress progress = {};  ///< how far the graph and the walk are (bde/core/progress.h)
 };
 
 /// Consistent orientation: Prim's algorithm over the symmetrised k-NN graph; each point

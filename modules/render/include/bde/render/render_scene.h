@@ -71,10 +71,19 @@ Eigen::AlignedBox3f surfelBounds(const RenderScene& scene);
 SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
                        std::optional<float> radius);
 
+/// How far each long phase of building is (bde/core/progress.h); a phase that does not
+/// happen (normals from the files, radii given) is never reported.
+struct BuildProgress {
+    Progress normals;  ///< estimating the normals of clouds without them (discs)
+    Progress radii;    ///< radii from the spacing (surfel_radius auto)
+    Progress tree;     ///< building the SAH tree (no saved tree)
+};
+
 /// Builds the render scene from the description and one loaded cloud per
 /// scene.objects entry (same order). Points with invalid coordinates must be gone
 /// already. A saved tree must match the built surfels (InputError otherwise).
 RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
-                             BuildReport& report, SavedTree* saved = nullptr);
+                             BuildReport& report, SavedTree* saved = nullptr,
+                             const BuildProgress& progress = {});
 
 }  // namespace bde::render

@@ -8,10 +8,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <optional>
 
 #include "bde/core/image.h"
+#include "bde/core/progress.h"
 #include "bde/core/scene.h"
 #include "bde/render/render_scene.h"
 
@@ -23,11 +23,9 @@ struct RenderStats {
     std::size_t rays() const { return cameraRays + shadowRays + bounceRays; }
 };
 
-/// Called now and then from the calling thread with the finished fraction in [0, 1].
-using Progress = std::function<void(double)>;
-
-/// Renders `scene` with the camera and settings of `desc` (exposure applied). Throws
-/// UsageError for settings it cannot honour.
+/// Renders `scene` with the camera and settings of `desc` (exposure applied), reporting
+/// the fraction of image tiles done to `progress`. Throws UsageError for settings it
+/// cannot honour.
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress = {});
 

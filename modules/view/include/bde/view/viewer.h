@@ -67,8 +67,7 @@ void showInteractive(const std::vector<ViewCloud>& clouds, const ViewOptions& op
 struct FrameTimes {
     double moving = 0, still = 0;
 };
-FrameTimes timeFrames(const std::vector<ViewCloud>& clouds, const ViewOptions& options,
-                      int frames);
+FrameTimes timeFrames(const std::vector<ViewCloud>& clouds, const ViewOptions& options, int frames);
 
 /// The interactive keys, as --help and the `h` overlay print them.
 extern const char* const kKeyHelp;

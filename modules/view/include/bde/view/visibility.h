@@ -24,11 +24,11 @@ struct VisibilityInput {
 
 /// For every pixel of a width x height image, the nearest point whose pointSize x
 /// pointSize pixel square covers its centre, after `worldToClip` (OpenGL clip space:
-/// points outside -w <= z <= w are clipped; beyond the sides only their squares are). Ties go to the later point, as a
-/// depth test of GL_LEQUAL drawing the clouds in order would. Returns per cloud the
-/// ascending indices of the points that win at least one pixel.
+/// points outside -w <= z <= w are clipped; beyond the sides only their squares are). Ties go to
+/// the later point, as a depth test of GL_LEQUAL drawing the clouds in order would. Returns per
+/// cloud the ascending indices of the points that win at least one pixel.
 std::vector<std::vector<std::uint32_t>> visiblePoints(const std::vector<VisibilityInput>& clouds,
-                                                      const Eigen::Matrix4d& worldToClip,
-                                                      int width, int height, float pointSize);
+                                                      const Eigen::Matrix4d& worldToClip, int width,
+                                                      int height, float pointSize);
 
 }  // namespace bde::view

@@ -1,0 +1,66 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Reading and writing report how far they are (ReadOptions/WriteOptions::progress) in
+// every format and encoding, and reporting changes nothing that is read or written.
+#include <gtest/gtest.h>
+
+#include "bde/io/cloud_io.h"
+
+#include "progress_record.h"
+#include "test_support.h"
+
+namespace bde::io {
+namespace {
+
+struct Layout {
+    Format format;
+    Encoding encoding;
+    const char* name;
+};
+
+class ProgressOfFormats : public ::testing::TestWithParam<Layout> {};
+
+TEST_P(ProgressOfFormats, WritingAndReadingReportAndChangeNothing) {
+    const Layout l = GetParam();
+    PointCloud cloud = test::randomCloud(20000, 3);
+    if (l.format == Format::Xyz) {  // XYZ holds positions and normals only
+        PointCloud xyz;
+        xyz.positions = cloud.positions;
+        xyz.normals = cloud.normals;
+        xyz.width = cloud.width;
+        cloud = xyz;
+    }
+    test::TempDir tmp;
+    const std::string quiet = tmp.file("quiet"), reported = tmp.file("reported");
+    writeCloud(cloud, quiet, {l.format, l.encoding});
+    test::ProgressRecord writing, reading;
+    WriteOptions w{l.format, l.encoding};
+    w.progress = test::recordInto(writing);
+    writeCloud(cloud, reported, w);
+    test::expectProgressContract(writing, std::string("writing ") + l.name);
+    EXPECT_EQ(test::readText(reported), test::readText(quiet)) << "reporting changed the bytes";
+
+    ReadOptions r{l.format};
+    r.progress = test::recordInto(reading);
+    const PointCloud back = readCloud(reported, r);
+    test::expectProgressContract(reading, std::string("reading ") + l.name);
+    test::expectSamePoints(back, readCloud(quiet, {l.format}));
+    if (l.encoding != Encoding::BinaryCompressed) {  // one block: only start and end
+        EXPECT_TRUE(test::reportsMidway(writing)) << l.name;
+    }
+    EXPECT_TRUE(test::reportsMidway(reading)) << l.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Io, ProgressOfFormats,
+                         ::testing::Values(Layout{Format::Bde, Encoding::Ascii, "bde"},
+                                           Layout{Format::Xyz, Encoding::Ascii, "xyz"},
+                                           Layout{Format::Pcd, Encoding::Ascii, "pcd_ascii"},
+                                           Layout{Format::Pcd, Encoding::Binary, "pcd_binary"},
+                                           Layout{Format::Pcd, Encoding::BinaryCompressed,
+                                                  "pcd_compressed"},
+                                           Layout{Format::Ply, Encoding::Ascii, "ply_ascii"},
+                                           Layout{Format::Ply, Encoding::Binary, "ply_binary"}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace bde::io

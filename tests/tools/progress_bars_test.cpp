@@ -1,0 +1,108 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The tools' progress bars (tools/common/progress_bar.h) as a user sees them: with
+// --progress one bar per long phase, each ending at 100% on a line of its own; none with
+// -q or when stderr is not a terminal; an error after a bar on a line of its own.
+#include <sstream>
+
+#include "bde/io/cloud_io.h"
+
+#include "test_support.h"
+
+namespace bde {
+namespace {
+
+using test::run;
+using test::TempDir;
+using test::toolPath;
+
+// The phases whose bar reached 100% ("<tool>: <phase> [###...] 100%"), in order.
+std::vector<std::string> finishedPhases(const std::string& tool, const std::string& stderrText) {
+    std::vector<std::string> phases;
+    std::string text = stderrText;
+    std::replace(text.begin(), text.end(), '\r', '\n');
+    std::istringstream lines(text);
+    const std::string prefix = tool + ": ";
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t bar = line.find(" [");
+        if (line.rfind(prefix, 0) != 0 || bar == std::string::npos ||
+            line.find("] 100%") == std::string::npos)
+            continue;
+        phases.push_back(line.substr(prefix.size(), bar - prefix.size()));
+    }
+    return phases;
+}
+
+// A cloud of 3000 points without normals and one with them (and radii).
+struct Clouds {
+    TempDir tmp;
+    std::string bare = tmp.file("bare.pcd"), full = tmp.file("full.ply");
+    Clouds() {
+        PointCloud c = test::randomCloud(3000, 4);
+        io::writeCloud(c, full);
+        c.normals.clear();
+        c.radii.clear();
+        io::writeCloud(c, bare);
+    }
+};
+
+using Phases = std::vector<std::string>;
+
+TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
+    Clouds clouds;
+    const std::string out = clouds.tmp.file("out.pcd");
+    struct Case {
+        std::string tool, arguments;
+        Phases phases;
+    };
+    const std::string scene = clouds.tmp.file("scene.xml");
+    test::writeText(scene, "<scene><object path=\"" + clouds.bare +
+                               "\"/><render width=\"32\" height=\"24\"/></scene>");
+    const Case cases[] = {
+        {"bde-convert", clouds.bare + " " + out, {"reading", "writing"}},
+        {"bde-info", clouds.bare, {"reading", "spacing"}},
+        {"bde-normals",
+         clouds.bare + " " + out + " --orient mst",
+         {"reading", "estimating normals", "orienting", "writing"}},
+        {"bde-kdbuild",
+         clouds.bare + " -o " + clouds.tmp.file("t.kdt"),
+         {"reading", "estimating normals", "surfel radii", "building the tree"}},
+        {"bde-kdbuild",
+         clouds.full + " -o " + clouds.tmp.file("t.kdt"),
+         {"reading", "building the tree"}},
+        {"bde-render",
+         scene + " -o " + clouds.tmp.file("i.png"),
+         {"reading", "estimating normals", "surfel radii", "building the tree", "rendering"}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.tool + " " + c.arguments);
+        const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress");
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_EQ(finishedPhases(c.tool, r.stderrText), c.phases) << r.stderrText;
+        // Each bar ends its line: the summary lines start with the tool's name.
+        EXPECT_EQ(r.stderrText.find("% " + c.tool), std::string::npos) << r.stderrText;
+
+        const auto quiet = run(toolPath(c.tool) + " " + c.arguments + " --progress -q");
+        ASSERT_EQ(quiet.exitCode, 0) << quiet.stderrText;
+        EXPECT_EQ(quiet.stderrText.find('%'), std::string::npos) << "-q: " << quiet.stderrText;
+        // stderr is a file here, not a terminal: no bars unless asked for.
+        const auto file = run(toolPath(c.tool) + " " + c.arguments);
+        EXPECT_EQ(file.stderrText.find(" ["), std::string::npos) << file.stderrText;
+    }
+}
+
+TEST(ProgressBars, AnErrorAfterABarStartsOnALineOfItsOwn) {
+    TempDir tmp;
+    std::string rows;
+    for (int i = 0; i < 5000; ++i) rows += std::to_string(i) + " 0 0\n";
+    test::writeText(tmp.file("bad.xyz"), rows + "1 2 x\n");
+    const auto r = run(toolPath("bde-convert") + " " + tmp.file("bad.xyz") + " " +
+                       tmp.file("o.pcd") + " --progress");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.stderrText.find("bde-convert: reading ["), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("\nbde-convert: error: "), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("line 5001"), std::string::npos) << r.stderrText;
+}
+
+}  // namespace
+}  // namespace bde
