@@ -1,8 +1,8 @@
 # Copyright 2026 the BDE authors
 # SPDX-License-Identifier: BSD-3-Clause
 """The BDE render engine: F12 exports the evaluated scene and runs bde-render on it, with
-its progress in Blender's status bar, Esc to cancel, and the linear image in the render
-result."""
+its phase and progress in Blender's status bar, Esc to cancel, and the linear image in
+the render result."""
 
 from __future__ import annotations
 
@@ -33,10 +33,11 @@ class BDERenderEngine(bpy.types.RenderEngine):
             exported = export.export_scene(depsgraph, folder)
             for warning in exported.warnings:
                 self.report({"WARNING"}, f"BDE: {warning}")
-            self.update_stats("", f"BDE: rendering {exported.surfels} surfels")
             done = tools.run_with_progress(
                 [bde_render, exported.scene_xml, "-o", exported.image, "--progress"],
-                self.update_progress, self.test_break)
+                self.update_progress, self.test_break,
+                phase_started=lambda phase: self.update_stats(
+                    "", f"BDE: {phase} ({exported.surfels} surfels)"))
             if done is None:
                 return  # cancelled (Esc)
             pixels = conversion.read_pfm(exported.image)

@@ -49,13 +49,41 @@ def last_error_line(stderr: str) -> str:
     return (errors or lines or ["no message"])[-1]
 
 
+_BAR = re.compile(rb"([a-z][a-z ]*) \[[#.]*\] +(\d+)%")
+
+
+class _BarReader:
+    """Follows the bars a BDE tool draws (--progress): one per phase, "<tool>: <phase>
+    [####....]  37%", redrawn with carriage returns. Fed stderr as it arrives."""
+
+    def __init__(self, phase: str, progress: Callable[[float], None],
+                 phase_started: Optional[Callable[[str], None]]):
+        self.phase, self.progress, self.phase_started = phase, progress, phase_started
+        self.tail, self.current = b"", None
+
+    def feed(self, data: bytes) -> None:
+        text = self.tail + data
+        for match in _BAR.finditer(text):
+            name = match.group(1).decode()
+            if name != self.current:
+                self.current = name
+                if self.phase_started:
+                    self.phase_started(name)
+            if name == self.phase:
+                self.progress(int(match.group(2)) / 100.0)
+        # The last bar (each is drawn after a carriage return) may be cut off: kept, so
+        # that it is matched whole next time.
+        self.tail = text[max(text.rfind(b"\r"), 0):]
+
+
 def run_with_progress(command: list[str], progress: Callable[[float], None],
-                      cancelled: Callable[[], bool], phase: str = "rendering") -> Optional[str]:
-    """Runs a BDE tool that prints progress bars (--progress) on stderr, one per phase
-    ("<tool>: <phase> [####....]  37%"): reports the fraction done of `phase`, ends the
-    tool when `cancelled()` turns true (then returns None), raises BDEError with the
-    tool's error line when it fails, and returns its stderr."""
-    percent = re.compile(re.escape(phase.encode()) + rb" \[[#.]*\] +(\d+)%")
+                      cancelled: Callable[[], bool], phase: str = "rendering",
+                      phase_started: Optional[Callable[[str], None]] = None) -> Optional[str]:
+    """Runs a BDE tool that prints progress bars (--progress) on stderr, one per phase:
+    reports the fraction done of `phase`, calls `phase_started(name)` as each phase
+    begins ("reading", "building the tree", "rendering"), ends the tool when
+    `cancelled()` turns true (then returns None), raises BDEError with the tool's error
+    line when it fails, and returns its stderr."""
     try:
         process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     except OSError as e:
@@ -71,21 +99,19 @@ def run_with_progress(command: list[str], progress: Callable[[float], None],
 
     reader = threading.Thread(target=read, daemon=True)
     reader.start()
+    bars, seen = _BarReader(phase, progress, phase_started), 0
     while process.poll() is None:
         if cancelled():
             process.terminate()
             process.wait()
             reader.join()
             return None
-        tail = b"".join(chunks[-4:])
-        found = percent.findall(tail)
-        if found:
-            progress(int(found[-1]) / 100.0)
+        count = len(chunks)
+        bars.feed(b"".join(chunks[seen:count]))
+        seen = count
         time.sleep(0.05)
     reader.join()
-    found = percent.findall(b"".join(chunks[-4:]))
-    if found:
-        progress(int(found[-1]) / 100.0)
+    bars.feed(b"".join(chunks[seen:]))
     stderr = b"".join(chunks).decode("utf-8", "replace")
     if process.returncode != 0:
         raise BDEError(last_error_line(stderr))

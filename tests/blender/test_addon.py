@@ -271,16 +271,20 @@ def case_cycles_area_light():
 
 
 def case_progress_and_cancel():
-    """bde-render's progress reaches 1, and a cancel ends it early without an image."""
+    """bde-render's progress reaches 1 through its phases, and a cancel ends it early
+    without an image."""
     from bde_blender import tools
     scene, _, _ = monkey_scene()
     scene.bde.illumination, scene.bde.samples = "montecarlo", 64
     folder = tempfile.mkdtemp(prefix="bde-progress-", dir=SCRATCH)
     exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
     command = [os.path.join(TOOLS, "bde-render"), exported.scene_xml, "-o", exported.image, "--progress"]
-    seen = []
-    tools.run_with_progress(command, seen.append, lambda: False)
+    seen, phases = [], []
+    tools.run_with_progress(command, seen.append, lambda: False, phase_started=phases.append)
     check(seen and seen[-1] == 1.0 and seen == sorted(seen), f"progress {seen[:3]} ... {seen[-1:]}")
+    # Each phase named once, in order: the status bar says what bde-render is doing.
+    check(phases == ["reading", "surfel radii", "building the tree", "rendering"],
+          f"phases {phases}")
     os.remove(exported.image)
     scene.bde.samples = 4096
     exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
