@@ -3,6 +3,7 @@
 #pragma once
 // Every format and payload encoding BDE writes, for tests that go through all of them.
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,13 @@ struct FormatEncoding {
         return io::formatName(format) + " " + kEncodings[int(encoding)];
     }
 };
+
+/// A parameterised test's name for one combination ("pcd_binary_compressed").
+inline std::string testNameOf(const FormatEncoding& fe) {
+    std::string name = fe.name();
+    std::replace(name.begin(), name.end(), ' ', '_');
+    return name;
+}
 
 /// All writable combinations; XYZ (positions and normals only) is left out unless asked.
 inline std::vector<FormatEncoding> allEncodings(bool withXyz = false) {

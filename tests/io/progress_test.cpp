@@ -6,22 +6,18 @@
 
 #include "bde/io/cloud_io.h"
 
+#include "encodings.h"
 #include "progress_record.h"
 #include "test_support.h"
 
 namespace bde::io {
 namespace {
 
-struct Layout {
-    Format format;
-    Encoding encoding;
-    const char* name;
-};
-
-class ProgressOfFormats : public ::testing::TestWithParam<Layout> {};
+class ProgressOfFormats : public ::testing::TestWithParam<test::FormatEncoding> {};
 
 TEST_P(ProgressOfFormats, WritingAndReadingReportAndChangeNothing) {
-    const Layout l = GetParam();
+    const test::FormatEncoding l = GetParam();
+    const std::string name = test::testNameOf(l);
     PointCloud cloud = test::randomCloud(20000, 3);
     if (l.format == Format::Xyz) {  // XYZ holds positions and normals only
         PointCloud xyz;
@@ -37,30 +33,22 @@ TEST_P(ProgressOfFormats, WritingAndReadingReportAndChangeNothing) {
     WriteOptions w{l.format, l.encoding};
     w.progress = test::recordInto(writing);
     writeCloud(cloud, reported, w);
-    test::expectProgressContract(writing, std::string("writing ") + l.name);
+    test::expectProgressContract(writing, "writing " + name);
     EXPECT_EQ(test::readText(reported), test::readText(quiet)) << "reporting changed the bytes";
 
     ReadOptions r{l.format};
     r.progress = test::recordInto(reading);
     const PointCloud back = readCloud(reported, r);
-    test::expectProgressContract(reading, std::string("reading ") + l.name);
+    test::expectProgressContract(reading, "reading " + name);
     test::expectSamePoints(back, readCloud(quiet, {l.format}));
     if (l.encoding != Encoding::BinaryCompressed) {  // one block: only start and end
-        EXPECT_TRUE(test::reportsMidway(writing)) << l.name;
+        EXPECT_TRUE(test::reportsMidway(writing)) << name;
     }
-    EXPECT_TRUE(test::reportsMidway(reading)) << l.name;
+    EXPECT_TRUE(test::reportsMidway(reading)) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Io, ProgressOfFormats,
-                         ::testing::Values(Layout{Format::Bde, Encoding::Ascii, "bde"},
-                                           Layout{Format::Xyz, Encoding::Ascii, "xyz"},
-                                           Layout{Format::Pcd, Encoding::Ascii, "pcd_ascii"},
-                                           Layout{Format::Pcd, Encoding::Binary, "pcd_binary"},
-                                           Layout{Format::Pcd, Encoding::BinaryCompressed,
-                                                  "pcd_compressed"},
-                                           Layout{Format::Ply, Encoding::Ascii, "ply_ascii"},
-                                           Layout{Format::Ply, Encoding::Binary, "ply_binary"}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Io, ProgressOfFormats, ::testing::ValuesIn(test::allEncodings(true)),
+                         [](const auto& info) { return test::testNameOf(info.param); });
 
 }  // namespace
 }  // namespace bde::io

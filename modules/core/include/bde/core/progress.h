@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <thread>
+#include <utility>
 
 namespace bde {
 
