@@ -2,6 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Our readers against PCL's on the real clouds, and PCL's readers on what we write: the
 // same numbers, bit for bit, both ways.
+#include <algorithm>
+#include <cstring>
+
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -117,6 +120,30 @@ TEST(PclReadsWhatWeWrite, PlyAsciiAndBinary) {
         EXPECT_TRUE(test::sameBits(c.positions, xyz, "positions"));
         EXPECT_TRUE(test::sameBits(c.normals, normals, "normals"));
         EXPECT_TRUE(test::sameBits(c.colors, rgb, "colors"));
+    }
+}
+
+// A double extra field (a scanner's time stamp) is a FLOAT64 field to PCL, with our bits.
+TEST(PclReadsWhatWeWrite, DoubleFieldsAsFloat64) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    const PointCloud c = test::randomCloud(50, 3);
+    const ExtraField& stamps = c.extras[1];
+    ASSERT_TRUE(stamps.isDouble);
+    test::TempDir tmp;
+    for (auto e : {Encoding::Ascii, Encoding::Binary, Encoding::BinaryCompressed}) {
+        SCOPED_TRACE(int(e));
+        writeCloud(c, tmp.file("t.pcd"), {Format::Pcd, e});
+        pcl::PCLPointCloud2 theirs;
+        ASSERT_EQ(pcl::io::loadPCDFile(tmp.file("t.pcd"), theirs), 0);
+        const auto f =
+            std::find_if(theirs.fields.begin(), theirs.fields.end(),
+                         [&](const pcl::PCLPointField& p) { return p.name == stamps.name; });
+        ASSERT_NE(f, theirs.fields.end());
+        EXPECT_EQ(f->datatype, pcl::PCLPointField::FLOAT64);
+        std::vector<double> values(c.size());
+        for (std::size_t i = 0; i < c.size(); ++i)
+            std::memcpy(&values[i], &theirs.data[i * theirs.point_step + f->offset], 8);
+        EXPECT_TRUE(test::sameBits(values, stamps.doubles, "gps_time"));
     }
 }
 

@@ -97,7 +97,9 @@ inline void expectSamePoints(const PointCloud& a, const PointCloud& b, bool extr
     ASSERT_EQ(a.extras.size(), b.extras.size());
     for (std::size_t e = 0; e < a.extras.size(); ++e) {
         EXPECT_EQ(a.extras[e].name, b.extras[e].name);
+        EXPECT_EQ(a.extras[e].isDouble, b.extras[e].isDouble) << a.extras[e].name;
         EXPECT_TRUE(sameBits(a.extras[e].values, b.extras[e].values, a.extras[e].name.c_str()));
+        EXPECT_TRUE(sameBits(a.extras[e].doubles, b.extras[e].doubles, a.extras[e].name.c_str()));
     }
 }
 
@@ -115,6 +117,11 @@ inline PointCloud randomCloud(std::size_t n, unsigned seed) {
     c.curvature.resize(n);
     c.intensity.resize(n);
     c.extras.push_back({"confidence", std::vector<float>(n)});
+    // A scanner's time stamp (LAS gps_time, seconds): only a double keeps its microseconds.
+    ExtraField& stamp = c.extras.emplace_back();
+    stamp.name = "gps_time";
+    stamp.isDouble = true;
+    stamp.doubles.resize(n);
     const float specials[] = {0.0f,         -0.0f, 1e-40f,     -3.4e38f, 1.17549435e-38f,
                               123456789.0f, 0.1f,  1.0f / 3.0f};
     for (std::size_t i = 0; i < n; ++i) {
@@ -127,6 +134,7 @@ inline PointCloud randomCloud(std::size_t n, unsigned seed) {
         c.curvature[i] = std::abs(u(rng)) * 1e-3f;
         c.intensity[i] = std::abs(u(rng)) * 4000.0f;
         c.extras[0].values[i] = u(rng);
+        c.extras[1].doubles[i] = 1.3e9 + 1e-6 * double(i) + 1e-3 * u(rng);
     }
     c.width = static_cast<std::uint32_t>(n);
     return c;

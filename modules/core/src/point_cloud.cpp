@@ -21,7 +21,12 @@ void PointCloud::resize(std::size_t n) {
     if (hasCurvature()) curvature.resize(n, 0.0f);
     if (hasIntensity()) intensity.resize(n, 0.0f);
     if (hasObjectIndex()) objectIndex.resize(n, 0);
-    for (auto& e : extras) e.values.resize(n, 0.0f);
+    for (auto& e : extras) {
+        if (e.isDouble)
+            e.doubles.resize(n, 0.0);
+        else
+            e.values.resize(n, 0.0f);
+    }
 }
 
 void PointCloud::validate() const {
@@ -36,7 +41,10 @@ void PointCloud::validate() const {
     expect(curvature.empty() || curvature.size() == n, "curvature length differs from N");
     expect(intensity.empty() || intensity.size() == n, "intensity length differs from N");
     expect(objectIndex.empty() || objectIndex.size() == n, "objectIndex length differs from N");
-    for (const auto& e : extras) expect(e.values.size() == n, "extra field length differs from N");
+    for (const auto& e : extras) {
+        expect(e.size() == n, "extra field length differs from N");
+        expect(e.isDouble ? e.values.empty() : e.doubles.empty(), "extra field has both storages");
+    }
     for (std::uint32_t k : objectIndex) expect(k < objects.size(), "object index out of range");
     expect(height >= 1, "height is 0");
     expect(height == 1 || std::size_t(width) * height == n, "width x height differs from N");
@@ -97,7 +105,10 @@ std::size_t removeInvalidPoints(PointCloud& cloud) {
         moveItem(cloud.curvature, 1, i, kept);
         moveItem(cloud.intensity, 1, i, kept);
         moveItem(cloud.objectIndex, 1, i, kept);
-        for (auto& e : cloud.extras) moveItem(e.values, 1, i, kept);
+        for (auto& e : cloud.extras) {
+            moveItem(e.values, 1, i, kept);
+            moveItem(e.doubles, 1, i, kept);
+        }
         ++kept;
     }
     if (kept == n) return 0;
@@ -108,7 +119,10 @@ std::size_t removeInvalidPoints(PointCloud& cloud) {
     shrink(cloud.curvature, 1, kept);
     shrink(cloud.intensity, 1, kept);
     shrink(cloud.objectIndex, 1, kept);
-    for (auto& e : cloud.extras) shrink(e.values, 1, kept);
+    for (auto& e : cloud.extras) {
+        shrink(e.values, 1, kept);
+        shrink(e.doubles, 1, kept);
+    }
     cloud.width = static_cast<std::uint32_t>(kept);
     cloud.height = 1;
     return n - kept;

@@ -122,8 +122,10 @@ void appendPoints(PointCloud& cloud, const PointCloud& part) {
     if (cloud.extras.empty()) {
         cloud.extras = part.extras;
     } else {
-        for (std::size_t e = 0; e < part.extras.size(); ++e)
+        for (std::size_t e = 0; e < part.extras.size(); ++e) {
             app(cloud.extras[e].values, part.extras[e].values);
+            app(cloud.extras[e].doubles, part.extras[e].doubles);
+        }
     }
 }
 
@@ -208,12 +210,27 @@ class Version2Reader {
                            "field '" + f + "' is not allowed in version 2 (" +
                                (f == "object" ? "objects are blocks" : "colour is red green blue") +
                                ")");
-            const bool channel = f == "red" || f == "green" || f == "blue";
-            columns_.push_back({f, channel ? ScalarType::UInt8 : ScalarType::Float32, 0});
+            columns_.push_back(fieldColumn(f));
         }
         PointCloud probe;  // checks names now, with the line number at hand
         bindColumns(columns_, 0, probe, ErrorLocation{text_.file(), text_.line(), -1, "fields"});
         text_.nextLine();
+    }
+    // The column a fields entry names: red green blue are bytes, "NAME:double" a double
+    // extra field, everything else float.
+    Column fieldColumn(const std::string& entry) {
+        const std::string_view suffix = ":double";
+        if (entry.size() > suffix.size() &&
+            entry.compare(entry.size() - suffix.size(), suffix.size(), suffix) == 0) {
+            std::string name = entry.substr(0, entry.size() - suffix.size());
+            if (namesAttribute(name))
+                text_.fail("fields", "'" + entry +
+                                         "': only extra fields are double (positions keep "
+                                         "their precision through origin)");
+            return {name, ScalarType::Float64, 0};
+        }
+        const bool channel = entry == "red" || entry == "green" || entry == "blue";
+        return {entry, channel ? ScalarType::UInt8 : ScalarType::Float32, 0};
     }
     void viewpoint() {
         const Eigen::Vector3f p = readTriple(text_, "viewpoint");
@@ -358,7 +375,8 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
     columns.erase(std::remove_if(columns.begin(), columns.end(),
                                  [](const OutputColumn& c) { return c.name == "object"; }),
                   columns.end());
-    for (const auto& c : columns) out += ' ' + c.name;
+    for (const auto& c : columns)
+        out += ' ' + c.name + (c.source == OutputColumn::Source::Double ? ":double" : "");
     out += '\n';
     if (!cloud.viewpoint.isDefault()) {
         const auto& v = cloud.viewpoint;

@@ -203,6 +203,8 @@ void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
 
 }  // namespace
 
+bool namesAttribute(const std::string& name) { return roles().count(name) > 0; }
+
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
                                  PointCloud& cloud, const ErrorLocation& where,
                                  std::vector<double>* wide) {
@@ -226,9 +228,18 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         } else {
             if (!extraNames.insert(c.name).second)
                 throw InputError(where, "field '" + c.name + "' appears twice");
-            cloud.extras.push_back({c.name, std::vector<float>(n, 0.0f)});
-            b.kind = Binding::Kind::Float;
-            b.floats = cloud.extras.back().values.data();
+            ExtraField& e = cloud.extras.emplace_back();
+            e.name = c.name;
+            if (c.type == ScalarType::Float64) {  // kept double (time stamps need it)
+                e.isDouble = true;
+                e.doubles.assign(n, 0.0);
+                b.kind = Binding::Kind::Double;
+                b.doubles = e.doubles.data();
+            } else {
+                e.values.assign(n, 0.0f);
+                b.kind = Binding::Kind::Float;
+                b.floats = e.values.data();
+            }
         }
         bindings.push_back(b);
     }
@@ -516,7 +527,7 @@ namespace {
 // as float) to an attribute: BDE v2 fixes each attribute name's type (red, green, blue are
 // bytes; object and rgb are refused), PCD and PLY go by the column's type.
 bool readBackAsAttribute(const std::string& name, Naming naming) {
-    if (naming == Naming::Bde) return roles().count(name) > 0;
+    if (naming == Naming::Bde) return namesAttribute(name);
     return roleOf(Column{name, ScalarType::Float32, 0}) != nullptr;
 }
 
@@ -594,9 +605,16 @@ std::vector<OutputColumn> outputColumns(const PointCloud& cloud, Naming naming,
             1);
     if (cloud.hasObjectIndex())
         add("object", ScalarType::UInt32, S::UInt, nullptr, nullptr, cloud.objectIndex.data(), 1);
-    for (const auto& e : cloud.extras)
-        add(extraName(e, cloud, naming, notes), ScalarType::Float32, S::Float, e.values.data(),
-            nullptr, nullptr, 1);
+    for (const auto& e : cloud.extras) {
+        if (e.isDouble) {
+            add(extraName(e, cloud, naming, notes), ScalarType::Float64, S::Double, nullptr,
+                nullptr, nullptr, 1);
+            out.back().doubles = e.doubles.data();
+        } else {
+            add(extraName(e, cloud, naming, notes), ScalarType::Float32, S::Float, e.values.data(),
+                nullptr, nullptr, 1);
+        }
+    }
     return out;
 }
 
@@ -625,6 +643,14 @@ void appendFloatText(std::string& out, float value) {
     appendText(out, value);
 }
 
+void appendDoubleText(std::string& out, double value) {
+    if (std::isnan(value)) {  // "nan" whatever its sign bit, as appendFloatText
+        out += "nan";
+        return;
+    }
+    appendText(out, value);
+}
+
 void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i) {
     using S = OutputColumn::Source;
     switch (c.source) {
@@ -642,6 +668,9 @@ void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i) {
             break;
         case S::Position:
             appendText(out, c.origin + double(c.floats[c.stride * i]));
+            break;
+        case S::Double:
+            appendDoubleText(out, c.doubles[c.stride * i]);
             break;
     }
 }
@@ -664,8 +693,10 @@ void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i) {
         case S::UInt:
             std::memcpy(bytes, &c.uints[i], 4);
             break;
-        case S::Position: {
-            const double v = c.origin + double(c.floats[c.stride * i]);
+        case S::Position:
+        case S::Double: {
+            const double v = c.source == S::Double ? c.doubles[c.stride * i]
+                                                   : c.origin + double(c.floats[c.stride * i]);
             char wide[8];
             std::memcpy(wide, &v, 8);
             out.append(wide, 8);

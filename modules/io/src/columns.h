@@ -54,7 +54,7 @@ struct Binding {
     float* floats = nullptr;         ///< Kind::Float
     std::uint8_t* bytes = nullptr;   ///< Kind::Byte (one colour channel), Kind::PackedRgb
     std::uint32_t* uints = nullptr;  ///< Kind::UInt
-    double* doubles = nullptr;       ///< Kind::Double (positions of double-typed files)
+    double* doubles = nullptr;       ///< Kind::Double (double positions, double extras)
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
     mutable std::size_t rounded = 0;
@@ -62,9 +62,14 @@ struct Binding {
     mutable std::size_t overflowed = 0;
 };
 
+/// True when a column called `name` would be an attribute (x, nx, normal_x, red, rgb,
+/// radius, intensity, object, ...) rather than an extra field, whatever its type.
+bool namesAttribute(const std::string& name);
+
 /// Prepares `cloud` for `n` points with the attributes the columns name (x y z, normals as
 /// normal_x.. or nx.., rgb/rgba packed or red/green/blue, radius, curvature, intensity,
-/// object; anything else becomes an ExtraField) and returns one binding per column.
+/// object; anything else becomes an ExtraField, double when its column is) and returns one
+/// binding per column.
 /// Throws InputError (at `where`) when x, y or z is missing or a column name repeats.
 /// When `wide` is given and a coordinate column is double, x y z are decoded into `wide`
 /// (3n doubles) for finishWidePositions.
@@ -132,13 +137,14 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
 struct OutputColumn {
     std::string name;
     ScalarType type;
-    enum class Source : std::uint8_t { Float, Byte, PackedRgb, UInt, Position } source;
+    enum class Source : std::uint8_t { Float, Byte, PackedRgb, UInt, Position, Double } source;
     const float* floats = nullptr;
     const std::uint8_t* bytes = nullptr;
     const std::uint32_t* uints = nullptr;
     std::size_t stride = 1;
     int axis = 0;  ///< Source::Position: origin + position, written as double
     double origin = 0;
+    const double* doubles = nullptr;  ///< Source::Double (a double extra field)
 };
 
 /// Naming conventions of the output formats.
@@ -166,6 +172,8 @@ void checkObjectIndexWritable(const PointCloud& cloud, const char* format);
 
 /// Appends a float as the shortest text that reads back to the same bits ("nan" for NaN).
 void appendFloatText(std::string& out, float value);
+/// Appends a double as the shortest text that reads back to the same bits ("nan" for NaN).
+void appendDoubleText(std::string& out, double value);
 /// Appends point i's value of column c as shortest round-trip text.
 void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i);
 /// Appends point i's value of column c in its binary type (little endian).

@@ -131,7 +131,12 @@ CloudColors colorsOf(const PointCloud& cloud, const ColorBy& by, std::size_t clo
                                    [&](const ExtraField& f) { return f.name == by.field; });
             if (it == cloud.extras.end())
                 missing(name, cloud, "field:" + by.field, "extra field '" + by.field + "'");
-            c.scalars = it->values.data();
+            if (it->isDouble) {  // colours need no more than float's precision
+                c.ownedScalars.assign(it->doubles.begin(), it->doubles.end());
+                c.scalars = c.ownedScalars.data();
+            } else {
+                c.scalars = it->values.data();
+            }
             c.title = by.field;
             break;
         }

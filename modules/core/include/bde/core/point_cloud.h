@@ -23,11 +23,20 @@ struct Viewpoint {
     bool isDefault() const;
 };
 
-/// A per-point scalar that BDE does not interpret (a PLY "confidence", say), carried
-/// through conversions so that no data is lost. Values are stored as float.
+/// A per-point scalar that BDE does not interpret (a PLY "confidence", a LAS gps_time),
+/// carried through conversions so that no data is lost. Values are stored as float, except
+/// a file's double columns (PCD `F 8`, PLY `double`, LAS gps_time), which stay double so
+/// that a time stamp keeps its microseconds: then `isDouble` and `doubles` holds them.
 struct ExtraField {
     std::string name;
-    std::vector<float> values;  ///< one per point
+    std::vector<float> values;         ///< one per point, unless isDouble (then empty)
+    std::vector<double> doubles = {};  ///< one per point when isDouble (else empty)
+    bool isDouble = false;
+
+    /// Value of point i, whichever the storage.
+    double value(std::size_t i) const { return isDouble ? doubles[i] : values[i]; }
+    /// Number of values stored.
+    std::size_t size() const { return isDouble ? doubles.size() : values.size(); }
 };
 
 /// A point cloud as one array per attribute (Open3D's rule: an optional array is either
