@@ -27,6 +27,7 @@ add_executable(bde_io_tests
   io/fuzz_regressions_test.cpp
   io/write_what_we_read_test.cpp
   io/georeferenced_test.cpp
+  io/las_test.cpp
   io/ply_test.cpp
   io/progress_test.cpp
   io/real_clouds_test.cpp

@@ -5,6 +5,8 @@ add_library(bde_io
   src/atomic_output.cpp
   src/file_util.cpp
   src/image_io.cpp
+  src/las_read.cpp
+  src/las_write.cpp
   src/pcd.cpp
   src/ply.cpp
   src/scene_xml.cpp

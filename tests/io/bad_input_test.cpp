@@ -162,7 +162,7 @@ TEST(BadInput, BdeUnknownVersionAndBadRows) {
               "x.bde: line 3: material: expected an object line before material");
     EXPECT_EQ(errorOf("2\nfields x y z w\npoints 1\n0 0 0 0\nshiny\n", "x.bde"),
               "x.bde: line 5: shiny: unknown keyword, expected fields, viewpoint, origin, "
-              "organized, object, "
+              "grid, organized, object, "
               "transform, material or points");
     EXPECT_EQ(errorOf("2\nfields x z\npoints 0\n", "x.bde"),
               "x.bde: line 2: fields: expected fields x, y and z");

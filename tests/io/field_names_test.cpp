@@ -113,7 +113,7 @@ TEST(FieldNames, BdeVersion2RefusesWhatItCannotMeanNamingLineAndKeyword) {
               "v2.bde: line 2: origin: expected three finite numbers");
     EXPECT_EQ(bdeError("teapot 1\n" + one),
               "v2.bde: line 2: teapot: unknown keyword, expected fields, viewpoint, origin, "
-              "organized, object, transform, material or points");
+              "grid, organized, object, transform, material or points");
     EXPECT_EQ(bdeError("points 1\n1 2 3\n"),
               "v2.bde: line 2: points: expected a fields line before points");
     EXPECT_EQ(bdeError("fields x y z\npoints 2\n1 2 3\n"),

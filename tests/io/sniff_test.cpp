@@ -18,6 +18,7 @@ TEST(SniffFormat, RecognisesEachFormatFromItsFirstBytes) {
     EXPECT_EQ(sniffFormat("\n# comment\n1\n0 0 0\n"), Format::Bde);
     EXPECT_EQ(sniffFormat("1 2 3\n4 5 6\n"), Format::Xyz);
     EXPECT_EQ(sniffFormat("0.5 0.25 1\n"), Format::Xyz);
+    EXPECT_EQ(sniffFormat(std::string("LASF\0\0", 6)), Format::Las);
 }
 
 TEST(FormatFromExtension, IgnoresCaseAndFolders) {
@@ -25,13 +26,17 @@ TEST(FormatFromExtension, IgnoresCaseAndFolders) {
     EXPECT_EQ(formatFromExtension("scan.pcd"), Format::Pcd);
     EXPECT_EQ(formatFromExtension("x.bde"), Format::Bde);
     EXPECT_EQ(formatFromExtension("pts.txt"), Format::Xyz);
+    EXPECT_EQ(formatFromExtension("Scan.LAS"), Format::Las);
+    EXPECT_EQ(formatFromExtension("scan.laz"), std::nullopt);  // LAZ is not written
     EXPECT_EQ(formatFromExtension("dir.v2/file"), std::nullopt);
     EXPECT_EQ(formatFromExtension("noext"), std::nullopt);
 }
 
 TEST(ParseFormat, RejectsUnknownNames) {
     EXPECT_EQ(parseFormat("pcd"), Format::Pcd);
-    EXPECT_THROW(parseFormat("las"), UsageError);
+    EXPECT_EQ(parseFormat("las"), Format::Las);
+    EXPECT_THROW(parseFormat("laz"), UsageError);
+    EXPECT_THROW(parseFormat("e57"), UsageError);
 }
 
 }  // namespace
@@ -47,12 +52,21 @@ TEST(ForeignFormats, AreNamedWithWhatToDo) {
         return std::string();
     };
     std::string las = "LASF" + std::string(300, '\0');
-    EXPECT_EQ(errorOf(las, "scan.las"),
-              "scan.las: a LAS file: BDE does not read LAS yet; convert it first, e.g. pdal "
-              "translate in.las out.ply (Debian's pdal)");
+    las[24] = 1;  // version 1.2
+    las[25] = 2;
     las[104] = char(0x83);  // point format 3, compressed
-    EXPECT_NE(errorOf(las, "scan.laz").find("scan.laz: a LAZ (compressed LAS) file"),
-              std::string::npos);
+    EXPECT_EQ(errorOf(las, "scan.laz"),
+              "scan.laz: byte 104: point format: a LAZ (compressed LAS) file: BDE reads "
+              "uncompressed LAS; decompress it first, e.g. laszip -i in.laz -o in.las or pdal "
+              "translate in.laz in.las");
+    // LAS read as XYZ (--from xyz) says what it is.
+    std::string asXyz;
+    try {
+        readCloudFromMemory(las, "scan.las", {Format::Xyz});
+    } catch (const InputError& e) {
+        asXyz = e.what();
+    }
+    EXPECT_EQ(asXyz, "scan.las: a LAS file, not XYZ text: read it as las (without --from xyz)");
     EXPECT_NE(errorOf("ASTM-E57" + std::string(100, '\0'), "s.e57").find("s.e57: an E57 file"),
               std::string::npos);
     EXPECT_NE(errorOf("BDEKDTR" + std::string(100, '\0'), "t.kdt").find("a BDE tree file"),

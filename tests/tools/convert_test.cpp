@@ -106,8 +106,8 @@ TEST(BdeConvert, UsageErrorsExitOne) {
          {std::string(""), in, in + " " + tmp.file("o.pcd") + " --bogus",
           in + " " + tmp.file("o.xyz") + " --binary",
           in + " " + tmp.file("o.ply") + " --encoding binary_compressed",
-          in + " " + tmp.file("o.las"), in + " " + tmp.file("o.pcd") + " --ascii --binary",
-          in + " " + tmp.file("o.pcd") + " --to las"}) {
+          in + " " + tmp.file("o.laz"), in + " " + tmp.file("o.pcd") + " --ascii --binary",
+          in + " " + tmp.file("o.pcd") + " --to laz", in + " " + tmp.file("o.las") + " --ascii"}) {
         SCOPED_TRACE(args);
         auto r = run(kConvert + " " + args);
         EXPECT_EQ(r.exitCode, 1) << r.stderrText;

@@ -1,6 +1,6 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
-// bde-convert: any supported cloud format to any other (BDE, PCD, PLY, XYZ), "-" for
+// bde-convert: any supported cloud format to any other (BDE, PCD, PLY, XYZ, LAS), "-" for
 // stdin/stdout, with a one-line summary of what was read and written.
 #include <iostream>
 #include <optional>
@@ -27,9 +27,9 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_option("IN", o.input, "input cloud, or - for stdin")->required();
     app.add_option("OUT", o.output, "output cloud, or - for stdout")->required();
     app.add_option("--from", o.from, "input format (default: sniffed from the content)")
-        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+        ->check(CLI::IsMember(bde::io::formatNames()));
     app.add_option("--to", o.to, "output format (default: from OUT's extension; bde for -)")
-        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+        ->check(CLI::IsMember(bde::io::formatNames()));
     app.add_option("--encoding", o.encoding, "PCD/PLY payload encoding (default: binary)")
         ->check(CLI::IsMember({"ascii", "binary", "binary_compressed"}));
     app.add_flag("--ascii", o.ascii, "same as --encoding ascii");
@@ -53,6 +53,8 @@ bde::io::Encoding validate(const Options& o, bde::io::Format outFormat) {
                               " is a text format; binary encodings need --to pcd or ply");
     if (outFormat == bde::io::Format::Ply && e == Encoding::BinaryCompressed)
         throw bde::UsageError("binary_compressed exists only for pcd");
+    if (outFormat == bde::io::Format::Las && given && e != Encoding::Binary)
+        throw bde::UsageError("las is a binary format; ascii and binary_compressed need pcd or ply");
     return text ? Encoding::Ascii : e;
 }
 
@@ -66,7 +68,7 @@ void run(const Options& o) {
         if (!ext)
             throw bde::UsageError(o.output +
                                   ": cannot tell the output format from the "
-                                  "extension; expected .bde .pcd .ply .xyz, or --to");
+                                  "extension; expected .bde .pcd .ply .xyz .las, or --to");
         outFormat = *ext;
     }
     const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
@@ -99,7 +101,7 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Convert a point cloud between BDE ASCII, PCD, PLY and XYZ.", kTool};
+    CLI::App app{"Convert a point cloud between BDE ASCII, PCD, PLY, XYZ and LAS.", kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options options;
     parseArgs(app, options);

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     Options o;
     app.add_option("FILE", o.input, "cloud file, or - for stdin")->required();
     app.add_option("--from", o.from, "input format (default: sniffed)")
-        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+        ->check(CLI::IsMember(bde::io::formatNames()));
     bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet,
                  "leave out the notes (what the file held that BDE skipped) and progress bars");

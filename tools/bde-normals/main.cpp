@@ -66,9 +66,9 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_flag("--compare-pcl", o.comparePcl,
                  "also run PCL's NormalEstimationOMP and report the difference and both timings");
     app.add_option("--from", o.from, "input format (default: sniffed)")
-        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+        ->check(CLI::IsMember(bde::io::formatNames()));
     app.add_option("--to", o.to, "output format (default: from OUT; bde for -)")
-        ->check(CLI::IsMember({"bde", "pcd", "ply", "xyz"}));
+        ->check(CLI::IsMember(bde::io::formatNames()));
     bde::tool::addProgressFlag(app, o.progress);
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }

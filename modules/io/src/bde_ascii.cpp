@@ -180,6 +180,8 @@ class Version2Reader {
                 viewpoint();
             else if (key == "origin")
                 origin();
+            else if (key == "grid")
+                grid();
             else if (key == "organized")
                 organized();
             else if (key == "object")
@@ -190,8 +192,8 @@ class Version2Reader {
                 points();
             else
                 text_.fail(key,
-                           "unknown keyword, expected fields, viewpoint, origin, organized, "
-                           "object, transform, material or points");
+                           "unknown keyword, expected fields, viewpoint, origin, grid, "
+                           "organized, object, transform, material or points");
         }
         return finish();
     }
@@ -244,6 +246,14 @@ class Version2Reader {
         for (int k = 0; k < 3; ++k) cloud_.origin[k] = text_.number<double>("origin");
         if (!cloud_.origin.allFinite()) text_.fail("origin", "expected three finite numbers");
         text_.expectLineEnd("origin");
+    }
+    void grid() {
+        for (int k = 0; k < 3; ++k) cloud_.grid.scale[k] = text_.number<double>("grid scale");
+        for (int k = 0; k < 3; ++k) cloud_.grid.offset[k] = text_.number<double>("grid offset");
+        if (!cloud_.grid.scale.allFinite() || !cloud_.grid.offset.allFinite() ||
+            (cloud_.grid.scale.array() == 0).any())
+            text_.fail("grid", "expected three finite non-zero scales and three finite offsets");
+        text_.expectLineEnd("grid");
     }
     void organized() {
         width_ = text_.number<std::uint32_t>("organized", "a width");
@@ -299,6 +309,7 @@ class Version2Reader {
         first.objectIndex = std::move(cloud_.objectIndex);
         first.viewpoint = cloud_.viewpoint;
         first.origin = cloud_.origin;
+        first.grid = cloud_.grid;
         cloud_ = std::move(first);
     }
     PointCloud finish() {
@@ -395,11 +406,16 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
     if (!cloud.origin.isZero(0)) {
         out += "origin";
         for (int k = 0; k < 3; ++k) {
-            char buf[32];
-            auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, cloud.origin[k]);
-            (void)ec;
             out += ' ';
-            out.append(buf, ptr);
+            appendDoubleText(out, cloud.origin[k]);
+        }
+        out += '\n';
+    }
+    if (!cloud.grid.empty()) {
+        out += "grid";
+        for (int k = 0; k < 6; ++k) {
+            out += ' ';
+            appendDoubleText(out, k < 3 ? cloud.grid.scale[k] : cloud.grid.offset[k - 3]);
         }
         out += '\n';
     }

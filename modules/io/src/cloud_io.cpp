@@ -32,14 +32,27 @@ std::string formatName(Format format) {
             return "ply";
         case Format::Xyz:
             return "xyz";
+        case Format::Las:
+            return "las";
     }
     return "?";
 }
 
+namespace {
+constexpr Format kFormats[] = {Format::Bde, Format::Pcd, Format::Ply, Format::Xyz, Format::Las};
+}
+
+std::vector<std::string> formatNames() {
+    std::vector<std::string> names;
+    for (Format f : kFormats) names.push_back(formatName(f));
+    return names;
+}
+
 Format parseFormat(std::string_view name) {
-    for (Format f : {Format::Bde, Format::Pcd, Format::Ply, Format::Xyz})
+    for (Format f : kFormats)
         if (name == formatName(f)) return f;
-    throw UsageError("unknown format '" + std::string(name) + "', expected bde, pcd, ply or xyz");
+    throw UsageError("unknown format '" + std::string(name) +
+                     "', expected bde, pcd, ply, xyz or las");
 }
 
 std::optional<Format> formatFromExtension(std::string_view path) {
@@ -54,10 +67,12 @@ std::optional<Format> formatFromExtension(std::string_view path) {
     if (ext == "pcd") return Format::Pcd;
     if (ext == "ply") return Format::Ply;
     if (ext == "xyz" || ext == "txt" || ext == "asc") return Format::Xyz;
+    if (ext == "las") return Format::Las;
     return std::nullopt;
 }
 
 Format sniffFormat(std::string_view head) {
+    if (head.substr(0, 4) == "LASF") return Format::Las;  // LAZ too: readLas names it
     if (head.substr(0, 4) == "ply\n" || head.substr(0, 5) == "ply\r\n") return Format::Ply;
     // The first line that is neither blank nor a comment decides; PCD's own first line
     // is the comment "# .PCD v0.7 ...".
@@ -90,14 +105,7 @@ void refuseForeignFormats(std::string_view bytes, const std::string& name) {
     auto startsWith = [&](std::string_view magic) {
         return bytes.substr(0, magic.size()) == magic;
     };
-    if (startsWith("LASF")) {
-        // LAZ is LAS with its point format's compression bit (0x80, byte 104) set.
-        const bool laz = endsWith(name, ".laz") ||
-                         (bytes.size() > 104 && (static_cast<unsigned char>(bytes[104]) & 0x80));
-        refuse(std::string(laz ? "a LAZ (compressed LAS) file" : "a LAS file") +
-               ": BDE does not read LAS yet; convert it first, e.g. pdal translate in." +
-               (laz ? "laz" : "las") + " out.ply (Debian's pdal)");
-    }
+    if (startsWith("LASF")) refuse("a LAS file, not XYZ text: read it as las (without --from xyz)");
     if (startsWith("ASTM-E57"))
         refuse(
             "an E57 file: BDE does not read E57; convert it first, e.g. pdal translate "
@@ -153,6 +161,9 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
         case Format::Xyz:
             cloud = detail::readXyz(bytes, name, r, options.progress);
             break;
+        case Format::Las:
+            cloud = detail::readLas(bytes, name, r, options.progress);
+            break;
     }
     // PCD and PLY carry an "object" index but not the objects: name them by number.
     if (cloud.hasObjectIndex() && cloud.objects.empty()) {
@@ -201,6 +212,8 @@ void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detai
         throw UsageError(formatName(format) + " is a text format; binary output needs pcd or ply");
     if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
         throw UsageError("binary_compressed exists only for pcd");
+    if (format == Format::Las && encoding != Encoding::Binary)
+        throw UsageError("las is a binary format; ascii and binary_compressed need pcd or ply");
     ProgressMeter meter(progress, cloud.size());
     sink.meter = &meter;
     switch (format) {
@@ -215,6 +228,9 @@ void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detai
             break;
         case Format::Pcd:
             detail::writePcd(cloud, encoding, sink, n);
+            break;
+        case Format::Las:
+            detail::writeLas(cloud, sink, n);
             break;
     }
     sink.finish();
@@ -241,7 +257,7 @@ void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOpt
         if (!ext)
             throw UsageError(path +
                              ": cannot tell the output format from the extension; "
-                             "expected .bde, .pcd, .ply or .xyz, or give --to");
+                             "expected .bde, .pcd, .ply, .xyz or .las, or give --to");
         format = *ext;
     }
     Encoding encoding = options.encoding;

@@ -648,6 +648,12 @@ void appendDoubleText(std::string& out, double value) {
         out += "nan";
         return;
     }
+    // Whole numbers as integers (an offset of 500000, not 5e+05), -0 keeping its sign.
+    if (value == std::trunc(value) && std::abs(value) < 1e15 &&
+        !(value == 0 && std::signbit(value))) {
+        appendText(out, static_cast<long long>(value));
+        return;
+    }
     appendText(out, value);
 }
 

@@ -61,6 +61,11 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
 void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
               std::vector<std::string>& notes);
 
+/// ASPRS LAS (las_read.cpp, las_write.cpp; the layout in las_layout.h).
+PointCloud readLas(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress);
+void writeLas(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
+
 /// The most complete rows `bytes` of text can hold when each of `columns` values needs at
 /// least one character and one separator (the last row may lack its newline): the cap on
 /// what a header's count may make a reader allocate. Readers allocate one row more, so

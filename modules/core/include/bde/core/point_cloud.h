@@ -23,6 +23,15 @@ struct Viewpoint {
     bool isDefault() const;
 };
 
+/// The grid a file stored the coordinates on: coordinate = offset + integer x scale per
+/// axis (LAS's scale factors and offsets). Kept so that writing LAS again gives back the
+/// file's own integers, not a requantised approximation. scale 0: no grid.
+struct CoordinateGrid {
+    Eigen::Vector3d scale = Eigen::Vector3d::Zero();
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    bool empty() const { return scale.isZero(0); }
+};
+
 /// A per-point scalar that BDE does not interpret (a PLY "confidence", a LAS gps_time),
 /// carried through conversions so that no data is lost. Values are stored as float, except
 /// a file's double columns (PCD `F 8`, PLY `double`, LAS gps_time), which stay double so
@@ -54,6 +63,8 @@ struct PointCloud {
     /// Cloud coordinates = origin + position. Files with double coordinates (georeferenced
     /// scans) keep their precision this way: positions stay small floats.
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    /// The coordinates' grid in the file they came from (LAS), if any.
+    CoordinateGrid grid;
     std::vector<CloudObject> objects;  ///< empty: the cloud is one unnamed object
     Viewpoint viewpoint;
     /// Organized layout (rows of a range image): width * height == size(); height 1 means

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading and writing point clouds: BDE ASCII (v1 read, v2 read and write), PCD (ascii,
-// binary, binary_compressed), PLY (ascii, binary little/big endian) and XYZ text.
+// binary, binary_compressed), PLY (ascii, binary little/big endian), XYZ text and ASPRS
+// LAS 1.0-1.4 (point formats 0-10 read, 0-3 and 6-8 written; uncompressed).
 
 #include <cstddef>
 #include <optional>
@@ -16,19 +17,22 @@
 namespace bde::io {
 
 /// The cloud file formats BDE reads and writes.
-enum class Format { Bde, Pcd, Ply, Xyz };
+enum class Format { Bde, Pcd, Ply, Xyz, Las };
 
 /// How the payload of a PCD or PLY file is encoded. BDE and XYZ are always ASCII.
 enum class Encoding { Ascii, Binary, BinaryCompressed };
 
-/// "bde", "pcd", "ply", "xyz".
+/// "bde", "pcd", "ply", "xyz", "las".
 std::string formatName(Format format);
+/// The names of every format, in Format order (for command-line choices).
+std::vector<std::string> formatNames();
 /// Parses a format name (as formatName gives); throws UsageError otherwise.
 Format parseFormat(std::string_view name);
-/// The format a path's extension names (.bde .pcd .ply .xyz .txt .asc, any case), if any.
+/// The format a path's extension names (.bde .pcd .ply .xyz .txt .asc .las, any case), if
+/// any.
 std::optional<Format> formatFromExtension(std::string_view path);
-/// The format of a file from its first bytes: PLY magic, a PCD header, a BDE version
-/// line (a lone integer), else XYZ.
+/// The format of a file from its first bytes: LAS or PLY magic, a PCD header, a BDE
+/// version line (a lone integer), else XYZ.
 Format sniffFormat(std::string_view head);
 
 struct ReadOptions {
