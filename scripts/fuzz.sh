@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 BUILD=${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}
-TARGETS=(bde pcd ply xyz scene_xml light_file surfel_tree point_tree)
+TARGETS=(bde pcd ply xyz las scene_xml light_file surfel_tree point_tree)
 
 usage() { sed -n '3,6p' "$0" >&2; exit 1; }
 [ $# -ge 1 ] || usage

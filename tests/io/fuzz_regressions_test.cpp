@@ -37,6 +37,10 @@ const std::map<std::string, Parser>& parsers() {
          [](auto b, auto& n) {
              readCloudFromMemory(b, n, {Format::Xyz, false});
          }},
+        {"las",
+         [](auto b, auto& n) {
+             readCloudFromMemory(b, n, {Format::Las, false});
+         }},
         {"scene_xml", [](auto b, auto&) { readSceneFromMemory(b, "/nonexistent/scene.xml"); }},
         {"light_file", [](auto b, auto& n) { readLightsFromMemory(b, n); }},
         {"surfel_tree",

@@ -57,6 +57,14 @@ Spacing spacingOf(const bde::PointCloud& cloud, const bde::Progress& progress) {
     return s;
 }
 
+// A coordinate as text: six digits (%g), or ten for a georeferenced cloud, whose
+// coordinates need them to stay whole (4000387.25, not 4.00039e+06).
+std::string coordinateText(const bde::PointCloud& cloud, double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, cloud.origin.isZero(0) ? "%g" : "%.10g", v);
+    return text;
+}
+
 // The centre and the camera bde-render would frame the cloud with (no <camera>), in cloud
 // coordinates (the origin of a georeferenced cloud included).
 void printSuggestedCamera(const bde::PointCloud& cloud) {
@@ -66,13 +74,16 @@ void printSuggestedCamera(const bde::PointCloud& cloud) {
     bde::CameraDesc base;
     base.angleY = 40.0f;
     const bde::CameraDesc c = bde::render::frameCamera(base, box, 640, 480, &cloud.viewpoint);
-    std::printf("centre:    %g %g %g\n", box.center().x(), box.center().y(), box.center().z());
+    const auto n = [&cloud](double v) { return coordinateText(cloud, v); };
+    std::printf("centre:    %s %s %s\n", n(box.center().x()).c_str(), n(box.center().y()).c_str(),
+                n(box.center().z()).c_str());
     std::printf(
-        "camera:    p_x=\"%g\" p_y=\"%g\" p_z=\"%g\" d_x=\"%g\" d_y=\"%g\" d_z=\"%g\" "
+        "camera:    p_x=\"%s\" p_y=\"%s\" p_z=\"%s\" d_x=\"%s\" d_y=\"%s\" d_z=\"%s\" "
         "up_x=\"%g\" up_y=\"%g\" up_z=\"%g\" angle_y=\"40\" (640 x 480; what bde-render "
         "frames without <camera>)\n",
-        c.position.x(), c.position.y(), c.position.z(), c.lookAt.x(), c.lookAt.y(), c.lookAt.z(),
-        c.up.x(), c.up.y(), c.up.z());
+        n(c.position.x()).c_str(), n(c.position.y()).c_str(), n(c.position.z()).c_str(),
+        n(c.lookAt.x()).c_str(), n(c.lookAt.y()).c_str(), n(c.lookAt.z()).c_str(), c.up.x(),
+        c.up.y(), c.up.z());
 }
 
 void run(const Options& o) {
@@ -101,9 +112,16 @@ void run(const Options& o) {
     if (!cloud.origin.isZero(0))
         std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n",
                     cloud.origin.x(), cloud.origin.y(), cloud.origin.z());
+    if (!cloud.grid.empty())
+        std::printf("grid:      scale %.17g %.17g %.17g, offset %.17g %.17g %.17g\n",
+                    cloud.grid.scale.x(), cloud.grid.scale.y(), cloud.grid.scale.z(),
+                    cloud.grid.offset.x(), cloud.grid.offset.y(), cloud.grid.offset.z());
     if (!box.isEmpty()) {
-        std::printf("bounds:    [%g %g %g] .. [%g %g %g]\n", box.min().x(), box.min().y(),
-                    box.min().z(), box.max().x(), box.max().y(), box.max().z());
+        const Eigen::Vector3d lo = cloud.origin + box.min().cast<double>();
+        const Eigen::Vector3d hi = cloud.origin + box.max().cast<double>();
+        const auto n = [&cloud](double v) { return coordinateText(cloud, v); };
+        std::printf("bounds:    [%s %s %s] .. [%s %s %s]\n", n(lo.x()).c_str(), n(lo.y()).c_str(),
+                    n(lo.z()).c_str(), n(hi.x()).c_str(), n(hi.y()).c_str(), n(hi.z()).c_str());
         std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
         printSuggestedCamera(cloud);
     }
