@@ -113,12 +113,12 @@ def _link(context, name, mesh):
 
 
 class IMPORT_OT_bde_cloud(bpy.types.Operator, ImportHelper):
-    """Import a point cloud (BDE, PCD, PLY, XYZ) through bde-convert"""
+    """Import a point cloud (BDE, PCD, PLY, XYZ, LAS) through bde-convert"""
 
     bl_idname = "import_scene.bde_cloud"
     bl_label = "Import BDE point cloud"
     bl_options = {"REGISTER", "UNDO"}
-    filter_glob: StringProperty(default="*.bde;*.pcd;*.ply;*.xyz", options={"HIDDEN"})
+    filter_glob: StringProperty(default="*.bde;*.pcd;*.ply;*.xyz;*.las", options={"HIDDEN"})
     as_spheres: BoolProperty(name="Show as spheres", default=False,
                              description="Put a small sphere on every point (Geometry Nodes)")
     sphere_radius: FloatProperty(name="Sphere radius", default=0.0, min=0.0,
@@ -150,7 +150,7 @@ class OBJECT_OT_bde_show_normals(bpy.types.Operator, ImportHelper):
     bl_idname = "object.bde_show_normals"
     bl_label = "Show BDE normals"
     bl_options = {"REGISTER", "UNDO"}
-    filter_glob: StringProperty(default="*.bde;*.pcd;*.ply;*.xyz", options={"HIDDEN"})
+    filter_glob: StringProperty(default="*.bde;*.pcd;*.ply;*.xyz;*.las", options={"HIDDEN"})
     length: FloatProperty(name="Length", default=0.0, min=0.0,
                           description="Segment length; 0: three times the points' spacing")
 
@@ -169,7 +169,7 @@ class OBJECT_OT_bde_show_normals(bpy.types.Operator, ImportHelper):
 
 
 def _menu_import(self, context):
-    self.layout.operator(IMPORT_OT_bde_cloud.bl_idname, text="BDE point cloud (.bde/.pcd/.ply/.xyz)")
+    self.layout.operator(IMPORT_OT_bde_cloud.bl_idname, text="BDE point cloud (.bde/.pcd/.ply/.xyz/.las)")
     self.layout.operator(OBJECT_OT_bde_show_normals.bl_idname, text="BDE normals as segments")
 
 

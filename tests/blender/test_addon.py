@@ -311,6 +311,17 @@ def case_import_cloud():
     colors = colors.reshape(-1, 4)[:100, :3]
     check(np.allclose(colors, conversion.srgb_to_linear(rgb / 255), atol=1e-5),
           "the first 100 colours are the file's, in linear RGB")
+    # A LAS file (tests/io/las_tool.py, an independent writer) imports with its points.
+    las, table = os.path.join(SCRATCH, "scan.las"), os.path.join(SCRATCH, "scan.txt")
+    las_tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "io", "las_tool.py")
+    subprocess.run([sys.executable, las_tool, "write", las, table, "--format", "3", "--version",
+                    "1.2", "--points", "40", "--offset", "0", "0", "0"], check=True)
+    check(bpy.ops.import_scene.bde_cloud(filepath=las) == {"FINISHED"}, "LAS import finished")
+    scan = bpy.data.objects["scan"].data
+    expected = np.array([[float(v) for v in line.split()[:3]] for line in open(table).readlines()[1:]])
+    got = np.array([v.co[:] for v in scan.vertices])
+    check(got.shape == expected.shape and np.allclose(got, expected, rtol=0, atol=1e-3),
+          "the LAS file's coordinates")
     # The file's normals as segments, one per point.
     normals = os.path.join(SCRATCH, "bunny_normals.ply")
     subprocess.run([os.path.join(TOOLS, "bde-normals"), os.path.join(DATA, "bun_zipper_res3.ply"),
