@@ -12,11 +12,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
+include(GNUInstallDirs)
+
 option(BDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BDE_BUILD_BENCH "Build bde-bench" ON)
 option(BDE_BUILD_VIEW "Build the VTK viewer (modules/view, bde-view)" ON)
 option(BDE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BDE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies the sanitizers)" OFF)
+option(BDE_MAN_PAGES "Generate the tools' man pages from their --help (help2man)" ON)
+# Shared libraries: what `cmake --install` puts under a prefix for other programs (and the
+# Python module) to link, with PCL, tinyxml2, libpng and OpenMP hidden inside them.
+option(BDE_SHARED_LIBS "Build the modules as shared libraries (needed for installing)" ON)
+set(BUILD_SHARED_LIBS ${BDE_SHARED_LIBS})
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Installed tools find the installed libraries beside them, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # The sanitizer build (.ci/run builds one beside the release build): -O1 keeps it fast to
 # compile and the reports readable; any undefined behaviour stops the process.
@@ -68,6 +78,11 @@ if(BDE_BUILD_BENCH)
   message(STATUS "Embree 3 for bde-bench rays: ${embree_FOUND}")
 endif()
 add_subdirectory(tools)
+if(BDE_SHARED_LIBS)
+  include(cmake/install.cmake)
+else()
+  message(STATUS "BDE_SHARED_LIBS is OFF: no install rules (install needs the shared libraries)")
+endif()
 if(BDE_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -4,6 +4,8 @@
 #   ./setup.sh demo   install what is missing, build, run the demo on the bundled data
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build only
+#   ./setup.sh install [PREFIX]  the same, then install the tools, man pages, libraries,
+#                        headers and CMake/pkg-config packages under PREFIX (/usr/local)
 #   ./setup.sh sanitize  the test suite again, built with AddressSanitizer and UBSan
 #                        (build-asan/), then every fuzz target over its kept inputs and
 #                        for FUZZ_SECONDS (default 60) each (scripts/fuzz.sh, build-fuzz/)
@@ -18,6 +20,7 @@ JOBS=${JOBS:-$(nproc)}
 # Debian packages the build, the tests and bde-bench use (nothing else).
 PACKAGES=(
   cmake g++ make             # toolchain
+  help2man pkg-config        # the tools' man pages; the installed package's .pc file (its test)
   libeigen3-dev              # linear algebra (core)
   libpcl-dev                 # PCD io (modules/io), cross-check tests
   pcl-tools                  # pcl_converter, the peer of bde-bench convert
@@ -117,6 +120,18 @@ demo() {
   ls -l "$out"
 }
 
+# cmake --install into PREFIX (sudo when it is not writable), then refresh the loader's
+# cache for the system prefixes.
+install_into() {
+  local prefix=$1 parent=$1 sudo=""
+  while [ ! -e "$parent" ]; do parent=$(dirname "$parent"); done
+  if [ ! -w "$parent" ] && [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  log "installing into $prefix"
+  $sudo cmake --install "$BUILD_DIR" --prefix "$prefix"
+  case "$prefix" in /usr | /usr/local) $sudo ldconfig ;; esac
+  log "installed: $prefix/bin/bde-*, man bde-convert, find_package(BDE) with CMAKE_PREFIX_PATH=$prefix, pkg-config bde"
+}
+
 tests() {
   log "running the test suite"
   (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
@@ -143,6 +158,7 @@ case "${1:-}" in
   demo) install_missing; build; demo ;;
   test) install_missing; build; tests ;;
   build) install_missing; build ;;
+  install) install_missing; build; install_into "${2:-/usr/local}" ;;
   sanitize) install_missing; sanitize ;;
-  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 1 ;;
+  *) echo "usage: $0 demo|test|build|sanitize|install [PREFIX]" >&2; exit 1 ;;
 esac

@@ -22,7 +22,8 @@ build() {
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     mkdir -p "$BUILD"
     CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBDE_FUZZ=ON \
-      -DBDE_BUILD_TESTS=OFF -DBDE_BUILD_BENCH=OFF -DBDE_BUILD_VIEW=OFF >"$BUILD/configure.log" 2>&1 ||
+      -DBDE_BUILD_TESTS=OFF -DBDE_BUILD_BENCH=OFF -DBDE_BUILD_VIEW=OFF -DBDE_SHARED_LIBS=OFF \
+      -DBDE_MAN_PAGES=OFF >"$BUILD/configure.log" 2>&1 ||
       { cat "$BUILD/configure.log"; rm -f "$BUILD/CMakeCache.txt"; exit 1; }
   fi
   cmake --build "$BUILD" -j "$(nproc)" --target "${TARGETS[@]/#/fuzz_}" >/dev/null

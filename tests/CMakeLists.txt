@@ -121,3 +121,15 @@ if(BLENDER_EXECUTABLE)
     "d=$(mktemp -d) && ${PROJECT_SOURCE_DIR}/scripts/package_blender_addon.sh $d/bde_blender.zip && BLENDER_USER_SCRIPTS=$d ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_install.py -- $d/bde_blender.zip; r=$?; rm -rf $d; exit $r")
   set_tests_properties(Blender.install_zip PROPERTIES FAIL_REGULAR_EXPRESSION "Traceback")
 endif()
+
+# `cmake --install` into a fresh prefix, then examples/ built against it alone.
+if(BDE_SHARED_LIBS)
+  # The sanitizer build installs instrumented libraries: the examples are built alike.
+  set(BDE_EXAMPLE_FLAGS "")
+  if(BDE_SANITIZE)
+    set(BDE_EXAMPLE_FLAGS "-fsanitize=address,undefined")
+  endif()
+  add_test(NAME Install.ExamplesBuildAgainstTheInstalledPackage
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR} "${BDE_EXAMPLE_FLAGS}")
+endif()

@@ -4,5 +4,6 @@ add_library(bde_core
   src/point_cloud.cpp
 )
 add_library(bde::core ALIAS bde_core)
-target_include_directories(bde_core PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(bde_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bde_core PUBLIC Eigen3::Eigen PRIVATE bde_warnings)

@@ -13,7 +13,8 @@ add_library(bde_io
   src/xyz.cpp
 )
 add_library(bde::io ALIAS bde_io)
-target_include_directories(bde_io PUBLIC include)
+target_include_directories(bde_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # PCL stays PRIVATE: no public io header includes it.
 target_include_directories(bde_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_io PRIVATE ${PCL_DEFINITIONS})

@@ -1,5 +1,6 @@
 # The VTK quick look. VTK (and Xlib) stay inside this module's .cpp files and bde-view.
-add_library(bde_view
+# Static: linked into bde-view and bde-bench only, never installed as a library.
+add_library(bde_view STATIC
   src/coloring.cpp
   src/display.cpp
   src/viewer.cpp

@@ -1,0 +1,37 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Estimates the normals of a cloud from its k nearest neighbours, orients them
+// consistently (minimum spanning tree) and writes the cloud with them.
+//   estimate_normals IN OUT [K]
+#include <cstdio>
+#include <cstdlib>
+
+#include "bde/core/error.h"
+#include "bde/io/cloud_io.h"
+#include "bde/normals/normal_estimation.h"
+#include "bde/normals/orientation.h"
+
+int main(int argc, char** argv) {
+    if (argc != 3 && argc != 4) {
+        std::fprintf(stderr, "usage: estimate_normals IN OUT [K]\n");
+        return 1;
+    }
+    try {
+        bde::PointCloud cloud = bde::io::readCloud(argv[1]);
+        bde::normals::NormalOptions options;
+        options.k = argc == 4 ? std::strtoul(argv[3], nullptr, 10) : 16;
+        bde::normals::NormalResult result =
+            bde::normals::estimateNormals(cloud.positions.data(), cloud.size(), options);
+        const std::size_t parts = bde::normals::orientByMinimumSpanningTree(
+            cloud.positions.data(), cloud.size(), result.normals.data());
+        cloud.normals = std::move(result.normals);
+        cloud.curvature = std::move(result.curvature);
+        bde::io::writeCloud(cloud, argv[2]);
+        std::printf("%zu normals (%zu left NaN), oriented in %zu connected parts\n", cloud.size(),
+                    result.failed, parts);
+    } catch (const bde::Error& e) {
+        std::fprintf(stderr, "estimate_normals: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}
