@@ -62,6 +62,7 @@ add_subdirectory(modules/io)
 add_subdirectory(modules/kdtree)
 add_subdirectory(modules/normals)
 add_subdirectory(modules/render)
+add_subdirectory(modules/pcl)
 if(BDE_BUILD_VIEW)
   set(BDE_VTK_LIBRARIES VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType

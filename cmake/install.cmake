@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # What `cmake --install` puts under the prefix: the tools (and their man pages, from
-# tools/CMakeLists.txt), the public headers of core, io, kdtree, normals and render, their
-# shared libraries, a CMake package (find_package(BDE), targets BDE::<module>) and a
-# pkg-config file. Private headers (modules/*/src) and the viewer's module are not
+# tools/CMakeLists.txt), the public headers of core, io, kdtree, normals, render and the
+# PCL bridge, the shared libraries, a CMake package (find_package(BDE), targets
+# BDE::<module>; BDE::pcl is header-only) and a pkg-config file. Private headers (modules/*/src) and the viewer's module are not
 # installed. tests/install checks the result by building examples/ against it.
 include(CMakePackageConfigHelpers)
 
@@ -17,6 +17,10 @@ foreach(m ${BDE_INSTALLED_MODULES})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/modules/${m}/include/bde
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endforeach()
+# The PCL bridge: templates only; its users include and link PCL as PCL programs do.
+set_target_properties(bde_pcl PROPERTIES EXPORT_NAME pcl)
+install(TARGETS bde_pcl EXPORT BDETargets)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/modules/pcl/include/bde DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_BINARY_DIR}/generated/bde/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bde)
 

@@ -16,6 +16,7 @@
 #include "bde/normals/orientation.h"
 
 #include "test_support.h"
+#include "tied_neighbourhoods.h"
 
 namespace bde::normals {
 namespace {
@@ -41,21 +42,6 @@ PclNormals pclNormals(const std::vector<float>& xyz, int k) {
     return r;
 }
 
-// Points whose k nearest neighbours are not unique (the k-th and the (k+1)-th are at the
-// same distance, common in quantised scanner coordinates): there each library may pick a
-// different neighbourhood, so the normals legitimately differ.
-std::vector<bool> tiedNeighbourhoods(const std::vector<float>& xyz, std::size_t k) {
-    const std::size_t n = xyz.size() / 3;
-    kdtree::PointTree tree = kdtree::buildPointTree(xyz.data(), n);
-    std::vector<bool> tied(n, false);
-    std::vector<std::uint32_t> idx(k + 1);
-    std::vector<float> d(k + 1);
-    for (std::size_t i = 0; i < n; ++i)
-        if (kdtree::knnSearch(tree, &xyz[3 * i], k + 1, idx.data(), d.data()) == k + 1)
-            tied[i] = d[k - 1] == d[k];
-    return tied;
-}
-
 TEST(NormalsMatchPcl, OnTheRealClouds) {
     for (const char* name :
          {"bun0.pcd", "lamppost.pcd", "milk_color.pcd", "noisy_slice_displaced.pcd",
@@ -68,7 +54,7 @@ TEST(NormalsMatchPcl, OnTheRealClouds) {
         NormalResult ours = estimateNormals(cloud.positions.data(), n, o);
         PclNormals theirs = pclNormals(cloud.positions, 16);
         // Leave out the points with tied neighbourhoods (NaN them in both).
-        const std::vector<bool> tied = tiedNeighbourhoods(cloud.positions, 16);
+        const std::vector<bool> tied = test::tiedNeighbourhoods(cloud.positions, 16);
         std::size_t ties = 0;
         for (std::size_t i = 0; i < n; ++i)
             if (tied[i]) {

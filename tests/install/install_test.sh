@@ -25,11 +25,12 @@ for tool in bde-convert bde-info bde-kdbuild bde-normals bde-render bde-view; do
 done
 "$prefix/bin/bde-convert" "$src/data/bunny.pcd" "$work/bunny.ply" -q || fail "the installed bde-convert does not run"
 
-# Exactly the public headers of the five modules, and none includes PCL or VTK.
-(cd "$src/modules" && for m in core io kdtree normals render; do (cd "$m/include" && find bde -name '*.h'); done; echo bde/version.h) | sort >"$work/expected"
+# Exactly the public headers of the six modules, and none includes PCL or VTK.
+(cd "$src/modules" && for m in core io kdtree normals render pcl; do (cd "$m/include" && find bde -name '*.h'); done; echo bde/version.h) | sort >"$work/expected"
 (cd "$prefix/include" && find . -type f | sed 's|^\./||') | sort >"$work/installed"
 diff "$work/expected" "$work/installed" || fail "installed headers differ from the public ones (above)"
-if grep -rlE '#include <(pcl|vtk|flann|tinyxml2|png)' "$prefix/include"; then
+# PCL only in the bridge (bde/pcl), which exists to meet it.
+if grep -rlE '#include <(pcl|vtk|flann|tinyxml2|png)' "$prefix/include" | grep -v "/bde/pcl/"; then
   fail "a public header includes a private dependency (above)"
 fi
 
@@ -60,6 +61,8 @@ XML
 out=$("$ex/render_scene" "$work/scene.xml" "$work/bunny.png")
 echo "$out" | grep -q "^1889 surfels, 64x48 pixels" || fail "render_scene: $out"
 [ -s "$work/bunny.png" ] || fail "render_scene wrote no image"
+out=$("$ex/pcl_normals" "$src/data/bunny.pcd")
+echo "$out" | grep -q "^397 normals from bde::pcl::NormalEstimation, within 0.01 degrees of PCL's at 397$" || fail "pcl_normals: $out"
 
 # pkg-config: one example compiled by hand.
 PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --exists bde || fail "pkg-config does not find bde"
@@ -68,4 +71,4 @@ PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --exists bde || fail "pkg-con
 g++ -std=c++17 -O1 $flags -o "$work/read_cloud_pc" "$src/examples/read_cloud.cpp" \
   $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs bde) || fail "compiling with pkg-config failed"
 "$work/read_cloud_pc" "$src/data/bunny.pcd" | grep -qx "points: 397 (0 invalid dropped)" || fail "the pkg-config build does not run"
-echo "install test: prefix, tools, man pages, headers, 4 examples (CMake) and 1 (pkg-config): ok"
+echo "install test: prefix, tools, man pages, headers, 5 examples (CMake) and 1 (pkg-config): ok"

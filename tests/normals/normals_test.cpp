@@ -130,6 +130,27 @@ TEST(EstimateNormals, BruteForceBackendGivesTheSameNormals) {
     for (std::size_t i = 0; i < 800; ++i) EXPECT_NEAR(tree.curvature[i], brute.curvature[i], 1e-6f);
 }
 
+// Normals at points of their own (PCL's setIndices and setSearchSurface): at the surface's
+// points the very same bits as estimateNormals; off it, the surface's normal there.
+TEST(EstimateNormalsAt, SurfacePointsGiveTheSameBitsAndOtherPointsTheSurfaceNormal) {
+    const std::vector<float> xyz = sphere(3000, 1.0f);
+    NormalOptions o;
+    o.k = 12;
+    const NormalResult all = estimateNormals(xyz.data(), 3000, o);
+    const NormalResult at = estimateNormalsAt(xyz.data(), 3000, xyz.data(), 3000, o);
+    EXPECT_EQ(at.normals, all.normals);
+    EXPECT_EQ(at.curvature, all.curvature);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<float> queries = {0, 0, 1.01f, 0.6f, 0.8f, 0, nan, 0, 0};
+    const NormalResult off = estimateNormalsAt(queries.data(), 3, xyz.data(), 3000, o);
+    EXPECT_EQ(off.failed, 1u);
+    EXPECT_TRUE(std::isnan(off.normals[6]));
+    const std::vector<float> truth = radialNormals({0, 0, 1.01f, 0.6f, 0.8f, 0}, {0, 0, 0}, false);
+    EXPECT_LT(compareNormals(off.normals.data(), truth.data(), 2).maxDegrees, 1.0);
+    o.backend = SearchBackend::BruteForce;
+    EXPECT_THROW(estimateNormalsAt(queries.data(), 3, xyz.data(), 3000, o), UsageError);
+}
+
 TEST(EstimateNormals, DegenerateInputGivesNaNNeverACrash) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     // Two points: too few. A NaN point: left out and NaN itself.

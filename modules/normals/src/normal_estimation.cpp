@@ -167,6 +167,38 @@ NormalResult bruteForceNormals(const float* xyz, std::size_t n, const NormalOpti
     return result;
 }
 
+// The neighbourhood search of one thread: the k nearest (within the radius when both are
+// given), or every point within the radius; its buffers are reused query after query.
+class TreeNeighbours {
+  public:
+    explicit TreeNeighbours(std::size_t k) : idx_(k), dist_(k) {}
+
+    /// Finds q's neighbours in `tree`; returns how many, at `neighbours`.
+    std::size_t find(const kdtree::PointTree& tree, const float* q, const NormalOptions& o,
+                     const std::uint32_t*& neighbours) {
+        if (o.k > 0) {
+            std::size_t count = kdtree::knnSearch(tree, q, o.k, idx_.data(), dist_.data());
+            if (o.radius > 0) {  // hybrid: the k nearest, within the radius
+                const float r2 = o.radius * o.radius;
+                while (count > 0 && !(dist_[count - 1] < r2)) --count;
+            }
+            neighbours = idx_.data();
+            return count;
+        }
+        kdtree::radiusSearch(tree, q, o.radius, found_);
+        nb_.clear();
+        for (const auto& f : found_) nb_.push_back(f.index);
+        neighbours = nb_.data();
+        return nb_.size();
+    }
+
+  private:
+    std::vector<std::uint32_t> idx_;
+    std::vector<float> dist_;
+    std::vector<kdtree::Neighbor> found_;
+    std::vector<std::uint32_t> nb_;
+};
+
 NormalResult treeNormals(const float* xyz, std::size_t n, const NormalOptions& o,
                          ProgressMeter& meter) {
     NormalResult result = emptyResult(n);
@@ -180,30 +212,14 @@ NormalResult treeNormals(const float* xyz, std::size_t n, const NormalOptions& o
     const long queries = static_cast<long>(tree.size());
 #pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
     {
-        std::vector<std::uint32_t> idx(o.k);
-        std::vector<float> dist(o.k);
-        std::vector<kdtree::Neighbor> found;
-        std::vector<std::uint32_t> nb;
+        TreeNeighbours search(o.k);
 #pragma omp for schedule(dynamic, kChunk)
         for (long s = 0; s < queries; ++s) {
             const std::uint32_t i = order[s];
             const float* q = xyz + 3 * std::size_t(i);
             chunkDone(meter, s);
-            const std::uint32_t* neighbours = idx.data();
-            std::size_t count = 0;
-            if (o.k > 0) {
-                count = kdtree::knnSearch(tree, q, o.k, idx.data(), dist.data());
-                if (o.radius > 0) {  // hybrid: the k nearest, within the radius
-                    const float r2 = o.radius * o.radius;
-                    while (count > 0 && !(dist[count - 1] < r2)) --count;
-                }
-            } else {
-                kdtree::radiusSearch(tree, q, o.radius, found);
-                nb.clear();
-                for (const auto& f : found) nb.push_back(f.index);
-                neighbours = nb.data();
-                count = nb.size();
-            }
+            const std::uint32_t* neighbours = nullptr;
+            const std::size_t count = search.find(tree, q, o, neighbours);
             if (!fitNormal(xyz, q, neighbours, count, o, &result.normals[3 * std::size_t(i)],
                            result.curvature[i]))
                 ++failed;
@@ -222,6 +238,40 @@ NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOption
                               ? bruteForceNormals(xyz, n, o, meter)
                               : treeNormals(xyz, n, o, meter);
     meter.finish();
+    return result;
+}
+
+NormalResult estimateNormalsAt(const float* queries, std::size_t m, const float* surface,
+                               std::size_t n, const NormalOptions& o) {
+    validate(o);
+    if (o.backend != SearchBackend::KdTree)
+        throw UsageError("normals at other points than the surface's need the k-d tree backend");
+    ProgressMeter meter(o.progress, m);
+    NormalResult result = emptyResult(m);
+    kdtree::PointTree built;
+    if (!o.tree) built = kdtree::buildPointTree(surface, n);
+    const kdtree::PointTree& tree = o.tree ? *o.tree : built;
+    std::size_t failed = 0;
+#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
+    {
+        TreeNeighbours search(o.k);
+#pragma omp for schedule(dynamic, kChunk)
+        for (long i = 0; i < long(m); ++i) {
+            const float* q = queries + 3 * i;
+            chunkDone(meter, i);
+            if (!isFinitePoint(q)) {
+                ++failed;
+                continue;
+            }
+            const std::uint32_t* neighbours = nullptr;
+            const std::size_t count = search.find(tree, q, o, neighbours);
+            if (!fitNormal(surface, q, neighbours, count, o, &result.normals[3 * i],
+                           result.curvature[i]))
+                ++failed;
+        }
+    }
+    meter.finish();
+    result.failed = failed;
     return result;
 }
 

@@ -52,6 +52,12 @@ struct NormalResult {
 /// k nor radius is given, or values are out of range.
 NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOptions& options);
 
+/// Normals at m query points (xyz packed) from their neighbours among the n points of
+/// `surface`, as PCL's setSearchSurface and setIndices do: the same fit as estimateNormals,
+/// whose queries are the surface points themselves. A query with a NaN or Inf coordinate
+/// gets NaN. options.tree, if given, must be a tree over `surface`.
+NormalResult estimateNormalsAt(const float* queries, std::size_t m, const float* surface,
+                               std::size_t n, const NormalOptions& options);
 /// The same from neighbourhoods found elsewhere (FLANN, say): point i's neighbours are
 /// neighbours[offsets[i] .. offsets[i + 1]). minDistance and weightExponent still apply.
 NormalResult estimateNormalsFromNeighbours(const float* xyz, std::size_t n,
