@@ -38,7 +38,7 @@ if(BDE_BUILD_BENCH)
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
-  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::render bde::view bde_tool_common bde_warnings
+  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::pcl bde::render bde::view bde_tool_common bde_warnings
     pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX
     X11::X11)
   # Embree is the state of the art the ray cases compare against; optional.
