@@ -47,9 +47,9 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
-# PCL: io inside modules/io; kdtree (and FLANN through it) only in the cross-check tests
-# and bde-bench.
-find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search features)
+# PCL: io inside modules/io; kdtree (and FLANN through it), search, features and
+# segmentation only in the cross-check tests, bde-normals' comparison and bde-bench.
+find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search features segmentation)
 
 # Warning flags for our own targets only; linked PRIVATE so they never leak.
 add_library(bde_warnings INTERFACE)

@@ -44,11 +44,12 @@ add_executable(bde_crosscheck_tests
   crosscheck/pcl_bridge_test.cpp
   crosscheck/pcl_io_test.cpp
   crosscheck/pcl_normals_test.cpp
+  crosscheck/pcl_search_test.cpp
 )
 target_include_directories(bde_crosscheck_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_crosscheck_tests PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(bde_crosscheck_tests PRIVATE bde::io bde::kdtree bde::normals bde::pcl pcl_io
-  pcl_common pcl_kdtree pcl_features pcl_search FLANN::FLANN lz4 bde_test_support bde_warnings)
+  pcl_common pcl_kdtree pcl_features pcl_search pcl_segmentation FLANN::FLANN lz4 bde_test_support bde_warnings)
 gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
