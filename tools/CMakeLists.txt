@@ -31,6 +31,7 @@ if(BDE_BUILD_BENCH)
     bde-bench/embree_discs.cpp
     bde-bench/knn_bench.cpp
     bde-bench/normals_bench.cpp
+    bde-bench/pcl_search_bench.cpp
     bde-bench/rays_bench.cpp
     bde-bench/render_bench.cpp
     bde-bench/view_bench.cpp
@@ -39,7 +40,7 @@ if(BDE_BUILD_BENCH)
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
   target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::pcl bde::render bde::view bde_tool_common bde_warnings
-    pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX
+    pcl_features pcl_search pcl_segmentation pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX
     X11::X11)
   # Embree is the state of the art the ray cases compare against; optional.
   if(embree_FOUND)

@@ -21,4 +21,8 @@ struct KnnBenchOptions {
 /// return the same distances.
 std::vector<Result> runKnnBench(const KnnBenchOptions& options);
 
+/// bde::pcl::Search against pcl::search::KdTree inside PCL's Euclidean clustering and
+/// normal estimation (pcl_search_bench.cpp), on the same cloud.
+std::vector<Result> runPclSearchBench(const KnnBenchOptions& options);
+
 }  // namespace bde::bench

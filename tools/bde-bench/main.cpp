@@ -111,7 +111,10 @@ int main(int argc, char** argv) {
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         std::vector<bde::bench::Result> results;
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
-        if (kc->parsed()) results = bde::bench::runKnnBench(knn);
+        if (kc->parsed()) {
+            results = bde::bench::runKnnBench(knn);
+            for (auto& r : bde::bench::runPclSearchBench(knn)) results.push_back(r);
+        }
         if (rc->parsed()) results = bde::bench::runRaysBench(rays);
         if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
         if (rb->parsed()) results = bde::bench::runRenderBench(renderOpts);
