@@ -328,8 +328,43 @@ TEST(Las, BdeConvertTurnsLasIntoPlyAndRefusesLazWithExitTwo) {
     const auto refused = test::run(test::toolPath("bde-convert") + " " + tmp.file("in.laz") + " " +
                                    tmp.file("out2.ply"));
     EXPECT_EQ(refused.exitCode, 2);
-    EXPECT_NE(refused.stderrText.find("LAZ"), std::string::npos) << refused.stderrText;
+    EXPECT_EQ(refused.stderrText,
+              "bde-convert: error: " + tmp.file("in.laz") +
+                  ": byte 104: point format: a LAZ (compressed LAS) file: BDE reads uncompressed "
+                  "LAS; decompress it first, e.g. laszip -i in.laz -o in.las or pdal translate "
+                  "in.laz in.las\n");
     EXPECT_FALSE(std::filesystem::exists(tmp.file("out2.ply")));
+    // A truncated file: one error line, exit 2, and what was at the output path stays.
+    laz[104] = char(7);
+    test::writeText(tmp.file("cut.las"), laz.substr(0, 400));
+    test::writeText(tmp.file("kept.ply"), "precious");
+    const auto cut = test::run(test::toolPath("bde-convert") + " " + tmp.file("cut.las") + " " +
+                               tmp.file("kept.ply"));
+    EXPECT_EQ(cut.exitCode, 2);
+    EXPECT_EQ(std::count(cut.stderrText.begin(), cut.stderrText.end(), '\n'), 1) << cut.stderrText;
+    EXPECT_NE(cut.stderrText.find("point records: declares 20 points"), std::string::npos)
+        << cut.stderrText;
+    EXPECT_EQ(test::readText(tmp.file("kept.ply")), "precious");
+    // NaN coordinates kept (--keep-invalid) cannot go to LAS: exit 1, nothing written.
+    test::writeText(tmp.file("nan.xyz"), "0 0 0\nnan 1 1\n");
+    const auto nan = test::run(test::toolPath("bde-convert") + " " + tmp.file("nan.xyz") + " " +
+                               tmp.file("nan.las") + " --keep-invalid");
+    EXPECT_EQ(nan.exitCode, 1);
+    EXPECT_EQ(nan.stderrText,
+              "bde-convert: error: LAS has no NaN or Inf coordinates; 1 points have one (read "
+              "without --keep-invalid to drop them)\n");
+    EXPECT_FALSE(std::filesystem::exists(tmp.file("nan.las")));
+}
+
+TEST(Las, ABdeGridLineOfZeroScalesIsRefused) {
+    try {
+        readCloudFromMemory("2\nfields x y z\ngrid 0 1 1 0 0 0\npoints 0\n", "g.bde");
+        FAIL() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "g.bde: line 3: grid: expected three finite non-zero scales and three "
+                     "finite offsets");
+    }
 }
 
 }  // namespace

@@ -210,12 +210,13 @@ void putText(std::string& out, std::size_t at, const std::string& text, std::siz
     std::memcpy(out.data() + at, text.data(), std::min(text.size(), size));
 }
 
-// One record of point i: the standard fields of l.format, then the extra bytes.
+// One record of point i: the standard fields of l.format, then the extra bytes; counts the
+// values that change on the way (noteChanges).
 void encodeRecord(const PointCloud& cloud, const Layout& l, const std::vector<ExtraColumn>& extra,
-                  const std::int32_t* xyz, std::size_t i, bool count, std::string& r) {
-    auto field = [&](Field f) { return l.fields[std::size_t(f)].at(i, count); };
+                  const std::int32_t* xyz, std::size_t i, std::string& r) {
+    auto field = [&](Field f) { return l.fields[std::size_t(f)].at(i, true); };
     for (int k = 0; k < 3; ++k) put(r, 4 * k, xyz[k]);
-    put(r, 12, static_cast<std::uint16_t>(l.intensity.at(i, count)));
+    put(r, 12, static_cast<std::uint16_t>(l.intensity.at(i, true)));
     const long long rn = field(Field::ReturnNumber), nr = field(Field::NumberOfReturns);
     const long long sdf = field(Field::ScanDirectionFlag), edge = field(Field::EdgeOfFlightLine);
     const long long synthetic = field(Field::Synthetic), key = field(Field::KeyPoint);
@@ -382,28 +383,27 @@ void writeLas(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
         throw UsageError("LAS records hold at most 65535 bytes; this cloud needs " +
                          std::to_string(recordLength) + ": write PLY or PCD");
 
-    // First pass: what the header sums up, and the values that change.
+    // First pass: what the header sums up (bounds, points per return); the records are
+    // encoded once, in the second, which also counts the values that change.
     Summary summary;
-    std::string record(recordLength, '\0');
     std::int32_t xyz[3];
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         coordinates(cloud, l, i, xyz, &summary);
         const long long r = l.fields[std::size_t(Field::ReturnNumber)].at(i, false);
         if (r >= 1 && r <= 15) ++summary.byReturn[r - 1];
-        encodeRecord(cloud, l, extra, xyz, i, true, record);
     }
-    noteChanges(l, summary, notes);
-    if (!l.gpsTime && l.extended) notes.push_back("gps_time written as 0 (the cloud has none)");
-
     sink.buffer += header(cloud, l, summary, recordLength, extra.size());
     if (!extra.empty()) sink.buffer += extraBytesRecord(extra);
+    std::string record(recordLength, '\0');
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         coordinates(cloud, l, i, xyz, nullptr);
         std::fill(record.begin(), record.end(), '\0');
-        encodeRecord(cloud, l, extra, xyz, i, false, record);
+        encodeRecord(cloud, l, extra, xyz, i, record);
         sink.buffer += record;
         sink.rowDone();
     }
+    noteChanges(l, summary, notes);
+    if (!l.gpsTime && l.extended) notes.push_back("gps_time written as 0 (the cloud has none)");
 }
 
 }  // namespace bde::io::detail
