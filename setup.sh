@@ -35,6 +35,7 @@ PACKAGES=(
   xvfb xauth                 # an X server for bde-view's headless screenshots and tests
   xdotool                    # drives bde-view's window in its tests
   blender python3-numpy      # the Blender add-on (blender/) and its tests; Cycles as reference
+  python3-dev pybind11-dev   # the Python module (python/; numpy above)
   clang libclang-rt-14-dev   # libFuzzer and its sanitizers (fuzz/, scripts/fuzz.sh)
 )
 
@@ -111,10 +112,17 @@ demo() {
     --python-exit-code 1 --python "$ROOT/scripts/blender_cornell.py" -- "$bin" "$ROOT/data" \
     "$out/blender_cornell.png" 2>&1 | grep -E "BENCH|Error"
   echo
+  echo "== From Python (examples/python_tour.py, the module in $BUILD_DIR/python)"
+  local python  # the interpreter the module was built for (Debian's, not pyenv's)
+  python=$(sed -n 's/^Python_EXECUTABLE:FILEPATH=//p' "$BUILD_DIR/CMakeCache.txt")
+  PYTHONPATH="$BUILD_DIR/python" "$python" "$ROOT/examples/python_tour.py" \
+    "$ROOT/data/bun_zipper.ply" "$out/python"
+  echo
   echo "Images: $out/cornell_mc.png (Monte Carlo global illumination)"
   echo "        $out/cornell_hard.png (hard shadows)"
   echo "        $out/view_table.png, view_bunny_normals.png, view_bunny_vs_pcl.png (bde-view)"
   echo "        $out/blender_panel.png, blender_cornell.png (the Blender add-on)"
+  echo "        $out/python/tour.png, tour_depth.png (from Python)"
   echo
   echo "All output in $out:"
   ls -l "$out"

@@ -10,7 +10,6 @@
 #include "bde/io/cloud_io.h"
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
-#include "bde/render/camera.h"
 #include "bde/render/renderer.h"
 
 int main(int argc, char** argv) {
@@ -24,16 +23,14 @@ int main(int argc, char** argv) {
         for (const bde::SceneObjectDesc& object : scene.objects)
             clouds.push_back(bde::io::readCloud(object.path));  // paths are resolved
         bde::render::BuildReport report;
-        const bde::render::RenderScene built =
-            bde::render::buildRenderScene(scene, clouds, report);
-        if (scene.camera.automatic)  // no <camera>: frame the surfels
-            scene.camera = bde::render::frameCamera(scene.camera, bde::render::surfelBounds(built),
-                                                    scene.render.width, scene.render.height);
+        const bde::render::RenderScene built = bde::render::buildRenderScene(scene, clouds, report);
+        if (scene.camera.automatic)  // no <camera>: frame the surfels as bde-render does
+            scene.camera = bde::render::automaticCamera(scene, built, clouds);
         bde::render::RenderStats stats;
         const bde::Image image = bde::render::renderImage(built, scene, stats);
         bde::io::writeImage(image, argv[2]);  // .png or .pfm
-        std::printf("%zu surfels, %dx%d pixels, %zu rays in %.2f s\n", report.surfels,
-                    image.width, image.height, stats.rays(), stats.seconds);
+        std::printf("%zu surfels, %dx%d pixels, %zu rays in %.2f s\n", report.surfels, image.width,
+                    image.height, stats.rays(), stats.seconds);
     } catch (const bde::Error& e) {
         std::fprintf(stderr, "render_scene: %s\n", e.what());
         return 2;

@@ -124,6 +124,31 @@ if(BLENDER_EXECUTABLE)
   set_tests_properties(Blender.install_zip PROPERTIES FAIL_REGULAR_EXPRESSION "Traceback")
 endif()
 
+# The Python module (tests/python, unittest), one CTest test per file, on the module in
+# build/python and Debian's interpreter it was built for.
+if(BDE_BUILD_PYTHON)
+  set(BDE_PYTHON_CASES clouds normals trees render threads example)
+  set(BDE_PYTHON_ENV "PYTHONPATH=${BDE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python"
+    "BDE_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data" "BDE_TEST_TOOLS_DIR=${CMAKE_BINARY_DIR}/tools"
+    PYTHONDONTWRITEBYTECODE=1)
+  if(BDE_SANITIZE)
+    # The interpreter is not instrumented: the sanitizer runtimes go first, and CPython's
+    # allocations kept until exit are not reported as leaks.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+      OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(BDE_PYTHON_PRELOAD "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+    list(APPEND BDE_PYTHON_ENV ${BDE_PYTHON_PRELOAD})
+  endif()
+  string(JOIN " " BDE_PYTHON_COMMAND env ${BDE_PYTHON_PRELOAD} ${BDE_PYTHON_EXECUTABLE})
+  foreach(case ${BDE_PYTHON_CASES})
+    add_test(NAME Python.${case} COMMAND ${BDE_PYTHON_EXECUTABLE} -m unittest -v test_${case}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${case} PROPERTIES ENVIRONMENT "${BDE_PYTHON_ENV}")
+  endforeach()
+endif()
+
 # `cmake --install` into a fresh prefix, then examples/ built against it alone.
 if(BDE_SHARED_LIBS)
   # The sanitizer build installs instrumented libraries: the examples are built alike.
@@ -133,5 +158,5 @@ if(BDE_SHARED_LIBS)
   endif()
   add_test(NAME Install.ExamplesBuildAgainstTheInstalledPackage
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
-      ${PROJECT_SOURCE_DIR} "${BDE_EXAMPLE_FLAGS}")
+      ${PROJECT_SOURCE_DIR} "${BDE_EXAMPLE_FLAGS}" "${BDE_PYTHON_COMMAND}")
 endif()

@@ -3,12 +3,16 @@
 # Installs the build into a fresh prefix and checks what a user of the installed BDE gets:
 # the tools (running from the prefix) and their man pages, exactly the public headers
 # (none of them reaching a PCL or VTK header), and examples/ built against the installed
-# CMake package only, and one example through pkg-config, each run on bundled data.
-#   install_test.sh BUILD_DIR SOURCE_DIR [COMPILER_FLAGS]
+# CMake package only, and one example through pkg-config, each run on bundled data; then
+# the Python package, imported from the prefix alone, running examples/python_tour.py.
+#   install_test.sh BUILD_DIR SOURCE_DIR [COMPILER_FLAGS [PYTHON]]
+# PYTHON: the interpreter command the module was built for (with the sanitizer runtimes
+# preloaded in the sanitizer build); empty when the build has no Python module.
 set -eu
 build=$1
 src=$2
 flags=${3:-}
+python=${4:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
@@ -71,4 +75,19 @@ PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --exists bde || fail "pkg-con
 g++ -std=c++17 -O1 $flags -o "$work/read_cloud_pc" "$src/examples/read_cloud.cpp" \
   $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs bde) || fail "compiling with pkg-config failed"
 "$work/read_cloud_pc" "$src/data/bunny.pcd" | grep -qx "points: 397 (0 invalid dropped)" || fail "the pkg-config build does not run"
-echo "install test: prefix, tools, man pages, headers, 5 examples (CMake) and 1 (pkg-config): ok"
+
+# The Python package: from the prefix only (not build/python), on the installed libraries.
+if [ -z "$python" ]; then
+  echo "install test: built without the Python module (BDE_BUILD_PYTHON=OFF): not checked"
+else
+  site=$(ls -d "$prefix"/lib/python3*/dist-packages) || fail "the Python package bde is not installed"
+  loaded=$(ldd "$site"/bde/_bde*.so | awk '/libbde_io/ {print $3}')
+  [ "$(readlink -f "$loaded")" = "$(readlink -f "$prefix"/lib/libbde_io.so.*.*.*)" ] ||
+    fail "bde/_bde loads $loaded, not the installed libbde_io"
+  # shellcheck disable=SC2086
+  out=$(cd "$work" && PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 $python "$src/examples/python_tour.py" \
+    "$src/data/bun_zipper_res3.ply" "$work/tour") || fail "python_tour.py failed: $out"
+  echo "$out" | grep -q "^normals of 1889 points in .* 1 connected part(s)" || fail "python_tour.py: $out"
+  [ -s "$work/tour/tour.png" ] || fail "python_tour.py wrote no image"
+fi
+echo "install test: prefix, tools, man pages, headers, 5 examples (CMake) and 1 (pkg-config), the Python package: ok"

@@ -34,14 +34,11 @@ struct Options {
     bool progress = false, quiet = false;
 };
 
-// No <camera> (or auto="true"): frame the surfels as render::frameCamera does, from the
-// first cloud's sensor when it has one and is placed as it is; say where the camera went.
+// No <camera> (or auto="true"): frame the surfels (render::automaticCamera); say where
+// the camera went.
 void frameAutomatically(bde::SceneDesc& scene, const bde::render::RenderScene& built,
                         const std::vector<bde::PointCloud>& clouds, bool quiet) {
-    const bool asScanned = !clouds.empty() && scene.objects.front().transform.isIdentity();
-    const bde::Viewpoint* sensor = asScanned ? &clouds.front().viewpoint : nullptr;
-    scene.camera = bde::render::frameCamera(scene.camera, bde::render::surfelBounds(built),
-                                            scene.render.width, scene.render.height, sensor);
+    scene.camera = bde::render::automaticCamera(scene, built, clouds);
     if (quiet) return;
     const bde::CameraDesc& c = scene.camera;
     std::fprintf(stderr,

@@ -11,6 +11,7 @@
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_radius.h"
 #include "bde/normals/normal_estimation.h"
+#include "bde/render/camera.h"
 
 namespace bde::render {
 
@@ -19,6 +20,14 @@ Eigen::AlignedBox3f surfelBounds(const RenderScene& scene) {
     for (std::size_t i = 0; i < scene.size(); ++i)
         box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]));
     return box;
+}
+
+CameraDesc automaticCamera(const SceneDesc& scene, const RenderScene& built,
+                           const std::vector<PointCloud>& clouds) {
+    const bool asScanned = !clouds.empty() && scene.objects.front().transform.isIdentity();
+    const Viewpoint* sensor = asScanned ? &clouds.front().viewpoint : nullptr;
+    return frameCamera(scene.camera, surfelBounds(built), scene.render.width, scene.render.height,
+                       sensor);
 }
 
 SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,

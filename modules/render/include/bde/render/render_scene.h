@@ -63,6 +63,13 @@ struct SavedTree {
 /// The bounding box of the built surfels' centres (world space).
 Eigen::AlignedBox3f surfelBounds(const RenderScene& scene);
 
+/// The camera of a scene without <camera> (or with auto="true"): render::frameCamera over
+/// the built surfels, from the first cloud's sensor when that cloud is placed as it was
+/// scanned (its object untransformed). `clouds` are the scene's, as given to
+/// buildRenderScene. bde-render and the Python module frame with this one rule.
+CameraDesc automaticCamera(const SceneDesc& scene, const RenderScene& built,
+                           const std::vector<PointCloud>& clouds);
+
 /// The scene bde-render makes of one cloud file (or "-") rendered as it is: one object,
 /// untransformed, with every default of docs/scene-xml.md but the surfel shape and
 /// radius (unset: auto). bde-kdbuild builds a cloud's tree over this scene's surfels

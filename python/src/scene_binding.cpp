@@ -1,0 +1,348 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Scenes for Python: the plain-data types of bde/core/scene.h and object.h (cameras,
+// render settings, materials, transforms, lights) with the scene XML's attribute names,
+// a Scene that holds its objects' clouds (a path to read, or a bde.Cloud in memory), and
+// render(), which builds the surfels and traces the image as bde-render does.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/operators.h>
+#include <pybind11/stl.h>
+
+#include "bde/core/error.h"
+#include "bde/io/cloud_io.h"
+#include "bde/io/image_io.h"
+#include "bde/io/scene_xml.h"
+#include "bde/render/render_scene.h"
+#include "bde/render/renderer.h"
+
+#include "arrays.h"
+#include "bindings.h"
+
+namespace bde::python {
+namespace {
+
+void bindTransformAndMaterial(py::module_& m) {
+    py::class_<Transform>(m, "Transform",
+                          "The thesis's object transform: M = T * Rx * Ry * Rz * S (scaled first, "
+                          "translated last).")
+        .def(py::init(
+                 [](const Eigen::Vector3f& t, const Eigen::Vector3f& r, const Eigen::Vector3f& s) {
+                     return Transform{t, r, s};
+                 }),
+             py::arg("translate") = Eigen::Vector3f::Zero().eval(),
+             py::arg("rotate") = Eigen::Vector3f::Zero().eval(),
+             py::arg("scale") = Eigen::Vector3f::Ones().eval())
+        .def_readwrite("translate", &Transform::translate)
+        .def_readwrite("rotate", &Transform::rotate, "Radians about x, y and z.")
+        .def_readwrite("scale", &Transform::scale)
+        .def(
+            "matrix", [](const Transform& t) { return Eigen::Matrix4f(t.matrix().matrix()); },
+            "The 4 x 4 object-to-world matrix.");
+
+    py::class_<Material>(
+        m, "Material",
+        "The thesis's Phong material, linear RGB (docs/scene-xml.md: f = diffuse/pi "
+        "+ specular (phong + 8)/(8 pi) max(0, n.h)^phong).")
+        .def(py::init([](const Eigen::Vector3f& diffuse, const Eigen::Vector3f& specular,
+                         float phong, const Eigen::Vector3f& ambient,
+                         const Eigen::Vector3f& emission) {
+                 return Material{ambient, diffuse, specular, phong, emission};
+             }),
+             py::arg("diffuse") = Eigen::Vector3f::Constant(0.8f).eval(),
+             py::arg("specular") = Eigen::Vector3f::Zero().eval(), py::arg("phong") = 0.0f,
+             py::arg("ambient") = Eigen::Vector3f::Zero().eval(),
+             py::arg("emission") = Eigen::Vector3f::Zero().eval())
+        .def_readwrite("ambient", &Material::ambient)
+        .def_readwrite("diffuse", &Material::diffuse)
+        .def_readwrite("specular", &Material::specular)
+        .def_readwrite("phong", &Material::phong, "The Phong exponent.")
+        .def_readwrite("emission", &Material::emission, "Emitted radiance.")
+        .def(py::self == py::self);
+
+    py::class_<CloudObject>(m, "CloudObject", "A named part of a cloud (BDE files' objects).")
+        .def(py::init([](std::string name, const Transform& t, const Material& material) {
+                 return CloudObject{std::move(name), t, material};
+             }),
+             py::arg("name"), py::arg("transform") = Transform{}, py::arg("material") = Material{})
+        .def_readwrite("name", &CloudObject::name)
+        .def_readwrite("transform", &CloudObject::transform)
+        .def_readwrite("material", &CloudObject::material);
+}
+
+void bindCamera(py::module_& m) {
+    py::class_<CameraDesc> camera(m, "Camera", "The scene's <camera> (docs/scene-xml.md).");
+    py::enum_<CameraDesc::Model>(camera, "Model")
+        .value("perspective", CameraDesc::Model::Perspective)
+        .value("orthographic", CameraDesc::Model::Orthographic);
+    camera.def(py::init<>())
+        .def_readwrite("position", &CameraDesc::position)
+        .def_readwrite("look_at", &CameraDesc::lookAt)
+        .def_readwrite("up", &CameraDesc::up)
+        .def_readwrite("hither", &CameraDesc::hither)
+        .def_readwrite("yon", &CameraDesc::yon)
+        .def_readwrite("angle_x", &CameraDesc::angleX,
+                       "Full horizontal field of view, degrees, or None.")
+        .def_readwrite("angle_y", &CameraDesc::angleY,
+                       "Full vertical field of view, degrees, or None.")
+        .def_readwrite("model", &CameraDesc::model)
+        .def_readwrite("ortho_width", &CameraDesc::orthoWidth)
+        .def_readwrite("automatic", &CameraDesc::automatic,
+                       "Frame the surfels instead of position / look_at / up (as bde-render "
+                       "without <camera>).");
+}
+
+void bindSettingsEnums(py::class_<RenderSettings>& settings) {
+    py::enum_<RenderSettings::Surfel>(settings, "Surfel")
+        .value("disc", RenderSettings::Surfel::Disc)
+        .value("sphere", RenderSettings::Surfel::Sphere);
+    py::enum_<RenderSettings::Illumination>(settings, "Illumination")
+        .value("unlit", RenderSettings::Illumination::Unlit)
+        .value("hard", RenderSettings::Illumination::Hard)
+        .value("montecarlo", RenderSettings::Illumination::MonteCarlo);
+    py::enum_<RenderSettings::Sampler>(settings, "Sampler")
+        .value("random", RenderSettings::Sampler::Random)
+        .value("deterministic", RenderSettings::Sampler::Deterministic)
+        .value("qmc", RenderSettings::Sampler::Qmc);
+}
+
+void bindSettings(py::module_& m) {
+    using R = RenderSettings;
+    py::class_<R> settings(m, "RenderSettings",
+                           "The scene's <render> element; names as the XML's attributes "
+                           "(docs/scene-xml.md).");
+    bindSettingsEnums(settings);
+    settings.def(py::init<>())
+        .def_readwrite("width", &R::width)
+        .def_readwrite("height", &R::height)
+        .def_readwrite("surfel", &R::surfel)
+        .def_readwrite("surfel_radius", &R::surfelRadius, "None: auto, from the neighbour spacing.")
+        .def_readwrite("antialias", &R::antialias)
+        .def_readwrite("normal_estimation", &R::normalEstimation)
+        .def_readwrite("estimation_accelerated", &R::estimationAccelerated)
+        .def_readwrite("weight_exponent", &R::weightExponent, "r_func")
+        .def_readwrite("max_distance", &R::maxDistance, "max_dist")
+        .def_readwrite("min_distance", &R::minDistance, "min_dist")
+        .def_readwrite("kd_accel", &R::kdAccel)
+        .def_readwrite("kd_nodes", &R::kdNodes)
+        .def_readwrite("illumination", &R::illumination)
+        .def_readwrite("samples", &R::samples)
+        .def_readwrite("sampler", &R::sampler)
+        .def_readwrite("max_depth", &R::maxDepth)
+        .def_readwrite("seed", &R::seed)
+        .def_readwrite("ambient", &R::ambient)
+        .def_readwrite("exposure", &R::exposure)
+        .def_readwrite("threads", &R::threads, "0: every core.")
+        .def_readwrite("roulette", &R::roulette)
+        .def_readwrite("sample_emitters", &R::sampleEmitters)
+        .def_readwrite("blend", &R::blend)
+        .def_readwrite("output", &R::output);
+
+    py::class_<PointLight>(m, "PointLight", "A point light: position and radiant intensity (W/sr).")
+        .def(py::init([](const Eigen::Vector3f& p, const Eigen::Vector3f& i) {
+                 return PointLight{p, i};
+             }),
+             py::arg("position"), py::arg("intensity") = Eigen::Vector3f::Ones().eval())
+        .def_readwrite("position", &PointLight::position)
+        .def_readwrite("intensity", &PointLight::intensity);
+}
+
+// A scene and, for each of its objects, the cloud to render: a bde.Cloud, or None to read
+// the object's path.
+struct PythonScene {
+    SceneDesc desc;
+    std::vector<py::object> clouds;
+};
+
+PythonScene newScene() {
+    PythonScene s;
+    s.desc.camera.automatic = true;  // until a camera is placed
+    return s;
+}
+
+PythonScene readScene(const std::string& path) {
+    PythonScene s;
+    s.desc = io::readScene(path);
+    s.clouds.assign(s.desc.objects.size(), py::none());
+    return s;
+}
+
+void addObject(PythonScene& s, const py::object& cloud, const Transform& transform,
+               const std::optional<Material>& material, bool pointColors) {
+    SceneObjectDesc object;
+    const bool inMemory = py::hasattr(cloud, "positions");
+    object.path = inMemory ? "<cloud " + std::to_string(s.desc.objects.size()) + ">"
+                           : py::cast<std::string>(py::str(cloud));
+    object.transform = transform;
+    object.material = material;
+    object.diffuseGiven = material && !pointColors;
+    s.desc.objects.push_back(std::move(object));
+    s.clouds.push_back(inMemory ? cloud : py::object(py::none()));
+}
+
+void bindSceneClass(py::module_& m) {
+    py::class_<SceneObjectDesc>(m, "SceneObject",
+                                "One object of a scene: its cloud's path, "
+                                "transform and material (None: the scene's).")
+        .def_readonly("path", &SceneObjectDesc::path)
+        .def_readonly("transform", &SceneObjectDesc::transform)
+        .def_readonly("material", &SceneObjectDesc::material)
+        .def_readonly("diffuse_given", &SceneObjectDesc::diffuseGiven,
+                      "The material's diffuse colour is used even where the cloud has colours.");
+
+    py::class_<PythonScene>(m, "Scene",
+                            "A scene to render: camera, render settings, material, lights and "
+                            "objects, as the scene XML holds them (docs/scene-xml.md). A new "
+                            "Scene frames its surfels automatically until camera.automatic is "
+                            "set to False.")
+        .def(py::init(&newScene))
+        .def_static("read", &readScene,
+                    "Reads a scene XML file (relative paths against its folder).", py::arg("path"))
+        .def_property_readonly("file", [](const PythonScene& s) { return s.desc.file; })
+        .def_property_readonly(
+            "camera", [](PythonScene& s) -> CameraDesc& { return s.desc.camera; },
+            py::return_value_policy::reference_internal)
+        .def_property_readonly(
+            "render", [](PythonScene& s) -> RenderSettings& { return s.desc.render; },
+            py::return_value_policy::reference_internal, "The <render> settings.")
+        .def_property_readonly(
+            "material", [](PythonScene& s) -> Material& { return s.desc.material; },
+            py::return_value_policy::reference_internal, "The material of objects that give none.")
+        .def_property(
+            "lights", [](const PythonScene& s) { return s.desc.lights; },
+            [](PythonScene& s, std::vector<PointLight> lights) {
+                s.desc.lights = std::move(lights);
+            },
+            "The point lights (a copy: assign a whole list to change them, or use add_light).")
+        .def(
+            "add_light",
+            [](PythonScene& s, const Eigen::Vector3f& p, const Eigen::Vector3f& i) {
+                s.desc.lights.push_back({p, i});
+            },
+            py::arg("position"), py::arg("intensity") = Eigen::Vector3f::Ones().eval())
+        .def_property_readonly("objects", [](const PythonScene& s) { return s.desc.objects; })
+        .def_property_readonly(
+            "clouds", [](const PythonScene& s) { return s.clouds; },
+            "Each object's bde.Cloud, or None where its path is read.")
+        .def("add_object", &addObject,
+             "Adds an object: a bde.Cloud held in memory, or a path read when rendering. "
+             "material None: the scene's. point_colors: the cloud's colours are the diffuse "
+             "albedo even though a material is given (otherwise they are only without one).",
+             py::arg("cloud"), py::arg("transform") = Transform{}, py::arg("material") = py::none(),
+             py::arg("point_colors") = false)
+        .def_property_readonly("warnings", [](const PythonScene& s) { return s.desc.warnings; });
+}
+
+// What render() returns: the image, the camera it was seen from and what it took.
+struct Rendering {
+    py::object image;
+    CameraDesc camera;
+    render::RenderStats stats;
+    render::BuildReport build;
+};
+
+std::vector<PointCloud> sceneClouds(const PythonScene& s) {
+    std::vector<PointCloud> clouds;
+    for (std::size_t i = 0; i < s.desc.objects.size(); ++i) {
+        if (!s.clouds[i].is_none()) {
+            clouds.push_back(cloudFromPython(s.clouds[i]));
+            removeInvalidPoints(clouds.back());  // as reading does
+            continue;
+        }
+        py::gil_scoped_release release;
+        clouds.push_back(io::readCloud(s.desc.objects[i].path));
+    }
+    return clouds;
+}
+
+Rendering renderScene(const PythonScene& s) {
+    if (s.desc.objects.empty()) throw UsageError("the scene has no objects: add_object first");
+    SceneDesc desc = s.desc;
+    const std::vector<PointCloud> clouds = sceneClouds(s);
+    Rendering r;
+    Image image;
+    {
+        py::gil_scoped_release release;
+        const render::RenderScene built = render::buildRenderScene(desc, clouds, r.build);
+        if (desc.camera.automatic) desc.camera = render::automaticCamera(desc, built, clouds);
+        image = render::renderImage(built, desc, r.stats);
+    }
+    r.camera = desc.camera;
+    r.image = adopt(std::move(image.rgb), {py::ssize_t(image.height), py::ssize_t(image.width), 3});
+    return r;
+}
+
+void bindRendering(py::module_& m) {
+    py::class_<render::RenderStats>(m, "RenderStats", "Rays traced and the time they took.")
+        .def_readonly("camera_rays", &render::RenderStats::cameraRays)
+        .def_readonly("shadow_rays", &render::RenderStats::shadowRays)
+        .def_readonly("bounce_rays", &render::RenderStats::bounceRays)
+        .def_readonly("seconds", &render::RenderStats::seconds)
+        .def_property_readonly("rays", &render::RenderStats::rays);
+    py::class_<render::BuildReport>(m, "BuildReport", "What building the surfels took.")
+        .def_readonly("surfels", &render::BuildReport::surfels)
+        .def_readonly("normals_estimated", &render::BuildReport::normalsEstimated)
+        .def_readonly("normals_failed", &render::BuildReport::normalsFailed)
+        .def_readonly("radius_source", &render::BuildReport::radiusSource)
+        .def_readonly("normal_seconds", &render::BuildReport::normalSeconds)
+        .def_readonly("radius_seconds", &render::BuildReport::radiusSeconds)
+        .def_readonly("tree_seconds", &render::BuildReport::treeSeconds);
+    py::class_<Rendering>(m, "Rendering", "A rendered image and how it was made.")
+        .def_readonly("image", &Rendering::image,
+                      "(height, width, 3) float32 linear RGB, top row first, exposure applied.")
+        .def_readonly("camera", &Rendering::camera, "The camera used (framed, if automatic).")
+        .def_readonly("stats", &Rendering::stats)
+        .def_readonly("build", &Rendering::build);
+    m.def("render", &renderScene,
+          "Renders a scene as bde-render does: reads the clouds given by path, builds the "
+          "surfels (normals and radii where missing) and their tree, frames the camera if "
+          "automatic, traces. The same scene gives the same image, bit for bit, as bde-render.",
+          py::arg("scene"));
+}
+
+void bindImages(py::module_& m) {
+    m.def(
+        "write_image",
+        [](const InArray<float>& rgb, const std::string& path) {
+            if (rgb.ndim() != 3 || rgb.shape(2) != 3)
+                throw py::value_error("image: expected (height, width, 3), got " + shapeText(rgb));
+            Image image(int(rgb.shape(1)), int(rgb.shape(0)));
+            image.rgb.assign(rgb.data(), rgb.data() + rgb.size());
+            py::gil_scoped_release release;
+            io::writeImage(image, path);
+        },
+        "Writes a linear RGB image as .pfm (float) or .png (8-bit sRGB of the clamped values), "
+        "atomically.",
+        py::arg("image"), py::arg("path"));
+    m.def(
+        "read_image",
+        [](const std::string& path) -> py::object {
+            const bool png = path.size() >= 4 && path.compare(path.size() - 4, 4, ".png") == 0;
+            if (png) {
+                Image8 image = io::readPng(path);
+                return adopt(std::move(image.rgb), {image.height, image.width, 3});
+            }
+            Image image = io::readPfm(path);
+            return adopt(std::move(image.rgb), {image.height, image.width, 3});
+        },
+        "Reads a PFM as (height, width, 3) float32 linear RGB, or a .png as uint8 sRGB.",
+        py::arg("path"));
+}
+
+}  // namespace
+
+void bindScene(py::module_& m) {
+    bindTransformAndMaterial(m);
+    bindCamera(m);
+    bindSettings(m);
+    bindSceneClass(m);
+    bindRendering(m);
+    bindImages(m);
+}
+
+}  // namespace bde::python

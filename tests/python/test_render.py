@@ -1,0 +1,111 @@
+# Copyright 2026 the BDE authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""bde.render: the same image, bit for bit, as bde-render, for a scene file and for the
+same scene built in Python with a cloud held in memory."""
+
+import os
+import unittest
+
+import numpy as np
+
+import bde
+from support import TempDirTest, data, tool
+
+SCENE = """<?xml version="1.0"?>
+<scene>
+  <camera p_x="0.5" p_y="0.5" p_z="2.35" d_x="0.5" d_y="0.5" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="37"/>
+  <render width="48" height="40" illumination="{illumination}" samples="4" max_depth="2"
+          ambient="0.1 0.1 0.1" AA="true"/>
+  <object path="{room}"/>
+  <object path="{bunny}">
+    <transform translate="0.55 -0.1 0.45" rotate="0 0.4 0" scale="3 3 3"/>
+    <material diffuse="0.85 0.6 0.4" specular="0.2 0.2 0.2" phong="30"/>
+  </object>
+  <light position="0.5 0.95 0.5" intensity="1.2 1.2 1.2"/>
+</scene>
+"""
+
+
+class Render(TempDirTest):
+    def scene_file(self, illumination):
+        path = self.path(f"{illumination}.xml")
+        with open(path, "w") as f:
+            f.write(SCENE.format(illumination=illumination, room=data("room.bde"),
+                                 bunny=data("bun_zipper_res3.ply")))
+        return path
+
+    def tool_image(self, scene_path):
+        out = self.path("tool.pfm")
+        tool("bde-render", "-q", scene_path, "-o", out)
+        return bde.read_image(out)
+
+    def test_a_scene_file_renders_as_bde_render_renders_it(self):
+        for illumination in ["unlit", "hard", "montecarlo"]:
+            with self.subTest(illumination=illumination):
+                path = self.scene_file(illumination)
+                rendering = bde.render(bde.Scene.read(path))
+                self.assertEqual(rendering.image.shape, (40, 48, 3))
+                self.assertEqual(rendering.image.dtype, np.float32)
+                self.assertGreater(rendering.image.mean(), 0.01)
+                np.testing.assert_array_equal(rendering.image, self.tool_image(path))
+                self.assertEqual(rendering.build.surfels, 33205 + 1889)  # room + bunny
+                self.assertGreaterEqual(rendering.stats.camera_rays, 48 * 40 * 4)  # AA: 4 per pixel
+
+    def test_the_same_scene_built_in_python_gives_the_same_image(self):
+        scene = bde.Scene()
+        scene.camera.automatic = False
+        scene.camera.position = (0.5, 0.5, 2.35)
+        scene.camera.look_at = (0.5, 0.5, 0)
+        scene.camera.angle_y = 37
+        scene.render.width, scene.render.height = 48, 40
+        scene.render.illumination = bde.RenderSettings.Illumination.hard
+        scene.render.ambient = (0.1, 0.1, 0.1)
+        scene.render.antialias = True
+        scene.add_object(data("room.bde"))
+        bunny = bde.read(data("bun_zipper_res3.ply"))
+        scene.add_object(bunny, bde.Transform(translate=(0.55, -0.1, 0.45), rotate=(0, 0.4, 0), scale=(3, 3, 3)),
+                         bde.Material(diffuse=(0.85, 0.6, 0.4), specular=(0.2, 0.2, 0.2), phong=30))
+        scene.add_light((0.5, 0.95, 0.5), (1.2, 1.2, 1.2))
+        self.assertIsNone(scene.clouds[0])
+        self.assertIs(scene.clouds[1], bunny)
+        image = bde.render(scene).image
+        np.testing.assert_array_equal(image, self.tool_image(self.scene_file("hard")))
+
+    def test_an_unlit_plane_shows_its_diffuse_colour_and_the_camera_frames_it(self):
+        g = np.linspace(-1, 1, 41, dtype=np.float32)
+        plane = bde.Cloud(np.array([(x, y, 0) for x in g for y in g], dtype=np.float32))
+        plane.normals = np.tile(np.float32([0, 0, 1]), (len(plane), 1))
+        scene = bde.Scene()  # no camera placed: framed automatically, as bde-render does
+        scene.render.width, scene.render.height = 32, 32
+        scene.render.illumination = bde.RenderSettings.Illumination.unlit
+        scene.add_object(plane, material=bde.Material(diffuse=(0.25, 0.5, 0.75)))
+        rendering = bde.render(scene)
+        np.testing.assert_allclose(rendering.image[16, 16], [0.25, 0.5, 0.75], rtol=1e-6)
+        self.assertGreater(rendering.camera.position[2], 1)  # from +z, looking down -z
+        np.testing.assert_allclose(rendering.camera.look_at, [0, 0, 0], atol=1e-6)
+
+    def test_images_are_written_and_read_back(self):
+        image = np.random.default_rng(2).uniform(0, 2, (5, 7, 3)).astype(np.float32)
+        bde.write_image(image, self.path("i.pfm"))
+        np.testing.assert_array_equal(bde.read_image(self.path("i.pfm")), image)
+        bde.write_image(image, self.path("i.png"))
+        png = bde.read_image(self.path("i.png"))
+        self.assertEqual((png.shape, png.dtype), ((5, 7, 3), np.uint8))
+        self.assertTrue(np.all(png[image >= 1] == 255))
+
+    def test_errors(self):
+        with self.assertRaisesRegex(bde.UsageError, "no objects"):
+            bde.render(bde.Scene())
+        path = self.path("bad.xml")
+        with open(path, "w") as f:
+            f.write('<scene><render width="-4"/></scene>')
+        with self.assertRaisesRegex(bde.InputError, r"bad\.xml: line 1"):
+            bde.Scene.read(path)
+        scene = bde.Scene()
+        scene.add_object(self.path("missing.ply"))
+        with self.assertRaisesRegex(bde.InputError, "missing.ply"):
+            bde.render(scene)
+
+
+if __name__ == "__main__":
+    unittest.main()
