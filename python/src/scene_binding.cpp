@@ -5,6 +5,7 @@
 // a Scene that holds its objects' clouds (a path to read, or a bde.Cloud in memory), and
 // render(), which builds the surfels and traces the image as bde-render does.
 
+#include <charconv>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,6 +28,15 @@
 namespace bde::python {
 namespace {
 
+// The shortest text that reads back as the same float (0.8, not 0.800000011920929).
+std::string text(float x) {
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+}
+std::string text(const Eigen::Vector3f& v) {
+    return "(" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + ")";
+}
+
 void bindTransformAndMaterial(py::module_& m) {
     py::class_<Transform>(m, "Transform",
                           "The thesis's object transform: M = T * Rx * Ry * Rz * S (scaled first, "
@@ -43,7 +53,11 @@ void bindTransformAndMaterial(py::module_& m) {
         .def_readwrite("scale", &Transform::scale)
         .def(
             "matrix", [](const Transform& t) { return Eigen::Matrix4f(t.matrix().matrix()); },
-            "The 4 x 4 object-to-world matrix.");
+            "The 4 x 4 object-to-world matrix.")
+        .def("__repr__", [](const Transform& t) {
+            return "bde.Transform(translate=" + text(t.translate) + ", rotate=" + text(t.rotate) +
+                   ", scale=" + text(t.scale) + ")";
+        });
 
     py::class_<Material>(
         m, "Material",
@@ -63,7 +77,12 @@ void bindTransformAndMaterial(py::module_& m) {
         .def_readwrite("specular", &Material::specular)
         .def_readwrite("phong", &Material::phong, "The Phong exponent.")
         .def_readwrite("emission", &Material::emission, "Emitted radiance.")
-        .def(py::self == py::self);
+        .def(py::self == py::self)
+        .def("__repr__", [](const Material& x) {
+            return "bde.Material(diffuse=" + text(x.diffuse) + ", specular=" + text(x.specular) +
+                   ", phong=" + text(x.phong) + ", ambient=" + text(x.ambient) +
+                   ", emission=" + text(x.emission) + ")";
+        });
 
     py::class_<CloudObject>(m, "CloudObject", "A named part of a cloud (BDE files' objects).")
         .def(py::init([](std::string name, const Transform& t, const Material& material) {
@@ -94,7 +113,12 @@ void bindCamera(py::module_& m) {
         .def_readwrite("ortho_width", &CameraDesc::orthoWidth)
         .def_readwrite("automatic", &CameraDesc::automatic,
                        "Frame the surfels instead of position / look_at / up (as bde-render "
-                       "without <camera>).");
+                       "without <camera>).")
+        .def("__repr__", [](const CameraDesc& c) {
+            return std::string("bde.Camera(") + (c.automatic ? "automatic, " : "") +
+                   "position=" + text(c.position) + ", look_at=" + text(c.lookAt) +
+                   ", up=" + text(c.up) + ")";
+        });
 }
 
 void bindSettingsEnums(py::class_<RenderSettings>& settings) {
@@ -149,7 +173,10 @@ void bindSettings(py::module_& m) {
              }),
              py::arg("position"), py::arg("intensity") = Eigen::Vector3f::Ones().eval())
         .def_readwrite("position", &PointLight::position)
-        .def_readwrite("intensity", &PointLight::intensity);
+        .def_readwrite("intensity", &PointLight::intensity)
+        .def("__repr__", [](const PointLight& l) {
+            return "bde.PointLight(" + text(l.position) + ", " + text(l.intensity) + ")";
+        });
 }
 
 // A scene and, for each of its objects, the cloud to render: a bde.Cloud, or None to read

@@ -93,6 +93,14 @@ class Render(TempDirTest):
         self.assertEqual((png.shape, png.dtype), ((5, 7, 3), np.uint8))
         self.assertTrue(np.all(png[image >= 1] == 255))
 
+    def test_scene_values_print_as_the_python_that_makes_them(self):
+        material = bde.Material(diffuse=(0.8, 0.7, 0.6), specular=(0.2, 0.2, 0.2), phong=30)
+        self.assertEqual(repr(material), "bde.Material(diffuse=(0.8, 0.7, 0.6), specular=(0.2, 0.2, 0.2), "
+                                         "phong=30, ambient=(0, 0, 0), emission=(0, 0, 0))")
+        self.assertEqual(eval(repr(material), {"bde": bde}), material)
+        transform = eval(repr(bde.Transform(rotate=(0, 0.4, 0))), {"bde": bde})
+        np.testing.assert_array_equal(transform.rotate, np.float32([0, 0.4, 0]))
+
     def test_errors(self):
         with self.assertRaisesRegex(bde.UsageError, "no objects"):
             bde.render(bde.Scene())
