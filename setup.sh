@@ -36,6 +36,7 @@ PACKAGES=(
   xdotool                    # drives bde-view's window in its tests
   blender python3-numpy      # the Blender add-on (blender/) and its tests; Cycles as reference
   python3-dev pybind11-dev   # the Python module (python/; numpy above)
+  python3-open3d python3-scipy  # its peers in scripts/bench_python.py (and that test)
   clang libclang-rt-14-dev   # libFuzzer and its sanitizers (fuzz/, scripts/fuzz.sh)
 )
 
