@@ -127,7 +127,7 @@ endif()
 # The Python module (tests/python, unittest), one CTest test per file, on the module in
 # build/python and Debian's interpreter it was built for.
 if(BDE_BUILD_PYTHON)
-  set(BDE_PYTHON_CASES clouds normals trees render threads example bench)
+  set(BDE_PYTHON_CASES clouds normals trees render threads progress example bench)
   set(BDE_PYTHON_ENV "PYTHONPATH=${BDE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python"
     "BDE_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data" "BDE_TEST_TOOLS_DIR=${CMAKE_BINARY_DIR}/tools"
     PYTHONDONTWRITEBYTECODE=1)

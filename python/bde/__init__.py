@@ -143,29 +143,31 @@ class Cloud:
         return cloud
 
 
-def read(path, format=None, keep_invalid=False):
+def read(path, format=None, keep_invalid=False, progress=None):
     """Reads a cloud file: BDE, PCD, PLY, XYZ or LAS (format: a name of bde.formats();
     None: from the extension, else sniffed from the content). Points with NaN or Inf
     coordinates are dropped unless keep_invalid (which also keeps an organized layout).
     Raises bde.InputError naming the file, line or byte and field for malformed input.
-    The cloud's `report` says what was read and what was skipped."""
-    attributes, report = _bde._read(str(path), format, keep_invalid)
+    The cloud's `report` says what was read and what was skipped. progress: None, or a
+    callable progress(fraction, phase) called as the file is parsed (phase 'reading')."""
+    attributes, report = _bde._read(str(path), format, keep_invalid, progress)
     return Cloud._from_attributes(attributes, report)
 
 
-def decode(data, format=None, name="<bytes>", keep_invalid=False):
+def decode(data, format=None, name="<bytes>", keep_invalid=False, progress=None):
     """read() from bytes in memory; `name` is used in error messages."""
-    attributes, report = _bde._decode(bytes(data), name, format, keep_invalid)
+    attributes, report = _bde._decode(bytes(data), name, format, keep_invalid, progress)
     return Cloud._from_attributes(attributes, report)
 
 
-def write(cloud, path, format=None, encoding=None):
+def write(cloud, path, format=None, encoding=None, progress=None):
     """Writes a cloud atomically (a failure leaves an existing file untouched). format:
     None for the path's extension; encoding: 'ascii', 'binary' or 'binary_compressed' for
     PCD and PLY (None: binary); BDE and XYZ are always ASCII, as with bde-convert.
     Returns the notes on what the format could not hold (normals in XYZ, objects outside
-    BDE). The arrays are copied once into BDE's cloud."""
-    return _bde._write(cloud, str(path), format, encoding)
+    BDE). The arrays are copied once into BDE's cloud. progress: as read's (phase
+    'writing')."""
+    return _bde._write(cloud, str(path), format, encoding, progress)
 
 
 def encode(cloud, format, encoding=None):

@@ -17,6 +17,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "progress.h"
 
 namespace bde::python {
 namespace {
@@ -192,22 +193,29 @@ void bindClouds(py::module_& m) {
     m.def("formats", &io::formatNames, "The names of the cloud formats BDE reads and writes.");
     m.def(
         "_read",
-        [](const std::string& path, std::optional<std::string> format, bool keepInvalid) {
-            const io::ReadOptions options = readOptions(format, keepInvalid);
+        [](const std::string& path, std::optional<std::string> format, bool keepInvalid,
+           py::object callback) {
+            PythonProgress progress(std::move(callback));
+            io::ReadOptions options = readOptions(format, keepInvalid);
+            options.progress = progress.phase("reading");
             io::ReadReport report;
             PointCloud cloud;
             {
                 py::gil_scoped_release release;
                 cloud = io::readCloud(path, options, &report);
             }
+            progress.rethrow();
             return readResult(std::move(cloud), std::move(report));
         },
-        py::arg("path"), py::arg("format") = py::none(), py::arg("keep_invalid") = false);
+        py::arg("path"), py::arg("format") = py::none(), py::arg("keep_invalid") = false,
+        py::arg("progress") = py::none());
     m.def(
         "_decode",
         [](const py::bytes& data, const std::string& name, std::optional<std::string> format,
-           bool keepInvalid) {
-            const io::ReadOptions options = readOptions(format, keepInvalid);
+           bool keepInvalid, py::object callback) {
+            PythonProgress progress(std::move(callback));
+            io::ReadOptions options = readOptions(format, keepInvalid);
+            options.progress = progress.phase("reading");
             const std::string_view bytes = data;  // alive: `data` is held by the caller
             io::ReadReport report;
             PointCloud cloud;
@@ -215,26 +223,33 @@ void bindClouds(py::module_& m) {
                 py::gil_scoped_release release;
                 cloud = io::readCloudFromMemory(bytes, name, options, &report);
             }
+            progress.rethrow();
             return readResult(std::move(cloud), std::move(report));
         },
         py::arg("data"), py::arg("name"), py::arg("format") = py::none(),
-        py::arg("keep_invalid") = false);
+        py::arg("keep_invalid") = false, py::arg("progress") = py::none());
     m.def(
         "_write",
         [](const py::handle& cloudObject, const std::string& path,
-           std::optional<std::string> format, const std::optional<std::string>& encoding) {
+           std::optional<std::string> format, const std::optional<std::string>& encoding,
+           py::object callback) {
             const PointCloud cloud = cloudFromPython(cloudObject);
+            PythonProgress progress(std::move(callback));
             io::WriteOptions options;
+            options.progress = progress.phase("writing");
             if (format) options.format = io::parseFormat(*format);
             // writeCloud writes BDE and XYZ as ASCII whatever the encoding (as the tools).
             options.encoding = parseEncoding(encoding, io::Format::Pcd);
             std::vector<std::string> notes;
-            py::gil_scoped_release release;
-            io::writeCloud(cloud, path, options, &notes);
+            {
+                py::gil_scoped_release release;
+                io::writeCloud(cloud, path, options, &notes);
+            }
+            progress.rethrow();
             return notes;
         },
         py::arg("cloud"), py::arg("path"), py::arg("format") = py::none(),
-        py::arg("encoding") = py::none());
+        py::arg("encoding") = py::none(), py::arg("progress") = py::none());
     m.def(
         "_encode",
         [](const py::handle& cloudObject, const std::string& format,

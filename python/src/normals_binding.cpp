@@ -17,6 +17,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "progress.h"
 
 namespace bde::python {
 namespace {
@@ -61,7 +62,8 @@ within it (0: none); both: at most k within the radius (PCL's semantics).
 min_distance: neighbours closer than this are left out. weight_exponent: r in the weight
 d^-r (0: plain PCA, as PCL). centering: 'centroid' (PCL) or 'point' (the thesis).
 threads: 0 uses every core. tree: a bde.PointTree built over these same points, reused
-instead of building one.
+instead of building one. progress: None, or a callable progress(fraction, phase) called
+from this thread as the work goes (an exception it raises is raised when the work is done).
 
 Returns (normals (N, 3) float32, curvature (N,) float32): unit normals, unoriented (see
 orient_towards_viewpoint and orient_mst), curvature as PCL's surface variation; NaN rows
@@ -75,10 +77,12 @@ void bindNormals(py::module_& m) {
         "estimate_normals",
         [](const InArray<float>& points, std::size_t k, float radius, float minDistance,
            float weightExponent, const std::string& centering, int threads,
-           const kdtree::PointTree* tree) {
+           const kdtree::PointTree* tree, py::object callback) {
             const std::size_t n = rowsOf3(points, "points");
-            const auto options =
+            PythonProgress progress(std::move(callback));
+            auto options =
                 normalOptions(k, radius, minDistance, weightExponent, centering, threads, tree);
+            options.progress = progress.phase("normals");
             if (tree && !tree->indices.empty() &&
                 *std::max_element(tree->indices.begin(), tree->indices.end()) >= n)
                 throw UsageError("tree: built over more than the " + std::to_string(n) +
@@ -88,11 +92,13 @@ void bindNormals(py::module_& m) {
                 py::gil_scoped_release release;
                 result = normals::estimateNormals(points.data(), n, options);
             }
+            progress.rethrow();
             return normalArrays(std::move(result));
         },
         kEstimateDoc, py::arg("points"), py::arg("k") = 16, py::arg("radius") = 0.0f,
         py::arg("min_distance") = 0.0f, py::arg("weight_exponent") = 0.0f,
-        py::arg("centering") = "centroid", py::arg("threads") = 0, py::arg("tree") = nullptr);
+        py::arg("centering") = "centroid", py::arg("threads") = 0, py::arg("tree") = nullptr,
+        py::arg("progress") = py::none());
 
     m.def(
         "estimate_normals_at",
@@ -134,19 +140,28 @@ void bindNormals(py::module_& m) {
     m.def(
         "orient_mst",
         [](const InArray<float>& points, py::array_t<float, py::array::c_style> normals,
-           std::size_t k) {
+           std::size_t k, py::object callback) {
             const std::size_t n = rowsOf3(points, "points");
             float* out = writableNormals(normals, n);
+            PythonProgress progress(std::move(callback));
             normals::MstOptions options;
             options.k = k;
-            py::gil_scoped_release release;
-            return normals::orientByMinimumSpanningTree(points.data(), n, out, options);
+            options.progress = progress.phase("orienting");
+            std::size_t parts = 0;
+            {
+                py::gil_scoped_release release;
+                parts = normals::orientByMinimumSpanningTree(points.data(), n, out, options);
+            }
+            progress.rethrow();
+            return parts;
         },
         "Consistent orientation in place: propagation over a minimum spanning tree of the k-NN "
         "graph with weights 1 - |n_i . n_j| (Hoppe et al. 1992), each connected part seeded "
         "to face away from the centroid (outwards on closed surfaces). NaN normals are left "
-        "alone. Returns the number of connected parts. normals as orient_towards_viewpoint.",
-        py::arg("points"), py::arg("normals").noconvert(), py::arg("k") = 10);
+        "alone. Returns the number of connected parts. normals as orient_towards_viewpoint; "
+        "progress as estimate_normals'.",
+        py::arg("points"), py::arg("normals").noconvert(), py::arg("k") = 10,
+        py::arg("progress") = py::none());
 }
 
 }  // namespace bde::python

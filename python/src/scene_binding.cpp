@@ -24,6 +24,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "progress.h"
 
 namespace bde::python {
 namespace {
@@ -287,18 +288,23 @@ std::vector<PointCloud> sceneClouds(const PythonScene& s) {
     return clouds;
 }
 
-Rendering renderScene(const PythonScene& s) {
+Rendering renderScene(const PythonScene& s, py::object callback) {
     if (s.desc.objects.empty()) throw UsageError("the scene has no objects: add_object first");
     SceneDesc desc = s.desc;
     const std::vector<PointCloud> clouds = sceneClouds(s);
+    PythonProgress progress(std::move(callback));
+    const render::BuildProgress building{progress.phase("normals"), progress.phase("radii"),
+                                         progress.phase("tree")};
     Rendering r;
     Image image;
     {
         py::gil_scoped_release release;
-        const render::RenderScene built = render::buildRenderScene(desc, clouds, r.build);
+        const render::RenderScene built =
+            render::buildRenderScene(desc, clouds, r.build, nullptr, building);
         if (desc.camera.automatic) desc.camera = render::automaticCamera(desc, built, clouds);
-        image = render::renderImage(built, desc, r.stats);
+        image = render::renderImage(built, desc, r.stats, progress.phase("rendering"));
     }
+    progress.rethrow();
     r.camera = desc.camera;
     r.image = adopt(std::move(image.rgb), {py::ssize_t(image.height), py::ssize_t(image.width), 3});
     return r;
@@ -328,8 +334,10 @@ void bindRendering(py::module_& m) {
     m.def("render", &renderScene,
           "Renders a scene as bde-render does: reads the clouds given by path, builds the "
           "surfels (normals and radii where missing) and their tree, frames the camera if "
-          "automatic, traces. The same scene gives the same image, bit for bit, as bde-render.",
-          py::arg("scene"));
+          "automatic, traces. The same scene gives the same image, bit for bit, as bde-render. "
+          "progress: None, or a callable progress(fraction, phase) for the phases 'normals', "
+          "'radii', 'tree' (those that happen) and 'rendering'.",
+          py::arg("scene"), py::arg("progress") = py::none());
 }
 
 void bindImages(py::module_& m) {
