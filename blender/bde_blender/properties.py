@@ -27,7 +27,8 @@ class BDERenderSettings(bpy.types.PropertyGroup):
         default="qmc")
     max_depth: IntProperty(name="Max depth", min=0, max=64, default=4,
                            description="The most bounces after the first hit (0 = the first "
-                           "hit lit by point lights only, plus its own emission)")
+                           "hit lit by point lights only, plus its own emission; area lights "
+                           "and emissive surfaces are reached by a bounce, so need 1)")
     antialias: BoolProperty(name="Anti-aliasing", default=False,
                             description="4x supersampling (four sub-pixel rays per pixel, averaged)")
     surfel: EnumProperty(
@@ -44,6 +45,10 @@ class BDERenderSettings(bpy.types.PropertyGroup):
     sample_emitters: BoolProperty(name="Sample emitters", default=False,
                                   description="Next-event estimation to emissive surfels as "
                                   "well as to point lights (small emitters converge faster)")
+    importance: BoolProperty(name="Importance sampling", default=True,
+                             description="Bounces drawn from the whole BRDF (glossy lobes too), "
+                             "and with emitter sampling both weighted by multiple importance "
+                             "sampling; off: cosine bounces only")
     roulette: BoolProperty(name="Russian roulette", default=False,
                            description="Russian roulette after 3 bounces (unbiased)")
     seed: IntProperty(name="Seed", min=0, default=1,

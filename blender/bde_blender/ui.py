@@ -26,7 +26,7 @@ class RENDER_PT_bde(bpy.types.Panel):
         col.prop(s, "illumination")
         sub = col.column()
         sub.enabled = s.illumination == "montecarlo"
-        for name in ("samples", "sampler", "max_depth", "sample_emitters", "roulette"):
+        for name in ("samples", "sampler", "max_depth", "sample_emitters", "importance", "roulette"):
             sub.prop(s, name)
         col.prop(s, "antialias")
         col.prop(s, "seed")

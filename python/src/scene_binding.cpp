@@ -165,6 +165,7 @@ void bindSettings(py::module_& m) {
         .def_readwrite("threads", &R::threads, "0: every core.")
         .def_readwrite("roulette", &R::roulette)
         .def_readwrite("sample_emitters", &R::sampleEmitters)
+        .def_readwrite("importance", &R::importance)
         .def_readwrite("blend", &R::blend)
         .def_readwrite("output", &R::output);
 

@@ -263,9 +263,11 @@ def case_cycles_area_light():
     lamp.location = (0.2, 0.1, 1.0)  # an area light emits down its local -z
     # The camera under the panel, so that neither image shows the light itself.
     add_camera(scene, (0, 0, 0.8), (0, 0, 0), lens=35)
-    # Direct light only in both: Cycles without bounces, BDE at max_depth 0.
+    # Direct light only in both: Cycles without bounces; in BDE the panel is emissive
+    # surfels, whose light arrives by one bounce (max_depth 1; the plane under it sends
+    # nothing further, since every bounce from it reaches the panel or leaves).
     check_same_mean_as_cycles(scene, "area light",
-                              {"illumination": "montecarlo", "samples": 256, "max_depth": 0,
+                              {"illumination": "montecarlo", "samples": 256, "max_depth": 1,
                                "sample_emitters": True, "density": 20000},
                               cycles_bounces=0)
 

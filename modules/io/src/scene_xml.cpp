@@ -283,6 +283,8 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                 r.roulette = p.boolean(e, a);
             else if (n == "sample_emitters")
                 r.sampleEmitters = p.boolean(e, a);
+            else if (n == "importance")
+                r.importance = p.boolean(e, a);
             else if (n == "blend")
                 r.blend = p.boolean(e, a);
             else if (n == "output")
@@ -294,7 +296,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
         "kd_accel "
         "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
-        "sample_emitters blend output");
+        "sample_emitters importance blend output");
 }
 
 void readData(const SceneParser& p, SceneDesc& scene, const XMLElement* e,

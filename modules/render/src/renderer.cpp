@@ -20,17 +20,18 @@
 #include "bde/render/camera.h"
 
 #include "sampler.h"
+#include "shading.h"
 
 namespace bde::render {
 
 namespace {
 
+using detail::Surface;
+using detail::Vec;
 using kdtree::Hit;
 using kdtree::Ray;
-using Vec = Eigen::Vector3f;
 
 constexpr int kTile = 16;
-constexpr float kInvPi = float(1.0 / M_PI);
 // Two surfels are "nearly parallel", parts of one sheet of surface, when their normals'
 // |cos| exceeds this (60 degrees): the two faces of a thin object (|cos| near 1, but
 // facing apart) are told apart by the sign, a crease by the angle.
@@ -109,15 +110,6 @@ bool occludedFrom(const RenderScene& s, const Tracer& tracer, const Origin& o, c
     return closestFrom(s, tracer, o, ray, tMin, tMax).has_value();
 }
 
-// What a hit looks like to the shading code.
-struct Surface {
-    Vec p, n;  // n faces the incoming ray
-    const Material* material;
-    Vec albedo;
-    std::uint32_t surfel;
-    float radius;
-};
-
 Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
     Surface f;
     f.surfel = hit.surfel;
@@ -177,18 +169,6 @@ void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, co
     f.albedo = albedo / total;
 }
 
-// f(wo, wi) of the contract's Phong BRDF, for unit wo and wi on the normal's side.
-Vec brdf(const Surface& f, const Vec& wo, const Vec& wi) {
-    Vec value = f.albedo * kInvPi;
-    const Material& m = *f.material;
-    if (m.specular.squaredNorm() > 0) {
-        const Vec h = (wo + wi).normalized();
-        const float c = std::max(0.0f, f.n.dot(h));
-        value += m.specular * ((m.phong + 8) / (8 * float(M_PI)) * std::pow(c, m.phong));
-    }
-    return value;
-}
-
 // The offset that keeps a ray from meeting the surfel it leaves through its neighbours.
 float leaveEpsilon(const Surface& f) { return 1e-3f * f.radius; }
 
@@ -237,13 +217,37 @@ int emitterCover(const RenderScene& s, const Vec& y) {
     return std::max(cover, 1);
 }
 
+// The power heuristic (beta = 2) weight of a strategy of density `a` against one of
+// density `b` that could have made the same sample (Veach 1997, section 9.2.4).
+float powerHeuristic(float a, float b) {
+    const float a2 = a * a, b2 = b * b;
+    return a2 > 0 ? a2 / (a2 + b2) : 0.0f;
+}
+
+// The density (solid angle at x) with which emitter sampling draws the point y on
+// emissive disc j, seen from x along the unit direction wi: P(j) cover(y) / (pi r^2)
+// per area, times d^2 / cos_y. Zero where emitterLight never samples (y within its two
+// radii), so that bounce rays carry that light alone.
+float emitterPdf(const RenderScene& s, const Vec& x, const Vec& y, const Vec& wi, std::uint32_t j) {
+    const auto at = std::lower_bound(s.emitters.begin(), s.emitters.end(), j);
+    if (at == s.emitters.end() || *at != j) return 0.0f;
+    const std::size_t e = std::size_t(at - s.emitters.begin());
+    const float probability = s.emitterCdf[e] - (e ? s.emitterCdf[e - 1] : 0.0f);
+    const float d2 = (y - x).squaredNorm(), r = s.radii[j];
+    if (!(d2 > kNeighbourReach * kNeighbourReach * r * r)) return 0.0f;
+    const float cosY = std::abs(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]).dot(wi));
+    if (!(cosY > 0)) return 0.0f;
+    return probability * float(emitterCover(s, y)) / (detail::kPi * r * r) * d2 / cosY;
+}
+
 // Light from one emissive disc chosen in proportion to its power, at a point y chosen
-// uniformly on it: f L_e cos_x cos_y / d^2 x pi r^2 / (probability x cover(y)). The
-// shadow ray stops two radii short of the emitter, whose overlapping neighbours would
-// otherwise hide it.
+// uniformly on it: f L_e cos_x cos_y / d^2 x pi r^2 / (probability x cover(y)), weighted
+// against the bounce sampler by the power heuristic when `mis` (the bounce sampler then
+// counts the emission it meets with the complementary weight). The shadow ray stops two
+// radii short of the emitter, whose overlapping neighbours would otherwise hide it.
 template <class Tracer>
 Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
-                 detail::PixelSampler& sampler, Counters& c) {
+                 bool mis, detail::PixelSampler& sampler, Counters& c) {
     const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
     const std::size_t e = std::min<std::size_t>(
         std::lower_bound(s.emitterCdf.begin(), s.emitterCdf.end(), u) - s.emitterCdf.begin(),
@@ -254,7 +258,7 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     if (!(probability > 0)) return Vec::Zero();
     const Vec centre = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(j)]);
     const Vec nj = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]);
-    const float r = s.radii[j] * std::sqrt(u1), phi = 2 * float(M_PI) * u2;
+    const float r = s.radii[j] * std::sqrt(u1), phi = 2 * detail::kPi * u2;
     const kdtree::TangentFrame frame = kdtree::tangentFrame(nj);
     const Vec y = centre + (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2;
     const Vec toLight = y - f.p;
@@ -267,19 +271,42 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
                      leaveEpsilon(f) / d, 1.0f - kNeighbourReach * s.radii[j] / d))
         return Vec::Zero();
+    const float cover = float(emitterCover(s, y));
+    const float area = detail::kPi * s.radii[j] * s.radii[j];
+    float weight = 1.0f;
+    if (mis) {
+        const float pdf = probability * cover / area * d2 / cosY;
+        weight = powerHeuristic(pdf, detail::bouncePdf(f, wo, wi));
+    }
     const Vec emitted = s.materials[s.material[j]].emission;
     return brdf(f, wo, wi).cwiseProduct(emitted) *
-           (cosX * cosY / d2 * float(M_PI) * s.radii[j] * s.radii[j] /
-            (probability * float(emitterCover(s, y))));
+           (weight * cosX * cosY / d2 * area / (probability * cover));
 }
 
-// A cosine-distributed direction about n (Malley's method: a uniform disc point lifted
-// to the hemisphere).
-Vec cosineDirection(const Vec& n, float u1, float u2) {
-    const float r = std::sqrt(u1), phi = 2 * float(M_PI) * u2;
-    const kdtree::TangentFrame frame = kdtree::tangentFrame(n);
-    return (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2 +
-           std::sqrt(std::max(0.0f, 1 - u1)) * n;
+// One bounce from a surface: the direction, the factor f cos / pdf the throughput takes,
+// and the direction's density (for weighting the emission the bounce ray meets).
+struct Bounce {
+    Vec wi, weight;
+    float pdf;
+};
+
+// Cosine sampling (f cos / pdf = pi f) for diffuse surfels and without importance; with
+// it, the lobe mixture of shading.h for surfels with a specular lobe (one more sampler
+// dimension, for the lobe choice, unless the surfel has no diffuse part).
+Bounce sampleBounce(const Surface& f, const Vec& wo, bool importance,
+                    detail::PixelSampler& sampler) {
+    const float ps = importance ? detail::specularShare(f) : 0.0f;
+    const bool phong = ps > 0 && (ps >= 1 || sampler.next() < ps);
+    const float u1 = sampler.next(), u2 = sampler.next();
+    if (ps == 0) {
+        const Vec wi = detail::cosineDirection(f.n, u1, u2);
+        return {wi, detail::kPi * brdf(f, wo, wi), std::max(0.0f, f.n.dot(wi)) * detail::kInvPi};
+    }
+    const Vec wi =
+        phong ? detail::phongDirection(f, wo, u1, u2) : detail::cosineDirection(f.n, u1, u2);
+    const float cosine = f.n.dot(wi), pdf = detail::bouncePdf(f, wo, wi);
+    if (!(cosine > 0 && pdf > 0)) return {wi, Vec::Zero(), 0.0f};  // below the surface
+    return {wi, brdf(f, wo, wi) * (cosine / pdf), pdf};
 }
 
 template <class Tracer>
@@ -310,35 +337,48 @@ struct Integrator {
             case RenderSettings::Illumination::MonteCarlo:
                 break;
         }
-        Vec L = Vec::Zero(), beta = Vec::Ones();
-        const bool emitterSampling = !s.emitters.empty();
+        return pathRadiance(ray, f, sampler, c);
+    }
+
+    // Path tracing from the first hit f. Emitter sampling at vertex d stands for the
+    // bounce from d meeting an emitter, so it happens only where that bounce may
+    // (d < max_depth); without importance the bounce rays then never count emission
+    // (today's estimator: each emitter path counted once, by the estimation), with it
+    // both count, weighted by the power heuristic (multiple importance sampling).
+    Vec pathRadiance(Ray ray, Surface f, detail::PixelSampler& sampler, Counters& c) const {
+        Vec L = f.material->emission, beta = Vec::Ones();
+        const bool emitterSampling = !s.emitters.empty(), mis = emitterSampling && rs.importance;
         for (int depth = 0;; ++depth) {
             const Vec wo = -ray.direction;
-            // With emitter sampling, emission is counted where a camera ray sees it and
-            // otherwise by next-event estimation, never twice.
-            if (depth == 0 || !emitterSampling) L += beta.cwiseProduct(f.material->emission);
             L += beta.cwiseProduct(directLight(s, tracer, f, wo, c));
-            if (emitterSampling) L += beta.cwiseProduct(emitterLight(s, tracer, f, wo, sampler, c));
             if (depth == rs.maxDepth) break;
-            // Bounce: cosine sampling, so f cos / pdf = pi f.
-            const float u1 = sampler.next(), u2 = sampler.next();
-            const Vec wi = cosineDirection(f.n, u1, u2);
-            beta = beta.cwiseProduct(float(M_PI) * brdf(f, wo, wi));
+            if (emitterSampling)
+                L += beta.cwiseProduct(emitterLight(s, tracer, f, wo, mis, sampler, c));
+            const Bounce b = sampleBounce(f, wo, rs.importance, sampler);
+            beta = beta.cwiseProduct(b.weight);
             if (rs.roulette && depth >= 3) {  // unbiased: survivors carry 1 / q
                 const float q = std::min(0.95f, beta.maxCoeff());
                 if (!(sampler.next() < q)) break;
                 beta /= q;
             }
             if (beta.maxCoeff() <= 0) break;
-            ray = Ray{f.p, wi};
+            ray = Ray{f.p, b.wi};
             ++c.bounce;
-            hit = closestFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, ray, leaveEpsilon(f),
-                              std::numeric_limits<float>::infinity());
+            const auto hit = closestFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, ray,
+                                         leaveEpsilon(f), std::numeric_limits<float>::infinity());
             if (!hit) {
                 L += beta.cwiseProduct(rs.ambient);
                 break;
             }
+            const Vec from = f.p;
             f = surfaceAt(s, ray, *hit);
+            const Vec& emission = f.material->emission;
+            if (!emitterSampling) {
+                L += beta.cwiseProduct(emission);
+            } else if (mis && emission.squaredNorm() > 0) {
+                const float light = emitterPdf(s, from, f.p, b.wi, f.surfel);
+                L += powerHeuristic(b.pdf, light) * beta.cwiseProduct(emission);
+            }
         }
         return L;
     }

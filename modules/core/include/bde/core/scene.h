@@ -58,6 +58,9 @@ struct RenderSettings {
     int threads = 0;              ///< 0: all cores
     bool roulette = false;        ///< Russian roulette after 3 bounces (unbiased)
     bool sampleEmitters = false;  ///< next-event estimation to emissive disc surfels too
+    /// Bounces drawn from the whole BRDF (Phong lobe too), and with sampleEmitters both
+    /// strategies weighted by multiple importance sampling; false: cosine bounces only.
+    bool importance = true;
     bool blend = false;           ///< blend overlapping discs seen by camera rays (thesis 8.5)
     std::string output;           ///< image path (relative to the XML's folder)
 };
