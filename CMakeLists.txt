@@ -48,6 +48,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(OpenEXR 3 CONFIG REQUIRED)  # .exr images with the render's passes (modules/io)
 # PCL: io inside modules/io; kdtree (and FLANN through it), search, features and
 # segmentation only in the cross-check tests, bde-normals' comparison and bde-bench.
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search features segmentation)

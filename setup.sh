@@ -27,6 +27,7 @@ PACKAGES=(
   libcli11-dev               # command-line options of the tools
   libtinyxml2-dev            # the scene XML (modules/io)
   libpng-dev                 # PNG output (modules/io)
+  libopenexr-dev             # OpenEXR output with the render's passes (modules/io)
   libgtest-dev               # tests
   libflann-dev               # k-NN reference: cross-check tests, bde-bench knn
   libnanoflann-dev           # k-NN peer of bde-bench knn

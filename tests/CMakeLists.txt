@@ -75,7 +75,7 @@ gtest_discover_tests(bde_normals_tests)
 # Renders through the real bde-render binary, checked against closed-form radiance.
 add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.cpp
   render/sphere_and_aa_test.cpp render/light_transport_test.cpp render/scene_attributes_test.cpp
-  render/progress_test.cpp render/importance_test.cpp)
+  render/progress_test.cpp render/importance_test.cpp render/passes_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::normals bde::io bde_test_support
   bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)
@@ -103,7 +103,7 @@ endif()
 # The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
 # The add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
 set(BDE_BLENDER_CASES render_monkey export_matches cycles_units cycles_area_light
-  progress_and_cancel import_cloud missing_tools bad_scene_reports)
+  progress_and_cancel import_cloud missing_tools bad_scene_reports exr_passes_in_compositor)
 find_program(BLENDER_EXECUTABLE blender)
 foreach(case ${BDE_BLENDER_CASES})
   if(BLENDER_EXECUTABLE)

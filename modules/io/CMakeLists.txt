@@ -2,6 +2,7 @@ add_library(bde_io
   src/bde_ascii.cpp
   src/cloud_io.cpp
   src/columns.cpp
+  src/exr.cpp
   src/atomic_output.cpp
   src/file_util.cpp
   src/image_io.cpp
@@ -18,4 +19,4 @@ target_include_directories(bde_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
 # PCL stays PRIVATE: no public io header includes it.
 target_include_directories(bde_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bde_io PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(bde_io PUBLIC bde::core PRIVATE pcl_io pcl_common tinyxml2::tinyxml2 PNG::PNG bde_warnings)
+target_link_libraries(bde_io PUBLIC bde::core PRIVATE pcl_io pcl_common tinyxml2::tinyxml2 PNG::PNG OpenEXR::OpenEXR bde_warnings)

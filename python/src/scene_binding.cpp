@@ -166,6 +166,10 @@ void bindSettings(py::module_& m) {
         .def_readwrite("roulette", &R::roulette)
         .def_readwrite("sample_emitters", &R::sampleEmitters)
         .def_readwrite("importance", &R::importance)
+        .def_readwrite("passes", &R::passes,
+                       "Passes to make beside the image: a list among 'albedo', 'normal', "
+                       "'depth', 'samples' (assign a whole list).")
+        .def_readwrite("exr_half", &R::exrHalf)
         .def_readwrite("blend", &R::blend)
         .def_readwrite("output", &R::output);
 
@@ -270,10 +274,66 @@ void bindSceneClass(py::module_& m) {
 // What render() returns: the image, the camera it was seen from and what it took.
 struct Rendering {
     py::object image;
+    py::dict passes;
     CameraDesc camera;
     render::RenderStats stats;
     render::BuildReport build;
 };
+
+// The passes asked for, as arrays: albedo and normal (h, w, 3), depth (h, w), samples
+// (h, w) uint32.
+py::dict passesToPython(ImagePasses&& p, const std::vector<std::string>& names) {
+    const py::ssize_t h = p.albedo.height, w = p.albedo.width;
+    py::dict out;
+    for (const std::string& name : names) {
+        if (name == "albedo") out["albedo"] = adopt(std::move(p.albedo.rgb), {h, w, 3});
+        if (name == "normal") out["normal"] = adopt(std::move(p.normal.rgb), {h, w, 3});
+        if (name == "depth") out["depth"] = adopt(std::move(p.depth), {h, w});
+        if (name == "samples") out["samples"] = adopt(std::move(p.samples), {h, w});
+    }
+    return out;
+}
+
+// A pass from Python for writeExr: (h, w, 3) into an Image, checked against the image.
+Image passImage(const py::handle& value, int width, int height, const char* name) {
+    const auto a = py::cast<InArray<float>>(value);
+    if (a.ndim() != 3 || a.shape(0) != height || a.shape(1) != width || a.shape(2) != 3)
+        throw py::value_error(std::string("passes['") + name + "']: expected shape (" +
+                              std::to_string(height) + ", " + std::to_string(width) + ", 3), got " +
+                              shapeText(a));
+    Image image(width, height);
+    image.rgb.assign(a.data(), a.data() + a.size());
+    return image;
+}
+
+template <class T>
+std::vector<T> passPlane(const py::handle& value, int width, int height, const char* name) {
+    const auto a = py::cast<InArray<T>>(value);
+    if (a.ndim() != 2 || a.shape(0) != height || a.shape(1) != width)
+        throw py::value_error(std::string("passes['") + name + "']: expected shape (" +
+                              std::to_string(height) + ", " + std::to_string(width) + "), got " +
+                              shapeText(a));
+    return std::vector<T>(a.data(), a.data() + a.size());
+}
+
+ImagePasses passesFromPython(const py::dict& passes, int width, int height) {
+    ImagePasses p;
+    for (const auto& [key, value] : passes) {
+        const std::string name = py::cast<std::string>(key);
+        if (name == "albedo")
+            p.albedo = passImage(value, width, height, "albedo");
+        else if (name == "normal")
+            p.normal = passImage(value, width, height, "normal");
+        else if (name == "depth")
+            p.depth = passPlane<float>(value, width, height, "depth");
+        else if (name == "samples")
+            p.samples = passPlane<std::uint32_t>(value, width, height, "samples");
+        else
+            throw py::value_error("passes: '" + name +
+                                  "': expected albedo, normal, depth or samples");
+    }
+    return p;
+}
 
 std::vector<PointCloud> sceneClouds(const PythonScene& s) {
     std::vector<PointCloud> clouds;
@@ -298,14 +358,18 @@ Rendering renderScene(const PythonScene& s, py::object callback) {
                                          progress.phase("tree")};
     Rendering r;
     Image image;
+    ImagePasses passes;
+    const bool wantPasses = !desc.render.passes.empty();
     {
         py::gil_scoped_release release;
         const render::RenderScene built =
             render::buildRenderScene(desc, clouds, r.build, nullptr, building);
         if (desc.camera.automatic) desc.camera = render::automaticCamera(desc, built, clouds);
-        image = render::renderImage(built, desc, r.stats, progress.phase("rendering"));
+        image = render::renderImage(built, desc, r.stats, progress.phase("rendering"),
+                                    wantPasses ? &passes : nullptr);
     }
     progress.rethrow();
+    if (wantPasses) r.passes = passesToPython(std::move(passes), desc.render.passes);
     r.camera = desc.camera;
     r.image = adopt(std::move(image.rgb), {py::ssize_t(image.height), py::ssize_t(image.width), 3});
     return r;
@@ -329,6 +393,10 @@ void bindRendering(py::module_& m) {
     py::class_<Rendering>(m, "Rendering", "A rendered image and how it was made.")
         .def_readonly("image", &Rendering::image,
                       "(height, width, 3) float32 linear RGB, top row first, exposure applied.")
+        .def_readonly("passes", &Rendering::passes,
+                      "The passes scene.render.passes asks for, by name: 'albedo' and 'normal' "
+                      "(height, width, 3), 'depth' (height, width; 1e10 where nothing was hit), "
+                      "'samples' (height, width) uint32.")
         .def_readonly("camera", &Rendering::camera, "The camera used (framed, if automatic).")
         .def_readonly("stats", &Rendering::stats)
         .def_readonly("build", &Rendering::build);
@@ -344,21 +412,37 @@ void bindRendering(py::module_& m) {
 void bindImages(py::module_& m) {
     m.def(
         "write_image",
-        [](const InArray<float>& rgb, const std::string& path) {
+        [](const InArray<float>& rgb, const std::string& path, const py::dict& passes, bool half) {
             if (rgb.ndim() != 3 || rgb.shape(2) != 3)
                 throw py::value_error("image: expected (height, width, 3), got " + shapeText(rgb));
             Image image(int(rgb.shape(1)), int(rgb.shape(0)));
             image.rgb.assign(rgb.data(), rgb.data() + rgb.size());
+            const bool exr = path.size() >= 4 && path.compare(path.size() - 4, 4, ".exr") == 0;
+            if (!exr && (passes.size() || half))
+                throw UsageError(path + ": passes and half floats need an .exr path");
+            const ImagePasses p = passesFromPython(passes, image.width, image.height);
             py::gil_scoped_release release;
-            io::writeImage(image, path);
+            if (exr)
+                io::writeExr(image, p, path, half);
+            else
+                io::writeImage(image, path);
         },
-        "Writes a linear RGB image as .pfm (float) or .png (8-bit sRGB of the clamped values), "
+        "Writes a linear RGB image as .pfm (float), .png (8-bit sRGB of the clamped values) or "
+        ".exr (OpenEXR, float or half, with `passes` as Rendering.passes gives them), "
         "atomically.",
-        py::arg("image"), py::arg("path"));
+        py::arg("image"), py::arg("path"), py::arg("passes") = py::dict(), py::arg("half") = false);
     m.def(
         "read_image",
         [](const std::string& path) -> py::object {
             const bool png = path.size() >= 4 && path.compare(path.size() - 4, 4, ".png") == 0;
+            const bool exr = path.size() >= 4 && path.compare(path.size() - 4, 4, ".exr") == 0;
+            if (exr) {
+                io::ExrChannels file = io::readExr(path);
+                py::dict channels;
+                for (auto& [name, values] : file.channels)
+                    channels[py::str(name)] = adopt(std::move(values), {file.height, file.width});
+                return channels;
+            }
             if (png) {
                 Image8 image = io::readPng(path);
                 return adopt(std::move(image.rgb), {image.height, image.width, 3});
@@ -366,7 +450,9 @@ void bindImages(py::module_& m) {
             Image image = io::readPfm(path);
             return adopt(std::move(image.rgb), {image.height, image.width, 3});
         },
-        "Reads a PFM as (height, width, 3) float32 linear RGB, or a .png as uint8 sRGB.",
+        "Reads a PFM as (height, width, 3) float32 linear RGB, a .png as uint8 sRGB, or an "
+        ".exr as a dict of its channels by name ('R', 'G', 'B', 'albedo.R', 'Z', ...), each "
+        "(height, width) float32.",
         py::arg("path"));
 }
 

@@ -340,6 +340,33 @@ def case_import_cloud():
     check(len(evaluated.vertices) >= 13704 * 20, f"{len(evaluated.vertices)} sphere vertices")
 
 
+def case_exr_passes_in_compositor():
+    """bde-render's OpenEXR passes open in Blender's compositor: the Image node shows the
+    depth, albedo, normal and sample-count passes beside the combined image."""
+    work = tempfile.mkdtemp(prefix="bde-blender-test-")
+    scene_path, out = os.path.join(work, "plane.xml"), os.path.join(work, "plane.exr")
+    cloud = os.path.join(work, "plane.xyz")
+    with open(cloud, "w") as f:
+        for i in range(-20, 21):
+            for j in range(-20, 21):
+                f.write(f"{i * 0.05} {j * 0.05} 0 0 0 1\n")
+    with open(scene_path, "w") as f:
+        f.write('<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" '
+                'up_y="1" up_z="0" angle_y="60"/><render width="16" height="12" '
+                'illumination="unlit" passes="albedo normal depth samples"/>'
+                f'<data d_path="{cloud}"/><material diffuse="0.25 0.5 0.75"/></scene>')
+    subprocess.run([os.path.join(TOOLS, "bde-render"), scene_path, "-o", out, "-q"], check=True)
+    image = bpy.data.images.load(out)
+    scene = bpy.context.scene
+    scene.use_nodes = True
+    node = scene.node_tree.nodes.new("CompositorNodeImage")
+    node.image = image
+    outputs = [o.name for o in node.outputs]
+    for name in ("Combined", "Depth", "albedo", "normal", "samples"):
+        check(name in outputs, f"the Image node's outputs {outputs} lack {name}")
+    shutil.rmtree(work)
+
+
 def case_missing_tools():
     scene, _, _ = monkey_scene()
     use_tools(tempfile.mkdtemp(prefix="no-tools-", dir=SCRATCH))

@@ -84,6 +84,30 @@ class Render(TempDirTest):
         self.assertGreater(rendering.camera.position[2], 1)  # from +z, looking down -z
         np.testing.assert_allclose(rendering.camera.look_at, [0, 0, 0], atol=1e-6)
 
+    def test_passes_are_bde_renders_and_go_into_exr(self):
+        path = self.scene_file("montecarlo")
+        scene = bde.Scene.read(path)
+        scene.render.passes = ["albedo", "normal", "depth", "samples"]
+        rendering = bde.render(scene)
+        self.assertEqual(sorted(rendering.passes), ["albedo", "depth", "normal", "samples"])
+        self.assertEqual(rendering.passes["albedo"].shape, (40, 48, 3))
+        self.assertEqual(rendering.passes["samples"].dtype, np.uint32)
+        self.assertTrue(np.all(rendering.passes["samples"] == 4))
+        out = self.path("tool.exr")
+        tool("bde-render", "-q", path, "-o", out, "--passes", "albedo,normal,depth,samples")
+        theirs = bde.read_image(out)
+        np.testing.assert_array_equal(np.stack([theirs[c] for c in "RGB"], axis=-1), rendering.image)
+        np.testing.assert_array_equal(theirs["Z"], rendering.passes["depth"])
+        np.testing.assert_array_equal(np.stack([theirs["normal." + c] for c in "XYZ"], axis=-1),
+                                      rendering.passes["normal"])
+        bde.write_image(rendering.image, self.path("ours.exr"), passes=rendering.passes)
+        ours = bde.read_image(self.path("ours.exr"))
+        self.assertEqual(sorted(ours), sorted(theirs))
+        for name in ours:
+            np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
+        with self.assertRaisesRegex(bde.UsageError, "need an .exr path"):
+            bde.write_image(rendering.image, self.path("x.png"), passes=rendering.passes)
+
     def test_images_are_written_and_read_back(self):
         image = np.random.default_rng(2).uniform(0, 2, (5, 7, 3)).astype(np.float32)
         bde.write_image(image, self.path("i.pfm"))

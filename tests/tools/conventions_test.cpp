@@ -71,8 +71,8 @@ TEST(ToolConventions, BdeRenderWritesItsImageToStandardOutput) {
     r = run(toolPath("bde-render") + " " + tmp.file("s.xml") + " -o out.tif");
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(r.stderrText,
-              "bde-render: error: out.tif: expected an image path ending in .png or "
-              ".pfm, or --format png|pfm\n");
+              "bde-render: error: out.tif: expected an image path ending in .png, .pfm or "
+              ".exr, or --format png|pfm|exr\n");
 }
 
 // One test per class of bad option value: each is one line and exit 1 before any work,

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-render: scene XML + clouds (+ a saved tree) -> PNG or PFM, with a progress bar and a
 // summary of what was traced.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,8 @@ constexpr const char* kTool = "bde-render";
 struct Options {
     std::vector<std::string> inputs;
     std::string output, tree, format;
+    std::vector<std::string> passes;
+    bool half = false;
     bool init = false;
     std::optional<int> threads, samples;
     std::optional<long long> seed;
@@ -56,11 +59,24 @@ std::string imageFormat(const std::string& format, const std::string& output) {
     auto dot = output.rfind('.');
     std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != "png" && ext != "pfm")
+    if (ext != "png" && ext != "pfm" && ext != "exr")
         throw bde::UsageError(output +
-                              ": expected an image path ending in .png or .pfm, or "
-                              "--format png|pfm");
+                              ": expected an image path ending in .png, .pfm or .exr, or "
+                              "--format png|pfm|exr");
     return ext;
+}
+
+// The passes asked for, the others dropped.
+bde::ImagePasses requestedPasses(bde::ImagePasses all, const std::vector<std::string>& names) {
+    auto wanted = [&](const char* name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    bde::ImagePasses out;
+    if (wanted("albedo")) out.albedo = std::move(all.albedo);
+    if (wanted("normal")) out.normal = std::move(all.normal);
+    if (wanted("depth")) out.depth = std::move(all.depth);
+    if (wanted("samples")) out.samples = std::move(all.samples);
+    return out;
 }
 
 std::optional<bde::render::SavedTree> readSavedTree(const std::string& path) {
@@ -90,6 +106,10 @@ void run(const Options& o) {
     if (output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
     const std::string format = imageFormat(o.format, output);
+    if (!o.passes.empty()) scene.render.passes = o.passes;
+    if (o.half) scene.render.exrHalf = true;
+    if (format != "exr" && (!scene.render.passes.empty() || scene.render.exrHalf))
+        throw bde::UsageError("passes and half floats need an .exr output (" + output + ")");
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
@@ -111,10 +131,15 @@ void run(const Options& o) {
     std::vector<std::string> warnings = bde::render::sceneWarnings(built, scene);
 
     bde::render::RenderStats stats;
-    bde::Image image = bde::render::renderImage(built, scene, stats, bars.phase("rendering"));
+    bde::ImagePasses passes;
+    bde::Image image = bde::render::renderImage(built, scene, stats, bars.phase("rendering"),
+                                                scene.render.passes.empty() ? nullptr : &passes);
     const auto t1 = bde::Clock::now();
     if (format == "pfm")
         bde::io::writePfm(image, output);
+    else if (format == "exr")
+        bde::io::writeExr(image, requestedPasses(std::move(passes), scene.render.passes), output,
+                          scene.render.exrHalf);
     else
         bde::io::writePng(image, output);
     const double writeSeconds = bde::secondsSince(t1);
@@ -141,7 +166,8 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Ray trace a scene of surfels (docs/scene-xml.md) to a PNG or PFM.", kTool};
+    CLI::App app{"Ray trace a scene of surfels (docs/scene-xml.md) to a PNG, PFM or OpenEXR.",
+                 kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options o;
     app.add_option("SCENE", o.inputs,
@@ -150,10 +176,16 @@ int main(int argc, char** argv) {
                  "write a complete, commented scene for the CLOUDs to stdout (camera framed, "
                  "one light, every default spelled out): bde-render --init scan.ply > scene.xml");
     app.add_option("-o,--output", o.output,
-                   "image (.png: 8-bit sRGB, .pfm: linear float; - for stdout); wins over "
-                   "output=");
+                   "image (.png: 8-bit sRGB, .pfm: linear float, .exr: OpenEXR, linear, with "
+                   "passes; - for stdout); wins over output=");
     app.add_option("--format", o.format, "image format (default: from OUT's extension; png for -)")
-        ->check(CLI::IsMember({"png", "pfm"}));
+        ->check(CLI::IsMember({"png", "pfm", "exr"}));
+    app.add_option("--passes", o.passes,
+                   "passes written into the .exr beside the image: albedo, normal, depth, "
+                   "samples (comma-separated); wins over passes=")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"albedo", "normal", "depth", "samples"}));
+    app.add_flag("--half", o.half, "16-bit half floats in the .exr (as exr_half=\"true\")");
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
         ->check(CLI::Range(0, bde::kMaxThreads).description(""));

@@ -128,7 +128,8 @@ void writeImage(const Image& image, const std::string& path) {
                    [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == "pfm") return writePfm(image, path);
     if (ext == "png") return writePng(image, path);
-    throw UsageError(path + ": expected an image path ending in .png or .pfm");
+    if (ext == "exr") return writeExr(image, {}, path);
+    throw UsageError(path + ": expected an image path ending in .png, .pfm or .exr");
 }
 
 }  // namespace bde::io

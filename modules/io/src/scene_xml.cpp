@@ -4,11 +4,13 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <sstream>
 
 #include "bde/core/error.h"
 #include "bde/core/limits.h"
@@ -97,6 +99,22 @@ class SceneParser {
             list += (list.empty() ? "" : ", ") + std::string(o);
         }
         fail(e, field(e, a), "expected one of " + list + ", found '" + v + "'");
+    }
+    // A space-separated list of names, each one of `options`, none twice.
+    std::vector<std::string> choices(const XMLElement* e, const XMLAttribute* a,
+                                     std::initializer_list<const char*> options) const {
+        std::vector<std::string> out;
+        std::string list;
+        for (const char* o : options) list += (list.empty() ? "" : " ") + std::string(o);
+        std::istringstream words{std::string(a->Value())};
+        for (std::string w; words >> w;) {
+            if (std::find(options.begin(), options.end(), w) == options.end())
+                fail(e, field(e, a), "'" + w + "': expected names among " + list);
+            if (std::find(out.begin(), out.end(), w) != out.end())
+                fail(e, field(e, a), "'" + w + "' is named twice");
+            out.push_back(w);
+        }
+        return out;
     }
     std::string path(const XMLElement* e, const XMLAttribute* a, bool mustExist) const {
         std::string v(a->Value());
@@ -285,6 +303,10 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                 r.sampleEmitters = p.boolean(e, a);
             else if (n == "importance")
                 r.importance = p.boolean(e, a);
+            else if (n == "passes")
+                r.passes = p.choices(e, a, {"albedo", "normal", "depth", "samples"});
+            else if (n == "exr_half")
+                r.exrHalf = p.boolean(e, a);
             else if (n == "blend")
                 r.blend = p.boolean(e, a);
             else if (n == "output")
@@ -296,7 +318,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
         "kd_accel "
         "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
-        "sample_emitters importance blend output");
+        "sample_emitters importance passes exr_half blend output");
 }
 
 void readData(const SceneParser& p, SceneDesc& scene, const XMLElement* e,

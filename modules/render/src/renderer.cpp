@@ -283,6 +283,20 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
            (weight * cosX * cosY / d2 * area / (probability * cover));
 }
 
+// What the first hits of a pixel's samples saw, summed: the passes' inputs.
+struct FirstHits {
+    Vec albedo = Vec::Zero(), normal = Vec::Zero();
+    double distance = 0;
+    int hits = 0;
+
+    void add(const Surface& f, float distance_) {
+        albedo += f.albedo;
+        normal += f.n;
+        distance += distance_;
+        ++hits;
+    }
+};
+
 // One bounce from a surface: the direction, the factor f cos / pdf the throughput takes,
 // and the direction's density (for weighting the emission the bounce ray meets).
 struct Bounce {
@@ -315,18 +329,21 @@ struct Integrator {
     const RenderSettings& rs;
     Tracer tracer;
 
-    Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler,
-                 Counters& c) const {
+    Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c,
+                 FirstHits& first) const {
         ++c.camera;
-        return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c);
+        return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c, first);
     }
 
-    // The light arriving along a camera ray whose first hit (if any) is known.
-    Vec shade(Ray ray, std::optional<Hit> hit, detail::PixelSampler& sampler, Counters& c) const {
+    // The light arriving along a camera ray whose first hit (if any) is known; the hit is
+    // added to `first`.
+    Vec shade(Ray ray, std::optional<Hit> hit, detail::PixelSampler& sampler, Counters& c,
+              FirstHits& first) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
         if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc)
             blendSurface(s, tracer, ray, *hit, f);
+        first.add(f, hit->t * ray.direction.norm());
         const Vec wo = -ray.direction;
         switch (rs.illumination) {
             case RenderSettings::Illumination::Unlit:
@@ -384,14 +401,35 @@ struct Integrator {
     }
 };
 
+ImagePasses emptyPasses(int width, int height) {
+    ImagePasses p;
+    p.albedo = Image(width, height);
+    p.normal = Image(width, height);
+    p.depth.assign(std::size_t(width) * height, ImagePasses::kNoDepth);
+    p.samples.assign(std::size_t(width) * height, 0);
+    return p;
+}
+
+void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int samples) {
+    const std::size_t k = std::size_t(y) * p.albedo.width + x;
+    const Vec albedo = first.albedo / float(samples), normal = first.normal / float(samples);
+    std::copy_n(albedo.data(), 3, p.albedo.pixel(x, y));
+    std::copy_n(normal.data(), 3, p.normal.pixel(x, y));
+    if (first.hits) p.depth[k] = float(first.distance / first.hits);
+    p.samples[k] = std::uint32_t(samples);
+}
+
 // Every pixel over OpenMP tiles of kTile x kTile (dynamic: costs vary across the image):
-// `pixelSum(x, y, counters)` returns the sum of the pixel's samples and their number; the
-// pixel is exposure x their mean. Counters merge into stats; progress runs from `from`
-// to 1 by tiles done. The result does not depend on the thread count.
+// `pixelSum(x, y, counters, first)` returns the sum of the pixel's samples and their
+// number and adds their first hits to `first`; the pixel is exposure x their mean, and
+// the passes (when asked for) the means of the first hits. Counters merge into stats;
+// progress runs from `from` to 1 by tiles done. The result does not depend on the thread
+// count.
 template <class PixelSum>
 Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& progress,
-                  double from, PixelSum pixelSum) {
+                  double from, ImagePasses* passes, PixelSum pixelSum) {
     Image image(rs.width, rs.height);
+    if (passes) *passes = emptyPasses(rs.width, rs.height);
     const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
     const int tiles = tilesX * tilesY;
     ProgressMeter meter(progressPart(progress, from, 1), std::size_t(tiles));
@@ -405,9 +443,11 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
             const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
             for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
                 for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
-                    const auto [sum, count] = pixelSum(x, y, c);
+                    FirstHits first;
+                    const auto [sum, count] = pixelSum(x, y, c, first);
                     const Vec value = (rs.exposure / float(count)) * sum;
                     std::copy_n(value.data(), 3, image.pixel(x, y));
+                    if (passes) storePasses(*passes, x, y, first, count);
                 }
             meter.add(1);
         }
@@ -432,7 +472,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
 template <class Tracer>
 Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
                      const Integrator<Tracer>& integrator, RenderStats& stats,
-                     const Progress& progress) {
+                     const Progress& progress, ImagePasses* passes) {
     const RenderSettings& rs = desc.render;
     const int ss = rs.antialias ? 2 : 1, W = rs.width * ss, H = rs.height * ss;
     const Camera camera(desc.camera, W, H);
@@ -462,66 +502,69 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
     if (progress) progress(0.5);
     const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
     const int samples = mc ? rs.samples : 1;
-    return shadePixels(rs, stats, progress, 0.5, [&](int x, int y, Counters& c) {
-        detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
-                                     samples * ss * ss);
-        Vec sum = Vec::Zero();
-        int n = 0;
-        for (int sy = 0; sy < ss; ++sy)
-            for (int sx = 0; sx < ss; ++sx) {
-                const int X = x * ss + sx, Y = y * ss + sy;
-                const std::size_t k = std::size_t(Y) * W + X;
-                const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
-                std::optional<Hit> hit;
-                if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
-                for (int i = 0; i < samples; ++i, ++n) {
-                    sampler.startSample(n);
-                    sum += integrator.shade(ray, hit, sampler, c);
+    return shadePixels(
+        rs, stats, progress, 0.5, passes, [&](int x, int y, Counters& c, FirstHits& first) {
+            detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
+                                         samples * ss * ss);
+            Vec sum = Vec::Zero();
+            int n = 0;
+            for (int sy = 0; sy < ss; ++sy)
+                for (int sx = 0; sx < ss; ++sx) {
+                    const int X = x * ss + sx, Y = y * ss + sy;
+                    const std::size_t k = std::size_t(Y) * W + X;
+                    const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
+                    std::optional<Hit> hit;
+                    if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
+                    for (int i = 0; i < samples; ++i, ++n) {
+                        sampler.startSample(n);
+                        sum += integrator.shade(ray, hit, sampler, c, first);
+                    }
                 }
-            }
-        return std::make_pair(sum, n);
-    });
+            return std::make_pair(sum, n);
+        });
 }
 
 // Ray casting from the perspective camera: MC paths per pixel (spread over the pixel with
 // AA, through its centre without), or one ray per pixel (four on a 2 x 2 grid with AA).
 template <class Tracer>
 Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, RenderStats& stats,
-                 const Progress& progress) {
+                 const Progress& progress, ImagePasses* passes) {
     const RenderSettings& rs = desc.render;
     const Camera camera(desc.camera, rs.width, rs.height);
     const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
     const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
-    return shadePixels(rs, stats, progress, 0.0, [&](int x, int y, Counters& c) {
-        detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x, samples);
-        Vec sum = Vec::Zero();
-        for (int i = 0; i < samples; ++i) {
-            sampler.startSample(i);
-            float dx = 0.5f, dy = 0.5f;
-            if (rs.antialias) {
-                if (mc) {
-                    dx = sampler.next(), dy = sampler.next();
-                } else {
-                    dx = 0.25f + 0.5f * float(i % 2), dy = 0.25f + 0.5f * float(i / 2);
+    return shadePixels(
+        rs, stats, progress, 0.0, passes, [&](int x, int y, Counters& c, FirstHits& first) {
+            detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
+                                         samples);
+            Vec sum = Vec::Zero();
+            for (int i = 0; i < samples; ++i) {
+                sampler.startSample(i);
+                float dx = 0.5f, dy = 0.5f;
+                if (rs.antialias) {
+                    if (mc) {
+                        dx = sampler.next(), dy = sampler.next();
+                    } else {
+                        dx = 0.25f + 0.5f * float(i % 2), dy = 0.25f + 0.5f * float(i / 2);
+                    }
                 }
+                const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
+                float tMin, tMax;
+                camera.clip(ray, tMin, tMax);
+                sum += integrator.radiance(ray, tMin, tMax, sampler, c, first);
             }
-            const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
-            float tMin, tMax;
-            camera.clip(ray, tMin, tMax);
-            sum += integrator.radiance(ray, tMin, tMax, sampler, c);
-        }
-        return std::make_pair(sum, samples);
-    });
+            return std::make_pair(sum, samples);
+        });
 }
 
 template <class Tracer>
 Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& tracer,
-                 RenderStats& stats, const Progress& progress) {
+                 RenderStats& stats, const Progress& progress, ImagePasses* passes) {
     const auto start = Clock::now();
     const Integrator<Tracer> integrator{scene, desc.render, tracer};
     Image image = desc.camera.model == CameraDesc::Model::Orthographic
-                      ? renderSplatted(scene, desc, integrator, stats, progress)
-                      : renderCast(desc, integrator, stats, progress);
+                      ? renderSplatted(scene, desc, integrator, stats, progress, passes)
+                      : renderCast(desc, integrator, stats, progress, passes);
     stats.seconds = secondsSince(start);
     return image;
 }
@@ -542,13 +585,13 @@ struct QueriesTracer {
 RayQueries::~RayQueries() = default;
 
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
-                  const Progress& progress) {
-    return renderWith(scene, desc, TreeTracer{scene}, stats, progress);
+                  const Progress& progress, ImagePasses* passes) {
+    return renderWith(scene, desc, TreeTracer{scene}, stats, progress, passes);
 }
 
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, const RayQueries& queries,
                   RenderStats& stats, const Progress& progress) {
-    return renderWith(scene, desc, QueriesTracer{queries}, stats, progress);
+    return renderWith(scene, desc, QueriesTracer{queries}, stats, progress, nullptr);
 }
 
 }  // namespace bde::render

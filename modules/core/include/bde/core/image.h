@@ -5,6 +5,7 @@
 // 8-bit sRGB one (what a screenshot is).
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace bde {
@@ -31,6 +32,19 @@ struct Image8 {
     const unsigned char* pixel(int x, int y) const {
         return rgb.data() + 3 * (std::size_t(y) * width + x);
     }
+};
+
+/// The first-hit passes of a render, the inputs compositors and denoisers take, each
+/// width x height row-major like the image; an empty pass was not asked for. Per pixel:
+/// the mean over its samples of the first hit's diffuse albedo (linear) and shading
+/// normal (world space, facing the camera; a sample that misses adds 0), the mean
+/// distance along the camera ray of the samples that hit (kNoDepth when none did), and
+/// the number of samples taken.
+struct ImagePasses {
+    static constexpr float kNoDepth = 1e10f;  // as Cycles' depth pass for the background
+    Image albedo, normal;
+    std::vector<float> depth;
+    std::vector<std::uint32_t> samples;
 };
 
 }  // namespace bde

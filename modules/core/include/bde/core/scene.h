@@ -61,6 +61,10 @@ struct RenderSettings {
     /// Bounces drawn from the whole BRDF (Phong lobe too), and with sampleEmitters both
     /// strategies weighted by multiple importance sampling; false: cosine bounces only.
     bool importance = true;
+    /// Passes written beside the image into an .exr output, among "albedo", "normal",
+    /// "depth" and "samples" (see ImagePasses in bde/core/image.h).
+    std::vector<std::string> passes = {};
+    bool exrHalf = false;  ///< .exr colour, albedo and normal as 16-bit half floats
     bool blend = false;           ///< blend overlapping discs seen by camera rays (thesis 8.5)
     std::string output;           ///< image path (relative to the XML's folder)
 };

@@ -1,10 +1,13 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Images out (and PFM back in, for tests and tools): PFM keeps linear float radiance;
-// PNG is 8-bit sRGB of clamp(value, 0, 1). Both are written atomically.
+// Images out (and back in, for tests and tools): PFM keeps linear float radiance; PNG is
+// 8-bit sRGB of clamp(value, 0, 1); OpenEXR keeps linear half or float radiance with the
+// render's passes as extra channels. All are written atomically.
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "bde/core/image.h"
 
@@ -26,7 +29,25 @@ void writePng(const Image8& image, const std::string& path);
 /// Throws InputError naming the file.
 Image8 readPng(const std::string& path);
 
-/// Writes PFM or PNG by the path's extension (.pfm, .png); UsageError for others.
+/// Writes an OpenEXR file (ZIP compressed, scanlines): the image as channels R G B and
+/// the passes present as albedo.R albedo.G albedo.B, normal.X normal.Y normal.Z, Z (depth)
+/// and samples.V, the "pass.channel" names compositors and denoisers read (Blender's
+/// compositor shows them as the Image node's Depth, albedo, normal and samples outputs). `half`: 16-bit floats for colour, albedo and normal (depth and the
+/// sample count stay 32-bit float).
+void writeExr(const Image& image, const ImagePasses& passes, const std::string& path,
+              bool half = false);
+
+/// Every channel of an OpenEXR file as float, by name (for tests and tools). Throws
+/// InputError naming the file for anything OpenEXR cannot read.
+struct ExrChannels {
+    int width = 0, height = 0;
+    std::map<std::string, std::vector<float>> channels;  ///< row-major, top row first
+    std::map<std::string, bool> isHalf;                  ///< the channel's stored type
+};
+ExrChannels readExr(const std::string& path);
+
+/// Writes PFM, PNG or OpenEXR (no passes) by the path's extension (.pfm, .png, .exr);
+/// UsageError for others.
 void writeImage(const Image& image, const std::string& path);
 
 }  // namespace bde::io

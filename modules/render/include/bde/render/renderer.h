@@ -24,10 +24,11 @@ struct RenderStats {
 };
 
 /// Renders `scene` with the camera and settings of `desc` (exposure applied), reporting
-/// the fraction of image tiles done to `progress`. Throws UsageError for settings it
-/// cannot honour.
+/// the fraction of image tiles done to `progress`, and fills `passes` (when given) with
+/// the first-hit albedo, normal, depth and sample count of every pixel (see ImagePasses).
+/// Throws UsageError for settings it cannot honour.
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
-                  const Progress& progress = {});
+                  const Progress& progress = {}, ImagePasses* passes = nullptr);
 
 /// Ray queries answered by another tracer over the same surfels (bde-bench's Embree
 /// discs), so that it traces exactly the renderer's paths. Both calls must return what
