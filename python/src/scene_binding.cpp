@@ -170,6 +170,9 @@ void bindSettings(py::module_& m) {
                        "Passes to make beside the image: a list among 'albedo', 'normal', "
                        "'depth', 'samples' (assign a whole list).")
         .def_readwrite("exr_half", &R::exrHalf)
+        .def_readwrite("adaptive", &R::adaptive)
+        .def_readwrite("noise_threshold", &R::noiseThreshold)
+        .def_readwrite("min_samples", &R::minSamples)
         .def_readwrite("blend", &R::blend)
         .def_readwrite("output", &R::output);
 

@@ -92,13 +92,14 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
     TempDir tmp;
     makeExampleFiles(tmp);
     const std::string head = "<scene>\n<data d_path=\"room.ply\"/>\n";
-    EXPECT_EQ(errorOf(head + "<render widht=\"5\"/>\n</scene>", tmp),
-              "s.xml: line 3: render widht: unknown attribute, expected width height surfel "
-              "surfel_radius AA "
-              "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination "
-              "samples sampler "
-              "max_depth seed ambient exposure threads roulette sample_emitters importance passes exr_half "
-              "blend output");
+    EXPECT_EQ(
+        errorOf(head + "<render widht=\"5\"/>\n</scene>", tmp),
+        "s.xml: line 3: render widht: unknown attribute, expected width height surfel "
+        "surfel_radius AA "
+        "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination "
+        "samples sampler "
+        "max_depth seed ambient exposure threads roulette sample_emitters importance adaptive "
+        "noise_threshold min_samples passes exr_half blend output");
     EXPECT_EQ(errorOf(head + "<render width=\"wide\"/>\n</scene>", tmp),
               "s.xml: line 3: render width: expected an integer in [1, 16384], found 'wide'");
     EXPECT_EQ(errorOf(head + "<camera p_x=\"1e\"/>\n</scene>", tmp),

@@ -19,6 +19,7 @@
 #include "bde/core/timing.h"
 #include "bde/render/camera.h"
 
+#include "adaptive.h"
 #include "sampler.h"
 #include "shading.h"
 
@@ -504,22 +505,30 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
     const int samples = mc ? rs.samples : 1;
     return shadePixels(
         rs, stats, progress, 0.5, passes, [&](int x, int y, Counters& c, FirstHits& first) {
+            const int subs = ss * ss;
             detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
-                                         samples * ss * ss);
+                                         samples * subs);
+            Ray rays[4];
+            std::optional<Hit> hits[4];
+            for (int sub = 0; sub < subs; ++sub) {
+                const int X = x * ss + sub % ss, Y = y * ss + sub / ss;
+                const std::size_t k = std::size_t(Y) * W + X;
+                rays[sub] = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
+                if (front[k] != UINT32_MAX) hits[sub] = Hit{depth[k], front[k]};
+            }
+            // The sub-pixel positions take turns, so that an adaptive stop leaves them
+            // evenly sampled; sample sub x samples + i is that position's i-th path.
+            detail::PixelConvergence convergence(rs);
             Vec sum = Vec::Zero();
             int n = 0;
-            for (int sy = 0; sy < ss; ++sy)
-                for (int sx = 0; sx < ss; ++sx) {
-                    const int X = x * ss + sx, Y = y * ss + sy;
-                    const std::size_t k = std::size_t(Y) * W + X;
-                    const Ray ray = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
-                    std::optional<Hit> hit;
-                    if (front[k] != UINT32_MAX) hit = Hit{depth[k], front[k]};
-                    for (int i = 0; i < samples; ++i, ++n) {
-                        sampler.startSample(n);
-                        sum += integrator.shade(ray, hit, sampler, c, first);
-                    }
-                }
+            while (n < samples * subs) {
+                const int sub = n % subs, i = n / subs;
+                sampler.startSample(sub * samples + i);
+                const Vec value = integrator.shade(rays[sub], hits[sub], sampler, c, first);
+                sum += value;
+                ++n;
+                if (convergence.add(value) && n % subs == 0) break;
+            }
             return std::make_pair(sum, n);
         });
 }
@@ -537,8 +546,11 @@ Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, Re
         rs, stats, progress, 0.0, passes, [&](int x, int y, Counters& c, FirstHits& first) {
             detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
                                          samples);
+            detail::PixelConvergence convergence(rs);
             Vec sum = Vec::Zero();
-            for (int i = 0; i < samples; ++i) {
+            int taken = 0;
+            while (taken < samples) {
+                const int i = taken++;
                 sampler.startSample(i);
                 float dx = 0.5f, dy = 0.5f;
                 if (rs.antialias) {
@@ -551,9 +563,11 @@ Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, Re
                 const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
-                sum += integrator.radiance(ray, tMin, tMax, sampler, c, first);
+                const Vec value = integrator.radiance(ray, tMin, tMax, sampler, c, first);
+                sum += value;
+                if (convergence.add(value)) break;
             }
-            return std::make_pair(sum, samples);
+            return std::make_pair(sum, taken);
         });
 }
 

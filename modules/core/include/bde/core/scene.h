@@ -61,6 +61,11 @@ struct RenderSettings {
     /// Bounces drawn from the whole BRDF (Phong lobe too), and with sampleEmitters both
     /// strategies weighted by multiple importance sampling; false: cosine bounces only.
     bool importance = true;
+    /// Adaptive sampling (montecarlo): a pixel stops after minSamples once the relative
+    /// standard error of its mean luminance is below noiseThreshold; `samples` is the most.
+    bool adaptive = false;
+    float noiseThreshold = 0.01f;
+    int minSamples = 16;
     /// Passes written beside the image into an .exr output, among "albedo", "normal",
     /// "depth" and "samples" (see ImagePasses in bde/core/image.h).
     std::vector<std::string> passes = {};
