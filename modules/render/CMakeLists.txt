@@ -1,5 +1,6 @@
 add_library(bde_render
   src/camera.cpp
+  src/denoise.cpp
   src/diagnostics.cpp
   src/render_scene.cpp
   src/renderer.cpp

@@ -171,6 +171,7 @@ void bindSettings(py::module_& m) {
                        "'depth', 'samples' (assign a whole list).")
         .def_readwrite("exr_half", &R::exrHalf)
         .def_readwrite("adaptive", &R::adaptive)
+        .def_readwrite("denoise", &R::denoise)
         .def_readwrite("noise_threshold", &R::noiseThreshold)
         .def_readwrite("min_samples", &R::minSamples)
         .def_readwrite("blend", &R::blend)
@@ -293,6 +294,9 @@ py::dict passesToPython(ImagePasses&& p, const std::vector<std::string>& names) 
         if (name == "normal") out["normal"] = adopt(std::move(p.normal.rgb), {h, w, 3});
         if (name == "depth") out["depth"] = adopt(std::move(p.depth), {h, w});
         if (name == "samples") out["samples"] = adopt(std::move(p.samples), {h, w});
+        if (name == "variance") out["variance"] = adopt(std::move(p.variance), {h, w});
+        if (name == "noisy" && !p.noisy.rgb.empty())
+            out["noisy"] = adopt(std::move(p.noisy.rgb), {h, w, 3});
     }
     return out;
 }
@@ -331,9 +335,13 @@ ImagePasses passesFromPython(const py::dict& passes, int width, int height) {
             p.depth = passPlane<float>(value, width, height, "depth");
         else if (name == "samples")
             p.samples = passPlane<std::uint32_t>(value, width, height, "samples");
+        else if (name == "variance")
+            p.variance = passPlane<float>(value, width, height, "variance");
+        else if (name == "noisy")
+            p.noisy = passImage(value, width, height, "noisy");
         else
             throw py::value_error("passes: '" + name +
-                                  "': expected albedo, normal, depth or samples");
+                                  "': expected albedo, normal, depth, samples, variance or noisy");
     }
     return p;
 }

@@ -99,7 +99,7 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
         "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination "
         "samples sampler "
         "max_depth seed ambient exposure threads roulette sample_emitters importance adaptive "
-        "noise_threshold min_samples passes exr_half blend output");
+        "noise_threshold min_samples denoise passes exr_half blend output");
     EXPECT_EQ(errorOf(head + "<render width=\"wide\"/>\n</scene>", tmp),
               "s.xml: line 3: render width: expected an integer in [1, 16384], found 'wide'");
     EXPECT_EQ(errorOf(head + "<camera p_x=\"1e\"/>\n</scene>", tmp),

@@ -65,7 +65,8 @@ class LampOverAFloor : public ::testing::Test {
                                                   std::to_string(4 * n * n) + "\n" + lamp);
     }
     Image renderFloor(const std::string& sampler, int samples, bool emitters,
-                      const std::string& floor = kDiffuseFloor, bool importance = true) {
+                      const std::string& floor = kDiffuseFloor, bool importance = true,
+                      const std::string& extra = "") {
         return render(
             tmp,
             std::string("<scene>") + kFloorCamera +
@@ -73,8 +74,8 @@ class LampOverAFloor : public ::testing::Test {
             max_depth="1" surfel_radius="0.0085" sampler=")" +
                 sampler + "\" samples=\"" + std::to_string(samples) + "\" sample_emitters=\"" +
                 (emitters ? "true" : "false") + "\" importance=\"" +
-                (importance ? "true" : "false") + R"("/><data d_path="floor.xyz"/><material )" +
-                floor +
+                (importance ? "true" : "false") + "\" " + extra +
+                R"(/><data d_path="floor.xyz"/><material )" + floor +
                 R"(/><object path="lamp.bde"><material diffuse="0 0 0" emission="4 4 4"/></object></scene>)");
     }
     // The glossy floor's radiance towards each pixel's centre: the diffuse part in closed
@@ -164,6 +165,27 @@ TEST_F(LampOverAFloor, QmcHasLowerErrorThanRandomAgainstTheClosedForm) {
     const double qmc = errorsOf(renderFloor("qmc", 16, false), truth).rms;
     const double random = errorsOf(renderFloor("random", 16, false), truth).rms;
     EXPECT_LT(qmc, 0.8 * random) << "qmc " << qmc << " random " << random;
+}
+
+// The denoiser against the closed form: at 16 paths the denoised floor's error is well
+// below the noisy estimate's, and its mean stays (an edge-avoiding filter moves energy
+// only where it mistakes noise for an edge).
+TEST_F(LampOverAFloor, DenoisingLowersTheErrorAgainstTheClosedForm) {
+    const Image truth = closedForm();
+    const Image noisyImage = renderFloor("qmc", 16, false);
+    const Image denoisedImage =
+        renderFloor("qmc", 16, false, kDiffuseFloor, true, R"(denoise="true")");
+    const Errors noisy = errorsOf(noisyImage, truth), denoised = errorsOf(denoisedImage, truth);
+    double light = 0, expected = 0;  // the floor's whole light, denoised against the truth
+    for (std::size_t i = 0; i < truth.rgb.size(); ++i) {
+        light += denoisedImage.rgb[i];
+        expected += truth.rgb[i];
+    }
+    std::printf("rms: noisy %.5f denoised %.5f; mean relative: %.4f %.4f; total light %+.4f\n",
+                noisy.rms, denoised.rms, noisy.meanRelative, denoised.meanRelative,
+                light / expected - 1);
+    EXPECT_LT(denoised.rms, 0.6 * noisy.rms);
+    EXPECT_LT(std::abs(light / expected - 1), 0.03);  // measured: rms 0.113 -> 0.052, light +1.7%
 }
 
 // A glossy floor (Phong 40) under the lamp, three ways: bounces from the whole BRDF alone,

@@ -30,7 +30,7 @@ struct Options {
     std::vector<std::string> inputs;
     std::string output, tree, format;
     std::vector<std::string> passes;
-    bool half = false;
+    bool half = false, denoise = false;
     bool init = false;
     std::optional<int> threads, samples;
     std::optional<long long> seed;
@@ -76,6 +76,8 @@ bde::ImagePasses requestedPasses(bde::ImagePasses all, const std::vector<std::st
     if (wanted("normal")) out.normal = std::move(all.normal);
     if (wanted("depth")) out.depth = std::move(all.depth);
     if (wanted("samples")) out.samples = std::move(all.samples);
+    if (wanted("variance")) out.variance = std::move(all.variance);
+    if (wanted("noisy")) out.noisy = std::move(all.noisy);
     return out;
 }
 
@@ -108,6 +110,7 @@ void run(const Options& o) {
     const std::string format = imageFormat(o.format, output);
     if (!o.passes.empty()) scene.render.passes = o.passes;
     if (o.half) scene.render.exrHalf = true;
+    if (o.denoise) scene.render.denoise = true;
     if (format != "exr" && (!scene.render.passes.empty() || scene.render.exrHalf))
         throw bde::UsageError("passes and half floats need an .exr output (" + output + ")");
     if (!o.quiet)
@@ -182,9 +185,12 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"png", "pfm", "exr"}));
     app.add_option("--passes", o.passes,
                    "passes written into the .exr beside the image: albedo, normal, depth, "
-                   "samples (comma-separated); wins over passes=")
+                   "samples, variance, noisy (comma-separated); wins over passes=")
         ->delimiter(',')
-        ->check(CLI::IsMember({"albedo", "normal", "depth", "samples"}));
+        ->check(CLI::IsMember({"albedo", "normal", "depth", "samples", "variance", "noisy"}));
+    app.add_flag("--denoise", o.denoise,
+                 "denoise the Monte Carlo estimate (as denoise=\"true\"); the noisy one is the "
+                 ".exr's noisy pass");
     app.add_flag("--half", o.half, "16-bit half floats in the .exr (as exr_half=\"true\")");
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")

@@ -49,10 +49,12 @@ std::vector<Channel> channelsOf(const Image& image, const ImagePasses& passes, b
     addTriple(channels, image, "", "RGB", half);
     addTriple(channels, passes.albedo, "albedo.", "RGB", half);
     addTriple(channels, passes.normal, "normal.", "XYZ", half);
+    addTriple(channels, passes.noisy, "noisy.", "RGB", half);
     if (!passes.depth.empty()) channels.push_back({"Z", passes.depth});
     if (!passes.samples.empty())
         channels.push_back(
             {"samples.V", std::vector<float>(passes.samples.begin(), passes.samples.end())});
+    if (!passes.variance.empty()) channels.push_back({"variance.V", passes.variance});
     const std::size_t n = std::size_t(image.width) * image.height;
     for (Channel& c : channels) {
         if (c.values.size() != n)

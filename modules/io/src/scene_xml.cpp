@@ -305,12 +305,15 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                 r.importance = p.boolean(e, a);
             else if (n == "adaptive")
                 r.adaptive = p.boolean(e, a);
+            else if (n == "denoise")
+                r.denoise = p.boolean(e, a);
             else if (n == "noise_threshold")
                 r.noiseThreshold = p.positive(e, a);
             else if (n == "min_samples")
                 r.minSamples = int(p.integer(e, a, 1, kMaxSamples));
             else if (n == "passes")
-                r.passes = p.choices(e, a, {"albedo", "normal", "depth", "samples"});
+                r.passes =
+                    p.choices(e, a, {"albedo", "normal", "depth", "samples", "variance", "noisy"});
             else if (n == "exr_half")
                 r.exrHalf = p.boolean(e, a);
             else if (n == "blend")
@@ -324,7 +327,8 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
         "kd_accel "
         "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
-        "sample_emitters importance adaptive noise_threshold min_samples passes exr_half blend "
+        "sample_emitters importance adaptive noise_threshold min_samples denoise passes exr_half "
+        "blend "
         "output");
 }
 

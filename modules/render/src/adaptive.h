@@ -32,17 +32,19 @@ class PixelConvergence {
 
     /// Adds one sample's radiance; true when the pixel has converged and may stop.
     bool add(const Eigen::Vector3f& radiance) {
-        if (!adaptive_) return false;
         // Welford's running mean and variance of the luminance (Rec. 709 weights).
         const double y = 0.2126 * radiance.x() + 0.7152 * radiance.y() + 0.0722 * radiance.z();
         ++n_;
         const double delta = y - mean_;
         mean_ += delta / double(n_);
         m2_ += delta * (y - mean_);
-        if (n_ < std::max(minSamples_, 2)) return false;
-        const double standardError = std::sqrt(m2_ / double(n_ - 1) / double(n_));
-        return standardError < threshold_ * std::max(std::abs(mean_), kDarkFloor);
+        if (!adaptive_ || n_ < std::max(minSamples_, 2)) return false;
+        return std::sqrt(varianceOfMean()) < threshold_ * std::max(std::abs(mean_), kDarkFloor);
     }
+
+    /// The variance of the mean luminance so far: the sample variance over n (0 below two
+    /// samples).
+    double varianceOfMean() const { return n_ > 1 ? m2_ / double(n_ - 1) / double(n_) : 0.0; }
 
   private:
     bool adaptive_;

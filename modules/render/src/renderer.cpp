@@ -18,6 +18,7 @@
 #include "bde/core/error.h"
 #include "bde/core/timing.h"
 #include "bde/render/camera.h"
+#include "bde/render/denoise.h"
 
 #include "adaptive.h"
 #include "sampler.h"
@@ -289,6 +290,7 @@ struct FirstHits {
     Vec albedo = Vec::Zero(), normal = Vec::Zero();
     double distance = 0;
     int hits = 0;
+    double variance = 0;  // of the pixel's mean luminance, set by the pixel's loop
 
     void add(const Surface& f, float distance_) {
         albedo += f.albedo;
@@ -408,16 +410,19 @@ ImagePasses emptyPasses(int width, int height) {
     p.normal = Image(width, height);
     p.depth.assign(std::size_t(width) * height, ImagePasses::kNoDepth);
     p.samples.assign(std::size_t(width) * height, 0);
+    p.variance.assign(std::size_t(width) * height, 0.0f);
     return p;
 }
 
-void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int samples) {
+void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int samples,
+                 float exposure) {
     const std::size_t k = std::size_t(y) * p.albedo.width + x;
     const Vec albedo = first.albedo / float(samples), normal = first.normal / float(samples);
     std::copy_n(albedo.data(), 3, p.albedo.pixel(x, y));
     std::copy_n(normal.data(), 3, p.normal.pixel(x, y));
     if (first.hits) p.depth[k] = float(first.distance / first.hits);
     p.samples[k] = std::uint32_t(samples);
+    p.variance[k] = float(first.variance * exposure * exposure);
 }
 
 // Every pixel over OpenMP tiles of kTile x kTile (dynamic: costs vary across the image):
@@ -448,7 +453,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
                     const auto [sum, count] = pixelSum(x, y, c, first);
                     const Vec value = (rs.exposure / float(count)) * sum;
                     std::copy_n(value.data(), 3, image.pixel(x, y));
-                    if (passes) storePasses(*passes, x, y, first, count);
+                    if (passes) storePasses(*passes, x, y, first, count, rs.exposure);
                 }
             meter.add(1);
         }
@@ -529,6 +534,7 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
                 ++n;
                 if (convergence.add(value) && n % subs == 0) break;
             }
+            first.variance = convergence.varianceOfMean();
             return std::make_pair(sum, n);
         });
 }
@@ -567,6 +573,7 @@ Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, Re
                 sum += value;
                 if (convergence.add(value)) break;
             }
+            first.variance = convergence.varianceOfMean();
             return std::make_pair(sum, taken);
         });
 }
@@ -576,9 +583,19 @@ Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& 
                  RenderStats& stats, const Progress& progress, ImagePasses* passes) {
     const auto start = Clock::now();
     const Integrator<Tracer> integrator{scene, desc.render, tracer};
+    // The denoiser needs the passes even when the caller does not.
+    const bool denoising =
+        desc.render.denoise && desc.render.illumination == RenderSettings::Illumination::MonteCarlo;
+    ImagePasses own;
+    ImagePasses* p = passes ? passes : denoising ? &own : nullptr;
     Image image = desc.camera.model == CameraDesc::Model::Orthographic
-                      ? renderSplatted(scene, desc, integrator, stats, progress, passes)
-                      : renderCast(desc, integrator, stats, progress, passes);
+                      ? renderSplatted(scene, desc, integrator, stats, progress, p)
+                      : renderCast(desc, integrator, stats, progress, p);
+    if (denoising) {
+        Image denoised = denoise(image, *p);
+        p->noisy = std::move(image);
+        image = std::move(denoised);
+    }
     stats.seconds = secondsSince(start);
     return image;
 }

@@ -64,6 +64,9 @@ struct RenderSettings {
     /// Adaptive sampling (montecarlo): a pixel stops after minSamples once the relative
     /// standard error of its mean luminance is below noiseThreshold; `samples` is the most.
     bool adaptive = false;
+    /// Denoise the Monte Carlo estimate (render::denoise, guided by the first-hit passes);
+    /// the noisy estimate stays available as a pass.
+    bool denoise = false;
     float noiseThreshold = 0.01f;
     int minSamples = 16;
     /// Passes written beside the image into an .exr output, among "albedo", "normal",

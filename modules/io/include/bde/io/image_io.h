@@ -30,10 +30,11 @@ void writePng(const Image8& image, const std::string& path);
 Image8 readPng(const std::string& path);
 
 /// Writes an OpenEXR file (ZIP compressed, scanlines): the image as channels R G B and
-/// the passes present as albedo.R albedo.G albedo.B, normal.X normal.Y normal.Z, Z (depth)
-/// and samples.V, the "pass.channel" names compositors and denoisers read (Blender's
-/// compositor shows them as the Image node's Depth, albedo, normal and samples outputs). `half`: 16-bit floats for colour, albedo and normal (depth and the
-/// sample count stay 32-bit float).
+/// the passes present as albedo.R albedo.G albedo.B, normal.X normal.Y normal.Z, noisy.R
+/// noisy.G noisy.B, Z (depth), samples.V and variance.V: the "pass.channel" names that
+/// compositors and denoisers read (Blender's compositor shows them as the Image node's
+/// Depth, albedo, normal, ... outputs). `half`: 16-bit floats for colour, albedo, normal
+/// and noisy (depth, the sample count and the variance stay 32-bit float).
 void writeExr(const Image& image, const ImagePasses& passes, const std::string& path,
               bool half = false);
 

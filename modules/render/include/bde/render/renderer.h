@@ -25,7 +25,9 @@ struct RenderStats {
 
 /// Renders `scene` with the camera and settings of `desc` (exposure applied), reporting
 /// the fraction of image tiles done to `progress`, and fills `passes` (when given) with
-/// the first-hit albedo, normal, depth and sample count of every pixel (see ImagePasses).
+/// the first-hit albedo, normal, depth, sample count and variance of every pixel (see
+/// ImagePasses). With denoise in montecarlo the image is render::denoise's and
+/// passes->noisy the estimate before it.
 /// Throws UsageError for settings it cannot honour.
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress = {}, ImagePasses* passes = nullptr);
