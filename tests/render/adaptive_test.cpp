@@ -26,18 +26,6 @@ std::string adaptiveScene(const std::string& extra) {
            <object path="right.xyz"><material diffuse="0.2 0.2 0.2" specular="0.6 0.6 0.6" phong="50"/></object></scene>)";
 }
 
-void writeHalfPlanes(const TempDir& tmp) {
-    std::string left, right;
-    char line[64];
-    for (int i = -100; i <= 100; ++i)
-        for (int j = -100; j <= 100; ++j) {
-            std::snprintf(line, sizeof line, "%.3f %.3f 0 0 0 1\n", i * 0.01, j * 0.01);
-            (i < 0 ? left : right) += line;
-        }
-    test::writeText(tmp.file("left.xyz"), left);
-    test::writeText(tmp.file("right.xyz"), right);
-}
-
 struct AdaptiveRender {
     std::vector<float> rgb, samples;
 };

@@ -27,17 +27,7 @@ std::string halfPlanes(const std::string& extra) {
 
 class Denoise : public ::testing::Test {
   protected:
-    void SetUp() override {
-        std::string left, right;
-        char line[64];
-        for (int i = -100; i <= 100; ++i)
-            for (int j = -100; j <= 100; ++j) {
-                std::snprintf(line, sizeof line, "%.3f %.3f 0 0 0 1\n", i * 0.01, j * 0.01);
-                (i < 0 ? left : right) += line;
-            }
-        test::writeText(tmp.file("left.xyz"), left);
-        test::writeText(tmp.file("right.xyz"), right);
-    }
+    void SetUp() override { writeHalfPlanes(tmp); }
     io::ExrChannels renderExr(const std::string& xml, const std::string& extra = "") {
         test::writeText(tmp.file("scene.xml"), xml);
         const auto r = test::run(kRender + " " + tmp.file("scene.xml") + " -o " +

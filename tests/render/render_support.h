@@ -29,6 +29,20 @@ inline void writePlane(const std::string& path, float half, float h) {
     test::writeText(path, s);
 }
 
+// Two z = 0 half planes of discs facing +z on a 0.01 grid over [-1, 1]^2: x < 0 into
+// left.xyz, x >= 0 into right.xyz (two objects of different materials side by side).
+inline void writeHalfPlanes(const TempDir& tmp) {
+    std::string left, right;
+    char line[64];
+    for (int i = -100; i <= 100; ++i)
+        for (int j = -100; j <= 100; ++j) {
+            std::snprintf(line, sizeof line, "%.3f %.3f 0 0 0 1\n", i * 0.01, j * 0.01);
+            (i < 0 ? left : right) += line;
+        }
+    test::writeText(tmp.file("left.xyz"), left);
+    test::writeText(tmp.file("right.xyz"), right);
+}
+
 // A Fibonacci sphere of radius r with outward normals.
 inline void writeSphere(const std::string& path, std::size_t n, float r) {
     std::string s;
