@@ -54,6 +54,13 @@ Eigen::Vector2f Camera::project(const Eigen::Vector3f& p) const {
     return {(sx + 1) * 0.5f * float(width_), (1 - sy) * 0.5f * float(height_)};
 }
 
+bool Camera::mayBeSeen(const Eigen::Vector3f& p, float r) const {
+    const Eigen::Vector3f d = p - desc_.position;
+    const float depth = d.dot(w_);
+    return std::abs(d.dot(u_)) <= halfWidth_ + r && std::abs(d.dot(v_)) <= halfHeight_ + r &&
+           depth >= desc_.hither - r && depth <= desc_.yon + r;
+}
+
 void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
     // hither and yon are distances along the viewing direction, so a ray's t range
     // scales with 1 / cos of its angle to it.

@@ -485,7 +485,9 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
     std::vector<float> depth(std::size_t(W) * H, std::numeric_limits<float>::infinity());
     std::vector<std::uint32_t> front(std::size_t(W) * H, UINT32_MAX);
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        const Eigen::Vector2f c = camera.project(Eigen::Map<const Vec>(&scene.positions[3 * i]));
+        const Vec centre = Eigen::Map<const Vec>(&scene.positions[3 * i]);
+        if (!camera.mayBeSeen(centre, scene.radii[i])) continue;  // frustum culling
+        const Eigen::Vector2f c = camera.project(centre);
         const float reach = scene.radii[i] / camera.pixelSize() + 1;
         const int x0 = std::max(0, int(std::floor(c.x() - reach))),
                   x1 = std::min(W - 1, int(std::ceil(c.x() + reach)));

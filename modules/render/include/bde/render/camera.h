@@ -24,6 +24,10 @@ class Camera {
     /// Orthographic: the image position (pixels) of world point p and the world length of
     /// one pixel, for splatting.
     Eigen::Vector2f project(const Eigen::Vector3f& p) const;
+    /// Orthographic: false when a sphere of radius r about p lies wholly outside the view
+    /// volume (beside the image, before hither or beyond yon): the thesis's frustum
+    /// culling, which the splatting pass applies before it projects a surfel.
+    bool mayBeSeen(const Eigen::Vector3f& p, float r) const;
     float pixelSize() const { return 2 * halfWidth_ / float(width_); }
     bool orthographic() const { return desc_.model == CameraDesc::Model::Orthographic; }
 
