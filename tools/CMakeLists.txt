@@ -27,6 +27,7 @@ if(BDE_BUILD_BENCH)
   add_executable(bde-bench
     bde-bench/main.cpp
     bde-bench/bench_clouds.cpp
+    bde-bench/converge_bench.cpp
     bde-bench/convert_bench.cpp
     bde-bench/embree_discs.cpp
     bde-bench/knn_bench.cpp
@@ -48,7 +49,8 @@ if(BDE_BUILD_BENCH)
     target_link_libraries(bde-bench PRIVATE embree)
   endif()
   target_compile_definitions(bde-bench PRIVATE
-    BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools" BDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    BDE_TOOLS_DIR="${CMAKE_BINARY_DIR}/tools" BDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    BDE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()
 
 if(BDE_BUILD_VIEW)

@@ -1,7 +1,8 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The denoiser (denoise="true", bde-render --denoise): edges of albedo are kept (it
-// filters the lighting, not the texture), the noisy estimate stays available as a pass,
+// filters the lighting, not the texture), emitters seen directly do not bleed, the noisy
+// estimate stays available as a pass,
 // bit for bit the render without denoising, and the result does not depend on threads.
 #include <cmath>
 
@@ -56,6 +57,24 @@ TEST_F(Denoise, AlbedoEdgesAreKeptAndTheNoiseGoes) {
     std::printf("rms: noisy %.5f denoised %.5f\n", std::sqrt(noisyError / 288),
                 std::sqrt(denoisedError / 288));
     EXPECT_LT(denoisedError, 0.25 * noisyError);
+}
+
+TEST_F(Denoise, EmissionSeenDirectlyDoesNotBleed) {
+    // The left half plane a lamp (emission 5, no albedo) beside the noisy glossy right one:
+    // the lamp's light is not reflected light and is kept out of the filter.
+    std::string xml = halfPlanes(R"(denoise="true")");
+    const std::string left =
+        R"(<material diffuse="0.1 0.1 0.1" specular="0.3 0.3 0.3" phong="20"/>)";
+    xml.replace(xml.find(left), left.size(), R"(<material diffuse="0 0 0" emission="5 5 5"/>)");
+    const io::ExrChannels denoised = renderExr(xml);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 20; ++x) {
+            if (x == 9 || x == 10) continue;
+            const double expected = x < 10 ? 5.0 : 0.7 + kLobe;
+            ASSERT_NEAR(denoised.channels.at("G")[std::size_t(y) * 20 + x], expected,
+                        0.03 * expected)
+                << x << "," << y;
+        }
 }
 
 TEST_F(Denoise, TheNoisyEstimateStaysAsAPassAndThreadsDoNotMatter) {

@@ -4,6 +4,7 @@
 // Benchmarks report; the tests assert. Results go to docs/performance.md.
 #include <iostream>
 
+#include "converge_bench.h"
 #include "convert_bench.h"
 #include "knn_bench.h"
 #include "normals_bench.h"
@@ -78,6 +79,21 @@ int main(int argc, char** argv) {
     rb->add_flag("!--no-brute", renderOpts.bruteForce, "skip the renders without the tree");
     rb->add_flag("--curve", renderOpts.curve,
                  "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
+    bde::bench::ConvergeBenchOptions converge;
+    converge.scenes = BDE_SCENES_DIR;
+    converge.data = BDE_DATA_DIR;
+    bool converging = false;
+    rb->add_flag("--converge", converging,
+                 "instead: error against a long reference by wall-clock time, for the demo room "
+                 "and a glossy variant, random / qmc / + importance / + adaptive / + denoise");
+    rb->add_option("--converge-size", converge.size, "--converge: image width and height")
+        ->capture_default_str();
+    rb->add_option("--reference-samples", converge.referenceSamples,
+                   "--converge: paths per pixel of the reference")
+        ->capture_default_str();
+    rb->add_option("--converge-samples", converge.samples, "--converge: paths per pixel")
+        ->delimiter(',')
+        ->capture_default_str();
     rb->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RaysBenchOptions rays;
@@ -117,7 +133,12 @@ int main(int argc, char** argv) {
         }
         if (rc->parsed()) results = bde::bench::runRaysBench(rays);
         if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
-        if (rb->parsed()) results = bde::bench::runRenderBench(renderOpts);
+        if (rb->parsed() && converging) {
+            converge.threads = renderOpts.threads;
+            results = bde::bench::runConvergeBench(converge);
+        } else if (rb->parsed()) {
+            results = bde::bench::runRenderBench(renderOpts);
+        }
         if (vb->parsed()) results = bde::bench::runViewBench(viewOpts);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);

@@ -100,8 +100,16 @@ Image denoise(const Image& noisy, const ImagePasses& passes, const DenoiseOption
     // Demodulate: the lighting alone, whose variance is the luminance's over the albedo's.
     std::vector<Vec> light(n), next(n);
     std::vector<float> variance(n), nextVariance(n);
+    // The emission the camera sees directly has no noise: it is set aside, and only the
+    // light reflected at the first hit is filtered (a lamp would bleed into its ceiling).
+    const auto emitted = [&](std::size_t i) {
+        return passes.emission.rgb.empty()
+                   ? Vec(Vec::Zero())
+                   : Vec(Eigen::Map<const Vec>(&passes.emission.rgb[3 * i]));
+    };
     for (std::size_t i = 0; i < n; ++i) {
-        light[i] = Eigen::Map<const Vec>(&noisy.rgb[3 * i]).cwiseQuotient(g.albedo[i]);
+        light[i] =
+            (Eigen::Map<const Vec>(&noisy.rgb[3 * i]) - emitted(i)).cwiseQuotient(g.albedo[i]);
         const float a = luminance(g.albedo[i]);
         variance[i] = passes.variance[i] / (a * a);
     }
@@ -114,7 +122,7 @@ Image denoise(const Image& noisy, const ImagePasses& passes, const DenoiseOption
     for (std::size_t i = 0; i < n; ++i) {
         const Vec value = g.depth[i] >= ImagePasses::kNoDepth
                               ? Vec(Eigen::Map<const Vec>(&noisy.rgb[3 * i]))  // as it was
-                              : Vec(light[i].cwiseProduct(g.albedo[i]));
+                              : Vec(light[i].cwiseProduct(g.albedo[i]) + emitted(i));
         std::copy_n(value.data(), 3, &out.rgb[3 * i]);
     }
     return out;

@@ -287,7 +287,7 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
 
 // What the first hits of a pixel's samples saw, summed: the passes' inputs.
 struct FirstHits {
-    Vec albedo = Vec::Zero(), normal = Vec::Zero();
+    Vec albedo = Vec::Zero(), normal = Vec::Zero(), emission = Vec::Zero();
     double distance = 0;
     int hits = 0;
     double variance = 0;  // of the pixel's mean luminance, set by the pixel's loop
@@ -295,6 +295,7 @@ struct FirstHits {
     void add(const Surface& f, float distance_) {
         albedo += f.albedo;
         normal += f.n;
+        emission += f.material->emission;
         distance += distance_;
         ++hits;
     }
@@ -411,6 +412,7 @@ ImagePasses emptyPasses(int width, int height) {
     p.depth.assign(std::size_t(width) * height, ImagePasses::kNoDepth);
     p.samples.assign(std::size_t(width) * height, 0);
     p.variance.assign(std::size_t(width) * height, 0.0f);
+    p.emission = Image(width, height);
     return p;
 }
 
@@ -420,6 +422,8 @@ void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int sampl
     const Vec albedo = first.albedo / float(samples), normal = first.normal / float(samples);
     std::copy_n(albedo.data(), 3, p.albedo.pixel(x, y));
     std::copy_n(normal.data(), 3, p.normal.pixel(x, y));
+    const Vec emission = first.emission * (exposure / float(samples));
+    std::copy_n(emission.data(), 3, p.emission.pixel(x, y));
     if (first.hits) p.depth[k] = float(first.distance / first.hits);
     p.samples[k] = std::uint32_t(samples);
     p.variance[k] = float(first.variance * exposure * exposure);

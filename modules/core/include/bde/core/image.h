@@ -40,13 +40,15 @@ struct Image8 {
 /// normal (world space, facing the camera; a sample that misses adds 0), the mean
 /// distance along the camera ray of the samples that hit (kNoDepth when none did), the
 /// number of samples taken, and the variance of the pixel's mean luminance (the sample
-/// variance over n, exposure applied; 0 with one sample), which guides the denoiser.
+/// variance over n, exposure applied; 0 with one sample), which guides the denoiser, and
+/// the emission the first hits show (exposure applied), which it leaves unfiltered.
 struct ImagePasses {
     static constexpr float kNoDepth = 1e10f;  // as Cycles' depth pass for the background
     Image albedo, normal;
     std::vector<float> depth;
     std::vector<std::uint32_t> samples;
     std::vector<float> variance;
+    Image emission;
     Image noisy;  ///< a denoised render's estimate before denoising (else empty)
 };
 

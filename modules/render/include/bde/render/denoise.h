@@ -6,8 +6,9 @@
 // transform for fast global illumination filtering") with the variance-guided luminance
 // weight of Schied et al. 2017 (SVGF, its spatial part), applied to the demodulated
 // image (radiance / first-hit albedo), so that texture and albedo edges are kept exactly
-// and only the lighting is smoothed. Guided by the passes: albedo, normal, depth and the
-// variance of each pixel's mean.
+// and only the lighting is smoothed; the emission the camera sees directly is set aside
+// and added back unfiltered. Guided by the passes: albedo, normal, depth and the variance
+// of each pixel's mean.
 
 #include "bde/core/image.h"
 
@@ -21,7 +22,7 @@ struct DenoiseOptions {
 };
 
 /// The denoised image. `passes` must hold albedo, normal, depth and variance of `noisy`'s
-/// size (renderImage fills them); pixels that saw nothing (depth kNoDepth) are copied and
+/// size (renderImage fills them; emission too, else none is assumed); pixels that saw nothing (depth kNoDepth) are copied and
 /// never mixed into others. Deterministic; OpenMP over rows.
 Image denoise(const Image& noisy, const ImagePasses& passes, const DenoiseOptions& options = {});
 
