@@ -404,15 +404,16 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     EXPECT_NEAR(r.origin.y(), 1.0f, 1e-6f);
     EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
     // Frustum culling: the view is x in [-2, 2], y in [-1, 1], depth in [1, 10] (camera
-    // at z = 1 looking down -z); a surfel of radius 0.1 may be seen within 0.1 of it.
+    // at z = 5 looking down -z: z in [-5, 4]); a surfel of radius 0.1 may be seen within
+    // 0.1 of it.
     EXPECT_TRUE(ortho.mayBeSeen({0, 0, -2}, 0.1f));
     EXPECT_TRUE(ortho.mayBeSeen({2.09f, 1.09f, -2}, 0.1f));  // its rim reaches the corner
     EXPECT_FALSE(ortho.mayBeSeen({2.11f, 0, -2}, 0.1f));     // beside the image
     EXPECT_FALSE(ortho.mayBeSeen({0, -1.11f, -2}, 0.1f));
-    EXPECT_TRUE(ortho.mayBeSeen({0, 0, 0.05f}, 0.1f));    // reaches the hither plane
-    EXPECT_FALSE(ortho.mayBeSeen({0, 0, 0.2f}, 0.1f));    // before hither
-    EXPECT_FALSE(ortho.mayBeSeen({0, 0, 3}, 0.1f));       // behind the camera
-    EXPECT_FALSE(ortho.mayBeSeen({0, 0, -9.11f}, 0.1f));  // beyond yon
+    EXPECT_TRUE(ortho.mayBeSeen({0, 0, 4.05f}, 0.1f));    // reaches the hither plane
+    EXPECT_FALSE(ortho.mayBeSeen({0, 0, 4.2f}, 0.1f));    // before hither
+    EXPECT_FALSE(ortho.mayBeSeen({0, 0, 6}, 0.1f));       // behind the camera
+    EXPECT_FALSE(ortho.mayBeSeen({0, 0, -5.11f}, 0.1f));  // beyond yon
 }
 
 TEST(Render, ACloudFromStdinThroughAPipeline) {
