@@ -160,6 +160,31 @@ TEST_F(LampOverAFloor, SamplingTheEmittersGivesTheSameIrradiance) {
     EXPECT_LT(std::abs(e.meanRelative), 0.02) << "mean relative error";
 }
 
+TEST_F(LampOverAFloor, EmittersOverlappingManyTimesAreCountedOnceEach) {
+    // The lamp again, of discs of radius 0.015 on the same 0.005 grid, kept inside the
+    // square: every point of it lies on about 28 discs, and a draw counts 1 / 28.
+    constexpr double kRadius = 0.015;
+    std::string lamp;
+    int count = 0;
+    char line[96];
+    const int n = int(std::lround(kLampHalf / kLampSpacing));
+    for (int i = -n; i < n; ++i)
+        for (int j = -n; j < n; ++j) {
+            const double x = (i + 0.5) * kLampSpacing, y = (j + 0.5) * kLampSpacing;
+            if (std::max(std::abs(x), std::abs(y)) + kRadius > kLampHalf) continue;
+            std::snprintf(line, sizeof line, "%.5f %.5f %.2f 0 0 -1 %.3f\n", x, y, kLampHeight,
+                          kRadius);
+            lamp += line;
+            ++count;
+        }
+    test::writeText(tmp.file("lamp.bde"), "2\nfields x y z nx ny nz radius\npoints " +
+                                              std::to_string(count) + "\n" + lamp);
+    const Errors e = errorsOf(renderFloor("qmc", 1024, true), closedForm());
+    std::printf("worst %.4f mean %.4f rms %.5f\n", e.worst, e.meanRelative, e.rms);
+    EXPECT_LT(e.worst, 0.05) << "worst pixel";
+    EXPECT_LT(std::abs(e.meanRelative), 0.02) << "mean relative error";
+}
+
 TEST_F(LampOverAFloor, QmcHasLowerErrorThanRandomAgainstTheClosedForm) {
     const Image truth = closedForm();
     const double qmc = errorsOf(renderFloor("qmc", 16, false), truth).rms;

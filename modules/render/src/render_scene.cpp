@@ -181,6 +181,28 @@ std::vector<float> albedoOf(const PointCloud& cloud, const ObjectMaterials& m,
     return alb;
 }
 
+// For each emitter, the emitters whose discs can overlap it: those whose centres are within
+// the sum of the two radii (a radius search as wide as the largest emitter's reach, then
+// each candidate's own radius).
+void listEmitterOverlaps(RenderScene& out, const std::vector<float>& emitterPositions) {
+    const std::size_t count = out.emitters.size();
+    const kdtree::PointTree tree = kdtree::buildPointTree(emitterPositions.data(), count);
+    float largest = 0;
+    for (std::uint32_t i : out.emitters) largest = std::max(largest, out.radii[i]);
+    out.emitterOverlapStart.assign(1, 0);
+    std::vector<kdtree::Neighbor> found;
+    for (std::size_t e = 0; e < count; ++e) {
+        const float r = out.radii[out.emitters[e]];
+        // Widened a little: a disc exactly touching counts, and rounding does not drop it.
+        kdtree::radiusSearch(tree, &emitterPositions[3 * e], 1.001f * (r + largest), found);
+        for (const kdtree::Neighbor& n : found) {
+            const float reach = 1.001f * (r + out.radii[out.emitters[n.index]]);
+            if (n.sqDistance <= reach * reach) out.emitterOverlaps.push_back(n.index);
+        }
+        out.emitterOverlapStart.push_back(static_cast<std::uint32_t>(out.emitterOverlaps.size()));
+    }
+}
+
 // Emitters for sample_emitters, chosen in proportion to their discs' power; the renderer
 // divides each draw by the number of discs covering the drawn point (emitterCover).
 void collectEmitters(RenderScene& out) {
@@ -196,7 +218,7 @@ void collectEmitters(RenderScene& out) {
         out.emitterCdf.push_back(float(total));
     }
     for (float& c : out.emitterCdf) c = float(c / total);
-    out.emitterTree = kdtree::buildPointTree(emitterPositions.data(), out.emitters.size());
+    listEmitterOverlaps(out, emitterPositions);
 }
 
 // The saved tree, checked against the surfels, or one built with the scene's leaf size.

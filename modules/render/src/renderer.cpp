@@ -197,21 +197,16 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
     return sum;
 }
 
-// How many emissive discs contain y, a point drawn on one of them (so at least 1): discs
+// How many emissive discs contain y, a point on emitter e's disc (so at least 1): discs
 // whose plane passes within half a radius of y and whose rim encloses it. Drawing from
 // each disc and counting 1 / cover sums every point of the discs' union once, so that
-// overlapping surfels give the emitting surface's light, not a multiple of it. The
-// covering discs are among the kMaxCover emitters nearest y (surfels of a sampled surface
-// overlap a few times, not tens).
-int emitterCover(const RenderScene& s, const Vec& y) {
-    constexpr std::size_t kMaxCover = 16;
+// overlapping surfels give the emitting surface's light, not a multiple of it. Only
+// discs that overlap e's can contain y: the list the scene keeps for e.
+int emitterCover(const RenderScene& s, std::size_t e, const Vec& y) {
     constexpr float kSameSurface = 0.5f;  // plane distance / radius still on the disc
-    std::uint32_t found[kMaxCover];
-    float d2[kMaxCover];
-    const std::size_t m = kdtree::knnSearch(s.emitterTree, y.data(), kMaxCover, found, d2);
     int cover = 0;
-    for (std::size_t q = 0; q < m; ++q) {
-        const std::size_t k = s.emitters[found[q]];
+    for (std::uint32_t q = s.emitterOverlapStart[e]; q < s.emitterOverlapStart[e + 1]; ++q) {
+        const std::size_t k = s.emitters[s.emitterOverlaps[q]];
         const Vec v = y - Eigen::Map<const Vec>(&s.positions[3 * k]);
         const float along = Eigen::Map<const Vec>(&s.normals[3 * k]).dot(v), r = s.radii[k];
         cover += std::abs(along) <= kSameSurface * r && v.squaredNorm() - along * along <= r * r;
@@ -239,7 +234,7 @@ float emitterPdf(const RenderScene& s, const Vec& x, const Vec& y, const Vec& wi
     if (!(d2 > kNeighbourReach * kNeighbourReach * r * r)) return 0.0f;
     const float cosY = std::abs(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]).dot(wi));
     if (!(cosY > 0)) return 0.0f;
-    return probability * float(emitterCover(s, y)) / (detail::kPi * r * r) * d2 / cosY;
+    return probability * float(emitterCover(s, e, y)) / (detail::kPi * r * r) * d2 / cosY;
 }
 
 // Light from one emissive disc chosen in proportion to its power, at a point y chosen
@@ -273,7 +268,7 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
                      leaveEpsilon(f) / d, 1.0f - kNeighbourReach * s.radii[j] / d))
         return Vec::Zero();
-    const float cover = float(emitterCover(s, y));
+    const float cover = float(emitterCover(s, e, y));
     const float area = detail::kPi * s.radii[j] * s.radii[j];
     float weight = 1.0f;
     if (mis) {

@@ -25,13 +25,15 @@ struct RenderScene {
     std::vector<Material> materials;
     std::vector<PointLight> lights;
     /// Emissive disc surfels for next-event estimation (sample_emitters): their indices,
-    /// the cumulative distribution of their power (pi r^2 x mean emission), and a point
-    /// tree over their centres (entry e is emitters[e]) that finds the discs covering a
-    /// sampled point: overlapping discs cover the emitting surface several times, and a
-    /// point drawn on one of them counts 1 / (discs covering it).
+    /// the cumulative distribution of their power (pi r^2 x mean emission), and for each
+    /// emitter e the emitters whose discs can overlap its own (centres no farther apart
+    /// than the two radii; e among them), as a list at
+    /// emitterOverlaps[emitterOverlapStart[e] .. emitterOverlapStart[e + 1]): overlapping
+    /// discs cover the emitting surface several times, and a point drawn on one of them
+    /// counts 1 / (discs covering it), found among that disc's overlaps.
     std::vector<std::uint32_t> emitters;
     std::vector<float> emitterCdf;
-    kdtree::PointTree emitterTree;
+    std::vector<std::uint32_t> emitterOverlapStart, emitterOverlaps;
     kdtree::SurfelView view;  ///< over the arrays above
     kdtree::SurfelTree tree;
     bool useTree = true;  ///< kd_accel; false: every ray tests every surfel
