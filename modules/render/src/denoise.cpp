@@ -52,11 +52,37 @@ void checkPasses(const Image& noisy, const ImagePasses& p) {
             "image's size");
 }
 
+// The variance the luminance weight reads: a 3 x 3 Gaussian of the seen pixels' own
+// (SVGF, section 4.4: one pixel's estimate from a few samples is itself noisy, and an
+// underestimate would keep that pixel's noise as if it were an edge).
+std::vector<float> prefilteredVariance(const Guide& g, const std::vector<float>& variance) {
+    constexpr float kGauss[3] = {0.25f, 0.5f, 0.25f};
+    std::vector<float> out(variance.size());
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            const std::size_t p = std::size_t(y) * g.width + x;
+            float sum = 0, weights = 0;
+            for (int j = -1; j <= 1; ++j)
+                for (int i = -1; i <= 1; ++i) {
+                    const int qx = x + i, qy = y + j;
+                    if (qx < 0 || qy < 0 || qx >= g.width || qy >= g.height) continue;
+                    const std::size_t q = std::size_t(qy) * g.width + qx;
+                    if (g.depth[q] >= ImagePasses::kNoDepth) continue;
+                    sum += kGauss[i + 1] * kGauss[j + 1] * variance[q];
+                    weights += kGauss[i + 1] * kGauss[j + 1];
+                }
+            out[p] = weights > 0 ? sum / weights : variance[p];
+        }
+    return out;
+}
+
 // One a-trous level at `step`: every seen pixel becomes the weighted mean of the seen
 // pixels of its 5 x 5 footprint; the variance is carried as sum w^2 var / (sum w)^2.
 void filterLevel(const Guide& g, int step, const DenoiseOptions& o, const std::vector<Vec>& in,
                  const std::vector<float>& varIn, std::vector<Vec>& out,
                  std::vector<float>& varOut) {
+    const std::vector<float> guideVariance = prefilteredVariance(g, varIn);
 #pragma omp parallel for schedule(static)
     for (int y = 0; y < g.height; ++y)
         for (int x = 0; x < g.width; ++x) {
@@ -65,7 +91,8 @@ void filterLevel(const Guide& g, int step, const DenoiseOptions& o, const std::v
             varOut[p] = varIn[p];
             if (g.depth[p] >= ImagePasses::kNoDepth) continue;
             const float lp = luminance(in[p]);
-            const float lumScale = o.sigmaLuminance * std::sqrt(std::max(varIn[p], 0.0f)) + 1e-6f;
+            const float lumScale =
+                o.sigmaLuminance * std::sqrt(std::max(guideVariance[p], 0.0f)) + 1e-6f;
             const float depthScale = o.sigmaDepth * g.depth[p] * float(step) + 1e-6f;
             Vec sum = Vec::Zero();
             float weights = 0, variance = 0;
