@@ -52,6 +52,7 @@ from ._bde import (  # noqa: F401  (the compiled half: its docstrings are the re
     orient_mst,
     surfel_radii,
     render,
+    denoise,
     read_image,
     write_image,
     formats,

@@ -19,6 +19,7 @@
 #include "bde/io/cloud_io.h"
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
+#include "bde/render/denoise.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
 
@@ -295,6 +296,8 @@ py::dict passesToPython(ImagePasses&& p, const std::vector<std::string>& names) 
         if (name == "depth") out["depth"] = adopt(std::move(p.depth), {h, w});
         if (name == "samples") out["samples"] = adopt(std::move(p.samples), {h, w});
         if (name == "variance") out["variance"] = adopt(std::move(p.variance), {h, w});
+        if (name == "emission" && !p.emission.rgb.empty())
+            out["emission"] = adopt(std::move(p.emission.rgb), {h, w, 3});
         if (name == "noisy" && !p.noisy.rgb.empty())
             out["noisy"] = adopt(std::move(p.noisy.rgb), {h, w, 3});
     }
@@ -337,11 +340,14 @@ ImagePasses passesFromPython(const py::dict& passes, int width, int height) {
             p.samples = passPlane<std::uint32_t>(value, width, height, "samples");
         else if (name == "variance")
             p.variance = passPlane<float>(value, width, height, "variance");
+        else if (name == "emission")
+            p.emission = passImage(value, width, height, "emission");
         else if (name == "noisy")
             p.noisy = passImage(value, width, height, "noisy");
         else
             throw py::value_error("passes: '" + name +
-                                  "': expected albedo, normal, depth, samples, variance or noisy");
+                                  "': expected albedo, normal, depth, samples, variance, "
+                                  "emission or noisy");
     }
     return p;
 }
@@ -465,6 +471,37 @@ void bindImages(py::module_& m) {
         ".exr as a dict of its channels by name ('R', 'G', 'B', 'albedo.R', 'Z', ...), each "
         "(height, width) float32.",
         py::arg("path"));
+    m.def(
+        "denoise",
+        [](const InArray<float>& rgb, const py::dict& passes, int iterations, float sigmaLuminance,
+           float normalPower, float sigmaDepth) {
+            if (rgb.ndim() != 3 || rgb.shape(2) != 3)
+                throw py::value_error("image: expected (height, width, 3), got " + shapeText(rgb));
+            if (iterations < 0) throw UsageError("iterations: expected 0 or more");
+            Image noisy(int(rgb.shape(1)), int(rgb.shape(0)));
+            noisy.rgb.assign(rgb.data(), rgb.data() + rgb.size());
+            const ImagePasses p = passesFromPython(passes, noisy.width, noisy.height);
+            const std::size_t n = std::size_t(noisy.width) * noisy.height;
+            if (p.albedo.rgb.empty() || p.normal.rgb.empty() || p.depth.size() != n ||
+                p.variance.size() != n)
+                throw UsageError("denoise: expected the albedo, normal, depth and variance passes");
+            Image out;
+            {
+                py::gil_scoped_release release;
+                out = render::denoise(noisy, p,
+                                      {iterations, sigmaLuminance, normalPower, sigmaDepth});
+            }
+            return adopt(std::move(out.rgb), {py::ssize_t(out.height), py::ssize_t(out.width), 3});
+        },
+        "The denoiser of denoise=\"true\" applied to a rendered image: `passes` as "
+        "Rendering.passes gives them, with 'albedo', 'normal', 'depth' and 'variance' (and "
+        "'emission', the light seen directly, left unfiltered; none if absent). The filter's "
+        "parameters as in bde/render/denoise.h.",
+        py::arg("image"), py::arg("passes"),
+        py::arg("iterations") = render::DenoiseOptions{}.iterations,
+        py::arg("sigma_luminance") = render::DenoiseOptions{}.sigmaLuminance,
+        py::arg("normal_power") = render::DenoiseOptions{}.normalPower,
+        py::arg("sigma_depth") = render::DenoiseOptions{}.sigmaDepth);
 }
 
 }  // namespace

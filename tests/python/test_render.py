@@ -108,6 +108,27 @@ class Render(TempDirTest):
         with self.assertRaisesRegex(bde.UsageError, "need an .exr path"):
             bde.write_image(rendering.image, self.path("x.png"), passes=rendering.passes)
 
+    def test_denoise_is_the_renderers_denoiser(self):
+        scene = bde.Scene.read(self.scene_file("montecarlo"))
+        scene.render.denoise = True
+        scene.render.passes = ["albedo", "normal", "depth", "variance", "emission", "noisy"]
+        rendering = bde.render(scene)
+        passes = rendering.passes
+        self.assertEqual(passes["emission"].shape, (40, 48, 3))
+        self.assertGreater(passes["emission"].max(), 1)  # the room's lamp
+        guides = {name: passes[name] for name in ["albedo", "normal", "depth", "variance", "emission"]}
+        np.testing.assert_array_equal(bde.denoise(passes["noisy"], guides), rendering.image)
+        self.assertGreater(np.abs(rendering.image - passes["noisy"]).max(), 0)
+        # Without the emission pass none is set aside: the lamp is filtered too.
+        del guides["emission"]
+        self.assertFalse(np.array_equal(bde.denoise(passes["noisy"], guides), rendering.image))
+        # No levels: demodulated and modulated back, nothing else.
+        np.testing.assert_allclose(bde.denoise(passes["noisy"], guides, iterations=0), passes["noisy"],
+                                   rtol=1e-5, atol=1e-6)
+        del guides["variance"]
+        with self.assertRaisesRegex(bde.UsageError, "albedo, normal, depth and variance"):
+            bde.denoise(passes["noisy"], guides)
+
     def test_images_are_written_and_read_back(self):
         image = np.random.default_rng(2).uniform(0, 2, (5, 7, 3)).astype(np.float32)
         bde.write_image(image, self.path("i.pfm"))

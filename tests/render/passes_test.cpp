@@ -89,6 +89,25 @@ TEST_F(Passes, APlanesPassesAreItsClosedForms) {
         }
 }
 
+TEST_F(Passes, TheEmissionPassIsTheEmissionTheCameraSees) {
+    // An emissive plane, its emission scaled by the exposure, everywhere; the light it
+    // reflects (from the point light) is in the beauty only.
+    const Rendered r = renderExr(tmp, std::string("<scene>") + kPlaneCamera +
+                                          R"(<render width="24" height="18" illumination="montecarlo"
+        samples="4" exposure="2" passes="emission"/><data d_path="plane.xyz"/>
+        <material diffuse="0.3 0.5 0.7" emission="2 1 0.5"/>
+        <light position="0 0 1" intensity="1 1 1"/></scene>)");
+    const auto& ch = r.exr.channels;
+    for (const char* name : {"emission.R", "emission.G", "emission.B"})
+        ASSERT_TRUE(ch.count(name)) << name;
+    for (std::size_t k = 0; k < 24 * 18; ++k) {
+        EXPECT_FLOAT_EQ(ch.at("emission.R")[k], 4.0f);
+        EXPECT_FLOAT_EQ(ch.at("emission.G")[k], 2.0f);
+        EXPECT_FLOAT_EQ(ch.at("emission.B")[k], 1.0f);
+        EXPECT_GT(ch.at("R")[k], 4.0f);
+    }
+}
+
 TEST_F(Passes, PixelsThatMissHaveNoDepthAndAveragedFirstHits) {
     writePlane(tmp.file("plane.xyz"), 0.2f, 0.01f);  // smaller than the view
     const Rendered r = renderExr(tmp, planeScene(R"(illumination="hard" AA="true")"),

@@ -66,21 +66,6 @@ std::string imageFormat(const std::string& format, const std::string& output) {
     return ext;
 }
 
-// The passes asked for, the others dropped.
-bde::ImagePasses requestedPasses(bde::ImagePasses all, const std::vector<std::string>& names) {
-    auto wanted = [&](const char* name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-    };
-    bde::ImagePasses out;
-    if (wanted("albedo")) out.albedo = std::move(all.albedo);
-    if (wanted("normal")) out.normal = std::move(all.normal);
-    if (wanted("depth")) out.depth = std::move(all.depth);
-    if (wanted("samples")) out.samples = std::move(all.samples);
-    if (wanted("variance")) out.variance = std::move(all.variance);
-    if (wanted("noisy")) out.noisy = std::move(all.noisy);
-    return out;
-}
-
 std::optional<bde::render::SavedTree> readSavedTree(const std::string& path) {
     if (path.empty()) return std::nullopt;
     bde::io::FileBytes bytes = bde::io::readFileOrStdin(path);
@@ -141,7 +126,7 @@ void run(const Options& o) {
     if (format == "pfm")
         bde::io::writePfm(image, output);
     else if (format == "exr")
-        bde::io::writeExr(image, requestedPasses(std::move(passes), scene.render.passes), output,
+        bde::io::writeExr(image, bde::selectPasses(std::move(passes), scene.render.passes), output,
                           scene.render.exrHalf);
     else
         bde::io::writePng(image, output);
@@ -185,9 +170,9 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"png", "pfm", "exr"}));
     app.add_option("--passes", o.passes,
                    "passes written into the .exr beside the image: albedo, normal, depth, "
-                   "samples, variance, noisy (comma-separated); wins over passes=")
+                   "samples, variance, emission, noisy (comma-separated); wins over passes=")
         ->delimiter(',')
-        ->check(CLI::IsMember({"albedo", "normal", "depth", "samples", "variance", "noisy"}));
+        ->check(CLI::IsMember(bde::passNames()));
     app.add_flag("--denoise", o.denoise,
                  "denoise the Monte Carlo estimate (as denoise=\"true\"); the noisy one is the "
                  ".exr's noisy pass");

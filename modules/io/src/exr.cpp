@@ -49,6 +49,7 @@ std::vector<Channel> channelsOf(const Image& image, const ImagePasses& passes, b
     addTriple(channels, image, "", "RGB", half);
     addTriple(channels, passes.albedo, "albedo.", "RGB", half);
     addTriple(channels, passes.normal, "normal.", "XYZ", half);
+    addTriple(channels, passes.emission, "emission.", "RGB", half);
     addTriple(channels, passes.noisy, "noisy.", "RGB", half);
     if (!passes.depth.empty()) channels.push_back({"Z", passes.depth});
     if (!passes.samples.empty())

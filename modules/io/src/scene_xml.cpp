@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "bde/core/error.h"
+#include "bde/core/image.h"
 #include "bde/core/limits.h"
 #include "bde/io/file_util.h"
 
@@ -102,10 +103,10 @@ class SceneParser {
     }
     // A space-separated list of names, each one of `options`, none twice.
     std::vector<std::string> choices(const XMLElement* e, const XMLAttribute* a,
-                                     std::initializer_list<const char*> options) const {
+                                     const std::vector<std::string>& options) const {
         std::vector<std::string> out;
         std::string list;
-        for (const char* o : options) list += (list.empty() ? "" : " ") + std::string(o);
+        for (const std::string& o : options) list += (list.empty() ? "" : " ") + o;
         std::istringstream words{std::string(a->Value())};
         for (std::string w; words >> w;) {
             if (std::find(options.begin(), options.end(), w) == options.end())
@@ -312,8 +313,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
             else if (n == "min_samples")
                 r.minSamples = int(p.integer(e, a, 1, kMaxSamples));
             else if (n == "passes")
-                r.passes =
-                    p.choices(e, a, {"albedo", "normal", "depth", "samples", "variance", "noisy"});
+                r.passes = p.choices(e, a, passNames());
             else if (n == "exr_half")
                 r.exrHalf = p.boolean(e, a);
             else if (n == "blend")

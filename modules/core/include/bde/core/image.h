@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace bde {
@@ -51,5 +52,16 @@ struct ImagePasses {
     Image emission;
     Image noisy;  ///< a denoised render's estimate before denoising (else empty)
 };
+
+/// The passes' names, as the scene's `passes`, bde-render's --passes, the EXR's layers and
+/// the Python module spell them.
+inline const std::vector<std::string>& passNames() {
+    static const std::vector<std::string> names = {"albedo",   "normal",   "depth", "samples",
+                                                   "variance", "emission", "noisy"};
+    return names;
+}
+
+/// The passes of `all` that `names` asks for; the others are left empty.
+ImagePasses selectPasses(ImagePasses all, const std::vector<std::string>& names);
 
 }  // namespace bde
