@@ -92,8 +92,9 @@ TEST_F(Passes, APlanesPassesAreItsClosedForms) {
 TEST_F(Passes, TheEmissionPassIsTheEmissionTheCameraSees) {
     // An emissive plane, its emission scaled by the exposure, everywhere; the light it
     // reflects (from the point light) is in the beauty only.
-    const Rendered r = renderExr(tmp, std::string("<scene>") + kPlaneCamera +
-                                          R"(<render width="24" height="18" illumination="montecarlo"
+    const Rendered r =
+        renderExr(tmp, std::string("<scene>") + kPlaneCamera +
+                           R"(<render width="24" height="18" illumination="montecarlo"
         samples="4" exposure="2" passes="emission"/><data d_path="plane.xyz"/>
         <material diffuse="0.3 0.5 0.7" emission="2 1 0.5"/>
         <light position="0 0 1" intensity="1 1 1"/></scene>)");

@@ -5,6 +5,7 @@
 // the camera inside an emissive sphere; determinism across thread counts; qmc against
 // random sampling; the camera's rays.
 #include <cmath>
+#include <random>
 
 #include "bde/io/image_io.h"
 #include "bde/render/camera.h"
@@ -414,6 +415,40 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     EXPECT_FALSE(ortho.mayBeSeen({0, 0, 4.2f}, 0.1f));    // before hither
     EXPECT_FALSE(ortho.mayBeSeen({0, 0, 6}, 0.1f));       // behind the camera
     EXPECT_FALSE(ortho.mayBeSeen({0, 0, -5.11f}, 0.1f));  // beyond yon
+}
+
+TEST(Camera, ASpheresImageBoundsHoldEveryPointOfItsProjection) {
+    CameraDesc c;
+    c.position = {0.3f, -0.2f, 2};
+    c.lookAt = {0, 0, 0};
+    c.angleY = 50;
+    const Camera camera(c, 64, 48);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> gauss;
+    for (const Eigen::Vector3f& centre :
+         {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0.8f, 0.5f, -1), Eigen::Vector3f(-3, 2, 1)}) {
+        const float r = 0.25f;
+        const auto box = camera.imageBounds(centre, r);
+        ASSERT_TRUE(box);
+        for (int i = 0; i < 2000; ++i) {
+            const Eigen::Vector3f p =
+                centre + r * Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+            // The image position of p: where the ray from the camera through it lands.
+            const Eigen::Vector3f d = (p - c.position).normalized();
+            const Eigen::Vector3f forward = (c.lookAt - c.position).normalized();
+            const Eigen::Vector3f right = forward.cross(c.up).normalized(),
+                                  up = right.cross(forward);
+            const float sx = d.dot(right) / d.dot(forward) /
+                             std::tan(camera.angleX() * float(M_PI) / 360),
+                        sy = d.dot(up) / d.dot(forward) /
+                             std::tan(camera.angleY() * float(M_PI) / 360);
+            const Eigen::Vector2f q((sx + 1) * 32, (1 - sy) * 24);
+            EXPECT_TRUE(box->exteriorDistance(q) < 1e-3f) << q.transpose();
+        }
+    }
+    // A sphere reaching the camera's plane could show anywhere.
+    EXPECT_FALSE(camera.imageBounds(c.position + Eigen::Vector3f(0, 0.1f, 0), 0.2f));
+    EXPECT_FALSE(camera.imageBounds(Eigen::Vector3f(0.6f, -0.4f, 4), 0.2f));  // behind
 }
 
 TEST(Render, ACloudFromStdinThroughAPipeline) {

@@ -127,12 +127,14 @@ TEST(AntiAliasing, HardModeAveragesFourRaysOnATwoByTwoGrid) {
 
 TEST(AntiAliasing, TheDeterministicSamplerPutsMonteCarloSamplesOnARegularGrid) {
     // 16 samples per pixel: positions on a 4 x 4 grid at (i + 0.5) / 4, the same in every
-    // pixel and for every seed, so the silhouette's pixels are exact multiples of 1/16.
+    // pixel and for every seed. The sphere is an emitter, whose light a pixel it may cover
+    // estimates from 4 camera rays per path (64), on an 8 x 8 grid likewise: the
+    // silhouette's pixels are exact multiples of 1/64.
     TempDir tmp;
     test::writeText(tmp.file("one.xyz"), "0 0 0\n");
     std::vector<std::pair<float, float>> grid;
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i) grid.push_back({(i + 0.5f) / 4, (j + 0.5f) / 4});
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) grid.push_back({(i + 0.5f) / 8, (j + 0.5f) / 8});
     const Image expected = expectedCoverage(24, 24, grid);
     const std::string xml = emissiveSphere(
         R"(illumination="montecarlo" max_depth="0" samples="16" sampler="deterministic" AA="true")");

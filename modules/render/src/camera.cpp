@@ -61,6 +61,23 @@ bool Camera::mayBeSeen(const Eigen::Vector3f& p, float r) const {
            depth >= desc_.hither - r && depth <= desc_.yon + r;
 }
 
+std::optional<Eigen::AlignedBox2f> Camera::imageBounds(const Eigen::Vector3f& p, float r) const {
+    const Eigen::Vector3f d = p - desc_.position;
+    const float x = d.dot(u_), y = d.dot(v_), z = d.dot(w_);
+    if (!(z - r > 0)) return std::nullopt;
+    Eigen::AlignedBox2f box;
+    // The ratios (x +- r) / (z +- r) and (y +- r) / (z +- r) at the box's corners bound
+    // those of every point inside it, since z - r > 0.
+    for (float dz : {-r, r})
+        for (float dx : {-r, r})
+            for (float dy : {-r, r}) {
+                const float sx = (x + dx) / (z + dz) / tanX_, sy = (y + dy) / (z + dz) / tanY_;
+                box.extend(Eigen::Vector2f((sx + 1) * 0.5f * float(width_),
+                                           (1 - sy) * 0.5f * float(height_)));
+            }
+    return box;
+}
+
 void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
     // hither and yon are distances along the viewing direction, so a ray's t range
     // scales with 1 / cos of its angle to it.

@@ -328,16 +328,26 @@ struct Integrator {
     const RenderSettings& rs;
     Tracer tracer;
 
+    // The light arriving along a camera ray; without `withEmission` the first hit's own
+    // emission is left out (the caller estimates it apart, by seenEmission).
     Vec radiance(const Ray& ray, float tMin, float tMax, detail::PixelSampler& sampler, Counters& c,
-                 FirstHits& first) const {
+                 FirstHits& first, bool withEmission = true) const {
         ++c.camera;
-        return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c, first);
+        return shade(ray, tracer.closest(ray, tMin, tMax, UINT32_MAX), sampler, c, first,
+                     withEmission);
+    }
+
+    // The emission a camera ray's first hit shows, and nothing else.
+    Vec seenEmission(const Ray& ray, float tMin, float tMax, Counters& c) const {
+        ++c.camera;
+        const auto hit = tracer.closest(ray, tMin, tMax, UINT32_MAX);
+        return hit ? s.materials[s.material[hit->surfel]].emission : Vec(Vec::Zero());
     }
 
     // The light arriving along a camera ray whose first hit (if any) is known; the hit is
     // added to `first`.
     Vec shade(Ray ray, std::optional<Hit> hit, detail::PixelSampler& sampler, Counters& c,
-              FirstHits& first) const {
+              FirstHits& first, bool withEmission = true) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
         if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc)
@@ -353,7 +363,7 @@ struct Integrator {
             case RenderSettings::Illumination::MonteCarlo:
                 break;
         }
-        return pathRadiance(ray, f, sampler, c);
+        return pathRadiance(ray, f, sampler, c, withEmission);
     }
 
     // Path tracing from the first hit f. Emitter sampling at vertex d stands for the
@@ -361,8 +371,9 @@ struct Integrator {
     // (d < max_depth); without importance the bounce rays then never count emission
     // (today's estimator: each emitter path counted once, by the estimation), with it
     // both count, weighted by the power heuristic (multiple importance sampling).
-    Vec pathRadiance(Ray ray, Surface f, detail::PixelSampler& sampler, Counters& c) const {
-        Vec L = f.material->emission, beta = Vec::Ones();
+    Vec pathRadiance(Ray ray, Surface f, detail::PixelSampler& sampler, Counters& c,
+                     bool withEmission) const {
+        Vec L = withEmission ? f.material->emission : Vec(Vec::Zero()), beta = Vec::Ones();
         const bool emitterSampling = !s.emitters.empty(), mis = emitterSampling && rs.importance;
         for (int depth = 0;; ++depth) {
             const Vec wo = -ray.direction;
@@ -540,17 +551,67 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
         });
 }
 
+// Camera rays per path with which a pixel that may show an emitter estimates the emission
+// it shows (Monte Carlo with AA; see emissionFootprint).
+constexpr int kEmissionRaysPerPath = 4;
+
+// The pixels whose area may show an emissive surfel (the projections of the emitters'
+// bounding spheres, conservatively). With AA in Monte Carlo, such a pixel estimates the
+// emission it shows directly from kEmissionRaysPerPath camera rays per path of its own,
+// and its paths count only the light reflected at their first hits: the pixel is the sum
+// of the two estimates, each unbiased. At a lamp's rim, where a pixel's value is mostly
+// the fraction of it the lamp covers (and no denoiser can tell that fraction), the error
+// then falls as with 4x the paths, for the cost of camera rays alone. Which pixels do so
+// depends on the geometry only, never on the samples, so the split adds no bias.
+std::vector<std::uint8_t> emissionFootprint(const RenderScene& s, const Camera& camera, int width,
+                                            int height) {
+    std::vector<std::uint8_t> footprint(std::size_t(width) * height, 0);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!(s.materials[s.material[i]].emission.maxCoeff() > 0)) continue;
+        const auto box = camera.imageBounds(Eigen::Map<const Vec>(&s.positions[3 * i]), s.radii[i]);
+        const Eigen::Vector2f lo = box ? box->min() : Eigen::Vector2f(0, 0);
+        const Eigen::Vector2f hi = box ? box->max() : Eigen::Vector2f(float(width), float(height));
+        const int x0 = std::max(0, int(std::floor(lo.x()))), x1 = std::min(width - 1, int(hi.x()));
+        const int y0 = std::max(0, int(std::floor(lo.y()))), y1 = std::min(height - 1, int(hi.y()));
+        for (int y = y0; y <= y1; ++y)
+            std::fill_n(&footprint[std::size_t(y) * width + std::size_t(x0)],
+                        std::max(0, x1 - x0 + 1), std::uint8_t(1));
+    }
+    return footprint;
+}
+
 // Ray casting from the perspective camera: MC paths per pixel (spread over the pixel with
 // AA, through its centre without), or one ray per pixel (four on a 2 x 2 grid with AA).
 template <class Tracer>
-Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, RenderStats& stats,
-                 const Progress& progress, ImagePasses* passes) {
+Image renderCast(const RenderScene& scene, const SceneDesc& desc,
+                 const Integrator<Tracer>& integrator, RenderStats& stats, const Progress& progress,
+                 ImagePasses* passes) {
     const RenderSettings& rs = desc.render;
     const Camera camera(desc.camera, rs.width, rs.height);
     const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
     const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
+    const std::vector<std::uint8_t> footprint =
+        mc && rs.antialias ? emissionFootprint(scene, camera, rs.width, rs.height)
+                           : std::vector<std::uint8_t>();
+    // The emission a pixel shows, from its own camera rays spread over the pixel.
+    const auto seenEmission = [&](int x, int y, Counters& c) {
+        const int rays = kEmissionRaysPerPath * samples;
+        detail::PixelSampler sampler(rs.sampler, rs.seed ^ 0x656d697373696f6eull,
+                                     std::uint64_t(y) * rs.width + x, rays);
+        Vec sum = Vec::Zero();
+        for (int i = 0; i < rays; ++i) {
+            sampler.startSample(i);
+            const float dx = sampler.next(), dy = sampler.next();
+            const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
+            float tMin, tMax;
+            camera.clip(ray, tMin, tMax);
+            sum += integrator.seenEmission(ray, tMin, tMax, c);
+        }
+        return Vec(sum / float(rays));
+    };
     return shadePixels(
         rs, stats, progress, 0.0, passes, [&](int x, int y, Counters& c, FirstHits& first) {
+            const bool split = !footprint.empty() && footprint[std::size_t(y) * rs.width + x];
             detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
                                          samples);
             detail::PixelConvergence convergence(rs);
@@ -570,11 +631,15 @@ Image renderCast(const SceneDesc& desc, const Integrator<Tracer>& integrator, Re
                 const Ray ray = camera.ray(float(x) + dx, float(y) + dy);
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
-                const Vec value = integrator.radiance(ray, tMin, tMax, sampler, c, first);
+                const Vec value = integrator.radiance(ray, tMin, tMax, sampler, c, first, !split);
                 sum += value;
                 if (convergence.add(value)) break;
             }
             first.variance = convergence.varianceOfMean();
+            if (split) {  // the pixel's mean is the paths' plus the emission's
+                first.emission = float(taken) * seenEmission(x, y, c);
+                sum += first.emission;
+            }
             return std::make_pair(sum, taken);
         });
 }
@@ -591,7 +656,7 @@ Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& 
     ImagePasses* p = passes ? passes : denoising ? &own : nullptr;
     Image image = desc.camera.model == CameraDesc::Model::Orthographic
                       ? renderSplatted(scene, desc, integrator, stats, progress, p)
-                      : renderCast(desc, integrator, stats, progress, p);
+                      : renderCast(scene, desc, integrator, stats, progress, p);
     if (denoising) {
         Image denoised = denoise(image, *p);
         p->noisy = std::move(image);

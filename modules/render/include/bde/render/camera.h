@@ -4,6 +4,10 @@
 // The thesis's cameras: a perspective pinhole and an orthographic projection, both as ray
 // generators over the image plane (pixel (0, 0) is the top left corner).
 
+#include <optional>
+
+#include <Eigen/Geometry>
+
 #include "bde/core/point_cloud.h"
 #include "bde/core/scene.h"
 #include "bde/kdtree/surfels.h"
@@ -28,6 +32,11 @@ class Camera {
     /// volume (beside the image, before hither or beyond yon): the thesis's frustum
     /// culling, which the splatting pass applies before it projects a surfel.
     bool mayBeSeen(const Eigen::Vector3f& p, float r) const;
+    /// Perspective: a box of image positions (pixels, unclipped) holding the projection of
+    /// the sphere of radius r about p (conservatively: of the sphere's bounding box in the
+    /// camera's frame), or nullopt when the sphere reaches the camera's plane, from where
+    /// it could show anywhere.
+    std::optional<Eigen::AlignedBox2f> imageBounds(const Eigen::Vector3f& p, float r) const;
     float pixelSize() const { return 2 * halfWidth_ / float(width_); }
     bool orthographic() const { return desc_.model == CameraDesc::Model::Orthographic; }
 
