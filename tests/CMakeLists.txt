@@ -104,7 +104,8 @@ endif()
 # The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
 # The add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
 set(BDE_BLENDER_CASES render_monkey export_matches cycles_units cycles_area_light
-  progress_and_cancel import_cloud missing_tools bad_scene_reports exr_passes_in_compositor)
+  progress_and_cancel import_cloud missing_tools bad_scene_reports exr_passes_in_compositor
+  denoise_and_adaptive)
 find_program(BLENDER_EXECUTABLE blender)
 foreach(case ${BDE_BLENDER_CASES})
   if(BLENDER_EXECUTABLE)

@@ -154,7 +154,9 @@ def _render_attributes(scene, width, height, image):
          "samples": s.samples, "sampler": s.sampler, "max_depth": s.max_depth,
          "seed": s.seed, "exposure": f"{s.exposure:.9g}", "threads": s.threads,
          "roulette": str(s.roulette).lower(), "sample_emitters": str(s.sample_emitters).lower(),
-         "importance": str(s.importance).lower(), "blend": str(s.blend).lower(), "output": image}
+         "importance": str(s.importance).lower(), "adaptive": str(s.adaptive).lower(),
+         "noise_threshold": f"{s.noise_threshold:.9g}", "min_samples": s.min_samples,
+         "denoise": str(s.denoise).lower(), "blend": str(s.blend).lower(), "output": image}
     r["ambient"] = cv.triple(_world_color(scene))
     return r
 

@@ -49,6 +49,18 @@ class BDERenderSettings(bpy.types.PropertyGroup):
                              description="Bounces drawn from the whole BRDF (glossy lobes too), "
                              "and with emitter sampling both weighted by multiple importance "
                              "sampling; off: cosine bounces only")
+    adaptive: BoolProperty(name="Adaptive sampling", default=False,
+                           description="Stop a pixel's paths once the relative standard error "
+                           "of its mean falls below the noise threshold (as Cycles' noise "
+                           "threshold)")
+    noise_threshold: FloatProperty(name="Noise threshold", min=1e-6, default=0.01,
+                                   description="The relative standard error at which a pixel "
+                                   "stops (adaptive sampling)")
+    min_samples: IntProperty(name="Min samples", min=1, max=1 << 20, default=16,
+                             description="Paths every pixel takes before it may stop")
+    denoise: BoolProperty(name="Denoise", default=False,
+                          description="Denoise the Monte Carlo estimate (an edge-avoiding "
+                          "a-trous filter guided by the first hits' albedo, normal and depth)")
     roulette: BoolProperty(name="Russian roulette", default=False,
                            description="Russian roulette after 3 bounces (unbiased)")
     seed: IntProperty(name="Seed", min=0, default=1,

@@ -26,8 +26,13 @@ class RENDER_PT_bde(bpy.types.Panel):
         col.prop(s, "illumination")
         sub = col.column()
         sub.enabled = s.illumination == "montecarlo"
-        for name in ("samples", "sampler", "max_depth", "sample_emitters", "importance", "roulette"):
+        for name in ("samples", "sampler", "max_depth", "sample_emitters", "importance", "roulette",
+                     "denoise", "adaptive"):
             sub.prop(s, name)
+        adaptive = sub.column()
+        adaptive.enabled = s.adaptive
+        adaptive.prop(s, "noise_threshold")
+        adaptive.prop(s, "min_samples")
         col.prop(s, "antialias")
         col.prop(s, "seed")
         col.prop(s, "exposure")

@@ -367,6 +367,43 @@ def case_exr_passes_in_compositor():
     shutil.rmtree(work)
 
 
+def case_denoise_and_adaptive():
+    """The panel's denoise and adaptive settings reach bde-render: the scene file carries
+    them, the denoised image of a plane under an area light is closer to a long render
+    than the noisy one, and adaptive sampling with a loose threshold keeps the light."""
+    scene = grey_plane_scene()
+    data = bpy.data.lights.new("panel", "AREA")
+    data.energy, data.size = 60, 0.5
+    lamp = bpy.data.objects.new("panel", data)
+    scene.collection.objects.link(lamp)
+    lamp.location = (0.2, 0.1, 1.0)
+    add_camera(scene, (0, 0, 0.8), (0, 0, 0), lens=35)
+    scene.render.engine = "BDE"
+    s = scene.bde
+    s.illumination, s.samples, s.max_depth, s.sample_emitters = "montecarlo", 8, 1, True
+    s.density = 4000
+    s.denoise, s.adaptive, s.noise_threshold, s.min_samples = True, True, 0.25, 4
+    folder = tempfile.mkdtemp(prefix="bde-denoise-", dir=SCRATCH)
+    exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
+    render = ET.parse(exported.scene_xml).getroot().find("render").attrib
+    check((render["denoise"], render["adaptive"], render["noise_threshold"], render["min_samples"])
+          == ("true", "true", "0.25", "4"), f"exported {render}")
+    s.adaptive = False
+    denoised = render_to_array(scene, "denoised")
+    s.denoise = False
+    noisy = render_to_array(scene, "noisy")
+    s.samples = 256  # the same seed: the seed also places the surfels on the mesh
+    reference = render_to_array(scene, "reference")
+    rms = lambda img: float(np.sqrt(np.mean((img - reference) ** 2)))
+    check(rms(denoised) < 0.5 * rms(noisy), f"rms error: denoised {rms(denoised):.4f}, noisy {rms(noisy):.4f}")
+    s.samples, s.adaptive = 8, True
+    adaptive = render_to_array(scene, "adaptive")
+    check(abs(adaptive.mean() - reference.mean()) < 0.03 * reference.mean(),
+          f"adaptive mean {adaptive.mean():.4f} against {reference.mean():.4f}")
+    print(f"rms error: denoised {rms(denoised):.4f}, noisy {rms(noisy):.4f}; adaptive mean "
+          f"{adaptive.mean():.4f}, reference {reference.mean():.4f}")
+
+
 def case_missing_tools():
     scene, _, _ = monkey_scene()
     use_tools(tempfile.mkdtemp(prefix="no-tools-", dir=SCRATCH))
