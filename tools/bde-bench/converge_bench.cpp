@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "converge_bench.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +30,8 @@ constexpr Configuration kConfigurations[] = {
     {"qmc+importance", RenderSettings::Sampler::Qmc, true, false, false},
     {"+adaptive", RenderSettings::Sampler::Qmc, true, true, false},
     {"+denoise", RenderSettings::Sampler::Qmc, true, true, true},
+    // The denoiser on plain qmc: in a diffuse room the best of them.
+    {"qmc+denoise", RenderSettings::Sampler::Qmc, false, false, true},
 };
 
 // The demo room as scenes/cornell_mc.xml describes it, with the bunny's normals made as
@@ -55,10 +58,67 @@ SceneDesc demoRoom(const ConvergeBenchOptions& o, std::vector<PointCloud>& cloud
     return scene;
 }
 
-double rmsError(const Image& a, const Image& b) {
-    double sum = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::pow(a.rgb[i] - b.rgb[i], 2);
-    return std::sqrt(sum / a.rgb.size());
+// The reference and where its lights are: pixels within kLightReach pixels of one that
+// sees emission directly (the lamp and its rim, where a pixel's error is mostly how much
+// of it the lamp covers, which only more camera samples settle and no denoiser can).
+struct Reference {
+    Image image;
+    std::vector<bool> nearLight;
+    double seconds = 0;
+};
+constexpr int kLightReach = 4;
+
+std::vector<bool> nearLights(const Image& emission) {
+    const int w = emission.width, h = emission.height;
+    std::vector<bool> near(std::size_t(w) * h, false);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float* e = emission.pixel(x, y);
+            if (!(e[0] + e[1] + e[2] > 0)) continue;
+            for (int j = std::max(0, y - kLightReach); j <= std::min(h - 1, y + kLightReach); ++j)
+                for (int i = std::max(0, x - kLightReach); i <= std::min(w - 1, x + kLightReach);
+                     ++i)
+                    near[std::size_t(j) * w + i] = true;
+        }
+    return near;
+}
+
+// Root-mean-square errors against the reference: of the linear radiance; of what a PNG
+// shows (each channel clamped to [0, 1], the display-referred error); and of the linear
+// radiance away from the lights (their rims left out of the sum, the mean still over all
+// pixels, so that the two parts' squares add up to the whole).
+struct Errors {
+    double linear = 0, display = 0, awayFromLights = 0;
+};
+
+Errors errorsOf(const Image& image, const Reference& reference) {
+    Errors e;
+    const std::vector<float>& truth = reference.image.rgb;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+        const double d = image.rgb[i] - truth[i];
+        e.linear += d * d;
+        e.display +=
+            std::pow(std::clamp(image.rgb[i], 0.0f, 1.0f) - std::clamp(truth[i], 0.0f, 1.0f), 2);
+        if (!reference.nearLight[i / 3]) e.awayFromLights += d * d;
+    }
+    const double n = double(truth.size());
+    return {std::sqrt(e.linear / n), std::sqrt(e.display / n), std::sqrt(e.awayFromLights / n)};
+}
+
+// The reference: qmc + importance at the reference's paths, with another seed than the
+// renders it judges (qmc sequences of one seed share their first points).
+Reference referenceOf(const render::RenderScene& built, const SceneDesc& scene,
+                      const ConvergeBenchOptions& o) {
+    SceneDesc desc = scene;
+    desc.render.samples = o.referenceSamples;
+    desc.render.seed = scene.render.seed + 1000;
+    render::RenderStats stats;
+    ImagePasses passes;
+    Reference r;
+    r.image = render::renderImage(built, desc, stats, {}, &passes);
+    r.nearLight = nearLights(passes.emission);
+    r.seconds = stats.seconds;
+    return r;
 }
 
 // Every configuration at every path count against the reference, for one scene.
@@ -66,11 +126,8 @@ void convergeScene(const std::string& name, SceneDesc scene, const std::vector<P
                    const ConvergeBenchOptions& o, std::vector<Result>& results) {
     render::BuildReport report;
     const render::RenderScene built = render::buildRenderScene(scene, clouds, report);
-    SceneDesc reference = scene;
-    reference.render.samples = o.referenceSamples;
+    const Reference reference = referenceOf(built, scene, o);
     render::RenderStats stats;
-    const Image truth = render::renderImage(built, reference, stats);
-    const double referenceSeconds = stats.seconds;
     for (const Configuration& c : kConfigurations)
         for (int samples : o.samples) {
             SceneDesc desc = scene;
@@ -86,11 +143,13 @@ void convergeScene(const std::string& name, SceneDesc scene, const std::vector<P
             double mean = 0;
             for (std::uint32_t n : passes.samples) mean += n;
             mean /= double(passes.samples.size());
-            char note[200];
+            const Errors e = errorsOf(image, reference);
+            char note[240];
             std::snprintf(note, sizeof note,
-                          "rms error %.5f; %.1f paths/pixel of %d; reference %d paths (%.1f s)",
-                          rmsError(image, truth), mean, samples, o.referenceSamples,
-                          referenceSeconds);
+                          "rms error %.5f, display %.5f, away from lights %.5f; %.1f "
+                          "paths/pixel of %d; reference %d paths (%.1f s)",
+                          e.linear, e.display, e.awayFromLights, mean, samples, o.referenceSamples,
+                          reference.seconds);
             results.push_back({"render", name + "_" + c.name + "_" + std::to_string(samples),
                                stats.seconds, "", 0.0, note});
         }

@@ -5,7 +5,8 @@
 // (scenes/cornell_mc.xml with the bunny's normals, emitter sampling on) and a glossy
 // variant (the bunny at specular 0.6, Phong 200), each rendered by every sampler
 // configuration at growing paths per pixel; each row is the wall-clock time and the
-// root-mean-square error against a long reference render (qmc + importance).
+// root-mean-square error against a long reference render (qmc + importance, another
+// seed): of the linear radiance, of the display-referred image, and away from the lights.
 
 #include <string>
 #include <vector>
