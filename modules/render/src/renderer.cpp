@@ -224,7 +224,7 @@ float powerHeuristic(float a, float b) {
 // The density (solid angle at x) with which emitter sampling draws the point y on
 // emissive disc j, seen from x along the unit direction wi: P(j) cover(y) / (pi r^2)
 // per area, times d^2 / cos_y. Zero where emitterLight never samples (y within its two
-// radii), so that bounce rays carry that light alone.
+// radii), where bounce rays do not count the emitter either.
 float emitterPdf(const RenderScene& s, const Vec& x, const Vec& y, const Vec& wi, std::uint32_t j) {
     const auto at = std::lower_bound(s.emitters.begin(), s.emitters.end(), j);
     if (at == s.emitters.end() || *at != j) return 0.0f;
@@ -403,8 +403,11 @@ struct Integrator {
             if (!emitterSampling) {
                 L += beta.cwiseProduct(emission);
             } else if (mis && emission.squaredNorm() > 0) {
+                // Where emitter sampling cannot reach (within two radii of the emitter)
+                // the bounce does not count it either, as without MIS: the overlapping
+                // discs of one emitting surface would light each other.
                 const float light = emitterPdf(s, from, f.p, b.wi, f.surfel);
-                L += powerHeuristic(b.pdf, light) * beta.cwiseProduct(emission);
+                if (light > 0) L += powerHeuristic(b.pdf, light) * beta.cwiseProduct(emission);
             }
         }
         return L;
