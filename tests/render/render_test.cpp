@@ -249,8 +249,9 @@ TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
     const std::string xml =
         R"(<scene><camera p_x="0.5" p_y="0.8" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
         <render width="40" height="30" illumination="montecarlo" samples="8" max_depth="3" AA="true" ambient="0.3 0.3 0.3" sampler="random" seed="7"/>
-        <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20"/>
+        <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20" emission="0.05 0.02 0"/>
         <light position="2 2 2" intensity="3 3 3"/></scene>)";
+    // (The faint emission: the pixels that show it estimate it from camera rays of their own.)
     for (const char* sampler : {"random", "deterministic", "qmc"}) {
         SCOPED_TRACE(sampler);
         std::string scene = xml;
