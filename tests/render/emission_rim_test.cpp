@@ -110,5 +110,22 @@ TEST(EmissionRim, ADiscsPixelsShowItsCoverageUnbiasedAndExactInsideAndOut) {
     EXPECT_EQ(stats.cameraRays, std::uint64_t(kSize) * kSize * 8 + footprint * 4 * 8);
 }
 
+TEST(EmissionRim, AnEmitterBesideTheImageAddsNoRaysAndOneBeforeTheLensAddsThemEverywhere) {
+    SceneDesc scene = discScene(4);
+    const std::uint64_t paths = std::uint64_t(kSize) * kSize * 4;
+    for (const auto& [centre, extraPixels] :
+         {std::pair{Eigen::Vector3f(5, 0, 0), std::uint64_t(0)},
+          // 0.01 before the camera's plane: it projects far beyond the image on every side.
+          std::pair{Eigen::Vector3f(0, 0, 1 - kRadius - 0.01f), std::uint64_t(kSize) * kSize}}) {
+        PointCloud lamp = disc();
+        std::copy_n(centre.data(), 3, lamp.positions.data());
+        BuildReport report;
+        const RenderScene built = buildRenderScene(scene, {lamp}, report);
+        RenderStats stats;
+        renderImage(built, scene, stats);
+        EXPECT_EQ(stats.cameraRays, paths + extraPixels * 4 * 4) << centre.transpose();
+    }
+}
+
 }  // namespace
 }  // namespace bde::render

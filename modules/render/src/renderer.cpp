@@ -574,11 +574,17 @@ std::vector<std::uint8_t> emissionFootprint(const RenderScene& s, const Camera& 
         const auto box = camera.imageBounds(Eigen::Map<const Vec>(&s.positions[3 * i]), s.radii[i]);
         const Eigen::Vector2f lo = box ? box->min() : Eigen::Vector2f(0, 0);
         const Eigen::Vector2f hi = box ? box->max() : Eigen::Vector2f(float(width), float(height));
-        const int x0 = std::max(0, int(std::floor(lo.x()))), x1 = std::min(width - 1, int(hi.x()));
-        const int y0 = std::max(0, int(std::floor(lo.y()))), y1 = std::min(height - 1, int(hi.y()));
-        for (int y = y0; y <= y1; ++y)
-            std::fill_n(&footprint[std::size_t(y) * width + std::size_t(x0)],
-                        std::max(0, x1 - x0 + 1), std::uint8_t(1));
+        // Clipped to the image in floats first: a sphere just before the camera's plane
+        // projects far beyond any int.
+        const float fx0 = std::max(0.0f, std::floor(lo.x())),
+                    fx1 = std::min(float(width - 1), hi.x());
+        const float fy0 = std::max(0.0f, std::floor(lo.y())),
+                    fy1 = std::min(float(height - 1), hi.y());
+        if (!(fx0 <= fx1 && fy0 <= fy1)) continue;  // beside the image (or NaN)
+        const int x0 = int(fx0), x1 = int(fx1);
+        for (int y = int(fy0); y <= int(fy1); ++y)
+            std::fill_n(&footprint[std::size_t(y) * width + std::size_t(x0)], x1 - x0 + 1,
+                        std::uint8_t(1));
     }
     return footprint;
 }
