@@ -411,9 +411,10 @@ void bindRendering(py::module_& m) {
         .def_readonly("image", &Rendering::image,
                       "(height, width, 3) float32 linear RGB, top row first, exposure applied.")
         .def_readonly("passes", &Rendering::passes,
-                      "The passes scene.render.passes asks for, by name: 'albedo' and 'normal' "
-                      "(height, width, 3), 'depth' (height, width; 1e10 where nothing was hit), "
-                      "'samples' (height, width) uint32.")
+                      "The passes scene.render.passes asks for, by name: 'albedo', 'normal', "
+                      "'emission' and 'noisy' (height, width, 3), 'depth' (height, width; 1e10 "
+                      "where nothing was hit), 'variance' (height, width), 'samples' (height, "
+                      "width) uint32.")
         .def_readonly("camera", &Rendering::camera, "The camera used (framed, if automatic).")
         .def_readonly("stats", &Rendering::stats)
         .def_readonly("build", &Rendering::build);
