@@ -425,6 +425,7 @@ ImagePasses emptyPasses(int width, int height) {
     return p;
 }
 
+// Pixel (x, y) of the passes (of the crop, when rendering one).
 void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int samples,
                  float exposure) {
     const std::size_t k = std::size_t(y) * p.albedo.width + x;
@@ -438,18 +439,25 @@ void storePasses(ImagePasses& p, int x, int y, const FirstHits& first, int sampl
     p.variance[k] = float(first.variance * exposure * exposure);
 }
 
-// Every pixel over OpenMP tiles of kTile x kTile (dynamic: costs vary across the image):
-// `pixelSum(x, y, counters, first)` returns the sum of the pixel's samples and their
-// number and adds their first hits to `first`; the pixel is exposure x their mean, and
-// the passes (when asked for) the means of the first hits. Counters merge into stats;
-// progress runs from `from` to 1 by tiles done. The result does not depend on the thread
-// count.
+// The pixels to render: the crop, else the whole image.
+PixelRect renderedPixels(const RenderSettings& rs) {
+    return rs.crop.value_or(PixelRect{0, 0, rs.width, rs.height});
+}
+
+// Every pixel of the crop (or the image) over OpenMP tiles of kTile x kTile (dynamic:
+// costs vary across the image): `pixelSum(x, y, counters, first)`, in the whole image's
+// coordinates, returns the sum of the pixel's samples and their number and adds their
+// first hits to `first`; the pixel is exposure x their mean, and the passes (when asked
+// for) the means of the first hits. Counters merge into stats; progress runs from `from`
+// to 1 by tiles done. The result does not depend on the thread count, nor a pixel's on
+// the crop.
 template <class PixelSum>
 Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& progress,
                   double from, ImagePasses* passes, PixelSum pixelSum) {
-    Image image(rs.width, rs.height);
-    if (passes) *passes = emptyPasses(rs.width, rs.height);
-    const int tilesX = (rs.width + kTile - 1) / kTile, tilesY = (rs.height + kTile - 1) / kTile;
+    const PixelRect r = renderedPixels(rs);
+    Image image(r.width(), r.height());
+    if (passes) *passes = emptyPasses(r.width(), r.height());
+    const int tilesX = (r.width() + kTile - 1) / kTile, tilesY = (r.height() + kTile - 1) / kTile;
     const int tiles = tilesX * tilesY;
     ProgressMeter meter(progressPart(progress, from, 1), std::size_t(tiles));
     Counters total;
@@ -459,14 +467,14 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
         Counters c;
 #pragma omp for schedule(dynamic, 1)
         for (int t = 0; t < tiles; ++t) {
-            const int x0 = (t % tilesX) * kTile, y0 = (t / tilesX) * kTile;
-            for (int y = y0; y < std::min(y0 + kTile, rs.height); ++y)
-                for (int x = x0; x < std::min(x0 + kTile, rs.width); ++x) {
+            const int x0 = r.x0 + (t % tilesX) * kTile, y0 = r.y0 + (t / tilesX) * kTile;
+            for (int y = y0; y < std::min(y0 + kTile, r.y1); ++y)
+                for (int x = x0; x < std::min(x0 + kTile, r.x1); ++x) {
                     FirstHits first;
                     const auto [sum, count] = pixelSum(x, y, c, first);
                     const Vec value = (rs.exposure / float(count)) * sum;
-                    std::copy_n(value.data(), 3, image.pixel(x, y));
-                    if (passes) storePasses(*passes, x, y, first, count, rs.exposure);
+                    std::copy_n(value.data(), 3, image.pixel(x - r.x0, y - r.y0));
+                    if (passes) storePasses(*passes, x - r.x0, y - r.y0, first, count, rs.exposure);
                 }
             meter.add(1);
         }
@@ -487,31 +495,34 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
 // The thesis's projective camera: every surfel is splatted into a depth buffer (the
 // pixels its footprint covers, each tested against the surfel exactly as a ray would
 // be), then every pixel's front-most surfel is shaded (no camera rays). With AA the
-// buffer has 2 x 2 samples per pixel.
+// buffer has 2 x 2 samples per pixel. With a crop, only the crop's pixels are buffered.
 template <class Tracer>
 Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
                      const Integrator<Tracer>& integrator, RenderStats& stats,
                      const Progress& progress, ImagePasses* passes) {
     const RenderSettings& rs = desc.render;
-    const int ss = rs.antialias ? 2 : 1, W = rs.width * ss, H = rs.height * ss;
-    const Camera camera(desc.camera, W, H);
-    std::vector<float> depth(std::size_t(W) * H, std::numeric_limits<float>::infinity());
-    std::vector<std::uint32_t> front(std::size_t(W) * H, UINT32_MAX);
+    const int ss = rs.antialias ? 2 : 1;
+    const Camera camera(desc.camera, rs.width * ss, rs.height * ss);
+    const PixelRect crop = renderedPixels(rs);
+    const PixelRect b{crop.x0 * ss, crop.y0 * ss, crop.x1 * ss, crop.y1 * ss};  // the buffer
+    const int W = b.width();
+    std::vector<float> depth(std::size_t(W) * b.height(), std::numeric_limits<float>::infinity());
+    std::vector<std::uint32_t> front(std::size_t(W) * b.height(), UINT32_MAX);
     for (std::size_t i = 0; i < scene.size(); ++i) {
         const Vec centre = Eigen::Map<const Vec>(&scene.positions[3 * i]);
         if (!camera.mayBeSeen(centre, scene.radii[i])) continue;  // frustum culling
         const Eigen::Vector2f c = camera.project(centre);
         const float reach = scene.radii[i] / camera.pixelSize() + 1;
-        const int x0 = std::max(0, int(std::floor(c.x() - reach))),
-                  x1 = std::min(W - 1, int(std::ceil(c.x() + reach)));
-        const int y0 = std::max(0, int(std::floor(c.y() - reach))),
-                  y1 = std::min(H - 1, int(std::ceil(c.y() + reach)));
+        const int x0 = std::max(b.x0, int(std::floor(c.x() - reach))),
+                  x1 = std::min(b.x1 - 1, int(std::ceil(c.x() + reach)));
+        const int y0 = std::max(b.y0, int(std::floor(c.y() - reach))),
+                  y1 = std::min(b.y1 - 1, int(std::ceil(c.y() + reach)));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 const Ray ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
-                const std::size_t k = std::size_t(y) * W + x;
+                const std::size_t k = std::size_t(y - b.y0) * W + std::size_t(x - b.x0);
                 const float t =
                     kdtree::intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
                 if (t >= 0) {
@@ -532,7 +543,7 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
             std::optional<Hit> hits[4];
             for (int sub = 0; sub < subs; ++sub) {
                 const int X = x * ss + sub % ss, Y = y * ss + sub / ss;
-                const std::size_t k = std::size_t(Y) * W + X;
+                const std::size_t k = std::size_t(Y - b.y0) * W + std::size_t(X - b.x0);
                 rays[sub] = camera.ray(float(X) + 0.5f, float(Y) + 0.5f);
                 if (front[k] != UINT32_MAX) hits[sub] = Hit{depth[k], front[k]};
             }
@@ -558,6 +569,9 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
 // it shows (Monte Carlo with AA; see emissionFootprint).
 constexpr int kEmissionRaysPerPath = 4;
 
+// Their samples' stream, apart from the paths' ("emission" in ASCII, xor the seed).
+constexpr std::uint64_t kEmissionStream = 0x656d697373696f6eull;
+
 // The pixels whose area may show an emissive surfel (the projections of the emitters'
 // bounding spheres, conservatively). With AA in Monte Carlo, such a pixel estimates the
 // emission it shows directly from kEmissionRaysPerPath camera rays per path of its own,
@@ -566,24 +580,25 @@ constexpr int kEmissionRaysPerPath = 4;
 // the fraction of it the lamp covers (and no denoiser can tell that fraction), the error
 // then falls as with 4x the paths, for the cost of camera rays alone. Which pixels do so
 // depends on the geometry only, never on the samples, so the split adds no bias.
-std::vector<std::uint8_t> emissionFootprint(const RenderScene& s, const Camera& camera, int width,
-                                            int height) {
-    std::vector<std::uint8_t> footprint(std::size_t(width) * height, 0);
+// The footprint covers `r`, the pixels rendered, row-major.
+std::vector<std::uint8_t> emissionFootprint(const RenderScene& s, const Camera& camera,
+                                            const PixelRect& r) {
+    std::vector<std::uint8_t> footprint(std::size_t(r.width()) * r.height(), 0);
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (!(s.materials[s.material[i]].emission.maxCoeff() > 0)) continue;
         const auto box = camera.imageBounds(Eigen::Map<const Vec>(&s.positions[3 * i]), s.radii[i]);
         const Eigen::Vector2f lo = box ? box->min() : Eigen::Vector2f(0, 0);
-        const Eigen::Vector2f hi = box ? box->max() : Eigen::Vector2f(float(width), float(height));
-        // Clipped to the image in floats first: a sphere just before the camera's plane
+        const Eigen::Vector2f hi = box ? box->max() : Eigen::Vector2f(float(r.x1), float(r.y1));
+        // Clipped to the pixels in floats first: a sphere just before the camera's plane
         // projects far beyond any int.
-        const float fx0 = std::max(0.0f, std::floor(lo.x())),
-                    fx1 = std::min(float(width - 1), hi.x());
-        const float fy0 = std::max(0.0f, std::floor(lo.y())),
-                    fy1 = std::min(float(height - 1), hi.y());
-        if (!(fx0 <= fx1 && fy0 <= fy1)) continue;  // beside the image (or NaN)
-        const int x0 = int(fx0), x1 = int(fx1);
-        for (int y = int(fy0); y <= int(fy1); ++y)
-            std::fill_n(&footprint[std::size_t(y) * width + std::size_t(x0)], x1 - x0 + 1,
+        const float fx0 = std::max(float(r.x0), std::floor(lo.x())),
+                    fx1 = std::min(float(r.x1 - 1), hi.x());
+        const float fy0 = std::max(float(r.y0), std::floor(lo.y())),
+                    fy1 = std::min(float(r.y1 - 1), hi.y());
+        if (!(fx0 <= fx1 && fy0 <= fy1)) continue;  // beside the pixels (or NaN)
+        const int x0 = int(fx0) - r.x0, x1 = int(fx1) - r.x0;
+        for (int y = int(fy0) - r.y0; y <= int(fy1) - r.y0; ++y)
+            std::fill_n(&footprint[std::size_t(y) * r.width() + std::size_t(x0)], x1 - x0 + 1,
                         std::uint8_t(1));
     }
     return footprint;
@@ -599,13 +614,13 @@ Image renderCast(const RenderScene& scene, const SceneDesc& desc,
     const Camera camera(desc.camera, rs.width, rs.height);
     const bool mc = rs.illumination == RenderSettings::Illumination::MonteCarlo;
     const int samples = mc ? rs.samples : (rs.antialias ? 4 : 1);
+    const PixelRect crop = renderedPixels(rs);
     const std::vector<std::uint8_t> footprint =
-        mc && rs.antialias ? emissionFootprint(scene, camera, rs.width, rs.height)
-                           : std::vector<std::uint8_t>();
+        mc && rs.antialias ? emissionFootprint(scene, camera, crop) : std::vector<std::uint8_t>();
     // The emission a pixel shows, from its own camera rays spread over the pixel.
     const auto seenEmission = [&](int x, int y, Counters& c) {
         const int rays = kEmissionRaysPerPath * samples;
-        detail::PixelSampler sampler(rs.sampler, rs.seed ^ 0x656d697373696f6eull,
+        detail::PixelSampler sampler(rs.sampler, rs.seed ^ kEmissionStream,
                                      std::uint64_t(y) * rs.width + x, rays);
         Vec sum = Vec::Zero();
         for (int i = 0; i < rays; ++i) {
@@ -620,7 +635,9 @@ Image renderCast(const RenderScene& scene, const SceneDesc& desc,
     };
     return shadePixels(
         rs, stats, progress, 0.0, passes, [&](int x, int y, Counters& c, FirstHits& first) {
-            const bool split = !footprint.empty() && footprint[std::size_t(y) * rs.width + x];
+            const bool split =
+                !footprint.empty() &&
+                footprint[std::size_t(y - crop.y0) * crop.width() + std::size_t(x - crop.x0)];
             detail::PixelSampler sampler(rs.sampler, rs.seed, std::uint64_t(y) * rs.width + x,
                                          samples);
             detail::PixelConvergence convergence(rs);
@@ -653,10 +670,27 @@ Image renderCast(const RenderScene& scene, const SceneDesc& desc,
         });
 }
 
+// A crop must be pixels of the image; the denoiser needs the whole image.
+void checkCrop(const RenderSettings& rs) {
+    if (!rs.crop) return;
+    const PixelRect& c = *rs.crop;
+    if (!(0 <= c.x0 && c.x0 < c.x1 && c.x1 <= rs.width && 0 <= c.y0 && c.y0 < c.y1 &&
+          c.y1 <= rs.height))
+        throw UsageError("crop " + std::to_string(c.x0) + "," + std::to_string(c.y0) + "," +
+                         std::to_string(c.x1) + "," + std::to_string(c.y1) +
+                         ": expected x0,y0,x1,y1 with 0 <= x0 < x1 <= " + std::to_string(rs.width) +
+                         " and 0 <= y0 < y1 <= " + std::to_string(rs.height));
+    if (rs.denoise && rs.illumination == RenderSettings::Illumination::MonteCarlo)
+        throw UsageError(
+            "a crop cannot be denoised on its own (the filter reaches across it): render it "
+            "without denoise and denoise the assembled image (bde-render --merge does)");
+}
+
 template <class Tracer>
 Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& tracer,
                  RenderStats& stats, const Progress& progress, ImagePasses* passes) {
     const auto start = Clock::now();
+    checkCrop(desc.render);
     const Integrator<Tracer> integrator{scene, desc.render, tracer};
     // The denoiser needs the passes even when the caller does not.
     const bool denoising =

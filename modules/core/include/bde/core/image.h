@@ -35,6 +35,21 @@ struct Image8 {
     }
 };
 
+/// The pixels [x0, x1) x [y0, y1) of a larger image: a crop, or one part of a render
+/// split among several processes.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool operator==(const PixelRect& o) const {
+        return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1;
+    }
+};
+
+/// Part `index` of `count` (0 <= index < count <= height) of a width x height image:
+/// bands of whole rows, top to bottom, their heights differing by at most one row.
+PixelRect imageBand(int width, int height, int index, int count);
+
 /// The first-hit passes of a render, the inputs compositors and denoisers take, each
 /// width x height row-major like the image; an empty pass was not asked for. Per pixel:
 /// the mean over its samples of the first hit's diffuse albedo (linear) and shading
@@ -52,6 +67,14 @@ struct ImagePasses {
     Image emission;
     Image noisy;  ///< a denoised render's estimate before denoising (else empty)
 };
+
+/// Copies `part` into `whole` with its top left pixel at (x0, y0); it must lie inside.
+void pasteImage(Image& whole, const Image& part, int x0, int y0);
+
+/// Copies the passes of `part` that both hold into `whole` (an image `wholeWidth` wide) at
+/// `where`, the part's rectangle.
+void pastePasses(ImagePasses& whole, int wholeWidth, const ImagePasses& part,
+                 const PixelRect& where);
 
 /// The passes' names, as the scene's `passes`, bde-render's --passes, the EXR's layers and
 /// the Python module spell them.

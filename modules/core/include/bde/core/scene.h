@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "bde/core/image.h"
 #include "bde/core/object.h"
 
 namespace bde {
@@ -73,8 +74,12 @@ struct RenderSettings {
     /// "depth" and "samples" (see ImagePasses in bde/core/image.h).
     std::vector<std::string> passes = {};
     bool exrHalf = false;  ///< .exr colour, albedo and normal as 16-bit half floats
-    bool blend = false;           ///< blend overlapping discs seen by camera rays (thesis 8.5)
-    std::string output;           ///< image path (relative to the XML's folder)
+    bool blend = false;    ///< blend overlapping discs seen by camera rays (thesis 8.5)
+    std::string output;    ///< image path (relative to the XML's folder)
+    /// Render only these pixels of the width x height image (bde-render --crop / --tile;
+    /// not in the XML): the image is the crop's size and every pixel in it is exactly the
+    /// whole render's. Not with denoise, which filters across the whole image.
+    std::optional<PixelRect> crop;
 };
 
 /// A point light: position and radiant intensity per channel (W/sr).
