@@ -20,7 +20,7 @@ target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
   pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
 
-add_executable(bde-render bde-render/main.cpp bde-render/init_scene.cpp)
+add_executable(bde-render bde-render/main.cpp bde-render/init_scene.cpp bde-render/parts.cpp)
 target_link_libraries(bde-render PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
 
 if(BDE_BUILD_BENCH)

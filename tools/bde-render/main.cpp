@@ -19,6 +19,7 @@
 #include "bde/render/renderer.h"
 
 #include "init_scene.h"
+#include "parts.h"
 #include "scene_clouds.h"
 #include "tool_main.h"
 
@@ -29,6 +30,8 @@ constexpr const char* kTool = "bde-render";
 struct Options {
     std::vector<std::string> inputs;
     std::string output, tree, format;
+    std::string crop, tile;  // a part of the image to render
+    bool merge = false;      // inputs are parts to assemble
     std::vector<std::string> passes;
     bool half = false, denoise = false;
     bool init = false;
@@ -81,11 +84,68 @@ void writeInit(const Options& o) {
     std::fputs(bde::tool::initialScene(o.inputs, output).c_str(), stdout);
 }
 
+// Writes the finished image (and the passes the scene asks for) in `format`.
+void writeImage(const bde::Image& image, bde::ImagePasses passes, const std::string& format,
+                const std::vector<std::string>& passNames, bool half, const std::string& output) {
+    if (format == "pfm")
+        bde::io::writePfm(image, output);
+    else if (format == "exr")
+        bde::io::writeExr(image, bde::selectPasses(std::move(passes), passNames), output, half);
+    else
+        bde::io::writePng(image, output);
+}
+
+void checkPassesFormat(const std::string& format, bool passes, bool half,
+                       const std::string& output) {
+    if (format != "exr" && (passes || half))
+        throw bde::UsageError("passes and half floats need an .exr output (" + output + ")");
+}
+
+// --merge PART...: the parts assembled into the image the whole render would have written.
+void mergeParts(const Options& o) {
+    if (o.output.empty()) throw bde::UsageError("--merge: expected -o OUT.png|OUT.pfm|OUT.exr");
+    const std::string format = imageFormat(o.format, o.output);
+    bde::tool::MergedImage merged = bde::tool::mergeParts(o.inputs);
+    const bde::tool::PartSettings& s = merged.settings;
+    checkPassesFormat(format, !s.passes.empty(), s.half, o.output);
+    writeImage(merged.image, std::move(merged.passes), format, s.passes, s.half, o.output);
+    if (!o.quiet)
+        std::fprintf(stderr, "%s: merged %zu parts of %d x %d pixels%s; wrote %s\n", kTool,
+                     o.inputs.size(), merged.image.width, merged.image.height,
+                     s.denoise ? " and denoised them" : "", o.output.c_str());
+}
+
+// The settings that change the image, besides the scene file: parts of one render share them.
+std::string settingsText(const bde::SceneDesc& scene) {
+    const bde::RenderSettings& r = scene.render;
+    std::string passes;
+    for (const std::string& p : r.passes) passes += p + ",";
+    return "samples " + std::to_string(r.samples) + " seed " + std::to_string(r.seed) +
+           " denoise " + std::to_string(r.denoise) + " half " + std::to_string(r.exrHalf) +
+           " passes " + passes;
+}
+
+// --crop / --tile: the pixels to render, which must go into an .exr part.
+std::optional<bde::PixelRect> partToRender(const Options& o, const bde::SceneDesc& scene,
+                                           const std::string& format) {
+    if (o.crop.empty() && o.tile.empty()) return std::nullopt;
+    if (!o.crop.empty() && !o.tile.empty())
+        throw bde::UsageError("expected --crop or --tile, not both");
+    if (format != "exr")
+        throw bde::UsageError(
+            "a part of the image (--crop, --tile) goes into an .exr file; bde-render --merge "
+            "PARTS... -o OUT assembles them into any format");
+    return o.crop.empty() ? bde::tool::parseTile(o.tile, scene.render.width, scene.render.height)
+                          : bde::tool::parseCrop(o.crop);
+}
+
 void run(const Options& o) {
     if (o.init) return writeInit(o);
+    if (o.merge) return mergeParts(o);
     if (o.inputs.size() != 1) throw bde::UsageError("expected one SCENE (or --init CLOUD...)");
     const auto t0 = bde::Clock::now();
-    bde::SceneDesc scene = bde::io::readScene(o.inputs.front());
+    const bde::io::FileBytes xml = bde::io::readFileOrStdin(o.inputs.front());
+    bde::SceneDesc scene = bde::io::readSceneFromMemory(xml.view(), o.inputs.front());
     if (o.threads) scene.render.threads = *o.threads;
     if (o.samples) scene.render.samples = *o.samples;
     if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
@@ -96,8 +156,19 @@ void run(const Options& o) {
     if (!o.passes.empty()) scene.render.passes = o.passes;
     if (o.half) scene.render.exrHalf = true;
     if (o.denoise) scene.render.denoise = true;
-    if (format != "exr" && (!scene.render.passes.empty() || scene.render.exrHalf))
-        throw bde::UsageError("passes and half floats need an .exr output (" + output + ")");
+    const std::optional<bde::PixelRect> part = partToRender(o, scene, format);
+    if (!part)
+        checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
+    bde::tool::PartSettings partSettings;
+    if (part) {
+        partSettings = {bde::tool::renderFingerprint(xml.view(), settingsText(scene)),
+                        scene.render.passes,
+                        scene.render.denoise && scene.render.illumination ==
+                                                    bde::RenderSettings::Illumination::MonteCarlo,
+                        scene.render.exrHalf};
+        scene.render.crop = part;
+        scene.render.denoise = false;  // the merge denoises the whole image
+    }
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
@@ -120,16 +191,16 @@ void run(const Options& o) {
 
     bde::render::RenderStats stats;
     bde::ImagePasses passes;
-    bde::Image image = bde::render::renderImage(built, scene, stats, bars.phase("rendering"),
-                                                scene.render.passes.empty() ? nullptr : &passes);
+    bde::Image image =
+        bde::render::renderImage(built, scene, stats, bars.phase("rendering"),
+                                 scene.render.passes.empty() && !part ? nullptr : &passes);
     const auto t1 = bde::Clock::now();
-    if (format == "pfm")
-        bde::io::writePfm(image, output);
-    else if (format == "exr")
-        bde::io::writeExr(image, bde::selectPasses(std::move(passes), scene.render.passes), output,
-                          scene.render.exrHalf);
+    if (part)
+        bde::tool::writePart(image, passes, scene.render.width, scene.render.height, *part,
+                             partSettings, output);
     else
-        bde::io::writePng(image, output);
+        writeImage(image, std::move(passes), format, scene.render.passes, scene.render.exrHalf,
+                   output);
     const double writeSeconds = bde::secondsSince(t1);
     if (o.quiet) return;
     // After the summary's progress bar: why the image may be black, if it is.
@@ -159,7 +230,8 @@ int main(int argc, char** argv) {
     bde::tool::addVersionFlag(app, kTool);
     Options o;
     app.add_option("SCENE", o.inputs,
-                   "scene XML file; with --init, the clouds to write a scene for");
+                   "scene XML file; with --init, the clouds to write a scene for; with "
+                   "--merge, the parts");
     app.add_flag("--init", o.init,
                  "write a complete, commented scene for the CLOUDs to stdout (camera framed, "
                  "one light, every default spelled out): bde-render --init scan.ply > scene.xml");
@@ -177,6 +249,14 @@ int main(int argc, char** argv) {
                  "denoise the Monte Carlo estimate (as denoise=\"true\"); the noisy one is the "
                  ".exr's noisy pass");
     app.add_flag("--half", o.half, "16-bit half floats in the .exr (as exr_half=\"true\")");
+    app.add_option("--tile", o.tile,
+                   "render part I of N (0 <= I < N; bands of rows) into an .exr part for "
+                   "--merge: jobs of a scheduler, each pixel exactly the whole render's");
+    app.add_option("--crop", o.crop,
+                   "render the pixels [x0, x1) x [y0, y1) only, into an .exr part for --merge");
+    app.add_flag("--merge", o.merge,
+                 "assemble the .exr parts (SCENE...) of one render into -o OUT (.png, .pfm or "
+                 ".exr), denoised if the render asked for it: bit for bit the whole render");
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
         ->check(CLI::Range(0, bde::kMaxThreads).description(""));

@@ -14,6 +14,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include "bde/core/error.h"
 #include "bde/io/atomic_output.h"
@@ -65,13 +66,42 @@ std::vector<Channel> channelsOf(const Image& image, const ImagePasses& passes, b
     return channels;
 }
 
+// The header of an image alone, or of a part placed in a larger one.
+Imf::Header headerOf(const Image& image, const ExrPlacement* placement) {
+    if (!placement) return Imf::Header(image.width, image.height);
+    const PixelRect& w = placement->window;
+    if (w.width() != image.width || w.height() != image.height)
+        throw InternalError("writeExr: the data window is not the image's size");
+    Imf::Header header(
+        Imath::Box2i({0, 0}, {placement->width - 1, placement->height - 1}),
+        Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1}));
+    for (const auto& [name, value] : placement->attributes)
+        header.insert(name, Imf::StringAttribute(value));
+    return header;
+}
+
+// Where the file's pixels lie, and its string attributes.
+ExrPlacement placementOf(const Imf::Header& header) {
+    ExrPlacement p;
+    const Imath::Box2i display = header.displayWindow(), data = header.dataWindow();
+    p.width = display.max.x - display.min.x + 1;
+    p.height = display.max.y - display.min.y + 1;
+    p.window = {data.min.x - display.min.x, data.min.y - display.min.y,
+                data.max.x - display.min.x + 1, data.max.y - display.min.y + 1};
+    for (auto a = header.begin(); a != header.end(); ++a)
+        if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute()))
+            p.attributes[a.name()] = text->value();
+    return p;
+}
+
 }  // namespace
 
-void writeExr(const Image& image, const ImagePasses& passes, const std::string& path, bool half) {
+void writeExr(const Image& image, const ImagePasses& passes, const std::string& path, bool half,
+              const ExrPlacement* placement) {
     std::vector<Channel> channels = channelsOf(image, passes, half);
     std::string bytes;
     try {
-        Imf::Header header(image.width, image.height);
+        Imf::Header header = headerOf(image, placement);
         header.compression() = Imf::ZIP_COMPRESSION;
         Imf::FrameBuffer frame;
         for (Channel& c : channels) {
@@ -80,7 +110,14 @@ void writeExr(const Image& image, const ImagePasses& passes, const std::string& 
             char* base = c.half ? reinterpret_cast<char*>(c.halves.data())
                                 : reinterpret_cast<char*>(c.values.data());
             const std::size_t size = c.half ? sizeof(Imath::half) : sizeof(float);
-            frame.insert(c.name, Imf::Slice(type, base, size, size * image.width));
+            // A slice's origin is pixel (0, 0) of the display window.
+            const std::ptrdiff_t start =
+                placement ? std::ptrdiff_t(placement->window.y0) * image.width +
+                                placement->window.x0
+                          : 0;
+            frame.insert(c.name,
+                         Imf::Slice(type, base - start * std::ptrdiff_t(size), size,
+                                    size * image.width));
         }
         Imf::StdOSStream stream;
         {
@@ -105,6 +142,7 @@ ExrChannels readExr(const std::string& path) {
         const Imath::Box2i window = input.header().dataWindow();
         out.width = window.max.x - window.min.x + 1;
         out.height = window.max.y - window.min.y + 1;
+        out.placement = placementOf(input.header());
         const std::size_t n = std::size_t(out.width) * out.height;
         Imf::FrameBuffer frame;
         for (auto c = input.header().channels().begin(); c != input.header().channels().end();

@@ -35,15 +35,27 @@ Image8 readPng(const std::string& path);
 /// compositors and denoisers read (Blender's compositor shows them as the Image node's
 /// Depth, albedo, normal, ... outputs). `half`: 16-bit floats for colour, albedo, normal
 /// and noisy (depth, the sample count and the variance stay 32-bit float).
+///
+/// With `placement`, the image is the part `placement->window` of a larger image of
+/// placement->width x height: OpenEXR's data window inside its display window, the
+/// standard way a crop is stored (compositors place it), and `placement->attributes` are
+/// written as string attributes of the header.
+struct ExrPlacement {
+    int width = 0, height = 0;  ///< the display window: the whole image
+    PixelRect window;           ///< the data window: where the image lies in it
+    std::map<std::string, std::string> attributes;
+};
 void writeExr(const Image& image, const ImagePasses& passes, const std::string& path,
-              bool half = false);
+              bool half = false, const ExrPlacement* placement = nullptr);
 
-/// Every channel of an OpenEXR file as float, by name (for tests and tools). Throws
+/// Every channel of an OpenEXR file as float, by name (for tests and tools), and where
+/// the pixels lie in the display window, with the header's string attributes. Throws
 /// InputError naming the file for anything OpenEXR cannot read.
 struct ExrChannels {
-    int width = 0, height = 0;
+    int width = 0, height = 0;                           ///< of the data window
     std::map<std::string, std::vector<float>> channels;  ///< row-major, top row first
     std::map<std::string, bool> isHalf;                  ///< the channel's stored type
+    ExrPlacement placement;  ///< display window size, data window, string attributes
 };
 ExrChannels readExr(const std::string& path);
 

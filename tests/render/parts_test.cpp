@@ -1,0 +1,157 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// A render split among processes, through the real bde-render: parts rendered with --tile
+// or --crop into .exr files placed by their data windows, assembled by --merge into the
+// image the whole render writes, byte for byte (PNG, PFM, and EXR with passes, denoised
+// or not), and the refusals: parts missing, overlapping, of another render, not parts.
+#include <filesystem>
+#include <fstream>
+
+#include "bde/io/image_io.h"
+
+#include "render_support.h"
+
+namespace bde::render {
+namespace {
+
+// An emissive half plane (x < 0) beside a lit diffuse one, seen obliquely so that the
+// horizon shows, 40 x 30 pixels; `render` adds attributes to <render>.
+std::string scene(const std::string& render) {
+    return std::string("<scene>") +
+           R"(<camera p_x="0.2" p_y="-1.5" p_z="0.8" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="60"/>
+           <render width="40" height="30" )" +
+           render + R"(/>
+           <object path="left.xyz"><material diffuse="0 0 0" emission="3 3 3"/></object>
+           <object path="right.xyz"><material diffuse="0.6 0.5 0.4"/></object>
+           <light position="0.5 0 1" intensity="1 1 1"/></scene>)";
+}
+
+const char* kMonteCarlo =
+    R"(illumination="montecarlo" AA="true" samples="6" max_depth="2" sample_emitters="true" adaptive="true" min_samples="2" noise_threshold="0.2")";
+
+std::string bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class Parts : public ::testing::Test {
+  protected:
+    void SetUp() override { writeHalfPlanes(tmp); }
+
+    // bde-render on scene.xml with `args`; expects `exitCode`.
+    test::CommandResult tool(const std::string& args, int exitCode = 0) {
+        auto r = test::run(kRender + " " + args);
+        EXPECT_EQ(r.exitCode, exitCode) << args << "\n" << r.stderrText;
+        return r;
+    }
+    std::string sceneFile(const std::string& render) {
+        test::writeText(tmp.file("scene.xml"), scene(render));
+        return tmp.file("scene.xml");
+    }
+    // Renders `partArgs` (one --tile or --crop each) into parts and merges them into `out`.
+    void renderInParts(const std::string& xml, const std::vector<std::string>& partArgs,
+                       const std::string& out, const std::string& extra = "") {
+        std::string parts;
+        for (std::size_t i = 0; i < partArgs.size(); ++i) {
+            const std::string part = tmp.file("part" + std::to_string(i) + ".exr");
+            tool(xml + " -q " + extra + " " + partArgs[i] + " -o " + part);
+            parts += " " + part;
+        }
+        tool("--merge -q" + parts + " -o " + out);
+    }
+    TempDir tmp;
+};
+
+TEST_F(Parts, MergedTilesAreTheWholeRenderByteForByte) {
+    struct Case {
+        const char* render;
+        const char* output;
+        const char* extra;
+    };
+    for (const Case& c : {Case{kMonteCarlo, "png", ""}, Case{kMonteCarlo, "pfm", "--seed 3"},
+                          Case{kMonteCarlo, "exr", "--denoise --passes albedo,noisy,samples"},
+                          Case{kMonteCarlo, "exr", "--passes depth,emission,variance --half"},
+                          Case{R"(illumination="hard" AA="true")", "png", ""}}) {
+        SCOPED_TRACE(std::string(c.render) + " " + c.output + " " + c.extra);
+        const std::string xml = sceneFile(c.render), ext = std::string(".") + c.output;
+        tool(xml + " -q " + c.extra + " -o " + tmp.file("whole" + ext));
+        renderInParts(xml, {"--tile 0/3", "--tile 1/3", "--tile 2/3"}, tmp.file("tiles" + ext),
+                      c.extra);
+        EXPECT_EQ(bytesOf(tmp.file("tiles" + ext)), bytesOf(tmp.file("whole" + ext)));
+        // Crops side by side, their edges inside the renderer's 16-pixel tiles.
+        renderInParts(xml, {"--crop 0,0,13,30", "--crop 13,0,40,11", "--crop 13,11,40,30"},
+                      tmp.file("crops" + ext), std::string(c.extra) + " --threads 1");
+        EXPECT_EQ(bytesOf(tmp.file("crops" + ext)), bytesOf(tmp.file("whole" + ext)));
+    }
+    // The orthographic camera splats into its depth buffer what the crop shows.
+    std::string xml = scene(R"(illumination="hard" AA="true")");
+    xml.replace(xml.find("angle_y=\"60\""), 12, R"(model="orthographic" ortho_width="2.5")");
+    test::writeText(tmp.file("ortho.xml"), xml);
+    tool(tmp.file("ortho.xml") + " -q -o " + tmp.file("whole.pfm"));
+    renderInParts(tmp.file("ortho.xml"), {"--crop 0,0,40,17", "--crop 0,17,40,30"},
+                  tmp.file("crops.pfm"));
+    EXPECT_EQ(bytesOf(tmp.file("crops.pfm")), bytesOf(tmp.file("whole.pfm")));
+}
+
+TEST_F(Parts, APartIsAnExrPlacedByItsDataWindowWithEveryPass) {
+    tool(sceneFile(kMonteCarlo) + " -q --denoise --tile 1/3 -o " + tmp.file("part.exr"));
+    const io::ExrChannels part = io::readExr(tmp.file("part.exr"));
+    EXPECT_EQ(part.placement.width, 40);
+    EXPECT_EQ(part.placement.height, 30);
+    EXPECT_TRUE((part.placement.window == PixelRect{0, 10, 40, 20}));
+    EXPECT_EQ(part.width, 40);
+    EXPECT_EQ(part.height, 10);
+    for (const char* channel :
+         {"R", "G", "B", "albedo.R", "normal.Z", "emission.G", "Z", "samples.V", "variance.V"})
+        EXPECT_EQ(part.channels.count(channel), 1u) << channel;
+    EXPECT_EQ(part.channels.count("noisy.R"), 0u) << "not denoised yet: the merge does";
+    EXPECT_EQ(part.placement.attributes.at("bde.denoise"), "true");
+    EXPECT_EQ(part.isHalf.at("R"), false);
+}
+
+TEST_F(Parts, PartsMissingOverlappingOrOfAnotherRenderAreRefusedAndNothingIsWritten) {
+    const std::string xml = sceneFile(kMonteCarlo);
+    for (int i = 0; i < 3; ++i)
+        tool(xml + " -q --tile " + std::to_string(i) + "/3 -o " +
+             tmp.file("p" + std::to_string(i) + ".exr"));
+    tool(xml + " -q --seed 7 --tile 2/3 -o " + tmp.file("seed7.exr"));
+    tool(xml + " -q --crop 0,5,40,15 -o " + tmp.file("overlap.exr"));
+    tool(xml + " -q -o " + tmp.file("plain.exr"));
+    const std::string out = tmp.file("merged.png");
+    const auto refused = [&](const std::string& parts, const std::string& expected) {
+        const auto r = tool("--merge " + parts + " -o " + out, 2);
+        EXPECT_NE(r.stderrText.find(expected), std::string::npos) << r.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    };
+    const std::string p0 = tmp.file("p0.exr"), p1 = tmp.file("p1.exr"), p2 = tmp.file("p2.exr");
+    refused(p0 + " " + p2, "the 2 parts do not cover pixel (0, 10) nor 399 other pixels");
+    refused(p0 + " " + p1 + " " + tmp.file("seed7.exr"),
+            "seed7.exr: a part of another render than " + p0);
+    refused(p0 + " " + tmp.file("overlap.exr") + " " + p1 + " " + p2,
+            "overlap.exr: overlaps the part " + p0 + " at pixel (0, 5)");
+    refused(tmp.file("plain.exr"), "plain.exr: not a part of a render");
+    refused(tmp.file("none.exr"), "none.exr");
+    tool("--merge " + p0 + " " + p1 + " " + p2 + " -o " + out);  // and all three merge
+}
+
+TEST_F(Parts, BadTilesAndCropsAreUsageErrors) {
+    const std::string xml = sceneFile(kMonteCarlo), part = " -o " + tmp.file("part.exr");
+    const auto refused = [&](const std::string& args, const std::string& expected) {
+        const auto r = tool(xml + " " + args, 1);
+        EXPECT_NE(r.stderrText.find(expected), std::string::npos) << args << ": " << r.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(tmp.file("part.exr")));
+    };
+    refused("--tile 3/3" + part, "--tile 3/3: expected I/N with 0 <= I < N");
+    refused("--tile 1" + part, "--tile 1: expected I/N");
+    refused("--tile 0/31" + part, "expected at most 30 parts");
+    refused("--crop 1,2,3" + part, "--crop 1,2,3: expected x0,y0,x1,y1");
+    refused("--crop 0,0,41,5" + part, "expected x0,y0,x1,y1 with 0 <= x0 < x1 <= 40");
+    refused("--tile 0/2 -o " + tmp.file("part.png"), "goes into an .exr file");
+    refused("--tile 0/2 --crop 0,0,4,4" + part, "expected --crop or --tile, not both");
+    const auto r = tool("--merge -o " + tmp.file("m.png"), 1);
+    EXPECT_NE(r.stderrText.find("--merge: expected the parts' .exr files"), std::string::npos)
+        << r.stderrText;
+}
+
+}  // namespace
+}  // namespace bde::render
