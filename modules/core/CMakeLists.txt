@@ -3,6 +3,7 @@ add_library(bde_core
   src/image.cpp
   src/object.cpp
   src/point_cloud.cpp
+  src/scene.cpp
 )
 add_library(bde::core ALIAS bde_core)
 target_include_directories(bde_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

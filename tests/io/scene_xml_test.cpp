@@ -127,6 +127,67 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
         tmp.file("bad_lights.txt") + ": line 2: light 2: expected a number, found 'x'");
 }
 
+TEST(SceneXml, CamerasWithFramesAreTheKeysOfACameraPath) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    test::writeText(tmp.file("path.xml"), R"(<scene><data d_path="room.ply"/>
+      <camera frame="0" p_x="0" p_y="0" p_z="4" d_x="0" d_y="0" d_z="0" angle_y="40" yon="10"/>
+      <camera frame="10" p_x="4" p_z="0"/>
+      <camera frame="30" p_x="0" p_z="-4" angle_y="60"/></scene>)");
+    const SceneDesc scene = readScene(tmp.file("path.xml"));
+    ASSERT_EQ(scene.cameraPath.size(), 3u);
+    EXPECT_EQ(scene.cameraPath[1].frame, 10);
+    // A key's attributes default to the previous key's.
+    EXPECT_EQ(scene.cameraPath[1].camera.position, Eigen::Vector3f(4, 0, 0));
+    EXPECT_EQ(scene.cameraPath[1].camera.angleY, 40.0f);
+    EXPECT_EQ(scene.cameraPath[2].camera.yon, 10.0f);
+    EXPECT_EQ(scene.camera.position, Eigen::Vector3f(0, 0, 4)) << "the still camera: the first key";
+    // Keys at their frames, linear in between.
+    EXPECT_EQ(cameraAtFrame(scene.cameraPath, 10).position, Eigen::Vector3f(4, 0, 0));
+    const CameraDesc between = cameraAtFrame(scene.cameraPath, 5);
+    EXPECT_EQ(between.position, Eigen::Vector3f(2, 0, 2));
+    EXPECT_EQ(between.angleY, 40.0f);
+    const CameraDesc later = cameraAtFrame(scene.cameraPath, 25);
+    EXPECT_NEAR(later.position.x(), 1.0f, 1e-6f);
+    EXPECT_NEAR(later.position.z(), -3.0f, 1e-6f);
+    EXPECT_NEAR(*later.angleY, 55.0f, 1e-5f);
+    for (int outside : {-1, 31}) {
+        try {
+            cameraAtFrame(scene.cameraPath, outside);
+            ADD_FAILURE() << outside;
+        } catch (const UsageError& e) {
+            EXPECT_NE(std::string(e.what()).find("the camera path runs from frame 0 to 30"),
+                      std::string::npos);
+        }
+    }
+    // Between opposite views the camera would look along its up vector.
+    std::vector<CameraKey> turn(2);
+    turn[1].frame = 2;
+    turn[1].camera.up = {0, -1, 0};
+    EXPECT_THROW(cameraAtFrame(turn, 1), UsageError);
+    EXPECT_EQ(cameraAtFrame(turn, 2).up, Eigen::Vector3f(0, -1, 0));
+}
+
+TEST(SceneXml, ACameraPathsMistakesNameTheKey) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    const std::string head = "<scene>\n<data d_path=\"room.ply\"/>\n";
+    EXPECT_EQ(errorOf(head + "<camera frame=\"0\"/>\n<camera p_x=\"1\"/>\n</scene>", tmp),
+              "s.xml: line 4: camera frame: expected frame=\"F\" on every <camera> of a camera "
+              "path (or one <camera>)");
+    EXPECT_EQ(
+        errorOf(head + "<camera frame=\"5\"/>\n<camera frame=\"5\" p_x=\"1\"/>\n</scene>", tmp),
+        "s.xml: line 4: camera frame: expected frames in increasing order, after frame 5");
+    EXPECT_EQ(errorOf(head + "<camera frame=\"0\" auto=\"true\"/>\n</scene>", tmp),
+              "s.xml: line 3: camera auto: a key of a camera path cannot be framed automatically");
+    EXPECT_EQ(errorOf(head + "<camera frame=\"0\"/>\n<camera frame=\"1\" model=\"orthographic\"/>"
+                             "\n</scene>",
+                      tmp),
+              "s.xml: line 4: camera model: expected the same model on every key of a camera path");
+    EXPECT_EQ(errorOf(head + "<camera frame=\"-1\"/>\n</scene>", tmp),
+              "s.xml: line 3: camera frame: expected an integer in [0, 1000000000], found '-1'");
+}
+
 TEST(SceneXml, NotStrictTurnsUnknownNamesIntoWarnings) {
     TempDir tmp;
     makeExampleFiles(tmp);

@@ -153,5 +153,36 @@ TEST_F(Parts, BadTilesAndCropsAreUsageErrors) {
         << r.stderrText;
 }
 
+TEST_F(Parts, AFrameOfACameraPathIsTheStillRenderOfItsInterpolatedCamera) {
+    const std::string still = scene(R"(illumination="hard")");
+    const std::string camera =
+        still.substr(still.find("<camera"), still.find("/>") + 2 - still.find("<camera"));
+    std::string path = still;
+    path.replace(
+        path.find(camera), camera.size(),
+        R"(<camera frame="0" p_x="0.25" p_y="-1.5" p_z="0.75" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="50"/>
+                    <camera frame="4" p_x="-0.25" p_z="1.25" angle_y="70"/>)");
+    std::string middle = still;
+    middle.replace(
+        middle.find(camera), camera.size(),
+        R"(<camera p_x="0" p_y="-1.5" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="0" up_z="1" angle_y="60"/>)");
+    test::writeText(tmp.file("path.xml"), path);
+    test::writeText(tmp.file("middle.xml"), middle);
+    tool(tmp.file("path.xml") + " -q --frame 2 -o " + tmp.file("frame_###.png"));
+    tool(tmp.file("middle.xml") + " -q -o " + tmp.file("middle.png"));
+    EXPECT_EQ(bytesOf(tmp.file("frame_002.png")), bytesOf(tmp.file("middle.png")));
+    tool(tmp.file("path.xml") + " -q --frame 4 -o " + tmp.file("frame#.png"));
+    EXPECT_TRUE(std::filesystem::exists(tmp.file("frame4.png")));
+    const auto refused = [&](const std::string& args, const std::string& expected) {
+        const auto r = tool(args + " -o " + tmp.file("refused.png"), 1);
+        EXPECT_NE(r.stderrText.find(expected), std::string::npos) << args << ": " << r.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(tmp.file("refused.png")));
+    };
+    refused(tmp.file("path.xml"),
+            "the camera moves from frame 0 to 4 (a camera path): give --frame F");
+    refused(tmp.file("path.xml") + " --frame 5", "frame 5: the camera path runs from frame 0 to 4");
+    refused(tmp.file("middle.xml") + " --frame 1", "has no camera path");
+}
+
 }  // namespace
 }  // namespace bde::render

@@ -37,6 +37,7 @@ struct Options {
     bool init = false;
     std::optional<int> threads, samples;
     std::optional<long long> seed;
+    std::optional<int> frame;
     bool progress = false, quiet = false;
 };
 
@@ -115,14 +116,37 @@ void mergeParts(const Options& o) {
                      s.denoise ? " and denoised them" : "", o.output.c_str());
 }
 
+// --frame F: the camera path's camera at F, and the output's last run of '#' replaced by F
+// zero-padded to its length (frame_####.png -> frame_0012.png), as Blender names frames.
+std::string applyFrame(bde::SceneDesc& scene, std::optional<int> frame, std::string output) {
+    if (!frame) {
+        if (!scene.cameraPath.empty())
+            throw bde::UsageError(scene.file + ": the camera moves from frame " +
+                                  std::to_string(scene.cameraPath.front().frame) + " to " +
+                                  std::to_string(scene.cameraPath.back().frame) +
+                                  " (a camera path): give --frame F");
+        return output;
+    }
+    if (scene.cameraPath.empty())
+        throw bde::UsageError("--frame: " + scene.file +
+                              " has no camera path (<camera frame=\"F\" .../> keys)");
+    scene.camera = bde::cameraAtFrame(scene.cameraPath, *frame);
+    const std::size_t last = output.find_last_of('#');
+    if (last == std::string::npos) return output;
+    const std::size_t first = output.find_last_not_of('#', last) + 1;  // npos + 1 == 0
+    std::string number = std::to_string(*frame);
+    if (number.size() < last + 1 - first) number.insert(0, last + 1 - first - number.size(), '0');
+    return output.replace(first, last + 1 - first, number);
+}
+
 // The settings that change the image, besides the scene file: parts of one render share them.
-std::string settingsText(const bde::SceneDesc& scene) {
+std::string settingsText(const bde::SceneDesc& scene, std::optional<int> frame) {
     const bde::RenderSettings& r = scene.render;
     std::string passes;
     for (const std::string& p : r.passes) passes += p + ",";
     return "samples " + std::to_string(r.samples) + " seed " + std::to_string(r.seed) +
            " denoise " + std::to_string(r.denoise) + " half " + std::to_string(r.exrHalf) +
-           " passes " + passes;
+           " passes " + passes + " frame " + (frame ? std::to_string(*frame) : "none");
 }
 
 // --crop / --tile: the pixels to render, which must go into an .exr part.
@@ -149,7 +173,8 @@ void run(const Options& o) {
     if (o.threads) scene.render.threads = *o.threads;
     if (o.samples) scene.render.samples = *o.samples;
     if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
-    const std::string output = !o.output.empty() ? o.output : scene.render.output;
+    const std::string output =
+        applyFrame(scene, o.frame, !o.output.empty() ? o.output : scene.render.output);
     if (output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
     const std::string format = imageFormat(o.format, output);
@@ -161,7 +186,7 @@ void run(const Options& o) {
         checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
     bde::tool::PartSettings partSettings;
     if (part) {
-        partSettings = {bde::tool::renderFingerprint(xml.view(), settingsText(scene)),
+        partSettings = {bde::tool::renderFingerprint(xml.view(), settingsText(scene, o.frame)),
                         scene.render.passes,
                         scene.render.denoise && scene.render.illumination ==
                                                     bde::RenderSettings::Illumination::MonteCarlo,
@@ -257,6 +282,10 @@ int main(int argc, char** argv) {
     app.add_flag("--merge", o.merge,
                  "assemble the .exr parts (SCENE...) of one render into -o OUT (.png, .pfm or "
                  ".exr), denoised if the render asked for it: bit for bit the whole render");
+    app.add_option("--frame", o.frame,
+                   "render frame F of the scene's camera path (<camera frame=\"F\"> keys, "
+                   "interpolated); '#'s in the output become F, zero-padded: frame_####.png")
+        ->check(CLI::NonNegativeNumber.description(""));
     app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
         ->check(CLI::Range(0, bde::kMaxThreads).description(""));

@@ -195,8 +195,10 @@ void readMaterial(const SceneParser& p, SceneDesc& scene, const XMLElement* e, M
     }
 }
 
-void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
-    CameraDesc& c = scene.camera;
+// One <camera> into `c` (which holds the defaults, or the previous key of a path); its
+// frame="F" into `frame`.
+void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e, CameraDesc& c,
+                std::optional<int>& frame) {
     p.attributes(
         scene, e,
         [&](const XMLAttribute* a) {
@@ -225,11 +227,14 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                 c.orthoWidth = p.positive(e, a);
             else if (n == "auto")
                 c.automatic = p.choice(e, a, {"true", "false"}) == "true";
+            else if (n == "frame")
+                frame = int(p.integer(e, a, 0, 1000000000));
             else
                 return false;
             return true;
         },
-        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width auto");
+        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width auto "
+        "frame");
     if (c.angleX && *c.angleX >= 180)
         p.fail(e, "camera angle_x", "expected a field of view below 180 degrees");
     if (c.angleY && *c.angleY >= 180)
@@ -239,6 +244,29 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
         p.fail(e, "camera d_x", "the point looked at equals the position");
     if (c.up.cross(c.lookAt - c.position).norm() == 0)
         p.fail(e, "camera up_x", "the up vector is parallel to the view");
+}
+
+// Every <camera>: one still camera, or the keys of a camera path (each with frame="F",
+// in increasing order; a key's attributes default to the previous key's).
+void readCameras(const SceneParser& p, SceneDesc& scene, const std::vector<const XMLElement*>& es) {
+    CameraDesc c;
+    for (const XMLElement* e : es) {
+        std::optional<int> frame;
+        readCamera(p, scene, e, c, frame);
+        if (es.size() > 1 && !frame)
+            p.fail(e, "camera frame",
+                   "expected frame=\"F\" on every <camera> of a camera path (or one <camera>)");
+        if (frame && c.automatic)
+            p.fail(e, "camera auto", "a key of a camera path cannot be framed automatically");
+        if (frame && !scene.cameraPath.empty() && *frame <= scene.cameraPath.back().frame)
+            p.fail(e, "camera frame",
+                   "expected frames in increasing order, after frame " +
+                       std::to_string(scene.cameraPath.back().frame));
+        if (frame && !scene.cameraPath.empty() && c.model != scene.cameraPath.back().camera.model)
+            p.fail(e, "camera model", "expected the same model on every key of a camera path");
+        if (frame) scene.cameraPath.push_back({*frame, c});
+    }
+    scene.camera = scene.cameraPath.empty() ? c : scene.cameraPath.front().camera;
 }
 
 void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
@@ -474,7 +502,8 @@ SceneDesc readSceneFromMemory(std::string_view xml, const std::string& path) {
     const SceneParser p(path, strict);
     SceneDesc scene;
     scene.file = path;
-    bool sawCamera = false, sawRender = false, sawData = false, sawMaterial = false;
+    bool sawRender = false, sawData = false, sawMaterial = false;
+    std::vector<const XMLElement*> cameras;
     std::optional<SceneObjectDesc> data;
     std::vector<SceneObjectDesc> objects;
     auto once = [&](bool& seen, const XMLElement* e) {
@@ -485,8 +514,7 @@ SceneDesc readSceneFromMemory(std::string_view xml, const std::string& path) {
     for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string name = e->Name();
         if (name == "camera") {
-            once(sawCamera, e);
-            readCamera(p, scene, e);
+            cameras.push_back(e);
         } else if (name == "render") {
             once(sawRender, e);
             readRender(p, scene, e);
@@ -505,7 +533,10 @@ SceneDesc readSceneFromMemory(std::string_view xml, const std::string& path) {
                       "unknown element, expected camera, render, data, material, light or object");
         }
     }
-    if (!sawCamera) scene.camera.automatic = true;  // framed on the surfels by bde-render
+    if (cameras.empty())
+        scene.camera.automatic = true;  // framed on the surfels by bde-render
+    else
+        readCameras(p, scene, cameras);
     if (data) scene.objects.push_back(*data);
     scene.objects.insert(scene.objects.end(), objects.begin(), objects.end());
     if (scene.objects.empty())

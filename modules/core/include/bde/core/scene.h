@@ -33,6 +33,19 @@ struct CameraDesc {
     bool automatic = false;
 };
 
+/// One key of a camera path: the camera at `frame` (<camera frame="F" ...>).
+struct CameraKey {
+    int frame = 0;
+    CameraDesc camera;
+};
+
+/// The camera at `frame` of a path of keys in increasing frame order: a key's camera at
+/// its frame; between two keys, position, point looked at, up, clipping distances, fields
+/// of view and orthographic width interpolated linearly, the model the earlier key's.
+/// UsageError for a frame outside the keys' range or where the interpolated up vector
+/// is parallel to the view.
+CameraDesc cameraAtFrame(const std::vector<CameraKey>& path, int frame);
+
 /// How to render (the <render> element).
 struct RenderSettings {
     enum class Surfel { Disc, Sphere };
@@ -99,8 +112,9 @@ struct SceneObjectDesc {
 };
 
 struct SceneDesc {
-    std::string file;  ///< the XML file it came from
-    CameraDesc camera;
+    std::string file;                   ///< the XML file it came from
+    CameraDesc camera;                  ///< with a camera path: its first key's
+    std::vector<CameraKey> cameraPath;  ///< several <camera frame="F">; empty: one still camera
     RenderSettings render;
     Material material;  ///< the top-level <material>: for d_path and objects without one
     bool materialDiffuseGiven = false;     ///< the top-level material names a diffuse colour
