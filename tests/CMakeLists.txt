@@ -152,6 +152,12 @@ if(BDE_BUILD_PYTHON)
   endforeach()
 endif()
 
+# A render split into jobs that GNU parallel runs (scripts/render_parallel.sh), tiles and
+# frames, against the whole render.
+add_test(NAME Distributed.RenderJobsThroughGnuParallelEqualTheWholeRender
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_parallel_test.sh ${CMAKE_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
+
 # `cmake --install` into a fresh prefix, then examples/ built against it alone.
 if(BDE_SHARED_LIBS)
   # The sanitizer build installs instrumented libraries: the examples are built alike.
