@@ -103,9 +103,9 @@ struct Pending {
 // Points of a leaf scanned between two looks at the bound (see traverse).
 constexpr std::uint32_t kLeafBlock = 32;
 
-// Walks the tree front to back: `bound()` is the current pruning distance (cells at or
-// beyond it are skipped; at 0 the walk ends) and `visit(slot, d)` takes a point at
-// squared distance d.
+// Walks the tree front to back: `bound()` is the current pruning distance (cells beyond
+// it are skipped; at 0 the walk ends) and `visit(slot, d)` takes a point at squared
+// distance d.
 
 template <typename Bound, typename Visit>
 void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit) {
@@ -116,7 +116,9 @@ void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit)
     const float* points = tree.leafPoints.data();
     while (top > 0) {
         Pending p = stack[--top];
-        if (p.cellDistance >= bound()) continue;
+        // Cells at the bound are visited (a point there may tie with the k-th), except
+        // at bound 0, where only coinciding points are left.
+        if (const float b = bound(); p.cellDistance > b || !(b > 0)) continue;
         std::uint32_t node = p.node;
         for (;;) {
             const KdNode n = nodes[node];
@@ -144,7 +146,7 @@ void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit)
             // Arya-Mount: the far cell differs from this one only along `axis`.
             const float farDistance =
                 p.cellDistance - p.offset[axis] * p.offset[axis] + diff * diff;
-            if (farDistance < bound()) {
+            if (farDistance <= bound()) {
                 Pending& far = stack[top++];
                 far = p;
                 far.node = farChild;
@@ -194,19 +196,25 @@ std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k
     std::size_t found = 0;
     float worst = std::numeric_limits<float>::infinity();
     const std::uint32_t* slots = tree.indices.data();
+    // The result is ordered by (distance, index), and of points at the k-th distance the
+    // lowest indices are taken, so that it depends on the points and their order only,
+    // never on the tree's shape: a tile of a cloud (bde-tile) finds what the whole cloud
+    // finds. (Only coinciding points, at distance 0, are taken in found order: they are
+    // the same point to every use of them.)
     traverse(
         tree, query, [&] { return worst; },
         [&](std::uint32_t slot, float d) {
-            if (!(d < worst)) return;
-            // Insertion into the sorted result: equal distances stay in found order.
+            const std::uint32_t index = slots[slot];
+            if (!(d < worst) && !(d == worst && found == m && index < indices[m - 1])) return;
             std::size_t pos = found < m ? found++ : m - 1;
-            while (pos > 0 && sqDistances[pos - 1] > d) {
+            while (pos > 0 && (sqDistances[pos - 1] > d ||
+                               (sqDistances[pos - 1] == d && indices[pos - 1] > index))) {
                 sqDistances[pos] = sqDistances[pos - 1];
                 indices[pos] = indices[pos - 1];
                 --pos;
             }
             sqDistances[pos] = d;
-            indices[pos] = slots[slot];
+            indices[pos] = index;
             if (found == m) worst = sqDistances[m - 1];
         });
     return found;
