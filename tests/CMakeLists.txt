@@ -54,10 +54,11 @@ gtest_discover_tests(bde_crosscheck_tests)
 
 # End to end: the real binaries, their exit codes, messages and output files.
 add_executable(bde_tools_tests tools/conventions_test.cpp tools/convert_test.cpp tools/kdbuild_test.cpp
-  tools/normals_tool_test.cpp tools/options_effect_test.cpp tools/progress_bars_test.cpp)
+  tools/normals_tool_test.cpp tools/options_effect_test.cpp tools/progress_bars_test.cpp
+  tools/tile_test.cpp)
 target_link_libraries(bde_tools_tests PRIVATE bde::io bde::normals bde::kdtree bde_test_support
   bde_warnings)
-add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals bde-render)
+add_dependencies(bde_tools_tests bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile)
 gtest_discover_tests(bde_tools_tests)
 
 add_executable(bde_kdtree_tests
@@ -156,6 +157,12 @@ endif()
 # frames, against the whole render.
 add_test(NAME Distributed.RenderJobsThroughGnuParallelEqualTheWholeRender
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_parallel_test.sh ${CMAKE_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
+
+# A cloud split into tiles, bde-normals on each as GNU parallel jobs, merged, against the
+# whole cloud's normals.
+add_test(NAME Distributed.TileJobsThroughGnuParallelEqualTheWholeCloud
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/tile_parallel_test.sh ${CMAKE_BINARY_DIR}
     ${PROJECT_SOURCE_DIR})
 
 # `cmake --install` into a fresh prefix, then examples/ built against it alone.

@@ -20,6 +20,9 @@ target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
   pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
 
+add_executable(bde-tile bde-tile/main.cpp bde-tile/tiles.cpp)
+target_link_libraries(bde-tile PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings OpenMP::OpenMP_CXX)
+
 add_executable(bde-render bde-render/main.cpp bde-render/init_scene.cpp bde-render/parts.cpp)
 target_link_libraries(bde-render PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
 
@@ -59,7 +62,7 @@ if(BDE_BUILD_VIEW)
 endif()
 
 # The user-facing tools, installed with a man page each made from their --help.
-set(BDE_INSTALLED_TOOLS bde-convert bde-info bde-kdbuild bde-normals bde-render)
+set(BDE_INSTALLED_TOOLS bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile)
 if(BDE_BUILD_VIEW)
   list(APPEND BDE_INSTALLED_TOOLS bde-view)
 endif()
@@ -77,6 +80,7 @@ if(BDE_MAN_PAGES)
   set(BDE_MAN_bde-kdbuild "build a BDE k-d tree file of a cloud or scene")
   set(BDE_MAN_bde-normals "estimate and orient the normals of a point cloud")
   set(BDE_MAN_bde-render "ray trace a scene of point clouds to an image")
+  set(BDE_MAN_bde-tile "split a point cloud into tiles for independent jobs, and merge them")
   set(BDE_MAN_bde-view "look at point clouds (VTK)")
   set(BDE_MAN_PAGES_BUILT)
   foreach(tool ${BDE_INSTALLED_TOOLS})

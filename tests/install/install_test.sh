@@ -21,7 +21,7 @@ fail() { echo "install test: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install failed"; }
 
 # The tools and their man pages.
-for tool in bde-convert bde-info bde-kdbuild bde-normals bde-render bde-view; do
+for tool in bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile bde-view; do
   [ -x "$prefix/bin/$tool" ] || fail "$tool not installed"
   page="$prefix/share/man/man1/$tool.1"
   [ -s "$page" ] || fail "no man page for $tool"

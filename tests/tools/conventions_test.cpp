@@ -13,7 +13,7 @@ using test::TempDir;
 using test::toolPath;
 
 const char* const kTools[] = {"bde-convert", "bde-info", "bde-normals", "bde-kdbuild",
-                              "bde-render",  "bde-view", "bde-bench"};
+                              "bde-render",  "bde-view", "bde-bench", "bde-tile"};
 
 TEST(ToolConventions, EveryToolTakesQuiet) {
     for (const char* tool : kTools) {

@@ -128,6 +128,62 @@ std::size_t removeInvalidPoints(PointCloud& cloud) {
     return n - kept;
 }
 
+namespace {
+// v's items `which` (of `stride` entries each), or nothing for an absent attribute.
+template <typename T>
+std::vector<T> selectItems(const std::vector<T>& v, std::size_t stride,
+                           const std::vector<std::size_t>& which) {
+    std::vector<T> out;
+    if (v.empty()) return out;
+    out.reserve(stride * which.size());
+    for (std::size_t i : which)
+        out.insert(out.end(), v.begin() + stride * i, v.begin() + stride * (i + 1));
+    return out;
+}
+}  // namespace
+
+PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>& which) {
+    PointCloud out;
+    out.positions = selectItems(cloud.positions, 3, which);
+    out.normals = selectItems(cloud.normals, 3, which);
+    out.colors = selectItems(cloud.colors, 3, which);
+    out.radii = selectItems(cloud.radii, 1, which);
+    out.curvature = selectItems(cloud.curvature, 1, which);
+    out.intensity = selectItems(cloud.intensity, 1, which);
+    out.objectIndex = selectItems(cloud.objectIndex, 1, which);
+    for (const ExtraField& e : cloud.extras)
+        out.extras.push_back({e.name, selectItems(e.values, 1, which),
+                              selectItems(e.doubles, 1, which), e.isDouble});
+    out.origin = cloud.origin;
+    out.grid = cloud.grid;
+    out.objects = cloud.objects;
+    out.viewpoint = cloud.viewpoint;
+    out.width = static_cast<std::uint32_t>(which.size());
+    out.height = 1;
+    return out;
+}
+
+void appendPoints(PointCloud& to, const PointCloud& from) {
+    if (to.fieldNames() != from.fieldNames())
+        throw InternalError("appendPoints: the clouds' fields differ");
+    const auto append = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
+    append(to.positions, from.positions);
+    append(to.normals, from.normals);
+    append(to.colors, from.colors);
+    append(to.radii, from.radii);
+    append(to.curvature, from.curvature);
+    append(to.intensity, from.intensity);
+    append(to.objectIndex, from.objectIndex);
+    for (std::size_t e = 0; e < to.extras.size(); ++e) {
+        if (to.extras[e].isDouble != from.extras[e].isDouble)
+            throw InternalError("appendPoints: field " + to.extras[e].name + "'s type differs");
+        append(to.extras[e].values, from.extras[e].values);
+        append(to.extras[e].doubles, from.extras[e].doubles);
+    }
+    to.width = static_cast<std::uint32_t>(to.size());
+    to.height = 1;
+}
+
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     const std::uint32_t bits = (std::uint32_t(r) << 16) | (std::uint32_t(g) << 8) | b;
     float f;

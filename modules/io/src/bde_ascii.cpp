@@ -110,8 +110,9 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
 
 // ---- version 2 -------------------------------------------------------------------------
 
-// Appends every attribute of `part` to `cloud`; both have the same attribute set.
-void appendPoints(PointCloud& cloud, const PointCloud& part) {
+// Appends every attribute of a block of points to `cloud` but the object index, which
+// the reader sets per block; both have the same attribute set.
+void appendBlock(PointCloud& cloud, const PointCloud& part) {
     auto app = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
     app(cloud.positions, part.positions);
     app(cloud.normals, part.normals);
@@ -300,7 +301,7 @@ class Version2Reader {
         if (!sawPoints_)
             adoptArrays(std::move(part));  // the first block sets the attribute arrays
         else
-            appendPoints(cloud_, part);
+            appendBlock(cloud_, part);
         sawPoints_ = true;
     }
     // The cloud takes `first`'s attribute arrays, keeping what the header lines set.

@@ -110,6 +110,14 @@ std::size_t countInvalid(const PointCloud& cloud);
 /// the cloud becomes unorganized if any was removed. Returns the number removed.
 std::size_t removeInvalidPoints(PointCloud& cloud);
 
+/// The points `which` of `cloud` (in that order, repeats allowed) with every attribute,
+/// and the cloud's origin, grid, objects and viewpoint; unorganized.
+PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>& which);
+
+/// Appends the points of `from` to `to`, which must have the same fields (else
+/// InternalError); `to`'s metadata stays, and it becomes unorganized.
+void appendPoints(PointCloud& to, const PointCloud& from);
+
 /// Packs 8-bit r g b into a float as PCL's "rgb" field does (0x00RRGGBB read as float).
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 /// Inverse of packRgbFloat.

@@ -1,0 +1,188 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// bde-tile as a user runs it: a cloud split into tiles with halos, bde-normals on every
+// tile, the cores merged back: byte for byte what bde-normals writes for the whole cloud
+// (k-NN, radius and both; a scan with dropped points; double, georeferenced coordinates);
+// the tiles cover every point once, in order; and what is refused.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+
+#include "bde/io/cloud_io.h"
+
+#include "test_support.h"
+
+namespace bde {
+namespace {
+
+using test::dataPath;
+using test::run;
+using test::TempDir;
+
+const std::string kTile = test::toolPath("bde-tile");
+const std::string kNormals = test::toolPath("bde-normals");
+
+std::string bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> tileFiles(const std::string& dir) {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".bde") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// The original indices of a tile's points (bit 63: a halo point) from FILE.idx.
+std::vector<std::uint64_t> tileIndex(const std::string& tile) {
+    const std::string b = bytesOf(tile + ".idx");
+    std::vector<std::uint64_t> out((b.size() - 16) / 8);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (int k = 0; k < 8; ++k)
+            out[i] |= std::uint64_t(std::uint8_t(b[16 + 8 * i + k])) << (8 * k);
+    return out;
+}
+
+// Splits `in`, runs bde-normals `normals` on every tile in place, merges into `merged`;
+// bde-normals `normals` on the whole of `in` into `whole`.
+void tilePipeline(const TempDir& tmp, const std::string& in, const std::string& split,
+                  const std::string& normals, const std::string& ext) {
+    std::filesystem::remove_all(tmp.file("tiles"));
+    auto r = run(kTile + " split " + in + " " + tmp.file("tiles") + " " + split + " -q");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    const std::vector<std::string> tiles = tileFiles(tmp.file("tiles"));
+    ASSERT_GT(tiles.size(), 3u);
+    for (const std::string& t : tiles) {
+        r = run(kNormals + " -q " + normals + " " + t + " " + t);
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    }
+    r = run(kTile + " merge " + tmp.file("tiles") + " " + tmp.file("merged" + ext) + " -q");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    r = run(kNormals + " -q " + normals + " " + in + " " + tmp.file("whole" + ext));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+}
+
+TEST(BdeTile, NormalsOfTheTilesMergedAreTheWholeCloudsByteForByte) {
+    TempDir tmp;
+    struct Case {
+        std::string in, split, normals, ext;
+    };
+    const std::string table = dataPath("table_scene_mug_stereo_textured.pcd");
+    for (const Case& c :
+         {Case{dataPath("bun_zipper.ply"), "--size 0.05 --knn 16", "-k 16", ".ply"},
+          Case{table, "--size 0.25 --knn 10", "-k 10", ".pcd"},
+          Case{dataPath("bun_zipper.ply"), "--size 0.05 --radius 0.004", "--radius 0.004", ".bde"},
+          Case{dataPath("bun_zipper.ply"), "--size 0.05 --knn 30 --radius 0.003",
+               "-k 30 --radius 0.003 --weight-exponent 1", ".pcd"}}) {
+        SCOPED_TRACE(c.in + " " + c.split + " / " + c.normals);
+        tilePipeline(tmp, c.in, c.split, c.normals, c.ext);
+        const std::string whole = bytesOf(tmp.file("whole" + c.ext));
+        EXPECT_GT(whole.size(), 1000u);
+        EXPECT_TRUE(bytesOf(tmp.file("merged" + c.ext)) == whole);
+    }
+}
+
+TEST(BdeTile, GeoreferencedDoubleCoordinatesKeepTheirOriginAcrossTiles) {
+    // A wavy patch 500 km east and 5000 km north: float positions relative to an origin.
+    TempDir tmp;
+    std::string xyz;
+    char line[128];
+    for (int i = 0; i < 120; ++i)
+        for (int j = 0; j < 120; ++j) {
+            std::snprintf(line, sizeof line, "%.3f %.3f %.3f\n", 512345.0 + 0.25 * i + 0.01 * j,
+                          5432109.0 + 0.25 * j, 250.0 + std::sin(0.2 * i) * std::cos(0.15 * j));
+            xyz += line;
+        }
+    test::writeText(tmp.file("geo.xyz"), xyz);
+    tilePipeline(tmp, tmp.file("geo.xyz"), "--size 7 --knn 16", "-k 16", ".bde");
+    const std::string whole = bytesOf(tmp.file("whole.bde"));
+    EXPECT_NE(whole.find("origin"), std::string::npos);
+    EXPECT_TRUE(bytesOf(tmp.file("merged.bde")) == whole);
+}
+
+TEST(BdeTile, TilesHoldEveryPointInOneCoreInOrderAndTheirNeighboursInTheHalo) {
+    TempDir tmp;
+    const std::string in = dataPath("bun_zipper.ply");
+    auto r = run(kTile + " split " + in + " " + tmp.file("tiles") + " --size 0.03 --knn 16");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("35947 points into"), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("each tile's farthest 16th nearest neighbour"), std::string::npos)
+        << r.stderrText;
+    const PointCloud cloud = io::readCloud(in);
+    std::vector<int> cores(cloud.size(), 0);
+    std::size_t halo = 0;
+    for (const std::string& t : tileFiles(tmp.file("tiles"))) {
+        const std::vector<std::uint64_t> index = tileIndex(t);
+        const PointCloud tile = io::readCloud(t);
+        ASSERT_EQ(tile.size(), index.size()) << t;
+        for (std::size_t i = 0; i < index.size(); ++i) {
+            const std::uint64_t original = index[i] & ~(std::uint64_t(1) << 63);
+            if (i > 0) {
+                EXPECT_LT(index[i - 1] & ~(std::uint64_t(1) << 63), original) << t;
+            }
+            ASSERT_LT(original, cloud.size());
+            for (int k = 0; k < 3; ++k)
+                ASSERT_EQ(tile.positions[3 * i + k], cloud.positions[3 * original + k]);
+            if (index[i] >> 63)
+                ++halo;
+            else
+                ++cores[original];
+        }
+    }
+    EXPECT_EQ(std::count(cores.begin(), cores.end(), 1), std::ptrdiff_t(cloud.size()));
+    EXPECT_GT(halo, 0u);
+}
+
+TEST(BdeTile, WhatCannotBeMergedIsRefusedAndNothingIsWritten) {
+    TempDir tmp;
+    const std::string dir = tmp.file("tiles"), out = tmp.file("merged.ply");
+    auto r = run(kTile + " split " + dataPath("bun_zipper.ply") + " " + dir +
+                 " --size 0.04 --halo 0.005 -q");
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    const std::vector<std::string> tiles = tileFiles(dir);
+    const auto refused = [&](const std::string& expected) {
+        const auto m = run(kTile + " merge " + dir + " " + out);
+        EXPECT_EQ(m.exitCode, 2) << m.stderrText;
+        EXPECT_NE(m.stderrText.find(expected), std::string::npos) << m.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    };
+    // A stage that lost a point of a tile.
+    const std::string saved = bytesOf(tiles[1]);
+    PointCloud shorter = io::readCloud(tiles[1]);
+    shorter.resize(shorter.size() - 1);
+    io::writeCloud(shorter, tiles[1]);
+    refused(tiles[1] + ": has " + std::to_string(shorter.size()) + " points, its index " +
+            std::to_string(shorter.size() + 1));
+    test::writeText(tiles[1], saved);
+    // A tile gone, and an index that is not one.
+    std::filesystem::rename(tiles[2], tmp.file("away.bde"));
+    refused(tiles[2]);
+    std::filesystem::rename(tmp.file("away.bde"), tiles[2]);
+    const std::string index = bytesOf(dir + "/tiles.txt");
+    test::writeText(dir + "/tiles.txt", "bde-tile 1\npoints many\n");
+    refused("tiles.txt: line 2: points: expected the number of points");
+    test::writeText(dir + "/tiles.txt", index);
+    r = run(kTile + " merge " + dir + " " + out + " -q");
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_EQ(io::readCloud(out).size(), 35947u);
+}
+
+TEST(BdeTile, SplitNeedsTheNeighbourhoodAndASize) {
+    TempDir tmp;
+    const std::string split = kTile + " split " + dataPath("bunny.pcd") + " " + tmp.file("t");
+    for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+             {" --size 0.05", "expected the neighbourhood of the stage that follows"},
+             {" --size 0 --halo 0.01", "--size: expected a tile side above 0"},
+             {" --size 0.05 --halo -1", "--halo: expected a distance of 0 or more"},
+             {" --knn 16", "--size is required"}}) {
+        const auto r = run(split + args);
+        EXPECT_EQ(r.exitCode, 1) << args << ": " << r.stderrText;
+        EXPECT_NE(r.stderrText.find(expected), std::string::npos) << args << ": " << r.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(tmp.file("t/tiles.txt"))) << args;
+    }
+}
+
+}  // namespace
+}  // namespace bde
