@@ -35,7 +35,8 @@ PACKAGES=(
   libvtk9-dev                # bde-view (modules/view)
   xvfb xauth                 # an X server for bde-view's headless screenshots and tests
   xdotool                    # drives bde-view's window in its tests
-  parallel                   # GNU parallel: runs the distributed-render jobs (scripts/, a test)
+  parallel                   # GNU parallel: runs the tile and render jobs (scripts/, tests)
+  time                       # GNU time: peak memory of bde-bench scale's processes
   blender python3-numpy      # the Blender add-on (blender/) and its tests; Cycles as reference
   python3-dev pybind11-dev   # the Python module (python/; numpy above)
   python3-open3d python3-scipy  # its peers in scripts/bench_python.py (and that test)

@@ -37,6 +37,7 @@ if(BDE_BUILD_BENCH)
     bde-bench/normals_bench.cpp
     bde-bench/pcl_search_bench.cpp
     bde-bench/rays_bench.cpp
+    bde-bench/scale_bench.cpp
     bde-bench/render_bench.cpp
     bde-bench/view_bench.cpp
   )

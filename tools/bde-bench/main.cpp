@@ -10,6 +10,7 @@
 #include "normals_bench.h"
 #include "rays_bench.h"
 #include "render_bench.h"
+#include "scale_bench.h"
 #include "tool_main.h"
 #include "view_bench.h"
 
@@ -124,6 +125,19 @@ int main(int argc, char** argv) {
     vb->add_flag("!--no-peer", viewOpts.peer, "skip pcl_viewer");
     vb->add_flag("--json", json, "one JSON object per line");
 
+    bde::bench::ScaleBenchOptions scale;
+    scale.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* sc = app.add_subcommand(
+        "scale", "convert and the tile pipeline at growing sizes: time and peak memory");
+    sc->add_option("--sizes", scale.sizes, "points per generated cloud")
+        ->delimiter(',')
+        ->capture_default_str();
+    sc->add_option("--jobs", scale.jobs, "parallel tile jobs (0: the cores)")
+        ->capture_default_str();
+    sc->add_option("--work-dir", scale.workDir,
+                   "keep the files here (default: a temporary folder)");
+    sc->add_flag("--json", json, "one JSON object per line");
+
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         std::vector<bde::bench::Result> results;
         if (c->parsed()) results = bde::bench::runConvertBench(convert);
@@ -140,6 +154,7 @@ int main(int argc, char** argv) {
             results = bde::bench::runRenderBench(renderOpts);
         }
         if (vb->parsed()) results = bde::bench::runViewBench(viewOpts);
+        if (sc->parsed()) results = bde::bench::runScaleBench(scale);
         if (json) {
             for (const auto& r : results) bde::bench::printJson(r);
         } else {
