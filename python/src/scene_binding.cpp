@@ -246,6 +246,25 @@ void bindSceneClass(py::module_& m) {
             "camera", [](PythonScene& s) -> CameraDesc& { return s.desc.camera; },
             py::return_value_policy::reference_internal)
         .def_property_readonly(
+            "frames",
+            [](const PythonScene& s) {
+                std::vector<int> frames;
+                for (const CameraKey& k : s.desc.cameraPath) frames.push_back(k.frame);
+                return frames;
+            },
+            "The frames of the camera path's keys (<camera frame=\"F\">); empty: one still "
+            "camera.")
+        .def(
+            "set_frame",
+            [](PythonScene& s, int frame) {
+                if (s.desc.cameraPath.empty())
+                    throw UsageError("set_frame: the scene has no camera path");
+                s.desc.camera = cameraAtFrame(s.desc.cameraPath, frame);
+            },
+            "Puts the camera where the camera path has it at `frame` (interpolated between "
+            "keys), as bde-render --frame does.",
+            py::arg("frame"))
+        .def_property_readonly(
             "render", [](PythonScene& s) -> RenderSettings& { return s.desc.render; },
             py::return_value_policy::reference_internal, "The <render> settings.")
         .def_property_readonly(

@@ -77,6 +77,51 @@ TEST(PointCloud, RemovingFromAnOrganizedCloudMakesItUnorganized) {
     EXPECT_EQ(c.width, 3u);
 }
 
+// Three points with every kind of attribute, point i's values all derived from i.
+PointCloud everyAttribute() {
+    PointCloud c = threePoints();
+    c.normals = {0, 0, 1, 0, 1, 0, 1, 0, 0};
+    c.colors = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+    c.radii = {0.1f, 0.2f, 0.3f};
+    c.curvature = {0.01f, 0.02f, 0.03f};
+    c.objectIndex = {0, 1, 1};
+    c.objects.resize(2);
+    c.extras.push_back({"confidence", {0.5f, 0.6f, 0.7f}});
+    c.extras.push_back({"gps_time", {}, {1e9 + 0.125, 1e9 + 0.25, 1e9 + 0.375}, true});
+    c.origin = {500000, 5000000, 100};
+    c.viewpoint.position = {1, 2, 3};
+    return c;
+}
+
+TEST(PointCloud, SelectedPointsKeepEveryAttributeAndTheMetadata) {
+    const PointCloud c = everyAttribute();
+    const PointCloud s = selectPoints(c, {2, 0, 2});
+    EXPECT_NO_THROW(s.validate());
+    EXPECT_EQ(s.fieldNames(), c.fieldNames());
+    EXPECT_EQ(s.positions, (std::vector<float>{4, 5, 6, 0, 0, 0, 4, 5, 6}));
+    EXPECT_EQ(s.colors, (std::vector<std::uint8_t>{7, 8, 9, 1, 2, 3, 7, 8, 9}));
+    EXPECT_EQ(s.objectIndex, (std::vector<std::uint32_t>{1, 0, 1}));
+    EXPECT_EQ(s.extras[0].values, (std::vector<float>{0.7f, 0.5f, 0.7f}));
+    EXPECT_EQ(s.extras[1].doubles, (std::vector<double>{1e9 + 0.375, 1e9 + 0.125, 1e9 + 0.375}));
+    EXPECT_EQ(s.origin, c.origin);
+    EXPECT_EQ(s.viewpoint.position, c.viewpoint.position);
+    EXPECT_EQ(s.objects.size(), 2u);
+    EXPECT_EQ(s.width, 3u);
+}
+
+TEST(PointCloud, CopyingAPointCopiesEveryAttribute) {
+    const PointCloud c = everyAttribute();
+    PointCloud to = selectPoints(c, {0, 0});
+    copyPoint(c, 2, to, 1);
+    EXPECT_EQ(to.positions, (std::vector<float>{0, 0, 0, 4, 5, 6}));
+    EXPECT_EQ(to.normals, (std::vector<float>{0, 0, 1, 1, 0, 0}));
+    EXPECT_EQ(to.radii, (std::vector<float>{0.1f, 0.3f}));
+    EXPECT_EQ(to.curvature, (std::vector<float>{0.01f, 0.03f}));
+    EXPECT_EQ(to.intensity, (std::vector<float>{10, 30}));
+    EXPECT_EQ(to.objectIndex, (std::vector<std::uint32_t>{0, 1}));
+    EXPECT_EQ(to.extras[1].doubles, (std::vector<double>{1e9 + 0.125, 1e9 + 0.375}));
+}
+
 TEST(PackedRgb, RoundTripsAndMatchesPclLayout) {
     float f = packRgbFloat(0x12, 0x34, 0x56);
     std::uint32_t bits;

@@ -146,6 +146,28 @@ class Render(TempDirTest):
         transform = eval(repr(bde.Transform(rotate=(0, 0.4, 0))), {"bde": bde})
         np.testing.assert_array_equal(transform.rotate, np.float32([0, 0.4, 0]))
 
+    def test_a_camera_paths_frame_renders_as_bde_render_frame_does(self):
+        still = SCENE.format(illumination="hard", room=data("room.bde"),
+                             bunny=data("bun_zipper_res3.ply"))
+        keys = ('<camera frame="0" p_x="0.5" p_y="0.5" p_z="2.35" d_x="0.5" d_y="0.5" d_z="0" '
+                'up_x="0" up_y="1" up_z="0" angle_y="37"/>\n'
+                '  <camera frame="4" p_x="0.25" p_z="2.0"/>')
+        path = self.path("path.xml")
+        with open(path, "w") as f:
+            f.write(still.replace(still[still.index("<camera"):still.index("/>") + 2], keys))
+        scene = bde.Scene.read(path)
+        self.assertEqual(scene.frames, [0, 4])
+        scene.set_frame(2)
+        np.testing.assert_allclose(scene.camera.position, [0.375, 0.5, 2.175], rtol=1e-6)
+        out = self.path("frame.pfm")
+        tool("bde-render", "-q", path, "--frame", "2", "-o", out)
+        np.testing.assert_array_equal(bde.render(scene).image, bde.read_image(out))
+        with self.assertRaisesRegex(bde.UsageError, "runs from frame 0 to 4"):
+            scene.set_frame(5)
+        with self.assertRaisesRegex(bde.UsageError, "no camera path"):
+            bde.Scene().set_frame(0)
+        self.assertEqual(bde.Scene().frames, [])
+
     def test_errors(self):
         with self.assertRaisesRegex(bde.UsageError, "no objects"):
             bde.render(bde.Scene())

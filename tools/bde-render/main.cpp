@@ -163,6 +163,27 @@ std::optional<bde::PixelRect> partToRender(const Options& o, const bde::SceneDes
                           : bde::tool::parseCrop(o.crop);
 }
 
+// A part of the image to render: the scene renders the crop alone, not denoised (the merge
+// denoises the whole); returns what the part records of the render.
+bde::tool::PartSettings renderPart(bde::SceneDesc& scene, const bde::PixelRect& part,
+                                   std::string_view xml, std::optional<int> frame) {
+    bde::RenderSettings& r = scene.render;
+    const bde::tool::PartSettings settings{
+        bde::tool::renderFingerprint(xml, settingsText(scene, frame)), r.passes,
+        r.denoise && r.illumination == bde::RenderSettings::Illumination::MonteCarlo, r.exrHalf};
+    r.crop = part;
+    r.denoise = false;
+    return settings;
+}
+
+struct Timings {
+    double load = 0, write = 0;
+};
+
+void printSummary(const bde::render::BuildReport& build, std::size_t dropped,
+                  const bde::render::RenderScene& built, const bde::render::RenderStats& stats,
+                  const Timings& times, const std::string& output);
+
 void run(const Options& o) {
     if (o.init) return writeInit(o);
     if (o.merge) return mergeParts(o);
@@ -184,16 +205,8 @@ void run(const Options& o) {
     const std::optional<bde::PixelRect> part = partToRender(o, scene, format);
     if (!part)
         checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
-    bde::tool::PartSettings partSettings;
-    if (part) {
-        partSettings = {bde::tool::renderFingerprint(xml.view(), settingsText(scene, o.frame)),
-                        scene.render.passes,
-                        scene.render.denoise && scene.render.illumination ==
-                                                    bde::RenderSettings::Illumination::MonteCarlo,
-                        scene.render.exrHalf};
-        scene.render.crop = part;
-        scene.render.denoise = false;  // the merge denoises the whole image
-    }
+    const bde::tool::PartSettings partSettings =
+        part ? renderPart(scene, *part, xml.view(), o.frame) : bde::tool::PartSettings{};
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
@@ -226,10 +239,18 @@ void run(const Options& o) {
     else
         writeImage(image, std::move(passes), format, scene.render.passes, scene.render.exrHalf,
                    output);
-    const double writeSeconds = bde::secondsSince(t1);
+    const Timings times{loadSeconds, bde::secondsSince(t1)};
     if (o.quiet) return;
     // After the summary's progress bar: why the image may be black, if it is.
     for (const std::string& w : bde::render::imageWarnings(image)) warnings.push_back(w);
+    printSummary(build, dropped, built, stats, times, output);
+    for (const std::string& w : warnings)
+        std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+}
+
+void printSummary(const bde::render::BuildReport& build, std::size_t dropped,
+                  const bde::render::RenderScene& built, const bde::render::RenderStats& stats,
+                  const Timings& times, const std::string& output) {
     std::fprintf(stderr,
                  "%s: %zu surfels (%zu invalid points dropped, %zu normals estimated, %zu discs "
                  "left out without a normal, radius %s), %zu lights; "
@@ -241,10 +262,8 @@ void run(const Options& o) {
     std::fprintf(stderr,
                  "%s: time: load %.3f s, normals %.3f s, radii %.3f s, tree %.3f s%s, render %.3f "
                  "s, write %.3f s; wrote %s\n",
-                 kTool, loadSeconds, build.normalSeconds, build.radiusSeconds, build.treeSeconds,
-                 build.treeLoaded ? " (loaded)" : "", stats.seconds, writeSeconds, output.c_str());
-    for (const std::string& w : warnings)
-        std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+                 kTool, times.load, build.normalSeconds, build.radiusSeconds, build.treeSeconds,
+                 build.treeLoaded ? " (loaded)" : "", stats.seconds, times.write, output.c_str());
 }
 
 }  // namespace

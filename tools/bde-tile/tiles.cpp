@@ -240,42 +240,57 @@ std::vector<float> knnReach(const PointCloud& cloud, std::size_t k, int threads)
     return reach;
 }
 
+namespace {
+
+// Every point is in exactly one tile's core; InputError naming the index otherwise.
+void checkCores(const std::string& dir, const TileIndex& index, const std::string& indexPath) {
+    std::vector<std::uint8_t> seen(index.points, 0);
+    for (const std::string& file : index.files) {
+        const std::string idx = dir + "/" + file + ".idx";
+        for (const std::uint64_t m : readTileIndex(idx)) {
+            if (m & kHaloBit) continue;
+            if (m >= index.points || seen[m])
+                throw InputError(inFile(idx), "point " + std::to_string(m) +
+                                                  " is out of range or in two tiles' cores");
+            seen[m] = 1;
+        }
+    }
+    const auto missing = std::find(seen.begin(), seen.end(), 0);
+    if (missing != seen.end())
+        throw InputError(inFile(indexPath),
+                         "no tile holds point " + std::to_string(missing - seen.begin()) +
+                             " in its core: expected every tile the index names");
+}
+
+}  // namespace
+
+// One tile in memory at a time: the merged cloud is allocated once (with the first
+// tile's fields) and each tile's core points are copied to their places.
 PointCloud mergeTiles(const std::string& dir) {
     const std::string indexPath = dir + "/" + kIndexName;
     const TileIndex index = readIndex(indexPath);
-    PointCloud all;                                          // every tile's points, tile after tile
-    std::vector<std::size_t> where(index.points, SIZE_MAX);  // original index -> slot in all
+    checkCores(dir, index, indexPath);
+    PointCloud merged;
+    std::vector<std::string> fields;
     for (std::size_t t = 0; t < index.files.size(); ++t) {
         const std::string path = dir + "/" + index.files[t];
-        PointCloud tile = io::readCloud(path);
+        const PointCloud tile = io::readCloud(path);
         const std::vector<std::uint64_t> members = readTileIndex(path + ".idx");
-        if (members.size() != tile.size())
+        if (tile.size() != members.size())
             throw InputError(inFile(path),
                              "has " + std::to_string(tile.size()) + " points, its index " +
                                  std::to_string(members.size()) +
                                  ": expected the stage to keep every point of the tile, in order");
-        if (t > 0 && tile.fieldNames() != all.fieldNames())
+        if (t == 0) {
+            merged = selectPoints(tile, std::vector<std::size_t>(index.points, 0));
+            fields = tile.fieldNames();
+        } else if (tile.fieldNames() != fields) {
             throw InputError(inFile(path), "its fields differ from " + index.files[0] +
                                                "'s: expected every tile through the same stage");
-        for (std::size_t i = 0; i < members.size(); ++i) {
-            if (members[i] & kHaloBit) continue;
-            if (members[i] >= index.points || where[members[i]] != SIZE_MAX)
-                throw InputError(inFile(path + ".idx"),
-                                 "point " + std::to_string(members[i]) +
-                                     " is out of range or in two tiles' cores");
-            where[members[i]] = all.size() + i;
         }
-        if (t == 0)
-            all = std::move(tile);
-        else
-            appendPoints(all, tile);
+        for (std::size_t i = 0; i < members.size(); ++i)
+            if (!(members[i] & kHaloBit)) copyPoint(tile, i, merged, members[i]);
     }
-    const auto missing = std::find(where.begin(), where.end(), SIZE_MAX);
-    if (missing != where.end())
-        throw InputError(inFile(indexPath),
-                         "no tile holds point " + std::to_string(missing - where.begin()) +
-                             " in its core: expected every tile the index names");
-    PointCloud merged = selectPoints(all, where);
     if (std::size_t(index.width) * index.height == merged.size()) {
         merged.width = index.width;
         merged.height = index.height;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "bde/core/point_cloud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -163,25 +164,21 @@ PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>&
     return out;
 }
 
-void appendPoints(PointCloud& to, const PointCloud& from) {
-    if (to.fieldNames() != from.fieldNames())
-        throw InternalError("appendPoints: the clouds' fields differ");
-    const auto append = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
-    append(to.positions, from.positions);
-    append(to.normals, from.normals);
-    append(to.colors, from.colors);
-    append(to.radii, from.radii);
-    append(to.curvature, from.curvature);
-    append(to.intensity, from.intensity);
-    append(to.objectIndex, from.objectIndex);
-    for (std::size_t e = 0; e < to.extras.size(); ++e) {
-        if (to.extras[e].isDouble != from.extras[e].isDouble)
-            throw InternalError("appendPoints: field " + to.extras[e].name + "'s type differs");
-        append(to.extras[e].values, from.extras[e].values);
-        append(to.extras[e].doubles, from.extras[e].doubles);
+void copyPoint(const PointCloud& from, std::size_t i, PointCloud& to, std::size_t j) {
+    const auto copy = [&](const auto& a, auto& b, std::size_t stride) {
+        if (!a.empty()) std::copy_n(a.begin() + stride * i, stride, b.begin() + stride * j);
+    };
+    copy(from.positions, to.positions, 3);
+    copy(from.normals, to.normals, 3);
+    copy(from.colors, to.colors, 3);
+    copy(from.radii, to.radii, 1);
+    copy(from.curvature, to.curvature, 1);
+    copy(from.intensity, to.intensity, 1);
+    copy(from.objectIndex, to.objectIndex, 1);
+    for (std::size_t e = 0; e < from.extras.size(); ++e) {
+        copy(from.extras[e].values, to.extras[e].values, 1);
+        copy(from.extras[e].doubles, to.extras[e].doubles, 1);
     }
-    to.width = static_cast<std::uint32_t>(to.size());
-    to.height = 1;
 }
 
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b) {

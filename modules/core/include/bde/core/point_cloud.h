@@ -114,9 +114,9 @@ std::size_t removeInvalidPoints(PointCloud& cloud);
 /// and the cloud's origin, grid, objects and viewpoint; unorganized.
 PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>& which);
 
-/// Appends the points of `from` to `to`, which must have the same fields (else
-/// InternalError); `to`'s metadata stays, and it becomes unorganized.
-void appendPoints(PointCloud& to, const PointCloud& from);
+/// Overwrites point j of `to` with every attribute of point i of `from`, which must have
+/// the same fields (the callers check; see fieldNames).
+void copyPoint(const PointCloud& from, std::size_t i, PointCloud& to, std::size_t j);
 
 /// Packs 8-bit r g b into a float as PCL's "rgb" field does (0x00RRGGBB read as float).
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b);
