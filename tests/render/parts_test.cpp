@@ -131,6 +131,20 @@ TEST_F(Parts, PartsMissingOverlappingOrOfAnotherRenderAreRefusedAndNothingIsWrit
             "overlap.exr: overlaps the part " + p0 + " at pixel (0, 5)");
     refused(tmp.file("plain.exr"), "plain.exr: not a part of a render");
     refused(tmp.file("none.exr"), "none.exr");
+    // A part that lost a pass, and one placed outside its image.
+    io::ExrChannels exr = io::readExr(p1);
+    Image image(exr.width, exr.height);
+    for (std::size_t i = 0; i < exr.channels.at("R").size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            image.rgb[3 * i + c] = exr.channels.at(std::string(1, "RGB"[c]))[i];
+    io::writeExr(image, {}, tmp.file("bare.exr"), false, &exr.placement);
+    refused(p0 + " " + tmp.file("bare.exr") + " " + p2,
+            "bare.exr: expected the channel albedo.R that every part of a render holds");
+    io::ExrPlacement outside = exr.placement;
+    outside.window = {30, 25, 70, 35};
+    io::writeExr(image, {}, tmp.file("outside.exr"), false, &outside);
+    refused(p0 + " " + tmp.file("outside.exr"),
+            "outside.exr: its data window lies outside its display window");
     tool("--merge " + p0 + " " + p1 + " " + p2 + " -o " + out);  // and all three merge
 }
 

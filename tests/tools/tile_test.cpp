@@ -164,6 +164,16 @@ TEST(BdeTile, WhatCannotBeMergedIsRefusedAndNothingIsWritten) {
     test::writeText(dir + "/tiles.txt", "bde-tile 1\npoints many\n");
     refused("tiles.txt: line 2: points: expected the number of points");
     test::writeText(dir + "/tiles.txt", index);
+    // A point index cut short, and one that puts a point into two cores.
+    const std::string idx = bytesOf(tiles[0] + ".idx");
+    test::writeText(tiles[0] + ".idx", idx.substr(0, idx.size() - 3));
+    refused(tiles[0] + ".idx: its count (");
+    std::string twice = bytesOf(tiles[1] + ".idx");
+    std::size_t core = 16;
+    while (std::uint8_t(twice[core + 7]) & 0x80) core += 8;  // the first core point
+    test::writeText(tiles[0] + ".idx", idx.substr(0, 16) + twice.substr(core, 8) + idx.substr(24));
+    refused("is out of range or in two tiles' cores");
+    test::writeText(tiles[0] + ".idx", idx);
     r = run(kTile + " merge " + dir + " " + out + " -q");
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_EQ(io::readCloud(out).size(), 35947u);
