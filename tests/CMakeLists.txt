@@ -34,6 +34,7 @@ add_executable(bde_io_tests
   io/round_trip_test.cpp
   io/scene_xml_test.cpp
   io/sniff_test.cpp
+  io/stream_test.cpp
 )
 target_link_libraries(bde_io_tests PRIVATE bde::io bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_io_tests)

@@ -59,7 +59,8 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
     test::writeText(scene, "<scene><object path=\"" + clouds.bare +
                                "\"/><render width=\"32\" height=\"24\"/></scene>");
     const Case cases[] = {
-        {"bde-convert", clouds.bare + " " + out, {"reading", "writing"}},
+        {"bde-convert", clouds.bare + " " + out, {"converting"}},  // streamed
+        {"bde-convert", clouds.bare + " " + clouds.tmp.file("o.las"), {"reading", "writing"}},
         {"bde-info", clouds.bare, {"reading", "spacing"}},
         {"bde-normals",
          clouds.bare + " " + out + " --orient mst",
@@ -99,7 +100,7 @@ TEST(ProgressBars, AnErrorAfterABarStartsOnALineOfItsOwn) {
     const auto r = run(toolPath("bde-convert") + " " + tmp.file("bad.xyz") + " " +
                        tmp.file("o.pcd") + " --progress");
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.stderrText.find("bde-convert: reading ["), std::string::npos) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("bde-convert: converting ["), std::string::npos) << r.stderrText;
     EXPECT_NE(r.stderrText.find("\nbde-convert: error: "), std::string::npos) << r.stderrText;
     EXPECT_NE(r.stderrText.find("line 5001"), std::string::npos) << r.stderrText;
 }

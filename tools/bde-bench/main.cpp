@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     sc->add_option("--jobs", scale.jobs, "parallel tile jobs (0: the cores)")
         ->capture_default_str();
+    sc->add_flag("!--no-tiles", scale.tiles, "only convert and bde-info, not the tile pipeline");
     sc->add_option("--work-dir", scale.workDir,
                    "keep the files here (default: a temporary folder)");
     sc->add_flag("--json", json, "one JSON object per line");

@@ -69,16 +69,34 @@ std::string note(std::size_t n, const Run& ours, const std::string& extra) {
     return text;
 }
 
-// bde-convert against pcl_converter, binary PCD to binary PLY.
-Result convertCase(const std::string& tools, const std::string& dir, std::size_t n) {
-    const std::string in = dir + "/cloud.pcd";
-    const Run ours = measure(tools + "/bde-convert -q " + in + " " + dir + "/ours.ply", dir);
-    const Run peer = measure("pcl_converter " + in + " " + dir + "/peer.ply -f binary", dir);
+std::string millions(std::size_t n) { return std::to_string(n / 1000000) + "M"; }
+
+// bde-convert from `in` to `out`, against pcl_converter (binary output) when `peer`.
+Result convertCase(const std::string& tools, const std::string& dir, std::size_t n,
+                   const std::string& in, const std::string& out, bool peer) {
+    const std::string from = dir + "/" + in, to = dir + "/ours." + out;
+    const Run ours = measure(tools + "/bde-convert -q " + from + " " + to, dir);
+    const std::string name =
+        "convert_" + in.substr(in.rfind('.') + 1) + "_to_" + out + "_" + millions(n);
+    if (!peer) return {"scale", name, ours.seconds, "", 0.0, note(n, ours, "")};
+    const Run theirs =
+        measure("pcl_converter " + from + " " + dir + "/peer." + out + " -f binary", dir);
     char peerNote[64];
-    std::snprintf(peerNote, sizeof peerNote, "; pcl_converter peak %.0f MB", peer.peakMb);
-    return {"scale",      "convert_pcd_to_ply_" + std::to_string(n / 1000000) + "M",
-            ours.seconds, "pcl",
-            peer.seconds, note(n, ours, peerNote)};
+    std::snprintf(peerNote, sizeof peerNote, "; pcl_converter peak %.0f MB", theirs.peakMb);
+    return {"scale", name, ours.seconds, "pcl", theirs.seconds, note(n, ours, peerNote)};
+}
+
+// The streamed conversions (and LAS, through a whole cloud), then bde-info.
+std::vector<Result> convertCases(const std::string& tools, const std::string& dir, std::size_t n) {
+    std::vector<Result> results;
+    results.push_back(convertCase(tools, dir, n, "cloud.pcd", "ply", true));
+    results.push_back(convertCase(tools, dir, n, "ours.ply", "pcd", true));
+    results.push_back(convertCase(tools, dir, n, "cloud.pcd", "xyz", false));
+    results.push_back(convertCase(tools, dir, n, "cloud.pcd", "las", false));
+    const Run info = measure(tools + "/bde-info -q " + dir + "/cloud.pcd", dir);
+    results.push_back({"scale", "info_pcd_" + millions(n), info.seconds, "", 0.0,
+                       note(n, info, " (spacing of the first 4M points)")});
+    return results;
 }
 
 // The tile pipeline against bde-normals on the whole cloud.
@@ -104,8 +122,7 @@ Result tileCase(const std::string& tools, const std::string& dir, std::size_t n,
                   split.seconds, split.peakMb, jobs, normals.seconds, normals.peakMb, merge.seconds,
                   merge.peakMb, whole.peakMb,
                   sameBytes(dir + "/whole.pcd", dir + "/merged.pcd") ? "identical" : "DIFFERENT");
-    return {"scale",       "normals_tiled_" + std::to_string(n / 1000000) + "M",
-            tiled.seconds, "whole",
+    return {"scale",       "normals_tiled_" + millions(n), tiled.seconds, "whole",
             whole.seconds, note(n, tiled, extra)};
 }
 
@@ -128,8 +145,8 @@ std::vector<Result> runScaleBench(const ScaleBenchOptions& options) {
     for (std::size_t n : options.sizes) {
         io::writeCloud(scanOrderedSurface(n), dir + "/cloud.pcd",
                        {io::Format::Pcd, io::Encoding::Binary});
-        results.push_back(convertCase(options.toolsDir, dir, n));
-        results.push_back(tileCase(options.toolsDir, dir, n, jobs));
+        for (const Result& r : convertCases(options.toolsDir, dir, n)) results.push_back(r);
+        if (options.tiles) results.push_back(tileCase(options.toolsDir, dir, n, jobs));
     }
     if (ownDir) std::filesystem::remove_all(dir);
     return results;

@@ -1,12 +1,14 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-convert: any supported cloud format to any other (BDE, PCD, PLY, XYZ, LAS), "-" for
-// stdin/stdout, with a one-line summary of what was read and written.
+// stdin/stdout, with a one-line summary of what was read and written. Streams a chunk of
+// points at a time where the formats allow (bde/io/cloud_stream.h).
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "bde/io/cloud_io.h"
+#include "bde/io/cloud_stream.h"
 
 #include "tool_main.h"
 
@@ -54,7 +56,8 @@ bde::io::Encoding validate(const Options& o, bde::io::Format outFormat) {
     if (outFormat == bde::io::Format::Ply && e == Encoding::BinaryCompressed)
         throw bde::UsageError("binary_compressed exists only for pcd");
     if (outFormat == bde::io::Format::Las && given && e != Encoding::Binary)
-        throw bde::UsageError("las is a binary format; ascii and binary_compressed need pcd or ply");
+        throw bde::UsageError(
+            "las is a binary format; ascii and binary_compressed need pcd or ply");
     return text ? Encoding::Ascii : e;
 }
 
@@ -81,20 +84,20 @@ void run(const Options& o) {
     if (!o.from.empty()) r.format = parseFormat(o.from);
     r.keepInvalid = o.keepInvalid;
     r.progress = bars.phase("reading");
-    ReadReport report;
-    bde::PointCloud cloud = readCloud(o.input, r, &report);
-
-    std::vector<std::string> notes = report.notes;
-    writeCloud(cloud, o.output, w, &notes);
+    std::vector<std::string> notes;
+    // Streamed, reading and writing are one phase; through a whole cloud, two.
+    const ConvertReport report =
+        convertCloud(o.input, o.output, r, w, &notes, bars.phase("converting"));
     if (o.quiet) return;
     for (const auto& n : notes) std::cerr << kTool << ": note: " << n << '\n';
     std::string fields;
-    for (const auto& f : cloud.fieldNames()) fields += (fields.empty() ? "" : " ") + f;
-    std::cerr << kTool << ": read " << report.pointsRead << " points (" << formatName(report.format)
-              << " " << report.encoding << "), kept " << cloud.size();
-    if (report.invalidDropped) std::cerr << ", dropped " << report.invalidDropped << " invalid";
-    if (report.invalidKept) std::cerr << " (" << report.invalidKept << " invalid kept)";
-    if (cloud.isOrganized()) std::cerr << ", organized " << cloud.width << "x" << cloud.height;
+    for (const auto& f : report.fields) fields += (fields.empty() ? "" : " ") + f;
+    const ReadReport& read = report.read;
+    std::cerr << kTool << ": read " << read.pointsRead << " points (" << formatName(read.format)
+              << " " << read.encoding << "), kept " << report.written;
+    if (read.invalidDropped) std::cerr << ", dropped " << read.invalidDropped << " invalid";
+    if (read.invalidKept) std::cerr << " (" << read.invalidKept << " invalid kept)";
+    if (report.height > 1) std::cerr << ", organized " << report.width << "x" << report.height;
     std::cerr << "; fields: " << fields << '\n';
 }
 

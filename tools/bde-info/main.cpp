@@ -1,6 +1,7 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
-// bde-info: what a cloud file holds: points, fields, bounds, spacing, invalid points.
+// bde-info: what a cloud file holds: points, fields, bounds, spacing, invalid points; read
+// in one streamed pass, so that files larger than memory are described too.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <limits>
 
 #include "bde/io/cloud_io.h"
+#include "bde/io/cloud_stream.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/render/camera.h"
 
@@ -59,22 +61,67 @@ Spacing spacingOf(const bde::PointCloud& cloud, const bde::Progress& progress) {
 
 // A coordinate as text: six digits (%g), or ten for a georeferenced cloud, whose
 // coordinates need them to stay whole (4000387.25, not 4.00039e+06).
-std::string coordinateText(const bde::PointCloud& cloud, double v) {
+std::string coordinateText(const Eigen::Vector3d& origin, double v) {
     char text[32];
-    std::snprintf(text, sizeof text, cloud.origin.isZero(0) ? "%g" : "%.10g", v);
+    std::snprintf(text, sizeof text, origin.isZero(0) ? "%g" : "%.10g", v);
     return text;
 }
 
+// The spacing is measured on the first kSpacingPoints points (file order: a scan's points
+// are near their neighbours in it), so that bde-info's memory stays bounded.
+constexpr std::size_t kSpacingPoints = std::size_t(1) << 22;
+
+// What bde-info prints, gathered a chunk at a time (bde/io/cloud_stream.h): a file larger
+// than memory is described in one pass.
+class Description : public bde::io::ChunkConsumer {
+  public:
+    void begin(const bde::io::StreamInfo& info) override {
+        info_ = info;
+        points_ = 0;
+        box_.setEmpty();
+        sample_ = bde::PointCloud{};
+        first_ = true;
+    }
+    void chunk(const bde::PointCloud& chunk) override {
+        if (first_) {  // the file's fields, objects, origin, grid and viewpoint
+            header_ = bde::selectPoints(chunk, {});
+            fields_ = chunk.fieldNames();
+            first_ = false;
+        }
+        points_ += chunk.size();
+        box_.extend(chunk.bounds());
+        const std::size_t room = kSpacingPoints - std::min(kSpacingPoints, sample_.size());
+        const std::size_t take = std::min(room, chunk.size());
+        sample_.positions.insert(sample_.positions.end(), chunk.positions.begin(),
+                                 chunk.positions.begin() + 3 * take);
+    }
+
+    const bde::io::StreamInfo& info() const { return info_; }
+    std::size_t points() const { return points_; }
+    const Eigen::AlignedBox3f& box() const { return box_; }
+    const bde::PointCloud& header() const { return header_; }
+    const std::vector<std::string>& fields() const { return fields_; }
+    const bde::PointCloud& sample() const { return sample_; }
+
+  private:
+    bde::io::StreamInfo info_;
+    std::size_t points_ = 0;
+    Eigen::AlignedBox3f box_;
+    bde::PointCloud header_, sample_;
+    std::vector<std::string> fields_;
+    bool first_ = true;
+};
+
 // The centre and the camera bde-render would frame the cloud with (no <camera>), in cloud
 // coordinates (the origin of a georeferenced cloud included).
-void printSuggestedCamera(const bde::PointCloud& cloud) {
-    const Eigen::AlignedBox3f b = cloud.bounds();
-    const Eigen::AlignedBox3f box((cloud.origin + b.min().cast<double>()).cast<float>(),
-                                  (cloud.origin + b.max().cast<double>()).cast<float>());
+void printSuggestedCamera(const Eigen::AlignedBox3f& b, const bde::PointCloud& header) {
+    const Eigen::Vector3d& origin = header.origin;
+    const Eigen::AlignedBox3f box((origin + b.min().cast<double>()).cast<float>(),
+                                  (origin + b.max().cast<double>()).cast<float>());
     bde::CameraDesc base;
     base.angleY = 40.0f;
-    const bde::CameraDesc c = bde::render::frameCamera(base, box, 640, 480, &cloud.viewpoint);
-    const auto n = [&cloud](double v) { return coordinateText(cloud, v); };
+    const bde::CameraDesc c = bde::render::frameCamera(base, box, 640, 480, &header.viewpoint);
+    const auto n = [&origin](double v) { return coordinateText(origin, v); };
     std::printf("centre:    %s %s %s\n", n(box.center().x()).c_str(), n(box.center().y()).c_str(),
                 n(box.center().z()).c_str());
     std::printf(
@@ -86,6 +133,26 @@ void printSuggestedCamera(const bde::PointCloud& cloud) {
         c.up.y(), c.up.z());
 }
 
+void printGeometry(const Description& d) {
+    const bde::PointCloud& h = d.header();
+    if (!h.origin.isZero(0))
+        std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n", h.origin.x(),
+                    h.origin.y(), h.origin.z());
+    if (!h.grid.empty())
+        std::printf("grid:      scale %.17g %.17g %.17g, offset %.17g %.17g %.17g\n",
+                    h.grid.scale.x(), h.grid.scale.y(), h.grid.scale.z(), h.grid.offset.x(),
+                    h.grid.offset.y(), h.grid.offset.z());
+    const Eigen::AlignedBox3f& box = d.box();
+    if (box.isEmpty()) return;
+    const Eigen::Vector3d lo = h.origin + box.min().cast<double>();
+    const Eigen::Vector3d hi = h.origin + box.max().cast<double>();
+    const auto n = [&h](double v) { return coordinateText(h.origin, v); };
+    std::printf("bounds:    [%s %s %s] .. [%s %s %s]\n", n(lo.x()).c_str(), n(lo.y()).c_str(),
+                n(lo.z()).c_str(), n(hi.x()).c_str(), n(hi.y()).c_str(), n(hi.z()).c_str());
+    std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
+    printSuggestedCamera(box, h);
+}
+
 void run(const Options& o) {
     using namespace bde::io;
     const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
@@ -93,42 +160,27 @@ void run(const Options& o) {
     if (!o.from.empty()) r.format = parseFormat(o.from);
     r.keepInvalid = true;  // count them, drop nothing
     r.progress = bars.phase("reading");
-    ReadReport report;
-    bde::PointCloud cloud = readCloud(o.input, r, &report);
-    const Spacing spacing = spacingOf(cloud, bars.phase("spacing"));
+    Description d;
+    const ReadReport report = streamCloud(o.input, r, d);
+    const Spacing spacing = spacingOf(d.sample(), bars.phase("spacing"));
     std::string fields;
-    for (const auto& f : cloud.fieldNames()) fields += (fields.empty() ? "" : " ") + f;
+    for (const auto& f : d.fields()) fields += (fields.empty() ? "" : " ") + f;
     std::printf("file:      %s\n", o.input.c_str());
     std::printf("format:    %s %s\n", formatName(report.format).c_str(), report.encoding.c_str());
-    std::printf("points:    %zu\n", cloud.size());
-    if (cloud.isOrganized()) std::printf("organized: %u x %u\n", cloud.width, cloud.height);
+    std::printf("points:    %zu\n", d.points());
+    if (d.info().height > 1) std::printf("organized: %u x %u\n", d.info().width, d.info().height);
     std::printf("invalid:   %zu (NaN or Inf coordinates)\n", report.invalidKept);
     std::printf("fields:    %s\n", fields.c_str());
-    if (!cloud.objects.empty()) {
-        std::printf("objects:   %zu\n", cloud.objects.size());
-        for (const auto& obj : cloud.objects) std::printf("  - %s\n", obj.name.c_str());
+    if (!d.header().objects.empty()) {
+        std::printf("objects:   %zu\n", d.header().objects.size());
+        for (const auto& obj : d.header().objects) std::printf("  - %s\n", obj.name.c_str());
     }
-    auto box = cloud.bounds();
-    if (!cloud.origin.isZero(0))
-        std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n",
-                    cloud.origin.x(), cloud.origin.y(), cloud.origin.z());
-    if (!cloud.grid.empty())
-        std::printf("grid:      scale %.17g %.17g %.17g, offset %.17g %.17g %.17g\n",
-                    cloud.grid.scale.x(), cloud.grid.scale.y(), cloud.grid.scale.z(),
-                    cloud.grid.offset.x(), cloud.grid.offset.y(), cloud.grid.offset.z());
-    if (!box.isEmpty()) {
-        const Eigen::Vector3d lo = cloud.origin + box.min().cast<double>();
-        const Eigen::Vector3d hi = cloud.origin + box.max().cast<double>();
-        const auto n = [&cloud](double v) { return coordinateText(cloud, v); };
-        std::printf("bounds:    [%s %s %s] .. [%s %s %s]\n", n(lo.x()).c_str(), n(lo.y()).c_str(),
-                    n(lo.z()).c_str(), n(hi.x()).c_str(), n(hi.y()).c_str(), n(hi.z()).c_str());
-        std::printf("extent:    %g %g %g\n", box.sizes().x(), box.sizes().y(), box.sizes().z());
-        printSuggestedCamera(cloud);
-    }
+    printGeometry(d);
     if (spacing.used > 0)
-        std::printf("spacing:   mean %g, median %g (nearest-neighbour distance of %zu points)\n",
-                    spacing.mean, spacing.median, spacing.used);
-    const auto& v = cloud.viewpoint;
+        std::printf("spacing:   mean %g, median %g (nearest-neighbour distance of %zu points%s)\n",
+                    spacing.mean, spacing.median, spacing.used,
+                    d.points() > d.sample().size() ? ", the first in the file" : "");
+    const auto& v = d.header().viewpoint;
     if (!v.isDefault())
         std::printf("viewpoint: %g %g %g, orientation %g %g %g %g (w x y z)\n", v.position.x(),
                     v.position.y(), v.position.z(), v.orientation.w(), v.orientation.x(),

@@ -181,6 +181,25 @@ void copyPoint(const PointCloud& from, std::size_t i, PointCloud& to, std::size_
     }
 }
 
+void appendPoints(PointCloud& to, const PointCloud& from) {
+    if (to.extras.size() != from.extras.size())
+        throw InternalError("appendPoints: the clouds' extra fields differ");
+    const auto append = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
+    append(to.positions, from.positions);
+    append(to.normals, from.normals);
+    append(to.colors, from.colors);
+    append(to.radii, from.radii);
+    append(to.curvature, from.curvature);
+    append(to.intensity, from.intensity);
+    append(to.objectIndex, from.objectIndex);
+    for (std::size_t e = 0; e < from.extras.size(); ++e) {
+        append(to.extras[e].values, from.extras[e].values);
+        append(to.extras[e].doubles, from.extras[e].doubles);
+    }
+    to.width = static_cast<std::uint32_t>(to.size());
+    to.height = 1;
+}
+
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     const std::uint32_t bits = (std::uint32_t(r) << 16) | (std::uint32_t(g) << 8) | b;
     float f;

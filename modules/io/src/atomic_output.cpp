@@ -181,6 +181,44 @@ void AtomicOutput::write(std::string_view bytes) {
     if (!writeAll(fd_, bytes))
         throw InternalError((path_ == "-" ? std::string("<stdout>") : path_) +
                             ": cannot write: " + systemError());
+    size_ += bytes.size();
+}
+
+void AtomicOutput::rewind() {
+    if (writesThrough()) throw InternalError(path_ + ": output written through cannot rewind");
+    if (::ftruncate(fd_, 0) != 0 || ::lseek(fd_, 0, SEEK_SET) != 0)
+        throw InternalError(path_ + ": cannot rewrite output: " + systemError());
+    size_ = 0;
+}
+
+namespace {
+
+// Copies `count` bytes at `from` to `to` in fd, in blocks, from the end when moving
+// forward so that nothing is overwritten before it is read.
+bool moveBytes(int fd, std::size_t from, std::size_t to, std::size_t count) {
+    std::string block(std::size_t(1) << 20, '\0');
+    for (std::size_t done = 0; done < count;) {
+        const std::size_t n = std::min(block.size(), count - done);
+        const std::size_t at = to > from ? count - done - n : done;
+        if (::pread(fd, block.data(), n, off_t(from + at)) != ssize_t(n) ||
+            ::pwrite(fd, block.data(), n, off_t(to + at)) != ssize_t(n))
+            return false;
+        done += n;
+    }
+    return true;
+}
+
+}  // namespace
+
+void AtomicOutput::replaceStart(std::size_t oldSize, std::string_view start) {
+    if (writesThrough()) throw InternalError(path_ + ": output written through cannot be patched");
+    const std::size_t rest = size_ - oldSize;
+    bool ok = moveBytes(fd_, oldSize, start.size(), rest) &&
+              ::pwrite(fd_, start.data(), start.size(), 0) == ssize_t(start.size());
+    if (ok && start.size() < oldSize) ok = ::ftruncate(fd_, off_t(start.size() + rest)) == 0;
+    ok = ok && ::lseek(fd_, 0, SEEK_END) >= 0;
+    if (!ok) throw InternalError(path_ + ": cannot write output file: " + systemError());
+    size_ = start.size() + rest;
 }
 
 void AtomicOutput::commit() {

@@ -110,26 +110,6 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
 
 // ---- version 2 -------------------------------------------------------------------------
 
-// Appends every attribute of a block of points to `cloud` but the object index, which
-// the reader sets per block; both have the same attribute set.
-void appendBlock(PointCloud& cloud, const PointCloud& part) {
-    auto app = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
-    app(cloud.positions, part.positions);
-    app(cloud.normals, part.normals);
-    app(cloud.colors, part.colors);
-    app(cloud.radii, part.radii);
-    app(cloud.curvature, part.curvature);
-    app(cloud.intensity, part.intensity);
-    if (cloud.extras.empty()) {
-        cloud.extras = part.extras;
-    } else {
-        for (std::size_t e = 0; e < part.extras.size(); ++e) {
-            app(cloud.extras[e].values, part.extras[e].values);
-            app(cloud.extras[e].doubles, part.extras[e].doubles);
-        }
-    }
-}
-
 void readTransform(TextScanner& text, Transform& t) {
     while (!text.atLineEnd()) {
         std::string key(text.token());
@@ -290,18 +270,21 @@ class Version2Reader {
         const long countLine = text_.line() - 1;
         const std::size_t n = static_cast<std::size_t>(count);
         PointCloud part;
-        readAsciiRows(
-            text_, columns_,
+        ColumnRows rows(
+            columns_,
             {n, ErrorLocation{text_.file(), countLine, -1, "points"},
              ErrorLocation{text_.file(), countLine, -1, "fields"}, "point", "points", true},
-            part);
+            text_);
+        std::vector<double> wide;  // stays empty: BDE's positions are float, its origin given
+        rows.next(part, n, wide);
+        text_ = rows.text();
         if (inObject_)
             cloud_.objectIndex.insert(cloud_.objectIndex.end(), n,
                                       static_cast<std::uint32_t>(cloud_.objects.size() - 1));
         if (!sawPoints_)
             adoptArrays(std::move(part));  // the first block sets the attribute arrays
         else
-            appendBlock(cloud_, part);
+            appendPoints(cloud_, part);  // same fields: the one fields line
         sawPoints_ = true;
     }
     // The cloud takes `first`'s attribute arrays, keeping what the header lines set.
@@ -378,15 +361,24 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
     return cloud;
 }
 
-void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
-    std::string& out = sink.buffer;
-    out += "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
-    out += BDE_VERSION_STRING;
-    out += "\nfields";
+namespace {
+
+// The columns of a BDE file: every attribute but the object index (objects are blocks).
+std::vector<OutputColumn> bdeColumns(const PointCloud& cloud, std::vector<std::string>& notes) {
     std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Bde, notes, false);
     columns.erase(std::remove_if(columns.begin(), columns.end(),
                                  [](const OutputColumn& c) { return c.name == "object"; }),
                   columns.end());
+    return columns;
+}
+
+// The lines before the first object or points block: version, fields, viewpoint, origin,
+// grid and the organized layout of `s`.
+std::string bdeHeader(const PointCloud& cloud, const std::vector<OutputColumn>& columns,
+                      const CloudSummary& s) {
+    std::string out = "2\n# BDE ASCII point cloud, version 2 (docs/formats.md); written by BDE ";
+    out += BDE_VERSION_STRING;
+    out += "\nfields";
     for (const auto& c : columns)
         out += ' ' + c.name + (c.source == OutputColumn::Source::Double ? ":double" : "");
     out += '\n';
@@ -420,10 +412,39 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
         }
         out += '\n';
     }
-    if (cloud.isOrganized())
-        out +=
-            "organized " + std::to_string(cloud.width) + ' ' + std::to_string(cloud.height) + '\n';
+    if (s.height > 1)
+        out += "organized " + std::to_string(s.width) + ' ' + std::to_string(s.height) + '\n';
+    return out;
+}
 
+// A cloud without objects: the header, then one points block.
+class BdeRowWriter final : public RowWriter {
+  public:
+    std::string header(const PointCloud& prototype, const CloudSummary& summary,
+                       std::vector<std::string>& notes) const override {
+        if (!prototype.objects.empty())
+            throw InternalError("BDE's row writer is for clouds without objects");
+        return bdeHeader(prototype, bdeColumns(prototype, notes), summary) + "points " +
+               std::to_string(summary.points) + '\n';
+    }
+    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+        std::vector<std::string> again;  // the header's notes, already given
+        appendRows(bdeColumns(chunk, again), chunk.size(), false, sink);
+    }
+};
+
+}  // namespace
+
+std::unique_ptr<RowWriter> bdeRowWriter() { return std::make_unique<BdeRowWriter>(); }
+
+void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
+    if (cloud.objects.empty()) {
+        writeAllRows(BdeRowWriter(), cloud, sink, notes);
+        return;
+    }
+    std::string& out = sink.buffer;
+    const std::vector<OutputColumn> columns = bdeColumns(cloud, notes);
+    out += bdeHeader(cloud, columns, CloudSummary::of(cloud));
     auto writeRows = [&](std::size_t count, auto&& pointAt) {
         out += "points " + std::to_string(count) + '\n';
         for (std::size_t j = 0; j < count; ++j) {
@@ -436,10 +457,6 @@ void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>&
             sink.rowDone();
         }
     };
-    if (cloud.objects.empty()) {
-        writeRows(cloud.size(), [](std::size_t j) { return j; });
-        return;
-    }
     // One block per object, its points in cloud order. Without an object index every
     // point is in object 0.
     std::vector<std::vector<std::size_t>> members(cloud.objects.size());

@@ -137,15 +137,53 @@ void refuseForeignFormats(std::string_view bytes, const std::string& name) {
 
 }  // namespace
 
+namespace detail {
+
+Format inputFormat(const std::string& path, std::string_view bytes, const ReadOptions& options) {
+    if (options.format) return *options.format;
+    // Content that is unmistakable (PLY magic, PCD header, BDE version line) wins;
+    // otherwise the extension decides, so that a broken .bde file gets BDE's error
+    // message rather than XYZ's.
+    const Format sniffed = sniffFormat(bytes.substr(0, 4096));
+    const auto ext = path != "-" ? formatFromExtension(path) : std::nullopt;
+    return (sniffed == Format::Xyz && ext) ? *ext : sniffed;
+}
+
+void checkReadable(std::string_view bytes, const std::string& name, Format format) {
+    // Wherever XYZ would read it (sniffed or asked for): these bytes are never XYZ.
+    if (format == Format::Xyz) refuseForeignFormats(bytes, name);
+    if (bytes.empty()) throw InputError(inFile(name), "empty file, expected a point cloud");
+}
+
+void nameObjects(PointCloud& cloud, const std::string& name) {
+    // PCD and PLY carry an "object" index but not the objects: name them by number.
+    if (!cloud.hasObjectIndex() || !cloud.objects.empty()) return;
+    std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
+    if (most > maxObjectIndex(cloud.size()))
+        throw InputError(ErrorLocation{name, -1, -1, "object"},
+                         "object index " + std::to_string(most) + " exceeds " +
+                             std::to_string(maxObjectIndex(cloud.size())) +
+                             " (the larger of 65535 and the point count)");
+    for (std::uint32_t k = 0; k <= most; ++k)
+        cloud.objects.push_back(CloudObject{"object " + std::to_string(k), {}, {}});
+}
+
+void keepOrDropInvalid(PointCloud& cloud, bool keepInvalid, ReadReport& report) {
+    if (keepInvalid)
+        report.invalidKept += countInvalid(cloud);
+    else
+        report.invalidDropped += removeInvalidPoints(cloud);
+}
+
+}  // namespace detail
+
 PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
                                const ReadOptions& options, ReadReport* report) {
     ReadReport local;
     ReadReport& r = report ? *report : local;
     r = ReadReport{};
-    Format format = options.format ? *options.format : sniffFormat(bytes.substr(0, 4096));
-    // Wherever XYZ would read it (sniffed or asked for): these bytes are never XYZ.
-    if (format == Format::Xyz) refuseForeignFormats(bytes, name);
-    if (bytes.empty()) throw InputError(inFile(name), "empty file, expected a point cloud");
+    const Format format = options.format ? *options.format : sniffFormat(bytes.substr(0, 4096));
+    detail::checkReadable(bytes, name, format);
     r.format = format;
     PointCloud cloud;
     switch (format) {
@@ -165,23 +203,9 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
             cloud = detail::readLas(bytes, name, r, options.progress);
             break;
     }
-    // PCD and PLY carry an "object" index but not the objects: name them by number.
-    if (cloud.hasObjectIndex() && cloud.objects.empty()) {
-        std::uint32_t most = *std::max_element(cloud.objectIndex.begin(), cloud.objectIndex.end());
-        if (most > detail::maxObjectIndex(cloud.size()))
-            throw InputError(ErrorLocation{name, -1, -1, "object"},
-                             "object index " + std::to_string(most) + " exceeds " +
-                                 std::to_string(detail::maxObjectIndex(cloud.size())) +
-                                 " (the larger of 65535 and the point count)");
-        for (std::uint32_t k = 0; k <= most; ++k)
-            cloud.objects.push_back(CloudObject{"object " + std::to_string(k), {}, {}});
-    }
+    detail::nameObjects(cloud, name);
     r.pointsRead = cloud.size();
-    if (options.keepInvalid) {
-        r.invalidKept = countInvalid(cloud);
-    } else {
-        r.invalidDropped = removeInvalidPoints(cloud);
-    }
+    detail::keepOrDropInvalid(cloud, options.keepInvalid, r);
     cloud.validate();
     return cloud;
 }
@@ -190,65 +214,22 @@ PointCloud readCloud(const std::string& path, const ReadOptions& options, ReadRe
     FileBytes file = readFileOrStdin(path);
     std::string_view bytes = file.view();
     ReadOptions resolved = options;
-    if (!resolved.format && path != "-") {
-        // Content that is unmistakable (PLY magic, PCD header, BDE version line) wins;
-        // otherwise the extension decides, so that a broken .bde file gets BDE's error
-        // message rather than XYZ's.
-        Format sniffed = sniffFormat(bytes.substr(0, 4096));
-        auto ext = formatFromExtension(path);
-        resolved.format = (sniffed == Format::Xyz && ext) ? *ext : sniffed;
-    }
+    resolved.format = detail::inputFormat(path, bytes, options);
     return readCloudFromMemory(bytes, path == "-" ? "<stdin>" : path, resolved, report);
 }
 
-namespace {
+namespace detail {
 
-void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, detail::ByteSink& sink,
-                std::vector<std::string>* notes, const Progress& progress = {}) {
-    cloud.validate();
-    std::vector<std::string> local;
-    std::vector<std::string>& n = notes ? *notes : local;
+void checkEncoding(Format format, Encoding encoding) {
     if ((format == Format::Bde || format == Format::Xyz) && encoding != Encoding::Ascii)
         throw UsageError(formatName(format) + " is a text format; binary output needs pcd or ply");
     if (format == Format::Ply && encoding == Encoding::BinaryCompressed)
         throw UsageError("binary_compressed exists only for pcd");
     if (format == Format::Las && encoding != Encoding::Binary)
         throw UsageError("las is a binary format; ascii and binary_compressed need pcd or ply");
-    ProgressMeter meter(progress, cloud.size());
-    sink.meter = &meter;
-    switch (format) {
-        case Format::Bde:
-            detail::writeBde(cloud, sink, n);
-            break;
-        case Format::Xyz:
-            detail::writeXyz(cloud, sink, n);
-            break;
-        case Format::Ply:
-            detail::writePly(cloud, encoding == Encoding::Binary, sink, n);
-            break;
-        case Format::Pcd:
-            detail::writePcd(cloud, encoding, sink, n);
-            break;
-        case Format::Las:
-            detail::writeLas(cloud, sink, n);
-            break;
-    }
-    sink.finish();
-    sink.meter = nullptr;
-    meter.finish();
 }
 
-}  // namespace
-
-std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encoding,
-                        std::vector<std::string>* notes) {
-    detail::ByteSink sink;
-    encodeInto(cloud, format, encoding, sink, notes);
-    return std::move(sink.buffer);
-}
-
-void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOptions& options,
-                std::vector<std::string>* notes) {
+std::pair<Format, Encoding> outputFormat(const std::string& path, const WriteOptions& options) {
     Format format = Format::Bde;
     if (options.format) {
         format = *options.format;
@@ -262,12 +243,62 @@ void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOpt
     }
     Encoding encoding = options.encoding;
     if (format == Format::Bde || format == Format::Xyz) encoding = Encoding::Ascii;
+    return {format, encoding};
+}
+
+void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, ByteSink& sink,
+                std::vector<std::string>* notes, const Progress& progress) {
+    cloud.validate();
+    std::vector<std::string> local;
+    std::vector<std::string>& n = notes ? *notes : local;
+    checkEncoding(format, encoding);
+    ProgressMeter meter(progress, cloud.size());
+    sink.meter = &meter;
+    switch (format) {
+        case Format::Bde:
+            writeBde(cloud, sink, n);
+            break;
+        case Format::Xyz:
+            writeXyz(cloud, sink, n);
+            break;
+        case Format::Ply:
+            writePly(cloud, encoding == Encoding::Binary, sink, n);
+            break;
+        case Format::Pcd:
+            writePcd(cloud, encoding, sink, n);
+            break;
+        case Format::Las:
+            writeLas(cloud, sink, n);
+            break;
+    }
+    sink.finish();
+    sink.meter = nullptr;
+    meter.finish();
+}
+
+void writeToOutput(const PointCloud& cloud, Format format, Encoding encoding, AtomicOutput& out,
+                   std::vector<std::string>* notes, const Progress& progress) {
     // Stream to the file in chunks: no second copy of a large cloud in memory.
-    AtomicOutput out(path);
-    detail::ByteSink sink;
+    ByteSink sink;
     sink.flush = [&out](std::string_view chunk) { out.write(chunk); };
-    sink.buffer.reserve(detail::ByteSink::kChunk + 4096);
-    encodeInto(cloud, format, encoding, sink, notes, options.progress);
+    sink.buffer.reserve(ByteSink::kChunk + 4096);
+    encodeInto(cloud, format, encoding, sink, notes, progress);
+}
+
+}  // namespace detail
+
+std::string encodeCloud(const PointCloud& cloud, Format format, Encoding encoding,
+                        std::vector<std::string>* notes) {
+    detail::ByteSink sink;
+    detail::encodeInto(cloud, format, encoding, sink, notes, {});
+    return std::move(sink.buffer);
+}
+
+void writeCloud(const PointCloud& cloud, const std::string& path, const WriteOptions& options,
+                std::vector<std::string>* notes) {
+    const auto [format, encoding] = detail::outputFormat(path, options);
+    AtomicOutput out(path);
+    detail::writeToOutput(cloud, format, encoding, out, notes, options.progress);
     out.commit();
 }
 

@@ -301,22 +301,24 @@ void storePacked(std::uint8_t* rgb, std::uint32_t bits) {
     rgb[2] = bits & 0xff;
 }
 
-std::string pointField(std::size_t i, const Binding& b) {
+std::string pointFieldName(std::size_t i, const Binding& b) {
     return "point " + std::to_string(i + 1) + ": " + *b.name;
 }
 
 }  // namespace
 
-void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i) {
+void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i,
+                   std::size_t first) {
+    const auto pointField = [i, first](const Binding& b) { return pointFieldName(first + i, b); };
     for (const Binding& b : bindings) {
         if (b.kind == Binding::Kind::Skip) {
             double ignored;
-            if (!text.tryNumber(ignored)) text.failExpected(pointField(i, b), "a number");
+            if (!text.tryNumber(ignored)) text.failExpected(pointField(b), "a number");
             continue;
         }
         if (b.kind == Binding::Kind::Double) {
             double d;
-            if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
+            if (!text.tryNumber(d)) text.failExpected(pointField(b), "a number");
             b.doubles[b.stride * i] = d;
             continue;
         }
@@ -329,7 +331,7 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
             } else {
                 float f;
                 if (b.type != ScalarType::Float32 || !text.tryNumber(f))
-                    text.failExpected(pointField(i, b), "a packed colour");
+                    text.failExpected(pointField(b), "a packed colour");
                 std::uint32_t u;
                 std::memcpy(&u, &f, 4);
                 storePacked(b.bytes + 3 * i, u);
@@ -339,13 +341,12 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
         if (b.type == ScalarType::Float32 || b.type == ScalarType::Float64) {
             float v;
             if (b.type == ScalarType::Float32) {
-                if (!text.tryNumber(v)) text.failExpected(pointField(i, b), "a number");
+                if (!text.tryNumber(v)) text.failExpected(pointField(b), "a number");
             } else {
                 double d;
-                if (!text.tryNumber(d)) text.failExpected(pointField(i, b), "a number");
+                if (!text.tryNumber(d)) text.failExpected(pointField(b), "a number");
                 v = static_cast<float>(d);
-                if (std::isfinite(d) && !std::isfinite(v))
-                    text.fail(pointField(i, b), kBeyondFloat);
+                if (std::isfinite(d) && !std::isfinite(v)) text.fail(pointField(b), kBeyondFloat);
                 b.rounded += static_cast<double>(v) != d && !std::isnan(d);
             }
             b.floats[b.stride * i] = v;
@@ -353,13 +354,13 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
         }
         long long v;
         if (!text.tryNumberIn(v, integerMin(b.type), integerMax(b.type)))
-            text.failExpected(pointField(i, b), integerTypeName(b.type));
+            text.failExpected(pointField(b), integerTypeName(b.type));
         switch (b.kind) {
             case Binding::Kind::Byte:
                 b.bytes[b.stride * i] = static_cast<std::uint8_t>(v);
                 break;
             case Binding::Kind::UInt:
-                if (v < 0) text.failExpected(pointField(i, b), "a non-negative object index");
+                if (v < 0) text.failExpected(pointField(b), "a non-negative object index");
                 b.uints[i] = static_cast<std::uint32_t>(v);
                 break;
             case Binding::Kind::Float:
@@ -444,47 +445,71 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
     }
 }
 
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
-                         std::vector<std::string>& notes) {
-    if (wide.empty()) return;
-    const std::size_t n = wide.size() / 3;
+bool WidePositions::apply(PointCloud& chunk, std::vector<double>& wide, std::size_t first,
+                          const std::string& file) {
+    const std::size_t n = chunk.size();
+    if (!firstFinite_) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const double p[3] = {wide.empty() ? chunk.positions[3 * i] : wide[3 * i],
+                                 wide.empty() ? chunk.positions[3 * i + 1] : wide[3 * i + 1],
+                                 wide.empty() ? chunk.positions[3 * i + 2] : wide[3 * i + 2]};
+            if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) {
+                firstFinite_ =
+                    Eigen::Vector3d(std::floor(p[0]), std::floor(p[1]), std::floor(p[2]));
+                break;
+            }
+        }
+    }
     // An origin only where float would lose precision (kLargeCoordinate).
     bool large = false;
     for (double v : wide) large = large || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; large && i < n; ++i)
-        if (std::isfinite(wide[3 * i]) && std::isfinite(wide[3 * i + 1]) &&
-            std::isfinite(wide[3 * i + 2])) {
-            for (int a = 0; a < 3; ++a) origin[a] = std::floor(wide[3 * i + a]);
-            break;
-        }
-    std::size_t rounded = 0;
+    if (!origin_ && large) {
+        origin_ = *firstFinite_;  // a large coordinate is finite: some point is
+        if (handedOut_ > 0 && !origin_->isZero(0)) return false;
+    }
+    if (!origin_) handedOut_ += n;
+    const Eigen::Vector3d origin = this->origin();
+    chunk.origin = origin;
+    if (wide.empty()) return true;
+    sawWide_ = true;
     for (std::size_t k = 0; k < wide.size(); ++k) {
         const double relative = wide[k] - origin[k % 3];
-        cloud.positions[k] = static_cast<float>(relative);
-        rounded += double(cloud.positions[k]) != relative && !std::isnan(relative);
-        if (std::isfinite(relative) && !std::isfinite(cloud.positions[k])) {
+        chunk.positions[k] = static_cast<float>(relative);
+        rounded_ += double(chunk.positions[k]) != relative && !std::isnan(relative);
+        if (std::isfinite(relative) && !std::isfinite(chunk.positions[k])) {
             char text[200];
             std::snprintf(text, sizeof text,
                           "point %zu: %.17g is %.3g from the origin (%.17g), beyond float range "
                           "(magnitude up to 3.4e38)",
-                          k / 3 + 1, wide[k], relative, origin[k % 3]);
+                          first + k / 3 + 1, wide[k], relative, origin[k % 3]);
             throw InputError(ErrorLocation{file, -1, -1, "xyz"[k % 3] + std::string()}, text);
         }
     }
-    cloud.origin = origin;
-    if (!origin.isZero(0)) {
+    std::vector<double>().swap(wide);
+    return true;
+}
+
+void WidePositions::addNotes(std::vector<std::string>& notes) const {
+    const Eigen::Vector3d o = origin();
+    if (!o.isZero(0)) {
         char text[160];
         std::snprintf(text, sizeof text,
-                      "double coordinates kept relative to the origin (%.17g %.17g %.17g)",
-                      origin.x(), origin.y(), origin.z());
+                      "double coordinates kept relative to the origin (%.17g %.17g %.17g)", o.x(),
+                      o.y(), o.z());
         notes.push_back(text);
     }
-    if (rounded)
+    if (rounded_)
         notes.push_back(
-            "coordinates: " + std::to_string(rounded) +
+            "coordinates: " + std::to_string(rounded_) +
             " values rounded to float relative to the origin (BDE stores positions as float)");
-    std::vector<double>().swap(wide);
+}
+
+void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
+                         std::vector<std::string>& notes) {
+    if (wide.empty()) return;
+    WidePositions positions;
+    positions.apply(cloud, wide, 0, file);  // one chunk: never a restart
+    positions.addNotes(notes);
 }
 
 void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared, const std::string& rows,
@@ -493,31 +518,71 @@ void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared, const
                                      ", the file ends after " + std::to_string(read));
 }
 
-std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>& columns,
-                                   const AsciiRows& rows, PointCloud& cloud,
-                                   std::vector<double>* wide) {
-    const std::size_t capacity =
-        asciiRowCapacity(rows.count, text.remaining().size(), columns.size());
-    std::vector<Binding> bindings = bindColumns(columns, capacity, cloud, rows.fieldsAt, wide);
-    for (std::size_t i = 0; i < rows.count; ++i) {
-        if (rows.skipComments) text.skipEmptyAndCommentLines();
-        if (text.atEnd() || i == capacity)
-            throwEndsEarly(rows.declaredAt, rows.count, rows.rows, i);
-        parseAsciiRow(text, bindings, i);
-        text.expectLineEnd(rows.row + " " + std::to_string(i + 1));
-    }
-    return bindings;
+ColumnRows::ColumnRows(std::vector<Column> columns, AsciiRows rows, const TextScanner& text)
+    : columns_(std::move(columns)),
+      count_(rows.count),
+      ascii_(true),
+      rows_(std::move(rows)),
+      text_(text),
+      textStart_(text.offset()),
+      file_(text.file()),
+      rounded_(columns_.size(), 0) {}
+
+ColumnRows::ColumnRows(std::vector<Column> columns, std::size_t count, const ErrorLocation& where,
+                       const unsigned char* data, std::size_t recordSize, bool bigEndian)
+    : columns_(std::move(columns)),
+      count_(count),
+      where_(where),
+      data_(data),
+      recordSize_(recordSize),
+      bigEndian_(bigEndian),
+      file_(where.file),
+      rounded_(columns_.size(), 0) {}
+
+std::size_t ColumnRows::consumed() const {
+    return ascii_ ? text_.offset() - textStart_ : done_ * recordSize_;
 }
 
-void noteRounding(const std::vector<Binding>& bindings, const std::string& file,
-                  std::vector<std::string>& notes) {
-    for (const Binding& b : bindings)
-        if (b.overflowed)
-            throw InputError(ErrorLocation{file, -1, -1, *b.name},
-                             std::to_string(b.overflowed) + " values " + kBeyondFloat);
-    for (const Binding& b : bindings)
-        if (b.rounded)
-            notes.push_back("field '" + *b.name + "': " + std::to_string(b.rounded) +
+void ColumnRows::reportTo(ProgressMeter* meter) {
+    meter_ = meter;
+    if (ascii_) text_.reportTo(meter);
+}
+
+std::size_t ColumnRows::next(PointCloud& chunk, std::size_t most, std::vector<double>& wide) {
+    chunk = PointCloud{};
+    const std::size_t wanted = std::min(most, count_ - done_);
+    // ASCII: allocate no more rows than the text left can hold (asciiRowCapacity), so that a
+    // count that lies costs nothing.
+    const std::size_t capacity =
+        ascii_ ? asciiRowCapacity(wanted, text_.remaining().size(), columns_.size()) : wanted;
+    const std::vector<Binding> bindings =
+        bindColumns(columns_, capacity, chunk, ascii_ ? rows_.fieldsAt : where_, &wide);
+    for (std::size_t i = 0; i < wanted; ++i) {
+        if (ascii_) {
+            if (rows_.skipComments) text_.skipEmptyAndCommentLines();
+            if (text_.atEnd() || i == capacity)
+                throwEndsEarly(rows_.declaredAt, count_, rows_.rows, done_ + i);
+            parseAsciiRow(text_, bindings, i, done_);
+            text_.expectLineEnd(rows_.row + " " + std::to_string(done_ + i + 1));
+        } else {
+            decodeBinaryRow(data_ + (done_ + i) * recordSize_, bindings, i, bigEndian_);
+            if (meter_) meter_->reached(done_ + i);
+        }
+    }
+    done_ += wanted;
+    for (std::size_t c = 0; c < bindings.size(); ++c) {
+        if (bindings[c].overflowed)
+            throw InputError(ErrorLocation{file_, -1, -1, columns_[c].name},
+                             std::to_string(bindings[c].overflowed) + " values " + kBeyondFloat);
+        rounded_[c] += bindings[c].rounded;
+    }
+    return wanted;
+}
+
+void ColumnRows::addNotes(std::vector<std::string>& notes) const {
+    for (std::size_t c = 0; c < columns_.size(); ++c)
+        if (rounded_[c])
+            notes.push_back("field '" + columns_[c].name + "': " + std::to_string(rounded_[c]) +
                             " values rounded to float (BDE stores attributes as float)");
 }
 
@@ -710,6 +775,42 @@ void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i) {
         }
     }
     out.append(bytes, 4);  // the host is little endian (checked in cloud_io.cpp)
+}
+
+void appendRows(const std::vector<OutputColumn>& columns, std::size_t n, bool binary,
+                ByteSink& sink) {
+    std::string& out = sink.buffer;
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            if (binary) {
+                appendBinaryValue(out, columns[c], i);
+            } else {
+                if (c) out += ' ';
+                appendAsciiValue(out, columns[c], i);
+            }
+        }
+        if (!binary) out += '\n';
+        sink.rowDone();
+    }
+}
+
+void appendPointRows(const PointCloud& chunk, Naming naming, bool binary, ByteSink& sink) {
+    std::vector<std::string> again;  // the header's notes, already given
+    appendRows(outputColumns(chunk, naming, again), chunk.size(), binary, sink);
+}
+
+bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, const StreamDecisions& decisions,
+                     const std::string& file, PointCloud& chunk, std::size_t most) {
+    std::vector<double> wide;
+    const std::size_t first = rows.done();
+    const std::size_t got = rows.next(chunk, most, wide);
+    if (!positions.apply(chunk, wide, first, file)) {
+        StreamDecisions again = decisions;
+        again.origin = positions.decided();
+        throw StreamRestart{again};
+    }
+    chunk.width = static_cast<std::uint32_t>(chunk.size());
+    return got > 0;
 }
 
 }  // namespace bde::io::detail

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,7 +59,7 @@ struct Binding {
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
     mutable std::size_t rounded = 0;
-    /// Finite values (doubles) beyond float's range: the read is refused (noteRounding).
+    /// Finite values (doubles) beyond float's range: the read is refused (ColumnRows).
     mutable std::size_t overflowed = 0;
 };
 
@@ -91,10 +92,12 @@ void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std
                          std::vector<std::string>& notes);
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
-/// must be integers in range; "nan"/"inf" are accepted for float columns.
-void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i);
+/// must be integers in range; "nan"/"inf" are accepted for float columns. Errors name the
+/// point `first + i + 1` (first: the index in the file of the chunk's point 0).
+void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i,
+                   std::size_t first = 0);
 
-/// The rows of an ASCII body as its header declares them, for readAsciiRows.
+/// The rows of an ASCII body as its header declares them, for ColumnRows.
 struct AsciiRows {
     std::size_t count = 0;     ///< rows declared
     ErrorLocation declaredAt;  ///< where the count is, for "the file ends after" errors
@@ -114,20 +117,92 @@ inline std::size_t asciiRowCapacity(std::size_t declared, std::size_t bytes, std
 [[noreturn]] void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared,
                                  const std::string& rows, std::size_t read);
 
-/// Binds `columns` into `cloud` (bindColumns) and parses rows.count ASCII rows, one per
-/// line, allocating no more than asciiRowCapacity allows. Returns the bindings (for
-/// noteRounding); double coordinates go to `wide` as bindColumns says.
-std::vector<Binding> readAsciiRows(TextScanner& text, const std::vector<Column>& columns,
-                                   const AsciiRows& rows, PointCloud& cloud,
-                                   std::vector<double>* wide = nullptr);
+/// finishWidePositions' rule a chunk of points at a time, for the streamed readers (the
+/// whole cloud is one chunk): the origin is the first finite point rounded down when any
+/// coordinate of the file reaches kLargeCoordinate. A chunk that shows the first large
+/// coordinate after points were handed out with a zero origin cannot be fixed in place:
+/// apply() then says so, and the read starts over with the origin given (see
+/// StreamRestart in formats.h).
+class WidePositions {
+  public:
+    /// `forced`: the origin an earlier attempt found; unset: decided from the chunks.
+    explicit WidePositions(std::optional<Eigen::Vector3d> forced = std::nullopt)
+        : origin_(forced) {}
+    /// Sets chunk.positions (float, relative to the origin) and chunk.origin from `wide` (3
+    /// doubles per point, released after). Empty `wide`: the positions are already floats
+    /// of coordinates below kLargeCoordinate (XYZ before its first large one). `first`: the
+    /// file index of the chunk's first point, for errors in `file`. Returns false when the
+    /// read must start over with origin() (see above).
+    bool apply(PointCloud& chunk, std::vector<double>& wide, std::size_t first,
+               const std::string& file);
+    /// The origin decided so far (zero when none is).
+    Eigen::Vector3d origin() const { return origin_.value_or(Eigen::Vector3d::Zero()); }
+    /// The origin, if decided (or forced): what a restart for another reason must keep.
+    const std::optional<Eigen::Vector3d>& decided() const { return origin_; }
+    /// The notes finishWidePositions gives: the origin, values rounded.
+    void addNotes(std::vector<std::string>& notes) const;
+
+  private:
+    std::optional<Eigen::Vector3d> origin_;       // decided (or forced)
+    std::optional<Eigen::Vector3d> firstFinite_;  // the first finite point, rounded down
+    std::size_t handedOut_ = 0;  // points already given out with the provisional zero origin
+    std::size_t rounded_ = 0;
+    bool sawWide_ = false;
+};
+
+/// The point rows of a PCD, PLY or BDE body, ASCII lines or binary records, decoded into
+/// PointCloud chunks: the readers' one row loop, whole (a single chunk) or streamed.
+/// Values rounded or beyond float range are counted over every row read.
+class ColumnRows {
+  public:
+    /// ASCII rows from `text`, which stands at the first row.
+    ColumnRows(std::vector<Column> columns, AsciiRows rows, const TextScanner& text);
+    /// `count` binary records of `recordSize` bytes at `data` (the file holds them: checked
+    /// by the caller); `where` is the header line declaring them.
+    ColumnRows(std::vector<Column> columns, std::size_t count, const ErrorLocation& where,
+               const unsigned char* data, std::size_t recordSize, bool bigEndian);
+
+    /// Replaces `chunk`'s arrays with the next at most `most` rows (every column bound, so a
+    /// chunk of no rows still has the fields) and `wide` with their double coordinates
+    /// (empty unless a coordinate column is double). Returns the rows decoded.
+    std::size_t next(PointCloud& chunk, std::size_t most, std::vector<double>& wide);
+    std::size_t done() const { return done_; }
+    std::size_t count() const { return count_; }
+    /// Bytes of the body consumed, from the position the rows began at.
+    std::size_t consumed() const;
+    /// Reports the bytes (ASCII) or rows (binary) consumed to `meter` (not owned).
+    void reportTo(ProgressMeter* meter);
+    /// Notes the columns whose values were rounded to float, over every row read so far.
+    void addNotes(std::vector<std::string>& notes) const;
+    /// The text after the rows read (ASCII), for readers that go on past them.
+    const TextScanner& text() const { return text_; }
+
+  private:
+    std::vector<Column> columns_;
+    std::size_t count_ = 0, done_ = 0;
+    // ASCII
+    bool ascii_ = false;
+    AsciiRows rows_;
+    TextScanner text_{std::string_view(), ""};
+    std::size_t textStart_ = 0;
+    // binary
+    ErrorLocation where_;
+    const unsigned char* data_ = nullptr;
+    std::size_t recordSize_ = 0;
+    bool bigEndian_ = false;
+    std::string file_;  // for errors
+    ProgressMeter* meter_ = nullptr;
+    std::vector<std::size_t> rounded_;  // per column, over the chunks
+};
+
+/// The next chunk of `rows` (ColumnRows::next) with its double coordinates made float
+/// positions by `positions`, for the PCD and PLY chunk readers. Throws StreamRestart (with
+/// `decisions` and the origin found) when the read must start over.
+bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, const StreamDecisions& decisions,
+                     const std::string& file, PointCloud& chunk, std::size_t most);
 
 /// How a finite double that float cannot hold is refused.
 inline constexpr const char* kBeyondFloat = "beyond float range (magnitude up to 3.4e38)";
-
-/// Adds a note for every column whose values were rounded to float (none when exact);
-/// refuses (InputError in `file`) a column with finite values beyond float's range.
-void noteRounding(const std::vector<Binding>& bindings, const std::string& file,
-                  std::vector<std::string>& notes);
 
 /// Decodes point i from a binary row (little endian unless bigEndian).
 void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,
@@ -178,5 +253,12 @@ void appendDoubleText(std::string& out, double value);
 void appendAsciiValue(std::string& out, const OutputColumn& c, std::size_t i);
 /// Appends point i's value of column c in its binary type (little endian).
 void appendBinaryValue(std::string& out, const OutputColumn& c, std::size_t i);
+/// Appends the rows of points 0..n-1: binary (little endian) or ASCII lines of values
+/// separated by spaces; one sink.rowDone() per row.
+void appendRows(const std::vector<OutputColumn>& columns, std::size_t n, bool binary,
+                ByteSink& sink);
+/// Appends every point of `chunk` as appendRows does, in the columns outputColumns gives
+/// (its notes were given with the header): the rows of the PCD and PLY row writers.
+void appendPointRows(const PointCloud& chunk, Naming naming, bool binary, ByteSink& sink);
 
 }  // namespace bde::io::detail

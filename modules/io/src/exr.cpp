@@ -72,9 +72,8 @@ Imf::Header headerOf(const Image& image, const ExrPlacement* placement) {
     const PixelRect& w = placement->window;
     if (w.width() != image.width || w.height() != image.height)
         throw InternalError("writeExr: the data window is not the image's size");
-    Imf::Header header(
-        Imath::Box2i({0, 0}, {placement->width - 1, placement->height - 1}),
-        Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1}));
+    Imf::Header header(Imath::Box2i({0, 0}, {placement->width - 1, placement->height - 1}),
+                       Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1}));
     for (const auto& [name, value] : placement->attributes)
         header.insert(name, Imf::StringAttribute(value));
     return header;
@@ -112,12 +111,11 @@ void writeExr(const Image& image, const ImagePasses& passes, const std::string& 
             const std::size_t size = c.half ? sizeof(Imath::half) : sizeof(float);
             // A slice's origin is pixel (0, 0) of the display window.
             const std::ptrdiff_t start =
-                placement ? std::ptrdiff_t(placement->window.y0) * image.width +
-                                placement->window.x0
-                          : 0;
-            frame.insert(c.name,
-                         Imf::Slice(type, base - start * std::ptrdiff_t(size), size,
-                                    size * image.width));
+                placement
+                    ? std::ptrdiff_t(placement->window.y0) * image.width + placement->window.x0
+                    : 0;
+            frame.insert(c.name, Imf::Slice(type, base - start * std::ptrdiff_t(size), size,
+                                            size * image.width));
         }
         Imf::StdOSStream stream;
         {

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <utility>
@@ -58,7 +59,14 @@ FileBytes::~FileBytes() {
     if (map_) ::munmap(const_cast<void*>(map_), size_);
 }
 
-FileBytes readFileOrStdin(const std::string& path) {
+void FileBytes::release(std::size_t offset) const {
+    if (!map_) return;
+    const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    const std::size_t whole = std::min(offset, size_) / page * page;
+    if (whole > 0) ::madvise(const_cast<void*>(map_), whole, MADV_DONTNEED);
+}
+
+FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
     std::string bytes;
     if (path == "-") {
         if (!readAll(STDIN_FILENO, bytes))
@@ -74,10 +82,13 @@ FileBytes readFileOrStdin(const std::string& path) {
     }
     if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
         // A regular file is mapped, not copied: the readers parse straight from the page
-        // cache. MAP_POPULATE reads it in one go instead of one page fault per 4 KiB.
+        // cache. MAP_POPULATE reads it in one go instead of one page fault per 4 KiB; a
+        // streamed read asks for read-ahead instead, and keeps only the pages it is at.
+        const bool whole = access == FileAccess::Whole;
         void* map = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
-                           MAP_PRIVATE | MAP_POPULATE, fd, 0);
+                           MAP_PRIVATE | (whole ? MAP_POPULATE : 0), fd, 0);
         if (map != MAP_FAILED) {
+            if (!whole) ::madvise(map, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
             ::close(fd);
             return FileBytes(map, static_cast<std::size_t>(st.st_size));
         }

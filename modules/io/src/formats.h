@@ -6,12 +6,17 @@
 // parsed); writers put the file's bytes into a ByteSink.
 
 #include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bde/core/point_cloud.h"
 #include "bde/core/progress.h"
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 
 namespace bde::io::detail {
@@ -43,6 +48,100 @@ struct ByteSink {
     }
 };
 
+/// What a streamed read takes from the whole file although the first chunks may not show
+/// it. A first attempt decides from the chunks as they come; when a later chunk contradicts
+/// what earlier ones were handed out with, the reader throws StreamRestart and the read
+/// starts over with these decisions given.
+struct StreamDecisions {
+    std::optional<Eigen::Vector3d> origin;  ///< of double coordinates (WidePositions)
+    /// XYZ: the first point with a coordinate from kLargeCoordinate on (the points before it
+    /// were parsed as float, and the whole read keeps them so).
+    std::size_t firstLargeXyz = std::numeric_limits<std::size_t>::max();
+    bool sixteenBitColour = false;  ///< LAS: some colour exceeds 255 (LasColours)
+    bool lasObjectAsExtra = false;  ///< LAS: some "object" value is not an index
+};
+
+/// Thrown by a chunk reader whose chunk contradicts the decisions the chunks before it were
+/// read with (see StreamDecisions).
+struct StreamRestart {
+    StreamDecisions decisions;
+};
+
+/// A cloud file's points a chunk at a time. Chunks are unorganized clouds with every
+/// attribute of the file, its origin, grid, objects and viewpoint; the file's layout is in
+/// `width` x `height`. Invalid points are kept (the caller drops them).
+class PointChunks {
+  public:
+    virtual ~PointChunks() = default;
+    /// Replaces `chunk` with the next at most `most` points. Returns false, with `chunk` an
+    /// empty cloud of the file's fields, when no point is left. Throws InputError for what
+    /// the whole read refuses, StreamRestart as StreamDecisions says.
+    virtual bool next(PointCloud& chunk, std::size_t most) = 0;
+    /// After the last chunk: the notes of the read that only its end knows (rounding, the
+    /// origin), appended to report.notes.
+    virtual void finish(ReadReport& report) = 0;
+    /// Bytes of the file behind the points handed out: pages the reader will not read again.
+    virtual std::size_t consumed() const = 0;
+    /// The points the header declares (XYZ, which has none: its point lines, counted).
+    virtual std::size_t declaredPoints() const { return declared; }
+
+    std::size_t declared = 0;
+    std::uint32_t width = 0, height = 1;  ///< the file's layout (height 1: unorganized)
+};
+
+/// Reads every chunk of `chunks` as one cloud with the file's layout: the whole-cloud
+/// readers are this loop over their chunk readers.
+PointCloud readAllChunks(PointChunks& chunks, ReadReport& report);
+
+/// The chunk reader of each format (binary_compressed PCD is decoded whole first: its body
+/// is one LZF block). Header notes go to report.notes, the encoding to report.encoding.
+std::unique_ptr<PointChunks> pcdChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress);
+std::unique_ptr<PointChunks> plyChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress);
+std::unique_ptr<PointChunks> xyzChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress);
+std::unique_ptr<PointChunks> lasChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress);
+
+/// What a file's header says about the whole cloud, which a stream knows only at its end.
+struct CloudSummary {
+    std::size_t points = 0;
+    std::uint32_t width = 0, height = 1;  ///< organized when height > 1
+    bool dense = true;                    ///< no invalid point (PCD's is_dense)
+    static CloudSummary of(const PointCloud& cloud);
+};
+
+/// A format's writer as the bytes before the points and the points, shared by the whole
+/// cloud writers and the streamed conversion.
+class RowWriter {
+  public:
+    virtual ~RowWriter() = default;
+    /// The bytes before the points of a cloud with `prototype`'s fields, origin, grid,
+    /// objects and viewpoint, and `summary`'s count and layout. Notes what the format
+    /// cannot hold.
+    virtual std::string header(const PointCloud& prototype, const CloudSummary& summary,
+                               std::vector<std::string>& notes) const = 0;
+    /// Appends `chunk`'s points (fields as the header's prototype).
+    virtual void rows(const PointCloud& chunk, ByteSink& sink) const = 0;
+};
+
+/// The row writer of a format and encoding, or null where the writer needs the whole cloud:
+/// binary_compressed PCD (one LZF block) and LAS (its header holds the bounds, its point
+/// format and scales follow the values). BDE's is for clouds without objects.
+std::unique_ptr<RowWriter> rowWriter(Format format, Encoding encoding);
+/// The header (for CloudSummary::of(cloud)) and the rows of a whole cloud.
+void writeAllRows(const RowWriter& writer, const PointCloud& cloud, ByteSink& sink,
+                  std::vector<std::string>& notes);
+std::unique_ptr<RowWriter> pcdRowWriter(bool binary);
+std::unique_ptr<RowWriter> plyRowWriter(bool binary);
+std::unique_ptr<RowWriter> xyzRowWriter();
+std::unique_ptr<RowWriter> bdeRowWriter();
+
 PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report,
                    const Progress& progress);
 void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
@@ -65,6 +164,29 @@ void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
 PointCloud readLas(std::string_view bytes, const std::string& name, ReadReport& report,
                    const Progress& progress);
 void writeLas(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes);
+
+/// The format to read `bytes` (from `path`, "-" for standard input) as: the options', else
+/// unmistakable content (PLY magic, a PCD header, a BDE version line), else the extension,
+/// else XYZ.
+Format inputFormat(const std::string& path, std::string_view bytes, const ReadOptions& options);
+/// Refuses, naming `name`, an empty file and files that are not clouds read as XYZ.
+void checkReadable(std::string_view bytes, const std::string& name, Format format);
+/// Names the objects of a cloud that has an object index but no objects (PCD and PLY) by
+/// number, refusing an index above maxObjectIndex.
+void nameObjects(PointCloud& cloud, const std::string& name);
+/// Counts invalid points into report.invalidKept, or removes them into invalidDropped.
+void keepOrDropInvalid(PointCloud& cloud, bool keepInvalid, ReadReport& report);
+
+/// Refuses (UsageError) an encoding the format lacks.
+void checkEncoding(Format format, Encoding encoding);
+/// The format and encoding `options` ask for at `path` (the extension, else BDE for "-").
+std::pair<Format, Encoding> outputFormat(const std::string& path, const WriteOptions& options);
+/// Writes a whole cloud's bytes to `sink`, reporting rows to `progress`.
+void encodeInto(const PointCloud& cloud, Format format, Encoding encoding, ByteSink& sink,
+                std::vector<std::string>* notes, const Progress& progress);
+/// encodeInto an output file, 1 MiB at a time.
+void writeToOutput(const PointCloud& cloud, Format format, Encoding encoding, AtomicOutput& out,
+                   std::vector<std::string>* notes, const Progress& progress);
 
 /// The most complete rows `bytes` of text can hold when each of `columns` values needs at
 /// least one character and one separator (the last row may lack its newline): the cap on

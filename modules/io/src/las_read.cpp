@@ -315,24 +315,47 @@ void decodeFields(const char* r, int format, const StandardFields& s, std::size_
 }
 
 // 16-bit LAS colours to BDE's 8 bits: the high byte (LAS asks for 16-bit values, and BDE
-// writes c x 257), or the values as they are when none exceeds 255 (writers that store
-// 8-bit colours), with a note wherever information is lost or a guess was made.
-void finishColours(const std::vector<std::uint16_t>& rgb, PointCloud& cloud,
-                   std::vector<std::string>& notes) {
-    if (rgb.empty()) return;
-    const bool sixteen = std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v > 255; });
-    const bool exact =
-        std::all_of(rgb.begin(), rgb.end(), [](auto v) { return (v >> 8) * 257 == v; });
-    cloud.colors.resize(rgb.size());
-    for (std::size_t k = 0; k < rgb.size(); ++k)
-        cloud.colors[k] = static_cast<std::uint8_t>(sixteen ? rgb[k] >> 8 : rgb[k]);
-    if (!sixteen && !rgb.empty() && std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v; }))
-        notes.push_back(
-            "RGB: no value exceeds 255, so the colours were taken as 8-bit (LAS asks for "
-            "16-bit)");
-    else if (sixteen && !exact)
-        notes.push_back("RGB: 16-bit colours reduced to their high 8 bits (BDE keeps 8-bit sRGB)");
-}
+// writes c x 257), or the values as they are when none in the file exceeds 255 (writers
+// that store 8-bit colours), with a note wherever information is lost or a guess was made.
+// A chunk at a time: a chunk with the first value above 255 after colours were handed out
+// as 8-bit ends the attempt (StreamRestart).
+class LasColours {
+  public:
+    explicit LasColours(bool sixteen) : sixteen_(sixteen) {}
+
+    // Sets cloud.colors from `rgb`; false when the read must start over as sixteen-bit.
+    bool take(const std::vector<std::uint16_t>& rgb, PointCloud& cloud) {
+        if (rgb.empty()) return true;
+        const bool above = std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v > 255; });
+        if (above && !sixteen_) {
+            sixteen_ = true;
+            if (handedOut_) return false;
+        }
+        exact_ = exact_ &&
+                 std::all_of(rgb.begin(), rgb.end(), [](auto v) { return (v >> 8) * 257 == v; });
+        nonZero_ = nonZero_ || std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v; });
+        cloud.colors.resize(rgb.size());
+        for (std::size_t k = 0; k < rgb.size(); ++k)
+            cloud.colors[k] = static_cast<std::uint8_t>(sixteen_ ? rgb[k] >> 8 : rgb[k]);
+        handedOut_ = true;
+        return true;
+    }
+    bool sixteen() const { return sixteen_; }
+    void addNotes(std::vector<std::string>& notes) const {
+        if (!handedOut_) return;
+        if (!sixteen_ && nonZero_)
+            notes.push_back(
+                "RGB: no value exceeds 255, so the colours were taken as 8-bit (LAS asks for "
+                "16-bit)");
+        else if (sixteen_ && !exact_)
+            notes.push_back(
+                "RGB: 16-bit colours reduced to their high 8 bits (BDE keeps 8-bit sRGB)");
+    }
+
+  private:
+    bool sixteen_;
+    bool handedOut_ = false, exact_ = true, nonZero_ = false;
+};
 
 // Adds the extra bytes columns as extra fields (double when 64-bit or scaled), renaming
 // one that a standard field or another column already uses.
@@ -360,8 +383,9 @@ std::vector<ExtraField*> addExtraFields(const std::vector<ExtraColumn>& columns,
 }
 
 // Extra fields that BDE's LAS writer stores as extra bytes for the cloud's own attributes
-// (nx ny nz, radius, curvature, object) become those attributes again.
-void adoptAttributes(PointCloud& cloud) {
+// (nx ny nz, radius, curvature, object) become those attributes again; the object only
+// when `objects` and its values are indices. Returns whether an object field was adopted.
+bool adoptAttributes(PointCloud& cloud, bool objects) {
     auto find = [&](const char* name) {
         return std::find_if(cloud.extras.begin(), cloud.extras.end(),
                             [&](const ExtraField& e) { return e.name == name && !e.isDouble; });
@@ -387,68 +411,149 @@ void adoptAttributes(PointCloud& cloud) {
     take("radius", cloud.radii);
     take("curvature", cloud.curvature);
     auto object = find("object");
-    if (object != cloud.extras.end() &&
+    if (objects && object != cloud.extras.end() &&
         std::all_of(object->values.begin(), object->values.end(),
                     [](float v) { return v >= 0 && v == std::floor(v) && v < 4294967296.0f; })) {
         cloud.objectIndex.assign(object->values.begin(), object->values.end());
         cloud.extras.erase(object);
+        return true;
     }
+    return false;
 }
+
+// The point records, a chunk at a time.
+class LasChunks final : public PointChunks {
+  public:
+    LasChunks(std::string_view bytes, const LasHeader& hd, std::vector<ExtraColumn> columns,
+              const std::string& name, const StreamDecisions& decisions, const Progress& progress)
+        : bytes_(bytes),
+          hd_(hd),
+          columns_(std::move(columns)),
+          name_(name),
+          decisions_(decisions),
+          positions_(decisions.origin),
+          colours_(decisions.sixteenBitColour),
+          objectsOk_(!decisions.lasObjectAsExtra),
+          rounded_(columns_.size(), 0),
+          meter_(progress, hd.points) {
+        declared = hd.points;
+        width = static_cast<std::uint32_t>(hd.points);
+    }
+
+    bool next(PointCloud& chunk, std::size_t most) override {
+        const std::size_t first = done_, n = std::min<std::size_t>(most, hd_.points - done_);
+        std::vector<double> wide;
+        std::vector<std::uint16_t> rgb;
+        decode(chunk, n, wide, rgb);
+        done_ += n;
+        const bool coloured = colours_.take(rgb, chunk);
+        if (!positions_.apply(chunk, wide, first, name_) || !coloured) restart();
+        for (int k = 0; k < 3; ++k) {
+            chunk.grid.scale[k] = hd_.scale[k];
+            chunk.grid.offset[k] = hd_.offset[k];
+        }
+        // An object field is adopted in every chunk or in none: as soon as one chunk's
+        // values are not indices, the whole read's would not be either.
+        const bool adopted = adoptAttributes(chunk, objectsOk_);
+        if (!adopted && hasObjectColumn() && objectsOk_) {
+            objectsOk_ = false;
+            if (first > 0) restart();
+        }
+        chunk.width = static_cast<std::uint32_t>(chunk.size());
+        return n > 0;
+    }
+    void finish(ReadReport& report) override {
+        meter_.finish();
+        report.notes.insert(report.notes.end(), fieldNotes_.begin(), fieldNotes_.end());
+        for (std::size_t c = 0; c < columns_.size(); ++c)
+            if (rounded_[c])
+                report.notes.push_back("field '" + extraNames_[c] +
+                                       "': " + std::to_string(rounded_[c]) +
+                                       " values rounded to float (BDE stores attributes as float)");
+        colours_.addNotes(report.notes);
+        positions_.addNotes(report.notes);
+    }
+    std::size_t consumed() const override { return hd_.pointOffset + done_ * hd_.recordLength; }
+
+  private:
+    // Records done_ .. done_ + n into `chunk` (coordinates to `wide`, colours to `rgb`).
+    void decode(PointCloud& chunk, std::size_t n, std::vector<double>& wide,
+                std::vector<std::uint16_t>& rgb) {
+        chunk = PointCloud{};
+        wide.assign(3 * n, 0.0);
+        chunk.positions.assign(3 * n, 0.0f);
+        chunk.intensity.assign(n, 0.0f);
+        rgb.assign(las::hasRgb(hd_.format) ? 3 * n : 0, 0);
+        chunk.extras.reserve(las::kFieldCount + columns_.size());  // the pointers stay valid
+        const StandardFields standard = addStandardFields(hd_.format, n, chunk);
+        std::vector<std::string> notes;
+        const std::vector<ExtraField*> extra = addExtraFields(columns_, n, chunk, notes);
+        if (extraNames_.empty() && !columns_.empty()) {  // the first chunk: its notes and names
+            fieldNotes_ = notes;
+            for (const ExtraField* e : extra) extraNames_.push_back(e->name);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const char* r = bytes_.data() + hd_.pointOffset + (done_ + i) * hd_.recordLength;
+            for (int k = 0; k < 3; ++k)
+                wide[3 * i + k] = load<std::int32_t>(r + 4 * k) * hd_.scale[k] + hd_.offset[k];
+            chunk.intensity[i] = load<std::uint16_t>(r + 12);
+            decodeFields(r, hd_.format, standard, i);
+            if (!rgb.empty())
+                for (int k = 0; k < 3; ++k)
+                    rgb[3 * i + k] = load<std::uint16_t>(r + las::rgbOffset(hd_.format) + 2 * k);
+            for (std::size_t c = 0; c < columns_.size(); ++c) {
+                const double raw = loadExtra(r + columns_[c].offset, columns_[c].type);
+                if (extra[c]->isDouble) {
+                    extra[c]->doubles[i] = raw * columns_[c].scale + columns_[c].shift;
+                } else {
+                    extra[c]->values[i] = static_cast<float>(raw);
+                    rounded_[c] += double(extra[c]->values[i]) != raw && !std::isnan(raw);
+                }
+            }
+            meter_.reached(done_ + i + 1);
+        }
+    }
+    bool hasObjectColumn() const {
+        return std::any_of(extraNames_.begin(), extraNames_.end(),
+                           [](const std::string& e) { return e == "object"; });
+    }
+    [[noreturn]] void restart() const {
+        StreamDecisions d = decisions_;
+        d.origin = positions_.decided();
+        d.sixteenBitColour = colours_.sixteen();
+        d.lasObjectAsExtra = !objectsOk_;
+        throw StreamRestart{d};
+    }
+
+    std::string_view bytes_;
+    LasHeader hd_;
+    std::vector<ExtraColumn> columns_;
+    std::string name_;
+    StreamDecisions decisions_;
+    WidePositions positions_;
+    LasColours colours_;
+    bool objectsOk_;  // no chunk so far had object values that are not indices
+    std::vector<std::size_t> rounded_;
+    std::vector<std::string> fieldNotes_, extraNames_;
+    std::size_t done_ = 0;
+    ProgressMeter meter_;
+};
 
 }  // namespace
 
-PointCloud readLas(std::string_view bytes, const std::string& name, ReadReport& report,
-                   const Progress& progress) {
+std::unique_ptr<PointChunks> lasChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress) {
     const LasHeader hd = parseHeader(bytes, name);
-    const std::vector<ExtraColumn> columns = readVlrs(bytes, hd, name, report.notes);
-    const std::size_t n = hd.points;
-    PointCloud cloud;
-    std::vector<double> wide(3 * n);
-    cloud.positions.assign(3 * n, 0.0f);
-    cloud.intensity.assign(n, 0.0f);
-    std::vector<std::uint16_t> rgb(las::hasRgb(hd.format) ? 3 * n : 0);
-    cloud.extras.reserve(las::kFieldCount + columns.size());  // the pointers below stay valid
-    const StandardFields standard = addStandardFields(hd.format, n, cloud);
-    const std::vector<ExtraField*> extra = addExtraFields(columns, n, cloud, report.notes);
-    std::vector<std::size_t> rounded(columns.size(), 0);
-
-    ProgressMeter meter(progress, n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const char* r = bytes.data() + hd.pointOffset + i * hd.recordLength;
-        for (int k = 0; k < 3; ++k)
-            wide[3 * i + k] = load<std::int32_t>(r + 4 * k) * hd.scale[k] + hd.offset[k];
-        cloud.intensity[i] = load<std::uint16_t>(r + 12);
-        decodeFields(r, hd.format, standard, i);
-        if (!rgb.empty())
-            for (int k = 0; k < 3; ++k)
-                rgb[3 * i + k] = load<std::uint16_t>(r + las::rgbOffset(hd.format) + 2 * k);
-        for (std::size_t c = 0; c < columns.size(); ++c) {
-            const double raw = loadExtra(r + columns[c].offset, columns[c].type);
-            if (extra[c]->isDouble) {
-                extra[c]->doubles[i] = raw * columns[c].scale + columns[c].shift;
-            } else {
-                extra[c]->values[i] = static_cast<float>(raw);
-                rounded[c] += double(extra[c]->values[i]) != raw && !std::isnan(raw);
-            }
-        }
-        meter.reached(i + 1);
-    }
-    meter.finish();
-    for (std::size_t c = 0; c < columns.size(); ++c)
-        if (rounded[c])
-            report.notes.push_back("field '" + extra[c]->name + "': " + std::to_string(rounded[c]) +
-                                   " values rounded to float (BDE stores attributes as float)");
-    finishColours(rgb, cloud, report.notes);
-    finishWidePositions(cloud, wide, name, report.notes);
-    for (int k = 0; k < 3; ++k) {
-        cloud.grid.scale[k] = hd.scale[k];
-        cloud.grid.offset[k] = hd.offset[k];
-    }
-    adoptAttributes(cloud);
-    cloud.width = static_cast<std::uint32_t>(n);
+    std::vector<ExtraColumn> columns = readVlrs(bytes, hd, name, report.notes);
     report.encoding = std::to_string(hd.major) + "." + std::to_string(hd.minor) + " point format " +
                       std::to_string(hd.format);
-    return cloud;
+    return std::make_unique<LasChunks>(bytes, hd, std::move(columns), name, decisions, progress);
+}
+
+PointCloud readLas(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
+    return readAllChunks(*lasChunks(bytes, name, report, {}, progress), report);
 }
 
 }  // namespace bde::io::detail

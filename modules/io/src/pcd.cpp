@@ -334,60 +334,95 @@ std::vector<std::uint8_t> decodeBinaryBody(std::string_view bytes, std::size_t d
     return std::move(blob.data);
 }
 
+// The points of a PCD body: ASCII rows, or binary rows in the file (binary) or in the
+// buffer PCL decoded (binary_compressed).
+class PcdChunks final : public PointChunks {
+  public:
+    PcdChunks(const PcdHeader& h, std::vector<Column> columns, std::size_t pointStep,
+              const TextScanner& text, std::string_view bytes, const ErrorLocation& headerAt,
+              const StreamDecisions& decisions, const Progress& progress)
+        : name_(text.file()),
+          viewpoint_(h.viewpoint),
+          decisions_(decisions),
+          positions_(decisions.origin),
+          body_(text.offset()),
+          meter_(progress, h.data == "ascii" ? bytes.size() : std::size_t(h.points)),
+          rows_(makeRows(h, std::move(columns), pointStep, text, bytes, headerAt)) {
+        declared = static_cast<std::size_t>(h.points);
+        width = static_cast<std::uint32_t>(h.width);
+        height = static_cast<std::uint32_t>(h.height);
+        rows_.reportTo(&meter_);
+    }
+
+    bool next(PointCloud& chunk, std::size_t most) override {
+        const bool more = nextColumnChunk(rows_, positions_, decisions_, name_, chunk, most);
+        chunk.viewpoint = viewpoint_;
+        return more;
+    }
+    void finish(ReadReport& report) override {
+        meter_.finish();
+        rows_.addNotes(report.notes);
+        positions_.addNotes(report.notes);
+    }
+    std::size_t consumed() const override {
+        return decoded_.empty() ? body_ + rows_.consumed() : 0;
+    }
+
+  private:
+    ColumnRows makeRows(const PcdHeader& h, std::vector<Column> columns, std::size_t pointStep,
+                        const TextScanner& text, std::string_view bytes,
+                        const ErrorLocation& headerAt) {
+        const std::size_t n = static_cast<std::size_t>(h.points);
+        if (h.data == "ascii")
+            return ColumnRows(std::move(columns), {n, headerAt, headerAt, "point", "points", true},
+                              text);
+        const bool compressed = h.data == "binary_compressed";
+        checkBinarySizes(bytes, body_, n, pointStep, compressed, name_, headerAt);
+        const auto* rows = reinterpret_cast<const unsigned char*>(bytes.data()) + body_;
+        if (compressed) {
+            decoded_ = decodeBinaryBody(bytes, body_, h, pointStep, name_);
+            rows = decoded_.data();
+        }
+        return ColumnRows(std::move(columns), n, headerAt, rows, pointStep, false);
+    }
+
+    std::string name_;
+    Viewpoint viewpoint_;
+    StreamDecisions decisions_;
+    WidePositions positions_;
+    std::size_t body_;                   // where the body starts in the file
+    std::vector<std::uint8_t> decoded_;  // binary_compressed: the rows PCL decoded
+    ProgressMeter meter_;                // over the bytes of text, or the rows of a binary body
+    ColumnRows rows_;
+};
+
 }  // namespace
 
-PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report,
-                   const Progress& progress) {
+std::unique_ptr<PointChunks> pcdChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress) {
     quietPcl();
     TextScanner text(bytes, name);
     const PcdHeader h = PcdHeaderReader(text).read();
     std::size_t pointStep = 0;
-    const std::vector<Column> columns = columnsOf(h, text, pointStep);
+    std::vector<Column> columns = columnsOf(h, text, pointStep);
     for (const auto& f : h.fields)
         if (f.name == "rgba") report.notes.push_back("the alpha of field 'rgba' is not kept");
-    const std::size_t n = static_cast<std::size_t>(h.points);
     const ErrorLocation headerAt{name, h.pointsLine > 0 ? h.pointsLine : -1, -1, "POINTS"};
     report.encoding = h.data;
-
-    PointCloud cloud;
-    std::vector<double> wide;
-    std::vector<Binding> bindings;
-    // Over the bytes of text, or the rows of a binary body.
-    ProgressMeter meter(progress, h.data == "ascii" ? bytes.size() : n);
-    if (h.data == "ascii") {
-        text.reportTo(&meter);
-        bindings = readAsciiRows(text, columns, {n, headerAt, headerAt, "point", "points", true},
-                                 cloud, &wide);
-    } else {
-        const std::size_t dataIdx = text.offset();
-        checkBinarySizes(bytes, dataIdx, n, pointStep, h.data == "binary_compressed", name,
-                         headerAt);
-        const std::vector<std::uint8_t> rows = decodeBinaryBody(bytes, dataIdx, h, pointStep, name);
-        bindings = bindColumns(columns, n, cloud, headerAt, &wide);
-        for (std::size_t i = 0; i < n; ++i) {
-            decodeBinaryRow(rows.data() + i * pointStep, bindings, i, false);
-            meter.reached(i);
-        }
-    }
-    meter.finish();
-    noteRounding(bindings, name, report.notes);
-    finishWidePositions(cloud, wide, name, report.notes);
-    cloud.viewpoint = h.viewpoint;
-    cloud.width = static_cast<std::uint32_t>(h.width);
-    cloud.height = static_cast<std::uint32_t>(h.height);
-    return cloud;
+    return std::make_unique<PcdChunks>(h, std::move(columns), pointStep, text, bytes, headerAt,
+                                       decisions, progress);
 }
 
-void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
-              std::vector<std::string>& notes) {
-    quietPcl();
-    if (!cloud.objects.empty())
-        notes.push_back(
-            "PCD has no objects; their names, transforms and materials are not "
-            "written (use BDE for those)");
-    checkObjectIndexWritable(cloud, "PCD");
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Pcd, notes);
-    // ---- the PCL blob: fields and interleaved little-endian rows
+PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
+    return readAllChunks(*pcdChunks(bytes, name, report, {}, progress), report);
+}
+
+namespace {
+
+// PCL's description of the rows: one field per column, interleaved, `s`'s layout.
+pcl::PCLPointCloud2 pcdBlob(const std::vector<OutputColumn>& columns, const CloudSummary& s) {
     pcl::PCLPointCloud2 blob;
     std::size_t pointStep = 0;
     for (const auto& c : columns) {
@@ -399,48 +434,77 @@ void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
         blob.fields.push_back(pf);
         pointStep += scalarSize(c.type);
     }
-    const bool organized = cloud.isOrganized();
-    blob.width = organized ? cloud.width : static_cast<std::uint32_t>(cloud.size());
-    blob.height = organized ? cloud.height : 1;
+    const bool organized = s.height > 1;
+    blob.width = organized ? s.width : static_cast<std::uint32_t>(s.points);
+    blob.height = organized ? s.height : 1;
     blob.point_step = static_cast<std::uint32_t>(pointStep);
     blob.row_step = blob.point_step * blob.width;
-    blob.is_dense = countInvalid(cloud) == 0;
-    const Eigen::Vector4f origin(cloud.viewpoint.position.x(), cloud.viewpoint.position.y(),
-                                 cloud.viewpoint.position.z(), 0.0f);
-    const Eigen::Quaternionf& orientation = cloud.viewpoint.orientation;
-    pcl::PCDWriter writer;
+    blob.is_dense = s.dense;
+    return blob;
+}
 
-    if (encoding == Encoding::Ascii) {
+// The columns of a PCD file and the notes on what PCD cannot hold.
+std::vector<OutputColumn> pcdColumns(const PointCloud& cloud, std::vector<std::string>& notes) {
+    if (!cloud.objects.empty())
+        notes.push_back(
+            "PCD has no objects; their names, transforms and materials are not "
+            "written (use BDE for those)");
+    checkObjectIndexWritable(cloud, "PCD");
+    return outputColumns(cloud, Naming::Pcd, notes);
+}
+
+// ascii and binary PCD: PCL's header, then the rows as they come.
+class PcdRowWriter final : public RowWriter {
+  public:
+    explicit PcdRowWriter(bool binary) : binary_(binary) {}
+
+    std::string header(const PointCloud& prototype, const CloudSummary& summary,
+                       std::vector<std::string>& notes) const override {
+        quietPcl();
+        const pcl::PCLPointCloud2 blob = pcdBlob(pcdColumns(prototype, notes), summary);
+        const Eigen::Vector4f origin(prototype.viewpoint.position.x(),
+                                     prototype.viewpoint.position.y(),
+                                     prototype.viewpoint.position.z(), 0.0f);
+        const Eigen::Quaternionf& orientation = prototype.viewpoint.orientation;
+        pcl::PCDWriter writer;
         // PCL's header generators stop before the DATA line; its writers add it.
-        std::string& out = sink.buffer;
-        out += writer.generateHeaderASCII(blob, origin, orientation) + "DATA ascii\n";
-        for (std::size_t i = 0; i < cloud.size(); ++i) {
-            for (std::size_t c = 0; c < columns.size(); ++c) {
-                if (c) out += ' ';
-                appendAsciiValue(out, columns[c], i);
-            }
-            out += '\n';
-            sink.rowDone();
-        }
-        return;
+        return binary_ ? writer.generateHeaderBinary(blob, origin, orientation) + "DATA binary\n"
+                       : writer.generateHeaderASCII(blob, origin, orientation) + "DATA ascii\n";
     }
-    if (encoding == Encoding::Binary) {
-        std::string& out = sink.buffer;
-        out += writer.generateHeaderBinary(blob, origin, orientation) + "DATA binary\n";
-        for (std::size_t i = 0; i < cloud.size(); ++i) {
-            for (const auto& c : columns) appendBinaryValue(out, c, i);
-            sink.rowDone();
-        }
+
+    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+        appendPointRows(chunk, Naming::Pcd, binary_, sink);
+    }
+
+  private:
+    bool binary_;
+};
+
+}  // namespace
+
+std::unique_ptr<RowWriter> pcdRowWriter(bool binary) {
+    return std::make_unique<PcdRowWriter>(binary);
+}
+
+void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
+              std::vector<std::string>& notes) {
+    if (encoding != Encoding::BinaryCompressed) {
+        writeAllRows(PcdRowWriter(encoding == Encoding::Binary), cloud, sink, notes);
         return;
     }
     // binary_compressed: PCL compresses the whole interleaved blob at once.
+    quietPcl();
+    const std::vector<OutputColumn> columns = pcdColumns(cloud, notes);
+    pcl::PCLPointCloud2 blob = pcdBlob(columns, CloudSummary::of(cloud));
     std::string rows;
-    rows.reserve(cloud.size() * pointStep);
+    rows.reserve(cloud.size() * blob.point_step);
     for (std::size_t i = 0; i < cloud.size(); ++i)
         for (const auto& c : columns) appendBinaryValue(rows, c, i);
     blob.data.assign(rows.begin(), rows.end());
+    const Eigen::Vector4f origin(cloud.viewpoint.position.x(), cloud.viewpoint.position.y(),
+                                 cloud.viewpoint.position.z(), 0.0f);
     std::ostringstream os;
-    if (writer.writeBinaryCompressed(os, blob, origin, orientation) != 0)
+    if (pcl::PCDWriter().writeBinaryCompressed(os, blob, origin, cloud.viewpoint.orientation) != 0)
         throw InternalError("PCL failed to write binary_compressed PCD data");
     sink.buffer += os.str();
     sink.rowDone();

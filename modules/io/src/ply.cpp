@@ -238,59 +238,84 @@ const Element& vertexElement(const PlyHeader& h, const std::string& name, ReadRe
     return *vertex;
 }
 
-// ASCII: elements before the vertex element take one line per record; then the vertices.
-std::vector<Binding> readAsciiVertices(std::string_view body, const PlyHeader& h,
-                                       const Element& vertex, const std::vector<Column>& columns,
-                                       const std::string& name, PointCloud& cloud,
-                                       std::vector<double>& wide, ProgressMeter& meter) {
-    TextScanner rows(body, name, h.bodyLine);
-    rows.reportTo(&meter);
-    for (const auto& e : h.elements) {
-        if (&e == &vertex) break;
-        for (std::size_t r = 0; r < e.count; ++r) {
-            if (rows.atEnd())
-                rows.fail("element " + e.name, "file ends inside element '" + e.name + "'");
-            rows.nextLine();
-        }
-    }
+// The vertex rows of a PLY body. ASCII: the elements before the vertex element take one
+// line per record. Binary: they are skipped record by record (their lists make their size
+// known only then), and the vertex records are checked against the bytes left.
+ColumnRows vertexRows(std::string_view body, const PlyHeader& h, const Element& vertex,
+                      std::vector<Column> columns, std::size_t recordSize, const std::string& name,
+                      std::size_t& rowsStart) {
     const ErrorLocation headerAt{name, vertex.line, -1, "element vertex"};
-    return readAsciiRows(rows, columns,
-                         {vertex.count, headerAt, headerAt, "vertex", "vertices", false}, cloud,
-                         &wide);
-}
-
-// Binary: the elements before the vertex element skipped record by record (their lists
-// make their size known only then), the vertex records checked against the bytes left.
-std::vector<Binding> readBinaryVertices(std::string_view body, const PlyHeader& h,
-                                        const Element& vertex, const std::vector<Column>& columns,
-                                        std::size_t recordSize, const std::string& name,
-                                        PointCloud& cloud, std::vector<double>& wide,
-                                        ProgressMeter& meter) {
+    if (h.encoding == PlyEncoding::Ascii) {
+        TextScanner rows(body, name, h.bodyLine);
+        for (const auto& e : h.elements) {
+            if (&e == &vertex) break;
+            for (std::size_t r = 0; r < e.count; ++r) {
+                if (rows.atEnd())
+                    rows.fail("element " + e.name, "file ends inside element '" + e.name + "'");
+                rows.nextLine();
+            }
+        }
+        rowsStart = rows.offset();
+        return ColumnRows(std::move(columns),
+                          {vertex.count, headerAt, headerAt, "vertex", "vertices", false}, rows);
+    }
     const bool bigEndian = h.encoding == PlyEncoding::BigEndian;
     std::size_t pos = 0;
     for (const auto& e : h.elements) {
         if (&e == &vertex) break;
         pos = skipBinaryElement(body, pos, e, bigEndian, name, h.bodyStart);
     }
-    const ErrorLocation headerAt{name, vertex.line, -1, "element vertex"};
     const std::size_t n = vertex.count, room = recordSize ? (body.size() - pos) / recordSize : 0;
     if (n > room)
         throw InputError(headerAt, "declares " + std::to_string(n) + " vertices of " +
                                        std::to_string(recordSize) + " bytes, the file holds " +
                                        std::to_string(room) + " (truncated?)");
-    std::vector<Binding> bindings = bindColumns(columns, n, cloud, headerAt, &wide);
-    const auto* data = reinterpret_cast<const unsigned char*>(body.data()) + pos;
-    for (std::size_t i = 0; i < n; ++i) {
-        decodeBinaryRow(data + i * recordSize, bindings, i, bigEndian);
-        meter.reached(pos + i * recordSize);
-    }
-    return bindings;
+    rowsStart = pos;
+    return ColumnRows(std::move(columns), n, headerAt,
+                      reinterpret_cast<const unsigned char*>(body.data()) + pos, recordSize,
+                      bigEndian);
 }
+
+class PlyChunks final : public PointChunks {
+  public:
+    PlyChunks(std::string_view body, const PlyHeader& h, const Element& vertex,
+              std::vector<Column> columns, std::size_t recordSize, const std::string& name,
+              const StreamDecisions& decisions, const Progress& progress)
+        : name_(name),
+          decisions_(decisions),
+          positions_(decisions.origin),
+          bodyStart_(h.bodyStart),
+          meter_(progress, h.encoding == PlyEncoding::Ascii ? body.size() : vertex.count),
+          rows_(vertexRows(body, h, vertex, std::move(columns), recordSize, name, rowsStart_)) {
+        declared = vertex.count;
+        width = static_cast<std::uint32_t>(vertex.count);
+        rows_.reportTo(&meter_);
+    }
+
+    bool next(PointCloud& chunk, std::size_t most) override {
+        return nextColumnChunk(rows_, positions_, decisions_, name_, chunk, most);
+    }
+    void finish(ReadReport& report) override {
+        meter_.finish();
+        rows_.addNotes(report.notes);
+        positions_.addNotes(report.notes);
+    }
+    std::size_t consumed() const override { return bodyStart_ + rowsStart_ + rows_.consumed(); }
+
+  private:
+    std::string name_;
+    StreamDecisions decisions_;
+    WidePositions positions_;
+    std::size_t bodyStart_, rowsStart_ = 0;
+    ProgressMeter meter_;  // over the bytes of text, or the vertex records
+    ColumnRows rows_;
+};
 
 }  // namespace
 
-PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report,
-                   const Progress& progress) {
+std::unique_ptr<PointChunks> plyChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress) {
     TextScanner text(bytes, name);
     const PlyHeader h = PlyHeaderReader(text).read();
     const Element& vertex = vertexElement(h, name, report);
@@ -300,63 +325,66 @@ PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& 
         columns.push_back({p.name, p.type, recordSize});
         recordSize += scalarSize(p.type);
     }
-    const std::string_view body = bytes.substr(h.bodyStart);
-    PointCloud cloud;
-    std::vector<double> wide;  // double coordinates, if the file has them
-    std::vector<Binding> bindings;
-    ProgressMeter meter(progress, body.size());
-    if (h.encoding == PlyEncoding::Ascii) {
-        report.encoding = "ascii";
-        bindings = readAsciiVertices(body, h, vertex, columns, name, cloud, wide, meter);
-    } else {
-        report.encoding =
-            h.encoding == PlyEncoding::BigEndian ? "binary_big_endian" : "binary_little_endian";
-        bindings =
-            readBinaryVertices(body, h, vertex, columns, recordSize, name, cloud, wide, meter);
+    report.encoding = h.encoding == PlyEncoding::Ascii       ? "ascii"
+                      : h.encoding == PlyEncoding::BigEndian ? "binary_big_endian"
+                                                             : "binary_little_endian";
+    return std::make_unique<PlyChunks>(bytes.substr(h.bodyStart), h, vertex, std::move(columns),
+                                       recordSize, name, decisions, progress);
+}
+
+PointCloud readPly(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
+    return readAllChunks(*plyChunks(bytes, name, report, {}, progress), report);
+}
+
+namespace {
+
+// PLY's header (one vertex element, a property per column), then the rows as they come.
+class PlyRowWriter final : public RowWriter {
+  public:
+    explicit PlyRowWriter(bool binary) : binary_(binary) {}
+
+    std::string header(const PointCloud& prototype, const CloudSummary& summary,
+                       std::vector<std::string>& notes) const override {
+        if (!prototype.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
+        if (!prototype.objects.empty())
+            notes.push_back(
+                "PLY has no objects; their names, transforms and materials are not "
+                "written (use BDE for those)");
+        if (summary.height > 1)
+            notes.push_back("PLY output is unorganized (width x height not written)");
+        checkObjectIndexWritable(prototype, "PLY");
+        std::string out = "ply\nformat ";
+        out += binary_ ? "binary_little_endian" : "ascii";
+        out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
+        out += std::to_string(summary.points) + '\n';
+        for (const auto& c : outputColumns(prototype, Naming::Ply, notes)) {
+            const char* type = c.type == ScalarType::UInt8     ? "uchar"
+                               : c.type == ScalarType::UInt32  ? "uint"
+                               : c.type == ScalarType::Float64 ? "double"
+                                                               : "float";
+            out += std::string("property ") + type + ' ' + c.name + '\n';
+        }
+        return out + "end_header\n";
     }
-    meter.finish();
-    noteRounding(bindings, name, report.notes);
-    finishWidePositions(cloud, wide, name, report.notes);
-    cloud.width = static_cast<std::uint32_t>(vertex.count);
-    return cloud;
+
+    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+        appendPointRows(chunk, Naming::Ply, binary_, sink);
+    }
+
+  private:
+    bool binary_;
+};
+
+}  // namespace
+
+std::unique_ptr<RowWriter> plyRowWriter(bool binary) {
+    return std::make_unique<PlyRowWriter>(binary);
 }
 
 void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
               std::vector<std::string>& notes) {
-    if (!cloud.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
-    if (!cloud.objects.empty())
-        notes.push_back(
-            "PLY has no objects; their names, transforms and materials are not "
-            "written (use BDE for those)");
-    if (cloud.isOrganized())
-        notes.push_back("PLY output is unorganized (width x height not written)");
-    checkObjectIndexWritable(cloud, "PLY");
-    std::vector<OutputColumn> columns = outputColumns(cloud, Naming::Ply, notes);
-    std::string& out = sink.buffer;
-    out += "ply\nformat ";
-    out += binary ? "binary_little_endian" : "ascii";
-    out += " 1.0\ncomment written by BDE " BDE_VERSION_STRING "\nelement vertex ";
-    out += std::to_string(cloud.size()) + '\n';
-    for (const auto& c : columns) {
-        const char* type = c.type == ScalarType::UInt8     ? "uchar"
-                           : c.type == ScalarType::UInt32  ? "uint"
-                           : c.type == ScalarType::Float64 ? "double"
-                                                           : "float";
-        out += std::string("property ") + type + ' ' + c.name + '\n';
-    }
-    out += "end_header\n";
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        for (std::size_t c = 0; c < columns.size(); ++c) {
-            if (binary) {
-                appendBinaryValue(out, columns[c], i);
-            } else {
-                if (c) out += ' ';
-                appendAsciiValue(out, columns[c], i);
-            }
-        }
-        if (!binary) out += '\n';
-        sink.rowDone();
-    }
+    writeAllRows(PlyRowWriter(binary), cloud, sink, notes);
 }
 
 }  // namespace bde::io::detail

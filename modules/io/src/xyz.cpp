@@ -4,6 +4,7 @@
 // starting with '#' are skipped. The first point line fixes the layout for the file.
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "columns.h"
 #include "formats.h"
@@ -11,100 +12,180 @@
 
 namespace bde::io::detail {
 
-PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report,
-                   const Progress& progress) {
-    report.encoding = "ascii";
-    PointCloud cloud;
-    TextScanner text(bytes, name);
-    ProgressMeter meter(progress, bytes.size());
-    text.reportTo(&meter);
-    int columns = 0;           // 3 or 6, fixed by the first point line
-    std::vector<double> wide;  // coordinates in double once a large one appears
-    bool isWide = false;
-    static const char* const kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
-    std::size_t i = 0;
-    for (;; ++i) {
-        text.skipEmptyAndCommentLines();
-        if (text.atEnd()) break;
-        if (columns == 0) {
-            TextScanner probe = text;
-            int count = 0;
-            while (!probe.atLineEnd()) {
-                probe.token();
-                ++count;
-            }
-            if (count != 3 && count != 6)
-                text.fail("", "expected 3 values (x y z) or 6 (x y z nx ny nz) per line, found " +
-                                  std::to_string(count));
-            columns = count;
+namespace {
+
+class XyzChunks final : public PointChunks {
+  public:
+    XyzChunks(std::string_view bytes, const std::string& name, const StreamDecisions& decisions,
+              const Progress& progress)
+        : bytes_(bytes),
+          text_(bytes, name),
+          decisions_(decisions),
+          positions_(decisions.origin),
+          // A restart knows where the first large coordinate is: from the start, every point
+          // goes through double, as the whole read's do once it has seen that point.
+          isWide_(decisions.origin.has_value()),
+          meter_(progress, bytes.size()) {
+        text_.reportTo(&meter_);
+    }
+
+    bool next(PointCloud& chunk, std::size_t most) override {
+        chunk = PointCloud{};
+        std::vector<double> wide;  // coordinates in double once a large one appears
+        const std::size_t first = index_;
+        for (std::size_t n = 0; n < most && readPoint(chunk, wide); ++n) ++index_;
+        if (!positions_.apply(chunk, wide, first, text_.file())) {
+            StreamDecisions d = decisions_;
+            d.origin = positions_.origin();
+            d.firstLargeXyz = firstLarge_;
+            throw StreamRestart{d};
         }
+        chunk.width = static_cast<std::uint32_t>(chunk.size());
+        return chunk.size() > 0;
+    }
+    void finish(ReadReport& report) override {
+        meter_.finish();
+        positions_.addNotes(report.notes);
+    }
+    std::size_t consumed() const override { return text_.offset(); }
+    std::size_t declaredPoints() const override {
+        std::size_t lines = 0;
+        TextScanner text(bytes_, "");
+        for (text.skipEmptyAndCommentLines(); !text.atEnd(); text.skipEmptyAndCommentLines()) {
+            ++lines;
+            text.nextLine();
+        }
+        return lines;
+    }
+
+  private:
+    // Reads point index_ into `chunk` (and `wide`); false at the end of the file.
+    bool readPoint(PointCloud& chunk, std::vector<double>& wide) {
+        static const char* const kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
+        text_.skipEmptyAndCommentLines();
+        if (text_.atEnd()) return false;
+        if (columns_ == 0) columns_ = countColumns();
         float v[6];
         double d[3];
-        for (int k = 0; k < columns; ++k) {
-            const bool ok = k < 3 ? text.tryFloatAndDouble(v[k], d[k]) : text.tryNumber(v[k]);
+        for (int k = 0; k < columns_; ++k) {
+            const bool ok = k < 3 ? text_.tryFloatAndDouble(v[k], d[k]) : text_.tryNumber(v[k]);
             if (!ok)
-                text.failExpected("point " + std::to_string(i + 1) + ": " + kNames[k], "a number");
+                text_.failExpected("point " + std::to_string(index_ + 1) + ": " + kNames[k],
+                                   "a number");
         }
+        const bool large = std::abs(d[0]) >= kLargeCoordinate ||
+                           std::abs(d[1]) >= kLargeCoordinate || std::abs(d[2]) >= kLargeCoordinate;
+        if (large && firstLarge_ == kNone) firstLarge_ = index_;
         // Large (georeferenced) coordinates switch the cloud to doubles, kept relative to an
-        // origin at the end; the points so far convert exactly.
-        if (!isWide && (std::abs(d[0]) >= kLargeCoordinate || std::abs(d[1]) >= kLargeCoordinate ||
-                        std::abs(d[2]) >= kLargeCoordinate)) {
-            wide.assign(cloud.positions.begin(), cloud.positions.end());
-            isWide = true;
+        // origin (WidePositions); the points before the first convert exactly.
+        if (!isWide_ && large) {
+            wide.assign(chunk.positions.begin(), chunk.positions.end());
+            isWide_ = true;
         }
-        if (isWide) wide.insert(wide.end(), d, d + 3);
-        if (!text.atLineEnd())
-            text.fail("point " + std::to_string(i + 1), "expected " + std::to_string(columns) +
-                                                            " values, found more ('" +
-                                                            std::string(text.peekToken()) + "')");
-        text.nextLine();
-        cloud.positions.insert(cloud.positions.end(), v, v + 3);
-        if (columns == 6) cloud.normals.insert(cloud.normals.end(), v + 3, v + 6);
+        if (isWide_) {
+            if (index_ < decisions_.firstLargeXyz && decisions_.origin)
+                for (int k = 0; k < 3; ++k) d[k] = v[k];  // as the whole read converts them
+            wide.insert(wide.end(), d, d + 3);
+        }
+        if (!text_.atLineEnd())
+            text_.fail("point " + std::to_string(index_ + 1),
+                       "expected " + std::to_string(columns_) + " values, found more ('" +
+                           std::string(text_.peekToken()) + "')");
+        text_.nextLine();
+        chunk.positions.insert(chunk.positions.end(), v, v + 3);
+        if (columns_ == 6) chunk.normals.insert(chunk.normals.end(), v + 3, v + 6);
+        return true;
     }
-    meter.finish();
-    if (isWide) {
-        cloud.positions.resize(wide.size());
-        finishWidePositions(cloud, wide, name, report.notes);
+    // 3 or 6, from the first point line.
+    int countColumns() {
+        TextScanner probe = text_;
+        int count = 0;
+        while (!probe.atLineEnd()) {
+            probe.token();
+            ++count;
+        }
+        if (count != 3 && count != 6)
+            text_.fail("", "expected 3 values (x y z) or 6 (x y z nx ny nz) per line, found " +
+                               std::to_string(count));
+        return count;
     }
-    cloud.width = static_cast<std::uint32_t>(cloud.size());
-    return cloud;
+
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    std::string_view bytes_;
+    TextScanner text_;
+    StreamDecisions decisions_;
+    WidePositions positions_;
+    bool isWide_;
+    int columns_ = 0;  // 3 or 6, fixed by the first point line
+    std::size_t index_ = 0, firstLarge_ = kNone;
+    ProgressMeter meter_;
+};
+
+}  // namespace
+
+std::unique_ptr<PointChunks> xyzChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const StreamDecisions& decisions,
+                                       const Progress& progress) {
+    report.encoding = "ascii";
+    return std::make_unique<XyzChunks>(bytes, name, decisions, progress);
 }
 
-void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
-    std::vector<std::string> lost;
-    for (const std::string& f : cloud.fieldNames())
-        if (f != "x" && f != "y" && f != "z" && f != "nx" && f != "ny" && f != "nz")
-            lost.push_back(f);
-    if (!lost.empty()) {
-        std::string list;
-        for (const auto& f : lost) list += (list.empty() ? "" : " ") + f;
-        notes.push_back("xyz holds only positions and normals; not written: " + list);
+PointCloud readXyz(std::string_view bytes, const std::string& name, ReadReport& report,
+                   const Progress& progress) {
+    return readAllChunks(*xyzChunks(bytes, name, report, {}, progress), report);
+}
+
+namespace {
+
+// XYZ has no header: the rows as they come, positions absolute.
+class XyzRowWriter final : public RowWriter {
+  public:
+    std::string header(const PointCloud& prototype, const CloudSummary&,
+                       std::vector<std::string>& notes) const override {
+        std::string lost;
+        for (const std::string& f : prototype.fieldNames())
+            if (f != "x" && f != "y" && f != "z" && f != "nx" && f != "ny" && f != "nz")
+                lost += (lost.empty() ? "" : " ") + f;
+        if (!lost.empty())
+            notes.push_back("xyz holds only positions and normals; not written: " + lost);
+        return {};
     }
-    std::string& out = sink.buffer;
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const float* p = cloud.positions.data() + 3 * i;
-        for (int k = 0; k < 3; ++k) {
-            if (k) out += ' ';
-            if (cloud.origin.isZero(0)) {
-                appendFloatText(out, p[k]);
-            } else {  // absolute coordinates of a georeferenced cloud, in double
-                char buf[32];
-                auto [ptr, ec] =
-                    std::to_chars(buf, buf + sizeof buf, cloud.origin[k] + double(p[k]));
-                (void)ec;
-                out.append(buf, ptr);
-            }
-        }
-        if (cloud.hasNormals()) {
-            const float* n = cloud.normals.data() + 3 * i;
+
+    void rows(const PointCloud& cloud, ByteSink& sink) const override {
+        std::string& out = sink.buffer;
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            const float* p = cloud.positions.data() + 3 * i;
             for (int k = 0; k < 3; ++k) {
-                out += ' ';
-                appendFloatText(out, n[k]);
+                if (k) out += ' ';
+                if (cloud.origin.isZero(0)) {
+                    appendFloatText(out, p[k]);
+                } else {  // absolute coordinates of a georeferenced cloud, in double
+                    char buf[32];
+                    auto [ptr, ec] =
+                        std::to_chars(buf, buf + sizeof buf, cloud.origin[k] + double(p[k]));
+                    (void)ec;
+                    out.append(buf, ptr);
+                }
             }
+            if (cloud.hasNormals()) {
+                const float* n = cloud.normals.data() + 3 * i;
+                for (int k = 0; k < 3; ++k) {
+                    out += ' ';
+                    appendFloatText(out, n[k]);
+                }
+            }
+            out += '\n';
+            sink.rowDone();
         }
-        out += '\n';
-        sink.rowDone();
     }
+};
+
+}  // namespace
+
+std::unique_ptr<RowWriter> xyzRowWriter() { return std::make_unique<XyzRowWriter>(); }
+
+void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
+    writeAllRows(XyzRowWriter(), cloud, sink, notes);
 }
 
 }  // namespace bde::io::detail

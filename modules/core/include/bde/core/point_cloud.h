@@ -118,6 +118,12 @@ PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>&
 /// the same fields (the callers check; see fieldNames).
 void copyPoint(const PointCloud& from, std::size_t i, PointCloud& to, std::size_t j);
 
+/// Appends every per-point array of `from` to `to`, whose arrays must be those of `from`
+/// (an array `from` lacks, such as an object index a reader sets itself, is the caller's
+/// to fill; extra fields in the same order). `to` becomes unorganized; its origin, grid,
+/// objects and viewpoint stay: the caller knows that `from`'s points share them.
+void appendPoints(PointCloud& to, const PointCloud& from);
+
 /// Packs 8-bit r g b into a float as PCL's "rgb" field does (0x00RRGGBB read as float).
 float packRgbFloat(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 /// Inverse of packRgbFloat.

@@ -43,10 +43,21 @@ class AtomicOutput {
     /// Closes the file and renames it into place.
     void commit();
 
+    /// True when the bytes go straight to their destination (standard output, a device, a
+    /// FIFO): then nothing written can be taken back, and rewind and replaceStart refuse.
+    bool writesThrough() const { return temp_.empty(); }
+    /// Empties the temporary file, to write it again from the start.
+    void rewind();
+    /// Replaces the first `oldSize` bytes written with `start` (of any length), moving what
+    /// follows: a header whose counts are known only at the end. Costs a copy of the rest
+    /// when the lengths differ.
+    void replaceStart(std::size_t oldSize, std::string_view start);
+
   private:
-    std::string path_;    // as the user named it, for messages
-    std::string target_;  // the file the rename replaces (symlinks followed)
-    std::string temp_;    // empty when written through
+    std::string path_;      // as the user named it, for messages
+    std::string target_;    // the file the rename replaces (symlinks followed)
+    std::string temp_;      // empty when written through
+    std::size_t size_ = 0;  // bytes written
     int fd_ = -1;
     bool closeFd_ = true;  // false for standard output itself
     int signalSlot_ = -1;  // registration for removeTemporaryFilesOnSignal

@@ -1,7 +1,7 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Whole-file reads: a regular file memory-mapped, standard input or a pipe read into memory.
+// File reads: a regular file memory-mapped, standard input or a pipe read into memory.
 // Writing is in atomic_output.h.
 
 #include <cstddef>
@@ -26,6 +26,12 @@ class FileBytes {
     std::string_view view() const {
         return map_ ? std::string_view(static_cast<const char*>(map_), size_) : owned_;
     }
+    /// Whether the bytes are a mapping of the file (else a copy in memory).
+    bool mapped() const { return map_ != nullptr; }
+    /// Drops the mapped pages wholly before `offset` from the process's memory (they are
+    /// read from the file again if touched): a streamed reader's pages behind it. Nothing
+    /// for bytes held in memory.
+    void release(std::size_t offset) const;
 
   private:
     const void* map_ = nullptr;
@@ -33,8 +39,12 @@ class FileBytes {
     std::string owned_;
 };
 
+/// How a file's pages are brought in: all at once (a reader that parses the whole file), or
+/// as they are touched, in order (a streamed reader, which releases them behind it).
+enum class FileAccess { Whole, Sequential };
+
 /// Reads a whole file, or standard input for "-". Throws InputError naming the path when it
 /// cannot be opened or read.
-FileBytes readFileOrStdin(const std::string& path);
+FileBytes readFileOrStdin(const std::string& path, FileAccess access = FileAccess::Whole);
 
 }  // namespace bde::io
