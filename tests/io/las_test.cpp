@@ -9,6 +9,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+#include "bde/io/cloud_stream.h"
 
 #include "test_support.h"
 
@@ -121,6 +122,26 @@ TEST_P(EveryPointFormat, ReadsWhatAnIndependentWriterWrote) {
     EXPECT_TRUE(hasNote(report.notes, "coordinate system (LASF_Projection 34735) not kept"));
     EXPECT_EQ(hasNote(report.notes, "waveform packets"),
               format == 4 || format == 5 || format == 9 || format == 10);
+}
+
+// Streamed in chunks of 7 points (bde/io/cloud_stream.h): the same points, and the same
+// bytes written as LAS (two passes) and PLY, as through a whole cloud.
+TEST_P(EveryPointFormat, StreamsAsItReadsAndWritesWhole) {
+    const int format = GetParam();
+    test::TempDir tmp;
+    const std::string las = tmp.file("in.las");
+    writeWithTool(las, "--format " + std::to_string(format) + " --version " + versionOf(format) +
+                           " --points 300 --extra-bytes");
+    const PointCloud whole = readCloud(las);
+    for (const char* out : {"out.las", "out.ply"}) {
+        SCOPED_TRACE(out);
+        writeCloud(whole, tmp.file(std::string("whole.") + out));
+        std::vector<std::string> notes;
+        const ConvertReport r = convertCloud(las, tmp.file(out), {}, {}, &notes, {}, 7);
+        EXPECT_TRUE(r.streamed);
+        EXPECT_EQ(test::readText(tmp.file(out)),
+                  test::readText(tmp.file(std::string("whole.") + out)));
+    }
 }
 
 TEST_P(EveryPointFormat, WritesWhatTheIndependentReaderReadsBackExactly) {

@@ -49,7 +49,8 @@ void expectSameReport(const ReadReport& a, const ReadReport& b) {
 }
 
 // streamCloud in chunks of 1, 7 and kChunkPoints equals readCloud, bit for bit.
-void expectStreamedReadIsWhole(const std::string& path, bool keepInvalid, int expectedBegins = -1) {
+void expectStreamedReadIsWhole(const std::string& path, bool keepInvalid, int expectedBegins = -1,
+                               bool oneBlock = true) {
     ReadOptions options;
     options.keepInvalid = keepInvalid;
     ReadReport wholeReport;
@@ -66,7 +67,9 @@ void expectStreamedReadIsWhole(const std::string& path, bool keepInvalid, int ex
         EXPECT_EQ(got.cloud.grid.offset, whole.grid.offset);
         EXPECT_EQ(got.cloud.viewpoint.position, whole.viewpoint.position);
         EXPECT_EQ(got.cloud.objects.size(), whole.objects.size());
-        EXPECT_EQ(got.info_.declared, wholeReport.pointsRead);
+        if (oneBlock) {
+            EXPECT_EQ(got.info_.declared, wholeReport.pointsRead);
+        }
         if (expectedBegins > 0 && chunk == 7) {
             EXPECT_EQ(got.begins, expectedBegins);
         }
@@ -153,7 +156,6 @@ TEST(Stream, EveryConversionInChunksWritesTheWholeConversionsBytes) {
         const std::string path = tmp.file("in." + test::testNameOf(from));
         writeCloud(c, path, w);
         for (const auto& to : everyOutput()) {
-            if (to.format == Format::Las && from.format != Format::Las) continue;  // NaN
             expectConversionIsWhole(path, to, false, tmp);
             if (to.format != Format::Las) expectConversionIsWhole(path, to, true, tmp);
         }
@@ -249,7 +251,7 @@ TEST(Stream, WhatIsReadWholeSaysSo) {
     const std::string in = tmp.file("in.pcd");
     writeCloud(test::randomCloud(20, 1), in);
     EXPECT_TRUE(convertCloud(in, tmp.file("a.ply"), {}, {}, nullptr, {}, 7).streamed);
-    EXPECT_FALSE(convertCloud(in, tmp.file("a.las"), {}, {}, nullptr, {}, 7).streamed);
+    EXPECT_TRUE(convertCloud(in, tmp.file("a.las"), {}, {}, nullptr, {}, 7).streamed);
     WriteOptions compressed;
     compressed.encoding = Encoding::BinaryCompressed;
     EXPECT_FALSE(convertCloud(in, tmp.file("a.pcd"), {}, compressed, nullptr, {}, 7).streamed);
@@ -258,6 +260,50 @@ TEST(Stream, WhatIsReadWholeSaysSo) {
     Collect got;
     streamCloud(test::dataPath("example_v2.bde"), {}, got, 7);
     EXPECT_FALSE(got.info_.streamed);
+}
+
+// BDE streams a points block at a time: two blocks stream (the count in the output header
+// is patched to their sum); a header line after a block makes the read a whole one.
+TEST(Stream, BdeBlocksStreamAndALateHeaderLineFallsBackToAWholeRead) {
+    test::TempDir tmp;
+    const std::string rows = "points 2\n0 0 0\n1 0 0\npoints 3\n0 1 0\n1 1 0\n2 2 2\n";
+    test::writeText(tmp.file("blocks.bde"), "2\nfields x y z\n" + rows);
+    test::writeText(tmp.file("late.bde"), "2\nfields x y z\n" + rows + "viewpoint 1 2 3 1 0 0 0\n");
+    for (const char* name : {"blocks.bde", "late.bde"}) {
+        SCOPED_TRACE(name);
+        const std::string in = tmp.file(name);
+        expectStreamedReadIsWhole(in, false, -1, false);  // declared: the first block's
+        for (const auto& to : everyOutput()) expectConversionIsWhole(in, to, false, tmp);
+    }
+    EXPECT_TRUE(convertCloud(tmp.file("blocks.bde"), tmp.file("b.pcd"), {}, {}).streamed);
+    EXPECT_FALSE(convertCloud(tmp.file("late.bde"), tmp.file("l.pcd"), {}, {}).streamed);
+    EXPECT_EQ(readCloud(tmp.file("l.pcd")).viewpoint.position, Eigen::Vector3f(1, 2, 3));
+}
+
+// LAS holds no NaN: kept invalid points are refused as the whole path refuses them, after
+// the first pass and before anything is written.
+TEST(Stream, InvalidPointsKeptForLasAreRefusedAsByTheWholePath) {
+    test::TempDir tmp;
+    const std::string in = tmp.file("organized.pcd");
+    writeCloud(organizedWithInvalid(), in);
+    test::writeText(tmp.file("out.las"), "precious");
+    ReadOptions keep;
+    keep.keepInvalid = true;
+    std::string wholeError, streamError;
+    try {
+        writeCloud(readCloud(in, keep), tmp.file("out.las"));
+    } catch (const UsageError& e) {
+        wholeError = e.what();
+    }
+    try {
+        convertCloud(in, tmp.file("out.las"), keep, {}, nullptr, {}, 7);
+    } catch (const UsageError& e) {
+        streamError = e.what();
+    }
+    EXPECT_NE(wholeError.find("LAS has no NaN or Inf coordinates; 2 points"), std::string::npos)
+        << wholeError;
+    EXPECT_EQ(streamError, wholeError);
+    EXPECT_EQ(test::readText(tmp.file("out.las")), "precious");
 }
 
 // A bad row in a later chunk: the same error as the whole read, and whatever was at the

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-convert and bde-info as a user runs them: exit codes, one-line messages, pipelines
 // through stdin/stdout, and no output file left behind by a failed run.
+#include <limits>
+
 #include "bde/io/cloud_io.h"
 
 #include "test_support.h"
@@ -34,6 +36,31 @@ TEST(BdeConvert, PipelineThroughStdinAndStdoutKeepsEveryPoint) {
                   "read 397 points (pcd ascii), kept 397; fields: x y z nx ny nz curvature"),
               std::string::npos)
         << r.stderrText;
+}
+
+// From a pipe to a pipe: standard input is copied to a temporary file and streamed, and
+// standard output, which cannot be patched, gets a counting pass first (invalid points
+// dropped change the header's count). The bytes are those a file gets.
+TEST(BdeConvert, FromStdinToStdoutEveryFormatGetsTheBytesAFileGets) {
+    TempDir tmp;
+    PointCloud cloud = test::randomCloud(3000, 5);
+    cloud.positions[3 * 10] = std::numeric_limits<float>::quiet_NaN();
+    const std::string in = tmp.file("in.pcd");
+    io::writeCloud(cloud, in);
+    for (const char* to : {"pcd", "ply", "xyz", "bde", "las"}) {
+        SCOPED_TRACE(to);
+        const std::string file = tmp.file(std::string("file.") + to);
+        ASSERT_EQ(run(kConvert + " -q " + in + " " + file).exitCode, 0);
+        const std::string piped = tmp.file(std::string("piped.") + to);
+        auto r = run("cat " + in + " | " + kConvert + " -q - - --to " + to + " > " + piped);
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_EQ(test::readText(piped), test::readText(file));
+    }
+    // Without a temporary folder, standard input is read into memory: the same bytes.
+    auto r = run("cat " + in + " | TMPDIR=" + tmp.file("missing") + " " + kConvert + " -q - " +
+                 tmp.file("memory.ply"));
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_EQ(test::readText(tmp.file("memory.ply")), test::readText(tmp.file("file.ply")));
 }
 
 TEST(BdeConvert, StdoutDefaultsToBdeAscii) {

@@ -60,7 +60,9 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
                                "\"/><render width=\"32\" height=\"24\"/></scene>");
     const Case cases[] = {
         {"bde-convert", clouds.bare + " " + out, {"converting"}},  // streamed
-        {"bde-convert", clouds.bare + " " + clouds.tmp.file("o.las"), {"reading", "writing"}},
+        {"bde-convert",                                            // through a whole cloud
+         clouds.bare + " " + out + " --encoding binary_compressed",
+         {"reading", "writing"}},
         {"bde-info", clouds.bare, {"reading", "spacing"}},
         {"bde-normals",
          clouds.bare + " " + out + " --orient mst",

@@ -86,7 +86,7 @@ Result convertCase(const std::string& tools, const std::string& dir, std::size_t
     return {"scale", name, ours.seconds, "pcl", theirs.seconds, note(n, ours, peerNote)};
 }
 
-// The streamed conversions (and LAS, through a whole cloud), then bde-info.
+// The streamed conversions (LAS in two passes), then bde-info.
 std::vector<Result> convertCases(const std::string& tools, const std::string& dir, std::size_t n) {
     std::vector<Result> results;
     results.push_back(convertCase(tools, dir, n, "cloud.pcd", "ply", true));

@@ -3,7 +3,7 @@
 #pragma once
 // bde-bench scale: the stages at growing cloud sizes, each a separate process timed and
 // measured (peak resident memory): bde-convert (streamed: PCD to PLY and back against
-// pcl_converter, to XYZ text; to LAS through a whole cloud) and bde-info, and bde-normals
+// pcl_converter, to XYZ text, to LAS in two passes) and bde-info, and bde-normals
 // on the whole cloud against the tile pipeline (bde-tile split, one bde-normals job per
 // tile through GNU parallel, bde-tile merge), whose output must equal the whole run's.
 

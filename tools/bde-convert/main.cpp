@@ -104,7 +104,11 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Convert a point cloud between BDE ASCII, PCD, PLY, XYZ and LAS.", kTool};
+    CLI::App app{
+        "Convert a point cloud between BDE ASCII, PCD, PLY, XYZ and LAS, a million points at "
+        "a time where the formats allow (binary_compressed and BDE files with objects go "
+        "through a whole cloud).",
+        kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options options;
     parseArgs(app, options);

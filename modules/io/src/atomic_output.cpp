@@ -185,6 +185,7 @@ void AtomicOutput::write(std::string_view bytes) {
 }
 
 void AtomicOutput::rewind() {
+    if (size_ == 0) return;
     if (writesThrough()) throw InternalError(path_ + ": output written through cannot rewind");
     if (::ftruncate(fd_, 0) != 0 || ::lseek(fd_, 0, SEEK_SET) != 0)
         throw InternalError(path_ + ": cannot rewrite output: " + systemError());

@@ -155,31 +155,77 @@ class Version2Reader {
             text_.skipEmptyAndCommentLines();
             if (text_.atEnd()) break;
             const std::string key(text_.token());
-            if (key == "fields")
-                fields();
-            else if (key == "viewpoint")
-                viewpoint();
-            else if (key == "origin")
-                origin();
-            else if (key == "grid")
-                grid();
-            else if (key == "organized")
-                organized();
-            else if (key == "object")
-                object();
-            else if (key == "transform" || key == "material")
-                objectProperty(key);
-            else if (key == "points")
+            if (key == "points")
                 points();
             else
-                text_.fail(key,
-                           "unknown keyword, expected fields, viewpoint, origin, grid, "
-                           "organized, object, transform, material or points");
+                keyword(key);
         }
         return finish();
     }
 
+    // Streamed (BdeChunks): the lines up to the next points block; its rows, with the text
+    // at the first of them, or none at the end of the file. The header must be whole by the
+    // first block: a line that would change what earlier blocks were handed out with, or
+    // an object (its points are blocks in object order), ends the attempt for a whole read.
+    std::optional<ColumnRows> nextBlock() {
+        for (;;) {
+            text_.skipEmptyAndCommentLines();
+            if (text_.atEnd()) return std::nullopt;
+            const std::string key(text_.token());
+            if (key == "points") {
+                sawPoints_ = true;
+                return blockRows();
+            }
+            if (sawPoints_ || key == "object") throw StreamRestart{wholeRead()};
+            keyword(key);
+        }
+    }
+    // The header read so far: fields bound to no point, origin, grid, viewpoint.
+    PointCloud header() const {
+        PointCloud h;
+        bindColumns(columns_, 0, h, inFile(text_.file()));
+        h.origin = cloud_.origin;
+        h.grid = cloud_.grid;
+        h.viewpoint = cloud_.viewpoint;
+        return h;
+    }
+    std::uint32_t width() const { return width_; }
+    std::uint32_t height() const { return height_; }
+    // Refuses an organized line that disagrees with the points read.
+    void checkOrganized(std::size_t points) const {
+        if (organizedLine_ > 0 && std::size_t(width_) * height_ != points)
+            throw InputError(ErrorLocation{text_.file(), organizedLine_, -1, "organized"},
+                             "width x height = " + std::to_string(std::size_t(width_) * height_) +
+                                 " differs from the " + std::to_string(points) + " points");
+    }
+
   private:
+    static StreamDecisions wholeRead() {
+        StreamDecisions d;
+        d.readWhole = true;
+        return d;
+    }
+    // Every line but points, one method per keyword.
+    void keyword(const std::string& key) {
+        if (key == "fields")
+            fields();
+        else if (key == "viewpoint")
+            viewpoint();
+        else if (key == "origin")
+            origin();
+        else if (key == "grid")
+            grid();
+        else if (key == "organized")
+            organized();
+        else if (key == "object")
+            object();
+        else if (key == "transform" || key == "material")
+            objectProperty(key);
+        else
+            text_.fail(key,
+                       "unknown keyword, expected fields, viewpoint, origin, grid, "
+                       "organized, object, transform, material or points");
+    }
     void fields() {
         if (!columns_.empty()) text_.fail("fields", "the fields line appears twice");
         while (!text_.atLineEnd()) {
@@ -262,19 +308,23 @@ class Version2Reader {
             readMaterial(text_, cloud_.objects.back().material);
         text_.nextLine();
     }
-    void points() {
+    // The rows of the points block whose keyword was just read: its count, checked.
+    ColumnRows blockRows() {
         if (columns_.empty()) text_.fail("points", "expected a fields line before points");
         const long long count = text_.number<long long>("points", "a point count");
         if (count < 0) text_.fail("points", "expected a non-negative point count");
         text_.expectLineEnd("points");
         const long countLine = text_.line() - 1;
-        const std::size_t n = static_cast<std::size_t>(count);
-        PointCloud part;
-        ColumnRows rows(
+        return ColumnRows(
             columns_,
-            {n, ErrorLocation{text_.file(), countLine, -1, "points"},
+            {static_cast<std::size_t>(count), ErrorLocation{text_.file(), countLine, -1, "points"},
              ErrorLocation{text_.file(), countLine, -1, "fields"}, "point", "points", true},
             text_);
+    }
+    void points() {
+        ColumnRows rows = blockRows();
+        const std::size_t n = rows.count();
+        PointCloud part;
         std::vector<double> wide;  // stays empty: BDE's positions are float, its origin given
         rows.next(part, n, wide);
         text_ = rows.text();
@@ -307,12 +357,8 @@ class Version2Reader {
         // One object: the index adds nothing (every point is in object 0).
         if (cloud_.objects.size() <= 1) cloud_.objectIndex.clear();
         cloud_.width = static_cast<std::uint32_t>(cloud_.size());
+        checkOrganized(cloud_.size());
         if (organizedLine_ > 0) {
-            if (std::size_t(width_) * height_ != cloud_.size())
-                throw InputError(
-                    ErrorLocation{text_.file(), organizedLine_, -1, "organized"},
-                    "width x height = " + std::to_string(std::size_t(width_) * height_) +
-                        " differs from the " + std::to_string(cloud_.size()) + " points");
             cloud_.width = width_;
             cloud_.height = height_;
         }
@@ -333,6 +379,89 @@ PointCloud readVersion2(TextScanner& text, ReadReport& report) {
     return cloud;
 }
 
+// The first line: the version, 1 or 2.
+long long readVersionLine(TextScanner& text) {
+    text.skipEmptyAndCommentLines();
+    long long version = 0;
+    if (!text.tryNumber(version)) text.failExpected("version", "a BDE version number (1 or 2)");
+    if (version != 1 && version != 2)
+        text.fail("version",
+                  "unknown BDE version " + std::to_string(version) + ", expected 1 or 2");
+    text.expectLineEnd("version");
+    return version;
+}
+
+// A version 2 file a points block at a time (Version2Reader::nextBlock): files without
+// objects whose header lines all come before the first block, as BDE writes them.
+class BdeChunks final : public PointChunks {
+  public:
+    BdeChunks(std::string_view bytes, const std::string& name, const Progress& progress)
+        : text_(bytes, name), meter_(progress, bytes.size()), reader_(text_) {
+        text_.reportTo(&meter_);
+    }
+
+    // Reads the header up to the first block; false for version 1 (read whole).
+    bool open() {
+        if (readVersionLine(text_) != 2) return false;
+        startBlock();
+        return true;
+    }
+    bool next(PointCloud& chunk, std::size_t most) override {
+        while (rows_ && rows_->done() == rows_->count()) {
+            text_ = rows_->text();
+            startBlock();
+        }
+        if (!rows_) {
+            chunk = header_;
+            return false;
+        }
+        std::vector<double> wide;  // stays empty: BDE's positions are float
+        rows_->next(chunk, most, wide);
+        chunk.origin = header_.origin;
+        chunk.grid = header_.grid;
+        chunk.viewpoint = header_.viewpoint;
+        chunk.width = static_cast<std::uint32_t>(chunk.size());
+        read_ += chunk.size();
+        return true;
+    }
+    void finish(ReadReport&) override {
+        meter_.finish();
+        reader_.checkOrganized(read_);
+    }
+    std::size_t consumed() const override {
+        return rows_ ? rowsStart_ + rows_->consumed() : text_.offset();
+    }
+
+  private:
+    void startBlock() {
+        rows_ = reader_.nextBlock();
+        rowsStart_ = text_.offset();
+        if (rows_) declared += rows_->count();
+        header_ = reader_.header();
+        width = reader_.height() > 1 ? reader_.width() : static_cast<std::uint32_t>(declared);
+        height = reader_.height();
+    }
+
+    TextScanner text_;
+    ProgressMeter meter_;
+    Version2Reader reader_;
+    std::optional<ColumnRows> rows_;  // the block being read
+    std::size_t rowsStart_ = 0, read_ = 0;
+    PointCloud header_;
+};
+
+}  // namespace
+
+std::unique_ptr<PointChunks> bdeChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const Progress& progress) {
+    auto chunks = std::make_unique<BdeChunks>(bytes, name, progress);
+    if (!chunks->open()) return nullptr;
+    report.encoding = "ascii v2";
+    return chunks;
+}
+
+namespace {
+
 void appendTriple(std::string& out, const char* key, const Eigen::Vector3f& v) {
     out += ' ';
     out += key;
@@ -349,13 +478,7 @@ PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& 
     TextScanner text(bytes, name);
     ProgressMeter meter(progress, bytes.size());
     text.reportTo(&meter);
-    text.skipEmptyAndCommentLines();
-    long long version = 0;
-    if (!text.tryNumber(version)) text.failExpected("version", "a BDE version number (1 or 2)");
-    if (version != 1 && version != 2)
-        text.fail("version",
-                  "unknown BDE version " + std::to_string(version) + ", expected 1 or 2");
-    text.expectLineEnd("version");
+    const long long version = readVersionLine(text);
     PointCloud cloud = version == 1 ? readVersion1(text, report) : readVersion2(text, report);
     meter.finish();
     return cloud;
@@ -421,13 +544,13 @@ std::string bdeHeader(const PointCloud& cloud, const std::vector<OutputColumn>& 
 class BdeRowWriter final : public RowWriter {
   public:
     std::string header(const PointCloud& prototype, const CloudSummary& summary,
-                       std::vector<std::string>& notes) const override {
+                       std::vector<std::string>& notes) override {
         if (!prototype.objects.empty())
             throw InternalError("BDE's row writer is for clouds without objects");
         return bdeHeader(prototype, bdeColumns(prototype, notes), summary) + "points " +
                std::to_string(summary.points) + '\n';
     }
-    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+    void rows(const PointCloud& chunk, ByteSink& sink) override {
         std::vector<std::string> again;  // the header's notes, already given
         appendRows(bdeColumns(chunk, again), chunk.size(), false, sink);
     }
@@ -439,7 +562,8 @@ std::unique_ptr<RowWriter> bdeRowWriter() { return std::make_unique<BdeRowWriter
 
 void writeBde(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
     if (cloud.objects.empty()) {
-        writeAllRows(BdeRowWriter(), cloud, sink, notes);
+        BdeRowWriter writer;
+        writeAllRows(writer, cloud, sink, notes);
         return;
     }
     std::string& out = sink.buffer;

@@ -22,10 +22,12 @@ CloudSummary CloudSummary::of(const PointCloud& cloud) {
     return {cloud.size(), cloud.width, cloud.height, countInvalid(cloud) == 0};
 }
 
-void writeAllRows(const RowWriter& writer, const PointCloud& cloud, ByteSink& sink,
+void writeAllRows(RowWriter& writer, const PointCloud& cloud, ByteSink& sink,
                   std::vector<std::string>& notes) {
+    if (writer.needsStatistics()) writer.observe(cloud);
     sink.buffer += writer.header(cloud, CloudSummary::of(cloud), notes);
     writer.rows(cloud, sink);
+    writer.finish(notes);
 }
 
 std::unique_ptr<RowWriter> rowWriter(Format format, Encoding encoding) {
@@ -40,7 +42,7 @@ std::unique_ptr<RowWriter> rowWriter(Format format, Encoding encoding) {
             if (encoding == Encoding::BinaryCompressed) return nullptr;
             return pcdRowWriter(encoding == Encoding::Binary);
         case Format::Las:
-            return nullptr;
+            return lasRowWriter();
     }
     return nullptr;
 }
@@ -64,7 +66,7 @@ using detail::CloudSummary;
 using detail::StreamDecisions;
 using detail::StreamRestart;
 
-// The chunk reader of `format`; null for the formats read whole (BDE).
+// The chunk reader of `format`; null where the file is read whole (BDE version 1).
 std::unique_ptr<detail::PointChunks> chunksOf(Format format, std::string_view bytes,
                                               const std::string& name, ReadReport& report,
                                               const StreamDecisions& decisions,
@@ -79,7 +81,7 @@ std::unique_ptr<detail::PointChunks> chunksOf(Format format, std::string_view by
         case Format::Las:
             return detail::lasChunks(bytes, name, report, decisions, progress);
         case Format::Bde:
-            return nullptr;
+            return detail::bdeChunks(bytes, name, report, progress);
     }
     return nullptr;
 }
@@ -94,7 +96,8 @@ class ChunkPass {
               const Progress& progress)
         : file_(file), keepInvalid_(options.keepInvalid) {
         report_.format = format;
-        chunks_ = chunksOf(format, file.view(), name, report_, decisions, progress);
+        if (!decisions.readWhole)
+            chunks_ = chunksOf(format, file.view(), name, report_, decisions, progress);
     }
 
     // False: the format is read whole.
@@ -264,13 +267,17 @@ class Conversion {
         PointCloud chunk;
         bool more = pass.next(chunk, chunkPoints_);
         if (pass.hasObjectIndex()) return std::nullopt;
-        if (output().writesThrough() && !exact) {
+        // A pipe cannot be patched, and LAS's header needs every point: count first.
+        if ((output().writesThrough() || writer_->needsStatistics()) && !exact) {
             exact = countingPass(decisions);
+            if (!exact) return std::nullopt;
             return streamed(decisions, exact, notes);  // nothing was written yet
         }
-        std::vector<std::string> promised;  // the final header's notes count
+        PointCloud prototype = pass.prototype();
+        if (exact && exact->points == 0) prototype = selectPoints(prototype, {});
+        std::vector<std::string> headerNotes;
         const std::string header =
-            writer_->header(pass.prototype(), exact ? *exact : pass.predicted(), promised);
+            writer_->header(prototype, exact ? *exact : pass.predicted(), headerNotes);
         detail::ByteSink sink;
         sink.flush = [this](std::string_view bytes) { output().write(bytes); };
         sink.buffer.reserve(detail::ByteSink::kChunk + 4096);
@@ -286,8 +293,13 @@ class Conversion {
         notes.insert(notes.end(), report.read.notes.begin(), report.read.notes.end());
         const CloudSummary s = pass.summary();
         const PointCloud written = pass.prototype(true);
-        const std::string final = writer_->header(written, s, notes);
-        if (final != header) output().replaceStart(header.size(), final);
+        if (exact) {  // the header was the final one
+            notes.insert(notes.end(), headerNotes.begin(), headerNotes.end());
+        } else {
+            const std::string final = writer_->header(written, s, notes);
+            if (final != header) output().replaceStart(header.size(), final);
+        }
+        writer_->finish(notes);
         report.written = s.points;
         report.width = s.width;
         report.height = s.height;
@@ -296,13 +308,19 @@ class Conversion {
         return report;
     }
 
-    // Reads every chunk, writing nothing: the decisions and the summary of the whole file.
-    CloudSummary countingPass(StreamDecisions& decisions) const {
+    // Reads every chunk, writing nothing: the decisions and the summary of the whole file,
+    // and the writer's statistics; none if the file must be read whole.
+    std::optional<CloudSummary> countingPass(StreamDecisions& decisions) {
         for (;;) {
             try {
+                writer_ = detail::rowWriter(format_, encoding_);  // no statistics yet
                 ChunkPass pass(in_.file, in_.name, in_.format, in_.options, decisions, {});
+                if (!pass.streams()) return std::nullopt;
                 PointCloud chunk;
-                while (pass.next(chunk, chunkPoints_)) {
+                bool more = true;
+                while (more) {
+                    more = pass.next(chunk, chunkPoints_);
+                    if (writer_->needsStatistics()) writer_->observe(chunk);
                 }
                 return pass.summary();
             } catch (const StreamRestart& restart) {

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #include "bde/core/error.h"
@@ -40,6 +42,17 @@ bool readAll(int fd, std::string& out) {
     }
 }
 
+// Writes all of `bytes` to fd; false on a write error.
+bool writeAll(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t put = ::write(fd, bytes.data(), bytes.size());
+        if (put < 0 && errno == EINTR) continue;
+        if (put <= 0) return false;
+        bytes.remove_prefix(std::size_t(put));
+    }
+    return true;
+}
+
 }  // namespace
 
 FileBytes::FileBytes(FileBytes&& other) noexcept
@@ -66,8 +79,45 @@ void FileBytes::release(std::size_t offset) const {
     if (whole > 0) ::madvise(const_cast<void*>(map_), whole, MADV_DONTNEED);
 }
 
+namespace {
+
+// Standard input copied to an unlinked temporary file (in TMPDIR, else /tmp) and mapped:
+// a streamed read then holds the pages it is at, not the whole input. Null when no
+// temporary file can be made (the input is then read into memory).
+std::optional<FileBytes> spoolStdin() {
+    const char* dir = std::getenv("TMPDIR");
+    if (!dir || !*dir) dir = "/tmp";
+    const int fd = ::open(dir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    if (fd < 0) return std::nullopt;
+    std::string block(std::size_t(1) << 20, '\0');
+    for (;;) {
+        const ssize_t got = ::read(STDIN_FILENO, block.data(), block.size());
+        if (got < 0 && errno == EINTR) continue;
+        const bool ok = got >= 0 && writeAll(fd, std::string_view(block.data(), std::size_t(got)));
+        if (!ok) {
+            const std::string why = systemError();
+            ::close(fd);
+            throw InputError(inFile("<stdin>"),
+                             "cannot copy to a temporary file in " + std::string(dir) + ": " + why);
+        }
+        if (got == 0) break;
+    }
+    struct stat st;
+    void* map = MAP_FAILED;
+    if (::fstat(fd, &st) == 0 && st.st_size > 0)
+        map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    ::close(fd);  // the mapping keeps the file
+    if (map == MAP_FAILED) return FileBytes(std::string());
+    ::madvise(map, std::size_t(st.st_size), MADV_SEQUENTIAL);
+    return FileBytes(map, std::size_t(st.st_size));
+}
+
+}  // namespace
+
 FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
     std::string bytes;
+    if (path == "-" && access == FileAccess::Sequential)
+        if (std::optional<FileBytes> spooled = spoolStdin()) return std::move(*spooled);
     if (path == "-") {
         if (!readAll(STDIN_FILENO, bytes))
             throw InputError(inFile("<stdin>"), "cannot read: " + systemError());

@@ -59,6 +59,7 @@ struct StreamDecisions {
     std::size_t firstLargeXyz = std::numeric_limits<std::size_t>::max();
     bool sixteenBitColour = false;  ///< LAS: some colour exceeds 255 (LasColours)
     bool lasObjectAsExtra = false;  ///< LAS: some "object" value is not an index
+    bool readWhole = false;         ///< the file cannot be streamed (BDE: see bdeChunks)
 };
 
 /// Thrown by a chunk reader whose chunk contradicts the decisions the chunks before it were
@@ -104,6 +105,11 @@ std::unique_ptr<PointChunks> plyChunks(std::string_view bytes, const std::string
 std::unique_ptr<PointChunks> xyzChunks(std::string_view bytes, const std::string& name,
                                        ReadReport& report, const StreamDecisions& decisions,
                                        const Progress& progress);
+/// Version 2 BDE without objects, its header lines before the first points block (as
+/// BDE writes it); null for version 1. Objects, or a header line after a block, throw
+/// StreamRestart with readWhole.
+std::unique_ptr<PointChunks> bdeChunks(std::string_view bytes, const std::string& name,
+                                       ReadReport& report, const Progress& progress);
 std::unique_ptr<PointChunks> lasChunks(std::string_view bytes, const std::string& name,
                                        ReadReport& report, const StreamDecisions& decisions,
                                        const Progress& progress);
@@ -117,30 +123,38 @@ struct CloudSummary {
 };
 
 /// A format's writer as the bytes before the points and the points, shared by the whole
-/// cloud writers and the streamed conversion.
+/// cloud writers and the streamed conversion. A writer whose header needs every point
+/// (LAS: bounds, point format, scales) sees them all first through observe().
 class RowWriter {
   public:
     virtual ~RowWriter() = default;
+    /// Whether header() needs observe() to have seen every point first.
+    virtual bool needsStatistics() const { return false; }
+    /// Takes in what the header needs from `chunk`'s points (in a first pass).
+    virtual void observe(const PointCloud& chunk) { (void)chunk; }
     /// The bytes before the points of a cloud with `prototype`'s fields, origin, grid,
     /// objects and viewpoint, and `summary`'s count and layout. Notes what the format
     /// cannot hold.
     virtual std::string header(const PointCloud& prototype, const CloudSummary& summary,
-                               std::vector<std::string>& notes) const = 0;
+                               std::vector<std::string>& notes) = 0;
     /// Appends `chunk`'s points (fields as the header's prototype).
-    virtual void rows(const PointCloud& chunk, ByteSink& sink) const = 0;
+    virtual void rows(const PointCloud& chunk, ByteSink& sink) = 0;
+    /// After the last rows: notes on what changed on the way (values rounded to a grid).
+    virtual void finish(std::vector<std::string>& notes) { (void)notes; }
 };
 
-/// The row writer of a format and encoding, or null where the writer needs the whole cloud:
-/// binary_compressed PCD (one LZF block) and LAS (its header holds the bounds, its point
-/// format and scales follow the values). BDE's is for clouds without objects.
+/// The row writer of a format and encoding, or null where the writer needs the whole cloud
+/// in memory: binary_compressed PCD (one LZF block). BDE's is for clouds without objects.
 std::unique_ptr<RowWriter> rowWriter(Format format, Encoding encoding);
-/// The header (for CloudSummary::of(cloud)) and the rows of a whole cloud.
-void writeAllRows(const RowWriter& writer, const PointCloud& cloud, ByteSink& sink,
+/// The statistics (if the writer needs them), the header (for CloudSummary::of(cloud)),
+/// the rows and the closing notes of a whole cloud.
+void writeAllRows(RowWriter& writer, const PointCloud& cloud, ByteSink& sink,
                   std::vector<std::string>& notes);
 std::unique_ptr<RowWriter> pcdRowWriter(bool binary);
 std::unique_ptr<RowWriter> plyRowWriter(bool binary);
 std::unique_ptr<RowWriter> xyzRowWriter();
 std::unique_ptr<RowWriter> bdeRowWriter();
+std::unique_ptr<RowWriter> lasRowWriter();
 
 PointCloud readBde(std::string_view bytes, const std::string& name, ReadReport& report,
                    const Progress& progress);

@@ -39,22 +39,50 @@ Sources findSources(const PointCloud& cloud) {
     return s;
 }
 
-double maxOf(const ExtraField* e) {
-    double most = 0;
-    for (std::size_t i = 0; e && i < e->size(); ++i) most = std::max(most, e->value(i));
-    return most;
-}
+// What the point format, the scales and the header need from every point: gathered from
+// a whole cloud, or from a stream's chunks in a first pass. Positions and values are
+// monotone in what they become on LAS's grid, so extremes stand for every point.
+struct Statistics {
+    std::size_t points = 0, invalid = 0;
+    float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // finite positions, per axis
+    double mostReturn = 0, mostReturns = 0, mostClass = 0, latestGps = 0;
+    // Return numbers rounded, by value: [0] below 0, [1 + r] r = 0..15, [17] above 15.
+    std::array<std::uint64_t, 18> returns{};
+
+    void add(const PointCloud& cloud) {
+        const Sources s = findSources(cloud);
+        auto most = [](const ExtraField* e, double& m) {
+            for (std::size_t i = 0; e && i < e->size(); ++i) m = std::max(m, e->value(i));
+        };
+        most(s[Field::ReturnNumber], mostReturn);
+        most(s[Field::NumberOfReturns], mostReturns);
+        most(s[Field::Classification], mostClass);
+        most(s[Field::GpsTime], latestGps);
+        invalid += countInvalid(cloud);
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            for (int k = 0; k < 3; ++k) {
+                const float p = cloud.positions[3 * i + k];
+                lo[k] = points + i == 0 ? p : std::min(lo[k], p);
+                hi[k] = points + i == 0 ? p : std::max(hi[k], p);
+            }
+            const ExtraField* r = s[Field::ReturnNumber];
+            const double v = r ? r->value(i) : 0;
+            const double raw = std::isnan(v) ? 0 : std::nearbyint(v);
+            ++returns[raw < 0 ? 0 : raw > 15 ? 17 : std::size_t(raw) + 1];
+        }
+        points += cloud.size();
+    }
+};
 
 // Formats 6-8 when a field or value needs them (overlap, scanner channel, NIR, returns
 // above 7, classes above 31, 2^32 points or more), else 0-3; GPS time and RGB as present.
-int chooseFormat(const PointCloud& cloud, const Sources& s) {
+int chooseFormat(const PointCloud& prototype, const Statistics& stats) {
+    const Sources s = findSources(prototype);
     const bool extended = s[Field::Overlap] || s[Field::ScannerChannel] || s[Field::Nir] ||
-                          maxOf(s[Field::ReturnNumber]) > 7 ||
-                          maxOf(s[Field::NumberOfReturns]) > 7 ||
-                          maxOf(s[Field::Classification]) > 31 ||
-                          cloud.size() > std::numeric_limits<std::uint32_t>::max();
-    if (extended) return s[Field::Nir] ? 8 : cloud.hasColors() ? 7 : 6;
-    const bool gps = s[Field::GpsTime] != nullptr, rgb = cloud.hasColors();
+                          stats.mostReturn > 7 || stats.mostReturns > 7 || stats.mostClass > 31 ||
+                          stats.points > std::numeric_limits<std::uint32_t>::max();
+    if (extended) return s[Field::Nir] ? 8 : prototype.hasColors() ? 7 : 6;
+    const bool gps = s[Field::GpsTime] != nullptr, rgb = prototype.hasColors();
     return gps && rgb ? 3 : rgb ? 2 : gps ? 1 : 0;
 }
 
@@ -87,10 +115,11 @@ struct Layout {
     double scale[3] = {1, 1, 1}, offset[3] = {0, 0, 0};
 };
 
-Layout makeLayout(const PointCloud& cloud) {
+// The fields of `cloud` (a chunk of it) in point format `format`.
+Layout makeLayout(const PointCloud& cloud, int format) {
     Layout l;
     const Sources s = findSources(cloud);
-    l.format = chooseFormat(cloud, s);
+    l.format = format;
     l.extended = las::isExtended(l.format);
     for (std::size_t f = 0; f < las::kFieldCount; ++f) {
         const las::FieldInfo& info = las::info(Field(f));
@@ -107,13 +136,13 @@ Layout makeLayout(const PointCloud& cloud) {
 }
 
 // Whether every coordinate of axis k, on a grid of `scale` from `offset`, is a 32-bit
-// integer.
-bool fitsIntegers(const PointCloud& cloud, int k, double scale, double offset) {
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const double raw =
-            std::nearbyint((cloud.origin[k] + cloud.positions[3 * i + k] - offset) / scale);
-        if (!(raw >= std::numeric_limits<std::int32_t>::min() &&
-              raw <= std::numeric_limits<std::int32_t>::max()))
+// integer: the extremes are (the grid is monotone).
+bool fitsIntegers(const Statistics& st, const Eigen::Vector3d& origin, int k, double scale,
+                  double offset) {
+    for (const float p : {st.lo[k], st.hi[k]}) {
+        const double raw = std::nearbyint((origin[k] + p - offset) / scale);
+        if (st.points > 0 && !(raw >= std::numeric_limits<std::int32_t>::min() &&
+                               raw <= std::numeric_limits<std::int32_t>::max()))
             return false;
     }
     return true;
@@ -122,15 +151,17 @@ bool fitsIntegers(const PointCloud& cloud, int k, double scale, double offset) {
 // The grid of the file the cloud came from (LAS: its own integers come back) when every
 // point still fits it; otherwise, per axis, offset = the cloud's origin and scale = the
 // finest power of ten (down to 1e-9) at which every position fits 32-bit integers.
-void chooseScales(const PointCloud& cloud, Layout& l, std::vector<std::string>& notes) {
-    if (!cloud.grid.empty()) {
+void chooseScales(const PointCloud& prototype, const Statistics& st, Layout& l,
+                  std::vector<std::string>& notes) {
+    const CoordinateGrid& grid = prototype.grid;
+    if (!grid.empty()) {
         bool fits = true;
         for (int k = 0; k < 3; ++k)
-            fits = fits && fitsIntegers(cloud, k, cloud.grid.scale[k], cloud.grid.offset[k]);
+            fits = fits && fitsIntegers(st, prototype.origin, k, grid.scale[k], grid.offset[k]);
         if (fits) {
             for (int k = 0; k < 3; ++k) {
-                l.scale[k] = cloud.grid.scale[k];
-                l.offset[k] = cloud.grid.offset[k];
+                l.scale[k] = grid.scale[k];
+                l.offset[k] = grid.offset[k];
             }
             return;
         }
@@ -143,10 +174,9 @@ void chooseScales(const PointCloud& cloud, Layout& l, std::vector<std::string>& 
                                      1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
                                      1e21, 1e22, 1e23, 1e24, 1e25, 1e26, 1e27, 1e28, 1e29, 1e30};
     for (int k = 0; k < 3; ++k) {
-        double most = 0;
-        for (std::size_t i = 0; i < cloud.size(); ++i)
-            most = std::max(most, double(std::abs(cloud.positions[3 * i + k])));
-        l.offset[k] = cloud.origin[k];
+        const double most =
+            st.points ? std::max(std::abs(double(st.lo[k])), std::abs(double(st.hi[k]))) : 0;
+        l.offset[k] = prototype.origin[k];
         for (double p : kPowers) {
             l.scale[k] = p;
             if (most / p < 2147483000.0) break;
@@ -258,32 +288,50 @@ void encodeRecord(const PointCloud& cloud, const Layout& l, const std::vector<Ex
     }
 }
 
-// What the header sums up: bounds, points per return, coordinates moved onto the grid.
+// What the header sums up: bounds, points per return; and the coordinates moved onto the
+// grid, counted as the records are written.
 struct Summary {
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
     std::array<std::uint64_t, 15> byReturn{};
     std::size_t moved = 0;
 };
 
-// Point i's integer coordinates; with `summary`, adds them to the bounds and counts the
-// positions that would read back differently.
+// A position of axis k on the layout's grid, as a coordinate.
+double onGrid(const Layout& l, const Eigen::Vector3d& origin, int k, float p) {
+    // Exact in double: the origin and the offset are whole or on the grid, p a float.
+    return std::nearbyint((origin[k] + p - l.offset[k]) / l.scale[k]) * l.scale[k] + l.offset[k];
+}
+
+// The header's bounds and points per return, from the statistics.
+Summary summarize(const Statistics& st, const Eigen::Vector3d& origin, const Layout& l) {
+    Summary s;
+    for (int k = 0; k < 3 && st.points > 0; ++k) {
+        s.lo[k] = onGrid(l, origin, k, st.lo[k]);
+        s.hi[k] = onGrid(l, origin, k, st.hi[k]);
+    }
+    const IntegerField& r = l.fields[std::size_t(Field::ReturnNumber)];
+    for (std::size_t b = 0; r.source && b < st.returns.size(); ++b) {
+        const double value = b == 0 ? -1.0 : double(b) - 1;  // 17: above 15
+        const double stored = std::min(r.hi, std::max(r.lo, value));
+        if (stored >= 1 && stored <= 15) s.byReturn[std::size_t(stored) - 1] += st.returns[b];
+    }
+    return s;
+}
+
+// Point i's integer coordinates; counts into `moved` the positions that would read back
+// differently.
 void coordinates(const PointCloud& cloud, const Layout& l, std::size_t i, std::int32_t* xyz,
-                 Summary* summary) {
+                 std::size_t& moved) {
     for (int k = 0; k < 3; ++k) {
         const float p = cloud.positions[3 * i + k];
-        // Exact in double: the origin and the offset are whole or on the grid, p a float.
         const double raw = std::nearbyint((cloud.origin[k] + p - l.offset[k]) / l.scale[k]);
         xyz[k] = static_cast<std::int32_t>(raw);
-        if (!summary) continue;
-        const double v = raw * l.scale[k] + l.offset[k];
-        if (i == 0 || v < summary->lo[k]) summary->lo[k] = v;
-        if (i == 0 || v > summary->hi[k]) summary->hi[k] = v;
-        summary->moved += float(v - cloud.origin[k]) != p;
+        moved += float(raw * l.scale[k] + l.offset[k] - cloud.origin[k]) != p;
     }
 }
 
-std::string header(const PointCloud& cloud, const Layout& l, const Summary& s,
-                   std::size_t recordLength, std::size_t extraColumns) {
+std::string lasHeader(const Statistics& st, const Layout& l, const Summary& s,
+                      std::size_t recordLength, std::size_t extraColumns) {
     namespace h = las::header;
     const std::size_t size = l.extended ? las::kHeaderSize14 : las::kHeaderSize12;
     const std::size_t vlr =
@@ -291,10 +339,7 @@ std::string header(const PointCloud& cloud, const Layout& l, const Summary& s,
     std::string out(size, '\0');
     putText(out, h::kSignature, "LASF", 4);
     std::uint16_t encoding = l.extended ? las::kWktCrs : 0;
-    double latest = 0;
-    for (std::size_t i = 0; l.gpsTime && i < cloud.size(); ++i)
-        latest = std::max(latest, l.gpsTime->value(i));
-    if (latest > las::kGpsWeekSeconds) encoding |= las::kAdjustedGpsTime;
+    if (l.gpsTime && st.latestGps > las::kGpsWeekSeconds) encoding |= las::kAdjustedGpsTime;
     put(out, h::kGlobalEncoding, encoding);
     out[h::kVersionMajor] = 1;
     out[h::kVersionMinor] = l.extended ? 4 : 2;
@@ -312,7 +357,7 @@ std::string header(const PointCloud& cloud, const Layout& l, const Summary& s,
     put(out, h::kRecordLength, static_cast<std::uint16_t>(recordLength));
     // Formats 6-10 leave the legacy counts 0 (LAS 1.4, section 2.4).
     if (!l.extended) {
-        put(out, h::kLegacyCount, static_cast<std::uint32_t>(cloud.size()));
+        put(out, h::kLegacyCount, static_cast<std::uint32_t>(st.points));
         for (int r = 0; r < 5; ++r)
             put(out, h::kLegacyByReturn + 4 * r, static_cast<std::uint32_t>(s.byReturn[r]));
     }
@@ -323,7 +368,7 @@ std::string header(const PointCloud& cloud, const Layout& l, const Summary& s,
         put(out, h::kMaxX + 16 * k + 8, s.lo[k]);
     }
     if (l.extended) {
-        put(out, h::kCount, static_cast<std::uint64_t>(cloud.size()));
+        put(out, h::kCount, static_cast<std::uint64_t>(st.points));
         for (int r = 0; r < 15; ++r) put(out, h::kByReturn + 8 * r, s.byReturn[r]);
     }
     return out;
@@ -362,48 +407,78 @@ void noteChanges(const Layout& l, const Summary& s, std::vector<std::string>& no
     for (std::size_t f = 0; f < las::kFieldCount; ++f) note(l.fields[f], las::info(Field(f)).name);
 }
 
+// LAS's header, then its records. The header needs every point (Statistics): a stream
+// gives them in a first pass.
+class LasRowWriter final : public RowWriter {
+  public:
+    bool needsStatistics() const override { return true; }
+    void observe(const PointCloud& chunk) override { stats_.add(chunk); }
+
+    std::string header(const PointCloud& prototype, const CloudSummary& summary,
+                       std::vector<std::string>& notes) override {
+        if (stats_.invalid)
+            throw UsageError("LAS has no NaN or Inf coordinates; " +
+                             std::to_string(stats_.invalid) +
+                             " points have one (read without --keep-invalid to drop them)");
+        if (!prototype.viewpoint.isDefault()) notes.push_back("LAS has no viewpoint; not written");
+        if (!prototype.objects.empty())
+            notes.push_back("LAS keeps objects as the 'object' extra bytes index only");
+        if (summary.height > 1)
+            notes.push_back("LAS output is unorganized (width x height not written)");
+        checkObjectIndexWritable(prototype, "LAS");
+        layout_ = makeLayout(prototype, chooseFormat(prototype, stats_));
+        chooseScales(prototype, stats_, layout_, notes);
+        const std::vector<ExtraColumn> extra = extraColumns(prototype, notes);
+        recordLength_ = las::kRecordSize[layout_.format];
+        for (const ExtraColumn& c : extra) recordLength_ += extraSize(c);
+        if (recordLength_ > 65535)
+            throw UsageError("LAS records hold at most 65535 bytes; this cloud needs " +
+                             std::to_string(recordLength_) + ": write PLY or PCD");
+        summary_ = summarize(stats_, prototype.origin, layout_);
+        std::string out = lasHeader(stats_, layout_, summary_, recordLength_, extra.size());
+        return extra.empty() ? out : out + extraBytesRecord(extra);
+    }
+
+    void rows(const PointCloud& chunk, ByteSink& sink) override {
+        Layout l = makeLayout(chunk, layout_.format);  // the chunk's fields
+        std::copy(layout_.scale, layout_.scale + 3, l.scale);
+        std::copy(layout_.offset, layout_.offset + 3, l.offset);
+        std::vector<std::string> again;  // the header's notes, already given
+        const std::vector<ExtraColumn> extra = extraColumns(chunk, again);
+        std::string record(recordLength_, '\0');
+        std::int32_t xyz[3];
+        for (std::size_t i = 0; i < chunk.size(); ++i) {
+            coordinates(chunk, l, i, xyz, summary_.moved);
+            std::fill(record.begin(), record.end(), '\0');
+            encodeRecord(chunk, l, extra, xyz, i, record);
+            sink.buffer += record;
+            sink.rowDone();
+        }
+        layout_.intensity.changed += l.intensity.changed;
+        for (std::size_t f = 0; f < las::kFieldCount; ++f)
+            layout_.fields[f].changed += l.fields[f].changed;
+    }
+
+    void finish(std::vector<std::string>& notes) override {
+        noteChanges(layout_, summary_, notes);
+        if (!layout_.gpsTime && layout_.extended)
+            notes.push_back("gps_time written as 0 (the cloud has none)");
+    }
+
+  private:
+    Statistics stats_;
+    Layout layout_;
+    Summary summary_;
+    std::size_t recordLength_ = 0;
+};
+
 }  // namespace
 
-void writeLas(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
-    if (const std::size_t invalid = countInvalid(cloud))
-        throw UsageError("LAS has no NaN or Inf coordinates; " + std::to_string(invalid) +
-                         " points have one (read without --keep-invalid to drop them)");
-    if (!cloud.viewpoint.isDefault()) notes.push_back("LAS has no viewpoint; not written");
-    if (!cloud.objects.empty())
-        notes.push_back("LAS keeps objects as the 'object' extra bytes index only");
-    if (cloud.isOrganized())
-        notes.push_back("LAS output is unorganized (width x height not written)");
-    checkObjectIndexWritable(cloud, "LAS");
-    Layout l = makeLayout(cloud);
-    chooseScales(cloud, l, notes);
-    const std::vector<ExtraColumn> extra = extraColumns(cloud, notes);
-    std::size_t recordLength = las::kRecordSize[l.format];
-    for (const ExtraColumn& c : extra) recordLength += extraSize(c);
-    if (recordLength > 65535)
-        throw UsageError("LAS records hold at most 65535 bytes; this cloud needs " +
-                         std::to_string(recordLength) + ": write PLY or PCD");
+std::unique_ptr<RowWriter> lasRowWriter() { return std::make_unique<LasRowWriter>(); }
 
-    // First pass: what the header sums up (bounds, points per return); the records are
-    // encoded once, in the second, which also counts the values that change.
-    Summary summary;
-    std::int32_t xyz[3];
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        coordinates(cloud, l, i, xyz, &summary);
-        const long long r = l.fields[std::size_t(Field::ReturnNumber)].at(i, false);
-        if (r >= 1 && r <= 15) ++summary.byReturn[r - 1];
-    }
-    sink.buffer += header(cloud, l, summary, recordLength, extra.size());
-    if (!extra.empty()) sink.buffer += extraBytesRecord(extra);
-    std::string record(recordLength, '\0');
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        coordinates(cloud, l, i, xyz, nullptr);
-        std::fill(record.begin(), record.end(), '\0');
-        encodeRecord(cloud, l, extra, xyz, i, record);
-        sink.buffer += record;
-        sink.rowDone();
-    }
-    noteChanges(l, summary, notes);
-    if (!l.gpsTime && l.extended) notes.push_back("gps_time written as 0 (the cloud has none)");
+void writeLas(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
+    LasRowWriter writer;
+    writeAllRows(writer, cloud, sink, notes);
 }
 
 }  // namespace bde::io::detail

@@ -459,7 +459,7 @@ class PcdRowWriter final : public RowWriter {
     explicit PcdRowWriter(bool binary) : binary_(binary) {}
 
     std::string header(const PointCloud& prototype, const CloudSummary& summary,
-                       std::vector<std::string>& notes) const override {
+                       std::vector<std::string>& notes) override {
         quietPcl();
         const pcl::PCLPointCloud2 blob = pcdBlob(pcdColumns(prototype, notes), summary);
         const Eigen::Vector4f origin(prototype.viewpoint.position.x(),
@@ -472,7 +472,7 @@ class PcdRowWriter final : public RowWriter {
                        : writer.generateHeaderASCII(blob, origin, orientation) + "DATA ascii\n";
     }
 
-    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+    void rows(const PointCloud& chunk, ByteSink& sink) override {
         appendPointRows(chunk, Naming::Pcd, binary_, sink);
     }
 
@@ -489,7 +489,8 @@ std::unique_ptr<RowWriter> pcdRowWriter(bool binary) {
 void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
               std::vector<std::string>& notes) {
     if (encoding != Encoding::BinaryCompressed) {
-        writeAllRows(PcdRowWriter(encoding == Encoding::Binary), cloud, sink, notes);
+        PcdRowWriter writer(encoding == Encoding::Binary);
+        writeAllRows(writer, cloud, sink, notes);
         return;
     }
     // binary_compressed: PCL compresses the whole interleaved blob at once.

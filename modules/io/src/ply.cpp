@@ -345,7 +345,7 @@ class PlyRowWriter final : public RowWriter {
     explicit PlyRowWriter(bool binary) : binary_(binary) {}
 
     std::string header(const PointCloud& prototype, const CloudSummary& summary,
-                       std::vector<std::string>& notes) const override {
+                       std::vector<std::string>& notes) override {
         if (!prototype.viewpoint.isDefault()) notes.push_back("PLY has no viewpoint; not written");
         if (!prototype.objects.empty())
             notes.push_back(
@@ -368,7 +368,7 @@ class PlyRowWriter final : public RowWriter {
         return out + "end_header\n";
     }
 
-    void rows(const PointCloud& chunk, ByteSink& sink) const override {
+    void rows(const PointCloud& chunk, ByteSink& sink) override {
         appendPointRows(chunk, Naming::Ply, binary_, sink);
     }
 
@@ -384,7 +384,8 @@ std::unique_ptr<RowWriter> plyRowWriter(bool binary) {
 
 void writePly(const PointCloud& cloud, bool binary, ByteSink& sink,
               std::vector<std::string>& notes) {
-    writeAllRows(PlyRowWriter(binary), cloud, sink, notes);
+    PlyRowWriter writer(binary);
+    writeAllRows(writer, cloud, sink, notes);
 }
 
 }  // namespace bde::io::detail

@@ -141,7 +141,7 @@ namespace {
 class XyzRowWriter final : public RowWriter {
   public:
     std::string header(const PointCloud& prototype, const CloudSummary&,
-                       std::vector<std::string>& notes) const override {
+                       std::vector<std::string>& notes) override {
         std::string lost;
         for (const std::string& f : prototype.fieldNames())
             if (f != "x" && f != "y" && f != "z" && f != "nx" && f != "ny" && f != "nz")
@@ -151,7 +151,7 @@ class XyzRowWriter final : public RowWriter {
         return {};
     }
 
-    void rows(const PointCloud& cloud, ByteSink& sink) const override {
+    void rows(const PointCloud& cloud, ByteSink& sink) override {
         std::string& out = sink.buffer;
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const float* p = cloud.positions.data() + 3 * i;
@@ -185,7 +185,8 @@ class XyzRowWriter final : public RowWriter {
 std::unique_ptr<RowWriter> xyzRowWriter() { return std::make_unique<XyzRowWriter>(); }
 
 void writeXyz(const PointCloud& cloud, ByteSink& sink, std::vector<std::string>& notes) {
-    writeAllRows(XyzRowWriter(), cloud, sink, notes);
+    XyzRowWriter writer;
+    writeAllRows(writer, cloud, sink, notes);
 }
 
 }  // namespace bde::io::detail

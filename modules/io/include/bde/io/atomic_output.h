@@ -46,7 +46,8 @@ class AtomicOutput {
     /// True when the bytes go straight to their destination (standard output, a device, a
     /// FIFO): then nothing written can be taken back, and rewind and replaceStart refuse.
     bool writesThrough() const { return temp_.empty(); }
-    /// Empties the temporary file, to write it again from the start.
+    /// Empties the temporary file, to write it again from the start (nothing to do, and
+    /// allowed written through, while nothing is written).
     void rewind();
     /// Replaces the first `oldSize` bytes written with `start` (of any length), moving what
     /// follows: a header whose counts are known only at the end. Costs a copy of the rest

@@ -5,11 +5,14 @@
 // conversion whose peak memory is a few chunks whatever the file's size. Both give exactly
 // what readCloud and writeCloud give (the same points, the same bytes).
 //
-// What streams: PCD (ascii, binary), PLY, XYZ and LAS in; PCD (ascii, binary), PLY, XYZ
-// and BDE out. What is held whole, with the whole-cloud functions' memory: standard input
-// (read into memory), binary_compressed PCD in (its body is one LZF block, decoded whole,
-// then streamed) and out, BDE in, LAS out (its header holds the bounds, and its point
-// format and scales follow the values), and clouds with objects or an object index.
+// What streams: PCD (ascii, binary), PLY, XYZ, LAS and BDE in (version 2 without objects,
+// its header lines before the points, as BDE writes it); PCD (ascii, binary), PLY, XYZ,
+// BDE and LAS out (LAS in two passes: its header holds the bounds, and its point format
+// and scales follow the values). Standard input is copied to an unlinked temporary file
+// first (file_util.h), and then streams as a file does. What is held whole, with the
+// whole-cloud functions' memory: binary_compressed PCD in (its body is one LZF block,
+// decoded whole, then streamed) and out; BDE version 1 and BDE with objects in; clouds
+// with an object index.
 
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +31,9 @@ inline constexpr std::size_t kChunkPoints = std::size_t(1) << 20;
 /// What a file says about all its points before the first chunk.
 struct StreamInfo {
     Format format = Format::Bde;
-    std::size_t declared = 0;             ///< points in the file (before invalid ones drop)
+    /// Points the file's header declares (invalid ones included); for BDE, its first points
+    /// block's, for XYZ its point lines.
+    std::size_t declared = 0;
     std::uint32_t width = 0, height = 1;  ///< the file's layout (height 1: unorganized)
     bool streamed = true;                 ///< false: the file was read whole (see above)
 };
