@@ -56,6 +56,11 @@ TEST(BdeConvert, FromStdinToStdoutEveryFormatGetsTheBytesAFileGets) {
         ASSERT_EQ(r.exitCode, 0) << r.stderrText;
         EXPECT_EQ(test::readText(piped), test::readText(file));
     }
+    // A process substitution (a pipe by name) streams the same way.
+    auto named = run("bash -c '" + kConvert + " -q <(cat " + in + ") " + tmp.file("named.ply") +
+                     " --from pcd'");
+    ASSERT_EQ(named.exitCode, 0) << named.stderrText;
+    EXPECT_EQ(test::readText(tmp.file("named.ply")), test::readText(tmp.file("file.ply")));
     // Without a temporary folder, standard input is read into memory: the same bytes.
     auto r = run("cat " + in + " | TMPDIR=" + tmp.file("missing") + " " + kConvert + " -q - " +
                  tmp.file("memory.ply"));

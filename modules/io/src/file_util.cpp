@@ -81,23 +81,24 @@ void FileBytes::release(std::size_t offset) const {
 
 namespace {
 
-// Standard input copied to an unlinked temporary file (in TMPDIR, else /tmp) and mapped:
-// a streamed read then holds the pages it is at, not the whole input. Null when no
-// temporary file can be made (the input is then read into memory).
-std::optional<FileBytes> spoolStdin() {
+// A pipe's bytes (standard input, a FIFO, a process substitution) copied from `from` to an
+// unlinked temporary file (in TMPDIR, else /tmp) and mapped: a streamed read then holds
+// the pages it is at, not the whole input. Null when no temporary file can be made (the
+// input is then read into memory). `name` is for errors.
+std::optional<FileBytes> spool(int from, const std::string& name) {
     const char* dir = std::getenv("TMPDIR");
     if (!dir || !*dir) dir = "/tmp";
     const int fd = ::open(dir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
     if (fd < 0) return std::nullopt;
     std::string block(std::size_t(1) << 20, '\0');
     for (;;) {
-        const ssize_t got = ::read(STDIN_FILENO, block.data(), block.size());
+        const ssize_t got = ::read(from, block.data(), block.size());
         if (got < 0 && errno == EINTR) continue;
         const bool ok = got >= 0 && writeAll(fd, std::string_view(block.data(), std::size_t(got)));
         if (!ok) {
             const std::string why = systemError();
             ::close(fd);
-            throw InputError(inFile("<stdin>"),
+            throw InputError(inFile(name),
                              "cannot copy to a temporary file in " + std::string(dir) + ": " + why);
         }
         if (got == 0) break;
@@ -116,8 +117,10 @@ std::optional<FileBytes> spoolStdin() {
 
 FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
     std::string bytes;
-    if (path == "-" && access == FileAccess::Sequential)
-        if (std::optional<FileBytes> spooled = spoolStdin()) return std::move(*spooled);
+    const bool sequential = access == FileAccess::Sequential;
+    if (path == "-" && sequential)
+        if (std::optional<FileBytes> spooled = spool(STDIN_FILENO, "<stdin>"))
+            return std::move(*spooled);
     if (path == "-") {
         if (!readAll(STDIN_FILENO, bytes))
             throw InputError(inFile("<stdin>"), "cannot read: " + systemError());
@@ -141,6 +144,19 @@ FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
             if (!whole) ::madvise(map, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
             ::close(fd);
             return FileBytes(map, static_cast<std::size_t>(st.st_size));
+        }
+    }
+    if (sequential && ::fstat(fd, &st) == 0 && !S_ISREG(st.st_mode)) {  // a FIFO, say
+        std::optional<FileBytes> spooled;
+        try {
+            spooled = spool(fd, path);
+        } catch (...) {
+            ::close(fd);
+            throw;
+        }
+        if (spooled) {
+            ::close(fd);
+            return std::move(*spooled);
         }
     }
     bool ok = readAll(fd, bytes);

@@ -44,9 +44,10 @@ class FileBytes {
 enum class FileAccess { Whole, Sequential };
 
 /// Reads a whole file, or standard input for "-". Throws InputError naming the path when it
-/// cannot be opened or read. Sequential access copies standard input to an unlinked
-/// temporary file (in TMPDIR, else /tmp) and maps that, so that it streams as a file does;
-/// without a temporary file, or for Whole access, standard input is read into memory.
+/// cannot be opened or read. Sequential access copies standard input, a FIFO or a process
+/// substitution to an unlinked temporary file (in TMPDIR, else /tmp) and maps that, so
+/// that it streams as a file does; without a temporary file, or for Whole access, they are
+/// read into memory.
 FileBytes readFileOrStdin(const std::string& path, FileAccess access = FileAccess::Whole);
 
 }  // namespace bde::io
