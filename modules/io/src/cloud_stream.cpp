@@ -98,6 +98,7 @@ class ChunkPass {
         report_.format = format;
         if (!decisions.readWhole)
             chunks_ = chunksOf(format, file.view(), name, report_, decisions, progress);
+        if (chunks_) chunks_->release = [&file](std::size_t offset) { file.release(offset); };
     }
 
     // False: the format is read whole.
@@ -124,7 +125,7 @@ class ChunkPass {
     bool hasObjectIndex() const { return prototype_ && prototype_->hasObjectIndex(); }
 
     // What the header promises before the first chunk.
-    CloudSummary predicted() const {
+    CloudSummary predicted() {
         const std::size_t n = chunks_->declaredPoints();
         if (chunks_->height > 1) return {n, chunks_->width, chunks_->height, true};
         return {n, static_cast<std::uint32_t>(n), 1, true};
@@ -136,7 +137,7 @@ class ChunkPass {
             return {kept_, chunks_->width, chunks_->height, dense};
         return {kept_, static_cast<std::uint32_t>(kept_), 1, dense};
     }
-    StreamInfo info() const {
+    StreamInfo info() {
         return {report_.format, chunks_->declaredPoints(), chunks_->width, chunks_->height, true};
     }
     ReadReport finish() {

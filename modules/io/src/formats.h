@@ -84,9 +84,12 @@ class PointChunks {
     /// Bytes of the file behind the points handed out: pages the reader will not read again.
     virtual std::size_t consumed() const = 0;
     /// The points the header declares (XYZ, which has none: its point lines, counted).
-    virtual std::size_t declaredPoints() const { return declared; }
+    virtual std::size_t declaredPoints() { return declared; }
 
     std::size_t declared = 0;
+    /// Given by the caller: drops the file's pages before an offset from memory, for a
+    /// reader that passes over the file ahead of its chunks (XYZ's count).
+    std::function<void(std::size_t)> release;
     std::uint32_t width = 0, height = 1;  ///< the file's layout (height 1: unorganized)
 };
 

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "columns.h"
 #include "formats.h"
@@ -48,13 +49,18 @@ class XyzChunks final : public PointChunks {
         positions_.addNotes(report.notes);
     }
     std::size_t consumed() const override { return text_.offset(); }
-    std::size_t declaredPoints() const override {
-        std::size_t lines = 0;
+    std::size_t declaredPoints() override {
+        if (lines_) return *lines_;
+        std::size_t lines = 0, released = 0;
         TextScanner text(bytes_, "");
         for (text.skipEmptyAndCommentLines(); !text.atEnd(); text.skipEmptyAndCommentLines()) {
             ++lines;
             text.nextLine();
+            if (release && text.offset() - released >= kReleaseEvery)
+                release(released = text.offset());  // a pass ahead: keep memory flat
         }
+        if (release) release(bytes_.size());
+        lines_ = lines;
         return lines;
     }
 
@@ -111,6 +117,8 @@ class XyzChunks final : public PointChunks {
     }
 
     static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    static constexpr std::size_t kReleaseEvery = std::size_t(64) << 20;  // bytes
+    std::optional<std::size_t> lines_;  // declaredPoints, once counted
     std::string_view bytes_;
     TextScanner text_;
     StreamDecisions decisions_;
