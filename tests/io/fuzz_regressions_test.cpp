@@ -9,6 +9,7 @@
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
+#include "bde/io/cloud_stream.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
 
@@ -18,6 +19,41 @@ namespace bde::io {
 namespace {
 
 using Parser = std::function<void(std::string_view bytes, const std::string& name)>;
+
+// fuzz/fuzz_stream.cpp's check: a streamed read in chunks of 3 is the whole read, or is
+// refused with the same message.
+struct Concatenate : ChunkConsumer {
+    PointCloud cloud;
+    bool any = false;
+    void begin(const StreamInfo&) override { *this = Concatenate{}; }
+    void chunk(const PointCloud& c) override {
+        if (any) appendPoints(cloud, c);
+        if (!any) cloud = c;
+        any = true;
+    }
+};
+
+void streamAsWhole(std::string_view bytes) {
+    test::TempDir tmp;
+    const std::string path = tmp.file("input");
+    test::writeText(path, std::string(bytes));
+    std::string wholeError, streamError;
+    PointCloud whole;
+    try {
+        whole = readCloud(path);
+    } catch (const InputError& e) {
+        wholeError = e.what();
+    }
+    Concatenate streamed;
+    try {
+        streamCloud(path, {}, streamed, 3);
+    } catch (const InputError& e) {
+        streamError = e.what();
+    }
+    EXPECT_EQ(streamError, wholeError);
+    if (wholeError.empty()) test::expectSamePoints(streamed.cloud, whole);
+    if (!wholeError.empty()) throw InputError(inFile("input"), "refused by both");
+}
 
 const std::map<std::string, Parser>& parsers() {
     static const std::map<std::string, Parser> table = {
@@ -41,6 +77,7 @@ const std::map<std::string, Parser>& parsers() {
          [](auto b, auto& n) {
              readCloudFromMemory(b, n, {Format::Las, false});
          }},
+        {"stream", [](auto b, auto&) { streamAsWhole(b); }},
         {"scene_xml", [](auto b, auto&) { readSceneFromMemory(b, "/nonexistent/scene.xml"); }},
         {"light_file", [](auto b, auto& n) { readLightsFromMemory(b, n); }},
         {"surfel_tree",

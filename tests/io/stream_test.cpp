@@ -193,6 +193,34 @@ TEST(Stream, ALateLargeCoordinateRestartsTheReadWithTheWholeReadsOrigin) {
     }
 }
 
+// A coordinate beyond float range beside an infinite one (no finite point yet): the origin
+// comes from the first finite point, later, and the error names it as the whole read does.
+TEST(Stream, ACoordinateBeyondFloatBeforeTheFirstFinitePointFailsAsTheWholeRead) {
+    test::TempDir tmp;
+    for (const char* second : {"0.5 0.5 0.5", "5000.5 1.5 1"}) {
+        SCOPED_TRACE(second);
+        const std::string path = tmp.file("beyond.ply");
+        test::writeText(path,
+                        "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\n"
+                        "property double y\nproperty double z\nend_header\ninf 1e300 0\n" +
+                            std::string(second) + "\n");
+        std::string wholeError, streamError;
+        try {
+            readCloud(path);
+        } catch (const InputError& e) {
+            wholeError = e.what();
+        }
+        Collect got;
+        try {
+            streamCloud(path, {}, got, 1);
+        } catch (const InputError& e) {
+            streamError = e.what();
+        }
+        EXPECT_NE(wholeError.find("beyond float range"), std::string::npos) << wholeError;
+        EXPECT_EQ(streamError, wholeError);
+    }
+}
+
 // A LAS file whose first ten colours are at most 255 and the others 16-bit: the whole read
 // takes them all as 16-bit, so a stream that began with 8-bit starts over.
 TEST(Stream, LasColoursThatTurnSixteenBitLaterRestartTheRead) {

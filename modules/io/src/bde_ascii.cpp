@@ -182,6 +182,7 @@ class Version2Reader {
     }
     // The header read so far: fields bound to no point, origin, grid, viewpoint.
     PointCloud header() const {
+        requireFields();
         PointCloud h;
         bindColumns(columns_, 0, h, inFile(text_.file()));
         h.origin = cloud_.origin;
@@ -346,9 +347,12 @@ class Version2Reader {
         first.grid = cloud_.grid;
         cloud_ = std::move(first);
     }
-    PointCloud finish() {
+    void requireFields() const {
         if (columns_.empty())
             text_.fail("", "expected a fields line and at least one points block");
+    }
+    PointCloud finish() {
+        requireFields();
         if (!sawPoints_) {
             PointCloud empty;
             bindColumns(columns_, 0, empty, inFile(text_.file()));

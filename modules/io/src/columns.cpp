@@ -460,18 +460,18 @@ bool WidePositions::apply(PointCloud& chunk, std::vector<double>& wide, std::siz
             }
         }
     }
-    // An origin only where float would lose precision (kLargeCoordinate).
-    bool large = false;
-    for (double v : wide) large = large || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
-    if (!origin_ && large) {
-        origin_ = *firstFinite_;  // a large coordinate is finite: some point is
+    // An origin only where float would lose precision (kLargeCoordinate), at the first
+    // finite point (a large value may come with an infinite one beside it).
+    for (double v : wide) large_ = large_ || (std::isfinite(v) && std::abs(v) >= kLargeCoordinate);
+    if (!origin_ && large_ && firstFinite_) {
+        origin_ = *firstFinite_;
         if (handedOut_ > 0 && !origin_->isZero(0)) return false;
+        if (deferred_) throw InputError(deferred_->first, deferred_->second);
     }
     if (!origin_) handedOut_ += n;
     const Eigen::Vector3d origin = this->origin();
     chunk.origin = origin;
     if (wide.empty()) return true;
-    sawWide_ = true;
     for (std::size_t k = 0; k < wide.size(); ++k) {
         const double relative = wide[k] - origin[k % 3];
         chunk.positions[k] = static_cast<float>(relative);
@@ -482,14 +482,19 @@ bool WidePositions::apply(PointCloud& chunk, std::vector<double>& wide, std::siz
                           "point %zu: %.17g is %.3g from the origin (%.17g), beyond float range "
                           "(magnitude up to 3.4e38)",
                           first + k / 3 + 1, wide[k], relative, origin[k % 3]);
-            throw InputError(ErrorLocation{file, -1, -1, "xyz"[k % 3] + std::string()}, text);
+            const ErrorLocation at{file, -1, -1, "xyz"[k % 3] + std::string()};
+            // Without a finite point yet, the origin is not known: the error stands only if
+            // it stays zero (a later finite point decides; finish() if none comes).
+            if (origin_) throw InputError(at, text);
+            if (!deferred_) deferred_.emplace(at, text);
         }
     }
     std::vector<double>().swap(wide);
     return true;
 }
 
-void WidePositions::addNotes(std::vector<std::string>& notes) const {
+void WidePositions::finish(std::vector<std::string>& notes) const {
+    if (deferred_) throw InputError(deferred_->first, deferred_->second);
     const Eigen::Vector3d o = origin();
     if (!o.isZero(0)) {
         char text[160];
@@ -502,14 +507,6 @@ void WidePositions::addNotes(std::vector<std::string>& notes) const {
         notes.push_back(
             "coordinates: " + std::to_string(rounded_) +
             " values rounded to float relative to the origin (BDE stores positions as float)");
-}
-
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
-                         std::vector<std::string>& notes) {
-    if (wide.empty()) return;
-    WidePositions positions;
-    positions.apply(cloud, wide, 0, file);  // one chunk: never a restart
-    positions.addNotes(notes);
 }
 
 void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared, const std::string& rows,

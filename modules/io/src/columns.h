@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bde/core/point_cloud.h"
@@ -73,7 +74,7 @@ bool namesAttribute(const std::string& name);
 /// binding per column.
 /// Throws InputError (at `where`) when x, y or z is missing or a column name repeats.
 /// When `wide` is given and a coordinate column is double, x y z are decoded into `wide`
-/// (3n doubles) for finishWidePositions.
+/// (3n doubles) for WidePositions.
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
                                  PointCloud& cloud, const ErrorLocation& where,
                                  std::vector<double>* wide = nullptr);
@@ -82,14 +83,6 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 /// clouds): a float's step at 1024 is 0.12 mm in metres, so clouds within +-1024 of zero
 /// keep their coordinates as they are. The one rule for every reader.
 inline constexpr double kLargeCoordinate = 1024;
-
-/// Moves double coordinates into the cloud. When any reaches 1024 in magnitude (float's
-/// step there is 1.2e-4), origin = the first finite point rounded down to whole units and
-/// positions = float(coordinate - origin); otherwise the origin stays zero. Notes the
-/// origin and any rounding. Does nothing if `wide` is empty.
-/// A coordinate beyond float's range relative to the origin is an InputError in `file`.
-void finishWidePositions(PointCloud& cloud, std::vector<double>& wide, const std::string& file,
-                         std::vector<std::string>& notes);
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
 /// must be integers in range; "nan"/"inf" are accepted for float columns. Errors name the
@@ -117,12 +110,13 @@ inline std::size_t asciiRowCapacity(std::size_t declared, std::size_t bytes, std
 [[noreturn]] void throwEndsEarly(const ErrorLocation& declaredAt, std::size_t declared,
                                  const std::string& rows, std::size_t read);
 
-/// finishWidePositions' rule a chunk of points at a time, for the streamed readers (the
-/// whole cloud is one chunk): the origin is the first finite point rounded down when any
-/// coordinate of the file reaches kLargeCoordinate. A chunk that shows the first large
-/// coordinate after points were handed out with a zero origin cannot be fixed in place:
-/// apply() then says so, and the read starts over with the origin given (see
-/// StreamRestart in formats.h).
+/// Double coordinates into float positions, a chunk of points at a time (a whole cloud is
+/// one chunk), by the one rule for every reader: when any coordinate of the file reaches
+/// kLargeCoordinate, the origin is the file's first finite point rounded down to whole
+/// units, and positions = float(coordinate - origin); otherwise the origin stays zero. A
+/// chunk that decides a non-zero origin after points were handed out with a zero one
+/// cannot be fixed in place: apply() then says so, and the read starts over with the
+/// origin given (see StreamRestart in formats.h).
 class WidePositions {
   public:
     /// `forced`: the origin an earlier attempt found; unset: decided from the chunks.
@@ -139,15 +133,18 @@ class WidePositions {
     Eigen::Vector3d origin() const { return origin_.value_or(Eigen::Vector3d::Zero()); }
     /// The origin, if decided (or forced): what a restart for another reason must keep.
     const std::optional<Eigen::Vector3d>& decided() const { return origin_; }
-    /// The notes finishWidePositions gives: the origin, values rounded.
-    void addNotes(std::vector<std::string>& notes) const;
+    /// After the last chunk: refuses a coordinate beyond float range from a file whose
+    /// origin stayed zero; notes the origin and the values rounded.
+    void finish(std::vector<std::string>& notes) const;
 
   private:
     std::optional<Eigen::Vector3d> origin_;       // decided (or forced)
     std::optional<Eigen::Vector3d> firstFinite_;  // the first finite point, rounded down
     std::size_t handedOut_ = 0;  // points already given out with the provisional zero origin
     std::size_t rounded_ = 0;
-    bool sawWide_ = false;
+    bool large_ = false;  // a coordinate from kLargeCoordinate on was seen
+    // The first coordinate beyond float range while the origin waited for a finite point.
+    std::optional<std::pair<ErrorLocation, std::string>> deferred_;
 };
 
 /// The point rows of a PCD, PLY or BDE body, ASCII lines or binary records, decoded into

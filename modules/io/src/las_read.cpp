@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reading ASPRS LAS 1.0-1.4, point formats 0-10, uncompressed (las_layout.h). Coordinates
 // (integers x scale + offset) go through the readers' one rule for double coordinates
-// (finishWidePositions); intensity and RGB to the cloud's attributes; every other field
+// (WidePositions in columns.h); intensity and RGB to the cloud's attributes; every other field
 // of the record, and the extra bytes the file describes, to extra fields.
 #include <algorithm>
 #include <cctype>
@@ -471,7 +471,7 @@ class LasChunks final : public PointChunks {
                                        "': " + std::to_string(rounded_[c]) +
                                        " values rounded to float (BDE stores attributes as float)");
         colours_.addNotes(report.notes);
-        positions_.addNotes(report.notes);
+        positions_.finish(report.notes);
     }
     std::size_t consumed() const override { return hd_.pointOffset + done_ * hd_.recordLength; }
 

@@ -362,7 +362,7 @@ class PcdChunks final : public PointChunks {
     void finish(ReadReport& report) override {
         meter_.finish();
         rows_.addNotes(report.notes);
-        positions_.addNotes(report.notes);
+        positions_.finish(report.notes);
     }
     std::size_t consumed() const override {
         return decoded_.empty() ? body_ + rows_.consumed() : 0;

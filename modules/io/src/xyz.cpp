@@ -46,7 +46,7 @@ class XyzChunks final : public PointChunks {
     }
     void finish(ReadReport& report) override {
         meter_.finish();
-        positions_.addNotes(report.notes);
+        positions_.finish(report.notes);
     }
     std::size_t consumed() const override { return text_.offset(); }
     std::size_t declaredPoints() override {
