@@ -25,6 +25,9 @@ build() {
       -DBDE_BUILD_TESTS=OFF -DBDE_BUILD_BENCH=OFF -DBDE_BUILD_VIEW=OFF -DBDE_SHARED_LIBS=OFF \
       -DBDE_MAN_PAGES=OFF >"$BUILD/configure.log" 2>&1 ||
       { cat "$BUILD/configure.log"; rm -f "$BUILD/CMakeCache.txt"; exit 1; }
+  else
+    # A target added since the folder was configured is unknown to make until CMake runs.
+    cmake "$BUILD" >"$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
   fi
   cmake --build "$BUILD" -j "$(nproc)" --target "${TARGETS[@]/#/fuzz_}" >/dev/null
 }
