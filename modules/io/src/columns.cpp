@@ -466,7 +466,6 @@ bool WidePositions::apply(PointCloud& chunk, std::vector<double>& wide, std::siz
     if (!origin_ && large_ && firstFinite_) {
         origin_ = *firstFinite_;
         if (handedOut_ > 0 && !origin_->isZero(0)) return false;
-        if (deferred_) throw InputError(deferred_->first, deferred_->second);
     }
     if (!origin_) handedOut_ += n;
     const Eigen::Vector3d origin = this->origin();
@@ -482,10 +481,10 @@ bool WidePositions::apply(PointCloud& chunk, std::vector<double>& wide, std::siz
                           "point %zu: %.17g is %.3g from the origin (%.17g), beyond float range "
                           "(magnitude up to 3.4e38)",
                           first + k / 3 + 1, wide[k], relative, origin[k % 3]);
+            // Refused in finish(), after the rows: a whole read parses every row first, so
+            // a bad row later in the file is the error it reports. Before a finite point
+            // the origin is provisional: the error stands if it stays zero (else a restart).
             const ErrorLocation at{file, -1, -1, "xyz"[k % 3] + std::string()};
-            // Without a finite point yet, the origin is not known: the error stands only if
-            // it stays zero (a later finite point decides; finish() if none comes).
-            if (origin_) throw InputError(at, text);
             if (!deferred_) deferred_.emplace(at, text);
         }
     }
@@ -523,7 +522,8 @@ ColumnRows::ColumnRows(std::vector<Column> columns, AsciiRows rows, const TextSc
       text_(text),
       textStart_(text.offset()),
       file_(text.file()),
-      rounded_(columns_.size(), 0) {}
+      rounded_(columns_.size(), 0),
+      overflowed_(columns_.size(), 0) {}
 
 ColumnRows::ColumnRows(std::vector<Column> columns, std::size_t count, const ErrorLocation& where,
                        const unsigned char* data, std::size_t recordSize, bool bigEndian)
@@ -534,7 +534,8 @@ ColumnRows::ColumnRows(std::vector<Column> columns, std::size_t count, const Err
       recordSize_(recordSize),
       bigEndian_(bigEndian),
       file_(where.file),
-      rounded_(columns_.size(), 0) {}
+      rounded_(columns_.size(), 0),
+      overflowed_(columns_.size(), 0) {}
 
 std::size_t ColumnRows::consumed() const {
     return ascii_ ? text_.offset() - textStart_ : done_ * recordSize_;
@@ -568,15 +569,18 @@ std::size_t ColumnRows::next(PointCloud& chunk, std::size_t most, std::vector<do
     }
     done_ += wanted;
     for (std::size_t c = 0; c < bindings.size(); ++c) {
-        if (bindings[c].overflowed)
-            throw InputError(ErrorLocation{file_, -1, -1, columns_[c].name},
-                             std::to_string(bindings[c].overflowed) + " values " + kBeyondFloat);
+        overflowed_[c] += bindings[c].overflowed;
         rounded_[c] += bindings[c].rounded;
     }
     return wanted;
 }
 
-void ColumnRows::addNotes(std::vector<std::string>& notes) const {
+void ColumnRows::finish(std::vector<std::string>& notes) const {
+    // After every row, as a whole read refuses them: a bad row anywhere comes first.
+    for (std::size_t c = 0; c < columns_.size(); ++c)
+        if (overflowed_[c])
+            throw InputError(ErrorLocation{file_, -1, -1, columns_[c].name},
+                             std::to_string(overflowed_[c]) + " values " + kBeyondFloat);
     for (std::size_t c = 0; c < columns_.size(); ++c)
         if (rounded_[c])
             notes.push_back("field '" + columns_[c].name + "': " + std::to_string(rounded_[c]) +

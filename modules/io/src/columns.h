@@ -133,8 +133,9 @@ class WidePositions {
     Eigen::Vector3d origin() const { return origin_.value_or(Eigen::Vector3d::Zero()); }
     /// The origin, if decided (or forced): what a restart for another reason must keep.
     const std::optional<Eigen::Vector3d>& decided() const { return origin_; }
-    /// After the last chunk: refuses a coordinate beyond float range from a file whose
-    /// origin stayed zero; notes the origin and the values rounded.
+    /// After the last chunk: refuses the first coordinate beyond float range from the
+    /// origin (deferred to here, after every row is parsed, as a whole read refuses it);
+    /// notes the origin and the values rounded.
     void finish(std::vector<std::string>& notes) const;
 
   private:
@@ -143,7 +144,7 @@ class WidePositions {
     std::size_t handedOut_ = 0;  // points already given out with the provisional zero origin
     std::size_t rounded_ = 0;
     bool large_ = false;  // a coordinate from kLargeCoordinate on was seen
-    // The first coordinate beyond float range while the origin waited for a finite point.
+    // The first coordinate beyond float range from the origin, refused in finish().
     std::optional<std::pair<ErrorLocation, std::string>> deferred_;
 };
 
@@ -169,8 +170,9 @@ class ColumnRows {
     std::size_t consumed() const;
     /// Reports the bytes (ASCII) or rows (binary) consumed to `meter` (not owned).
     void reportTo(ProgressMeter* meter);
-    /// Notes the columns whose values were rounded to float, over every row read so far.
-    void addNotes(std::vector<std::string>& notes) const;
+    /// After the last rows: refuses (InputError) a column with values beyond float range,
+    /// and notes the columns whose values were rounded to float, over every row read.
+    void finish(std::vector<std::string>& notes) const;
     /// The text after the rows read (ASCII), for readers that go on past them.
     const TextScanner& text() const { return text_; }
 
@@ -189,7 +191,7 @@ class ColumnRows {
     bool bigEndian_ = false;
     std::string file_;  // for errors
     ProgressMeter* meter_ = nullptr;
-    std::vector<std::size_t> rounded_;  // per column, over the chunks
+    std::vector<std::size_t> rounded_, overflowed_;  // per column, over the chunks
 };
 
 /// The next chunk of `rows` (ColumnRows::next) with its double coordinates made float

@@ -361,7 +361,7 @@ class PcdChunks final : public PointChunks {
     }
     void finish(ReadReport& report) override {
         meter_.finish();
-        rows_.addNotes(report.notes);
+        rows_.finish(report.notes);
         positions_.finish(report.notes);
     }
     std::size_t consumed() const override {

@@ -297,7 +297,7 @@ class PlyChunks final : public PointChunks {
     }
     void finish(ReadReport& report) override {
         meter_.finish();
-        rows_.addNotes(report.notes);
+        rows_.finish(report.notes);
         positions_.finish(report.notes);
     }
     std::size_t consumed() const override { return bodyStart_ + rowsStart_ + rows_.consumed(); }
