@@ -221,6 +221,33 @@ TEST(Stream, ACoordinateBeyondFloatBeforeTheFirstFinitePointFailsAsTheWholeRead)
     }
 }
 
+// The whole read parses every row before it converts coordinates: a bad row late in the
+// file is its error, not an early coordinate beyond float range. So is the stream's.
+TEST(Stream, ABadRowAfterACoordinateBeyondFloatIsTheErrorAsInTheWholeRead) {
+    test::TempDir tmp;
+    std::string rows = "1e200 0 0\n0.5 0 0\n";
+    for (int i = 0; i < 10; ++i) rows += "0.25 0.5 0.75\n";
+    const std::string path = tmp.file("late_bad_row.pcd");
+    test::writeText(path,
+                    "# .PCD v0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nWIDTH 13\nHEIGHT 1\n"
+                    "POINTS 13\nDATA ascii\n" +
+                        rows + "1 2\n");
+    std::string wholeError, streamError;
+    try {
+        readCloud(path);
+    } catch (const InputError& e) {
+        wholeError = e.what();
+    }
+    Collect got;
+    try {
+        streamCloud(path, {}, got, 3);
+    } catch (const InputError& e) {
+        streamError = e.what();
+    }
+    EXPECT_NE(wholeError.find("point 13: z: expected a number"), std::string::npos) << wholeError;
+    EXPECT_EQ(streamError, wholeError);
+}
+
 // A LAS file whose first ten colours are at most 255 and the others 16-bit: the whole read
 // takes them all as 16-bit, so a stream that began with 8-bit starts over.
 TEST(Stream, LasColoursThatTurnSixteenBitLaterRestartTheRead) {
