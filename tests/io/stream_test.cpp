@@ -193,6 +193,25 @@ TEST(Stream, ALateLargeCoordinateRestartsTheReadWithTheWholeReadsOrigin) {
     }
 }
 
+// The whole read of `path` fails with a message holding `part`; streamed in chunks of
+// `chunk`, it fails with the same message.
+void expectTheWholeReadsError(const std::string& path, std::size_t chunk, const char* part) {
+    std::string wholeError, streamError;
+    try {
+        readCloud(path);
+    } catch (const InputError& e) {
+        wholeError = e.what();
+    }
+    Collect got;
+    try {
+        streamCloud(path, {}, got, chunk);
+    } catch (const InputError& e) {
+        streamError = e.what();
+    }
+    EXPECT_NE(wholeError.find(part), std::string::npos) << wholeError;
+    EXPECT_EQ(streamError, wholeError);
+}
+
 // A coordinate beyond float range beside an infinite one (no finite point yet): the origin
 // comes from the first finite point, later, and the error names it as the whole read does.
 TEST(Stream, ACoordinateBeyondFloatBeforeTheFirstFinitePointFailsAsTheWholeRead) {
@@ -204,20 +223,7 @@ TEST(Stream, ACoordinateBeyondFloatBeforeTheFirstFinitePointFailsAsTheWholeRead)
                         "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\n"
                         "property double y\nproperty double z\nend_header\ninf 1e300 0\n" +
                             std::string(second) + "\n");
-        std::string wholeError, streamError;
-        try {
-            readCloud(path);
-        } catch (const InputError& e) {
-            wholeError = e.what();
-        }
-        Collect got;
-        try {
-            streamCloud(path, {}, got, 1);
-        } catch (const InputError& e) {
-            streamError = e.what();
-        }
-        EXPECT_NE(wholeError.find("beyond float range"), std::string::npos) << wholeError;
-        EXPECT_EQ(streamError, wholeError);
+        expectTheWholeReadsError(path, 1, "beyond float range");
     }
 }
 
@@ -232,20 +238,7 @@ TEST(Stream, ABadRowAfterACoordinateBeyondFloatIsTheErrorAsInTheWholeRead) {
                     "# .PCD v0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nWIDTH 13\nHEIGHT 1\n"
                     "POINTS 13\nDATA ascii\n" +
                         rows + "1 2\n");
-    std::string wholeError, streamError;
-    try {
-        readCloud(path);
-    } catch (const InputError& e) {
-        wholeError = e.what();
-    }
-    Collect got;
-    try {
-        streamCloud(path, {}, got, 3);
-    } catch (const InputError& e) {
-        streamError = e.what();
-    }
-    EXPECT_NE(wholeError.find("point 13: z: expected a number"), std::string::npos) << wholeError;
-    EXPECT_EQ(streamError, wholeError);
+    expectTheWholeReadsError(path, 3, "point 13: z: expected a number");
 }
 
 // A LAS file whose first ten colours are at most 255 and the others 16-bit: the whole read

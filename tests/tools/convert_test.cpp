@@ -118,6 +118,27 @@ TEST(BdeConvert, FailedRunNeverTruncatesAnExistingOutput) {
     EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"empty.xyz", "out.pcd"}));
 }
 
+// A streamed conversion refuses a coordinate beyond float range after its rows are
+// written to the temporary file: still exit 2, one line, and the old output untouched.
+TEST(BdeConvert, AnErrorFoundAfterTheRowsWereWrittenLeavesTheOutputAsItWas) {
+    TempDir tmp;
+    const std::string bad = tmp.file("far.pcd");
+    test::writeText(bad,
+                    "# .PCD v0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nWIDTH 3\nHEIGHT 1\n"
+                    "POINTS 3\nDATA ascii\n1e200 0 0\n0.5 0 0\n1 1 1\n");
+    const std::string out = tmp.file("out.ply");
+    test::writeText(out, "keep me");
+    auto r = run(kConvert + " " + bad + " " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText,
+              "bde-convert: error: " + bad +
+                  ": x: point 2: 0.5 is -1e+200 from the origin (9.9999999999999997e+199), "
+                  "beyond "
+                  "float range (magnitude up to 3.4e38)\n");
+    EXPECT_EQ(test::readText(out), "keep me");
+    EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"far.pcd", "out.ply"}));
+}
+
 TEST(BdeConvert, MissingInputAndRandomBytesExitTwo) {
     TempDir tmp;
     auto r = run(kConvert + " " + tmp.file("nope.ply") + " " + tmp.file("o.pcd"));
