@@ -71,7 +71,7 @@ target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree OpenMP::OpenMP_CXX bd
 gtest_discover_tests(bde_kdtree_tests)
 
 add_executable(bde_normals_tests normals/normals_test.cpp normals/weighted_fit_test.cpp)
-target_link_libraries(bde_normals_tests PRIVATE bde::normals bde_test_support bde_warnings)
+target_link_libraries(bde_normals_tests PRIVATE bde::normals bde::kdtree bde_test_support bde_warnings)
 gtest_discover_tests(bde_normals_tests)
 
 # Renders through the real bde-render binary, checked against closed-form radiance.

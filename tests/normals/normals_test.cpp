@@ -3,12 +3,14 @@
 // Normals on surfaces with known answers (planes, a sphere, a cylinder; clean and noisy),
 // degenerate input, neighbourhood kinds, weights, and both orientations.
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "bde/core/error.h"
+#include "bde/kdtree/point_tree.h"
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
@@ -205,6 +207,55 @@ TEST(Orientation, EachSeparatePartIsSeededOutwards) {
         radialNormals(std::vector<float>(a.begin() + 4500, a.end()), {2, 0, 0}, false);
     EXPECT_EQ(compareNormals(r.normals.data(), truthA.data(), 1500).signDisagreement, 0.0);
     EXPECT_EQ(compareNormals(r.normals.data() + 4500, truthB.data(), 1500).signDisagreement, 0.0);
+}
+
+TEST(Orientation, TheEstimationsTreeGivesTheSameOrientationAsABuiltOne) {
+    std::vector<float> xyz = sphere(3000, 1.0f);
+    xyz.insert(xyz.end(), {NAN, 0, 0});  // not indexed by either tree
+    const std::size_t n = xyz.size() / 3;
+    const kdtree::PointTree tree = kdtree::buildPointTree(xyz.data(), n);
+    NormalOptions o;
+    o.tree = &tree;
+    NormalResult r = estimateNormals(xyz.data(), n, o);
+    std::mt19937 rng(5);
+    for (std::size_t i = 0; i < n; ++i)
+        if (rng() % 2)
+            for (int a = 0; a < 3; ++a) r.normals[3 * i + a] *= -1;
+    auto oriented = [&](const kdtree::PointTree* shared) {
+        std::vector<float> normals = r.normals;
+        MstOptions mst;
+        mst.tree = shared;
+        EXPECT_EQ(orientByMinimumSpanningTree(xyz.data(), n, normals.data(), mst), 1u);
+        return normals;
+    };
+    const std::vector<float> built = oriented(nullptr);
+    const std::vector<float> shared = oriented(&tree);
+    EXPECT_EQ(0, std::memcmp(built.data(), shared.data(), built.size() * sizeof(float)));
+    // A point of the tree without a normal: the tree is not the graph's, one is built.
+    for (int a = 0; a < 3; ++a) r.normals[3 * 7 + a] = NAN;
+    const std::vector<float> withHole = oriented(nullptr);
+    const std::vector<float> sharedWithHole = oriented(&tree);
+    EXPECT_EQ(0,
+              std::memcmp(withHole.data(), sharedWithHole.data(), withHole.size() * sizeof(float)));
+    EXPECT_TRUE(std::isnan(sharedWithHole[3 * 7]));
+    std::vector<float> truth = radialNormals(xyz, Eigen::Vector3f::Zero(), false);
+    EXPECT_EQ(compareNormals(sharedWithHole.data(), truth.data(), n - 1).signDisagreement, 0.0);
+}
+
+TEST(EstimateNormals, TimesTheTreeTheQueriesAndTheFit) {
+    std::vector<float> xyz = sphere(20000, 1.0f);
+    const NormalResult built = estimateNormals(xyz.data(), 20000, {});
+    EXPECT_GT(built.seconds.tree, 0);
+    EXPECT_GT(built.seconds.queries, 0);
+    EXPECT_GT(built.seconds.fit, 0);
+    const kdtree::PointTree tree = kdtree::buildPointTree(xyz.data(), 20000);
+    NormalOptions o;
+    o.tree = &tree;
+    const NormalResult given = estimateNormals(xyz.data(), 20000, o);
+    EXPECT_EQ(given.seconds.tree, 0);  // the caller built it
+    EXPECT_GT(given.seconds.queries, 0);
+    EXPECT_EQ(0, std::memcmp(built.normals.data(), given.normals.data(),
+                             built.normals.size() * sizeof(float)));
 }
 
 TEST(Orientation, TowardsAViewpoint) {

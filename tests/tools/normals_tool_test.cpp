@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-normals as a user runs it: pipelines, every input field kept, invalid points,
 // backends that agree, the comparisons, and errors with their exit codes.
+#include <regex>
+
 #include "bde/io/cloud_io.h"
+#include "bde/normals/orientation.h"
 
 #include "test_support.h"
 
@@ -15,6 +18,12 @@ using test::TempDir;
 
 const std::string kNormals = test::toolPath("bde-normals");
 const std::string kConvert = test::toolPath("bde-convert");
+
+// bde-kdbuild --points over `in`, saved at `out`; false if it failed.
+bool savePointTree(const std::string& in, const std::string& out) {
+    return run(test::toolPath("bde-kdbuild") + " " + in + " --points -o " + out + " -q").exitCode ==
+           0;
+}
 
 TEST(BdeNormals, PipelineAddsNormalsAndCurvatureKeepingEveryField) {
     TempDir tmp;
@@ -29,6 +38,30 @@ TEST(BdeNormals, PipelineAddsNormalsAndCurvatureKeepingEveryField) {
     EXPECT_NE(r.stderrText.find("13704 points, k=16 (kdtree), 13704 normals estimated"),
               std::string::npos)
         << r.stderrText;
+    // Where the time went, every stage named, after the output is written.
+    const std::regex stages(
+        "bde-normals: stages: read [0-9.]+ s, tree [0-9.]+ s, queries [0-9.]+ s, fit [0-9.]+ s, "
+        "orient [0-9.]+ s, write [0-9.]+ s\n");
+    EXPECT_TRUE(std::regex_search(r.stderrText, stages)) << r.stderrText;
+}
+
+TEST(BdeNormals, TheMstOrientationSharesTheEstimationsTree) {
+    TempDir tmp;
+    const std::string in = dataPath("bun_zipper_res3.ply");
+    ASSERT_TRUE(savePointTree(in, tmp.file("p.kdt")));
+    // The saved tree and the one built in the run are the same tree: the same orientation.
+    ASSERT_EQ(run(kNormals + " " + in + " " + tmp.file("a.ply") + " --orient mst -q --tree " +
+                  tmp.file("p.kdt"))
+                  .exitCode,
+              0);
+    ASSERT_EQ(run(kNormals + " " + in + " " + tmp.file("b.ply") + " --orient mst -q").exitCode, 0);
+    EXPECT_EQ(test::readText(tmp.file("a.ply")), test::readText(tmp.file("b.ply")));
+    // And the library's orientation with its own tree agrees with the tool's.
+    PointCloud c = io::readCloud(tmp.file("b.ply"));
+    std::vector<float> mine = c.normals;
+    for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = -mine[i];
+    normals::orientByMinimumSpanningTree(c.positions.data(), c.size(), mine.data());
+    EXPECT_EQ(mine, c.normals);
 }
 
 TEST(BdeNormals, DropsInvalidPointsAsBdeConvertDoesUnlessAskedToKeepThem) {
@@ -86,10 +119,7 @@ TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {
 TEST(BdeNormals, ASavedPointTreeGivesTheSameNormals) {
     TempDir tmp;
     const std::string in = dataPath("bun_zipper_res3.ply");
-    ASSERT_EQ(
-        run(test::toolPath("bde-kdbuild") + " " + in + " --points -o " + tmp.file("p.kdt") + " -q")
-            .exitCode,
-        0);
+    ASSERT_TRUE(savePointTree(in, tmp.file("p.kdt")));
     ASSERT_EQ(
         run(kNormals + " " + in + " " + tmp.file("a.ply") + " --tree " + tmp.file("p.kdt") + " -q")
             .exitCode,

@@ -107,20 +107,31 @@ bde::kdtree::PointTree savedTree(const Options& o, const bde::PointCloud& cloud)
     return tree;
 }
 
-// Normals and curvature by the chosen backend (FLANN's neighbours, or the module's own).
+// The point tree of the kdtree backend, which the estimation and the MST orientation
+// share: the saved one of --tree, or one built here (either timed as the "tree" stage).
+bde::kdtree::PointTree pointTree(const Options& o, const bde::PointCloud& cloud,
+                                 RunSummary& summary) {
+    if (o.tree.empty() && o.backend != "kdtree") return {};
+    const auto start = bde::Clock::now();
+    bde::kdtree::PointTree tree =
+        o.tree.empty() ? bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size())
+                       : savedTree(o, cloud);
+    summary.stages.tree = bde::secondsSince(start);
+    return tree;
+}
+
+// Normals and curvature by the chosen backend (FLANN's neighbours, or the module's own;
+// `tree` for the kdtree backend).
 bde::normals::NormalResult estimate(const Options& o, const bde::normals::NormalOptions& options,
-                                    const bde::PointCloud& cloud, const ProgressBars& bars,
+                                    const bde::PointCloud& cloud,
+                                    const bde::kdtree::PointTree& tree, const ProgressBars& bars,
                                     RunSummary& summary) {
     const std::size_t n = cloud.size();
     bde::normals::NormalOptions e = options;
     e.progress = bars.phase("estimating normals");
     // More neighbours than points is all of them: no buffer sized by an absurd -k.
     if (n > 0 && e.k > n) e.k = n;
-    bde::kdtree::PointTree saved;
-    if (!o.tree.empty()) {
-        saved = savedTree(o, cloud);
-        e.tree = &saved;
-    }
+    if (o.backend == "kdtree") e.tree = &tree;
     const auto start = bde::Clock::now();
     bde::normals::NormalResult result;
     if (o.backend == "flann") {
@@ -128,20 +139,25 @@ bde::normals::NormalResult estimate(const Options& o, const bde::normals::Normal
         std::vector<std::uint32_t> neighbours;
         bde::tool::flannNeighbours(cloud.positions, e.k, options.radius, o.threads, offsets,
                                    neighbours);
+        const double flannSeconds = bde::secondsSince(start);
         result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
                                                              neighbours, options);
+        summary.stages.queries = flannSeconds;  // FLANN's index is built inside
+        summary.stages.fit = bde::secondsSince(start) - flannSeconds;
     } else {
         result = bde::normals::estimateNormals(cloud.positions.data(), n, e);
+        summary.stages.splitLoop(bde::secondsSince(start), result.seconds);
     }
-    summary.estimateSeconds = bde::secondsSince(start);
+    // Ours, for --compare-pcl, includes the tree, as PCL's compute() does.
+    summary.estimateSeconds = summary.stages.tree + bde::secondsSince(start);
     summary.failed = result.failed;
     return result;
 }
 
 // Orients the normals as --orient says: towards the viewpoint (--viewpoint, else the
 // cloud's), consistently by a minimum spanning tree, or not at all.
-void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& normals,
-            const ProgressBars& bars, RunSummary& summary) {
+void orient(const Options& o, const bde::PointCloud& cloud, const bde::kdtree::PointTree& tree,
+            std::vector<float>& normals, const ProgressBars& bars, RunSummary& summary) {
     const auto start = bde::Clock::now();
     summary.orientation = o.orient;
     if (o.orient == "viewpoint") {
@@ -157,12 +173,13 @@ void orient(const Options& o, const bde::PointCloud& cloud, std::vector<float>& 
     } else if (o.orient == "mst") {
         bde::normals::MstOptions mst;
         mst.progress = bars.phase("orienting");
+        if (tree.size() > 0) mst.tree = &tree;
         const std::size_t parts = bde::normals::orientByMinimumSpanningTree(
             cloud.positions.data(), cloud.size(), normals.data(), mst);
         summary.orientation =
             "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
     }
-    summary.orientSeconds = bde::secondsSince(start);
+    summary.stages.orient = bde::secondsSince(start);
 }
 
 void run(const Options& o) {
@@ -173,12 +190,15 @@ void run(const Options& o) {
     r.keepInvalid = o.keepInvalid;
     r.progress = bars.phase("reading");
     bde::io::ReadReport read;
+    RunSummary summary;
+    auto start = bde::Clock::now();
     bde::PointCloud cloud = bde::io::readCloud(o.input, r, &read);
+    summary.stages.read = bde::secondsSince(start);
     const bde::PointCloud reference =
         o.compare.empty() ? bde::PointCloud{} : readReference(o.compare);
-    RunSummary summary;
-    bde::normals::NormalResult result = estimate(o, options, cloud, bars, summary);
-    orient(o, cloud, result.normals, bars, summary);
+    const bde::kdtree::PointTree tree = pointTree(o, cloud, summary);
+    bde::normals::NormalResult result = estimate(o, options, cloud, tree, bars, summary);
+    orient(o, cloud, tree, result.normals, bars, summary);
     std::vector<std::string> notes = read.notes;
     if (read.invalidDropped > 0)
         notes.push_back(std::to_string(read.invalidDropped) +
@@ -191,8 +211,11 @@ void run(const Options& o) {
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
     w.progress = bars.phase("writing");
+    start = bde::Clock::now();
     bde::io::writeCloud(cloud, o.output, w, &notes);
+    summary.stages.write = bde::secondsSince(start);
     if (o.quiet) return;
+    printStages(summary.stages);
     for (const auto& note : notes) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
 }
 

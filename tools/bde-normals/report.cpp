@@ -76,7 +76,7 @@ void printReport(const Options& o, const bde::normals::NormalOptions& options,
                  "%s: %zu points, %s (%s), %zu normals estimated in %.3f s, %zu left NaN (too few "
                  "neighbours or invalid); oriented by %s in %.3f s\n",
                  kTool, n, hood.c_str(), o.backend.c_str(), n - failed, estimateSeconds, failed,
-                 run.orientation.c_str(), run.orientSeconds);
+                 run.orientation.c_str(), run.stages.orient);
     if (failed * 2 > n) warnMostlyNaN(cloud, options, failed);
 
     if (!o.compare.empty()) {
@@ -109,6 +109,21 @@ void printReport(const Options& o, const bde::normals::NormalOptions& options,
         std::fprintf(stderr, "%s: time: ours %.3f s, PCL %.3f s (%.2fx)\n", kTool, estimateSeconds,
                      pclSeconds, pclSeconds / estimateSeconds);
     }
+}
+
+void StageSeconds::splitLoop(double loopSeconds, const bde::normals::NormalTimings& spent) {
+    const double total = spent.queries + spent.fit;
+    const double share = total > 0 ? spent.queries / total : 1.0;
+    tree += spent.tree;
+    queries = (loopSeconds - spent.tree) * share;
+    fit = (loopSeconds - spent.tree) * (1 - share);
+}
+
+void printStages(const StageSeconds& s) {
+    std::fprintf(stderr,
+                 "%s: stages: read %.3f s, tree %.3f s, queries %.3f s, fit %.3f s, orient %.3f "
+                 "s, write %.3f s\n",
+                 kTool, s.read, s.tree, s.queries, s.fit, s.orient, s.write);
 }
 
 }  // namespace bde::tool::normals

@@ -14,12 +14,21 @@
 
 namespace bde::tool::normals {
 
+/// Where a run's wall time went, stage by stage, in seconds.
+struct StageSeconds {
+    double read = 0, tree = 0, queries = 0, fit = 0, orient = 0, write = 0;
+
+    /// The estimation loop's wall time, split between its queries and its fit as its
+    /// threads spent their time (NormalTimings sums over threads).
+    void splitLoop(double loopSeconds, const bde::normals::NormalTimings& spent);
+};
+
 /// What the estimation and orientation did, for the summary.
 struct RunSummary {
-    std::size_t failed = 0;  ///< normals left NaN
-    double estimateSeconds = 0;
-    std::string orientation;  ///< how they were oriented, in words
-    double orientSeconds = 0;
+    std::size_t failed = 0;      ///< normals left NaN
+    double estimateSeconds = 0;  ///< the tree, the queries and the fit
+    std::string orientation;     ///< how they were oriented, in words
+    StageSeconds stages;
 };
 
 /// The reference cloud of --compare, read (and checked) before any work is done.
@@ -28,5 +37,8 @@ PointCloud readReference(const std::string& path);
 /// Prints the summary, the warnings and the comparisons to stderr.
 void printReport(const Options& o, const bde::normals::NormalOptions& options,
                  const PointCloud& cloud, const PointCloud& reference, const RunSummary& run);
+
+/// The line of where the time went: read, tree, queries, fit, orient, write.
+void printStages(const StageSeconds& stages);
 
 }  // namespace bde::tool::normals

@@ -17,6 +17,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "bde/core/error.h"
+#include "bde/core/timing.h"
 #include "bde/kdtree/point_tree.h"
 
 namespace bde::normals {
@@ -135,7 +136,8 @@ std::size_t bruteNeighbours(const float* xyz, std::size_t n, const float* q, con
     return out.size();
 }
 
-// Reports the chunk of kChunk queries that index s ends (the loops' OpenMP chunks).
+// Queries per OpenMP chunk (and per NeighbourBatch); the chunk that index s ends is
+// reported to the progress meter.
 constexpr long kChunk = 1024;
 void chunkDone(ProgressMeter& meter, long s) {
     if (s % kChunk == kChunk - 1) meter.add(kChunk);
@@ -167,65 +169,121 @@ NormalResult bruteForceNormals(const float* xyz, std::size_t n, const NormalOpti
     return result;
 }
 
-// The neighbourhood search of one thread: the k nearest (within the radius when both are
-// given), or every point within the radius; its buffers are reused query after query.
-class TreeNeighbours {
+// The neighbourhoods of a run of queries, found before any of them is fitted: the two
+// phases are timed apart (NormalTimings), and each stays in the instruction cache for a
+// whole run. (Bounding each k-NN search by the previous query's neighbours, which are
+// close in leaf order, made the searches 10% slower on scan-ordered clouds: the walk
+// visits about the same cells, and every step pays the extra comparison.)
+class NeighbourBatch {
   public:
-    explicit TreeNeighbours(std::size_t k) : idx_(k), dist_(k) {}
+    NeighbourBatch(const kdtree::PointTree& tree, const NormalOptions& o)
+        : tree_(tree), o_(o), dist_(o.k) {
+        flat_.reserve(kChunk * o.k);
+    }
 
-    /// Finds q's neighbours in `tree`; returns how many, at `neighbours`.
-    std::size_t find(const kdtree::PointTree& tree, const float* q, const NormalOptions& o,
-                     const std::uint32_t*& neighbours) {
-        if (o.k > 0) {
-            std::size_t count = kdtree::knnSearch(tree, q, o.k, idx_.data(), dist_.data());
-            if (o.radius > 0) {  // hybrid: the k nearest, within the radius
-                const float r2 = o.radius * o.radius;
+    void clear() {
+        flat_.clear();
+        offsets_.assign(1, 0);
+    }
+    std::size_t size() const { return offsets_.size() - 1; }
+    const std::uint32_t* neighbours(std::size_t j) const { return flat_.data() + offsets_[j]; }
+    std::size_t count(std::size_t j) const { return offsets_[j + 1] - offsets_[j]; }
+
+    /// Appends q's neighbours: the k nearest (within the radius when both are given), or
+    /// every point within the radius.
+    void find(const float* q) {
+        if (o_.k > 0) {
+            const std::size_t at = flat_.size();
+            flat_.resize(at + o_.k);
+            std::size_t count = kdtree::knnSearch(tree_, q, o_.k, &flat_[at], dist_.data());
+            if (o_.radius > 0) {  // hybrid: the k nearest, within the radius
+                const float r2 = o_.radius * o_.radius;
                 while (count > 0 && !(dist_[count - 1] < r2)) --count;
             }
-            neighbours = idx_.data();
-            return count;
+            flat_.resize(at + count);
+        } else {
+            kdtree::radiusSearch(tree_, q, o_.radius, found_);
+            for (const auto& f : found_) flat_.push_back(f.index);
         }
-        kdtree::radiusSearch(tree, q, o.radius, found_);
-        nb_.clear();
-        for (const auto& f : found_) nb_.push_back(f.index);
-        neighbours = nb_.data();
-        return nb_.size();
+        offsets_.push_back(flat_.size());
     }
 
   private:
-    std::vector<std::uint32_t> idx_;
+    const kdtree::PointTree& tree_;
+    const NormalOptions& o_;
     std::vector<float> dist_;
     std::vector<kdtree::Neighbor> found_;
-    std::vector<std::uint32_t> nb_;
+    std::vector<std::uint32_t> flat_;
+    std::vector<std::size_t> offsets_{0};
 };
+
+// Normals at queries (m points; query s is point order[s] of `queries`, or s itself
+// without an order) from their neighbours among the surface points the tree indexes,
+// written to result at the query's index. Returns the queries left NaN.
+std::size_t fitAtQueries(const kdtree::PointTree& tree, const float* surface, const float* queries,
+                         const std::uint32_t* order, std::size_t m, const NormalOptions& o,
+                         ProgressMeter& meter, NormalResult& result) {
+    const long batches = static_cast<long>((m + kChunk - 1) / kChunk);
+    std::size_t failed = 0;
+    double querySeconds = 0, fitSeconds = 0;
+#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed, querySeconds, fitSeconds)
+    {
+        NeighbourBatch batch(tree, o);
+        std::vector<std::uint32_t> ids;
+#pragma omp for schedule(dynamic, 1)
+        for (long b = 0; b < batches; ++b) {
+            const std::size_t first = std::size_t(b) * kChunk;
+            const std::size_t last = std::min(m, first + kChunk);
+            const auto start = Clock::now();
+            batch.clear();
+            ids.clear();
+            for (std::size_t s = first; s < last; ++s) {
+                const std::uint32_t i = order ? order[s] : static_cast<std::uint32_t>(s);
+                if (!isFinitePoint(queries + 3 * std::size_t(i))) {
+                    ++failed;
+                    continue;
+                }
+                ids.push_back(i);
+                batch.find(queries + 3 * std::size_t(i));
+            }
+            const auto searched = Clock::now();
+            for (std::size_t j = 0; j < ids.size(); ++j) {
+                const std::size_t i = ids[j];
+                if (!fitNormal(surface, queries + 3 * i, batch.neighbours(j), batch.count(j), o,
+                               &result.normals[3 * i], result.curvature[i]))
+                    ++failed;
+            }
+            querySeconds += std::chrono::duration<double>(searched - start).count();
+            fitSeconds += secondsSince(searched);
+            meter.add(last - first);
+        }
+    }
+    result.seconds.queries += querySeconds;
+    result.seconds.fit += fitSeconds;
+    return failed;
+}
+
+// The tree of the options, or one built over `surface` into `built` (timed).
+const kdtree::PointTree& treeOf(const float* surface, std::size_t n, const NormalOptions& o,
+                                kdtree::PointTree& built, NormalResult& result) {
+    if (o.tree) return *o.tree;
+    const auto start = Clock::now();
+    built = kdtree::buildPointTree(surface, n);
+    result.seconds.tree = secondsSince(start);
+    return built;
+}
 
 NormalResult treeNormals(const float* xyz, std::size_t n, const NormalOptions& o,
                          ProgressMeter& meter) {
     NormalResult result = emptyResult(n);
     kdtree::PointTree built;
-    if (!o.tree) built = kdtree::buildPointTree(xyz, n);
-    const kdtree::PointTree& tree = o.tree ? *o.tree : built;
-    std::size_t failed = n - tree.size();  // invalid points are not indexed
+    const kdtree::PointTree& tree = treeOf(xyz, n, o, built, result);
     // Queries go in the tree's leaf order: neighbouring queries touch the same nodes and
     // leaves, which keeps them in cache (2-5x faster than file order on large clouds).
-    const std::uint32_t* order = tree.indices.data();
-    const long queries = static_cast<long>(tree.size());
-#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
-    {
-        TreeNeighbours search(o.k);
-#pragma omp for schedule(dynamic, kChunk)
-        for (long s = 0; s < queries; ++s) {
-            const std::uint32_t i = order[s];
-            const float* q = xyz + 3 * std::size_t(i);
-            chunkDone(meter, s);
-            const std::uint32_t* neighbours = nullptr;
-            const std::size_t count = search.find(tree, q, o, neighbours);
-            if (!fitNormal(xyz, q, neighbours, count, o, &result.normals[3 * std::size_t(i)],
-                           result.curvature[i]))
-                ++failed;
-        }
-    }
-    result.failed = failed;
+    // Invalid points are not indexed, so not queried.
+    result.failed =
+        n - tree.size() +
+        fitAtQueries(tree, xyz, xyz, tree.indices.data(), tree.size(), o, meter, result);
     return result;
 }
 
@@ -249,29 +307,9 @@ NormalResult estimateNormalsAt(const float* queries, std::size_t m, const float*
     ProgressMeter meter(o.progress, m);
     NormalResult result = emptyResult(m);
     kdtree::PointTree built;
-    if (!o.tree) built = kdtree::buildPointTree(surface, n);
-    const kdtree::PointTree& tree = o.tree ? *o.tree : built;
-    std::size_t failed = 0;
-#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
-    {
-        TreeNeighbours search(o.k);
-#pragma omp for schedule(dynamic, kChunk)
-        for (long i = 0; i < long(m); ++i) {
-            const float* q = queries + 3 * i;
-            chunkDone(meter, i);
-            if (!isFinitePoint(q)) {
-                ++failed;
-                continue;
-            }
-            const std::uint32_t* neighbours = nullptr;
-            const std::size_t count = search.find(tree, q, o, neighbours);
-            if (!fitNormal(surface, q, neighbours, count, o, &result.normals[3 * i],
-                           result.curvature[i]))
-                ++failed;
-        }
-    }
+    const kdtree::PointTree& tree = treeOf(surface, n, o, built, result);
+    result.failed = fitAtQueries(tree, surface, queries, nullptr, m, o, meter, result);
     meter.finish();
-    result.failed = failed;
     return result;
 }
 

@@ -41,33 +41,46 @@ bool usable(const float* xyz, const float* normals, std::size_t i) {
 // nearby slot numbers, so the graph, the normals and the flags are read with few cache
 // misses (the same trick as the normal estimation's query order).
 struct Slots {
-    kdtree::PointTree tree;             // over the usable points; tree.indices: slot -> point
+    // The tree over the usable points (its indices: slot -> point): the caller's, or built.
+    const kdtree::PointTree* shared = nullptr;
+    kdtree::PointTree built;
     std::vector<std::uint32_t> slotOf;  // point -> slot (UINT32_MAX: not usable)
     std::vector<float> normals;         // 3 per slot
-    std::size_t size() const { return tree.size(); }
+    const kdtree::PointTree& tree() const { return shared ? *shared : built; }
+    std::size_t size() const { return tree().size(); }
     Eigen::Map<Eigen::Vector3f> normal(std::size_t s) {
         return Eigen::Map<Eigen::Vector3f>(&normals[3 * s]);
     }
     Eigen::Vector3d position(std::size_t s) const {
-        return Eigen::Vector3d(tree.leafPoints[3 * s], tree.leafPoints[3 * s + 1],
-                               tree.leafPoints[3 * s + 2]);
+        const float* p = &tree().leafPoints[3 * s];
+        return Eigen::Vector3d(p[0], p[1], p[2]);
     }
 };
 
-Slots slotsOf(const float* xyz, std::size_t n, const float* normals) {
+// The slots of the usable points. The caller's tree (over every finite point of xyz) is
+// theirs when every point it indexes has a normal; otherwise one is built over the usable.
+Slots slotsOf(const float* xyz, std::size_t n, const float* normals,
+              const kdtree::PointTree* shared) {
     Slots slots;
-    std::vector<float> finite(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool ok = usable(xyz, normals, i);
-        for (int a = 0; a < 3; ++a) finite[3 * i + a] = ok ? xyz[3 * i + a] : NAN;
+    std::size_t usableCount = 0;
+    for (std::size_t i = 0; i < n; ++i) usableCount += usable(xyz, normals, i);
+    if (shared && shared->size() == usableCount) {
+        slots.shared = shared;
+    } else {
+        std::vector<float> finite(3 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool ok = usable(xyz, normals, i);
+            for (int a = 0; a < 3; ++a) finite[3 * i + a] = ok ? xyz[3 * i + a] : NAN;
+        }
+        slots.built = kdtree::buildPointTree(finite.data(), n);
     }
-    slots.tree = kdtree::buildPointTree(finite.data(), n);
     const std::size_t m = slots.size();
     slots.slotOf.assign(n, UINT32_MAX);
     slots.normals.resize(3 * m);
     for (std::size_t s = 0; s < m; ++s) {
-        slots.slotOf[slots.tree.indices[s]] = static_cast<std::uint32_t>(s);
-        std::copy_n(normals + 3 * std::size_t(slots.tree.indices[s]), 3, &slots.normals[3 * s]);
+        const std::uint32_t point = slots.tree().indices[s];
+        slots.slotOf[point] = static_cast<std::uint32_t>(s);
+        std::copy_n(normals + 3 * std::size_t(point), 3, &slots.normals[3 * s]);
     }
     return slots;
 }
@@ -94,7 +107,7 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours, const Progress& progr
             if (s % kChunk == kChunk - 1) meter.add(kChunk);
             std::uint32_t* row = &knn[std::size_t(s) * k];
             const std::size_t found = kdtree::knnSearch(
-                slots.tree, &slots.tree.leafPoints[3 * std::size_t(s)], k, row, d.data());
+                slots.tree(), &slots.tree().leafPoints[3 * std::size_t(s)], k, row, d.data());
             for (std::size_t j = 0; j < found; ++j) row[j] = slots.slotOf[row[j]];
         }
     }
@@ -188,7 +201,7 @@ class PrimOrientation {
 std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* normals,
                                         const MstOptions& options) {
     if (n == 0) return 0;
-    Slots slots = slotsOf(xyz, n, normals);
+    Slots slots = slotsOf(xyz, n, normals, options.tree);
     const std::size_t m = slots.size();
     if (m == 0) return 0;
     // The graph takes about two thirds of the time, Prim's walk the rest (2M points).
@@ -212,7 +225,7 @@ std::size_t orientByMinimumSpanningTree(const float* xyz, std::size_t n, float* 
         prim.growFrom(seed);
     }
     for (std::size_t s = 0; s < m; ++s)
-        std::copy_n(&slots.normals[3 * s], 3, normals + 3 * std::size_t(slots.tree.indices[s]));
+        std::copy_n(&slots.normals[3 * s], 3, normals + 3 * std::size_t(slots.tree().indices[s]));
     if (options.progress) options.progress(1.0);
     return parts;
 }

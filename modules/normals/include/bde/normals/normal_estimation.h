@@ -40,12 +40,22 @@ struct NormalOptions {
     Progress progress = {};  ///< how many points are done (see bde/core/progress.h)
 };
 
+/// Where an estimation's time went, in seconds. The queries and the fit alternate in
+/// batches of a thousand points on every thread; each is the sum over the threads, so on
+/// T threads the two add up to about T times the loop's wall time.
+struct NormalTimings {
+    double tree = 0;     ///< building the point tree (0 when options.tree was given)
+    double queries = 0;  ///< the neighbour searches
+    double fit = 0;      ///< the scatter matrices and their eigenvectors
+};
+
 /// Normals and curvature, one per point; NaN where there were fewer than 3 neighbours
 /// (or the point is invalid). Normals are unit length, unoriented (see orientation.h).
 struct NormalResult {
     std::vector<float> normals;    ///< 3N
     std::vector<float> curvature;  ///< N
     std::size_t failed = 0;        ///< points left NaN
+    NormalTimings seconds;         ///< by the k-d tree backend; zeros from the others
 };
 
 /// Estimates the normal of every point of xyz (n points). Throws UsageError when neither

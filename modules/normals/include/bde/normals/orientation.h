@@ -12,6 +12,10 @@
 
 #include "bde/core/progress.h"
 
+namespace bde::kdtree {
+struct PointTree;
+}
+
 namespace bde::normals {
 
 /// Flips each normal so that it faces `viewpoint`: n . (viewpoint - p) >= 0.
@@ -19,7 +23,12 @@ void orientTowardsViewpoint(const float* xyz, std::size_t n, float* normals,
                             const Eigen::Vector3f& viewpoint);
 
 struct MstOptions {
-    std::size_t k = 10;      ///< neighbours per point in the graph
+    std::size_t k = 10;  ///< neighbours per point in the graph
+    /// A point tree over the same xyz (the one the normals were estimated with, say) to
+    /// find the graph's neighbours in, instead of building one; not owned. Used when every
+    /// point it indexes has a normal (the usual case); otherwise a tree is built over the
+    /// points that have one, as without it.
+    const kdtree::PointTree* tree = nullptr;
     Progress progress = {};  ///< how far the graph and the walk are (bde/core/progress.h)
 };
 
