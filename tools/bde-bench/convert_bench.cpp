@@ -14,18 +14,11 @@
 #include "bde/io/cloud_io.h"
 
 #include "bench_clouds.h"
+#include "bench_process.h"
 
 namespace bde::bench {
 
 namespace {
-
-double timeCommand(const std::string& command) {
-    auto start = bde::Clock::now();
-    int status = std::system((command + " >/dev/null 2>&1").c_str());
-    double t = secondsSince(start);
-    if (status != 0) throw InternalError("benchmark command failed: " + command);
-    return t;
-}
 
 std::size_t fileSize(const std::string& path) {
     return static_cast<std::size_t>(std::filesystem::file_size(path));
@@ -34,17 +27,11 @@ std::size_t fileSize(const std::string& path) {
 }  // namespace
 
 std::vector<Result> runConvertBench(const ConvertBenchOptions& options) {
-    if (std::system("command -v pcl_converter >/dev/null 2>&1") != 0)
+    if (!haveTool("pcl_converter"))
         throw UsageError(
             "pcl_converter not found (Debian package pcl-tools); ./setup.sh installs it");
-    std::string dir = options.workDir;
-    bool ownDir = dir.empty();
-    if (ownDir) {
-        std::string pattern =
-            (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw InternalError("mkdtemp failed");
-        dir = pattern;
-    }
+    const WorkDir work(options.workDir);
+    const std::string& dir = work.path();
     const std::string plyIn = dir + "/cloud.ply", pcdIn = dir + "/cloud.pcd";
     {
         PointCloud cloud = wavySurface(options.points);
@@ -77,7 +64,6 @@ std::vector<Result> runConvertBench(const ConvertBenchOptions& options) {
         res.note = note;
         results.push_back(res);
     }
-    if (ownDir) std::filesystem::remove_all(dir);
     return results;
 }
 

@@ -45,10 +45,10 @@ struct Contender {
     std::function<double(int)> query;
 };
 
-}  // namespace
-
-std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
-    PointCloud cloud = wavySurface(o.points);
+// Every library's build and queries on one cloud, interleaved; `name` prefixes the labels
+// of every cloud but the random one (whose labels stay those of the first benchmark).
+std::vector<Result> knnOnCloud(const std::string& name, const PointCloud& cloud,
+                               const KnnBenchOptions& o) {
     const float* xyz = cloud.positions.data();
     const std::size_t n = cloud.size(), k = o.k;
     std::vector<std::uint32_t> idx(n * k);
@@ -147,16 +147,29 @@ std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
                 std::to_string(sum) + " vs " + std::to_string(answers["bde"]) + ")");
 
     std::vector<Result> results;
+    const std::string prefix = name == "random" ? "" : name + "_";
     char note[128];
-    std::snprintf(note, sizeof note, "%zu points, k=%zu, same answers", n, k);
+    std::snprintf(note, sizeof note, "%zu points in %s order, k=%zu, same answers", n,
+                  name == "random" ? "random" : "scan", k);
     for (const auto& c : contenders) {
         if (c.name == "bde") continue;
-        results.push_back(
-            {"knn", "build", median(buildTimes["bde"]), c.name, median(buildTimes[c.name]), note});
+        results.push_back({"knn", prefix + "build", median(buildTimes["bde"]), c.name,
+                           median(buildTimes[c.name]), note});
         for (int t : o.threads)
-            results.push_back({"knn", "query_t" + std::to_string(t), median(queryTimes[{"bde", t}]),
-                               c.name, median(queryTimes[{c.name, t}]), note});
+            results.push_back({"knn", prefix + "query_t" + std::to_string(t),
+                               median(queryTimes[{"bde", t}]), c.name,
+                               median(queryTimes[{c.name, t}]), note});
     }
+    return results;
+}
+
+}  // namespace
+
+std::vector<Result> runKnnBench(const KnnBenchOptions& o) {
+    std::vector<Result> results;
+    for (const std::string& name : o.clouds)
+        for (Result& r : knnOnCloud(name, benchCloud(name, o.points, o.dataDir), o))
+            results.push_back(std::move(r));
     return results;
 }
 

@@ -4,6 +4,7 @@
 // Benchmarks report; the tests assert. Results go to docs/performance.md.
 #include <iostream>
 
+#include "bench_clouds.h"
 #include "converge_bench.h"
 #include "convert_bench.h"
 #include "knn_bench.h"
@@ -40,7 +41,9 @@ int main(int argc, char** argv) {
 
     bde::bench::KnnBenchOptions knn;
     CLI::App* kc = app.add_subcommand("knn", "k-NN: the point tree against FLANN, nanoflann, PCL");
-    kc->add_option("--points", knn.points, "points (each is also a query)")->capture_default_str();
+    kc->add_option("--points", knn.points,
+                   "points, each also a query (the scans are tiled to at least this)")
+        ->capture_default_str();
     kc->add_option("-k", knn.k, "neighbours per query")->capture_default_str();
     kc->add_option("--repeat", knn.repeat, "runs per library; the median is reported")
         ->capture_default_str()
@@ -48,12 +51,18 @@ int main(int argc, char** argv) {
     kc->add_option("--threads", knn.threads, "thread counts to measure")
         ->delimiter(',')
         ->capture_default_str();
+    knn.dataDir = BDE_DATA_DIR;
+    kc->add_option("--clouds", knn.clouds, "random (order), scan_bunny, scan_table (scan order)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(bde::bench::benchCloudNames()))
+        ->capture_default_str();
     kc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::NormalsBenchOptions normals;
     CLI::App* nc =
-        app.add_subcommand("normals", "normals: estimateNormals against PCL NormalEstimationOMP");
-    nc->add_option("--points", normals.points, "points")->capture_default_str();
+        app.add_subcommand("normals", "normals: estimateNormals and bde-normals against PCL's");
+    nc->add_option("--points", normals.points, "points (the scans are tiled to at least this)")
+        ->capture_default_str();
     nc->add_option("-k", normals.k, "neighbours")->capture_default_str();
     nc->add_option("--repeat", normals.repeat, "runs; the median is reported")
         ->capture_default_str()
@@ -61,6 +70,15 @@ int main(int argc, char** argv) {
     nc->add_option("--threads", normals.threads, "thread counts to measure")
         ->delimiter(',')
         ->capture_default_str();
+    normals.dataDir = BDE_DATA_DIR;
+    normals.toolsDir = BDE_TOOLS_DIR;
+    nc->add_option("--clouds", normals.clouds,
+                   "random (order), scan_bunny, scan_table (scan order)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(bde::bench::benchCloudNames()))
+        ->capture_default_str();
+    nc->add_flag("!--no-tools", normals.tools,
+                 "skip the whole-process cases (bde-normals against pcl_normal_estimation)");
     nc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::RenderBenchOptions renderOpts;

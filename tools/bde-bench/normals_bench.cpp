@@ -8,12 +8,15 @@
 #include <pcl/point_types.h>
 
 #include "bde/core/error.h"
+#include "bde/io/cloud_io.h"
+#include "bde/kdtree/point_tree.h"
 #include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
 #include "bde/normals/orientation.h"
 #include "bde/pcl/normal_estimation.h"
 
 #include "bench_clouds.h"
+#include "bench_process.h"
 
 namespace bde::bench {
 
@@ -22,8 +25,8 @@ namespace {
 // One timed compute() of a PCL-style estimator (PCL's own, or BDE's drop-in) on `cloud`;
 // both build their search tree inside compute().
 template <typename Estimator>
-double timeCompute(Estimator& ne, const ::pcl::PointCloud<::pcl::PointXYZ>::Ptr& cloud, std::size_t k,
-                   int threads, ::pcl::PointCloud<::pcl::Normal>& out) {
+double timeCompute(Estimator& ne, const ::pcl::PointCloud<::pcl::PointXYZ>::Ptr& cloud,
+                   std::size_t k, int threads, ::pcl::PointCloud<::pcl::Normal>& out) {
     ne.setInputCloud(cloud);
     ne.setKSearch(static_cast<int>(k));
     ne.setNumberOfThreads(static_cast<unsigned>(threads));
@@ -38,18 +41,16 @@ std::vector<float> normalsOf(const ::pcl::PointCloud<::pcl::Normal>& cloud) {
     return out;
 }
 
-}  // namespace
-
-std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
-    PointCloud cloud = wavySurface(o.points);
+// In process: estimateNormals, PCL's NormalEstimationOMP and BDE's drop-in for it, at each
+// thread count, interleaved. `ours` keeps our normals of the last run.
+void inProcessCases(const std::string& prefix, const PointCloud& cloud,
+                    const NormalsBenchOptions& o, normals::NormalResult& ours,
+                    std::vector<Result>& results) {
     const std::size_t n = cloud.size();
     ::pcl::PointCloud<::pcl::PointXYZ>::Ptr pclCloud(new ::pcl::PointCloud<::pcl::PointXYZ>);
     for (std::size_t i = 0; i < n; ++i)
         pclCloud->push_back(
             {cloud.positions[3 * i], cloud.positions[3 * i + 1], cloud.positions[3 * i + 2]});
-
-    std::vector<Result> results;
-    normals::NormalResult ours;
     for (int threads : o.threads) {
         std::vector<double> tOurs, tPcl, tBridge;
         ::pcl::PointCloud<::pcl::Normal> theirs, bridged;
@@ -67,32 +68,99 @@ std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
         }
         const std::vector<float> pn = normalsOf(theirs), bn = normalsOf(bridged);
         normals::AngleStatistics s = normals::compareNormals(ours.normals.data(), pn.data(), n);
-        char note[160];
+        char note[200];
         std::snprintf(note, sizeof note,
-                      "%zu points, k=%zu (tree build included); vs PCL mean %.5f max %.3f deg", n,
-                      o.k, s.meanDegrees, s.maxDegrees);
-        results.push_back({"normals", "estimate_t" + std::to_string(threads), median(tOurs), "pcl",
-                           median(tPcl), note});
+                      "%zu points, k=%zu (tree build included); queries %.2f s, fit %.2f s "
+                      "(thread seconds); vs PCL mean %.5f max %.3f deg",
+                      n, o.k, ours.seconds.queries, ours.seconds.fit, s.meanDegrees, s.maxDegrees);
+        results.push_back({"normals", prefix + "estimate_t" + std::to_string(threads),
+                           median(tOurs), "pcl", median(tPcl), note});
         s = normals::compareNormals(bn.data(), pn.data(), n);
         std::snprintf(note, sizeof note,
                       "bde::pcl::NormalEstimation on the ::pcl::PointCloud (copy in and out "
                       "included); vs PCL mean %.5f deg",
                       s.meanDegrees);
-        results.push_back({"normals", "pcl_dropin_t" + std::to_string(threads), median(tBridge),
-                           "pcl", median(tPcl), note});
+        results.push_back({"normals", prefix + "pcl_dropin_t" + std::to_string(threads),
+                           median(tBridge), "pcl", median(tPcl), note});
     }
-    // Consistent orientation: nobody to run beside it here (PCL has none).
-    std::vector<double> tMst;
-    for (int r = 0; r < o.repeat; ++r) {
-        std::vector<float> normals = ours.normals;
-        auto start = bde::Clock::now();
-        normals::orientByMinimumSpanningTree(cloud.positions.data(), n, normals.data());
-        tMst.push_back(secondsSince(start));
+}
+
+// Whole processes on a binary PCD of the cloud: bde-normals (one thread, then two) against
+// PCL's own tool, pcl_normal_estimation (one thread: it runs NormalEstimation), each run
+// as a user runs it, reading and writing files, start-up included.
+void wholeProcessCases(const std::string& prefix, const PointCloud& cloud,
+                       const NormalsBenchOptions& o, std::vector<Result>& results) {
+    if (!haveTool("pcl_normal_estimation"))
+        throw UsageError(
+            "pcl_normal_estimation not found (Debian package pcl-tools); "
+            "./setup.sh installs it");
+    const WorkDir work;
+    const std::string in = work.file("in.pcd"), ours = work.file("ours.pcd"),
+                      theirs = work.file("pcl.pcd"), k = std::to_string(o.k);
+    io::writeCloud(cloud, in, {io::Format::Pcd, io::Encoding::Binary});
+    std::map<int, std::vector<double>> tOurs;
+    std::vector<double> tPcl;
+    for (int r = 0; r < o.repeat; ++r) {  // interleaved
+        for (int threads : o.threads)
+            tOurs[threads].push_back(timeCommand(o.toolsDir + "/bde-normals -q -k " + k +
+                                                 " --threads " + std::to_string(threads) + " " +
+                                                 in + " " + ours));
+        tPcl.push_back(timeCommand("pcl_normal_estimation -k " + k + " " + in + " " + theirs));
     }
+    const PointCloud a = io::readCloud(ours), b = io::readCloud(theirs, {std::nullopt, true});
+    if (a.size() != b.size() || !b.hasNormals())
+        throw InternalError("normals bench: pcl_normal_estimation wrote another cloud");
+    const normals::AngleStatistics s =
+        normals::compareNormals(a.normals.data(), b.normals.data(), a.size());
+    for (int threads : o.threads) {
+        char note[200];
+        std::snprintf(note, sizeof note,
+                      "bde-normals -k %zu --threads %d vs pcl_normal_estimation -k %zu (1 thread), "
+                      "binary PCD files; vs PCL mean %.5f deg",
+                      o.k, threads, o.k, s.meanDegrees);
+        results.push_back({"normals", prefix + "tool_t" + std::to_string(threads),
+                           median(tOurs[threads]), "pcl_tool", median(tPcl), note});
+    }
+}
+
+// The MST orientation of `normals`, with its own tree (the first case of this benchmark)
+// and with the estimation's, as bde-normals --orient mst runs it.
+void orientationCases(const std::string& prefix, const PointCloud& cloud,
+                      const normals::NormalResult& ours, const NormalsBenchOptions& o,
+                      std::vector<Result>& results) {
+    const std::size_t n = cloud.size();
+    const kdtree::PointTree tree = kdtree::buildPointTree(cloud.positions.data(), n);
+    std::vector<double> tOwn, tShared;
+    for (int r = 0; r < o.repeat; ++r)
+        for (const bool shared : {false, true}) {
+            std::vector<float> normals = ours.normals;
+            normals::MstOptions mst;
+            if (shared) mst.tree = &tree;
+            auto start = bde::Clock::now();
+            normals::orientByMinimumSpanningTree(cloud.positions.data(), n, normals.data(), mst);
+            (shared ? tShared : tOwn).push_back(secondsSince(start));
+        }
     char note[120];
     std::snprintf(note, sizeof note,
                   "%zu points, k=10 graph, all threads; PCL has no consistent orientation", n);
-    results.push_back({"normals", "orient_mst", median(tMst), "", 0.0, note});
+    results.push_back({"normals", prefix + "orient_mst", median(tOwn), "", 0.0, note});
+    results.push_back({"normals", prefix + "orient_mst_shared_tree", median(tShared), "", 0.0,
+                       "the same, in the estimation's tree (as bde-normals --orient mst)"});
+}
+
+}  // namespace
+
+std::vector<Result> runNormalsBench(const NormalsBenchOptions& o) {
+    std::vector<Result> results;
+    for (const std::string& name : o.clouds) {
+        const PointCloud cloud = benchCloud(name, o.points, o.dataDir);
+        // The random cloud's labels stay those of the first benchmark.
+        const std::string prefix = name == "random" ? "" : name + "_";
+        normals::NormalResult ours;
+        inProcessCases(prefix, cloud, o, ours, results);
+        if (o.tools) wholeProcessCases(prefix, cloud, o, results);
+        orientationCases(prefix, cloud, ours, o, results);
+    }
     return results;
 }
 

@@ -16,6 +16,7 @@
 #include "bde/io/cloud_io.h"
 
 #include "bench_clouds.h"
+#include "bench_process.h"
 
 namespace bde::bench {
 namespace {
@@ -130,16 +131,10 @@ Result tileCase(const std::string& tools, const std::string& dir, std::size_t n,
 
 std::vector<Result> runScaleBench(const ScaleBenchOptions& options) {
     for (const char* tool : {"pcl_converter", "parallel"})
-        if (std::system(("command -v " + std::string(tool) + " >/dev/null 2>&1").c_str()) != 0)
+        if (!haveTool(tool))
             throw UsageError(std::string(tool) + " not found; ./setup.sh installs it");
-    std::string dir = options.workDir;
-    const bool ownDir = dir.empty();
-    if (ownDir) {
-        std::string pattern =
-            (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw InternalError("mkdtemp failed");
-        dir = pattern;
-    }
+    const WorkDir work(options.workDir);
+    const std::string& dir = work.path();
     const int jobs = options.jobs > 0 ? options.jobs : omp_get_num_procs();
     std::vector<Result> results;
     for (std::size_t n : options.sizes) {
@@ -148,7 +143,6 @@ std::vector<Result> runScaleBench(const ScaleBenchOptions& options) {
         for (const Result& r : convertCases(options.toolsDir, dir, n)) results.push_back(r);
         if (options.tiles) results.push_back(tileCase(options.toolsDir, dir, n, jobs));
     }
-    if (ownDir) std::filesystem::remove_all(dir);
     return results;
 }
 

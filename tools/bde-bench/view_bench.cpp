@@ -16,6 +16,7 @@
 #include "bde/view/viewer.h"
 
 #include "bench_clouds.h"
+#include "bench_process.h"
 
 // clang-format off: Xlib last (its macros break Eigen)
 #include <X11/Xlib.h>
@@ -121,10 +122,9 @@ std::vector<Result> runViewBench(const ViewBenchOptions& options) {
         throw UsageError(
             "bde-bench view needs an X display: run it under xvfb-run -a -s "
             "\"-screen 0 1280x1024x24\"");
-    std::string pattern = (std::filesystem::temp_directory_path() / "bde-bench-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw InternalError("mkdtemp failed");
-    const std::string dir = pattern, view = options.toolsDir + "/bde-view";
-    const bool peer = options.peer && std::system("command -v pcl_viewer >/dev/null 2>&1") == 0;
+    const WorkDir work;
+    const std::string dir = work.path(), view = options.toolsDir + "/bde-view";
+    const bool peer = options.peer && haveTool("pcl_viewer");
     std::vector<Result> results;
 
     // What bde-view needs without a cloud to speak of: VTK, Mesa, X.
@@ -168,7 +168,6 @@ std::vector<Result> runViewBench(const ViewBenchOptions& options) {
         std::filesystem::remove(cloud);
     }
     XCloseDisplay(display);
-    std::filesystem::remove_all(dir);
     return results;
 }
 
