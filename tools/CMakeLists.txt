@@ -12,13 +12,25 @@ target_link_libraries(bde-info PRIVATE bde::io bde::kdtree bde::render bde_tool_
 add_executable(bde-kdbuild bde-kdbuild/main.cpp)
 target_link_libraries(bde-kdbuild PRIVATE bde::io bde::kdtree bde::render bde_tool_common bde_warnings)
 
-# bde-normals links PCL's features and FLANN for --compare-pcl and --backend flann; they
-# stay in pcl_peer.cpp.
-add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer.cpp bde-normals/report.cpp)
-target_include_directories(bde-normals SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(bde-normals PRIVATE ${PCL_DEFINITIONS})
+# bde-normals' PCL and FLANN parts (--compare-pcl, --backend flann) are a plug-in that it
+# loads when they are asked for (tools/bde-normals/pcl_peer.h): beside it in the build
+# tree, in <libdir>/bde once installed.
+add_library(bde-normals-pcl MODULE bde-normals/pcl_peer.cpp)
+set_target_properties(bde-normals-pcl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+  ${CMAKE_CURRENT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+target_include_directories(bde-normals-pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(bde-normals-pcl PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(bde-normals-pcl PRIVATE bde_warnings pcl_features pcl_search pcl_kdtree
+  pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
+file(RELATIVE_PATH BDE_PEER_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+  ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/bde)
+add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer_loader.cpp
+  bde-normals/report.cpp)
+target_compile_definitions(bde-normals PRIVATE BDE_PEER_FROM_BIN="${BDE_PEER_FROM_BIN}")
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
-  pcl_features pcl_search pcl_kdtree pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
+  ${CMAKE_DL_LIBS})
+add_dependencies(bde-normals bde-normals-pcl)
+install(TARGETS bde-normals-pcl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bde)
 
 add_executable(bde-tile bde-tile/main.cpp bde-tile/tiles.cpp)
 target_link_libraries(bde-tile PRIVATE bde::io bde::kdtree bde_tool_common bde_warnings OpenMP::OpenMP_CXX)

@@ -28,6 +28,11 @@ for tool in bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile bde
   grep -q '^\.SH OPTIONS\|^\.SS\|^\.TP' "$page" || fail "the man page of $tool lists no options"
 done
 "$prefix/bin/bde-convert" "$src/data/bunny.pcd" "$work/bunny.ply" -q || fail "the installed bde-convert does not run"
+# bde-normals loads its PCL plug-in (lib/bde/bde-normals-pcl.so) for --compare-pcl.
+"$prefix/bin/bde-normals" "$src/data/bunny.pcd" "$work/normals.pcd" --compare-pcl >"$work/normals.log" 2>&1 ||
+  { cat "$work/normals.log"; fail "the installed bde-normals --compare-pcl does not run"; }
+grep -q "against PCL NormalEstimationOMP: 397 points compared" "$work/normals.log" ||
+  { cat "$work/normals.log"; fail "the installed bde-normals did not compare with PCL"; }
 
 # Exactly the public headers of the six modules, and none includes PCL or VTK.
 (cd "$src/modules" && for m in core io kdtree normals render pcl; do (cd "$m/include" && find bde -name '*.h'); done; echo bde/version.h) | sort >"$work/expected"

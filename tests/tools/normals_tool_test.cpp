@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-normals as a user runs it: pipelines, every input field kept, invalid points,
 // backends that agree, the comparisons, and errors with their exit codes.
+#include <algorithm>
+#include <filesystem>
 #include <regex>
 
 #include "bde/io/cloud_io.h"
@@ -133,6 +135,31 @@ TEST(BdeNormals, ASavedPointTreeGivesTheSameNormals) {
                                 ": cloud: built over 1889 points, the cloud has 397 (rebuild it "
                                 "with bde-kdbuild --points)\n");
     EXPECT_FALSE(std::filesystem::exists(tmp.file("c.ply")));
+}
+
+// PCL's libraries are loaded only for --compare-pcl and --backend flann, from a plug-in
+// beside the tool; without it, those runs fail with one line and leave nothing, and the
+// others do not need it.
+TEST(BdeNormals, ThePclPlugInIsLoadedOnlyWhenAskedFor) {
+    TempDir tmp;
+    const std::string alone = tmp.file("bde-normals");
+    std::filesystem::copy_file(kNormals, alone);
+    std::filesystem::permissions(alone, std::filesystem::perms::owner_exec,
+                                 std::filesystem::perm_options::add);
+    const std::string in = dataPath("bunny.pcd");
+    EXPECT_EQ(run(alone + " " + in + " " + tmp.file("a.pcd") + " -q").exitCode, 0);
+    for (const char* peer : {"--compare-pcl", "--backend flann"}) {
+        SCOPED_TRACE(peer);
+        auto r = run(alone + " " + in + " " + tmp.file("b.pcd") + " " + peer);
+        EXPECT_EQ(r.exitCode, 3);
+        EXPECT_EQ(r.stderrText.rfind("bde-normals: error: cannot load the PCL plug-in of "
+                                     "--compare-pcl and --backend flann (",
+                                     0),
+                  0u)
+            << r.stderrText;
+        EXPECT_EQ(std::count(r.stderrText.begin(), r.stderrText.end(), '\n'), 1);
+        EXPECT_FALSE(std::filesystem::exists(tmp.file("b.pcd")));
+    }
 }
 
 TEST(BdeNormals, HybridNeighbourhoodsWorkWherePclsToolCrashes) {

@@ -184,6 +184,7 @@ void orient(const Options& o, const bde::PointCloud& cloud, const bde::kdtree::P
 
 void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
+    if (o.comparePcl || o.backend == "flann") bde::tool::loadPclPeer();
     const ProgressBars bars = progressBars(kTool, o.progress, o.quiet);
     bde::io::ReadOptions r;
     if (!o.from.empty()) r.format = bde::io::parseFormat(o.from);

@@ -1,5 +1,7 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
+// The plug-in bde-normals-pcl.so: PCL's NormalEstimationOMP and FLANN's neighbours for
+// bde-normals, which loads it only when they are asked for (pcl_peer.h).
 #include "pcl_peer.h"
 
 #include <cmath>
@@ -10,8 +12,10 @@
 
 namespace bde::tool {
 
-void pclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
-                std::vector<float>& normals, std::vector<float>& curvature) {
+namespace {
+
+void computePclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
+                       std::vector<float>& normals, std::vector<float>& curvature) {
     // Only the finite points go to PCL (its search asserts on NaN and aborts the process);
     // the others get NaN, as BDE gives them.
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
@@ -40,8 +44,9 @@ void pclNormals(const std::vector<float>& xyz, std::size_t k, float radius, int 
     }
 }
 
-void flannNeighbours(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
-                     std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& neighbours) {
+void computeFlannNeighbours(const std::vector<float>& xyz, std::size_t k, float radius, int threads,
+                            std::vector<std::size_t>& offsets,
+                            std::vector<std::uint32_t>& neighbours) {
     const std::size_t n = xyz.size() / 3;
     flann::Matrix<float> data(const_cast<float*>(xyz.data()), n, 3);
     flann::Index<flann::L2_Simple<float>> index(data, flann::KDTreeSingleIndexParams(10));
@@ -73,4 +78,10 @@ void flannNeighbours(const std::vector<float>& xyz, std::size_t k, float radius,
     }
 }
 
+}  // namespace
+
 }  // namespace bde::tool
+
+// The plug-in's one entry point (see pcl_peer.h).
+extern "C" __attribute__((visibility("default"))) const bde::tool::PclPeer bde_normals_pcl_peer = {
+    &bde::tool::computePclNormals, &bde::tool::computeFlannNeighbours};
