@@ -43,6 +43,7 @@ if(BDE_BUILD_BENCH)
     bde-bench/main.cpp
     bde-bench/bench_clouds.cpp
     bde-bench/bench_process.cpp
+    bde-bench/bench_scenes.cpp
     bde-bench/converge_bench.cpp
     bde-bench/convert_bench.cpp
     bde-bench/embree_discs.cpp

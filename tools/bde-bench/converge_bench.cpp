@@ -5,15 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
-#include "bde/io/cloud_io.h"
-#include "bde/io/file_util.h"
-#include "bde/io/scene_xml.h"
-#include "bde/normals/normal_estimation.h"
-#include "bde/normals/orientation.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
+
+#include "bench_scenes.h"
 
 namespace bde::bench {
 namespace {
@@ -33,30 +29,6 @@ constexpr Configuration kConfigurations[] = {
     // The denoiser on plain qmc: in a diffuse room the best of them.
     {"qmc+denoise", RenderSettings::Sampler::Qmc, false, false, true},
 };
-
-// The demo room as scenes/cornell_mc.xml describes it, with the bunny's normals made as
-// the demo makes them (bde-normals -k 16 --orient mst), at size x size.
-SceneDesc demoRoom(const ConvergeBenchOptions& o, std::vector<PointCloud>& clouds) {
-    const std::string xmlPath = o.scenes + "/cornell_mc.xml";
-    std::string xml(io::readFileOrStdin(xmlPath).view());
-    const std::string bunnyPath =
-        (std::filesystem::temp_directory_path() / "bde-bench-bunny-normals.ply").string();
-    PointCloud bunny = io::readCloud(o.data + "/bun_zipper.ply");
-    normals::NormalOptions no;
-    normals::NormalResult n = normals::estimateNormals(bunny.positions.data(), bunny.size(), no);
-    normals::orientByMinimumSpanningTree(bunny.positions.data(), bunny.size(), n.normals.data());
-    bunny.normals = std::move(n.normals);
-    io::writeCloud(bunny, bunnyPath);
-    const std::string demoPath = "../out/bunny_normals.ply";
-    xml.replace(xml.find(demoPath), demoPath.size(), bunnyPath);
-    SceneDesc scene = io::readSceneFromMemory(xml, xmlPath);
-    scene.render.width = scene.render.height = o.size;
-    scene.render.threads = o.threads;
-    for (const SceneObjectDesc& object : scene.objects)
-        clouds.push_back(io::readCloud(object.path));
-    std::filesystem::remove(bunnyPath);
-    return scene;
-}
 
 // The reference and where its lights are: pixels within kLightReach pixels of one that
 // sees emission directly (the lamp and its rim, where a pixel's error is mostly how much
@@ -159,7 +131,9 @@ void convergeScene(const std::string& name, SceneDesc scene, const std::vector<P
 
 std::vector<Result> runConvergeBench(const ConvergeBenchOptions& o) {
     std::vector<PointCloud> clouds;
-    SceneDesc room = demoRoom(o, clouds);
+    SceneDesc room = demoRoom(o.scenes, o.data, clouds);
+    room.render.width = room.render.height = o.size;
+    room.render.threads = o.threads;
     std::vector<Result> results;
     convergeScene("room", room, clouds, o, results);
     // The glossy variant: the bunny (the last object) as a polished surface.

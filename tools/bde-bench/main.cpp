@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
     rc->add_option("--repeat", rays.repeat, "runs per tracer; the median is reported")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    rays.scenes = BDE_SCENES_DIR;
+    rays.data = BDE_DATA_DIR;
+    rc->add_flag("!--no-closed", rays.closed,
+                 "skip the closed scenes (the demo room, a sphere shell and a box room)");
     rc->add_flag("--json", json, "one JSON object per line");
 
     bde::bench::ViewBenchOptions viewOpts;

@@ -16,6 +16,7 @@
 #include "bde/render/renderer.h"
 
 #include "bench_clouds.h"
+#include "bench_scenes.h"
 #include "embree_discs.h"
 
 namespace bde::bench {
@@ -211,14 +212,15 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
 }
 
 #ifdef BDE_HAVE_EMBREE
-// The renderer's own Monte Carlo paths (camera rays, a shadow ray per vertex, cosine
-// bounces to depth 3) over the scene, traced once by BDE's tree and once by Embree through
-// render::RayQueries: the same integrator, so the two cannot drift apart.
-void comparePaths(const DiscScene& d, const EmbreeDiscs& embree, int threads, int repeat,
-                  std::vector<Result>& results) {
-    SceneDesc desc = d.desc;
+// The renderer's own Monte Carlo paths (camera rays, a shadow ray per light and vertex,
+// emitter sampling where the scene asks for it, bounces to its depth) over the scene,
+// traced once by BDE's tree and once by Embree through render::RayQueries: the same
+// integrator, so the two cannot drift apart.
+void comparePaths(const std::string& label, const SceneDesc& sceneDesc,
+                  const render::RenderScene& scene, const EmbreeDiscs& embree, int threads,
+                  int repeat, std::vector<Result>& results) {
+    SceneDesc desc = sceneDesc;
     desc.render.threads = threads;
-    const render::RenderScene& scene = d.scene;
     std::vector<double> tOurs, tEmbree;
     render::RenderStats ours, theirs;
     Image a, b;
@@ -237,9 +239,30 @@ void comparePaths(const DiscScene& d, const EmbreeDiscs& embree, int threads, in
                   "differ by %.3f%%",
                   ours.rays() / median(tOurs) / 1e6, theirs.rays() / median(tEmbree) / 1e6,
                   ours.rays(), theirs.rays(), total > 0 ? 100 * difference / total : 0.0);
-    results.push_back({"rays",
-                       std::to_string(d.cloud.size()) + "_paths_t" + std::to_string(threads),
-                       median(tOurs), "embree", median(tEmbree), note});
+    results.push_back({"rays", label + "_paths_t" + std::to_string(threads), median(tOurs),
+                       "embree", median(tEmbree), note});
+}
+
+// A closed scene (bench_scenes.h) made as bde-render makes it, at an image size that
+// gives about `paths` paths, its paths compared at each thread count, and both builds.
+void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<PointCloud> clouds,
+                      const RaysBenchOptions& o, std::vector<Result>& results) {
+    // Plain path tracing: one camera ray per path, no filter over the image.
+    desc.render.antialias = desc.render.denoise = desc.render.blend = false;
+    desc.render.adaptive = false;
+    desc.render.samples = 4;
+    desc.render.width = desc.render.height =
+        std::max(16, int(std::sqrt(double(o.rays) / desc.render.samples)));
+    render::BuildReport report;
+    const render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
+    const EmbreeDiscs embree(scene.view);
+    for (int threads : o.threads)
+        comparePaths(label, desc, scene, embree, threads, o.repeat, results);
+    char note[160];
+    std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
+                  scene.view.count);
+    results.push_back(
+        {"rays", label + "_build", report.treeSeconds, "embree", embree.buildSeconds(), note});
 }
 #endif
 
@@ -266,7 +289,9 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                                     results);
 #ifdef BDE_HAVE_EMBREE
         if (size >= 500000)
-            for (int threads : o.threads) comparePaths(d, embree, threads, o.repeat, results);
+            for (int threads : o.threads)
+                comparePaths(std::to_string(size), d.desc, d.scene, embree, threads, o.repeat,
+                             results);
         char note[160];
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
                       size);
@@ -274,6 +299,23 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                            embree.buildSeconds(), note});
 #endif
     }
+#ifdef BDE_HAVE_EMBREE
+    // Closed scenes: every path bounces to its last vertex.
+    if (o.closed) {
+        std::vector<PointCloud> clouds;
+        SceneDesc room = demoRoom(o.scenes, o.data, clouds);
+        closedSceneCases("cornell", room, std::move(clouds), o, results);
+        for (std::size_t size : o.sizes) {
+            clouds.clear();
+            SceneDesc sphere = closedSphere(size, clouds);
+            closedSceneCases("sphere_" + std::to_string(size), sphere, std::move(clouds), o,
+                             results);
+            clouds.clear();
+            SceneDesc box = closedRoom(size, clouds);
+            closedSceneCases("room_" + std::to_string(size), box, std::move(clouds), o, results);
+        }
+    }
+#endif
     return results;
 }
 
