@@ -45,6 +45,20 @@ void closedSettings(SceneDesc& scene) {
     scene.camera.angleY = 60;
 }
 
+// Appends `cloud` to the scene's clouds as an object of the given material.
+void addObject(SceneDesc& scene, std::vector<PointCloud>& clouds, PointCloud cloud,
+               const Eigen::Vector3f& diffuse, const Eigen::Vector3f& emission) {
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    clouds.push_back(std::move(cloud));
+    SceneObjectDesc object;
+    Material m;
+    m.diffuse = diffuse;
+    m.emission = emission;
+    object.material = m;
+    object.diffuseGiven = true;
+    scene.objects.push_back(object);
+}
+
 void addSurfel(PointCloud& c, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
     c.positions.insert(c.positions.end(), {p.x(), p.y(), p.z()});
     c.normals.insert(c.normals.end(), {n.x(), n.y(), n.z()});
@@ -61,21 +75,14 @@ SceneDesc closedSphere(std::size_t n, std::vector<PointCloud>& clouds) {
                                 float(r * std::sin(golden * double(i))));
         addSurfel(shell, p, -p);
     }
-    shell.width = static_cast<std::uint32_t>(n);
-    clouds.push_back(std::move(shell));
     SceneDesc scene;
     closedSettings(scene);
     scene.camera.position = {0, 0, 0.2f};
     scene.camera.lookAt = {1, 0, 0};
     scene.render.surfelRadius = 2 * std::sqrt(4 * float(M_PI) / float(n));
     scene.lights.push_back({{-0.3f, 0.2f, 0}, Eigen::Vector3f::Constant(0.5f)});
-    SceneObjectDesc object;
-    Material m;
-    m.diffuse = Eigen::Vector3f::Constant(0.5f);
-    m.emission = Eigen::Vector3f::Constant(0.5f);
-    object.material = m;
-    object.diffuseGiven = true;
-    scene.objects.push_back(object);
+    addObject(scene, clouds, std::move(shell), Eigen::Vector3f::Constant(0.5f),
+              Eigen::Vector3f::Constant(0.5f));
     return scene;
 }
 
@@ -113,25 +120,10 @@ SceneDesc closedRoom(std::size_t n, std::vector<PointCloud>& clouds) {
     scene.render.surfelRadius = 1.5f * spacing;
     scene.camera.position = {1.5f, 1.25f, 3.8f};
     scene.camera.lookAt = {1.5f, 1.0f, 0};
-    for (int w = 0; w < 3; ++w) {
-        walls[w].width = static_cast<std::uint32_t>(walls[w].size());
-        clouds.push_back(std::move(walls[w]));
-        SceneObjectDesc object;
-        Material m;
-        m.diffuse = colours[w];
-        object.material = m;
-        object.diffuseGiven = true;
-        scene.objects.push_back(object);
-    }
-    lamp.width = static_cast<std::uint32_t>(lamp.size());
-    clouds.push_back(std::move(lamp));
-    SceneObjectDesc light;
-    Material emitter;
-    emitter.diffuse = Eigen::Vector3f::Constant(0.8f);
-    emitter.emission = Eigen::Vector3f::Constant(12);
-    light.material = emitter;
-    light.diffuseGiven = true;
-    scene.objects.push_back(light);
+    for (int w = 0; w < 3; ++w)
+        addObject(scene, clouds, std::move(walls[w]), colours[w], Eigen::Vector3f::Zero());
+    addObject(scene, clouds, std::move(lamp), Eigen::Vector3f::Constant(0.8f),
+              Eigen::Vector3f::Constant(12));
     return scene;
 }
 

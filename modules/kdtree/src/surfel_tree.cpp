@@ -149,13 +149,19 @@ struct Builder {
         // ---- classify: starts before the split go below, ends after it go above
         const std::vector<Edge>& split = edges[bestAxis];
         for (std::size_t i = 0; i < split.size(); ++i) side[split[i].surfel()] = 0;
+        std::size_t belowCount = 0, aboveCount = 0;
         for (std::size_t i = 0; i < bestOffset; ++i)
-            if (!split[i].isEnd()) side[split[i].surfel()] |= 1;
+            if (!split[i].isEnd()) side[split[i].surfel()] |= 1, ++belowCount;
         for (std::size_t i = bestOffset + 1; i < split.size(); ++i)
-            if (split[i].isEnd()) side[split[i].surfel()] |= 2;
+            if (split[i].isEnd()) side[split[i].surfel()] |= 2, ++aboveCount;
         const float tSplit = split[bestOffset].t;
-        // ---- the children's edge lists, still sorted: a stable filter of each axis
+        // ---- the children's edge lists, still sorted: a stable filter of each axis, into
+        // lists of their final size (growing them cost a tenth of the build)
         EdgeLists belowEdges, aboveEdges;
+        for (int axis = 0; axis < 3; ++axis) {
+            belowEdges[axis].reserve(2 * belowCount);
+            aboveEdges[axis].reserve(2 * aboveCount);
+        }
         for (int axis = 0; axis < 3; ++axis) {
             for (const Edge& e : edges[axis]) {
                 const std::uint8_t s = side[e.surfel()];
