@@ -17,7 +17,7 @@ add_executable(read_cloud read_cloud.cpp)
 target_link_libraries(read_cloud PRIVATE BDE::io)
 
 add_executable(estimate_normals estimate_normals.cpp)
-target_link_libraries(estimate_normals PRIVATE BDE::io BDE::normals)
+target_link_libraries(estimate_normals PRIVATE BDE::io BDE::kdtree BDE::normals)
 
 add_executable(query_tree query_tree.cpp)
 target_link_libraries(query_tree PRIVATE BDE::io BDE::kdtree)

@@ -56,7 +56,7 @@ ldd "$ex/read_cloud" | grep -q "$prefix/lib/libbde_io" || fail "read_cloud does 
 out=$("$ex/read_cloud" "$src/data/bunny.pcd")
 echo "$out" | grep -qx "points: 397 (0 invalid dropped)" || fail "read_cloud: $out"
 out=$("$ex/estimate_normals" "$src/data/bun_zipper_res3.ply" "$work/normals.ply" 16)
-echo "$out" | grep -q "^1889 normals (0 left NaN), oriented in [0-9]* connected parts$" || fail "estimate_normals: $out"
+echo "$out" | grep -q "^1889 normals (0 left NaN), oriented in [0-9]* connected parts; queries [0-9.]* s, fit [0-9.]* s$" || fail "estimate_normals: $out"
 "$ex/read_cloud" "$work/normals.ply" | grep -qx "fields: x y z nx ny nz curvature intensity confidence" || fail "estimate_normals wrote no normals"
 out=$("$ex/query_tree" "$src/data/bunny.pcd" 4)
 echo "$out" | grep -q "^4 nearest of point 0: 0 (0) " || fail "query_tree: $out"
