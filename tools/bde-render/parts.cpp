@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include "bde/core/checksum.h"
 #include "bde/core/error.h"
 #include "bde/io/image_io.h"
 #include "bde/render/denoise.h"
@@ -137,8 +138,7 @@ void expectCovered(const std::vector<int>& owner, int width, std::size_t parts) 
 }  // namespace
 
 std::string renderFingerprint(std::string_view sceneXml, const std::string& settings) {
-    std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
-    for (const char c : sceneXml) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
+    const std::uint64_t h = fnv1a(sceneXml.data(), sceneXml.size());
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
     return std::string("scene ") + hex + " " + settings;

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <vector>
 
+#include "bde/core/checksum.h"
 #include "bde/core/error.h"
 
 namespace bde::kdtree {
@@ -27,15 +28,6 @@ namespace {
 
 constexpr char kMagic[8] = {'B', 'D', 'E', 'K', 'D', 'T', 'R', '\0'};
 constexpr std::uint32_t kVersion = 1;
-
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 14695981039346656037ull) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-        h ^= p[i];
-        h *= 1099511628211ull;
-    }
-    return h;
-}
 
 #pragma pack(push, 1)
 struct Header {
