@@ -3,7 +3,8 @@
 // A render split among processes, through the real bde-render: parts rendered with --tile
 // or --crop into .exr files placed by their data windows, assembled by --merge into the
 // image the whole render writes, byte for byte (PNG, PFM, and EXR with passes, denoised
-// or not), and the refusals: parts missing, overlapping, of another render, not parts.
+// or not), and the refusals: parts missing, overlapping, of another render (another seed,
+// or a changed cloud), not parts.
 #include <filesystem>
 #include <fstream>
 
@@ -146,6 +147,24 @@ TEST_F(Parts, PartsMissingOverlappingOrOfAnotherRenderAreRefusedAndNothingIsWrit
     refused(p0 + " " + tmp.file("outside.exr"),
             "outside.exr: its data window lies outside its display window");
     tool("--merge " + p0 + " " + p1 + " " + p2 + " -o " + out);  // and all three merge
+}
+
+// The scene file alone does not make a render: a part rendered after a cloud it reads
+// changed is a part of another render, even with the same scene file and settings.
+TEST_F(Parts, APartRenderedFromAChangedCloudIsOfAnotherRender) {
+    const std::string xml = sceneFile(kMonteCarlo);
+    const std::string p0 = tmp.file("p0.exr"), p1 = tmp.file("p1.exr");
+    tool(xml + " -q --tile 0/2 -o " + p0);
+    // One normal turned a little; the scene file and the settings are the same.
+    std::string right = bytesOf(tmp.file("right.xyz"));
+    right.replace(right.find("0 0 1\n"), 6, "0 0.1 1\n");
+    test::writeText(tmp.file("right.xyz"), right);
+    tool(xml + " -q --tile 1/2 -o " + p1);
+    const std::string out = tmp.file("merged.png");
+    const auto r = tool("--merge " + p0 + " " + p1 + " -o " + out, 2);
+    EXPECT_NE(r.stderrText.find("p1.exr: a part of another render than " + p0), std::string::npos)
+        << r.stderrText;
+    EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST_F(Parts, BadTilesAndCropsAreUsageErrors) {

@@ -166,10 +166,11 @@ std::optional<bde::PixelRect> partToRender(const Options& o, const bde::SceneDes
 // A part of the image to render: the scene renders the crop alone, not denoised (the merge
 // denoises the whole); returns what the part records of the render.
 bde::tool::PartSettings renderPart(bde::SceneDesc& scene, const bde::PixelRect& part,
-                                   std::string_view xml, std::optional<int> frame) {
+                                   std::string_view xml, std::optional<int> frame,
+                                   const std::vector<bde::PointCloud>& clouds) {
     bde::RenderSettings& r = scene.render;
     const bde::tool::PartSettings settings{
-        bde::tool::renderFingerprint(xml, settingsText(scene, frame)), r.passes,
+        bde::tool::renderFingerprint(xml, settingsText(scene, frame), clouds), r.passes,
         r.denoise && r.illumination == bde::RenderSettings::Illumination::MonteCarlo, r.exrHalf};
     r.crop = part;
     r.denoise = false;
@@ -205,8 +206,6 @@ void run(const Options& o) {
     const std::optional<bde::PixelRect> part = partToRender(o, scene, format);
     if (!part)
         checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
-    const bde::tool::PartSettings partSettings =
-        part ? renderPart(scene, *part, xml.view(), o.frame) : bde::tool::PartSettings{};
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
@@ -215,6 +214,8 @@ void run(const Options& o) {
     std::size_t dropped = 0;
     std::vector<bde::PointCloud> clouds =
         bde::tool::readSceneClouds(scene, &dropped, bars.phase("reading"));
+    const bde::tool::PartSettings partSettings =
+        part ? renderPart(scene, *part, xml.view(), o.frame, clouds) : bde::tool::PartSettings{};
     std::optional<bde::render::SavedTree> saved = readSavedTree(o.tree);
     const double loadSeconds = bde::secondsSince(t0);
     bde::render::BuildReport build;

@@ -137,8 +137,17 @@ void expectCovered(const std::vector<int>& owner, int width, std::size_t parts) 
 
 }  // namespace
 
-std::string renderFingerprint(std::string_view sceneXml, const std::string& settings) {
-    const std::uint64_t h = fnv1a(sceneXml.data(), sceneXml.size());
+std::string renderFingerprint(std::string_view sceneXml, const std::string& settings,
+                              const std::vector<PointCloud>& clouds) {
+    std::uint64_t h = fnv1a(sceneXml.data(), sceneXml.size());
+    for (const PointCloud& c : clouds) {
+        const std::uint64_t size = c.size();
+        h = fnv1a(&size, sizeof size, h);
+        h = fnv1a(c.positions.data(), c.positions.size() * sizeof(float), h);
+        h = fnv1a(c.normals.data(), c.normals.size() * sizeof(float), h);
+        h = fnv1a(c.colors.data(), c.colors.size(), h);
+        h = fnv1a(c.origin.data(), 3 * sizeof(double), h);
+    }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
     return std::string("scene ") + hex + " " + settings;

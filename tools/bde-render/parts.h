@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bde/core/image.h"
+#include "bde/core/point_cloud.h"
 
 namespace bde::tool {
 
@@ -23,8 +24,11 @@ struct PartSettings {
     bool half = false;                ///< an .exr finished image in half floats
 };
 
-/// The fingerprint of a render: the scene file's bytes and the settings given beside it.
-std::string renderFingerprint(std::string_view sceneXml, const std::string& settings);
+/// The fingerprint of a render: the scene file's bytes, the settings given beside it, and
+/// the clouds the scene's objects read (their points, normals, colours and origins, in
+/// the scene's order): parts rendered from a changed cloud are parts of another render.
+std::string renderFingerprint(std::string_view sceneXml, const std::string& settings,
+                              const std::vector<PointCloud>& clouds);
 
 /// "I/N": part I (0 <= I < N) of N bands of rows (bde::imageBand). UsageError otherwise.
 PixelRect parseTile(const std::string& text, int width, int height);
