@@ -142,11 +142,11 @@ std::string renderFingerprint(std::string_view sceneXml, const std::string& sett
     std::uint64_t h = fnv1a(sceneXml.data(), sceneXml.size());
     for (const PointCloud& c : clouds) {
         const std::uint64_t size = c.size();
-        h = fnv1a(&size, sizeof size, h);
-        h = fnv1a(c.positions.data(), c.positions.size() * sizeof(float), h);
-        h = fnv1a(c.normals.data(), c.normals.size() * sizeof(float), h);
-        h = fnv1a(c.colors.data(), c.colors.size(), h);
-        h = fnv1a(c.origin.data(), 3 * sizeof(double), h);
+        h = fnv1aWords(&size, sizeof size, h);
+        h = fnv1aWords(c.positions.data(), c.positions.size() * sizeof(float), h);
+        h = fnv1aWords(c.normals.data(), c.normals.size() * sizeof(float), h);
+        h = fnv1aWords(c.colors.data(), c.colors.size(), h);
+        h = fnv1aWords(c.origin.data(), 3 * sizeof(double), h);
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace bde {
 
@@ -22,6 +23,21 @@ inline std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h =
         h *= 1099511628211ull;  // FNV's 64-bit prime
     }
     return h;
+}
+
+/// FNV-1a's step over 8-byte words instead of bytes (the tail byte by byte): about eight
+/// times as fast, for fingerprints of large arrays (a render's clouds). A change within one
+/// word always changes it (each step is a bijection of h). Not the value fnv1a gives.
+inline std::uint64_t fnv1aWords(const void* data, std::size_t size, std::uint64_t h = kFnv1aStart) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    std::size_t i = 0;
+    for (; i + 8 <= size; i += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, p + i, 8);
+        h ^= word;
+        h *= 1099511628211ull;
+    }
+    return fnv1a(p + i, size - i, h);
 }
 
 }  // namespace bde
