@@ -12,6 +12,7 @@ if(BDE_SANITIZE)
 endif()
 
 add_executable(bde_core_tests
+  core/checksum_test.cpp
   core/object_test.cpp
   core/point_cloud_test.cpp
   core/progress_test.cpp
