@@ -91,17 +91,20 @@ TEST(BdeConvert, ReportsDroppedInvalidPointsAndKeepsThemOnRequest) {
         << r.stderrText;
 }
 
+// bde-convert IN OUT refused: exit 2 and the one line "bde-convert: error: IN: <why>".
+void expectRefused(const std::string& in, const std::string& out, const std::string& why) {
+    const auto r = run(kConvert + " " + in + " " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-convert: error: " + in + ": " + why + "\n");
+}
+
 TEST(BdeConvert, BadInputExitsTwoWithOneLineAndNoOutputFile) {
     TempDir tmp;
     const std::string bad = tmp.file("bad.pcd");
     test::writeText(bad,
                     "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
                     "WIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 five 6\n");
-    const std::string out = tmp.file("out.ply");
-    auto r = run(kConvert + " " + bad + " " + out);
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-convert: error: " + bad +
-                                ": line 10: point 2: y: expected a number, found 'five'\n");
+    expectRefused(bad, tmp.file("out.ply"), "line 10: point 2: y: expected a number, found 'five'");
     EXPECT_EQ(tmp.entries(), std::vector<std::string>{"bad.pcd"});
 }
 
@@ -110,10 +113,7 @@ TEST(BdeConvert, FailedRunNeverTruncatesAnExistingOutput) {
     const std::string out = tmp.file("out.pcd");
     test::writeText(out, "keep me");
     test::writeText(tmp.file("empty.xyz"), "");
-    auto r = run(kConvert + " " + tmp.file("empty.xyz") + " " + out);
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText, "bde-convert: error: " + tmp.file("empty.xyz") +
-                                ": empty file, expected a point cloud\n");
+    expectRefused(tmp.file("empty.xyz"), out, "empty file, expected a point cloud");
     EXPECT_EQ(test::readText(out), "keep me");
     EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"empty.xyz", "out.pcd"}));
 }
@@ -128,13 +128,9 @@ TEST(BdeConvert, AnErrorFoundAfterTheRowsWereWrittenLeavesTheOutputAsItWas) {
                     "POINTS 3\nDATA ascii\n1e200 0 0\n0.5 0 0\n1 1 1\n");
     const std::string out = tmp.file("out.ply");
     test::writeText(out, "keep me");
-    auto r = run(kConvert + " " + bad + " " + out);
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.stderrText,
-              "bde-convert: error: " + bad +
-                  ": x: point 2: 0.5 is -1e+200 from the origin (9.9999999999999997e+199), "
-                  "beyond "
-                  "float range (magnitude up to 3.4e38)\n");
+    expectRefused(bad, out,
+                  "x: point 2: 0.5 is -1e+200 from the origin (9.9999999999999997e+199), beyond "
+                  "float range (magnitude up to 3.4e38)");
     EXPECT_EQ(test::readText(out), "keep me");
     EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"far.pcd", "out.ply"}));
 }
