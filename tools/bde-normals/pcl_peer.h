@@ -4,7 +4,7 @@
 // The PCL and FLANN parts of bde-normals, behind plain functions so that main.cpp (and the
 // rest of BDE) never include their headers. They live in a plug-in, bde-normals-pcl.so
 // (pcl_peer.cpp), which pcl_peer_loader.cpp loads the first time one is called: PCL's
-// libraries (PCL's io, VTK, Boost: some 50 of them) then cost their start-up (0.08 s a
+// libraries (PCL's io, VTK, Boost: some 50 of them) then cost their start-up (0.07 s a
 // run) only to the runs of --compare-pcl and --backend flann.
 
 #include <cstddef>

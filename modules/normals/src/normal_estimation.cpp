@@ -185,7 +185,6 @@ class NeighbourBatch {
         flat_.clear();
         offsets_.assign(1, 0);
     }
-    std::size_t size() const { return offsets_.size() - 1; }
     const std::uint32_t* neighbours(std::size_t j) const { return flat_.data() + offsets_[j]; }
     std::size_t count(std::size_t j) const { return offsets_[j + 1] - offsets_[j]; }
 
