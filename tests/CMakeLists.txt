@@ -65,6 +65,7 @@ gtest_discover_tests(bde_tools_tests)
 
 add_executable(bde_kdtree_tests
   kdtree/point_tree_test.cpp
+  kdtree/surfel_bvh_test.cpp
   kdtree/surfel_tree_test.cpp
   kdtree/tree_file_test.cpp
 )

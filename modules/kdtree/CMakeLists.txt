@@ -1,5 +1,7 @@
 add_library(bde_kdtree
   src/point_tree.cpp
+  src/leaf_records.cpp
+  src/surfel_bvh.cpp
   src/surfel_radius.cpp
   src/surfel_tree.cpp
   src/tree_file.cpp

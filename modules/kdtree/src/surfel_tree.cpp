@@ -19,6 +19,7 @@
 
 #include "bde/core/check.h"
 #include "bde/core/error.h"
+#include "leaf_records.h"
 
 namespace bde::kdtree {
 
@@ -346,21 +347,9 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options,
 }
 
 void attachSurfels(SurfelTree& tree, const SurfelView& surfels) {
-    if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
-        throw UsageError("disc surfels need normals");
+    static_assert(SurfelTree::kLeafRecord == detail::kRecordFloats);
+    tree.leafSurfels = detail::packRecords(tree.indices, surfels);
     tree.shape = surfels.shape;
-    constexpr std::size_t R = SurfelTree::kLeafRecord;
-    tree.leafSurfels.assign(R * tree.indices.size(), 0.0f);
-    for (std::size_t k = 0; k < tree.indices.size(); ++k) {
-        const std::uint32_t s = tree.indices[k];
-        BDE_CHECK(s < surfels.count);
-        float* rec = tree.leafSurfels.data() + R * k;
-        std::copy_n(surfels.centers + 3 * std::size_t(s), 3, rec);
-        const float r = surfels.radius(s);
-        rec[3] = r * r;
-        if (surfels.normals) std::copy_n(surfels.normals + 3 * std::size_t(s), 3, rec + 4);
-        std::memcpy(rec + 7, &s, 4);
-    }
 }
 
 SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
@@ -407,22 +396,6 @@ SahStatistics statistics(const SurfelTree& tree, std::size_t surfelCount) {
 
 namespace {
 
-// The ray test on a packed leaf record, for one shape (chosen once per query, not per
-// surfel).
-template <SurfelShape kShape>
-float recordHit(const float* rec, const Ray& ray, float tMin, float tMax) {
-    if constexpr (kShape == SurfelShape::Disc)
-        return discHit(rec, rec + 4, rec[3], ray, tMin, tMax);
-    else
-        return sphereHit(rec, rec[3], ray, tMin, tMax);
-}
-
-std::uint32_t recordSurfel(const float* rec) {
-    std::uint32_t s;
-    std::memcpy(&s, rec + 7, 4);
-    return s;
-}
-
 template <SurfelShape kShape>
 std::optional<Hit> closestHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
                                 std::uint32_t ignore) {
@@ -432,17 +405,9 @@ std::optional<Hit> closestHitOf(const SurfelTree& tree, const Ray& ray, float tM
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (const float *rec = records + SurfelTree::kLeafRecord * begin,
-                             *last = records + SurfelTree::kLeafRecord * end;
-                 rec != last; rec += SurfelTree::kLeafRecord) {
-                const float t = recordHit<kShape>(rec, ray, tMin, best);
-                if (t >= 0 && t < best) {
-                    const std::uint32_t s = recordSurfel(rec);
-                    if (s == ignore) continue;
-                    best = t;
-                    hit = s;
-                }
-            }
+            detail::closestInRecords<kShape>(records + SurfelTree::kLeafRecord * begin,
+                                             records + SurfelTree::kLeafRecord * end, ray, tMin,
+                                             ignore, best, hit);
             return false;
         },
         [&] { return best; });
@@ -458,14 +423,10 @@ bool anyHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
     traverse(
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
-            for (const float *rec = records + SurfelTree::kLeafRecord * begin,
-                             *last = records + SurfelTree::kLeafRecord * end;
-                 rec != last; rec += SurfelTree::kLeafRecord)
-                if (recordHit<kShape>(rec, ray, tMin, tMax) >= 0 && recordSurfel(rec) != ignore) {
-                    found = true;
-                    return true;
-                }
-            return false;
+            found = detail::anyInRecords<kShape>(records + SurfelTree::kLeafRecord * begin,
+                                                 records + SurfelTree::kLeafRecord * end, ray,
+                                                 tMin, tMax, ignore);
+            return found;
         },
         [&] { return tMax; });
     return found;

@@ -1,0 +1,534 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The binned-SAH BVH over surfels (see surfel_bvh.h). The build works on an array of
+// primitive references (each surfel's box and index, 32 bytes, Embree's PrimRef layout)
+// partitioned in place, so that every level reads memory in order; a binary node's
+// surfels are the range of that array it covers. The traversal tests a node's four boxes
+// with one set of SSE instructions, which every x86-64 processor has.
+#include "bde/kdtree/surfel_bvh.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <type_traits>
+
+#include "bde/core/check.h"
+#include "bde/core/error.h"
+#include "leaf_records.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace bde::kdtree {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A surfel's box and its index (the box's lower corner, then the upper).
+struct PrimRef {
+    float lo[3];
+    std::uint32_t surfel;
+    float hi[3];
+    std::uint32_t pad;
+    float centre2(int a) const { return lo[a] + hi[a]; }  // twice the box centre
+};
+
+// An axis-aligned box kept as two corners, cheaper to grow than Eigen's in the inner loop.
+// Trivial, so that the build's node array is not written before it is used.
+struct Box {
+    float lo[3], hi[3];
+    static Box empty() { return {{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}}; }
+    void grow(const float* l, const float* h) {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], l[a]), hi[a] = std::max(hi[a], h[a]);
+    }
+    void grow(const Box& b) { grow(b.lo, b.hi); }
+    float halfArea() const {
+        const float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+        return dx < 0 ? 0.0f : dx * dy + dy * dz + dz * dx;
+    }
+};
+
+// A node of the binary hierarchy the build makes first: a leaf (count > 0) holds
+// references [first, first + count); an interior node its two children's slots.
+struct BinaryNode {
+    Box box;
+    std::uint32_t first, count;
+    std::uint32_t left, right;
+};
+static_assert(std::is_trivially_default_constructible_v<BinaryNode>);
+
+constexpr int kBins = 16;
+// Deeper than this the SAH's splits are replaced by halving the range, so that a
+// degenerate cloud (thousands of coincident surfels) cannot make a path longer than the
+// traversal's stack: the binary depth stays below kMaxBinaryDepth + 32.
+constexpr int kMaxBinaryDepth = 64;
+constexpr std::size_t kTaskMinRefs = 4096;     // smaller subtrees are built by one task
+constexpr std::size_t kProgressChunk = 16384;  // a finished subtree this small reports
+
+struct Split {
+    int axis = -1, bin = 0;
+    float cost = kInf;
+    Box left = Box::empty(), right = Box::empty();
+    std::uint32_t leftCount = 0;
+};
+
+struct BvhBuilder {
+    const BvhOptions& o;
+    std::vector<PrimRef>& refs;
+    BinaryNode* nodes;
+    ProgressMeter* meter;
+    std::atomic<std::uint32_t> used{1};  // slots taken; slot 0 is the root
+
+    static Box centreBounds(const PrimRef* begin, const PrimRef* end) {
+        Box c = Box::empty();
+        for (const PrimRef* p = begin; p != end; ++p)
+            for (int a = 0; a < 3; ++a)
+                c.lo[a] = std::min(c.lo[a], p->centre2(a)), c.hi[a] = std::max(c.hi[a], p->centre2(a));
+        return c;
+    }
+
+    // The best of kBins - 1 planes per axis between the bins of the box centres.
+    Split bestSplit(const PrimRef* begin, const PrimRef* end, const Box& centres) const {
+        struct Bin {
+            Box box = Box::empty();
+            std::uint32_t count = 0;
+        };
+        std::array<std::array<Bin, kBins>, 3> bins;
+        float scale[3];
+        for (int a = 0; a < 3; ++a) {
+            const float extent = centres.hi[a] - centres.lo[a];
+            scale[a] = extent > 0 ? kBins * (1 - 1e-6f) / extent : 0.0f;
+        }
+        for (const PrimRef* p = begin; p != end; ++p)
+            for (int a = 0; a < 3; ++a) {
+                const int b = std::min(kBins - 1, int((p->centre2(a) - centres.lo[a]) * scale[a]));
+                bins[a][b].box.grow(p->lo, p->hi);
+                ++bins[a][b].count;
+            }
+        Split best;
+        for (int a = 0; a < 3; ++a) {
+            if (scale[a] == 0) continue;
+            // Right to left: the cost of the part above each plane.
+            std::array<float, kBins> aboveCost{};
+            Box above = Box::empty();
+            std::uint32_t aboveCount = 0;
+            for (int b = kBins - 1; b > 0; --b) {
+                above.grow(bins[a][b].box);
+                aboveCount += bins[a][b].count;
+                aboveCost[b] = above.halfArea() * float(aboveCount);
+            }
+            Box below = Box::empty();
+            std::uint32_t belowCount = 0;
+            for (int b = 1; b < kBins; ++b) {
+                below.grow(bins[a][b - 1].box);
+                belowCount += bins[a][b - 1].count;
+                if (belowCount == 0 || belowCount == std::uint32_t(end - begin)) continue;
+                const float cost = below.halfArea() * float(belowCount) + aboveCost[b];
+                if (cost < best.cost) {
+                    best.cost = cost;
+                    best.axis = a;
+                    best.bin = b;
+                    best.left = below;
+                    best.leftCount = belowCount;
+                }
+            }
+        }
+        if (best.axis >= 0)
+            for (int b = best.bin; b < kBins; ++b) best.right.grow(bins[best.axis][b].box);
+        return best;
+    }
+
+    void makeLeaf(BinaryNode& node, std::size_t begin, std::size_t end) const {
+        node.first = static_cast<std::uint32_t>(begin);
+        node.count = static_cast<std::uint32_t>(end - begin);
+        node.left = node.right = 0;
+        if (end - begin > kProgressChunk) meter->add(end - begin);  // else its subtree's
+    }
+
+    // Builds the subtree over refs [begin, end) into node slot `self` (its box set).
+    void build(std::uint32_t self, std::size_t begin, std::size_t end, int depth) {
+        BinaryNode& node = nodes[self];
+        const std::size_t n = end - begin;
+        if (n == 1) return makeLeaf(node, begin, end);
+        PrimRef* first = refs.data() + begin;
+        PrimRef* last = refs.data() + end;
+        std::size_t middle;
+        Box left = Box::empty(), right = Box::empty();
+        const Box centres = centreBounds(first, last);
+        const Split split = depth < kMaxBinaryDepth ? bestSplit(first, last, centres) : Split{};
+        if (split.axis >= 0) {
+            // The SAH against a leaf: traversal + intersections weighted by the children's
+            // areas over this node's (Goldsmith & Salmon; MacDonald & Booth).
+            const float splitCost = o.traversalCost + o.intersectCost * split.cost /
+                                                          std::max(node.box.halfArea(), 1e-30f);
+            if (n <= o.maxLeaf && o.intersectCost * float(n) <= splitCost)
+                return makeLeaf(node, begin, end);
+            const int axis = split.axis;
+            const float lo = centres.lo[axis];
+            const float scale = kBins * (1 - 1e-6f) / (centres.hi[axis] - lo);
+            PrimRef* cut = std::partition(first, last, [&](const PrimRef& p) {
+                return std::min(kBins - 1, int((p.centre2(axis) - lo) * scale)) < split.bin;
+            });
+            middle = begin + std::size_t(cut - first);
+            BDE_CHECK(middle - begin == split.leftCount);
+            left = split.left;
+            right = split.right;
+        } else {
+            // Every centre in one place (or too deep): halve the range as it is.
+            if (n <= o.maxLeaf) return makeLeaf(node, begin, end);
+            middle = begin + n / 2;
+            for (std::size_t i = begin; i < middle; ++i) left.grow(refs[i].lo, refs[i].hi);
+            for (std::size_t i = middle; i < end; ++i) right.grow(refs[i].lo, refs[i].hi);
+        }
+        const std::uint32_t children = used.fetch_add(2, std::memory_order_relaxed);
+        node.first = node.count = 0;
+        node.left = children;
+        node.right = children + 1;
+        nodes[children].box = left;
+        nodes[children + 1].box = right;
+        buildChildren(children, begin, middle, end, depth + 1);
+    }
+
+    void buildChildren(std::uint32_t children, std::size_t begin, std::size_t middle,
+                       std::size_t end, int depth) {
+        const std::size_t n = end - begin;
+        if (n >= kTaskMinRefs && omp_in_parallel()) {
+            std::exception_ptr failure;  // exceptions must not leave a task
+#pragma omp task default(shared) firstprivate(children, middle, end, depth)
+            {
+                try {
+                    buildReporting(children + 1, middle, end, depth, n);
+                } catch (...) {
+                    failure = std::current_exception();
+                }
+            }
+            buildReporting(children, begin, middle, depth, n);
+#pragma omp taskwait
+            if (failure) std::rethrow_exception(failure);
+            return;
+        }
+        buildReporting(children, begin, middle, depth, n);
+        buildReporting(children + 1, middle, end, depth, n);
+    }
+
+    // build, then the progress of a subtree of at most kProgressChunk surfels whose parent
+    // has more (one atomic addition per chunk, not per leaf).
+    void buildReporting(std::uint32_t self, std::size_t begin, std::size_t end, int depth,
+                        std::size_t parentRefs) {
+        build(self, begin, end, depth);
+        const std::size_t n = end - begin;
+        if (n <= kProgressChunk && parentRefs > kProgressChunk) meter->add(n);
+    }
+};
+
+// Collapses the binary hierarchy into four-wide nodes, depth first, so that the result
+// depends only on the binary tree's shape (not on the order its slots were taken in).
+struct Collapser {
+    const BinaryNode* binary;
+    std::vector<BvhNode>& out;
+
+    std::uint32_t emit(std::uint32_t root) {
+        const std::uint32_t self = static_cast<std::uint32_t>(out.size());
+        out.emplace_back();
+        // Open the interior child of largest area until there are four.
+        std::array<std::uint32_t, 4> lanes{};
+        int count = 0;
+        if (binary[root].count > 0) {
+            lanes[count++] = root;
+        } else {
+            lanes[count++] = binary[root].left;
+            lanes[count++] = binary[root].right;
+        }
+        while (count < 4) {
+            int widest = -1;
+            float widestArea = -1;
+            for (int l = 0; l < count; ++l) {
+                const BinaryNode& b = binary[lanes[l]];
+                if (b.count == 0 && b.box.halfArea() > widestArea)
+                    widest = l, widestArea = b.box.halfArea();
+            }
+            if (widest < 0) break;
+            const BinaryNode& b = binary[lanes[widest]];
+            lanes[widest] = b.left;
+            lanes[count++] = b.right;
+        }
+        std::uint32_t child[4] = {0, 0, 0, 0}, leafCount[4] = {0, 0, 0, 0};
+        for (int l = 0; l < count; ++l) {
+            const BinaryNode& b = binary[lanes[l]];
+            if (b.count > 0) {
+                child[l] = b.first;
+                leafCount[l] = b.count;
+            } else {
+                child[l] = emit(lanes[l]);  // may move `out`: write the node afterwards
+            }
+        }
+        BvhNode& node = out[self];
+        for (int l = 0; l < 4; ++l) {
+            const Box empty = Box::empty();
+            const Box& box = l < count ? binary[lanes[l]].box : empty;
+            for (int a = 0; a < 3; ++a) node.lower[a][l] = box.lo[a], node.upper[a][l] = box.hi[a];
+            node.child[l] = child[l];
+            node.count[l] = leafCount[l];
+        }
+        return self;
+    }
+};
+
+void checkOptions(const BvhOptions& o) {
+    if (o.maxLeaf < 1) throw UsageError("the leaf size must be at least 1");
+    if (!(o.intersectCost > 0) || !(o.traversalCost > 0) || !std::isfinite(o.intersectCost) ||
+        !std::isfinite(o.traversalCost))
+        throw UsageError("intersection and traversal costs must be positive and finite");
+}
+
+}  // namespace
+
+SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
+                         const Progress& progress) {
+    checkOptions(options);
+    if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
+        throw UsageError("disc surfels need normals");
+    BDE_CHECK(surfels.count < (1u << 31));
+    SurfelBvh bvh;
+    bvh.options = options;
+    bvh.shape = surfels.shape;
+    std::vector<PrimRef> refs;
+    refs.reserve(surfels.count);
+    Box rootBox = Box::empty();
+    for (std::size_t i = 0; i < surfels.count; ++i) {
+        if (!surfels.center(i).allFinite() || !std::isfinite(surfels.radius(i))) continue;
+        const Eigen::AlignedBox3f b = surfels.bounds(i);
+        PrimRef p{{b.min().x(), b.min().y(), b.min().z()}, static_cast<std::uint32_t>(i),
+                  {b.max().x(), b.max().y(), b.max().z()}, 0};
+        rootBox.grow(p.lo, p.hi);
+        refs.push_back(p);
+    }
+    if (refs.empty()) return bvh;
+    bvh.bounds = {Eigen::Vector3f(rootBox.lo), Eigen::Vector3f(rootBox.hi)};
+    // At most 2n - 1 binary nodes; the slots past the ones taken are never touched.
+    std::unique_ptr<BinaryNode[]> binary(new BinaryNode[2 * refs.size()]);
+    binary[0].box = rootBox;
+    ProgressMeter meter(progress, refs.size());
+    BvhBuilder builder{options, refs, binary.get(), &meter};
+    std::exception_ptr failure;
+#pragma omp parallel
+#pragma omp master
+    {
+        try {
+            builder.buildReporting(0, 0, refs.size(), 0, SIZE_MAX);
+        } catch (...) {
+            failure = std::current_exception();
+        }
+    }
+    if (failure) std::rethrow_exception(failure);
+    Collapser{binary.get(), bvh.nodes}.emit(0);
+    bvh.indices.resize(refs.size());
+    for (std::size_t k = 0; k < refs.size(); ++k) bvh.indices[k] = refs[k].surfel;
+    bvh.records = detail::packRecords(bvh.indices, surfels);
+    meter.finish();
+    return bvh;
+}
+
+BvhStatistics statistics(const SurfelBvh& bvh) {
+    BvhStatistics s;
+    s.nodes = bvh.nodes.size();
+    if (bvh.nodes.empty()) return s;
+    const auto halfArea = [](const Eigen::Vector3f& d) {
+        return d.x() * d.y() + d.y() * d.z() + d.z() * d.x();
+    };
+    const double rootArea = std::max(1e-30f, halfArea(bvh.bounds.sizes()));
+    struct Item {
+        std::uint32_t node;
+        std::size_t depth;
+    };
+    std::vector<Item> stack = {{0, 1}};
+    std::size_t listed = 0;
+    s.sahCost = bvh.options.traversalCost;  // the root is always visited
+    while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        s.depth = std::max(s.depth, it.depth);
+        const BvhNode& n = bvh.nodes[it.node];
+        for (int l = 0; l < 4; ++l) {
+            const Eigen::Vector3f lo(n.lower[0][l], n.lower[1][l], n.lower[2][l]);
+            const Eigen::Vector3f hi(n.upper[0][l], n.upper[1][l], n.upper[2][l]);
+            if (!(lo.array() <= hi.array()).all()) continue;  // unused
+            const double p = halfArea(hi - lo) / rootArea;
+            if (n.count[l] > 0) {
+                ++s.leaves;
+                listed += n.count[l];
+                s.largestLeaf = std::max<std::size_t>(s.largestLeaf, n.count[l]);
+                s.sahCost += p * bvh.options.intersectCost * n.count[l];
+            } else {
+                s.sahCost += p * bvh.options.traversalCost;
+                stack.push_back({n.child[l], it.depth + 1});
+            }
+        }
+    }
+    s.meanLeaf = s.leaves ? double(listed) / double(s.leaves) : 0.0;
+    s.bytesPerSurfel = bvh.indices.empty() ? 0.0
+                                           : double(bvh.nodes.size() * sizeof(BvhNode) +
+                                                    bvh.indices.size() * sizeof(std::uint32_t)) /
+                                                 double(bvh.indices.size());
+    return s;
+}
+
+namespace {
+
+// pbrt-v3's gamma(3) (section 3.9.2): the far end of a box's interval is widened by
+// 1 + 2 gamma(3), so that rounding never culls a box the ray meets.
+constexpr float kFarScale = 1.0f + 2.0f * (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
+
+// A ray prepared for box tests: origin, reciprocal direction, and which corner is near.
+struct BoxRay {
+    float origin[3], invDir[3];
+    int nearIsUpper[3];  // per axis: the ray runs towards lower coordinates
+    explicit BoxRay(const Ray& r) {
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = r.origin[a];
+            invDir[a] = 1.0f / r.direction[a];
+            nearIsUpper[a] = std::signbit(invDir[a]);
+        }
+    }
+};
+
+// The four children's entry distances into `tNear` and a bit per child the ray meets
+// within (tMin, tMax). A zero direction component gives an infinite reciprocal and, with
+// the origin on a box face, a NaN distance; minps and maxps return their second operand
+// for a NaN, so each axis's distance is the first operand: a NaN axis leaves the interval
+// as it was, and the box is not culled.
+int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, float tNear[4]) {
+#if defined(__SSE2__)
+    __m128 enter = _mm_set1_ps(tMin), leave = _mm_set1_ps(tMax);
+    for (int a = 0; a < 3; ++a) {
+        const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.invDir[a]);
+        const __m128 lower = _mm_load_ps(node.lower[a]), upper = _mm_load_ps(node.upper[a]);
+        const __m128 nearPlane = r.nearIsUpper[a] ? upper : lower;
+        const __m128 farPlane = r.nearIsUpper[a] ? lower : upper;
+        enter = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(nearPlane, o), inv), enter);
+        leave = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(farPlane, o), inv), leave);
+    }
+    leave = _mm_mul_ps(leave, _mm_set1_ps(kFarScale));
+    _mm_storeu_ps(tNear, enter);
+    return _mm_movemask_ps(_mm_cmple_ps(enter, leave));
+#else
+    int mask = 0;
+    for (int l = 0; l < 4; ++l) {
+        float enter = tMin, leave = tMax;
+        for (int a = 0; a < 3; ++a) {
+            const float nearPlane = r.nearIsUpper[a] ? node.upper[a][l] : node.lower[a][l];
+            const float farPlane = r.nearIsUpper[a] ? node.lower[a][l] : node.upper[a][l];
+            const float t0 = (nearPlane - r.origin[a]) * r.invDir[a];
+            const float t1 = (farPlane - r.origin[a]) * r.invDir[a];
+            enter = t0 > enter ? t0 : enter;  // maxps and minps, NaN as above
+            leave = t1 < leave ? t1 : leave;
+        }
+        tNear[l] = enter;
+        mask |= (enter <= leave * kFarScale) << l;
+    }
+    return mask;
+#endif
+}
+
+// Nodes and leaves still to visit, with the distance at which the ray enters them.
+struct Pending {
+    std::uint32_t child, count;
+    float t;
+};
+// Each visit takes one entry and adds at most four, and the collapsed depth is at most
+// the binary depth (below kMaxBinaryDepth + 32).
+constexpr int kStackSize = 3 * (kMaxBinaryDepth + 32) + 4;
+
+template <SurfelShape kShape>
+std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
+                                std::uint32_t ignore) {
+    if (bvh.nodes.empty()) return std::nullopt;
+    const BoxRay boxRay(ray);
+    const float* records = bvh.records.data();
+    float best = tMax;
+    std::uint32_t hit = UINT32_MAX;
+    Pending stack[kStackSize];
+    int top = 0;
+    stack[top++] = {0, 0, tMin};
+    while (top > 0) {
+        const Pending p = stack[--top];
+        if (p.t > best) continue;  // entered beyond the closest hit so far
+        if (p.count > 0) {
+            const float* begin = records + SurfelBvh::kRecord * p.child;
+            detail::closestInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray,
+                                             tMin, ignore, best, hit);
+            continue;
+        }
+        const BvhNode& node = bvh.nodes[p.child];
+        float tNear[4];
+        int mask = hitChildren(node, boxRay, tMin, best, tNear);
+        // Push the children met, farthest first, so that the nearest is visited next.
+        const int first = top;
+        while (mask) {
+            const int l = __builtin_ctz(unsigned(mask));
+            mask &= mask - 1;
+            Pending c{node.child[l], node.count[l], tNear[l]};
+            int k = top++;
+            while (k > first && stack[k - 1].t < c.t) stack[k] = stack[k - 1], --k;
+            stack[k] = c;
+        }
+    }
+    if (hit == UINT32_MAX) return std::nullopt;
+    return Hit{best, hit};
+}
+
+template <SurfelShape kShape>
+bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
+              std::uint32_t ignore) {
+    if (bvh.nodes.empty()) return false;
+    const BoxRay boxRay(ray);
+    const float* records = bvh.records.data();
+    Pending stack[kStackSize];
+    int top = 0;
+    stack[top++] = {0, 0, tMin};
+    while (top > 0) {
+        const Pending p = stack[--top];
+        if (p.count > 0) {
+            const float* begin = records + SurfelBvh::kRecord * p.child;
+            if (detail::anyInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray,
+                                             tMin, tMax, ignore))
+                return true;
+            continue;
+        }
+        const BvhNode& node = bvh.nodes[p.child];
+        float tNear[4];
+        int mask = hitChildren(node, boxRay, tMin, tMax, tNear);
+        while (mask) {
+            const int l = __builtin_ctz(unsigned(mask));
+            mask &= mask - 1;
+            stack[top++] = {node.child[l], node.count[l], tNear[l]};
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+std::optional<Hit> closestHit(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
+                              std::uint32_t ignore) {
+    BDE_DCHECK(tMin >= 0);
+    return bvh.shape == SurfelShape::Disc
+               ? closestHitOf<SurfelShape::Disc>(bvh, ray, tMin, tMax, ignore)
+               : closestHitOf<SurfelShape::Sphere>(bvh, ray, tMin, tMax, ignore);
+}
+
+bool anyHit(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
+    return bvh.shape == SurfelShape::Disc
+               ? anyHitOf<SurfelShape::Disc>(bvh, ray, tMin, tMax, ignore)
+               : anyHitOf<SurfelShape::Sphere>(bvh, ray, tMin, tMax, ignore);
+}
+
+}  // namespace bde::kdtree

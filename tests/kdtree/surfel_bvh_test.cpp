@@ -1,0 +1,209 @@
+// Copyright 2026 the BDE authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The surfel BVH against brute force, as the k-d tree's tests pin it: closest hits at the
+// same t for random rays over disc and sphere surfels, any-hit agreeing, no self-hits, no
+// leaks through a tiled plane; every surfel in exactly one leaf; the same hierarchy on
+// any thread count.
+#include "bde/kdtree/surfel_bvh.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bde/core/error.h"
+#include "bde/kdtree/surfel_tree.h"
+#include "surfel_fixtures.h"
+
+namespace bde::kdtree {
+namespace {
+
+using namespace testing_surfels;
+
+class SurfelBvhShapes : public ::testing::TestWithParam<SurfelShape> {};
+
+TEST_P(SurfelBvhShapes, ClosestHitMatchesBruteForce) {
+    for (std::size_t n : {0u, 1u, 2u, 9u, 100u, 5000u}) {
+        for (unsigned seed = 0; seed < 2; ++seed) {
+            SCOPED_TRACE("n=" + std::to_string(n) + " seed=" + std::to_string(seed));
+            Surfels s = randomSurfels(n, seed);
+            SurfelView v = s.view(GetParam());
+            SurfelBvh bvh = buildSurfelBvh(v, {});
+            std::mt19937 rng(seed + 10);
+            int hits = 0;
+            for (int i = 0; i < 2000; ++i) {
+                Ray ray = randomRay(rng);
+                auto expected = closestHitBruteForce(v, ray, 0.0f, 100.0f);
+                expectSameHit(closestHit(bvh, ray, 0.0f, 100.0f), expected);
+                hits += expected.has_value();
+                EXPECT_EQ(anyHit(bvh, ray, 0.0f, 100.0f), expected.has_value());
+                if (expected) {
+                    EXPECT_FALSE(anyHit(bvh, ray, 0.0f, 0.999f * expected->t));
+                    // Skipping the surfel hit finds the next one, as brute force does.
+                    expectSameHit(closestHit(bvh, ray, 0.0f, 100.0f, expected->surfel),
+                                  closestHitBruteForce(v, ray, 0.0f, 100.0f, expected->surfel));
+                }
+            }
+            if (n >= 100) {
+                EXPECT_GT(hits, 100);  // the rays do meet surfels
+            }
+        }
+    }
+}
+
+TEST_P(SurfelBvhShapes, AnyLeafSizeGivesTheSameHits) {
+    Surfels s = randomSurfels(3000, 4);
+    SurfelView v = s.view(GetParam());
+    for (std::uint32_t leaf : {1u, 2u, 4u, 16u, 64u}) {
+        SCOPED_TRACE("leaf " + std::to_string(leaf));
+        BvhOptions o;
+        o.maxLeaf = leaf;
+        SurfelBvh bvh = buildSurfelBvh(v, o);
+        EXPECT_LE(statistics(bvh).largestLeaf, leaf);
+        std::mt19937 rng(9);
+        for (int i = 0; i < 500; ++i) {
+            Ray ray = randomRay(rng);
+            expectSameHit(closestHit(bvh, ray, 0.0f, 100.0f),
+                          closestHitBruteForce(v, ray, 0.0f, 100.0f));
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, SurfelBvhShapes,
+                         ::testing::Values(SurfelShape::Disc, SurfelShape::Sphere),
+                         [](const auto& info) {
+                             return info.param == SurfelShape::Disc ? std::string("disc")
+                                                                    : std::string("sphere");
+                         });
+
+TEST(SurfelBvh, ListsEverySurfelOnceAndLeavesOutTheInvalid) {
+    Surfels s = randomSurfels(1000, 3);
+    s.centers[3 * 17] = std::numeric_limits<float>::quiet_NaN();
+    s.radii[40] = std::numeric_limits<float>::infinity();
+    SurfelBvh bvh = buildSurfelBvh(s.view(SurfelShape::Disc), {});
+    std::vector<std::uint32_t> listed = bvh.indices;
+    std::sort(listed.begin(), listed.end());
+    std::vector<std::uint32_t> expected(1000);
+    std::iota(expected.begin(), expected.end(), 0u);
+    expected.erase(expected.begin() + 40);
+    expected.erase(expected.begin() + 17);
+    EXPECT_EQ(listed, expected);
+    EXPECT_EQ(bvh.records.size(), SurfelBvh::kRecord * listed.size());
+}
+
+TEST(SurfelBvh, NoRayLeaksThroughTheSeamsOfATiledPlane) {
+    const float h = 0.01f;
+    Surfels s = tiledPlane(100, h);
+    SurfelBvh bvh = buildSurfelBvh(s.view(SurfelShape::Disc), {});
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> inside(0.0f, 99 * h);
+    for (int i = 0; i < 20000; ++i) {
+        Eigen::Vector3f target(inside(rng), inside(rng), 0);
+        Eigen::Vector3f dir = randomUnit(rng);
+        if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
+        Ray ray{target - 2.0f * dir, dir.normalized()};
+        auto hit = closestHit(bvh, ray, 0.0f, 100.0f);
+        ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
+        EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
+        EXPECT_TRUE(anyHit(bvh, ray, 0.0f, 100.0f));
+    }
+}
+
+TEST(SurfelBvh, AxisParallelRaysFromABoxFaceStillHit) {
+    // Rays with zero direction components, starting exactly on the plane of the discs'
+    // (zero-width) boxes: the case where a slab test meets 0 x infinity.
+    Surfels s = tiledPlane(10, 0.1f);
+    SurfelBvh bvh = buildSurfelBvh(s.view(SurfelShape::Disc), {});
+    for (int i = 0; i < 10; ++i) {
+        const Ray down{{0.1f * i, 0.2f, 1.0f}, {0, 0, -1}};
+        auto hit = closestHit(bvh, down, 0.0f, 10.0f);
+        ASSERT_TRUE(hit.has_value());
+        EXPECT_FLOAT_EQ(hit->t, 1.0f);
+        // Along the plane, in it: a disc has no thickness, so nothing is hit.
+        const Ray along{{-1.0f, 0.1f * i, 0.0f}, {1, 0, 0}};
+        EXPECT_EQ(closestHit(bvh, along, 0.0f, 10.0f).has_value(),
+                  closestHitBruteForce(s.view(SurfelShape::Disc), along, 0.0f, 10.0f).has_value());
+    }
+}
+
+TEST(SurfelBvh, ARayLeavingASurfelDoesNotHitItself) {
+    Surfels s = tiledPlane(20, 0.01f);
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelBvh bvh = buildSurfelBvh(v, {});
+    std::mt19937 rng(1);
+    for (std::uint32_t i = 0; i < v.count; i += 7) {
+        Eigen::Vector3f dir = randomUnit(rng);
+        dir.z() = std::abs(dir.z()) + 1e-3f;
+        Ray ray{v.center(i), dir.normalized()};
+        EXPECT_FALSE(closestHit(bvh, ray, 1e-4f, 100.0f, i).has_value());
+        EXPECT_FALSE(anyHit(bvh, ray, 1e-4f, 100.0f, i));
+    }
+}
+
+TEST(SurfelBvh, CoincidentSurfelsStayWithinTheTraversalsDepth) {
+    // Identical centres give the SAH no plane: the build halves the ranges instead.
+    Surfels s;
+    for (int i = 0; i < 5000; ++i) {
+        s.centers.insert(s.centers.end(), {0.5f, 0.5f, 0.5f});
+        s.normals.insert(s.normals.end(), {0, 0, 1});
+        s.radii.push_back(0.1f);
+    }
+    SurfelBvh bvh = buildSurfelBvh(s.view(SurfelShape::Disc), {});
+    EXPECT_LE(statistics(bvh).largestLeaf, bvh.options.maxLeaf);
+    auto hit = closestHit(bvh, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, -1}}, 0.0f, 10.0f);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_FLOAT_EQ(hit->t, 1.5f);
+    EXPECT_FALSE(anyHit(bvh, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, 1}}, 0.0f, 10.0f));
+}
+
+TEST(SurfelBvh, RejectsOptionsOutOfRange) {
+    Surfels s = randomSurfels(10, 1);
+    BvhOptions o;
+    o.maxLeaf = 0;
+    EXPECT_THROW(buildSurfelBvh(s.view(SurfelShape::Disc), o), UsageError);
+    o = {};
+    o.intersectCost = 0;
+    EXPECT_THROW(buildSurfelBvh(s.view(SurfelShape::Disc), o), UsageError);
+    SurfelView noNormals = s.view(SurfelShape::Disc);
+    noNormals.normals = nullptr;
+    EXPECT_THROW(buildSurfelBvh(noNormals, {}), UsageError);
+}
+
+TEST(SurfelBvh, StatisticsDescribeTheHierarchy) {
+    Surfels s = randomSurfels(2000, 2);
+    SurfelView v = s.view(SurfelShape::Disc);
+    SurfelBvh bvh = buildSurfelBvh(v, {});
+    BvhStatistics st = statistics(bvh);
+    EXPECT_EQ(st.nodes, bvh.nodes.size());
+    EXPECT_NEAR(st.meanLeaf * double(st.leaves), 2000.0, 1e-6);  // each surfel once
+    EXPECT_LE(st.largestLeaf, bvh.options.maxLeaf);
+    EXPECT_GT(st.sahCost, 0);
+    EXPECT_LT(st.sahCost, 2000.0);  // better than testing everything
+    EXPECT_GT(st.depth, 2u);
+}
+
+TEST(SurfelBvh, TheParallelBuildMakesTheSameHierarchyOnAnyThreadCount) {
+    Surfels s = randomSurfels(60000, 5);  // large enough for the top levels to run as tasks
+    SurfelView v = s.view(SurfelShape::Disc);
+    omp_set_num_threads(1);
+    SurfelBvh one = buildSurfelBvh(v, {});
+    omp_set_num_threads(2);
+    SurfelBvh two = buildSurfelBvh(v, {});
+    ASSERT_EQ(one.nodes.size(), two.nodes.size());
+    EXPECT_EQ(std::memcmp(one.nodes.data(), two.nodes.data(), one.nodes.size() * sizeof(BvhNode)),
+              0);
+    EXPECT_EQ(one.indices, two.indices);
+    std::mt19937 rng(4);
+    for (int i = 0; i < 500; ++i) {
+        Ray ray = randomRay(rng);
+        expectSameHit(closestHit(two, ray, 0.0f, 100.0f),
+                      closestHitBruteForce(v, ray, 0.0f, 100.0f));
+    }
+}
+
+}  // namespace
+}  // namespace bde::kdtree
