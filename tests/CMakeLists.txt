@@ -13,6 +13,7 @@ endif()
 
 add_executable(bde_core_tests
   core/checksum_test.cpp
+  core/huge_pages_test.cpp
   core/object_test.cpp
   core/point_cloud_test.cpp
   core/progress_test.cpp

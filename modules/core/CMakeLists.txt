@@ -1,5 +1,6 @@
 add_library(bde_core
   src/error.cpp
+  src/huge_pages.cpp
   src/image.cpp
   src/object.cpp
   src/point_cloud.cpp

@@ -17,6 +17,7 @@
 
 #include "bde/core/error.h"
 #include "bde/kdtree/surfel_tree.h"
+
 #include "surfel_fixtures.h"
 
 namespace bde::kdtree {

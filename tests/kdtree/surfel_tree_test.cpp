@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "bde/core/error.h"
+
 #include "surfel_fixtures.h"
 
 namespace bde::kdtree {

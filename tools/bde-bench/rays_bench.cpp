@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bde/core/error.h"
+#include "bde/kdtree/surfel_bvh.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/render/render_scene.h"
 #include "bde/render/renderer.h"
@@ -108,6 +109,8 @@ struct DiscScene {
     const kdtree::SurfelView& view() const { return scene.view; }
     const kdtree::SurfelTree& tree() const { return scene.tree; }
     double buildSeconds = 0;  // the tree's
+    kdtree::SurfelBvh bvh;
+    double bvhSeconds = 0;
 };
 
 DiscScene discScene(std::size_t size, std::size_t rays) {
@@ -128,24 +131,29 @@ DiscScene discScene(std::size_t size, std::size_t rays) {
     render::BuildReport report;
     d.scene = render::buildRenderScene(desc, {d.cloud}, report);
     d.buildSeconds = report.treeSeconds;
+    const auto start = Clock::now();
+    d.bvh = kdtree::buildSurfelBvh(d.scene.view);
+    d.bvhSeconds = secondsSince(start);
     return d;
 }
 
-Tracer treeTracer(const DiscScene& d) {
-    return {"bde",
-            [&d](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
+// One of BDE's trees (kdtree::SurfelTree or SurfelBvh) as a tracer.
+template <typename Accel>
+Tracer accelTracer(const std::string& name, const Accel& accel) {
+    return {
+        name,
+        [&accel](const RaySet& s, std::size_t n, bool any, int threads, std::vector<float>& out) {
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(threads)
-                for (std::size_t i = 0; i < n; ++i) {
-                    const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
-                    if (any) {
-                        out[i] = kdtree::anyHit(d.tree(), s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f
-                                                                                             : 0.0f;
-                    } else {
-                        auto h = kdtree::closestHit(d.tree(), s.rays[i], tMin, 1e30f, s.from[i]);
-                        out[i] = h ? h->t : kMiss;
-                    }
+            for (std::size_t i = 0; i < n; ++i) {
+                const float tMin = s.from[i] == UINT32_MAX ? 0.0f : kTNear;
+                if (any) {
+                    out[i] = kdtree::anyHit(accel, s.rays[i], tMin, 1e30f, s.from[i]) ? 1.0f : 0.0f;
+                } else {
+                    auto h = kdtree::closestHit(accel, s.rays[i], tMin, 1e30f, s.from[i]);
+                    out[i] = h ? h->t : kMiss;
                 }
-            }};
+            }
+        }};
 }
 
 Tracer bruteTracer(const DiscScene& d) {
@@ -197,17 +205,22 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
             // Seconds for the whole set (brute force: extrapolated).
             times[t.name].push_back(secondsSince(start) * double(set.rays.size()) / double(n));
         }
-    const double ours = median(times["bde"]);
-    for (const Tracer& t : tracers) {
-        if (t.name == "bde") continue;
-        const std::size_t n = std::min(t.maxRays, set.rays.size());
-        char note[200];
-        std::snprintf(note, sizeof note,
-                      "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
-                      set.rays.size() / ours / 1e6, t.name.c_str(),
-                      set.rays.size() / median(times[t.name]) / 1e6,
-                      agreement(answers["bde"], answers[t.name], n), n);
-        results.push_back({"rays", label, ours, t.name, median(times[t.name]), note});
+    // Each of ours (the k-d tree, "bde", and the BVH, "bde_bvh") against each peer.
+    for (const Tracer& us : tracers) {
+        if (us.name.rfind("bde", 0) != 0) continue;
+        const double ours = median(times[us.name]);
+        for (const Tracer& t : tracers) {
+            if (t.name.rfind("bde", 0) == 0) continue;
+            const std::size_t n = std::min(t.maxRays, set.rays.size());
+            char note[200];
+            std::snprintf(note, sizeof note,
+                          "ours %.2f Mrays/s, %s %.2f; same surface %.2f%% of %zu rays",
+                          set.rays.size() / ours / 1e6, t.name.c_str(),
+                          set.rays.size() / median(times[t.name]) / 1e6,
+                          agreement(answers[us.name], answers[t.name], n), n);
+            results.push_back({"rays", label + (us.name == "bde" ? "" : "_bvh"), ours, t.name,
+                               median(times[t.name]), note});
+        }
     }
 }
 
@@ -272,7 +285,7 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
         const DiscScene d = discScene(size, o.rays);
-        std::vector<Tracer> tracers{treeTracer(d)};
+        std::vector<Tracer> tracers{accelTracer("bde", d.tree()), accelTracer("bde_bvh", d.bvh)};
         if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
         const EmbreeDiscs embree(d.view());
@@ -296,6 +309,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
         std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
                       size);
         results.push_back({"rays", std::to_string(size) + "_build", d.buildSeconds, "embree",
+                           embree.buildSeconds(), note});
+        results.push_back({"rays", std::to_string(size) + "_build_bvh", d.bvhSeconds, "embree",
                            embree.buildSeconds(), note});
 #endif
     }

@@ -6,6 +6,7 @@
 
 #include "bde/core/check.h"
 #include "bde/core/error.h"
+#include "bde/core/huge_pages.h"
 
 namespace bde::kdtree::detail {
 
@@ -14,10 +15,16 @@ std::vector<float> packRecords(const std::vector<std::uint32_t>& indices,
     if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
         throw UsageError("disc surfels need normals");
     constexpr std::size_t R = kRecordFloats;
-    std::vector<float> records(R * indices.size(), 0.0f);
+    std::vector<float> records;
+    reserveHugePages(records, R * indices.size());
+    records.resize(R * indices.size());
+    bool inRange = true;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const std::uint32_t s = indices[k];
-        BDE_CHECK(s < surfels.count);
+        if (s >= surfels.count) {
+            inRange = false;
+            continue;
+        }
         float* rec = records.data() + R * k;
         std::copy_n(surfels.centers + 3 * std::size_t(s), 3, rec);
         const float r = surfels.radius(s);
@@ -25,6 +32,7 @@ std::vector<float> packRecords(const std::vector<std::uint32_t>& indices,
         if (surfels.normals) std::copy_n(surfels.normals + 3 * std::size_t(s), 3, rec + 4);
         std::memcpy(rec + 7, &s, 4);
     }
+    BDE_CHECK(inRange);
     return records;
 }
 

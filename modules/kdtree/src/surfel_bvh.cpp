@@ -13,6 +13,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -20,6 +21,8 @@
 
 #include "bde/core/check.h"
 #include "bde/core/error.h"
+#include "bde/core/huge_pages.h"
+
 #include "leaf_records.h"
 
 #if defined(__SSE2__)
@@ -32,27 +35,43 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// A surfel's box and its index (the box's lower corner, then the upper).
-struct PrimRef {
+// Four floats in one SSE register on x86-64 (GCC's and Clang's vector extension, so
+// the same code builds elsewhere); lane 3 is unused.
+using Vec4 = float __attribute__((vector_size(16)));
+inline Vec4 vmin(Vec4 a, Vec4 b) { return a < b ? a : b; }
+inline Vec4 vmax(Vec4 a, Vec4 b) { return a > b ? a : b; }
+inline Vec4 splat(float f) { return Vec4{f, f, f, f}; }
+
+// A surfel's box and its index (Embree's PrimRef): the lower corner with the index in
+// the fourth float, the upper corner, each loaded as one Vec4.
+struct alignas(16) PrimRef {
     float lo[3];
     std::uint32_t surfel;
     float hi[3];
     std::uint32_t pad;
-    float centre2(int a) const { return lo[a] + hi[a]; }  // twice the box centre
+    Vec4 lower() const {
+        Vec4 v;
+        std::memcpy(&v, lo, 16);
+        return v;
+    }
+    Vec4 upper() const {
+        Vec4 v;
+        std::memcpy(&v, hi, 16);
+        return v;
+    }
+    Vec4 centre2() const { return lower() + upper(); }  // twice the box centre
 };
 
-// An axis-aligned box kept as two corners, cheaper to grow than Eigen's in the inner loop.
-// Trivial, so that the build's node array is not written before it is used.
+// An axis-aligned box as two Vec4 corners. Trivial, so that the build's node array is
+// not written before it is used; Box::empty() is the box that grows from nothing.
 struct Box {
-    float lo[3], hi[3];
-    static Box empty() { return {{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}}; }
-    void grow(const float* l, const float* h) {
-        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], l[a]), hi[a] = std::max(hi[a], h[a]);
-    }
+    Vec4 lo, hi;
+    static Box empty() { return {splat(kInf), splat(-kInf)}; }
+    void grow(Vec4 l, Vec4 h) { lo = vmin(lo, l), hi = vmax(hi, h); }
     void grow(const Box& b) { grow(b.lo, b.hi); }
     float halfArea() const {
-        const float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
-        return dx < 0 ? 0.0f : dx * dy + dy * dz + dz * dx;
+        const Vec4 d = hi - lo;
+        return d[0] < 0 ? 0.0f : d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
     }
 };
 
@@ -65,13 +84,32 @@ struct BinaryNode {
 };
 static_assert(std::is_trivially_default_constructible_v<BinaryNode>);
 
-constexpr int kBins = 16;
+// Bins per axis: 16 for large nodes (Wald 2007 found 16 to 32 as good as a full
+// sweep); fewer for small ones, whose bins would cost more to clear and sweep than the
+// surfels do to bin.
+constexpr int kMaxBins = 16;
+int binsFor(std::size_t n) { return int(std::min<std::size_t>(kMaxBins, 4 + n / 8)); }
+
 // Deeper than this the SAH's splits are replaced by halving the range, so that a
 // degenerate cloud (thousands of coincident surfels) cannot make a path longer than the
 // traversal's stack: the binary depth stays below kMaxBinaryDepth + 32.
 constexpr int kMaxBinaryDepth = 64;
 constexpr std::size_t kTaskMinRefs = 4096;     // smaller subtrees are built by one task
 constexpr std::size_t kProgressChunk = 16384;  // a finished subtree this small reports
+
+// The bins of the box centres: bin = (centre - lowest centre) x scale, per axis.
+struct Binning {
+    int bins;
+    Vec4 origin, scale;
+    Binning(const Box& centres, std::size_t n) : bins(binsFor(n)), origin(centres.lo) {
+        const Vec4 extent = centres.hi - centres.lo;
+        for (int a = 0; a < 4; ++a)
+            scale[a] = a < 3 && extent[a] > 0 ? float(bins) * (1 - 1e-6f) / extent[a] : 0.0f;
+    }
+    Vec4 position(const PrimRef& p) const { return (p.centre2() - origin) * scale; }
+    int bin(Vec4 position, int axis) const { return std::min(bins - 1, int(position[axis])); }
+    int bin(const PrimRef& p, int axis) const { return bin(position(p), axis); }
+};
 
 struct Split {
     int axis = -1, bin = 0;
@@ -80,71 +118,111 @@ struct Split {
     std::uint32_t leftCount = 0;
 };
 
+// The surfels' boxes gathered per bin (the first `bins` of each axis are used).
+struct BinCounts {
+    Box box[3][kMaxBins];
+    std::uint32_t count[3][kMaxBins];
+    explicit BinCounts(int bins) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < bins; ++b) box[a][b] = Box::empty(), count[a][b] = 0;
+    }
+    void add(const PrimRef& p, const Binning& binning) {
+        const Vec4 lo = p.lower(), hi = p.upper(), position = binning.position(p);
+        for (int a = 0; a < 3; ++a) {
+            const int b = binning.bin(position, a);
+            box[a][b].grow(lo, hi);
+            ++count[a][b];
+        }
+    }
+    void merge(const BinCounts& o, int bins) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < bins; ++b)
+                box[a][b].grow(o.box[a][b]), count[a][b] += o.count[a][b];
+    }
+};
+
+// Every reference binned. Two sets of bins are filled alternately, so that neighbouring
+// surfels (usually in the same bins) do not wait on each other's stores.
+BinCounts binAll(const PrimRef* begin, const PrimRef* end, const Binning& binning) {
+    BinCounts bins(binning.bins), odd(binning.bins);
+    const PrimRef* p = begin;
+    for (; p + 1 < end; p += 2) bins.add(p[0], binning), odd.add(p[1], binning);
+    if (p < end) bins.add(*p, binning);
+    bins.merge(odd, binning.bins);
+    return bins;
+}
+
+// The best plane between bins on any axis, by the SAH's sum of area x count.
+Split bestSplit(const PrimRef* begin, const PrimRef* end, const Binning& binning) {
+    const BinCounts bins = binAll(begin, end, binning);
+    const std::uint32_t n = static_cast<std::uint32_t>(end - begin);
+    const int last = binning.bins - 1;
+    Split best;
+    for (int a = 0; a < 3; ++a) {
+        if (binning.scale[a] == 0) continue;
+        float aboveCost[kMaxBins];  // the part above each plane, right to left
+        Box above = Box::empty();
+        std::uint32_t aboveCount = 0;
+        for (int b = last; b > 0; --b) {
+            above.grow(bins.box[a][b]);
+            aboveCount += bins.count[a][b];
+            aboveCost[b] = above.halfArea() * float(aboveCount);
+        }
+        Box below = Box::empty();
+        std::uint32_t belowCount = 0;
+        for (int b = 1; b <= last; ++b) {
+            below.grow(bins.box[a][b - 1]);
+            belowCount += bins.count[a][b - 1];
+            if (belowCount == 0 || belowCount == n) continue;
+            const float cost = below.halfArea() * float(belowCount) + aboveCost[b];
+            if (cost < best.cost) {
+                best.cost = cost;
+                best.axis = a;
+                best.bin = b;
+                best.left = below;
+                best.leftCount = belowCount;
+            }
+        }
+    }
+    if (best.axis >= 0)
+        for (int b = best.bin; b <= last; ++b) best.right.grow(bins.box[best.axis][b]);
+    return best;
+}
+
+// Moves the references of bins below split.bin before the others (Hoare's scheme: each
+// reference is looked at once) and gathers the two sides' centre bounds on the way.
+std::size_t partition(PrimRef* first, PrimRef* last, const Binning& binning, const Split& split,
+                      Box& leftCentres, Box& rightCentres) {
+    PrimRef* l = first;
+    PrimRef* r = last;
+    Box below = Box::empty(), above = Box::empty();  // locals stay in registers
+    const auto isLeft = [&](const PrimRef& p) { return binning.bin(p, split.axis) < split.bin; };
+    for (;;) {
+        while (l < r && isLeft(*l)) below.grow(l->centre2(), l->centre2()), ++l;
+        while (l < r && !isLeft(r[-1])) --r, above.grow(r->centre2(), r->centre2());
+        if (l >= r) break;
+        std::swap(*l, r[-1]);
+        below.grow(l->centre2(), l->centre2());
+        ++l, --r;
+        above.grow(r->centre2(), r->centre2());
+    }
+    leftCentres = below;
+    rightCentres = above;
+    return std::size_t(l - first);
+}
+
+Box centreBounds(const PrimRef* begin, const PrimRef* end) {
+    Box c = Box::empty();
+    for (const PrimRef* p = begin; p != end; ++p) c.grow(p->centre2(), p->centre2());
+    return c;
+}
+
 struct BvhBuilder {
     const BvhOptions& o;
     std::vector<PrimRef>& refs;
     BinaryNode* nodes;
     ProgressMeter* meter;
     std::atomic<std::uint32_t> used{1};  // slots taken; slot 0 is the root
-
-    static Box centreBounds(const PrimRef* begin, const PrimRef* end) {
-        Box c = Box::empty();
-        for (const PrimRef* p = begin; p != end; ++p)
-            for (int a = 0; a < 3; ++a)
-                c.lo[a] = std::min(c.lo[a], p->centre2(a)), c.hi[a] = std::max(c.hi[a], p->centre2(a));
-        return c;
-    }
-
-    // The best of kBins - 1 planes per axis between the bins of the box centres.
-    Split bestSplit(const PrimRef* begin, const PrimRef* end, const Box& centres) const {
-        struct Bin {
-            Box box = Box::empty();
-            std::uint32_t count = 0;
-        };
-        std::array<std::array<Bin, kBins>, 3> bins;
-        float scale[3];
-        for (int a = 0; a < 3; ++a) {
-            const float extent = centres.hi[a] - centres.lo[a];
-            scale[a] = extent > 0 ? kBins * (1 - 1e-6f) / extent : 0.0f;
-        }
-        for (const PrimRef* p = begin; p != end; ++p)
-            for (int a = 0; a < 3; ++a) {
-                const int b = std::min(kBins - 1, int((p->centre2(a) - centres.lo[a]) * scale[a]));
-                bins[a][b].box.grow(p->lo, p->hi);
-                ++bins[a][b].count;
-            }
-        Split best;
-        for (int a = 0; a < 3; ++a) {
-            if (scale[a] == 0) continue;
-            // Right to left: the cost of the part above each plane.
-            std::array<float, kBins> aboveCost{};
-            Box above = Box::empty();
-            std::uint32_t aboveCount = 0;
-            for (int b = kBins - 1; b > 0; --b) {
-                above.grow(bins[a][b].box);
-                aboveCount += bins[a][b].count;
-                aboveCost[b] = above.halfArea() * float(aboveCount);
-            }
-            Box below = Box::empty();
-            std::uint32_t belowCount = 0;
-            for (int b = 1; b < kBins; ++b) {
-                below.grow(bins[a][b - 1].box);
-                belowCount += bins[a][b - 1].count;
-                if (belowCount == 0 || belowCount == std::uint32_t(end - begin)) continue;
-                const float cost = below.halfArea() * float(belowCount) + aboveCost[b];
-                if (cost < best.cost) {
-                    best.cost = cost;
-                    best.axis = a;
-                    best.bin = b;
-                    best.left = below;
-                    best.leftCount = belowCount;
-                }
-            }
-        }
-        if (best.axis >= 0)
-            for (int b = best.bin; b < kBins; ++b) best.right.grow(bins[best.axis][b].box);
-        return best;
-    }
 
     void makeLeaf(BinaryNode& node, std::size_t begin, std::size_t end) const {
         node.first = static_cast<std::uint32_t>(begin);
@@ -153,17 +231,19 @@ struct BvhBuilder {
         if (end - begin > kProgressChunk) meter->add(end - begin);  // else its subtree's
     }
 
-    // Builds the subtree over refs [begin, end) into node slot `self` (its box set).
-    void build(std::uint32_t self, std::size_t begin, std::size_t end, int depth) {
+    // Builds the subtree over refs [begin, end) into node slot `self` (its box set), the
+    // box centres of those refs within `centres`.
+    void build(std::uint32_t self, std::size_t begin, std::size_t end, const Box& centres,
+               int depth) {
         BinaryNode& node = nodes[self];
         const std::size_t n = end - begin;
         if (n == 1) return makeLeaf(node, begin, end);
         PrimRef* first = refs.data() + begin;
         PrimRef* last = refs.data() + end;
         std::size_t middle;
-        Box left = Box::empty(), right = Box::empty();
-        const Box centres = centreBounds(first, last);
-        const Split split = depth < kMaxBinaryDepth ? bestSplit(first, last, centres) : Split{};
+        Box left, right, leftCentres = Box::empty(), rightCentres = Box::empty();
+        const Binning binning(centres, n);
+        const Split split = depth < kMaxBinaryDepth ? bestSplit(first, last, binning) : Split{};
         if (split.axis >= 0) {
             // The SAH against a leaf: traversal + intersections weighted by the children's
             // areas over this node's (Goldsmith & Salmon; MacDonald & Booth).
@@ -171,13 +251,7 @@ struct BvhBuilder {
                                                           std::max(node.box.halfArea(), 1e-30f);
             if (n <= o.maxLeaf && o.intersectCost * float(n) <= splitCost)
                 return makeLeaf(node, begin, end);
-            const int axis = split.axis;
-            const float lo = centres.lo[axis];
-            const float scale = kBins * (1 - 1e-6f) / (centres.hi[axis] - lo);
-            PrimRef* cut = std::partition(first, last, [&](const PrimRef& p) {
-                return std::min(kBins - 1, int((p.centre2(axis) - lo) * scale)) < split.bin;
-            });
-            middle = begin + std::size_t(cut - first);
+            middle = begin + partition(first, last, binning, split, leftCentres, rightCentres);
             BDE_CHECK(middle - begin == split.leftCount);
             left = split.left;
             right = split.right;
@@ -185,8 +259,12 @@ struct BvhBuilder {
             // Every centre in one place (or too deep): halve the range as it is.
             if (n <= o.maxLeaf) return makeLeaf(node, begin, end);
             middle = begin + n / 2;
-            for (std::size_t i = begin; i < middle; ++i) left.grow(refs[i].lo, refs[i].hi);
-            for (std::size_t i = middle; i < end; ++i) right.grow(refs[i].lo, refs[i].hi);
+            left = right = Box::empty();
+            for (std::size_t i = begin; i < middle; ++i)
+                left.grow(refs[i].lower(), refs[i].upper());
+            for (std::size_t i = middle; i < end; ++i) right.grow(refs[i].lower(), refs[i].upper());
+            leftCentres = centreBounds(first, first + (middle - begin));
+            rightCentres = centreBounds(first + (middle - begin), last);
         }
         const std::uint32_t children = used.fetch_add(2, std::memory_order_relaxed);
         node.first = node.count = 0;
@@ -194,36 +272,37 @@ struct BvhBuilder {
         node.right = children + 1;
         nodes[children].box = left;
         nodes[children + 1].box = right;
-        buildChildren(children, begin, middle, end, depth + 1);
-    }
-
-    void buildChildren(std::uint32_t children, std::size_t begin, std::size_t middle,
-                       std::size_t end, int depth) {
-        const std::size_t n = end - begin;
-        if (n >= kTaskMinRefs && omp_in_parallel()) {
-            std::exception_ptr failure;  // exceptions must not leave a task
-#pragma omp task default(shared) firstprivate(children, middle, end, depth)
-            {
-                try {
-                    buildReporting(children + 1, middle, end, depth, n);
-                } catch (...) {
-                    failure = std::current_exception();
-                }
-            }
-            buildReporting(children, begin, middle, depth, n);
-#pragma omp taskwait
-            if (failure) std::rethrow_exception(failure);
+        const std::size_t parentRefs = n;
+        const auto buildLeft = [&] {
+            buildReporting(children, begin, middle, leftCentres, depth + 1, parentRefs);
+        };
+        const auto buildRight = [&] {
+            buildReporting(children + 1, middle, end, rightCentres, depth + 1, parentRefs);
+        };
+        if (n < kTaskMinRefs || !omp_in_parallel()) {
+            buildLeft();
+            buildRight();
             return;
         }
-        buildReporting(children, begin, middle, depth, n);
-        buildReporting(children + 1, middle, end, depth, n);
+        std::exception_ptr failure;  // exceptions must not leave a task
+#pragma omp task default(shared)
+        {
+            try {
+                buildRight();
+            } catch (...) {
+                failure = std::current_exception();
+            }
+        }
+        buildLeft();
+#pragma omp taskwait
+        if (failure) std::rethrow_exception(failure);
     }
 
     // build, then the progress of a subtree of at most kProgressChunk surfels whose parent
     // has more (one atomic addition per chunk, not per leaf).
-    void buildReporting(std::uint32_t self, std::size_t begin, std::size_t end, int depth,
-                        std::size_t parentRefs) {
-        build(self, begin, end, depth);
+    void buildReporting(std::uint32_t self, std::size_t begin, std::size_t end, const Box& centres,
+                        int depth, std::size_t parentRefs) {
+        build(self, begin, end, centres, depth);
         const std::size_t n = end - begin;
         if (n <= kProgressChunk && parentRefs > kProgressChunk) meter->add(n);
     }
@@ -282,6 +361,51 @@ struct Collapser {
     }
 };
 
+// The box of every surfel with a finite centre and radius, in the surfels' order.
+std::vector<PrimRef> primitiveReferences(const SurfelView& surfels) {
+    std::vector<PrimRef> refs;
+    reserveHugePages(refs, surfels.count);
+    refs.resize(surfels.count);
+    std::size_t invalid = 0;
+#pragma omp parallel for schedule(static) reduction(+ : invalid)
+    for (std::size_t i = 0; i < surfels.count; ++i) {
+        PrimRef& p = refs[i];
+        p.surfel = static_cast<std::uint32_t>(i);
+        p.pad = 0;
+        if (!surfels.center(i).allFinite() || !std::isfinite(surfels.radius(i))) {
+            p.surfel = UINT32_MAX;
+            ++invalid;
+            continue;
+        }
+        const Eigen::AlignedBox3f b = surfels.bounds(i);
+        for (int a = 0; a < 3; ++a) p.lo[a] = b.min()[a], p.hi[a] = b.max()[a];
+    }
+    if (invalid > 0)
+        refs.erase(std::remove_if(refs.begin(), refs.end(),
+                                  [](const PrimRef& p) { return p.surfel == UINT32_MAX; }),
+                   refs.end());
+    return refs;
+}
+
+// The box around all references and the box around their (doubled) centres; min and
+// max are exact, so the threads' order of merging cannot change them.
+void boundsOf(const std::vector<PrimRef>& refs, Box& all, Box& centres) {
+#pragma omp parallel
+    {
+        Box a = Box::empty(), c = Box::empty();
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < refs.size(); ++i) {
+            a.grow(refs[i].lower(), refs[i].upper());
+            c.grow(refs[i].centre2(), refs[i].centre2());
+        }
+#pragma omp critical(bde_bvh_bounds)
+        {
+            all.grow(a);
+            centres.grow(c);
+        }
+    }
+}
+
 void checkOptions(const BvhOptions& o) {
     if (o.maxLeaf < 1) throw UsageError("the leaf size must be at least 1");
     if (!(o.intersectCost > 0) || !(o.traversalCost > 0) || !std::isfinite(o.intersectCost) ||
@@ -300,36 +424,34 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
     SurfelBvh bvh;
     bvh.options = options;
     bvh.shape = surfels.shape;
-    std::vector<PrimRef> refs;
-    refs.reserve(surfels.count);
-    Box rootBox = Box::empty();
-    for (std::size_t i = 0; i < surfels.count; ++i) {
-        if (!surfels.center(i).allFinite() || !std::isfinite(surfels.radius(i))) continue;
-        const Eigen::AlignedBox3f b = surfels.bounds(i);
-        PrimRef p{{b.min().x(), b.min().y(), b.min().z()}, static_cast<std::uint32_t>(i),
-                  {b.max().x(), b.max().y(), b.max().z()}, 0};
-        rootBox.grow(p.lo, p.hi);
-        refs.push_back(p);
-    }
+    std::vector<PrimRef> refs = primitiveReferences(surfels);
     if (refs.empty()) return bvh;
-    bvh.bounds = {Eigen::Vector3f(rootBox.lo), Eigen::Vector3f(rootBox.hi)};
+    Box rootBox = Box::empty(), centres = Box::empty();
+    boundsOf(refs, rootBox, centres);
+    bvh.bounds = {Eigen::Vector3f(rootBox.lo[0], rootBox.lo[1], rootBox.lo[2]),
+                  Eigen::Vector3f(rootBox.hi[0], rootBox.hi[1], rootBox.hi[2])};
     // At most 2n - 1 binary nodes; the slots past the ones taken are never touched.
     std::unique_ptr<BinaryNode[]> binary(new BinaryNode[2 * refs.size()]);
+    adviseHugePages(binary.get(), 2 * refs.size() * sizeof(BinaryNode));
     binary[0].box = rootBox;
     ProgressMeter meter(progress, refs.size());
-    BvhBuilder builder{options, refs, binary.get(), &meter};
+    BvhBuilder builder{bvh.options, refs, binary.get(), &meter};
     std::exception_ptr failure;
 #pragma omp parallel
 #pragma omp master
     {
         try {
-            builder.buildReporting(0, 0, refs.size(), 0, SIZE_MAX);
+            builder.buildReporting(0, 0, refs.size(), centres, 0, SIZE_MAX);
         } catch (...) {
             failure = std::current_exception();
         }
     }
     if (failure) std::rethrow_exception(failure);
+    // Each four-wide node takes the place of at least one interior binary node (of
+    // used / 2), so reserving that many grows the array once.
+    reserveHugePages(bvh.nodes, builder.used / 2 + 1);
     Collapser{binary.get(), bvh.nodes}.emit(0);
+    reserveHugePages(bvh.indices, refs.size());
     bvh.indices.resize(refs.size());
     for (std::size_t k = 0; k < refs.size(); ++k) bvh.indices[k] = refs[k].surfel;
     bvh.records = detail::packRecords(bvh.indices, surfels);
@@ -385,7 +507,8 @@ namespace {
 
 // pbrt-v3's gamma(3) (section 3.9.2): the far end of a box's interval is widened by
 // 1 + 2 gamma(3), so that rounding never culls a box the ray meets.
-constexpr float kFarScale = 1.0f + 2.0f * (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
+constexpr float kFarScale =
+    1.0f + 2.0f * (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
 
 // A ray prepared for box tests: origin, reciprocal direction, and which corner is near.
 struct BoxRay {
@@ -463,8 +586,8 @@ std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin
         if (p.t > best) continue;  // entered beyond the closest hit so far
         if (p.count > 0) {
             const float* begin = records + SurfelBvh::kRecord * p.child;
-            detail::closestInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray,
-                                             tMin, ignore, best, hit);
+            detail::closestInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray, tMin,
+                                             ignore, best, hit);
             continue;
         }
         const BvhNode& node = bvh.nodes[p.child];
@@ -486,8 +609,7 @@ std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin
 }
 
 template <SurfelShape kShape>
-bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
-              std::uint32_t ignore) {
+bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
     if (bvh.nodes.empty()) return false;
     const BoxRay boxRay(ray);
     const float* records = bvh.records.data();
@@ -498,8 +620,8 @@ bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
         const Pending p = stack[--top];
         if (p.count > 0) {
             const float* begin = records + SurfelBvh::kRecord * p.child;
-            if (detail::anyInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray,
-                                             tMin, tMax, ignore))
+            if (detail::anyInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray, tMin,
+                                             tMax, ignore))
                 return true;
             continue;
         }

@@ -22,10 +22,12 @@
 namespace bde::kdtree {
 
 /// Build parameters. The costs are relative: one surfel test against one visit of a
-/// four-wide node.
+/// four-wide node (four box tests and the ordering of the boxes met), which measured
+/// about four surfel tests on 500k-surfel scenes: at 1 the leaves average 1.3 surfels and
+/// the build takes twice as long for the same ray rate.
 struct BvhOptions {
     float intersectCost = 1.0f;  ///< cost of one ray-surfel test
-    float traversalCost = 1.0f;  ///< cost of one node visit
+    float traversalCost = 4.0f;  ///< cost of one node visit
     std::uint32_t maxLeaf = 8;   ///< no leaf holds more surfels (unless they cannot be split)
 };
 
