@@ -135,6 +135,9 @@ void bindSettingsEnums(py::class_<RenderSettings>& settings) {
         .value("random", RenderSettings::Sampler::Random)
         .value("deterministic", RenderSettings::Sampler::Deterministic)
         .value("qmc", RenderSettings::Sampler::Qmc);
+    py::enum_<RenderSettings::Accelerator>(settings, "Accelerator")
+        .value("kdtree", RenderSettings::Accelerator::KdTree)
+        .value("bvh", RenderSettings::Accelerator::Bvh);
 }
 
 void bindSettings(py::module_& m) {
@@ -155,6 +158,7 @@ void bindSettings(py::module_& m) {
         .def_readwrite("max_distance", &R::maxDistance, "max_dist")
         .def_readwrite("min_distance", &R::minDistance, "min_dist")
         .def_readwrite("kd_accel", &R::kdAccel)
+        .def_readwrite("accelerator", &R::accelerator)
         .def_readwrite("kd_nodes", &R::kdNodes)
         .def_readwrite("illumination", &R::illumination)
         .def_readwrite("samples", &R::samples)

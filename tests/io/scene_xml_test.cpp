@@ -96,7 +96,8 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
         errorOf(head + "<render widht=\"5\"/>\n</scene>", tmp),
         "s.xml: line 3: render widht: unknown attribute, expected width height surfel "
         "surfel_radius AA "
-        "normal_est est_accel r_func max_dist min_dist kd_accel kd_nodes illumination "
+        "normal_est est_accel r_func max_dist min_dist kd_accel accelerator kd_nodes "
+        "illumination "
         "samples sampler "
         "max_depth seed ambient exposure threads roulette sample_emitters importance adaptive "
         "noise_threshold min_samples denoise passes exr_half blend output");
@@ -109,6 +110,8 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
     EXPECT_EQ(errorOf(head + "<render illumination=\"global\"/>\n</scene>", tmp),
               "s.xml: line 3: render illumination: expected one of unlit, hard, montecarlo, found "
               "'global'");
+    EXPECT_EQ(errorOf(head + "<render accelerator=\"octree\"/>\n</scene>", tmp),
+              "s.xml: line 3: render accelerator: expected one of kdtree, bvh, found 'octree'");
     EXPECT_EQ(
         errorOf(head + "<object path=\"gone.ply\"/>\n</scene>", tmp),
         "s.xml: line 3: object path: cannot open '" + tmp.file("gone.ply") + "': no such file");
@@ -125,6 +128,19 @@ TEST(SceneXml, MistakesNameTheLineAndTheAttribute) {
     EXPECT_EQ(
         errorOf("<scene>\n<data d_path=\"room.ply\" l_path=\"bad_lights.txt\"/>\n</scene>", tmp),
         tmp.file("bad_lights.txt") + ": line 2: light 2: expected a number, found 'x'");
+}
+
+TEST(SceneXml, TheAcceleratorIsTheBvhUnlessTheSceneAsksForTheKdTree) {
+    TempDir tmp;
+    makeExampleFiles(tmp);
+    const auto accelerator = [&](const std::string& render) {
+        test::writeText(tmp.file("a.xml"),
+                        "<scene><data d_path=\"room.ply\"/>" + render + "</scene>");
+        return readScene(tmp.file("a.xml")).render.accelerator;
+    };
+    EXPECT_EQ(accelerator("<render/>"), RenderSettings::Accelerator::Bvh);
+    EXPECT_EQ(accelerator("<render accelerator=\"bvh\"/>"), RenderSettings::Accelerator::Bvh);
+    EXPECT_EQ(accelerator("<render accelerator=\"kdtree\"/>"), RenderSettings::Accelerator::KdTree);
 }
 
 TEST(SceneXml, CamerasWithFramesAreTheKeysOfACameraPath) {

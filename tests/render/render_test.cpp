@@ -266,6 +266,28 @@ TEST(Render, TheSameSeedGivesTheSameImageWhateverTheThreads) {
     }
 }
 
+TEST(Render, TheBvhTheKdTreeAndBruteForceRenderTheSameImage) {
+    // Montecarlo paths bounce among overlapping discs, each tracer answering every ray:
+    // the same closest hits give the same image, bit for bit.
+    TempDir tmp;
+    writeSphere(tmp.file("sphere.xyz"), 3000, 1.0f);
+    const std::string xml =
+        R"(<scene><camera p_x="0.5" p_y="0.8" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="45"/>
+        <render width="24" height="18" illumination="montecarlo" samples="4" max_depth="3" ambient="0.3 0.3 0.3" ACCEL/>
+        <data d_path="sphere.xyz"/><material diffuse="0.6 0.5 0.4" specular="0.2 0.2 0.2" phong="20"/>
+        <light position="2 2 2" intensity="3 3 3"/></scene>)";
+    const auto renderWith = [&](const std::string& accel) {
+        std::string scene = xml;
+        scene.replace(scene.find("ACCEL"), 5, accel);
+        return render(tmp, scene);
+    };
+    const Image bvh = renderWith(R"(accelerator="bvh")");
+    EXPECT_TRUE(test::sameBits(bvh.rgb, renderWith(R"(accelerator="kdtree")").rgb, "pixels"));
+    EXPECT_TRUE(test::sameBits(bvh.rgb, renderWith(R"(kd_accel="false")").rgb, "pixels"));
+    EXPECT_TRUE(test::sameBits(bvh.rgb, renderWith("").rgb, "pixels"));  // the default
+    EXPECT_GT(*std::max_element(bvh.rgb.begin(), bvh.rgb.end()), 0.1f);
+}
+
 TEST(Render, HardModeAddsAmbientTimesMaterialAmbientAndEmission) {
     // No light: every pixel on the plane is exactly ambient x material ambient + emission,
     // per channel; the background is the ambient environment.

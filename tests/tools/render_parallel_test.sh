@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # A render handed to GNU parallel, as docs/distributed.md tells users to: the room with
 # the bunny split into 5 tile jobs (scripts/render_parallel.sh, 2 at a time) equals the
-# whole render byte for byte, as PNG and as EXR with passes, denoised; and the frames of a
+# whole render byte for byte, as PNG and as EXR with passes, denoised, through the BVH and
+# through one shared k-d tree (KD_TREE=1); and the frames of a
 # camera path rendered as parallel jobs equal the same frames rendered one after another.
 #   render_parallel_test.sh BUILD_DIR SOURCE_DIR
 set -eu
@@ -33,6 +34,12 @@ scene "$cameras" >"$work/room.xml"
 "$BDE_BIN/bde-render" -q "$work/room.xml" -o "$work/whole.png"
 "$src/scripts/render_parallel.sh" "$work/room.xml" 5 "$work/tiles.png" -j 2
 cmp "$work/whole.png" "$work/tiles.png" || fail "the merged PNG differs from the whole render"
+
+# The k-d tree, built once and shared by every job, gives its own whole render too.
+sed 's/<render /<render accelerator="kdtree" /' "$work/room.xml" >"$work/room_kd.xml"
+"$BDE_BIN/bde-render" -q "$work/room_kd.xml" -o "$work/whole_kd.png"
+KD_TREE=1 "$src/scripts/render_parallel.sh" "$work/room_kd.xml" 4 "$work/tiles_kd.png" -j 2
+cmp "$work/whole_kd.png" "$work/tiles_kd.png" || fail "the merged k-d tree PNG differs from its whole render"
 
 "$BDE_BIN/bde-render" -q "$work/room.xml" --passes albedo,noisy,depth -o "$work/whole.exr"
 RENDER_OPTIONS="--passes albedo,noisy,depth" \

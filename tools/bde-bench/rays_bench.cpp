@@ -108,10 +108,16 @@ struct DiscScene {
     render::RenderScene scene;
     const kdtree::SurfelView& view() const { return scene.view; }
     const kdtree::SurfelTree& tree() const { return scene.tree; }
-    double buildSeconds = 0;  // the tree's
-    kdtree::SurfelBvh bvh;
-    double bvhSeconds = 0;
+    double buildSeconds = 0;  // the k-d tree's
+    double bvhSeconds = 0;    // scene.bvh's, built beside it
 };
+
+// Builds the BVH of a scene made with the k-d tree, so that both can trace it.
+double addBvh(render::RenderScene& scene) {
+    const auto start = Clock::now();
+    scene.bvh = kdtree::buildSurfelBvh(scene.view);
+    return secondsSince(start);
+}
 
 DiscScene discScene(std::size_t size, std::size_t rays) {
     DiscScene d;
@@ -131,9 +137,7 @@ DiscScene discScene(std::size_t size, std::size_t rays) {
     render::BuildReport report;
     d.scene = render::buildRenderScene(desc, {d.cloud}, report);
     d.buildSeconds = report.treeSeconds;
-    const auto start = Clock::now();
-    d.bvh = kdtree::buildSurfelBvh(d.scene.view);
-    d.bvhSeconds = secondsSince(start);
+    d.bvhSeconds = addBvh(d.scene);
     return d;
 }
 
@@ -229,9 +233,9 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
 // emitter sampling where the scene asks for it, bounces to its depth) over the scene,
 // traced once by BDE's tree and once by Embree through render::RayQueries: the same
 // integrator, so the two cannot drift apart.
-void comparePaths(const std::string& label, const SceneDesc& sceneDesc,
-                  const render::RenderScene& scene, const EmbreeDiscs& embree, int threads,
-                  int repeat, std::vector<Result>& results) {
+void comparePathsOnce(const std::string& label, const SceneDesc& sceneDesc,
+                      const render::RenderScene& scene, const EmbreeDiscs& embree, int threads,
+                      int repeat, std::vector<Result>& results) {
     SceneDesc desc = sceneDesc;
     desc.render.threads = threads;
     std::vector<double> tOurs, tEmbree;
@@ -256,6 +260,18 @@ void comparePaths(const std::string& label, const SceneDesc& sceneDesc,
                        "embree", median(tEmbree), note});
 }
 
+// comparePathsOnce through the k-d tree and through the BVH (scene.bvh built).
+void comparePaths(const std::string& label, const SceneDesc& sceneDesc, render::RenderScene& scene,
+                  const EmbreeDiscs& embree, int threads, int repeat,
+                  std::vector<Result>& results) {
+    for (auto tracing : {render::RenderScene::Tracing::KdTree, render::RenderScene::Tracing::Bvh}) {
+        scene.tracing = tracing;
+        comparePathsOnce(label + (tracing == render::RenderScene::Tracing::Bvh ? "_bvh" : ""),
+                         sceneDesc, scene, embree, threads, repeat, results);
+    }
+    scene.tracing = render::RenderScene::Tracing::KdTree;
+}
+
 // A closed scene (bench_scenes.h) made as bde-render makes it, at an image size that
 // gives about `paths` paths, its paths compared at each thread count, and both builds.
 void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<PointCloud> clouds,
@@ -267,7 +283,8 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
     desc.render.width = desc.render.height =
         std::max(16, int(std::sqrt(double(o.rays) / desc.render.samples)));
     render::BuildReport report;
-    const render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
+    render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
+    const double bvhSeconds = addBvh(scene);
     const EmbreeDiscs embree(scene.view);
     for (int threads : o.threads)
         comparePaths(label, desc, scene, embree, threads, o.repeat, results);
@@ -276,6 +293,8 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
                   scene.view.count);
     results.push_back(
         {"rays", label + "_build", report.treeSeconds, "embree", embree.buildSeconds(), note});
+    results.push_back(
+        {"rays", label + "_build_bvh", bvhSeconds, "embree", embree.buildSeconds(), note});
 }
 #endif
 
@@ -284,8 +303,9 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
 std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
-        const DiscScene d = discScene(size, o.rays);
-        std::vector<Tracer> tracers{accelTracer("bde", d.tree()), accelTracer("bde_bvh", d.bvh)};
+        DiscScene d = discScene(size, o.rays);
+        std::vector<Tracer> tracers{accelTracer("bde", d.tree()),
+                                    accelTracer("bde_bvh", d.scene.bvh)};
         if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
         const EmbreeDiscs embree(d.view());

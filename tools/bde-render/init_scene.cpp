@@ -98,7 +98,8 @@ std::string initialScene(const std::vector<std::string>& clouds, const std::stri
            "sample_emitters=\"false\" roulette=\"false\"\n"
            "          normal_est=\"false\" est_accel=\"true\" r_func=\"0\" max_dist=\"0\" "
            "min_dist=\"0\"\n"
-           "          kd_accel=\"true\" kd_nodes=\"10\" ambient=\"0.1 0.1 0.1\" exposure=\"1\" "
+           "          kd_accel=\"true\" accelerator=\"bvh\" kd_nodes=\"10\" ambient=\"0.1 0.1 "
+           "0.1\" exposure=\"1\" "
            "threads=\"0\"/>\n";
     xml +=
         "  <!-- Each cloud with its own colours as albedo, or diffuse 0.8 without; add a\n"

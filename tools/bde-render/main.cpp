@@ -306,7 +306,9 @@ int main(int argc, char** argv) {
                    "render frame F of the scene's camera path (<camera frame=\"F\"> keys, "
                    "interpolated); '#'s in the output become F, zero-padded: frame_####.png")
         ->check(CLI::NonNegativeNumber.description(""));
-    app.add_option("--tree", o.tree, "a tree file from bde-kdbuild, instead of building one");
+    app.add_option(
+        "--tree", o.tree,
+        "a k-d tree file from bde-kdbuild, traced instead of building the scene's accelerator");
     app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
         ->check(CLI::Range(0, bde::kMaxThreads).description(""));
     app.add_option("--samples", o.samples, "paths per pixel; wins over samples=")

@@ -302,6 +302,10 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
                 r.minDistance = p.nonNegative(e, a);
             else if (n == "kd_accel")
                 r.kdAccel = p.boolean(e, a);
+            else if (n == "accelerator")
+                r.accelerator = p.choice(e, a, {"kdtree", "bvh"}) == "bvh"
+                                    ? RenderSettings::Accelerator::Bvh
+                                    : RenderSettings::Accelerator::KdTree;
             else if (n == "kd_nodes")
                 r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
             else if (n == "illumination") {
@@ -353,7 +357,7 @@ void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
             return true;
         },
         "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
-        "kd_accel "
+        "kd_accel accelerator "
         "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
         "sample_emitters importance adaptive noise_threshold min_samples denoise passes exr_half "
         "blend "

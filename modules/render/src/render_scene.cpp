@@ -221,20 +221,27 @@ void collectEmitters(RenderScene& out) {
     listEmitterOverlaps(out, emitterPositions);
 }
 
-// The saved tree, checked against the surfels, or one built with the scene's leaf size.
+// The saved k-d tree, checked against the surfels, or the scene's accelerator built
+// (the k-d tree with the scene's leaf size).
 void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report,
                 const Progress& progress) {
-    out.useTree = rs.kdAccel;
+    using Tracing = RenderScene::Tracing;
     if (saved) {
         kdtree::checkTreeMatches(saved->info, out.view, saved->name);
         out.tree = std::move(saved->tree);
         kdtree::attachSurfels(out.tree, out.view);
-        out.useTree = true;
+        out.tracing = Tracing::KdTree;
         report.treeLoaded = true;
-    } else if (out.useTree) {
+    } else if (!rs.kdAccel) {
+        out.tracing = Tracing::BruteForce;
+    } else if (rs.accelerator == RenderSettings::Accelerator::Bvh) {
+        out.bvh = kdtree::buildSurfelBvh(out.view, {}, progress);
+        out.tracing = Tracing::Bvh;
+    } else {
         kdtree::SahOptions so;
         so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
         out.tree = kdtree::buildSurfelTree(out.view, so, progress);
+        out.tracing = Tracing::KdTree;
     }
 }
 

@@ -49,19 +49,32 @@ struct Counters {
     std::size_t camera = 0, shadow = 0, bounce = 0;
 };
 
-// Ray queries through the tree, or by brute force when kd_accel is off. Every function
+// Ray queries through the scene's tree, or by brute force when kd_accel is off (one
+// predictable branch per ray, not a virtual call). Every function
 // below that traces is a template over its tracer, so that renderImage with RayQueries
 // (bde-bench's Embree) runs the very same paths.
 struct TreeTracer {
     const RenderScene& s;
 
     std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        return s.useTree ? kdtree::closestHit(s.tree, r, tMin, tMax, ignore)
-                         : kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore);
+        switch (s.tracing) {
+            case RenderScene::Tracing::Bvh:
+                return kdtree::closestHit(s.bvh, r, tMin, tMax, ignore);
+            case RenderScene::Tracing::KdTree:
+                return kdtree::closestHit(s.tree, r, tMin, tMax, ignore);
+            default:
+                return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore);
+        }
     }
     bool occluded(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        return s.useTree ? kdtree::anyHit(s.tree, r, tMin, tMax, ignore)
-                         : kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore).has_value();
+        switch (s.tracing) {
+            case RenderScene::Tracing::Bvh:
+                return kdtree::anyHit(s.bvh, r, tMin, tMax, ignore);
+            case RenderScene::Tracing::KdTree:
+                return kdtree::anyHit(s.tree, r, tMin, tMax, ignore);
+            default:
+                return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore).has_value();
+        }
     }
 };
 

@@ -51,6 +51,10 @@ struct RenderSettings {
     enum class Surfel { Disc, Sphere };
     enum class Illumination { Unlit, Hard, MonteCarlo };
     enum class Sampler { Random, Deterministic, Qmc };
+    /// The tree rays are traced through: the thesis's SAH k-d tree, or the 4-wide BVH
+    /// (every surfel in one leaf; faster to build, and faster on closed scenes of
+    /// overlapping discs: docs/performance.md).
+    enum class Accelerator { KdTree, Bvh };
     int width = 640, height = 480;
     Surfel surfel = Surfel::Disc;
     std::optional<float> surfelRadius;  ///< unset: auto (from the neighbour spacing)
@@ -60,8 +64,9 @@ struct RenderSettings {
     float weightExponent = 0.0f;        ///< r_func
     float maxDistance = 0.0f;           ///< max_dist: neighbour radius (0: 16 nearest)
     float minDistance = 0.0f;           ///< min_dist
-    bool kdAccel = true;                ///< rays through the k-d tree (false: brute force)
-    int kdNodes = 10;                   ///< leaf size: at most this many surfels make a leaf
+    bool kdAccel = true;                ///< rays through a tree (false: brute force)
+    Accelerator accelerator = Accelerator::Bvh;  ///< which tree, when kdAccel
+    int kdNodes = 10;  ///< the k-d tree's leaf size: at most this many surfels make a leaf
     Illumination illumination = Illumination::Hard;
     int samples = 16;  ///< paths per pixel (montecarlo)
     Sampler sampler = Sampler::Qmc;

@@ -22,8 +22,8 @@ struct DenoiseOptions {
 };
 
 /// The denoised image. `passes` must hold albedo, normal, depth and variance of `noisy`'s
-/// size (renderImage fills them; emission too, else none is assumed); pixels that saw nothing (depth kNoDepth) are copied and
-/// never mixed into others. Deterministic; OpenMP over rows.
+/// size (renderImage fills them; emission too, else none is assumed); pixels that saw nothing
+/// (depth kNoDepth) are copied and never mixed into others. Deterministic; OpenMP over rows.
 Image denoise(const Image& noisy, const ImagePasses& passes, const DenoiseOptions& options = {});
 
 }  // namespace bde::render

@@ -13,6 +13,7 @@
 #include "bde/core/point_cloud.h"
 #include "bde/core/scene.h"
 #include "bde/kdtree/point_tree.h"
+#include "bde/kdtree/surfel_bvh.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
 
@@ -35,8 +36,12 @@ struct RenderScene {
     std::vector<float> emitterCdf;
     std::vector<std::uint32_t> emitterOverlapStart, emitterOverlaps;
     kdtree::SurfelView view;  ///< over the arrays above
+    /// How rays are traced: through `tree`, through `bvh`, or (kd_accel false) by testing
+    /// every surfel. Only the one in use is built.
+    enum class Tracing { KdTree, Bvh, BruteForce };
+    Tracing tracing = Tracing::KdTree;
     kdtree::SurfelTree tree;
-    bool useTree = true;  ///< kd_accel; false: every ray tests every surfel
+    kdtree::SurfelBvh bvh;
 
     std::size_t size() const { return radii.size(); }
     RenderScene() = default;
@@ -85,7 +90,7 @@ SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
 struct BuildProgress {
     Progress normals;  ///< estimating the normals of clouds without them (discs)
     Progress radii;    ///< radii from the spacing (surfel_radius auto)
-    Progress tree;     ///< building the SAH tree (no saved tree)
+    Progress tree;     ///< building the k-d tree or the BVH (no saved tree)
 };
 
 /// Builds the render scene from the description and one loaded cloud per
