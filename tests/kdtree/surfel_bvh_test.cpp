@@ -59,7 +59,7 @@ TEST_P(SurfelBvhShapes, ClosestHitMatchesBruteForce) {
 TEST_P(SurfelBvhShapes, AnyLeafSizeGivesTheSameHits) {
     Surfels s = randomSurfels(3000, 4);
     SurfelView v = s.view(GetParam());
-    for (std::uint32_t leaf : {1u, 2u, 4u, 16u, 64u}) {
+    for (std::uint32_t leaf : {1u, 2u, 3u, 4u, 5u, 16u, 64u}) {  // whole and partial groups
         SCOPED_TRACE("leaf " + std::to_string(leaf));
         BvhOptions o;
         o.maxLeaf = leaf;
@@ -93,7 +93,7 @@ TEST(SurfelBvh, ListsEverySurfelOnceAndLeavesOutTheInvalid) {
     expected.erase(expected.begin() + 40);
     expected.erase(expected.begin() + 17);
     EXPECT_EQ(listed, expected);
-    EXPECT_EQ(bvh.records.size(), SurfelBvh::kRecord * listed.size());
+    EXPECT_EQ(bvh.records.size(), SurfelBvh::kRecord * (listed.size() + SurfelBvh::kGroup - 1));
 }
 
 TEST(SurfelBvh, NoRayLeaksThroughTheSeamsOfATiledPlane) {

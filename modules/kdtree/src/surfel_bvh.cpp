@@ -455,6 +455,9 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
     bvh.indices.resize(refs.size());
     for (std::size_t k = 0; k < refs.size(); ++k) bvh.indices[k] = refs[k].surfel;
     bvh.records = detail::packRecords(bvh.indices, surfels);
+    // The leaf tests read records four at a time: the last leaf's group may reach past
+    // its end by three records, which are never counted.
+    bvh.records.resize(bvh.records.size() + SurfelBvh::kRecord * (SurfelBvh::kGroup - 1), 0.0f);
     meter.finish();
     return bvh;
 }
@@ -570,6 +573,101 @@ struct Pending {
 // the binary depth (below kMaxBinaryDepth + 32).
 constexpr int kStackSize = 3 * (kMaxBinaryDepth + 32) + 4;
 
+// A leaf's discs tested four at a time, with the arithmetic of discHit in the same order
+// (so the same t to the bit): records [0, count) from `records`, lanes past `count` and
+// surfel `ignore` masked out. Spheres, and builds without SSE, use the scalar loop.
+#if defined(__SSE2__)
+struct DiscLanes {
+    __m128 t;   // the hit distance, or infinity
+    __m128 id;  // the surfel indices, as float bits
+};
+
+inline DiscLanes discHits4(const float* rec, int lanes, const Ray& ray, float tMin, float tMax,
+                           std::uint32_t ignore) {
+    constexpr std::size_t R = SurfelBvh::kRecord;
+    __m128 cx = _mm_loadu_ps(rec), cy = _mm_loadu_ps(rec + R), cz = _mm_loadu_ps(rec + 2 * R),
+           r2 = _mm_loadu_ps(rec + 3 * R);
+    _MM_TRANSPOSE4_PS(cx, cy, cz, r2);
+    __m128 nx = _mm_loadu_ps(rec + 4), ny = _mm_loadu_ps(rec + R + 4),
+           nz = _mm_loadu_ps(rec + 2 * R + 4), id = _mm_loadu_ps(rec + 3 * R + 4);
+    _MM_TRANSPOSE4_PS(nx, ny, nz, id);
+    const __m128 ox = _mm_set1_ps(ray.origin.x()), oy = _mm_set1_ps(ray.origin.y()),
+                 oz = _mm_set1_ps(ray.origin.z());
+    const __m128 dx = _mm_set1_ps(ray.direction.x()), dy = _mm_set1_ps(ray.direction.y()),
+                 dz = _mm_set1_ps(ray.direction.z());
+    const __m128 denom =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz));
+    const __m128 num = _mm_add_ps(
+        _mm_add_ps(_mm_mul_ps(nx, _mm_sub_ps(cx, ox)), _mm_mul_ps(ny, _mm_sub_ps(cy, oy))),
+        _mm_mul_ps(nz, _mm_sub_ps(cz, oz)));
+    const __m128 t = _mm_div_ps(num, denom);
+    const __m128 px = _mm_sub_ps(_mm_add_ps(ox, _mm_mul_ps(t, dx)), cx);
+    const __m128 py = _mm_sub_ps(_mm_add_ps(oy, _mm_mul_ps(t, dy)), cy);
+    const __m128 pz = _mm_sub_ps(_mm_add_ps(oz, _mm_mul_ps(t, dz)), cz);
+    const __m128 d2 =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(px, px), _mm_mul_ps(py, py)), _mm_mul_ps(pz, pz));
+    __m128 hit = _mm_and_ps(
+        _mm_cmpneq_ps(denom, _mm_setzero_ps()),
+        _mm_and_ps(_mm_cmpgt_ps(t, _mm_set1_ps(tMin)), _mm_cmplt_ps(t, _mm_set1_ps(tMax))));
+    hit = _mm_and_ps(hit, _mm_cmple_ps(d2, r2));
+    const __m128i same = _mm_cmpeq_epi32(_mm_castps_si128(id), _mm_set1_epi32(int(ignore)));
+    hit = _mm_andnot_ps(_mm_castsi128_ps(same), hit);
+    static const std::int32_t kLaneMasks[5][4] = {
+        {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
+    hit = _mm_and_ps(hit, _mm_loadu_ps(reinterpret_cast<const float*>(kLaneMasks[lanes])));
+    const __m128 inf = _mm_set1_ps(kInf);
+    return {_mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, inf)), id};
+}
+
+inline void closestInDiscs(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
+                           std::uint32_t ignore, float& best, std::uint32_t& hit) {
+    for (std::uint32_t k = 0; k < count; k += SurfelBvh::kGroup, rec += 4 * SurfelBvh::kRecord) {
+        const DiscLanes l =
+            discHits4(rec, int(std::min<std::uint32_t>(4, count - k)), ray, tMin, best, ignore);
+        const int found = _mm_movemask_ps(_mm_cmplt_ps(l.t, _mm_set1_ps(kInf)));
+        if (!found) continue;
+        alignas(16) float t[4];
+        alignas(16) std::uint32_t id[4];
+        _mm_store_ps(t, l.t);
+        _mm_store_ps(reinterpret_cast<float*>(id), l.id);
+        for (int lane = 0; lane < 4; ++lane)  // the first of equal distances, as in order
+            if (t[lane] < best) best = t[lane], hit = id[lane];
+    }
+}
+
+inline bool anyInDiscs(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
+                       float tMax, std::uint32_t ignore) {
+    for (std::uint32_t k = 0; k < count; k += SurfelBvh::kGroup, rec += 4 * SurfelBvh::kRecord) {
+        const DiscLanes l =
+            discHits4(rec, int(std::min<std::uint32_t>(4, count - k)), ray, tMin, tMax, ignore);
+        if (_mm_movemask_ps(_mm_cmplt_ps(l.t, _mm_set1_ps(kInf)))) return true;
+    }
+    return false;
+}
+#endif
+
+template <SurfelShape kShape>
+inline void closestInLeaf(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
+                          std::uint32_t ignore, float& best, std::uint32_t& hit) {
+#if defined(__SSE2__)
+    if constexpr (kShape == SurfelShape::Disc)
+        return closestInDiscs(rec, count, ray, tMin, ignore, best, hit);
+#endif
+    detail::closestInRecords<kShape>(rec, rec + SurfelBvh::kRecord * count, ray, tMin, ignore, best,
+                                     hit);
+}
+
+template <SurfelShape kShape>
+inline bool anyInLeaf(const float* rec, std::uint32_t count, const Ray& ray, float tMin, float tMax,
+                      std::uint32_t ignore) {
+#if defined(__SSE2__)
+    if constexpr (kShape == SurfelShape::Disc)
+        return anyInDiscs(rec, count, ray, tMin, tMax, ignore);
+#endif
+    return detail::anyInRecords<kShape>(rec, rec + SurfelBvh::kRecord * count, ray, tMin, tMax,
+                                        ignore);
+}
+
 template <SurfelShape kShape>
 std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
                                 std::uint32_t ignore) {
@@ -586,8 +684,7 @@ std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin
         if (p.t > best) continue;  // entered beyond the closest hit so far
         if (p.count > 0) {
             const float* begin = records + SurfelBvh::kRecord * p.child;
-            detail::closestInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray, tMin,
-                                             ignore, best, hit);
+            closestInLeaf<kShape>(begin, p.count, ray, tMin, ignore, best, hit);
             continue;
         }
         const BvhNode& node = bvh.nodes[p.child];
@@ -620,9 +717,7 @@ bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std:
         const Pending p = stack[--top];
         if (p.count > 0) {
             const float* begin = records + SurfelBvh::kRecord * p.child;
-            if (detail::anyInRecords<kShape>(begin, begin + SurfelBvh::kRecord * p.count, ray, tMin,
-                                             tMax, ignore))
-                return true;
+            if (anyInLeaf<kShape>(begin, p.count, ray, tMin, tMax, ignore)) return true;
             continue;
         }
         const BvhNode& node = bvh.nodes[p.child];

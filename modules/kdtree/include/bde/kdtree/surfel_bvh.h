@@ -22,13 +22,14 @@
 namespace bde::kdtree {
 
 /// Build parameters. The costs are relative: one surfel test against one visit of a
-/// four-wide node (four box tests and the ordering of the boxes met), which measured
-/// about four surfel tests on 500k-surfel scenes: at 1 the leaves average 1.3 surfels and
-/// the build takes twice as long for the same ray rate.
+/// four-wide node (four box tests and the ordering of the boxes met). Discs are tested
+/// four at a time, so a visit costs about as much as eight disc tests, and leaves of up
+/// to 16 surfels pay: measured on a closed sphere of 33k overlapping discs, 1.33 Mrays/s
+/// with (4, 8 surfels), 1.55 with these.
 struct BvhOptions {
     float intersectCost = 1.0f;  ///< cost of one ray-surfel test
-    float traversalCost = 4.0f;  ///< cost of one node visit
-    std::uint32_t maxLeaf = 8;   ///< no leaf holds more surfels (unless they cannot be split)
+    float traversalCost = 8.0f;  ///< cost of one node visit
+    std::uint32_t maxLeaf = 16;  ///< no leaf holds more surfels (unless they cannot be split)
 };
 
 /// A node of four children, their boxes stored axis by axis so that one ray is tested
@@ -56,9 +57,11 @@ struct SurfelBvh {
     BvhOptions options;
     SurfelShape shape = SurfelShape::Disc;
     /// The surfels in leaf order, kRecord floats each (centre xyz, radius^2, normal xyz,
-    /// surfel index as bits), as SurfelTree::leafSurfels.
+    /// surfel index as bits), as SurfelTree::leafSurfels, and kGroup - 1 records of
+    /// padding: a leaf's discs are tested kGroup at a time.
     std::vector<float> records;
     static constexpr std::size_t kRecord = 8;
+    static constexpr std::uint32_t kGroup = 4;
 };
 
 /// Builds the hierarchy over every surfel of `surfels` (a surfel with a non-finite centre
