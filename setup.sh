@@ -90,10 +90,11 @@ demo() {
   echo "== Normals of the Stanford bunny (35,947 points), oriented outwards, compared with PCL"
   "$bin/bde-normals" "$ROOT/data/bun_zipper.ply" "$out/bunny_normals.ply" -k 16 --orient mst --compare-pcl
   echo
-  echo "== The demo scene (scenes/cornell_*.xml): its SAH k-d tree, then two renders"
+  echo "== The demo scene (scenes/cornell_*.xml): hard shadows through its saved SAH k-d tree,"
+  echo "   then global illumination through the BVH bde-render builds itself (the default)"
   "$bin/bde-kdbuild" "$ROOT/scenes/cornell_mc.xml" -o "$out/cornell.kdt"
   "$bin/bde-render" "$ROOT/scenes/cornell_hard.xml" --tree "$out/cornell.kdt"
-  "$bin/bde-render" "$ROOT/scenes/cornell_mc.xml" --tree "$out/cornell.kdt"
+  "$bin/bde-render" "$ROOT/scenes/cornell_mc.xml"
   echo
   echo "== Quick looks with bde-view (headless: xvfb-run gives it an X server)"
   local xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
 
     bde::bench::RaysBenchOptions rays;
     CLI::App* rc =
-        app.add_subcommand("rays", "ray casting: the SAH tree against brute force and Embree");
+        app.add_subcommand("rays", "ray casting: the BVH and the SAH k-d tree against brute force and Embree");
     rc->add_option("--sizes", rays.sizes, "disc surfels per scene")
         ->delimiter(',')
         ->capture_default_str();

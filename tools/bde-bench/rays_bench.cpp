@@ -107,15 +107,17 @@ struct DiscScene {
     SceneDesc desc;
     render::RenderScene scene;
     const kdtree::SurfelView& view() const { return scene.view; }
-    const kdtree::SurfelTree& tree() const { return scene.tree; }
-    double buildSeconds = 0;  // the k-d tree's
-    double bvhSeconds = 0;    // scene.bvh's, built beside it
+    double buildSeconds = 0;   // the BVH's, as bde-render builds it
+    double kdTreeSeconds = 0;  // scene.tree's, built beside it
 };
 
-// Builds the BVH of a scene made with the k-d tree, so that both can trace it.
-double addBvh(render::RenderScene& scene) {
+// Builds the k-d tree of a scene made with its default accelerator (the BVH), with the
+// scene's leaf size, so that both can trace it.
+double addKdTree(render::RenderScene& scene, const SceneDesc& desc) {
     const auto start = Clock::now();
-    scene.bvh = kdtree::buildSurfelBvh(scene.view);
+    kdtree::SahOptions so;
+    so.maxLeaf = static_cast<std::uint32_t>(desc.render.kdNodes);
+    scene.tree = kdtree::buildSurfelTree(scene.view, so);
     return secondsSince(start);
 }
 
@@ -137,7 +139,7 @@ DiscScene discScene(std::size_t size, std::size_t rays) {
     render::BuildReport report;
     d.scene = render::buildRenderScene(desc, {d.cloud}, report);
     d.buildSeconds = report.treeSeconds;
-    d.bvhSeconds = addBvh(d.scene);
+    d.kdTreeSeconds = addKdTree(d.scene, desc);
     return d;
 }
 
@@ -194,7 +196,7 @@ Tracer embreeTracer(const EmbreeDiscs& embree) {
 #endif
 
 // Every tracer on one ray set (closest or any hit), interleaved over the repetitions;
-// one result per peer against "bde".
+// one result per peer against each of ours.
 void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool any, int threads,
                      int repeat, const std::string& label, std::vector<Result>& results) {
     std::map<std::string, std::vector<double>> times;
@@ -209,7 +211,7 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
             // Seconds for the whole set (brute force: extrapolated).
             times[t.name].push_back(secondsSince(start) * double(set.rays.size()) / double(n));
         }
-    // Each of ours (the k-d tree, "bde", and the BVH, "bde_bvh") against each peer.
+    // Each of ours (the BVH, "bde", and the k-d tree, "bde_kdtree") against each peer.
     for (const Tracer& us : tracers) {
         if (us.name.rfind("bde", 0) != 0) continue;
         const double ours = median(times[us.name]);
@@ -222,7 +224,7 @@ void compareOnRaySet(const std::vector<Tracer>& tracers, const RaySet& set, bool
                           set.rays.size() / ours / 1e6, t.name.c_str(),
                           set.rays.size() / median(times[t.name]) / 1e6,
                           agreement(answers[us.name], answers[t.name], n), n);
-            results.push_back({"rays", label + (us.name == "bde" ? "" : "_bvh"), ours, t.name,
+            results.push_back({"rays", label + (us.name == "bde" ? "" : "_kdtree"), ours, t.name,
                                median(times[t.name]), note});
         }
     }
@@ -260,16 +262,18 @@ void comparePathsOnce(const std::string& label, const SceneDesc& sceneDesc,
                        "embree", median(tEmbree), note});
 }
 
-// comparePathsOnce through the k-d tree and through the BVH (scene.bvh built).
+// comparePathsOnce through the BVH (the renderer's default) and the k-d tree (built
+// beside it by addKdTree).
 void comparePaths(const std::string& label, const SceneDesc& sceneDesc, render::RenderScene& scene,
                   const EmbreeDiscs& embree, int threads, int repeat,
                   std::vector<Result>& results) {
-    for (auto tracing : {render::RenderScene::Tracing::KdTree, render::RenderScene::Tracing::Bvh}) {
+    using Tracing = render::RenderScene::Tracing;
+    for (Tracing tracing : {Tracing::Bvh, Tracing::KdTree}) {
         scene.tracing = tracing;
-        comparePathsOnce(label + (tracing == render::RenderScene::Tracing::Bvh ? "_bvh" : ""),
-                         sceneDesc, scene, embree, threads, repeat, results);
+        comparePathsOnce(label + (tracing == Tracing::KdTree ? "_kdtree" : ""), sceneDesc, scene,
+                         embree, threads, repeat, results);
     }
-    scene.tracing = render::RenderScene::Tracing::KdTree;
+    scene.tracing = Tracing::Bvh;
 }
 
 // A closed scene (bench_scenes.h) made as bde-render makes it, at an image size that
@@ -284,7 +288,7 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
         std::max(16, int(std::sqrt(double(o.rays) / desc.render.samples)));
     render::BuildReport report;
     render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
-    const double bvhSeconds = addBvh(scene);
+    const double kdTreeSeconds = addKdTree(scene, desc);
     const EmbreeDiscs embree(scene.view);
     for (int threads : o.threads)
         comparePaths(label, desc, scene, embree, threads, o.repeat, results);
@@ -294,7 +298,7 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
     results.push_back(
         {"rays", label + "_build", report.treeSeconds, "embree", embree.buildSeconds(), note});
     results.push_back(
-        {"rays", label + "_build_bvh", bvhSeconds, "embree", embree.buildSeconds(), note});
+        {"rays", label + "_build_kdtree", kdTreeSeconds, "embree", embree.buildSeconds(), note});
 }
 #endif
 
@@ -304,8 +308,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
         DiscScene d = discScene(size, o.rays);
-        std::vector<Tracer> tracers{accelTracer("bde", d.tree()),
-                                    accelTracer("bde_bvh", d.scene.bvh)};
+        std::vector<Tracer> tracers{accelTracer("bde", d.scene.bvh),
+                                    accelTracer("bde_kdtree", d.scene.tree)};
         if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
         const EmbreeDiscs embree(d.view());
@@ -330,8 +334,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
                       size);
         results.push_back({"rays", std::to_string(size) + "_build", d.buildSeconds, "embree",
                            embree.buildSeconds(), note});
-        results.push_back({"rays", std::to_string(size) + "_build_bvh", d.bvhSeconds, "embree",
-                           embree.buildSeconds(), note});
+        results.push_back({"rays", std::to_string(size) + "_build_kdtree", d.kdTreeSeconds,
+                           "embree", embree.buildSeconds(), note});
 #endif
     }
 #ifdef BDE_HAVE_EMBREE

@@ -15,10 +15,10 @@ namespace bde::kdtree::detail {
 
 constexpr std::size_t kRecordFloats = 8;
 
-/// The records of surfels indices[0..], in that order. Throws UsageError for discs
-/// without normals.
-std::vector<float> packRecords(const std::vector<std::uint32_t>& indices,
-                               const SurfelView& surfels);
+/// The records of surfels indices[0..], in that order, then `padding` zeroed records.
+/// Throws UsageError for discs without normals.
+std::vector<float> packRecords(const std::vector<std::uint32_t>& indices, const SurfelView& surfels,
+                               std::size_t padding = 0);
 
 /// The ray test on one record, for one shape (chosen once per query, not per surfel).
 template <SurfelShape kShape>

@@ -454,10 +454,9 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
     reserveHugePages(bvh.indices, refs.size());
     bvh.indices.resize(refs.size());
     for (std::size_t k = 0; k < refs.size(); ++k) bvh.indices[k] = refs[k].surfel;
-    bvh.records = detail::packRecords(bvh.indices, surfels);
     // The leaf tests read records four at a time: the last leaf's group may reach past
     // its end by three records, which are never counted.
-    bvh.records.resize(bvh.records.size() + SurfelBvh::kRecord * (SurfelBvh::kGroup - 1), 0.0f);
+    bvh.records = detail::packRecords(bvh.indices, surfels, SurfelBvh::kGroup - 1);
     meter.finish();
     return bvh;
 }

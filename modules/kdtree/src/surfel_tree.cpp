@@ -19,6 +19,7 @@
 
 #include "bde/core/check.h"
 #include "bde/core/error.h"
+
 #include "leaf_records.h"
 
 namespace bde::kdtree {
@@ -424,8 +425,8 @@ bool anyHitOf(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
         tree, ray, tMin, tMax,
         [&](std::uint32_t begin, std::uint32_t end) {
             found = detail::anyInRecords<kShape>(records + SurfelTree::kLeafRecord * begin,
-                                                 records + SurfelTree::kLeafRecord * end, ray,
-                                                 tMin, tMax, ignore);
+                                                 records + SurfelTree::kLeafRecord * end, ray, tMin,
+                                                 tMax, ignore);
             return found;
         },
         [&] { return tMax; });
