@@ -4,7 +4,7 @@
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   one target
 #   scripts/fuzz.sh all SECONDS [libFuzzer options...]      every target, one after another
 #   scripts/fuzz.sh regressions                             every kept input once, no fuzzing
-# TARGET: bde pcd ply xyz las stream scene_xml light_file surfel_tree point_tree.
+# TARGET: bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree.
 # Builds build-fuzz/ with clang on first use (FUZZ_BUILD_DIR overrides). The corpus of a
 # target grows in build-fuzz/corpus/TARGET, seeded from data/, scenes/ and fuzz/seeds/;
 # a finding's input is saved as fuzz/regressions/TARGET/<kind>-<hash>: fix the parser and
@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 BUILD=${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}
-TARGETS=(bde pcd ply xyz las stream scene_xml light_file surfel_tree point_tree)
+TARGETS=(bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree)
 
 usage() { sed -n '3,6p' "$0" >&2; exit 1; }
 [ $# -ge 1 ] || usage

@@ -39,6 +39,8 @@ add_executable(bde_io_tests
   io/stream_test.cpp
 )
 target_link_libraries(bde_io_tests PRIVATE bde::io bde::kdtree bde_test_support bde_warnings)
+# The surfel_bvh fuzz target's property, read on its kept inputs.
+target_include_directories(bde_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 gtest_discover_tests(bde_io_tests)
 
 # The only test executable that links PCL: our readers and writers against PCL's.

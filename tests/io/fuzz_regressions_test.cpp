@@ -13,6 +13,7 @@
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
 
+#include "surfel_bvh_check.h"
 #include "test_support.h"
 
 namespace bde::io {
@@ -89,6 +90,11 @@ const std::map<std::string, Parser>& parsers() {
          [](auto b, auto& n) {
              kdtree::PointTreeFileInfo info;
              kdtree::decodePointTree(b, n, info);
+         }},
+        {"surfel_bvh",
+         [](auto b, auto& n) {
+             if (!fuzz::bvhAgreesWithBruteForce(b))
+                 throw InternalError(n + ": the BVH and brute force disagree");
          }},
     };
     return table;

@@ -161,6 +161,28 @@ TEST(SurfelBvh, CoincidentSurfelsStayWithinTheTraversalsDepth) {
     EXPECT_FALSE(anyHit(bvh, Ray{{0.5f, 0.5f, 2.0f}, {0, 0, 1}}, 0.0f, 10.0f));
 }
 
+TEST(SurfelBvh, SurfelsAtTheEdgeOfFloatsRangeNeitherCrashNorHideOthers) {
+    // Centres and radii near FLT_MAX overflow the boxes and the centre sums to infinity:
+    // the binning must neither index outside its bins nor lose the ordinary surfels.
+    Surfels s = randomSurfels(2000, 8);
+    const float huge = 3e38f;
+    for (int i = 0; i < 40; ++i) {
+        const float sign = i % 2 ? 1.0f : -1.0f;
+        s.centers.insert(s.centers.end(), {sign * huge, huge * (i % 3 == 0), -sign * huge});
+        s.normals.insert(s.normals.end(), {0, 0, 1});
+        s.radii.push_back(i % 4 == 0 ? huge : 1.0f);
+    }
+    const SurfelView v = s.view(SurfelShape::Disc);
+    SurfelBvh bvh = buildSurfelBvh(v, {});
+    EXPECT_EQ(bvh.indices.size(), v.count);
+    std::mt19937 rng(12);
+    for (int i = 0; i < 2000; ++i) {
+        Ray ray = randomRay(rng);
+        expectSameHit(closestHit(bvh, ray, 0.0f, 100.0f),
+                      closestHitBruteForce(v, ray, 0.0f, 100.0f));
+    }
+}
+
 TEST(SurfelBvh, RejectsOptionsOutOfRange) {
     Surfels s = randomSurfels(10, 1);
     BvhOptions o;

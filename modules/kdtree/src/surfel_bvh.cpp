@@ -107,7 +107,12 @@ struct Binning {
             scale[a] = a < 3 && extent[a] > 0 ? float(bins) * (1 - 1e-6f) / extent[a] : 0.0f;
     }
     Vec4 position(const PrimRef& p) const { return (p.centre2() - origin) * scale; }
-    int bin(Vec4 position, int axis) const { return std::min(bins - 1, int(position[axis])); }
+    // Clamped before the conversion: a centre past float's range (a box of 1e38 plus
+    // 1e38) gives infinity or NaN here, whose conversion to int is undefined.
+    int bin(Vec4 position, int axis) const {
+        const float f = position[axis];
+        return f > 0 ? int(std::min(f, float(bins - 1))) : 0;
+    }
     int bin(const PrimRef& p, int axis) const { return bin(position(p), axis); }
 };
 
@@ -507,10 +512,11 @@ BvhStatistics statistics(const SurfelBvh& bvh) {
 
 namespace {
 
-// pbrt-v3's gamma(3) (section 3.9.2): the far end of a box's interval is widened by
-// 1 + 2 gamma(3), so that rounding never culls a box the ray meets.
-constexpr float kFarScale =
-    1.0f + 2.0f * (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
+// pbrt-v3's gamma(3) (section 3.9.2): a box's interval [enter, leave] is widened to
+// [enter (1 - 2 gamma(3)), leave (1 + 2 gamma(3))], so that rounding never culls a box
+// the ray meets, nor one entered just before the closest hit so far (enter >= 0).
+constexpr float kGamma3 = (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
+constexpr float kFarScale = 1.0f + 2.0f * kGamma3, kNearScale = 1.0f - 2.0f * kGamma3;
 
 // A ray prepared for box tests: origin, reciprocal direction, and which corner is near.
 struct BoxRay {
@@ -542,6 +548,7 @@ int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, fl
         leave = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(farPlane, o), inv), leave);
     }
     leave = _mm_mul_ps(leave, _mm_set1_ps(kFarScale));
+    enter = _mm_mul_ps(enter, _mm_set1_ps(kNearScale));
     _mm_storeu_ps(tNear, enter);
     return _mm_movemask_ps(_mm_cmple_ps(enter, leave));
 #else
@@ -556,8 +563,8 @@ int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, fl
             enter = t0 > enter ? t0 : enter;  // maxps and minps, NaN as above
             leave = t1 < leave ? t1 : leave;
         }
-        tNear[l] = enter;
-        mask |= (enter <= leave * kFarScale) << l;
+        tNear[l] = enter * kNearScale;
+        mask |= (tNear[l] <= leave * kFarScale) << l;
     }
     return mask;
 #endif

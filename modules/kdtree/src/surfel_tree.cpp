@@ -29,8 +29,15 @@ Eigen::AlignedBox3f SurfelView::bounds(std::size_t i) const {
     const float r = radius(i);
     Eigen::Vector3f extent = Eigen::Vector3f::Constant(r);
     if (shape == SurfelShape::Disc) {
+        // r sqrt(1 - n_a^2), written as r sqrt(n_b^2 + n_c^2): for a disc within a few
+        // degrees of axis a, 1 - n_a^2 cancels to 0 in float (n_a = cos 1e-4 rounds to 1),
+        // which made the box flat where the disc still leans 1e-4 r out of its plane.
+        // Below 1e-30 the squares underflow (a tilt of 1e-37 would vanish): hypot then.
         const Eigen::Vector3f n = normal(i);
-        for (int a = 0; a < 3; ++a) extent[a] = r * std::sqrt(std::max(0.0f, 1.0f - n[a] * n[a]));
+        for (int a = 0; a < 3; ++a) {
+            const float nb = n[(a + 1) % 3], nc = n[(a + 2) % 3], s = nb * nb + nc * nc;
+            extent[a] = r * (s > 1e-30f ? std::sqrt(s) : std::hypot(nb, nc));
+        }
     }
     return {c - extent, c + extent};
 }
@@ -456,7 +463,9 @@ std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ra
     float best = tMax;
     std::uint32_t hit = UINT32_MAX;
     for (std::size_t i = 0; i < surfels.count; ++i) {
-        if (i == ignore || !surfels.center(i).allFinite()) continue;
+        // Left out as both trees leave it out: a non-finite centre or radius.
+        if (i == ignore || !surfels.center(i).allFinite() || !std::isfinite(surfels.radius(i)))
+            continue;
         const float t = intersectSurfel(surfels, i, ray, tMin, best);
         if (t >= 0 && t < best) {
             best = t;

@@ -74,7 +74,8 @@ std::optional<Hit> closestHit(const SurfelTree& tree, const Ray& ray, float tMin
 bool anyHit(const SurfelTree& tree, const Ray& ray, float tMin, float tMax,
             std::uint32_t ignore = UINT32_MAX);
 
-/// The same answers by testing every surfel: the reference for tests and benchmarks.
+/// The same answers by testing every surfel (but those with a non-finite centre or
+/// radius, which the trees leave out): the reference for tests and benchmarks.
 std::optional<Hit> closestHitBruteForce(const SurfelView& surfels, const Ray& ray, float tMin,
                                         float tMax, std::uint32_t ignore = UINT32_MAX);
 

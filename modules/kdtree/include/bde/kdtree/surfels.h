@@ -35,7 +35,8 @@ struct SurfelView {
         return Eigen::Map<const Eigen::Vector3f>(normals + 3 * i);
     }
     /// Exact bounds of surfel i: a disc of radius r with unit normal n reaches
-    /// r sqrt(1 - n_a^2) along axis a; a sphere r.
+    /// r sqrt(1 - n_a^2) = r sqrt(n_b^2 + n_c^2) along axis a (computed in the second form,
+    /// which does not cancel for nearly axis-aligned discs); a sphere r.
     Eigen::AlignedBox3f bounds(std::size_t i) const;
 };
 
