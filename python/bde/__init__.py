@@ -46,6 +46,7 @@ from ._bde import (  # noqa: F401  (the compiled half: its docstrings are the re
     BuildReport,
     PointTree,
     SurfelTree,
+    SurfelBvh,
     estimate_normals,
     estimate_normals_at,
     orient_towards_viewpoint,

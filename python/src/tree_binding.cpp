@@ -16,6 +16,7 @@
 
 #include "bde/core/error.h"
 #include "bde/kdtree/point_tree.h"
+#include "bde/kdtree/surfel_bvh.h"
 #include "bde/kdtree/surfel_radius.h"
 #include "bde/kdtree/surfel_tree.h"
 
@@ -127,11 +128,15 @@ void bindPointTree(py::module_& m) {
              py::arg("queries"), py::arg("radius"), py::arg("threads") = 0);
 }
 
-// A tree with its surfels attached, and how many surfels it was built over.
-struct PythonSurfelTree {
-    kdtree::SurfelTree tree;
+// A tree (kdtree::SurfelTree or SurfelBvh) with its surfels attached, and how many
+// surfels it was built over.
+template <typename Tree>
+struct PythonSurfels {
+    Tree tree;
     std::size_t surfels = 0;
 };
+using PythonSurfelTree = PythonSurfels<kdtree::SurfelTree>;
+using PythonSurfelBvh = PythonSurfels<kdtree::SurfelBvh>;
 
 kdtree::SurfelShape parseShape(const std::string& name) {
     if (name == "disc") return kdtree::SurfelShape::Disc;
@@ -139,9 +144,11 @@ kdtree::SurfelShape parseShape(const std::string& name) {
     throw UsageError("shape '" + name + "': expected 'disc' or 'sphere'");
 }
 
-PythonSurfelTree buildTree(const InArray<float>& centers,
-                           const std::optional<InArray<float>>& normals, const py::object& radii,
-                           const std::string& shape, std::uint32_t leafSize) {
+// The view of Python's arrays that either tree is built over; `perSurfel` keeps a radii
+// array alive while it is.
+kdtree::SurfelView surfelView(const InArray<float>& centers,
+                              const std::optional<InArray<float>>& normals, const py::object& radii,
+                              const std::string& shape, std::optional<InArray<float>>& perSurfel) {
     kdtree::SurfelView view;
     view.count = rowsOf3(centers, "centers");
     view.centers = centers.data();
@@ -151,7 +158,6 @@ PythonSurfelTree buildTree(const InArray<float>& centers,
         checkPerPoint(*normals, view.count, 3, "normals");
         view.normals = normals->data();
     }
-    std::optional<InArray<float>> perSurfel;
     if (py::isinstance<py::float_>(radii) || py::isinstance<py::int_>(radii)) {
         view.uniformRadius = py::cast<float>(radii);
     } else {
@@ -159,12 +165,32 @@ PythonSurfelTree buildTree(const InArray<float>& centers,
         checkPerPoint(*perSurfel, view.count, 1, "radii");
         view.radii = perSurfel->data();
     }
+    return view;
+}
+
+PythonSurfelTree buildTree(const InArray<float>& centers,
+                           const std::optional<InArray<float>>& normals, const py::object& radii,
+                           const std::string& shape, std::uint32_t leafSize) {
+    std::optional<InArray<float>> perSurfel;
+    const kdtree::SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
     kdtree::SahOptions options;
     options.maxLeaf = leafSize;
     PythonSurfelTree result;
     result.surfels = view.count;
     py::gil_scoped_release release;
     result.tree = kdtree::buildSurfelTree(view, options);
+    return result;
+}
+
+PythonSurfelBvh buildBvh(const InArray<float>& centers,
+                         const std::optional<InArray<float>>& normals, const py::object& radii,
+                         const std::string& shape) {
+    std::optional<InArray<float>> perSurfel;
+    const kdtree::SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
+    PythonSurfelBvh result;
+    result.surfels = view.count;
+    py::gil_scoped_release release;
+    result.tree = kdtree::buildSurfelBvh(view);
     return result;
 }
 
@@ -178,7 +204,8 @@ const float* rayOrigins(const InArray<float>& origins, std::size_t m, std::size_
     return origins.data();
 }
 
-py::tuple intersect(const PythonSurfelTree& t, const InArray<float>& origins,
+template <typename Tree>
+py::tuple intersect(const PythonSurfels<Tree>& t, const InArray<float>& origins,
                     const InArray<float>& directions, float tMin, float tMax, int threads) {
     const std::size_t m = rowsOf3(directions, "directions");
     std::size_t stride = 0;
@@ -200,7 +227,8 @@ py::tuple intersect(const PythonSurfelTree& t, const InArray<float>& origins,
     return py::make_tuple(adoptColumn(std::move(hitT)), adoptColumn(std::move(hitSurfel)));
 }
 
-py::array_t<bool> occluded(const PythonSurfelTree& t, const InArray<float>& origins,
+template <typename Tree>
+py::array_t<bool> occluded(const PythonSurfels<Tree>& t, const InArray<float>& origins,
                            const InArray<float>& directions, float tMin, float tMax, int threads) {
     const std::size_t m = rowsOf3(directions, "directions");
     std::size_t stride = 0;
@@ -217,46 +245,86 @@ py::array_t<bool> occluded(const PythonSurfelTree& t, const InArray<float>& orig
     return result;
 }
 
-void bindSurfelTree(py::module_& m) {
-    py::class_<PythonSurfelTree>(m, "SurfelTree",
-                                 "The renderer's ray-casting k-d tree over surfels (SAH splits, "
-                                 "8-byte nodes): oriented discs, two-sided, or spheres.")
-        .def(py::init(&buildTree),
-             "Builds the tree. centers: (N, 3); normals: (N, 3) unit normals (discs only); "
-             "radii: one radius for all or an (N,) array; shape: 'disc' or 'sphere'; leaf_size: "
-             "the scene's kd_nodes. The surfels are copied into the tree.",
-             py::arg("centers"), py::arg("normals") = py::none(), py::arg("radii"),
-             py::arg("shape") = "disc", py::arg("leaf_size") = 10)
-        .def(
-            "__len__", [](const PythonSurfelTree& t) { return t.surfels; },
-            "Number of surfels it was built over.")
-        .def_property_readonly(
-            "statistics",
-            [](const PythonSurfelTree& t) {
-                const kdtree::SahStatistics s = kdtree::statistics(t.tree, t.surfels);
-                py::dict d;
-                d["nodes"] = s.nodes;
-                d["leaves"] = s.leaves;
-                d["empty_leaves"] = s.emptyLeaves;
-                d["largest_leaf"] = s.largestLeaf;
-                d["depth"] = s.depth;
-                d["mean_leaf"] = s.meanLeaf;
-                d["sah_cost"] = s.sahCost;
-                d["bytes_per_surfel"] = s.bytesPerSurfel;
-                return d;
-            },
-            "What bde-kdbuild reports: node counts, depth, mean leaf, SAH cost, bytes per surfel.")
-        .def("intersect", &intersect,
-             "The closest surfel hit by each ray o + t d with t in (t_min, t_max). origins: one "
-             "(3,) for all rays or (M, 3); directions: (M, 3), any length (t is in units of |d|). "
-             "Returns (t float32 (M,), surfel index int64 (M,)); misses are inf and -1.",
-             py::arg("origins"), py::arg("directions"), py::arg("t_min") = 0.0f,
-             py::arg("t_max") = kInf, py::arg("threads") = 0)
-        .def("occluded", &occluded,
+// What both trees' statistics have in common, as a dict.
+template <typename Statistics>
+py::dict statisticsDict(const Statistics& s) {
+    py::dict d;
+    d["nodes"] = s.nodes;
+    d["leaves"] = s.leaves;
+    d["largest_leaf"] = s.largestLeaf;
+    d["depth"] = s.depth;
+    d["mean_leaf"] = s.meanLeaf;
+    d["sah_cost"] = s.sahCost;
+    d["bytes_per_surfel"] = s.bytesPerSurfel;
+    return d;
+}
+
+// intersect and occluded, the same for both trees.
+template <typename Class>
+void bindRays(Class& c) {
+    using T = typename Class::type;
+    c.def("intersect", &intersect<decltype(T::tree)>,
+          "The closest surfel hit by each ray o + t d with t in (t_min, t_max). origins: one "
+          "(3,) for all rays or (M, 3); directions: (M, 3), any length (t is in units of |d|). "
+          "Returns (t float32 (M,), surfel index int64 (M,)); misses are inf and -1.",
+          py::arg("origins"), py::arg("directions"), py::arg("t_min") = 0.0f,
+          py::arg("t_max") = kInf, py::arg("threads") = 0)
+        .def("occluded", &occluded<decltype(T::tree)>,
              "Whether each ray hits any surfel with t in (t_min, t_max), stopping at the first "
              "(the shadow-ray test). Arguments as intersect; returns a bool array (M,).",
              py::arg("origins"), py::arg("directions"), py::arg("t_min") = 0.0f,
              py::arg("t_max") = kInf, py::arg("threads") = 0);
+}
+
+void bindSurfelTree(py::module_& m) {
+    auto surfelTree =
+        py::class_<PythonSurfelTree>(
+            m, "SurfelTree",
+            "The renderer's ray-casting k-d tree over surfels (SAH splits, "
+            "8-byte nodes): oriented discs, two-sided, or spheres.")
+            .def(
+                py::init(&buildTree),
+                "Builds the tree. centers: (N, 3); normals: (N, 3) unit normals (discs only); "
+                "radii: one radius for all or an (N,) array; shape: 'disc' or 'sphere'; leaf_size: "
+                "the scene's kd_nodes. The surfels are copied into the tree.",
+                py::arg("centers"), py::arg("normals") = py::none(), py::arg("radii"),
+                py::arg("shape") = "disc", py::arg("leaf_size") = 10)
+            .def(
+                "__len__", [](const PythonSurfelTree& t) { return t.surfels; },
+                "Number of surfels it was built over.")
+            .def_property_readonly(
+                "statistics",
+                [](const PythonSurfelTree& t) {
+                    const kdtree::SahStatistics s = kdtree::statistics(t.tree, t.surfels);
+                    py::dict d = statisticsDict(s);
+                    d["empty_leaves"] = s.emptyLeaves;
+                    return d;
+                },
+                "What bde-kdbuild reports: node counts, depth, mean leaf, SAH cost, bytes per "
+                "surfel.");
+    bindRays(surfelTree);
+}
+
+void bindSurfelBvh(py::module_& m) {
+    auto bvh = py::class_<PythonSurfelBvh>(
+        m, "SurfelBvh",
+        "The renderer's default ray-casting tree over surfels: a 4-wide bounding volume "
+        "hierarchy (binned SAH, every surfel in one leaf), faster to build than SurfelTree "
+        "and faster on closed scenes of overlapping discs; the same hits.");
+    bvh.def(py::init(&buildBvh),
+            "Builds the hierarchy. centers: (N, 3); normals: (N, 3) unit normals (discs only); "
+            "radii: one radius for all or an (N,) array; shape: 'disc' or 'sphere'. The surfels "
+            "are copied into it.",
+            py::arg("centers"), py::arg("normals") = py::none(), py::arg("radii"),
+            py::arg("shape") = "disc")
+        .def(
+            "__len__", [](const PythonSurfelBvh& t) { return t.surfels; },
+            "Number of surfels it was built over.")
+        .def_property_readonly(
+            "statistics",
+            [](const PythonSurfelBvh& t) { return statisticsDict(kdtree::statistics(t.tree)); },
+            "Node and leaf counts, depth, mean leaf, SAH cost, bytes per surfel.");
+    bindRays(bvh);
 }
 
 }  // namespace
@@ -264,6 +332,7 @@ void bindSurfelTree(py::module_& m) {
 void bindTrees(py::module_& m) {
     bindPointTree(m);
     bindSurfelTree(m);
+    bindSurfelBvh(m);
     m.def(
         "surfel_radii",
         [](const InArray<float>& points, std::size_t neighbours, float scale) {

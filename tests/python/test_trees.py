@@ -1,6 +1,6 @@
 # Copyright 2026 the BDE authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""bde.PointTree against brute force; bde.SurfelTree against rays worked out in closed
+"""bde.PointTree against brute force; bde.SurfelTree and bde.SurfelBvh against rays worked out in closed
 form and by brute force over every disc."""
 
 import unittest
@@ -84,7 +84,11 @@ class SurfelTreeRays(unittest.TestCase):
         g = np.arange(-5, 6, dtype=np.float32)
         centers = np.array([(x, y, 0) for x in g for y in g], dtype=np.float32)
         normals = np.tile(np.float32([0, 0, 1]), (len(centers), 1))
-        tree = bde.SurfelTree(centers, normals, 0.75)
+        for kind in (bde.SurfelTree, bde.SurfelBvh):
+            with self.subTest(kind=kind.__name__):
+                self.check_the_plane(kind(centers, normals, 0.75), centers)
+
+    def check_the_plane(self, tree, centers):
         rng = np.random.default_rng(1)
         origins = np.column_stack([rng.uniform(-3, 3, (1000, 2)), np.full(1000, 2)]).astype(np.float32)
         targets = np.column_stack([rng.uniform(-4, 4, (1000, 2)), np.zeros(1000)]).astype(np.float32)
@@ -104,7 +108,12 @@ class SurfelTreeRays(unittest.TestCase):
         normals = rng.normal(size=(400, 3))
         normals = (normals / np.linalg.norm(normals, axis=1, keepdims=True)).astype(np.float32)
         radius = 0.08
-        tree = bde.SurfelTree(centers, normals, radius)
+        for kind in (bde.SurfelTree, bde.SurfelBvh):
+            with self.subTest(kind=kind.__name__):
+                self.check_random_discs(kind(centers, normals, radius), centers, normals, radius)
+
+    def check_random_discs(self, tree, centers, normals, radius):
+        rng = np.random.default_rng(6)
         camera = np.float32([0.1, 0.2, 3.0])
         directions = (rng.uniform(-0.5, 0.5, (2000, 3)) + [0, 0, -1]).astype(np.float32)
         t, surfel = tree.intersect(camera, directions)
@@ -124,13 +133,15 @@ class SurfelTreeRays(unittest.TestCase):
 
     def test_spheres_per_surfel_radii(self):
         centers = np.float32([[0, 0, 0], [0, 0, -5]])
-        tree = bde.SurfelTree(centers, radii=np.float32([1.0, 2.0]), shape="sphere")
-        t, surfel = tree.intersect(np.float32([0, 0, 10]), np.float32([[0, 0, -1], [0, 0.5, -5]]))
-        self.assertAlmostEqual(float(t[0]), 9.0, places=5)
-        self.assertEqual(surfel[0], 0)
-        stats = tree.statistics
-        self.assertEqual(len(tree), 2)
-        self.assertGreaterEqual(stats["leaves"], 1)
+        for kind in (bde.SurfelTree, bde.SurfelBvh):
+            with self.subTest(kind=kind.__name__):
+                tree = kind(centers, radii=np.float32([1.0, 2.0]), shape="sphere")
+                t, surfel = tree.intersect(np.float32([0, 0, 10]), np.float32([[0, 0, -1], [0, 0.5, -5]]))
+                self.assertAlmostEqual(float(t[0]), 9.0, places=5)
+                self.assertEqual(surfel[0], 0)
+                stats = tree.statistics
+                self.assertEqual(len(tree), 2)
+                self.assertGreaterEqual(stats["leaves"], 1)
 
     def test_bad_surfels_are_refused(self):
         with self.assertRaisesRegex(bde.UsageError, "discs need"):

@@ -13,6 +13,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <exception>
 #include <limits>
@@ -44,23 +45,22 @@ inline Vec4 splat(float f) { return Vec4{f, f, f, f}; }
 
 // A surfel's box and its index (Embree's PrimRef): the lower corner with the index in
 // the fourth float, the upper corner, each loaded as one Vec4.
-struct alignas(16) PrimRef {
+struct alignas(16) PrimRef {  // standard layout: offsetof and byte copies are defined
     float lo[3];
     std::uint32_t surfel;
     float hi[3];
     std::uint32_t pad;
-    Vec4 lower() const {
+    // Each corner with the word after it: 16 bytes of this struct, not of the 12-byte array.
+    Vec4 lower() const { return load(offsetof(PrimRef, lo)); }
+    Vec4 upper() const { return load(offsetof(PrimRef, hi)); }
+    Vec4 load(std::size_t offset) const {
         Vec4 v;
-        std::memcpy(&v, lo, 16);
-        return v;
-    }
-    Vec4 upper() const {
-        Vec4 v;
-        std::memcpy(&v, hi, 16);
+        std::memcpy(&v, reinterpret_cast<const unsigned char*>(this) + offset, 16);
         return v;
     }
     Vec4 centre2() const { return lower() + upper(); }  // twice the box centre
 };
+static_assert(std::is_standard_layout_v<PrimRef> && sizeof(PrimRef) == 32);
 
 // An axis-aligned box as two Vec4 corners. Trivial, so that the build's node array is
 // not written before it is used; Box::empty() is the box that grows from nothing.
