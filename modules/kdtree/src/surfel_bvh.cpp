@@ -50,12 +50,16 @@ struct alignas(16) PrimRef {  // standard layout: offsetof and byte copies are d
     std::uint32_t surfel;
     float hi[3];
     std::uint32_t pad;
-    // Each corner with the word after it: 16 bytes of this struct, not of the 12-byte array.
+    // Each corner with the word after it (16 bytes of this struct, not of the 12-byte
+    // array), that word's lane then zeroed: the index's bits read as a float are a
+    // denormal, and denormals in the build's additions and min/max took half its time
+    // (a 2M-surfel build 0.90 s with them, 0.50 s without, the same tree).
     Vec4 lower() const { return load(offsetof(PrimRef, lo)); }
     Vec4 upper() const { return load(offsetof(PrimRef, hi)); }
     Vec4 load(std::size_t offset) const {
         Vec4 v;
         std::memcpy(&v, reinterpret_cast<const unsigned char*>(this) + offset, 16);
+        v[3] = 0.0f;
         return v;
     }
     Vec4 centre2() const { return lower() + upper(); }  // twice the box centre
