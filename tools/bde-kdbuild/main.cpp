@@ -208,7 +208,8 @@ void run(const Options& o) {
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "Build the SAH k-d tree over a cloud's surfels (for bde-render --tree), or check one.",
+        "Build the SAH k-d tree over a cloud's surfels (for bde-render --tree, which traces it "
+        "instead of building the scene's BVH), or check one.",
         kTool};
     bde::tool::addVersionFlag(app, kTool);
     Options o;
