@@ -97,21 +97,7 @@ TEST(SurfelBvh, ListsEverySurfelOnceAndLeavesOutTheInvalid) {
 }
 
 TEST(SurfelBvh, NoRayLeaksThroughTheSeamsOfATiledPlane) {
-    const float h = 0.01f;
-    Surfels s = tiledPlane(100, h);
-    SurfelBvh bvh = buildSurfelBvh(s.view(SurfelShape::Disc), {});
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> inside(0.0f, 99 * h);
-    for (int i = 0; i < 20000; ++i) {
-        Eigen::Vector3f target(inside(rng), inside(rng), 0);
-        Eigen::Vector3f dir = randomUnit(rng);
-        if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
-        Ray ray{target - 2.0f * dir, dir.normalized()};
-        auto hit = closestHit(bvh, ray, 0.0f, 100.0f);
-        ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
-        EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
-        EXPECT_TRUE(anyHit(bvh, ray, 0.0f, 100.0f));
-    }
+    expectNoLeaksThroughATiledPlane([](const SurfelView& v) { return buildSurfelBvh(v, {}); });
 }
 
 TEST(SurfelBvh, AxisParallelRaysFromABoxFaceStillHit) {
@@ -132,17 +118,7 @@ TEST(SurfelBvh, AxisParallelRaysFromABoxFaceStillHit) {
 }
 
 TEST(SurfelBvh, ARayLeavingASurfelDoesNotHitItself) {
-    Surfels s = tiledPlane(20, 0.01f);
-    SurfelView v = s.view(SurfelShape::Disc);
-    SurfelBvh bvh = buildSurfelBvh(v, {});
-    std::mt19937 rng(1);
-    for (std::uint32_t i = 0; i < v.count; i += 7) {
-        Eigen::Vector3f dir = randomUnit(rng);
-        dir.z() = std::abs(dir.z()) + 1e-3f;
-        Ray ray{v.center(i), dir.normalized()};
-        EXPECT_FALSE(closestHit(bvh, ray, 1e-4f, 100.0f, i).has_value());
-        EXPECT_FALSE(anyHit(bvh, ray, 1e-4f, 100.0f, i));
-    }
+    expectNoSelfHits([](const SurfelView& v) { return buildSurfelBvh(v, {}); });
 }
 
 TEST(SurfelBvh, CoincidentSurfelsStayWithinTheTraversalsDepth) {

@@ -5,6 +5,7 @@
 // BVH): random discs with a fifth of them axis-aligned, random rays through them, and a
 // plane tiled by overlapping discs.
 
+#include <cmath>
 #include <optional>
 #include <random>
 #include <vector>
@@ -73,6 +74,46 @@ inline Surfels tiledPlane(int cells, float h) {
             s.radii.push_back(0.75f * h);
         }
     return s;
+}
+
+// Rays at random points of a tiled plane, from above or below and at grazing angles too,
+// all meet it: no ray leaks through the seams between discs. `build(view)` makes the tree
+// (a SurfelTree or a SurfelBvh; closestHit and anyHit are found by argument lookup).
+template <typename Build>
+void expectNoLeaksThroughATiledPlane(Build build) {
+    const float h = 0.01f;
+    Surfels s = tiledPlane(100, h);
+    const auto tree = build(s.view(SurfelShape::Disc));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> inside(0.0f, 99 * h);
+    for (int i = 0; i < 20000; ++i) {
+        Eigen::Vector3f target(inside(rng), inside(rng), 0);
+        Eigen::Vector3f dir = randomUnit(rng);
+        if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
+        Ray ray{target - 2.0f * dir, dir.normalized()};
+        auto hit = closestHit(tree, ray, 0.0f, 100.0f);
+        ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
+        EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
+        EXPECT_TRUE(anyHit(tree, ray, 0.0f, 100.0f));
+    }
+}
+
+// A bounce ray from a surfel's centre into the upper hemisphere of a tiled plane hits
+// nothing, although it starts on the surfel (t = 0) and on its overlapping neighbours'
+// plane: the surfel it leaves is skipped.
+template <typename Build>
+void expectNoSelfHits(Build build) {
+    Surfels s = tiledPlane(20, 0.01f);
+    const SurfelView v = s.view(SurfelShape::Disc);
+    const auto tree = build(v);
+    std::mt19937 rng(1);
+    for (std::uint32_t i = 0; i < v.count; i += 7) {
+        Eigen::Vector3f dir = randomUnit(rng);
+        dir.z() = std::abs(dir.z()) + 1e-3f;
+        Ray ray{v.center(i), dir.normalized()};
+        EXPECT_FALSE(closestHit(tree, ray, 1e-4f, 100.0f, i).has_value());
+        EXPECT_FALSE(anyHit(tree, ray, 1e-4f, 100.0f, i));
+    }
 }
 
 }  // namespace bde::kdtree::testing_surfels

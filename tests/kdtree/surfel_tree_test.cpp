@@ -77,40 +77,11 @@ INSTANTIATE_TEST_SUITE_P(Shapes, SurfelTreeShapes,
                          });
 
 TEST(SurfelTree, NoRayLeaksThroughTheSeamsOfATiledPlane) {
-    const float h = 0.01f;
-    Surfels s = tiledPlane(100, h);
-    SurfelView v = s.view(SurfelShape::Disc);
-    SurfelTree tree = buildSurfelTree(v, {});
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> inside(0.0f, 99 * h), u(-1, 1);
-    for (int i = 0; i < 20000; ++i) {
-        // Aim at a random point of the plane, from above or below, at grazing angles too.
-        Eigen::Vector3f target(inside(rng), inside(rng), 0);
-        Eigen::Vector3f dir = randomUnit(rng);
-        if (std::abs(dir.z()) < 0.05f) dir.z() = std::copysign(0.05f, dir.z());
-        Ray ray{target - 2.0f * dir, dir.normalized()};
-        auto hit = closestHit(tree, ray, 0.0f, 100.0f);
-        ASSERT_TRUE(hit.has_value()) << "leak at " << target.transpose();
-        EXPECT_NEAR((ray.origin + hit->t * ray.direction).z(), 0.0f, 1e-5f);
-        EXPECT_TRUE(anyHit(tree, ray, 0.0f, 100.0f));
-    }
+    expectNoLeaksThroughATiledPlane([](const SurfelView& v) { return buildSurfelTree(v, {}); });
 }
 
 TEST(SurfelTree, ARayLeavingASurfelDoesNotHitItself) {
-    Surfels s = tiledPlane(20, 0.01f);
-    SurfelView v = s.view(SurfelShape::Disc);
-    SurfelTree tree = buildSurfelTree(v, {});
-    std::mt19937 rng(1);
-    for (std::uint32_t i = 0; i < v.count; i += 7) {
-        // A bounce ray from the surfel's centre into the upper hemisphere: nothing above
-        // the plane, so no hit at all, although the ray starts on the surfel (t = 0) and
-        // on its overlapping neighbours' plane.
-        Eigen::Vector3f dir = randomUnit(rng);
-        dir.z() = std::abs(dir.z()) + 1e-3f;
-        Ray ray{v.center(i), dir.normalized()};
-        EXPECT_FALSE(closestHit(tree, ray, 1e-4f, 100.0f, i).has_value());
-        EXPECT_FALSE(anyHit(tree, ray, 1e-4f, 100.0f, i));
-    }
+    expectNoSelfHits([](const SurfelView& v) { return buildSurfelTree(v, {}); });
 }
 
 TEST(SurfelTree, CoincidentSurfelsStillBuildAndHit) {
