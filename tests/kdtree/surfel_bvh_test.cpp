@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -93,7 +94,49 @@ TEST(SurfelBvh, ListsEverySurfelOnceAndLeavesOutTheInvalid) {
     expected.erase(expected.begin() + 40);
     expected.erase(expected.begin() + 17);
     EXPECT_EQ(listed, expected);
-    EXPECT_EQ(bvh.records.size(), SurfelBvh::kRecord * (listed.size() + SurfelBvh::kGroup - 1));
+}
+
+// Each leaf's records start the group its node names, field by field, in the order of
+// `indices`; the lanes past its end have a NaN centre and no surfel; the leaves' groups
+// fill the records exactly.
+TEST(SurfelBvh, EachLeafsGroupsHoldItsSurfelsAndPaddingNoRayCanHit) {
+    Surfels s = randomSurfels(3000, 8);
+    const SurfelView v = s.view(SurfelShape::Disc);
+    const SurfelBvh bvh = buildSurfelBvh(v, {});
+    constexpr std::uint32_t G = SurfelBvh::kGroup;
+    std::size_t groups = 0, position = 0;
+    std::vector<std::uint32_t> seen;
+    for (const BvhNode& node : bvh.nodes)
+        for (int l = 0; l < 4; ++l) {
+            if (node.count[l] == 0) continue;
+            const std::uint32_t leafGroups = (node.count[l] + G - 1) / G;
+            groups += leafGroups;
+            for (std::uint32_t k = 0; k < G * leafGroups; ++k) {
+                const float* g =
+                    bvh.records.data() + SurfelBvh::kGroupFloats * (node.child[l] + k / G) + k % G;
+                std::uint32_t id;
+                std::memcpy(&id, g + 7 * G, 4);
+                if (k >= node.count[l]) {
+                    EXPECT_TRUE(std::isnan(g[0]) && std::isnan(g[G]) && std::isnan(g[2 * G]));
+                    EXPECT_EQ(id, UINT32_MAX);
+                    continue;
+                }
+                seen.push_back(id);
+                ASSERT_LT(id, v.count);
+                for (int a = 0; a < 3; ++a) {
+                    EXPECT_EQ(g[a * G], v.centers[3 * id + a]);
+                    EXPECT_EQ(g[(4 + a) * G], v.normals[3 * id + a]);
+                }
+                EXPECT_EQ(g[3 * G], v.radius(id) * v.radius(id));
+            }
+            position += node.count[l];
+        }
+    EXPECT_EQ(bvh.records.size(), SurfelBvh::kGroupFloats * groups);
+    EXPECT_EQ(position, bvh.indices.size());
+    std::vector<std::uint32_t> listed = bvh.indices;
+    std::sort(seen.begin(), seen.end());
+    std::sort(listed.begin(), listed.end());
+    EXPECT_EQ(seen, listed);
 }
 
 TEST(SurfelBvh, NoRayLeaksThroughTheSeamsOfATiledPlane) {
@@ -196,6 +239,9 @@ TEST(SurfelBvh, TheParallelBuildMakesTheSameHierarchyOnAnyThreadCount) {
     EXPECT_EQ(std::memcmp(one.nodes.data(), two.nodes.data(), one.nodes.size() * sizeof(BvhNode)),
               0);
     EXPECT_EQ(one.indices, two.indices);
+    ASSERT_EQ(one.records.size(), two.records.size());
+    EXPECT_EQ(
+        std::memcmp(one.records.data(), two.records.data(), one.records.size() * sizeof(float)), 0);
     std::mt19937 rng(4);
     for (int i = 0; i < 500; ++i) {
         Ray ray = randomRay(rng);

@@ -10,14 +10,14 @@
 
 namespace bde::kdtree::detail {
 
-std::vector<float> packRecords(const std::vector<std::uint32_t>& indices, const SurfelView& surfels,
-                               std::size_t padding) {
+std::vector<float> packRecords(const std::vector<std::uint32_t>& indices,
+                               const SurfelView& surfels) {
     if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
         throw UsageError("disc surfels need normals");
     constexpr std::size_t R = kRecordFloats;
     std::vector<float> records;
-    reserveHugePages(records, R * (indices.size() + padding));
-    records.resize(R * (indices.size() + padding));
+    reserveHugePages(records, R * indices.size());
+    records.resize(R * indices.size());
     bool inRange = true;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const std::uint32_t s = indices[k];

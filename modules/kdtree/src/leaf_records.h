@@ -1,9 +1,9 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The packed surfel records both ray-casting trees test in their leaves: 8 floats per
-// entry (centre xyz, radius^2, normal xyz, surfel index as bits), in leaf order, so that a
-// leaf's tests read contiguous memory.
+// The packed surfel records the k-d tree tests in its leaves: 8 floats per entry (centre xyz,
+// radius^2, normal xyz, surfel index as bits), in leaf order, so that a leaf's tests read
+// contiguous memory.
 
 #include <cstdint>
 #include <cstring>
@@ -15,10 +15,10 @@ namespace bde::kdtree::detail {
 
 constexpr std::size_t kRecordFloats = 8;
 
-/// The records of surfels indices[0..], in that order, then `padding` zeroed records.
-/// Throws UsageError for discs without normals.
-std::vector<float> packRecords(const std::vector<std::uint32_t>& indices, const SurfelView& surfels,
-                               std::size_t padding = 0);
+/// The records of surfels indices[0..], in that order. Throws UsageError for discs
+/// without normals.
+std::vector<float> packRecords(const std::vector<std::uint32_t>& indices,
+                               const SurfelView& surfels);
 
 /// The ray test on one record, for one shape (chosen once per query, not per surfel).
 template <SurfelShape kShape>

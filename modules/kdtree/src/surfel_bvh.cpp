@@ -24,8 +24,6 @@
 #include "bde/core/error.h"
 #include "bde/core/huge_pages.h"
 
-#include "leaf_records.h"
-
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -317,11 +315,23 @@ struct BvhBuilder {
     }
 };
 
+// A leaf's references [first, first + count) and the group its records start at.
+struct LeafRange {
+    std::uint32_t first, count, group;
+};
+
+constexpr std::uint32_t groupsFor(std::uint32_t count) {
+    return (count + SurfelBvh::kGroup - 1) / SurfelBvh::kGroup;
+}
+
 // Collapses the binary hierarchy into four-wide nodes, depth first, so that the result
 // depends only on the binary tree's shape (not on the order its slots were taken in).
+// Each leaf is given the next groups of records, in the same order.
 struct Collapser {
     const BinaryNode* binary;
     std::vector<BvhNode>& out;
+    std::vector<LeafRange>& leaves;
+    std::uint32_t groups = 0;
 
     std::uint32_t emit(std::uint32_t root) {
         const std::uint32_t self = static_cast<std::uint32_t>(out.size());
@@ -352,8 +362,10 @@ struct Collapser {
         for (int l = 0; l < count; ++l) {
             const BinaryNode& b = binary[lanes[l]];
             if (b.count > 0) {
-                child[l] = b.first;
+                leaves.push_back({b.first, b.count, groups});
+                child[l] = groups;
                 leafCount[l] = b.count;
+                groups += groupsFor(b.count);
             } else {
                 child[l] = emit(lanes[l]);  // may move `out`: write the node afterwards
             }
@@ -369,6 +381,38 @@ struct Collapser {
         return self;
     }
 };
+
+// The records of every leaf, field by field in groups (see SurfelBvh::records); the
+// lanes past a leaf's end get a NaN centre and no surfel.
+std::vector<float> packGroups(const std::vector<LeafRange>& leaves, std::uint32_t groups,
+                              const std::vector<std::uint32_t>& indices,
+                              const SurfelView& surfels) {
+    constexpr std::uint32_t G = SurfelBvh::kGroup;
+    std::vector<float> records;
+    reserveHugePages(records, SurfelBvh::kGroupFloats * groups);
+    records.resize(SurfelBvh::kGroupFloats * groups);
+#pragma omp parallel for schedule(static)
+    for (std::size_t l = 0; l < leaves.size(); ++l) {
+        const LeafRange& leaf = leaves[l];
+        for (std::uint32_t k = 0; k < G * groupsFor(leaf.count); ++k) {
+            float* g = records.data() + SurfelBvh::kGroupFloats * (leaf.group + k / G) + k % G;
+            std::uint32_t s = UINT32_MAX;
+            if (k < leaf.count) {
+                s = indices[leaf.first + k];
+                const float r = surfels.radius(s);
+                for (int a = 0; a < 3; ++a) g[a * G] = surfels.centers[3 * std::size_t(s) + a];
+                g[3 * G] = r * r;
+                if (surfels.normals)
+                    for (int a = 0; a < 3; ++a)
+                        g[(4 + a) * G] = surfels.normals[3 * std::size_t(s) + a];
+            } else {
+                for (int a = 0; a < 3; ++a) g[a * G] = std::numeric_limits<float>::quiet_NaN();
+            }
+            std::memcpy(g + 7 * G, &s, 4);
+        }
+    }
+    return records;
+}
 
 // The box of every surfel with a finite centre and radius, in the surfels' order.
 std::vector<PrimRef> primitiveReferences(const SurfelView& surfels) {
@@ -459,13 +503,13 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
     // Each four-wide node takes the place of at least one interior binary node (of
     // used / 2), so reserving that many grows the array once.
     reserveHugePages(bvh.nodes, builder.used / 2 + 1);
-    Collapser{binary.get(), bvh.nodes}.emit(0);
+    std::vector<LeafRange> leaves;
+    Collapser collapser{binary.get(), bvh.nodes, leaves};
+    collapser.emit(0);
     reserveHugePages(bvh.indices, refs.size());
     bvh.indices.resize(refs.size());
     for (std::size_t k = 0; k < refs.size(); ++k) bvh.indices[k] = refs[k].surfel;
-    // The leaf tests read records four at a time: the last leaf's group may reach past
-    // its end by three records, which are never counted.
-    bvh.records = detail::packRecords(bvh.indices, surfels, SurfelBvh::kGroup - 1);
+    bvh.records = packGroups(leaves, collapser.groups, bvh.indices, surfels);
     meter.finish();
     return bvh;
 }
@@ -583,24 +627,70 @@ struct Pending {
 // the binary depth (below kMaxBinaryDepth + 32).
 constexpr int kStackSize = 3 * (kMaxBinaryDepth + 32) + 4;
 
-// A leaf's discs tested four at a time, with the arithmetic of discHit in the same order
-// (so the same t to the bit): records [0, count) from `records`, lanes past `count` and
-// surfel `ignore` masked out. Spheres, and builds without SSE, use the scalar loop.
-#if defined(__SSE2__)
-struct DiscLanes {
-    __m128 t;   // the hit distance, or infinity
-    __m128 id;  // the surfel indices, as float bits
-};
+// The nearest of the children in `mask` (at least one), to visit next; the others are
+// pushed, farthest deepest, so that they are taken nearest first. A single child, the
+// common case, touches no stack (as in Embree's traversal); of equal distances the
+// higher lane comes first.
+inline Pending nearestChild(const BvhNode& node, int mask, const float tNear[4], Pending* stack,
+                            int& top) {
+    int l = __builtin_ctz(unsigned(mask));
+    mask &= mask - 1;
+    Pending nearest{node.child[l], node.count[l], tNear[l]};
+    if (!mask) return nearest;
+    l = __builtin_ctz(unsigned(mask));
+    mask &= mask - 1;
+    Pending other{node.child[l], node.count[l], tNear[l]};
+    if (other.t <= nearest.t) std::swap(nearest, other);
+    if (!mask) {
+        stack[top++] = other;
+        return nearest;
+    }
+    // Three or four: sorted in place on the stack, then the nearest taken off its top.
+    const int first = top;
+    stack[top++] = other;
+    stack[top++] = nearest;
+    while (mask) {
+        l = __builtin_ctz(unsigned(mask));
+        mask &= mask - 1;
+        const Pending c{node.child[l], node.count[l], tNear[l]};
+        int k = top++;
+        while (k > first && stack[k - 1].t < c.t) stack[k] = stack[k - 1], --k;
+        stack[k] = c;
+    }
+    return stack[--top];
+}
 
-inline DiscLanes discHits4(const float* rec, int lanes, const Ray& ray, float tMin, float tMax,
-                           std::uint32_t ignore) {
-    constexpr std::size_t R = SurfelBvh::kRecord;
-    __m128 cx = _mm_loadu_ps(rec), cy = _mm_loadu_ps(rec + R), cz = _mm_loadu_ps(rec + 2 * R),
-           r2 = _mm_loadu_ps(rec + 3 * R);
-    _MM_TRANSPOSE4_PS(cx, cy, cz, r2);
-    __m128 nx = _mm_loadu_ps(rec + 4), ny = _mm_loadu_ps(rec + R + 4),
-           nz = _mm_loadu_ps(rec + 2 * R + 4), id = _mm_loadu_ps(rec + 3 * R + 4);
-    _MM_TRANSPOSE4_PS(nx, ny, nz, id);
+// Surfel `lane` of a group against the ray, by the shape's own test (discHit or sphereHit).
+template <SurfelShape kShape>
+inline float laneHit(const float* group, std::uint32_t lane, const Ray& ray, float tMin,
+                     float tMax) {
+    constexpr std::uint32_t G = SurfelBvh::kGroup;
+    const float c[3] = {group[lane], group[G + lane], group[2 * G + lane]};
+    if constexpr (kShape == SurfelShape::Disc) {
+        const float n[3] = {group[4 * G + lane], group[5 * G + lane], group[6 * G + lane]};
+        return discHit(c, n, group[3 * G + lane], ray, tMin, tMax);
+    } else {
+        return sphereHit(c, group[3 * G + lane], ray, tMin, tMax);
+    }
+}
+
+inline std::uint32_t laneSurfel(const float* group, std::uint32_t lane) {
+    std::uint32_t s;
+    std::memcpy(&s, group + 7 * SurfelBvh::kGroup + lane, 4);
+    return s;
+}
+
+#if defined(__SSE2__)
+// A group's four discs against the ray, with the arithmetic of discHit in the same order
+// (so the same t to the bit): the hit distances, infinity where a lane misses or holds
+// surfel `ignore`. A padding lane's NaN centre makes its t NaN, which misses.
+inline __m128 discHits4(const float* group, const Ray& ray, float tMin, float tMax,
+                        std::uint32_t ignore) {
+    static_assert(SurfelBvh::kGroup == 4);
+    const __m128 cx = _mm_loadu_ps(group), cy = _mm_loadu_ps(group + 4),
+                 cz = _mm_loadu_ps(group + 8), r2 = _mm_loadu_ps(group + 12),
+                 nx = _mm_loadu_ps(group + 16), ny = _mm_loadu_ps(group + 20),
+                 nz = _mm_loadu_ps(group + 24), id = _mm_loadu_ps(group + 28);
     const __m128 ox = _mm_set1_ps(ray.origin.x()), oy = _mm_set1_ps(ray.origin.y()),
                  oz = _mm_set1_ps(ray.origin.z());
     const __m128 dx = _mm_set1_ps(ray.direction.x()), dy = _mm_set1_ps(ray.direction.y()),
@@ -622,60 +712,58 @@ inline DiscLanes discHits4(const float* rec, int lanes, const Ray& ray, float tM
     hit = _mm_and_ps(hit, _mm_cmple_ps(d2, r2));
     const __m128i same = _mm_cmpeq_epi32(_mm_castps_si128(id), _mm_set1_epi32(int(ignore)));
     hit = _mm_andnot_ps(_mm_castsi128_ps(same), hit);
-    static const std::int32_t kLaneMasks[5][4] = {
-        {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
-    hit = _mm_and_ps(hit, _mm_loadu_ps(reinterpret_cast<const float*>(kLaneMasks[lanes])));
-    const __m128 inf = _mm_set1_ps(kInf);
-    return {_mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, inf)), id};
+    return _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, _mm_set1_ps(kInf)));
 }
+#endif
 
-inline void closestInDiscs(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
-                           std::uint32_t ignore, float& best, std::uint32_t& hit) {
-    for (std::uint32_t k = 0; k < count; k += SurfelBvh::kGroup, rec += 4 * SurfelBvh::kRecord) {
-        const DiscLanes l =
-            discHits4(rec, int(std::min<std::uint32_t>(4, count - k)), ray, tMin, best, ignore);
-        const int found = _mm_movemask_ps(_mm_cmplt_ps(l.t, _mm_set1_ps(kInf)));
-        if (!found) continue;
-        alignas(16) float t[4];
-        alignas(16) std::uint32_t id[4];
-        _mm_store_ps(t, l.t);
-        _mm_store_ps(reinterpret_cast<float*>(id), l.id);
-        for (int lane = 0; lane < 4; ++lane)  // the first of equal distances, as in order
-            if (t[lane] < best) best = t[lane], hit = id[lane];
+// The closest hit among a leaf's `count` surfels (its groups from `group`) with t in
+// (tMin, best), skipping surfel `ignore`: lowers `best` and sets `hit`; of equal
+// distances the first in leaf order wins, as in brute force's order.
+template <SurfelShape kShape>
+inline void closestInLeaf(const float* group, std::uint32_t count, const Ray& ray, float tMin,
+                          std::uint32_t ignore, float& best, std::uint32_t& hit) {
+    constexpr std::uint32_t G = SurfelBvh::kGroup;
+#if defined(__SSE2__)
+    if constexpr (kShape == SurfelShape::Disc) {
+        for (std::uint32_t k = 0; k < count; k += G, group += SurfelBvh::kGroupFloats) {
+            const __m128 t = discHits4(group, ray, tMin, best, ignore);
+            if (!_mm_movemask_ps(_mm_cmplt_ps(t, _mm_set1_ps(kInf)))) continue;
+            alignas(16) float lanes[4];
+            _mm_store_ps(lanes, t);
+            for (std::uint32_t lane = 0; lane < G; ++lane)
+                if (lanes[lane] < best) best = lanes[lane], hit = laneSurfel(group, lane);
+        }
+        return;
+    }
+#endif
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const float* g = group + SurfelBvh::kGroupFloats * (k / G);
+        const float t = laneHit<kShape>(g, k % G, ray, tMin, best);
+        if (t >= 0 && t < best && laneSurfel(g, k % G) != ignore)
+            best = t, hit = laneSurfel(g, k % G);
     }
 }
 
-inline bool anyInDiscs(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
-                       float tMax, std::uint32_t ignore) {
-    for (std::uint32_t k = 0; k < count; k += SurfelBvh::kGroup, rec += 4 * SurfelBvh::kRecord) {
-        const DiscLanes l =
-            discHits4(rec, int(std::min<std::uint32_t>(4, count - k)), ray, tMin, tMax, ignore);
-        if (_mm_movemask_ps(_mm_cmplt_ps(l.t, _mm_set1_ps(kInf)))) return true;
+// Whether any of a leaf's surfels but `ignore` is hit with t in (tMin, tMax).
+template <SurfelShape kShape>
+inline bool anyInLeaf(const float* group, std::uint32_t count, const Ray& ray, float tMin,
+                      float tMax, std::uint32_t ignore) {
+    constexpr std::uint32_t G = SurfelBvh::kGroup;
+#if defined(__SSE2__)
+    if constexpr (kShape == SurfelShape::Disc) {
+        for (std::uint32_t k = 0; k < count; k += G, group += SurfelBvh::kGroupFloats)
+            if (_mm_movemask_ps(
+                    _mm_cmplt_ps(discHits4(group, ray, tMin, tMax, ignore), _mm_set1_ps(kInf))))
+                return true;
+        return false;
+    }
+#endif
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const float* g = group + SurfelBvh::kGroupFloats * (k / G);
+        if (laneHit<kShape>(g, k % G, ray, tMin, tMax) >= 0 && laneSurfel(g, k % G) != ignore)
+            return true;
     }
     return false;
-}
-#endif
-
-template <SurfelShape kShape>
-inline void closestInLeaf(const float* rec, std::uint32_t count, const Ray& ray, float tMin,
-                          std::uint32_t ignore, float& best, std::uint32_t& hit) {
-#if defined(__SSE2__)
-    if constexpr (kShape == SurfelShape::Disc)
-        return closestInDiscs(rec, count, ray, tMin, ignore, best, hit);
-#endif
-    detail::closestInRecords<kShape>(rec, rec + SurfelBvh::kRecord * count, ray, tMin, ignore, best,
-                                     hit);
-}
-
-template <SurfelShape kShape>
-inline bool anyInLeaf(const float* rec, std::uint32_t count, const Ray& ray, float tMin, float tMax,
-                      std::uint32_t ignore) {
-#if defined(__SSE2__)
-    if constexpr (kShape == SurfelShape::Disc)
-        return anyInDiscs(rec, count, ray, tMin, tMax, ignore);
-#endif
-    return detail::anyInRecords<kShape>(rec, rec + SurfelBvh::kRecord * count, ray, tMin, tMax,
-                                        ignore);
 }
 
 template <SurfelShape kShape>
@@ -688,29 +776,26 @@ std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin
     std::uint32_t hit = UINT32_MAX;
     Pending stack[kStackSize];
     int top = 0;
-    stack[top++] = {0, 0, tMin};
-    while (top > 0) {
-        const Pending p = stack[--top];
-        if (p.t > best) continue;  // entered beyond the closest hit so far
+    Pending p{0, 0, tMin};
+    for (;;) {
         if (p.count > 0) {
-            const float* begin = records + SurfelBvh::kRecord * p.child;
-            closestInLeaf<kShape>(begin, p.count, ray, tMin, ignore, best, hit);
-            continue;
+            closestInLeaf<kShape>(records + SurfelBvh::kGroupFloats * p.child, p.count, ray, tMin,
+                                  ignore, best, hit);
+        } else {
+            const BvhNode& node = bvh.nodes[p.child];
+            float tNear[4];
+            const int mask = hitChildren(node, boxRay, tMin, best, tNear);
+            if (mask) {
+                p = nearestChild(node, mask, tNear, stack, top);
+                continue;
+            }
         }
-        const BvhNode& node = bvh.nodes[p.child];
-        float tNear[4];
-        int mask = hitChildren(node, boxRay, tMin, best, tNear);
-        // Push the children met, farthest first, so that the nearest is visited next.
-        const int first = top;
-        while (mask) {
-            const int l = __builtin_ctz(unsigned(mask));
-            mask &= mask - 1;
-            Pending c{node.child[l], node.count[l], tNear[l]};
-            int k = top++;
-            while (k > first && stack[k - 1].t < c.t) stack[k] = stack[k - 1], --k;
-            stack[k] = c;
-        }
+        do {  // the next entry not entered beyond the closest hit so far
+            if (top == 0) goto done;
+            p = stack[--top];
+        } while (p.t > best);
     }
+done:
     if (hit == UINT32_MAX) return std::nullopt;
     return Hit{best, hit};
 }
@@ -722,22 +807,28 @@ bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std:
     const float* records = bvh.records.data();
     Pending stack[kStackSize];
     int top = 0;
-    stack[top++] = {0, 0, tMin};
-    while (top > 0) {
-        const Pending p = stack[--top];
+    Pending p{0, 0, tMin};
+    for (;;) {
         if (p.count > 0) {
-            const float* begin = records + SurfelBvh::kRecord * p.child;
-            if (anyInLeaf<kShape>(begin, p.count, ray, tMin, tMax, ignore)) return true;
-            continue;
+            if (anyInLeaf<kShape>(records + SurfelBvh::kGroupFloats * p.child, p.count, ray, tMin,
+                                  tMax, ignore))
+                return true;
+        } else {
+            const BvhNode& node = bvh.nodes[p.child];
+            float tNear[4];
+            int mask = hitChildren(node, boxRay, tMin, tMax, tNear);
+            if (mask) {  // visit the first child met next, the others later in any order
+                int l = __builtin_ctz(unsigned(mask));
+                p = {node.child[l], node.count[l], tNear[l]};
+                for (mask &= mask - 1; mask; mask &= mask - 1) {
+                    l = __builtin_ctz(unsigned(mask));
+                    stack[top++] = {node.child[l], node.count[l], tNear[l]};
+                }
+                continue;
+            }
         }
-        const BvhNode& node = bvh.nodes[p.child];
-        float tNear[4];
-        int mask = hitChildren(node, boxRay, tMin, tMax, tNear);
-        while (mask) {
-            const int l = __builtin_ctz(unsigned(mask));
-            mask &= mask - 1;
-            stack[top++] = {node.child[l], node.count[l], tNear[l]};
-        }
+        if (top == 0) break;
+        p = stack[--top];
     }
     return false;
 }

@@ -34,7 +34,8 @@ struct BvhOptions {
 
 /// A node of four children, their boxes stored axis by axis so that one ray is tested
 /// against all four at once. A child is a node (count 0) or a leaf of `count` surfels
-/// starting at `child` in the hierarchy's leaf order; an unused child has an empty box.
+/// whose records start at group `child` of SurfelBvh::records; an unused child has an
+/// empty box.
 struct alignas(64) BvhNode {
     float lower[3][4], upper[3][4];  ///< [axis][child]
     std::uint32_t child[4];
@@ -56,12 +57,13 @@ struct SurfelBvh {
     Eigen::AlignedBox3f bounds;          ///< of all surfels
     BvhOptions options;
     SurfelShape shape = SurfelShape::Disc;
-    /// The surfels in leaf order, kRecord floats each (centre xyz, radius^2, normal xyz,
-    /// surfel index as bits), as SurfelTree::leafSurfels, and kGroup - 1 records of
-    /// padding: a leaf's discs are tested kGroup at a time.
+    /// The surfels in leaf order, in groups of kGroup that a ray tests together. A group
+    /// stores its surfels field by field, kGroup floats each: centre x, y and z, radius^2,
+    /// normal x, y and z, surfel index as bits. Each leaf starts a group; the lanes past a
+    /// leaf's end have a NaN centre, which no ray hits.
     std::vector<float> records;
-    static constexpr std::size_t kRecord = 8;
     static constexpr std::uint32_t kGroup = 4;
+    static constexpr std::size_t kGroupFloats = 8 * kGroup;
 };
 
 /// Builds the hierarchy over every surfel of `surfels` (a surfel with a non-finite centre
