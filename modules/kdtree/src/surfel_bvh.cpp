@@ -566,16 +566,29 @@ namespace {
 constexpr float kGamma3 = (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
 constexpr float kFarScale = 1.0f + 2.0f * kGamma3, kNearScale = 1.0f - 2.0f * kGamma3;
 
-// A ray prepared for box tests: origin, reciprocal direction, and which corner is near.
+// A ray prepared for box tests: origin, reciprocal direction, and per axis where in a
+// node the near and far planes of its boxes are (the upper ones are near for a ray
+// running towards lower coordinates).
 struct BoxRay {
     float origin[3], invDir[3];
-    int nearIsUpper[3];  // per axis: the ray runs towards lower coordinates
+    std::size_t nearPlanes[3], farPlanes[3];  // byte offsets into a BvhNode
     explicit BoxRay(const Ray& r) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = r.origin[a];
             invDir[a] = 1.0f / r.direction[a];
-            nearIsUpper[a] = std::signbit(invDir[a]);
+            const std::size_t lower = offsetof(BvhNode, lower) + a * sizeof(BvhNode::lower[0]);
+            const std::size_t upper = offsetof(BvhNode, upper) + a * sizeof(BvhNode::upper[0]);
+            nearPlanes[a] = std::signbit(invDir[a]) ? upper : lower;
+            farPlanes[a] = std::signbit(invDir[a]) ? lower : upper;
         }
+    }
+    const float* nearPlane(const BvhNode& node, int axis) const {
+        return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) +
+                                              nearPlanes[axis]);
+    }
+    const float* farPlane(const BvhNode& node, int axis) const {
+        return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) +
+                                              farPlanes[axis]);
     }
 };
 
@@ -589,9 +602,8 @@ int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, fl
     __m128 enter = _mm_set1_ps(tMin), leave = _mm_set1_ps(tMax);
     for (int a = 0; a < 3; ++a) {
         const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.invDir[a]);
-        const __m128 lower = _mm_load_ps(node.lower[a]), upper = _mm_load_ps(node.upper[a]);
-        const __m128 nearPlane = r.nearIsUpper[a] ? upper : lower;
-        const __m128 farPlane = r.nearIsUpper[a] ? lower : upper;
+        const __m128 nearPlane = _mm_load_ps(r.nearPlane(node, a));
+        const __m128 farPlane = _mm_load_ps(r.farPlane(node, a));
         enter = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(nearPlane, o), inv), enter);
         leave = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(farPlane, o), inv), leave);
     }
@@ -604,8 +616,7 @@ int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, fl
     for (int l = 0; l < 4; ++l) {
         float enter = tMin, leave = tMax;
         for (int a = 0; a < 3; ++a) {
-            const float nearPlane = r.nearIsUpper[a] ? node.upper[a][l] : node.lower[a][l];
-            const float farPlane = r.nearIsUpper[a] ? node.lower[a][l] : node.upper[a][l];
+            const float nearPlane = r.nearPlane(node, a)[l], farPlane = r.farPlane(node, a)[l];
             const float t0 = (nearPlane - r.origin[a]) * r.invDir[a];
             const float t1 = (farPlane - r.origin[a]) * r.invDir[a];
             enter = t0 > enter ? t0 : enter;  // maxps and minps, NaN as above
@@ -728,10 +739,12 @@ inline void closestInLeaf(const float* group, std::uint32_t count, const Ray& ra
         for (std::uint32_t k = 0; k < count; k += G, group += SurfelBvh::kGroupFloats) {
             const __m128 t = discHits4(group, ray, tMin, best, ignore);
             if (!_mm_movemask_ps(_mm_cmplt_ps(t, _mm_set1_ps(kInf)))) continue;
-            alignas(16) float lanes[4];
-            _mm_store_ps(lanes, t);
-            for (std::uint32_t lane = 0; lane < G; ++lane)
-                if (lanes[lane] < best) best = lanes[lane], hit = laneSurfel(group, lane);
+            // The smallest t of the four, and the first lane holding it.
+            __m128 m = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(2, 3, 0, 1)));
+            m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
+            const int lane = __builtin_ctz(unsigned(_mm_movemask_ps(_mm_cmpeq_ps(t, m))));
+            best = _mm_cvtss_f32(m);
+            hit = laneSurfel(group, std::uint32_t(lane));
         }
         return;
     }
