@@ -98,7 +98,7 @@ TEST_P(PointTreeShapes, KnnMatchesBruteForce) {
             for (int t = 0; t < 40; ++t) {
                 float q[3] = {u(rng), u(rng), u(rng)};
                 if (t % 2 && n > 0) std::copy_n(&xyz[3 * (rng() % n)], 3, q);  // a cloud point
-                for (std::size_t k : {1u, 2u, 7u, 16u, 50u}) expectKnnMatches(xyz, tree, q, k);
+                for (std::size_t k : {1u, 2u, 7u, 16u, 24u, 50u}) expectKnnMatches(xyz, tree, q, k);
             }
         }
     }
@@ -140,31 +140,34 @@ INSTANTIATE_TEST_SUITE_P(Clouds, PointTreeShapes,
 
 // On a grid every query has many neighbours at equal distances: the answer is the brute
 // force's ordered by (distance, index), the lowest indices taken at the k-th distance,
-// whatever the tree's leaf size, and a subset of the points kept in their order (a tile
-// of the cloud) that holds the neighbours finds the same ones.
+// whatever the tree's leaf size and whichever way the k best are kept (k up to 16, up to
+// 32, above), and a subset of the points kept in their order (a tile of the cloud) that
+// holds the neighbours finds the same ones.
 TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
     std::vector<float> xyz;
     for (int i = 0; i < 24; ++i)
         for (int j = 0; j < 24; ++j)
             for (float z : {0.0f, 0.25f}) xyz.insert(xyz.end(), {0.25f * i, 0.25f * j, z});
-    const std::size_t n = xyz.size() / 3, k = 13;
+    const std::size_t n = xyz.size() / 3;
     std::vector<std::uint32_t> order(n);
-    for (std::uint32_t leaf : {1u, 3u, 10u, 64u}) {
-        const PointTree tree = buildPointTree(xyz.data(), n, {leaf});
-        for (std::size_t q = 0; q < n; q += 7) {
-            const float* p = &xyz[3 * q];
-            for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
-            std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-                const float da = sqDist(&xyz[3 * a], p), db = sqDist(&xyz[3 * b], p);
-                return da < db || (da == db && a < b);
-            });
-            std::uint32_t idx[k];
-            float dist[k];
-            ASSERT_EQ(knnSearch(tree, p, k, idx, dist), k);
-            for (std::size_t j = 0; j < k; ++j)
-                ASSERT_EQ(idx[j], order[j]) << "leaf " << leaf << ", query " << q << ", rank " << j;
+    for (const std::size_t k : {13u, 27u, 45u})
+        for (std::uint32_t leaf : {1u, 3u, 10u, 64u}) {
+            const PointTree tree = buildPointTree(xyz.data(), n, {leaf});
+            for (std::size_t q = 0; q < n; q += 7) {
+                const float* p = &xyz[3 * q];
+                for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+                std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+                    const float da = sqDist(&xyz[3 * a], p), db = sqDist(&xyz[3 * b], p);
+                    return da < db || (da == db && a < b);
+                });
+                std::uint32_t idx[45];
+                float dist[45];
+                ASSERT_EQ(knnSearch(tree, p, k, idx, dist), k);
+                for (std::size_t j = 0; j < k; ++j)
+                    ASSERT_EQ(idx[j], order[j])
+                        << "k " << k << ", leaf " << leaf << ", query " << q << ", rank " << j;
+            }
         }
-    }
 }
 
 TEST(PointTree, SkipsInvalidPoints) {
