@@ -22,7 +22,7 @@
 namespace bde::kdtree {
 
 /// Build parameters. The costs are relative: one surfel test against one visit of a
-/// four-wide node (four box tests and the ordering of the boxes met). Discs are tested
+/// four-wide node (four box tests and the ordering of the boxes met). Surfels are tested
 /// four at a time, so a visit costs about as much as eight disc tests, and leaves of up
 /// to 16 surfels pay: measured on a closed sphere of 33k overlapping discs, 1.33 Mrays/s
 /// with (4, 8 surfels), 1.55 with these.
