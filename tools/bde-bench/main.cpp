@@ -16,172 +16,196 @@
 #include "view_bench.h"
 
 namespace {
+
+namespace bench = bde::bench;
 constexpr const char* kTool = "bde-bench";
+
+// Every subcommand's options, filled in by CLI11; the subcommand parsed says which bench
+// runs.
+struct Benches {
+    bool json = false;
+    bench::ConvertBenchOptions convert;
+    bench::KnnBenchOptions knn;
+    bench::NormalsBenchOptions normals;
+    bench::RenderBenchOptions render;
+    bench::ConvergeBenchOptions converge;
+    bool converging = false;  // render --converge
+    bench::RaysBenchOptions rays;
+    bench::ViewBenchOptions view;
+    bench::ScaleBenchOptions scale;
+    CLI::App *convertCmd = nullptr, *knnCmd = nullptr, *normalsCmd = nullptr, *renderCmd = nullptr,
+             *raysCmd = nullptr, *viewCmd = nullptr, *scaleCmd = nullptr;
+};
+
+// The options several subcommands share, spelled once.
+void addJson(CLI::App* cmd, Benches& b) {
+    cmd->add_flag("--json", b.json, "one JSON object per line");
 }
+
+void addRepeat(CLI::App* cmd, int& repeat, const std::string& runs) {
+    cmd->add_option("--repeat", repeat, runs + "; the median is reported")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+}
+
+template <typename List>
+void addList(CLI::App* cmd, const std::string& name, List& values, const std::string& what) {
+    cmd->add_option(name, values, what)->delimiter(',')->capture_default_str();
+}
+
+void addClouds(CLI::App* cmd, std::vector<std::string>& clouds) {
+    cmd->add_option("--clouds", clouds, "random (order), scan_bunny, scan_table (scan order)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(bench::benchCloudNames()))
+        ->capture_default_str();
+}
+
+void addConvert(CLI::App& app, Benches& b) {
+    b.convert.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* c = b.convertCmd = app.add_subcommand("convert", "bde-convert against pcl_converter");
+    c->add_option("--points", b.convert.points, "points in the generated cloud")
+        ->capture_default_str();
+    addRepeat(c, b.convert.repeat, "runs per tool and case");
+    c->add_option("--work-dir", b.convert.workDir,
+                  "keep the files here (default: a temporary folder)");
+    addJson(c, b);
+}
+
+void addKnn(CLI::App& app, Benches& b) {
+    b.knn.dataDir = BDE_DATA_DIR;
+    CLI::App* c = b.knnCmd =
+        app.add_subcommand("knn", "k-NN: the point tree against FLANN, nanoflann, PCL");
+    c->add_option("--points", b.knn.points,
+                  "points, each also a query (the scans are tiled to at least this)")
+        ->capture_default_str();
+    c->add_option("-k", b.knn.k, "neighbours per query")->capture_default_str();
+    addRepeat(c, b.knn.repeat, "runs per library");
+    addList(c, "--threads", b.knn.threads, "thread counts to measure");
+    addClouds(c, b.knn.clouds);
+    addJson(c, b);
+}
+
+void addNormals(CLI::App& app, Benches& b) {
+    b.normals.dataDir = BDE_DATA_DIR;
+    b.normals.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* c = b.normalsCmd =
+        app.add_subcommand("normals", "normals: estimateNormals and bde-normals against PCL's");
+    c->add_option("--points", b.normals.points, "points (the scans are tiled to at least this)")
+        ->capture_default_str();
+    c->add_option("-k", b.normals.k, "neighbours")->capture_default_str();
+    addRepeat(c, b.normals.repeat, "runs");
+    addList(c, "--threads", b.normals.threads, "thread counts to measure");
+    addClouds(c, b.normals.clouds);
+    c->add_flag("!--no-tools", b.normals.tools,
+                "skip the whole-process cases (bde-normals against pcl_normal_estimation)");
+    addJson(c, b);
+}
+
+void addRender(CLI::App& app, Benches& b) {
+    b.render.bunny = std::string(BDE_DATA_DIR) + "/bun_zipper.ply";
+    b.converge.scenes = BDE_SCENES_DIR;
+    b.converge.data = BDE_DATA_DIR;
+    CLI::App* c = b.renderCmd = app.add_subcommand(
+        "render",
+        "the thesis's Table 6.1: the bunny at 148 to 33,028 surfels, with and without the tree");
+    c->add_option("--bunny", b.render.bunny, "bun_zipper.ply")->capture_default_str();
+    addList(c, "--sizes", b.render.sizes, "surfel counts");
+    addRepeat(c, b.render.repeat, "runs");
+    c->add_option("--threads", b.render.threads, "threads (0: all cores)")->capture_default_str();
+    c->add_flag("!--no-brute", b.render.bruteForce, "skip the renders without the tree");
+    c->add_flag("--curve", b.render.curve,
+                "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
+    c->add_flag("--converge", b.converging,
+                "instead: error against a long reference by wall-clock time, for the demo room "
+                "and a glossy variant, random / qmc / + importance / + adaptive / + denoise");
+    c->add_option("--converge-size", b.converge.size, "--converge: image width and height")
+        ->capture_default_str();
+    c->add_option("--reference-samples", b.converge.referenceSamples,
+                  "--converge: paths per pixel of the reference")
+        ->capture_default_str();
+    addList(c, "--converge-samples", b.converge.samples, "--converge: paths per pixel");
+    addJson(c, b);
+}
+
+void addRays(CLI::App& app, Benches& b) {
+    b.rays.scenes = BDE_SCENES_DIR;
+    b.rays.data = BDE_DATA_DIR;
+    CLI::App* c = b.raysCmd = app.add_subcommand(
+        "rays", "ray casting: the BVH and the SAH k-d tree against brute force and Embree");
+    addList(c, "--sizes", b.rays.sizes, "disc surfels per scene");
+    c->add_option("--rays", b.rays.rays, "rays per kind")->capture_default_str();
+    addList(c, "--threads", b.rays.threads, "thread counts to measure");
+    addRepeat(c, b.rays.repeat, "runs per tracer");
+    c->add_flag("!--no-closed", b.rays.closed,
+                "skip the closed scenes (the demo room, a sphere shell and a box room)");
+    addJson(c, b);
+}
+
+void addView(CLI::App& app, Benches& b) {
+    b.view.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* c = b.viewCmd = app.add_subcommand(
+        "view", "bde-view to a screenshot and to a first frame, against pcl_viewer (needs X)");
+    addList(c, "--sizes", b.view.sizes, "points per cloud");
+    addRepeat(c, b.view.repeat, "runs");
+    c->add_flag("!--no-peer", b.view.peer, "skip pcl_viewer");
+    addJson(c, b);
+}
+
+void addScale(CLI::App& app, Benches& b) {
+    b.scale.toolsDir = BDE_TOOLS_DIR;
+    CLI::App* c = b.scaleCmd = app.add_subcommand(
+        "scale", "convert and the tile pipeline at growing sizes: time and peak memory");
+    addList(c, "--sizes", b.scale.sizes, "points per generated cloud");
+    c->add_option("--jobs", b.scale.jobs, "parallel tile jobs (0: the cores)")
+        ->capture_default_str();
+    c->add_flag("!--no-tiles", b.scale.tiles, "only convert and bde-info, not the tile pipeline");
+    c->add_option("--work-dir", b.scale.workDir,
+                  "keep the files here (default: a temporary folder)");
+    addJson(c, b);
+}
+
+// The bench of the subcommand parsed (CLI11 requires exactly one).
+std::vector<bench::Result> runParsed(Benches& b) {
+    if (b.convertCmd->parsed()) return bench::runConvertBench(b.convert);
+    if (b.knnCmd->parsed()) {
+        std::vector<bench::Result> results = bench::runKnnBench(b.knn);
+        for (auto& r : bench::runPclSearchBench(b.knn)) results.push_back(r);
+        return results;
+    }
+    if (b.raysCmd->parsed()) return bench::runRaysBench(b.rays);
+    if (b.normalsCmd->parsed()) return bench::runNormalsBench(b.normals);
+    if (b.renderCmd->parsed() && b.converging) {
+        b.converge.threads = b.render.threads;
+        return bench::runConvergeBench(b.converge);
+    }
+    if (b.renderCmd->parsed()) return bench::runRenderBench(b.render);
+    if (b.viewCmd->parsed()) return bench::runViewBench(b.view);
+    if (b.scaleCmd->parsed()) return bench::runScaleBench(b.scale);
+    return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Measure BDE against its peers (PCL, FLANN, nanoflann, Embree) in one run.",
                  kTool};
     bde::tool::addVersionFlag(app, kTool);
     app.require_subcommand(1);
-    bool json = false;
-    app.add_flag("--json", json, "one JSON object per case and line instead of a table");
-
-    bde::bench::ConvertBenchOptions convert;
-    convert.toolsDir = BDE_TOOLS_DIR;
-    CLI::App* c = app.add_subcommand("convert", "bde-convert against pcl_converter");
-    c->add_option("--points", convert.points, "points in the generated cloud")
-        ->capture_default_str();
-    c->add_option("--repeat", convert.repeat, "runs per tool and case; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    c->add_option("--work-dir", convert.workDir,
-                  "keep the files here (default: a temporary folder)");
-    c->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::KnnBenchOptions knn;
-    CLI::App* kc = app.add_subcommand("knn", "k-NN: the point tree against FLANN, nanoflann, PCL");
-    kc->add_option("--points", knn.points,
-                   "points, each also a query (the scans are tiled to at least this)")
-        ->capture_default_str();
-    kc->add_option("-k", knn.k, "neighbours per query")->capture_default_str();
-    kc->add_option("--repeat", knn.repeat, "runs per library; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    kc->add_option("--threads", knn.threads, "thread counts to measure")
-        ->delimiter(',')
-        ->capture_default_str();
-    knn.dataDir = BDE_DATA_DIR;
-    kc->add_option("--clouds", knn.clouds, "random (order), scan_bunny, scan_table (scan order)")
-        ->delimiter(',')
-        ->check(CLI::IsMember(bde::bench::benchCloudNames()))
-        ->capture_default_str();
-    kc->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::NormalsBenchOptions normals;
-    CLI::App* nc =
-        app.add_subcommand("normals", "normals: estimateNormals and bde-normals against PCL's");
-    nc->add_option("--points", normals.points, "points (the scans are tiled to at least this)")
-        ->capture_default_str();
-    nc->add_option("-k", normals.k, "neighbours")->capture_default_str();
-    nc->add_option("--repeat", normals.repeat, "runs; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    nc->add_option("--threads", normals.threads, "thread counts to measure")
-        ->delimiter(',')
-        ->capture_default_str();
-    normals.dataDir = BDE_DATA_DIR;
-    normals.toolsDir = BDE_TOOLS_DIR;
-    nc->add_option("--clouds", normals.clouds,
-                   "random (order), scan_bunny, scan_table (scan order)")
-        ->delimiter(',')
-        ->check(CLI::IsMember(bde::bench::benchCloudNames()))
-        ->capture_default_str();
-    nc->add_flag("!--no-tools", normals.tools,
-                 "skip the whole-process cases (bde-normals against pcl_normal_estimation)");
-    nc->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::RenderBenchOptions renderOpts;
-    renderOpts.bunny = std::string(BDE_DATA_DIR) + "/bun_zipper.ply";
-    CLI::App* rb = app.add_subcommand(
-        "render",
-        "the thesis's Table 6.1: the bunny at 148 to 33,028 surfels, with and without the tree");
-    rb->add_option("--bunny", renderOpts.bunny, "bun_zipper.ply")->capture_default_str();
-    rb->add_option("--sizes", renderOpts.sizes, "surfel counts")
-        ->delimiter(',')
-        ->capture_default_str();
-    rb->add_option("--repeat", renderOpts.repeat, "runs; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    rb->add_option("--threads", renderOpts.threads, "threads (0: all cores)")
-        ->capture_default_str();
-    rb->add_flag("!--no-brute", renderOpts.bruteForce, "skip the renders without the tree");
-    rb->add_flag("--curve", renderOpts.curve,
-                 "also time against samples (Figure 9.9) and a 500k-surfel Monte Carlo render");
-    bde::bench::ConvergeBenchOptions converge;
-    converge.scenes = BDE_SCENES_DIR;
-    converge.data = BDE_DATA_DIR;
-    bool converging = false;
-    rb->add_flag("--converge", converging,
-                 "instead: error against a long reference by wall-clock time, for the demo room "
-                 "and a glossy variant, random / qmc / + importance / + adaptive / + denoise");
-    rb->add_option("--converge-size", converge.size, "--converge: image width and height")
-        ->capture_default_str();
-    rb->add_option("--reference-samples", converge.referenceSamples,
-                   "--converge: paths per pixel of the reference")
-        ->capture_default_str();
-    rb->add_option("--converge-samples", converge.samples, "--converge: paths per pixel")
-        ->delimiter(',')
-        ->capture_default_str();
-    rb->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::RaysBenchOptions rays;
-    CLI::App* rc =
-        app.add_subcommand("rays", "ray casting: the BVH and the SAH k-d tree against brute force and Embree");
-    rc->add_option("--sizes", rays.sizes, "disc surfels per scene")
-        ->delimiter(',')
-        ->capture_default_str();
-    rc->add_option("--rays", rays.rays, "rays per kind")->capture_default_str();
-    rc->add_option("--threads", rays.threads, "thread counts to measure")
-        ->delimiter(',')
-        ->capture_default_str();
-    rc->add_option("--repeat", rays.repeat, "runs per tracer; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    rays.scenes = BDE_SCENES_DIR;
-    rays.data = BDE_DATA_DIR;
-    rc->add_flag("!--no-closed", rays.closed,
-                 "skip the closed scenes (the demo room, a sphere shell and a box room)");
-    rc->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::ViewBenchOptions viewOpts;
-    viewOpts.toolsDir = BDE_TOOLS_DIR;
-    CLI::App* vb = app.add_subcommand(
-        "view", "bde-view to a screenshot and to a first frame, against pcl_viewer (needs X)");
-    vb->add_option("--sizes", viewOpts.sizes, "points per cloud")
-        ->delimiter(',')
-        ->capture_default_str();
-    vb->add_option("--repeat", viewOpts.repeat, "runs; the median is reported")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    vb->add_flag("!--no-peer", viewOpts.peer, "skip pcl_viewer");
-    vb->add_flag("--json", json, "one JSON object per line");
-
-    bde::bench::ScaleBenchOptions scale;
-    scale.toolsDir = BDE_TOOLS_DIR;
-    CLI::App* sc = app.add_subcommand(
-        "scale", "convert and the tile pipeline at growing sizes: time and peak memory");
-    sc->add_option("--sizes", scale.sizes, "points per generated cloud")
-        ->delimiter(',')
-        ->capture_default_str();
-    sc->add_option("--jobs", scale.jobs, "parallel tile jobs (0: the cores)")
-        ->capture_default_str();
-    sc->add_flag("!--no-tiles", scale.tiles, "only convert and bde-info, not the tile pipeline");
-    sc->add_option("--work-dir", scale.workDir,
-                   "keep the files here (default: a temporary folder)");
-    sc->add_flag("--json", json, "one JSON object per line");
-
+    Benches b;
+    app.add_flag("--json", b.json, "one JSON object per case and line instead of a table");
+    addConvert(app, b);
+    addKnn(app, b);
+    addNormals(app, b);
+    addRender(app, b);
+    addRays(app, b);
+    addView(app, b);
+    addScale(app, b);
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
-        std::vector<bde::bench::Result> results;
-        if (c->parsed()) results = bde::bench::runConvertBench(convert);
-        if (kc->parsed()) {
-            results = bde::bench::runKnnBench(knn);
-            for (auto& r : bde::bench::runPclSearchBench(knn)) results.push_back(r);
-        }
-        if (rc->parsed()) results = bde::bench::runRaysBench(rays);
-        if (nc->parsed()) results = bde::bench::runNormalsBench(normals);
-        if (rb->parsed() && converging) {
-            converge.threads = renderOpts.threads;
-            results = bde::bench::runConvergeBench(converge);
-        } else if (rb->parsed()) {
-            results = bde::bench::runRenderBench(renderOpts);
-        }
-        if (vb->parsed()) results = bde::bench::runViewBench(viewOpts);
-        if (sc->parsed()) results = bde::bench::runScaleBench(scale);
-        if (json) {
-            for (const auto& r : results) bde::bench::printJson(r);
+        const std::vector<bench::Result> results = runParsed(b);
+        if (b.json) {
+            for (const auto& r : results) bench::printJson(r);
         } else {
-            bde::bench::printTable(results);
+            bench::printTable(results);
         }
     });
 }
