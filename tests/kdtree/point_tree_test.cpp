@@ -140,9 +140,9 @@ INSTANTIATE_TEST_SUITE_P(Clouds, PointTreeShapes,
 
 // On a grid every query has many neighbours at equal distances: the answer is the brute
 // force's ordered by (distance, index), the lowest indices taken at the k-th distance,
-// whatever the tree's leaf size and whichever way the k best are kept (k up to 16, up to
-// 32, above), and a subset of the points kept in their order (a tile of the cloud) that
-// holds the neighbours finds the same ones.
+// whatever the tree's leaf size and whichever way the k best are kept (keys for k up to
+// 16, insertion above), and a subset of the points kept in their order (a tile of the
+// cloud) that holds the neighbours finds the same ones.
 TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
     std::vector<float> xyz;
     for (int i = 0; i < 24; ++i)
@@ -150,7 +150,7 @@ TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
             for (float z : {0.0f, 0.25f}) xyz.insert(xyz.end(), {0.25f * i, 0.25f * j, z});
     const std::size_t n = xyz.size() / 3;
     std::vector<std::uint32_t> order(n);
-    for (const std::size_t k : {13u, 27u, 45u})
+    for (const std::size_t k : {13u, 16u, 27u, 45u})
         for (std::uint32_t leaf : {1u, 3u, 10u, 64u}) {
             const PointTree tree = buildPointTree(xyz.data(), n, {leaf});
             for (std::size_t q = 0; q < n; q += 7) {

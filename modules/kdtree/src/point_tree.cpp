@@ -290,9 +290,9 @@ std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k
     // never on the tree's shape: a tile of a cloud (bde-tile) finds what the whole cloud
     // finds. (Only coinciding points, at distance 0, are taken in found order: they are
     // the same point to every use of them.) Both ways of keeping the k best give that
-    // same answer; the keys are quicker up to 32.
+    // same answer. The keys are quicker up to 16; a 32-lane merge, for k of 24 and 32,
+    // was 15-20% slower than the insertion.
     if (m <= 16) return knnByKeys<16>(tree, query, m, indices, sqDistances);
-    if (m <= 32) return knnByKeys<32>(tree, query, m, indices, sqDistances);
     return knnByInsertion(tree, query, m, indices, sqDistances);
 }
 
