@@ -1,15 +1,20 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The point tree against brute force: k-NN and radius search on uniform, clustered,
-// duplicated, collinear and planar clouds of 0 to 10,000 points, seeded by the loop index.
+// duplicated, collinear and planar clouds of 0 to 10,000 points, seeded by the loop index;
+// k-NN through knnSearch and through each way of keeping the k best the processor can run.
 #include "bde/kdtree/point_tree.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
+
+#include "point_tree_knn.h"  // modules/kdtree/src: the kernels behind knnSearch
 
 namespace bde::kdtree {
 namespace {
@@ -60,13 +65,35 @@ std::vector<float> bruteKnnDistances(const std::vector<float>& xyz, const float*
     return d;
 }
 
+// A k-NN search as knnSearch's signature has it: knnSearch itself, or one of its kernels
+// for the k it covers (maxK).
+struct Searcher {
+    std::string name;
+    std::size_t maxK;
+    std::function<std::size_t(const PointTree&, const float*, std::size_t, std::uint32_t*, float*)>
+        search;
+};
+
+std::vector<Searcher> everySearcher() {
+    std::vector<Searcher> all = {{"knnSearch", std::numeric_limits<std::size_t>::max(), knnSearch}};
+    for (const detail::KnnKernel& kernel : detail::knnKernels())
+        all.push_back({kernel.name, kernel.maxM,
+                       [fn = kernel.search](const PointTree& tree, const float* q, std::size_t k,
+                                            std::uint32_t* idx, float* d) -> std::size_t {
+                           const std::size_t m = std::min(k, tree.size());
+                           return m == 0 ? 0 : fn(tree, q, m, idx, d);
+                       }});
+    return all;
+}
+
 // Checks one k-NN answer: the distances equal brute force's exactly, each index has the
 // distance reported, and indices are distinct (ties may pick different points).
 void expectKnnMatches(const std::vector<float>& xyz, const PointTree& tree, const float* q,
-                      std::size_t k) {
+                      std::size_t k, const Searcher& searcher = everySearcher().front()) {
+    SCOPED_TRACE(searcher.name + ", k " + std::to_string(k));
     std::vector<std::uint32_t> idx(k + 1, 0xffffffffu);
     std::vector<float> dist(k + 1, -1.0f);
-    std::size_t m = knnSearch(tree, q, k, idx.data(), dist.data());
+    std::size_t m = searcher.search(tree, q, k, idx.data(), dist.data());
     std::vector<float> expected = bruteKnnDistances(xyz, q, k);
     ASSERT_EQ(m, expected.size());
     for (std::size_t j = 0; j < m; ++j) {
@@ -87,6 +114,7 @@ struct Case {
 class PointTreeShapes : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PointTreeShapes, KnnMatchesBruteForce) {
+    const std::vector<Searcher> searchers = everySearcher();
     for (std::size_t n : {0u, 1u, 2u, 100u, 10000u}) {
         for (unsigned seed = 0; seed < 2; ++seed) {
             SCOPED_TRACE("n=" + std::to_string(n) + " seed=" + std::to_string(seed));
@@ -98,7 +126,10 @@ TEST_P(PointTreeShapes, KnnMatchesBruteForce) {
             for (int t = 0; t < 40; ++t) {
                 float q[3] = {u(rng), u(rng), u(rng)};
                 if (t % 2 && n > 0) std::copy_n(&xyz[3 * (rng() % n)], 3, q);  // a cloud point
-                for (std::size_t k : {1u, 2u, 7u, 16u, 24u, 50u}) expectKnnMatches(xyz, tree, q, k);
+                for (const Searcher& searcher : searchers)
+                    for (std::size_t k : {1u, 2u, 7u, 16u, 24u, 50u})
+                        if (std::min(k, n) <= searcher.maxK)
+                            expectKnnMatches(xyz, tree, q, k, searcher);
             }
         }
     }
@@ -140,9 +171,9 @@ INSTANTIATE_TEST_SUITE_P(Clouds, PointTreeShapes,
 
 // On a grid every query has many neighbours at equal distances: the answer is the brute
 // force's ordered by (distance, index), the lowest indices taken at the k-th distance,
-// whatever the tree's leaf size and whichever way the k best are kept (keys for k up to
-// 16, insertion above), and a subset of the points kept in their order (a tile of the
-// cloud) that holds the neighbours finds the same ones.
+// whatever the tree's leaf size and whichever way the k best are kept (each kernel, for
+// the k it covers), and a subset of the points kept in their order (a tile of the cloud)
+// that holds the neighbours finds the same ones.
 TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
     std::vector<float> xyz;
     for (int i = 0; i < 24; ++i)
@@ -150,24 +181,45 @@ TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
             for (float z : {0.0f, 0.25f}) xyz.insert(xyz.end(), {0.25f * i, 0.25f * j, z});
     const std::size_t n = xyz.size() / 3;
     std::vector<std::uint32_t> order(n);
-    for (const std::size_t k : {13u, 16u, 27u, 45u})
-        for (std::uint32_t leaf : {1u, 3u, 10u, 64u}) {
-            const PointTree tree = buildPointTree(xyz.data(), n, {leaf});
-            for (std::size_t q = 0; q < n; q += 7) {
-                const float* p = &xyz[3 * q];
-                for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
-                std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-                    const float da = sqDist(&xyz[3 * a], p), db = sqDist(&xyz[3 * b], p);
-                    return da < db || (da == db && a < b);
-                });
-                std::uint32_t idx[45];
-                float dist[45];
-                ASSERT_EQ(knnSearch(tree, p, k, idx, dist), k);
-                for (std::size_t j = 0; j < k; ++j)
-                    ASSERT_EQ(idx[j], order[j])
-                        << "k " << k << ", leaf " << leaf << ", query " << q << ", rank " << j;
+    for (const Searcher& searcher : everySearcher())
+        for (const std::size_t k : {13u, 16u, 27u, 45u}) {
+            if (k > searcher.maxK) continue;
+            for (std::uint32_t leaf : {1u, 3u, 10u, 64u}) {
+                const PointTree tree = buildPointTree(xyz.data(), n, {leaf});
+                for (std::size_t q = 0; q < n; q += 7) {
+                    const float* p = &xyz[3 * q];
+                    for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+                    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+                        const float da = sqDist(&xyz[3 * a], p), db = sqDist(&xyz[3 * b], p);
+                        return da < db || (da == db && a < b);
+                    });
+                    std::uint32_t idx[45];
+                    float dist[45];
+                    ASSERT_EQ(searcher.search(tree, p, k, idx, dist), k);
+                    for (std::size_t j = 0; j < k; ++j)
+                        ASSERT_EQ(idx[j], order[j]) << searcher.name << ", k " << k << ", leaf "
+                                                    << leaf << ", query " << q << ", rank " << j;
+                }
             }
         }
+}
+
+// knnSearch takes the quickest kernel for k, and the AVX2 one wherever the processor has
+// AVX2, so that these tests run it (and the scalar ones beside it) on such machines.
+TEST(PointTree, KnnSearchTakesTheFirstKernelThatCoversK) {
+    const std::vector<detail::KnnKernel>& kernels = detail::knnKernels();
+    std::vector<std::string> names;
+    for (const detail::KnnKernel& kernel : kernels) names.push_back(kernel.name);
+#if defined(__x86_64__)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2"))
+        EXPECT_EQ(names, (std::vector<std::string>{"keys_avx2", "keys", "insertion"}));
+    else
+        EXPECT_EQ(names, (std::vector<std::string>{"keys", "insertion"}));
+#else
+    EXPECT_EQ(names, (std::vector<std::string>{"keys", "insertion"}));
+#endif
+    EXPECT_EQ(kernels.back().maxM, std::numeric_limits<std::size_t>::max());
 }
 
 TEST(PointTree, SkipsInvalidPoints) {
@@ -215,12 +267,17 @@ TEST(PointTree, CoincidingPointsAreTakenInLeafOrderWithoutScanningThemAll) {
         if (index < kCopies) copiesInLeafOrder.push_back(index);
     std::uint32_t idx[16];
     float d[16];
-    for (std::size_t i = 0; i < kCopies; ++i) {
-        ASSERT_EQ(knnSearch(tree, &xyz[3 * i], 16, idx, d), 16u);
-        ASSERT_EQ(d[15], 0.0f);
-        ASSERT_TRUE(std::equal(idx, idx + 16, copiesInLeafOrder.begin())) << "query " << i;
+    for (const Searcher& searcher : everySearcher()) {
+        if (searcher.maxK < 16) continue;
+        for (std::size_t i = 0; i < kCopies; ++i) {
+            ASSERT_EQ(searcher.search(tree, &xyz[3 * i], 16, idx, d), 16u) << searcher.name;
+            ASSERT_EQ(d[15], 0.0f);
+            ASSERT_TRUE(std::equal(idx, idx + 16, copiesInLeafOrder.begin()))
+                << searcher.name << ", query " << i;
+        }
+        // A point away from the copies.
+        expectKnnMatches(xyz, tree, &xyz[3 * kCopies], 16, searcher);
     }
-    expectKnnMatches(xyz, tree, &xyz[3 * kCopies], 16);  // a point away from the copies
 }
 
 TEST(PointTree, ExponentiallyClusteredPointsKeepTheDepthBounded) {

@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "bde/core/check.h"
+
+#include "point_tree_knn.h"
+#include "point_tree_walk.h"
 
 namespace bde::kdtree {
 
@@ -21,8 +23,6 @@ namespace {
 // point when one side would be empty); deeper, at the median, which bounds the depth on
 // adversarial inputs (points clustered at exponentially shrinking scales).
 constexpr std::size_t kMidpointDepth = 40;
-// The query stack holds at most one entry per level.
-constexpr std::size_t kMaxDepth = kMaxPointTreeDepth;
 
 struct Builder {
     const float* xyz;
@@ -93,84 +93,6 @@ struct Builder {
     }
 };
 
-// A subtree still to visit, with the per-axis offsets from the query to its cell and
-// their squared sum (a lower bound on the distance to any point inside).
-struct Pending {
-    std::uint32_t node;
-    float cellDistance;
-    float offset[3];
-};
-
-// Points of a leaf scanned between two looks at the bound (see traverse).
-constexpr std::uint32_t kLeafBlock = 32;
-
-// Walks the tree front to back: `bound()` is the current pruning distance (cells beyond
-// it are skipped; at 0 the walk ends; it never rises) and `visit(slot, d)` takes a point
-// at squared distance d (those beyond the bound may be left out).
-
-template <typename Bound, typename Visit>
-void traverse(const PointTree& tree, const float q[3], Bound bound, Visit visit) {
-    Pending stack[kMaxDepth + 2];
-    std::size_t top = 0;
-    stack[top++] = {0, 0.0f, {0.0f, 0.0f, 0.0f}};
-    const KdNode* nodes = tree.nodes.data();
-    const float* points = tree.leafPoints.data();
-    while (top > 0) {
-        Pending p = stack[--top];
-        // Cells at the bound are visited (a point there may tie with the k-th), except
-        // at bound 0, where only coinciding points are left.
-        if (const float b = bound(); p.cellDistance > b || !(b > 0)) continue;
-        std::uint32_t node = p.node;
-        for (;;) {
-            const KdNode n = nodes[node];
-            if (n.isLeaf()) {
-                // Only coinciding points make a leaf larger than leafSize: a million
-                // copies of one point are one leaf. It is scanned in blocks and left once
-                // the bound is 0, since nothing more can be taken (ties keep the point
-                // found first): k-NN there costs about k visits, not the leaf's size.
-                const std::uint32_t end = n.offset() + n.count();
-                for (std::uint32_t block = n.offset(); block < end; block += kLeafBlock) {
-                    const std::uint32_t blockEnd = std::min(end, block + kLeafBlock);
-                    // The points within the bound are gathered first, without a branch,
-                    // and then visited in order: the bound only falls as they are, and
-                    // the test per point no longer mispredicts (0.89 -> 0.77 s for the 1M
-                    // bunny's 16-NN).
-                    std::uint32_t within[kLeafBlock];
-                    float distance[kLeafBlock];
-                    std::uint32_t count = 0;
-                    const float b = bound();
-                    for (std::uint32_t s = block; s < blockEnd; ++s) {
-                        const float* x = points + 3 * std::size_t(s);
-                        const float dx = x[0] - q[0], dy = x[1] - q[1], dz = x[2] - q[2];
-                        const float d = dx * dx + dy * dy + dz * dz;
-                        within[count] = s;
-                        distance[count] = d;
-                        count += d <= b;
-                    }
-                    for (std::uint32_t c = 0; c < count; ++c) visit(within[c], distance[c]);
-                    if (!(bound() > 0)) return;
-                }
-                break;
-            }
-            const int axis = n.axis();
-            const float diff = q[axis] - n.split();
-            const std::uint32_t nearChild = diff < 0 ? node + 1 : n.aboveChild();
-            const std::uint32_t farChild = diff < 0 ? n.aboveChild() : node + 1;
-            // Arya-Mount: the far cell differs from this one only along `axis`.
-            const float farDistance =
-                p.cellDistance - p.offset[axis] * p.offset[axis] + diff * diff;
-            if (farDistance <= bound()) {
-                Pending& far = stack[top++];
-                far = p;
-                far.node = farChild;
-                far.cellDistance = farDistance;
-                far.offset[axis] = diff;
-            }
-            node = nearChild;
-        }
-    }
-}
-
 }  // namespace
 
 PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions& options) {
@@ -194,7 +116,7 @@ PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions
     Builder builder{xyz, tree.indices, tree.nodes, options.leafSize};
     builder.build(0, tree.indices.size(), 1);
     tree.depth = builder.maxDepth;
-    BDE_CHECK(tree.depth <= kMaxDepth);
+    BDE_CHECK(tree.depth <= kMaxPointTreeDepth);  // the search stack holds that many
     // The points in leaf order: a leaf's scan reads contiguous memory.
     tree.leafPoints.resize(3 * tree.indices.size());
     for (std::size_t s = 0; s < tree.indices.size(); ++s)
@@ -204,55 +126,23 @@ PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions
 
 namespace {
 
-// A neighbour as one 64-bit key that orders as (distance, index) does: a squared distance
-// is never negative (nor -0), so its bits order as the float does; the index breaks ties.
-inline std::uint64_t neighbourKey(float sqDistance, std::uint32_t index) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &sqDistance, 4);
-    return std::uint64_t(bits) << 32 | index;
-}
+// 16 sorted keys in scalar code (for processors without AVX2): 2 x 16 conditional moves.
+struct ScalarLanes {
+    static constexpr std::size_t kCount = 16;
+    std::uint64_t keys[kCount];
 
-inline float keyDistance(std::uint64_t key) {
-    const auto bits = static_cast<std::uint32_t>(key >> 32);
-    float d;
-    std::memcpy(&d, &bits, 4);
-    return d;
-}
+    ScalarLanes() { std::fill_n(keys, kCount, detail::kNoNeighbour); }
 
-// k-NN for m <= kLanes: the k best as kLanes sorted keys (UINT64_MAX past those found),
-// into which a taken point is merged without a branch: lane i becomes
-// max(lane i-1, min(lane i, key)), which shifts the lanes above the key's place up by one
-// and drops the largest. The insertion sort's loop mispredicted its exit at every point
-// taken; this costs 2 kLanes conditional moves (1.03 -> 0.86 s for the 1M bunny's queries).
-template <std::size_t kLanes>
-std::size_t knnByKeys(const PointTree& tree, const float query[3], std::size_t m,
-                      std::uint32_t* indices, float* sqDistances) {
-    std::uint64_t keys[kLanes];
-    std::fill_n(keys, kLanes, UINT64_MAX);
-    std::size_t found = 0;
-    // Until m are found, any finite distance is taken; then what is below the m-th key.
-    std::uint64_t worst = neighbourKey(std::numeric_limits<float>::infinity(), 0);
-    float bound = std::numeric_limits<float>::infinity();
-    const std::uint32_t* slots = tree.indices.data();
-    traverse(
-        tree, query, [&] { return bound; },
-        [&](std::uint32_t slot, float d) {
-            const std::uint64_t key = neighbourKey(d, slots[slot]);
-            if (!(key < worst)) return;
-            for (std::size_t i = kLanes - 1; i > 0; --i) {
-                const std::uint64_t below = keys[i] < key ? keys[i] : key;
-                keys[i] = keys[i - 1] > below ? keys[i - 1] : below;
-            }
-            keys[0] = keys[0] < key ? keys[0] : key;
-            if (found < m) ++found;
-            if (found == m) worst = keys[m - 1], bound = keyDistance(worst);
-        });
-    for (std::size_t i = 0; i < found; ++i) {
-        indices[i] = static_cast<std::uint32_t>(keys[i]);
-        sqDistances[i] = keyDistance(keys[i]);
+    void take(std::uint64_t key) {
+        for (std::size_t i = kCount - 1; i > 0; --i) {
+            const std::uint64_t below = keys[i] < key ? keys[i] : key;
+            keys[i] = keys[i - 1] > below ? keys[i - 1] : below;
+        }
+        keys[0] = keys[0] < key ? keys[0] : key;
     }
-    return found;
-}
+
+    std::uint64_t key(std::size_t i) const { return keys[i]; }
+};
 
 // k-NN for any m: the k best kept in the output arrays by insertion.
 std::size_t knnByInsertion(const PointTree& tree, const float query[3], std::size_t m,
@@ -260,7 +150,7 @@ std::size_t knnByInsertion(const PointTree& tree, const float query[3], std::siz
     std::size_t found = 0;
     float worst = std::numeric_limits<float>::infinity();
     const std::uint32_t* slots = tree.indices.data();
-    traverse(
+    detail::traverse(
         tree, query, [&] { return worst; },
         [&](std::uint32_t slot, float d) {
             const std::uint32_t index = slots[slot];
@@ -281,6 +171,26 @@ std::size_t knnByInsertion(const PointTree& tree, const float query[3], std::siz
 
 }  // namespace
 
+namespace detail {
+
+const std::vector<KnnKernel>& knnKernels() {
+    static const std::vector<KnnKernel> kernels = [] {
+        std::vector<KnnKernel> k;
+#if defined(BDE_HAVE_AVX2_KERNEL)
+        // (libgcc's and compiler-rt's answer also asks whether the OS saves the registers.)
+        __builtin_cpu_init();
+        if (__builtin_cpu_supports("avx2")) k.push_back({"keys_avx2", 16, knnByKeysAvx2});
+#endif
+        k.push_back({"keys", ScalarLanes::kCount, knnByKeys<ScalarLanes>});
+        // A 32-lane merge, for k of 24 and 32, was 15-20% slower than the insertion.
+        k.push_back({"insertion", std::numeric_limits<std::size_t>::max(), knnByInsertion});
+        return k;
+    }();
+    return kernels;
+}
+
+}  // namespace detail
+
 std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k,
                       std::uint32_t* indices, float* sqDistances) {
     const std::size_t m = std::min(k, tree.size());
@@ -289,11 +199,10 @@ std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k
     // lowest indices are taken, so that it depends on the points and their order only,
     // never on the tree's shape: a tile of a cloud (bde-tile) finds what the whole cloud
     // finds. (Only coinciding points, at distance 0, are taken in found order: they are
-    // the same point to every use of them.) Both ways of keeping the k best give that
-    // same answer. The keys are quicker up to 16; a 32-lane merge, for k of 24 and 32,
-    // was 15-20% slower than the insertion.
-    if (m <= 16) return knnByKeys<16>(tree, query, m, indices, sqDistances);
-    return knnByInsertion(tree, query, m, indices, sqDistances);
+    // the same point to every use of them.) Every kernel gives that same answer.
+    for (const detail::KnnKernel& kernel : detail::knnKernels())
+        if (m <= kernel.maxM) return kernel.search(tree, query, m, indices, sqDistances);
+    return 0;  // not reached: the insertion takes any m
 }
 
 void radiusSearch(const PointTree& tree, const float query[3], float radius,
@@ -302,7 +211,7 @@ void radiusSearch(const PointTree& tree, const float query[3], float radius,
     if (tree.size() == 0 || !(radius > 0)) return;
     const float r2 = radius * radius;
     const std::uint32_t* slots = tree.indices.data();
-    traverse(
+    detail::traverse(
         tree, query, [r2] { return r2; },
         [&](std::uint32_t slot, float d) {
             if (d < r2) out.push_back({slots[slot], d});
