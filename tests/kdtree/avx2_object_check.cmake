@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Run by the test Build.Avx2KernelSharesNoSymbolWithTheBaseline: cmake -DNM=... -DOBJECTS=...
-# The AVX2 object (modules/kdtree/src/point_tree_knn_avx2.cpp) must define its entry point
+# The AVX2 object (modules/kdtree/src/point_tree_knn_avx2.cpp) must define its kernel table
 # and no symbol the linker merges across units (weak, or unique global: an inline function
 # or a template instantiation with external linkage). Such a symbol is one copy for the
 # whole library, and the linker may keep the AVX2 unit's, whose instructions would then run
@@ -15,7 +15,7 @@ if(shared)
   string(REPLACE ";" "\n" shared "${shared}")
   message(FATAL_ERROR "the AVX2 object defines symbols shared across units:\n${shared}")
 endif()
-if(NOT symbols MATCHES " T [^\n]*knnByKeysAvx2")
-  message(FATAL_ERROR "the AVX2 object does not define knnByKeysAvx2:\n${symbols}")
+if(NOT symbols MATCHES " [DR] [^\n]*kAvx2KnnKernels")
+  message(FATAL_ERROR "the AVX2 object does not define kAvx2KnnKernels:\n${symbols}")
 endif()
-message(STATUS "the AVX2 object defines knnByKeysAvx2 and no shared symbol")
+message(STATUS "the AVX2 object defines kAvx2KnnKernels and no shared symbol")

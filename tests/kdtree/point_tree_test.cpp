@@ -127,7 +127,7 @@ TEST_P(PointTreeShapes, KnnMatchesBruteForce) {
                 float q[3] = {u(rng), u(rng), u(rng)};
                 if (t % 2 && n > 0) std::copy_n(&xyz[3 * (rng() % n)], 3, q);  // a cloud point
                 for (const Searcher& searcher : searchers)
-                    for (std::size_t k : {1u, 2u, 7u, 16u, 24u, 50u})
+                    for (std::size_t k : {1u, 2u, 7u, 16u, 24u, 50u, 64u})
                         if (std::min(k, n) <= searcher.maxK)
                             expectKnnMatches(xyz, tree, q, k, searcher);
             }
@@ -204,8 +204,8 @@ TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
         }
 }
 
-// knnSearch takes the quickest kernel for k, and the AVX2 one wherever the processor has
-// AVX2, so that these tests run it (and the scalar ones beside it) on such machines.
+// knnSearch takes the quickest kernel for k, and the AVX2 ones wherever the processor has
+// AVX2, so that these tests run them (and the scalar ones beside them) on such machines.
 TEST(PointTree, KnnSearchTakesTheFirstKernelThatCoversK) {
     const std::vector<detail::KnnKernel>& kernels = detail::knnKernels();
     std::vector<std::string> names;
@@ -213,11 +213,12 @@ TEST(PointTree, KnnSearchTakesTheFirstKernelThatCoversK) {
 #if defined(__x86_64__)
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2"))
-        EXPECT_EQ(names, (std::vector<std::string>{"keys_avx2", "keys", "insertion"}));
+        EXPECT_EQ(names, (std::vector<std::string>{"keys16_avx2", "keys32_avx2", "keys64_avx2",
+                                                   "keys16", "insertion"}));
     else
-        EXPECT_EQ(names, (std::vector<std::string>{"keys", "insertion"}));
+        EXPECT_EQ(names, (std::vector<std::string>{"keys16", "insertion"}));
 #else
-    EXPECT_EQ(names, (std::vector<std::string>{"keys", "insertion"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"keys16", "insertion"}));
 #endif
     EXPECT_EQ(kernels.back().maxM, std::numeric_limits<std::size_t>::max());
 }

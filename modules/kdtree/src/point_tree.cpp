@@ -179,10 +179,11 @@ const std::vector<KnnKernel>& knnKernels() {
 #if defined(BDE_HAVE_AVX2_KERNEL)
         // (libgcc's and compiler-rt's answer also asks whether the OS saves the registers.)
         __builtin_cpu_init();
-        if (__builtin_cpu_supports("avx2")) k.push_back({"keys_avx2", 16, knnByKeysAvx2});
+        if (__builtin_cpu_supports("avx2"))
+            k.insert(k.end(), std::begin(kAvx2KnnKernels), std::end(kAvx2KnnKernels));
 #endif
-        k.push_back({"keys", ScalarLanes::kCount, knnByKeys<ScalarLanes>});
-        // A 32-lane merge, for k of 24 and 32, was 15-20% slower than the insertion.
+        k.push_back({"keys16", ScalarLanes::kCount, knnByKeys<ScalarLanes>});
+        // In scalar code a 32-lane merge, for k of 24 and 32, was 15-20% slower than this.
         k.push_back({"insertion", std::numeric_limits<std::size_t>::max(), knnByInsertion});
         return k;
     }();

@@ -23,12 +23,12 @@ struct KnnKernel {
 };
 
 /// Every kernel this build and this processor can run, in knnSearch's order of preference
-/// (it takes the first whose maxM covers m): "keys_avx2" (16 keys in four AVX2 registers,
-/// where the processor has AVX2), "keys" (16 keys in scalar code) and "insertion" (any m).
+/// (it takes the first whose maxM covers m): where the processor has AVX2, the keys in
+/// AVX2 registers for m up to 16, 32 and 64 ("keys16_avx2", ...); then "keys16" (16 keys
+/// in scalar code) and "insertion" (any m).
 const std::vector<KnnKernel>& knnKernels();
 
-/// The AVX2 kernel (point_tree_knn_avx2.cpp); call only where the processor has AVX2.
-std::size_t knnByKeysAvx2(const PointTree& tree, const float query[3], std::size_t m,
-                          std::uint32_t* indices, float* sqDistances);
+/// The AVX2 kernels (point_tree_knn_avx2.cpp), for processors with AVX2 only.
+extern const KnnKernel kAvx2KnnKernels[3];
 
 }  // namespace bde::kdtree::detail
