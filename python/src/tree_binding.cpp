@@ -105,7 +105,7 @@ void bindPointTree(py::module_& m) {
              }),
              "Builds the tree over an (N, 3) array (copied into the tree in leaf order; points "
              "with NaN or Inf are not indexed).",
-             py::arg("points"), py::arg("leaf_size") = 12)
+             py::arg("points"), py::arg("leaf_size") = kdtree::PointTreeOptions{}.leafSize)
         .def("__len__", &kdtree::PointTree::size, "Number of indexed points.")
         .def_readonly("depth", &kdtree::PointTree::depth, "Longest root-to-leaf path (root = 1).")
         .def_property_readonly(

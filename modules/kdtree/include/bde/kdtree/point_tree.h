@@ -20,7 +20,11 @@ namespace bde::kdtree {
 constexpr std::size_t kMaxPointTreeDepth = 120;
 
 struct PointTreeOptions {
-    std::uint32_t leafSize = 12;  ///< most points in a leaf (more when points coincide)
+    /// Most points in a leaf (more when points coincide). Leaves are scanned without a
+    /// branch, so larger ones than FLANN's 10 pay: 32 against 12 made 1M-point 16-NN 8%
+    /// quicker in scan order and 18% in random order, and radius searches 10% quicker
+    /// (docs/performance.md); only k = 2 was 4% slower.
+    std::uint32_t leafSize = 32;
 };
 
 /// One neighbour: the point's index in the cloud the tree was built over, and its squared
