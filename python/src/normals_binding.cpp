@@ -70,9 +70,8 @@ orient_towards_viewpoint and orient_mst), curvature as PCL's surface variation; 
 where a point had fewer than 3 neighbours. Equal to bde-normals and, within 0.01 degrees,
 to PCL's NormalEstimation.)";
 
-}  // namespace
-
-void bindNormals(py::module_& m) {
+// estimate_normals and estimate_normals_at.
+void bindEstimation(py::module_& m) {
     m.def(
         "estimate_normals",
         [](const InArray<float>& points, std::size_t k, float radius, float minDistance,
@@ -122,7 +121,10 @@ void bindNormals(py::module_& m) {
         py::arg("queries"), py::arg("surface"), py::arg("k") = 16, py::arg("radius") = 0.0f,
         py::arg("min_distance") = 0.0f, py::arg("weight_exponent") = 0.0f,
         py::arg("centering") = "centroid", py::arg("threads") = 0);
+}
 
+// orient_towards_viewpoint and orient_mst.
+void bindOrientation(py::module_& m) {
     m.def(
         "orient_towards_viewpoint",
         [](const InArray<float>& points, py::array_t<float, py::array::c_style> normals,
@@ -162,6 +164,13 @@ void bindNormals(py::module_& m) {
         "progress as estimate_normals'.",
         py::arg("points"), py::arg("normals").noconvert(), py::arg("k") = 10,
         py::arg("progress") = py::none());
+}
+
+}  // namespace
+
+void bindNormals(py::module_& m) {
+    bindEstimation(m);
+    bindOrientation(m);
 }
 
 }  // namespace bde::python

@@ -45,85 +45,108 @@ struct Contender {
     std::function<double(int)> query;
 };
 
-// Every library's build and queries on one cloud, interleaved; `name` prefixes the labels
-// of every cloud but the random one (whose labels stay those of the first benchmark).
-std::vector<Result> knnOnCloud(const std::string& name, const PointCloud& cloud,
-                               const KnnBenchOptions& o) {
-    const float* xyz = cloud.positions.data();
-    const std::size_t n = cloud.size(), k = o.k;
-    std::vector<std::uint32_t> idx(n * k);
-    std::vector<float> dist(n * k);
-    auto kthSum = [&] {
+// Every library's tree over one cloud, and the buffers their queries fill.
+struct KnnLibraries {
+    const float* xyz;
+    std::size_t n, k;
+    std::vector<std::uint32_t> idx;
+    std::vector<float> dist;
+    kdtree::PointTree ours;
+    flann::Matrix<float> flannData;
+    std::unique_ptr<flann::Index<flann::L2_Simple<float>>> flannIndex;
+    std::vector<int> flannIdx;
+    CloudAdaptor adaptor;
+    std::unique_ptr<NanoTree> nano;
+    pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud{new pcl::PointCloud<pcl::PointXYZ>};
+    pcl::KdTreeFLANN<pcl::PointXYZ> pclTree;
+
+    KnnLibraries(const PointCloud& cloud, std::size_t neighbours)
+        : xyz(cloud.positions.data()),
+          n(cloud.size()),
+          k(neighbours),
+          idx(n * k),
+          dist(n * k),
+          flannData(const_cast<float*>(xyz), n, 3),
+          flannIdx(n * k),
+          adaptor{xyz, n} {
+        for (std::size_t i = 0; i < n; ++i)
+            pclCloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+    }
+    KnnLibraries(const KnnLibraries&) = delete;  // nanoflann's tree holds &adaptor
+
+    double kthSum() const {
         double s = 0;
         for (std::size_t i = 0; i < n; ++i) s += dist[i * k + k - 1];
         return s;
-    };
+    }
+};
 
-    kdtree::PointTree ours;
-    std::unique_ptr<flann::Index<flann::L2_Simple<float>>> flannIndex;
-    flann::Matrix<float> flannData(const_cast<float*>(xyz), n, 3);
-    std::vector<int> flannIdx(n * k);
-    CloudAdaptor adaptor{xyz, n};
-    std::unique_ptr<NanoTree> nano;
-    pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud(new pcl::PointCloud<pcl::PointXYZ>);
-    for (std::size_t i = 0; i < n; ++i)
-        pclCloud->push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
-    pcl::KdTreeFLANN<pcl::PointXYZ> pclTree;
-
-    std::vector<Contender> contenders = {
-        {"bde", [&] { ours = kdtree::buildPointTree(xyz, n); },
-         [&](int threads) {
+std::vector<Contender> knnContenders(KnnLibraries& l) {
+    const float* xyz = l.xyz;
+    const std::size_t n = l.n, k = l.k;
+    return {
+        {"bde", [&l] { l.ours = kdtree::buildPointTree(l.xyz, l.n); },
+         [&l, xyz, n, k](int threads) {
 #pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
              for (std::size_t i = 0; i < n; ++i)
-                 kdtree::knnSearch(ours, xyz + 3 * i, k, &idx[i * k], &dist[i * k]);
-             return kthSum();
+                 kdtree::knnSearch(l.ours, xyz + 3 * i, k, &l.idx[i * k], &l.dist[i * k]);
+             return l.kthSum();
          }},
         {"flann",
-         [&] {
-             flannIndex = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
-                 flannData, flann::KDTreeSingleIndexParams(10));
-             flannIndex->buildIndex();
+         [&l] {
+             l.flannIndex = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
+                 l.flannData, flann::KDTreeSingleIndexParams(10));
+             l.flannIndex->buildIndex();
          },
-         [&](int threads) {
+         [&l, n, k](int threads) {
              // One batched call: FLANN pays an OpenMP region per call (see PITFALLS).
              flann::SearchParams params(-1);
              params.cores = threads;
-             flann::Matrix<int> mi(flannIdx.data(), n, k);
-             flann::Matrix<float> md(dist.data(), n, k);
-             flannIndex->knnSearch(flannData, mi, md, static_cast<int>(k), params);
-             return kthSum();
+             flann::Matrix<int> mi(l.flannIdx.data(), n, k);
+             flann::Matrix<float> md(l.dist.data(), n, k);
+             l.flannIndex->knnSearch(l.flannData, mi, md, static_cast<int>(k), params);
+             return l.kthSum();
          }},
         {"nanoflann",
-         [&] {
-             nano = std::make_unique<NanoTree>(3, adaptor,
-                                               nanoflann::KDTreeSingleIndexAdaptorParams(10));
-             nano->buildIndex();
+         [&l] {
+             l.nano = std::make_unique<NanoTree>(3, l.adaptor,
+                                                 nanoflann::KDTreeSingleIndexAdaptorParams(10));
+             l.nano->buildIndex();
          },
-         [&](int threads) {
+         [&l, xyz, n, k](int threads) {
 #pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
              for (std::size_t i = 0; i < n; ++i) {
                  nanoflann::KNNResultSet<float, std::uint32_t> rs(k);
-                 rs.init(&idx[i * k], &dist[i * k]);
-                 nano->findNeighbors(rs, xyz + 3 * i, nanoflann::SearchParams());
+                 rs.init(&l.idx[i * k], &l.dist[i * k]);
+                 l.nano->findNeighbors(rs, xyz + 3 * i, nanoflann::SearchParams());
              }
-             return kthSum();
+             return l.kthSum();
          }},
-        {"pcl", [&] { pclTree.setInputCloud(pclCloud); },
-         [&](int threads) {
+        {"pcl", [&l] { l.pclTree.setInputCloud(l.pclCloud); },
+         [&l, n, k](int threads) {
 #pragma omp parallel num_threads(threads)
              {
                  std::vector<int> pi(k);
                  std::vector<float> pd(k);
 #pragma omp for schedule(dynamic, 4096)
                  for (std::size_t i = 0; i < n; ++i) {
-                     pclTree.nearestKSearch((*pclCloud)[i], static_cast<int>(k), pi, pd);
+                     l.pclTree.nearestKSearch((*l.pclCloud)[i], static_cast<int>(k), pi, pd);
                      std::copy(pd.begin(), pd.end(),
-                               dist.begin() + static_cast<std::ptrdiff_t>(i * k));
+                               l.dist.begin() + static_cast<std::ptrdiff_t>(i * k));
                  }
              }
-             return kthSum();
+             return l.kthSum();
          }},
     };
+}
+
+// Every library's build and queries on one cloud, interleaved; `name` prefixes the labels
+// of every cloud but the random one (whose labels stay those of the first benchmark).
+std::vector<Result> knnOnCloud(const std::string& name, const PointCloud& cloud,
+                               const KnnBenchOptions& o) {
+    KnnLibraries libraries(cloud, o.k);
+    std::vector<Contender> contenders = knnContenders(libraries);
+    const std::size_t n = cloud.size(), k = o.k;
 
     // Interleaved repetitions: machine drift hits every library alike.
     std::map<std::string, std::vector<double>> buildTimes;

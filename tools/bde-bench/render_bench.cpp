@@ -63,11 +63,10 @@ SceneDesc tableScene(bool tree, int threads) {
     return s;
 }
 
-}  // namespace
-
-std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
-    PointCloud bunny = io::readCloud(o.bunny);
-    std::vector<Result> results;
+// Table 6.1: the bunny subsets, hard shadows, with the tree (radii and build included)
+// and, with --brute-force, without.
+void addTable61(const PointCloud& bunny, const RenderBenchOptions& o,
+                std::vector<Result>& results) {
     for (std::size_t n : o.sizes) {
         std::vector<PointCloud> clouds;
         clouds.push_back(bunnySubset(bunny, n));
@@ -97,61 +96,79 @@ std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
             results.push_back(
                 {"render", "table6.1_" + std::to_string(n), median(withTree), "", 0.0, note});
     }
-    if (!o.curve) return results;
-    // ---- Figure 9.9: time against samples per pixel
+}
+
+// The table scene under Monte Carlo light transport: `samples` paths a pixel to depth 3
+// under a white sky.
+SceneDesc monteCarloScene(int samples, int threads) {
+    SceneDesc desc = tableScene(true, threads);
+    desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
+    desc.render.samples = samples;
+    desc.render.maxDepth = 3;
+    desc.render.ambient = {1, 1, 1};
+    return desc;
+}
+
+// Builds the scene and returns the median of o.repeat renders; `stats` holds the last one's.
+double medianRender(const SceneDesc& desc, const std::vector<PointCloud>& clouds,
+                    const RenderBenchOptions& o, render::RenderStats& stats) {
+    render::BuildReport report;
+    const render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
+    std::vector<double> times;
+    for (int r = 0; r < o.repeat; ++r) {
+        render::renderImage(scene, desc, stats);
+        times.push_back(stats.seconds);
+    }
+    return median(times);
+}
+
+// Figure 9.9: time against samples per pixel.
+void addSamplesCurve(const PointCloud& bunny, const RenderBenchOptions& o,
+                     std::vector<Result>& results) {
     std::vector<PointCloud> clouds;
     clouds.push_back(bunnySubset(bunny, 33028));
     for (int samples : {1, 4, 16, 64}) {
-        SceneDesc desc = tableScene(true, o.threads);
-        desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
-        desc.render.samples = samples;
-        desc.render.maxDepth = 3;
-        desc.render.ambient = {1, 1, 1};
-        render::BuildReport report;
-        render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
-        std::vector<double> times;
         render::RenderStats stats;
-        for (int r = 0; r < o.repeat; ++r) {
-            render::renderImage(scene, desc, stats);
-            times.push_back(stats.seconds);
-        }
+        const double seconds = medianRender(monteCarloScene(samples, o.threads), clouds, o, stats);
         char note[160];
         std::snprintf(note, sizeof note,
                       "33028 surfels, 640x360 Monte Carlo depth 3, %d paths/pixel; %.2f Mrays/s",
-                      samples, double(stats.rays()) / median(times) / 1e6);
+                      samples, double(stats.rays()) / seconds / 1e6);
         results.push_back(
-            {"render", "fig9.9_samples_" + std::to_string(samples), median(times), "", 0.0, note});
+            {"render", "fig9.9_samples_" + std::to_string(samples), seconds, "", 0.0, note});
     }
-    // ---- Monte Carlo throughput on 500,000 surfels (the wavy surface under a sky)
-    {
-        std::vector<PointCloud> big;
-        big.push_back(wavySurface(500000));
-        SceneDesc desc = tableScene(true, o.threads);
-        desc.camera.position = {0, -2.2f, 2.2f};
-        desc.camera.lookAt = {0, 0, 0};
-        desc.camera.up = {0, 0, 1};
-        desc.camera.angleY = 50;
-        desc.render.illumination = RenderSettings::Illumination::MonteCarlo;
-        desc.render.samples = 16;
-        desc.render.maxDepth = 3;
-        desc.render.ambient = {1, 1, 1};
-        desc.render.surfelRadius = 2.0f / std::sqrt(500000.0f);
-        desc.lights = {{{0.5f, 0.5f, 2}, {2, 2, 2}}};
-        render::BuildReport report;
-        render::RenderScene scene = render::buildRenderScene(desc, big, report);
-        render::RenderStats stats;
-        std::vector<double> times;
-        for (int r = 0; r < o.repeat; ++r) {
-            render::renderImage(scene, desc, stats);
-            times.push_back(stats.seconds);
-        }
-        char note[200];
-        std::snprintf(note, sizeof note,
-                      "500000 disc surfels, 640x360 MC 16 paths depth 3: %zu rays, %.2f Mrays/s "
-                      "(bench rays: same kinds vs Embree)",
-                      stats.rays(), double(stats.rays()) / median(times) / 1e6);
-        results.push_back({"render", "mc_500k", median(times), "", 0.0, note});
-    }
+}
+
+// Monte Carlo throughput on 500,000 surfels (the wavy surface under a sky).
+Result monteCarloThroughput(const RenderBenchOptions& o) {
+    std::vector<PointCloud> big;
+    big.push_back(wavySurface(500000));
+    SceneDesc desc = monteCarloScene(16, o.threads);
+    desc.camera.position = {0, -2.2f, 2.2f};
+    desc.camera.lookAt = {0, 0, 0};
+    desc.camera.up = {0, 0, 1};
+    desc.camera.angleY = 50;
+    desc.render.surfelRadius = 2.0f / std::sqrt(500000.0f);
+    desc.lights = {{{0.5f, 0.5f, 2}, {2, 2, 2}}};
+    render::RenderStats stats;
+    const double seconds = medianRender(desc, big, o, stats);
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "500000 disc surfels, 640x360 MC 16 paths depth 3: %zu rays, %.2f Mrays/s "
+                  "(bench rays: same kinds vs Embree)",
+                  stats.rays(), double(stats.rays()) / seconds / 1e6);
+    return {"render", "mc_500k", seconds, "", 0.0, note};
+}
+
+}  // namespace
+
+std::vector<Result> runRenderBench(const RenderBenchOptions& o) {
+    PointCloud bunny = io::readCloud(o.bunny);
+    std::vector<Result> results;
+    addTable61(bunny, o, results);
+    if (!o.curve) return results;
+    addSamplesCurve(bunny, o, results);
+    results.push_back(monteCarloThroughput(o));
     return results;
 }
 

@@ -24,7 +24,9 @@ Eigen::Vector3f readTriple(TextScanner& text, const std::string& field) {
 
 // ---- version 1 -------------------------------------------------------------------------
 
-PointCloud readVersion1(TextScanner& text, ReadReport& report) {
+// The object's lines before the count: six triples (translation, rotation, scale,
+// ambient, diffuse, specular), then "phong emission".
+CloudObject readVersion1Object(TextScanner& text) {
     CloudObject object;
     object.name = "object";
     struct Line {
@@ -50,17 +52,12 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
                                     text.finiteNumber<float>("emission")};
     }
     text.expectLineEnd("emission");
+    return object;
+}
 
-    text.skipEmptyAndCommentLines();
-    long long count = text.number<long long>("point count", "a non-negative point count");
-    if (count < 0) text.fail("point count", "expected a non-negative point count");
-    text.expectLineEnd("point count");
-    const long countLine = text.line() - 1;
-
-    // Each surfel line is "x y z", "x y z rgb", "x y z nx ny nz" or "x y z nx ny nz rgb";
-    // the first one fixes the layout.
-    PointCloud cloud;
-    std::size_t n = static_cast<std::size_t>(count);
+// The n surfel lines after the count (on line countLine) into `cloud`. Each is "x y z",
+// "x y z rgb", "x y z nx ny nz" or "x y z nx ny nz rgb"; the first one fixes the layout.
+void readVersion1Surfels(TextScanner& text, std::size_t n, long countLine, PointCloud& cloud) {
     // Never reserve more than the text can hold: a row has at least 3 values.
     const std::size_t capacity = asciiRowCapacity(n, text.remaining().size(), 3);
     int columns = 0;
@@ -82,10 +79,9 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
                 text.fail(field, "expected 3, 4, 6 or 7 values (x y z [nx ny nz] [rgb]), found " +
                                      std::to_string(k));
             columns = k;
-            const std::size_t expected = capacity;
-            cloud.positions.reserve(3 * expected);
-            if (k >= 6) cloud.normals.reserve(3 * expected);
-            if (k == 4 || k == 7) cloud.colors.reserve(3 * expected);
+            cloud.positions.reserve(3 * capacity);
+            if (k >= 6) cloud.normals.reserve(3 * capacity);
+            if (k == 4 || k == 7) cloud.colors.reserve(3 * capacity);
         } else if (k != columns) {
             text.fail(field, "expected " + std::to_string(columns) +
                                  " values like the first surfel, found " + std::to_string(k));
@@ -99,6 +95,18 @@ PointCloud readVersion1(TextScanner& text, ReadReport& report) {
             cloud.colors.insert(cloud.colors.end(), rgb, rgb + 3);
         }
     }
+}
+
+PointCloud readVersion1(TextScanner& text, ReadReport& report) {
+    const CloudObject object = readVersion1Object(text);
+    text.skipEmptyAndCommentLines();
+    long long count = text.number<long long>("point count", "a non-negative point count");
+    if (count < 0) text.fail("point count", "expected a non-negative point count");
+    text.expectLineEnd("point count");
+    const long countLine = text.line() - 1;
+
+    PointCloud cloud;
+    readVersion1Surfels(text, static_cast<std::size_t>(count), countLine, cloud);
     text.skipEmptyAndCommentLines();
     if (!text.atEnd())
         text.fail("", "expected end of file after " + std::to_string(count) + " surfels");

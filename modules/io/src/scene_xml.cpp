@@ -269,99 +269,122 @@ void readCameras(const SceneParser& p, SceneDesc& scene, const std::vector<const
     scene.camera = scene.cameraPath.empty() ? c : scene.cameraPath.front().camera;
 }
 
+// <render>'s attributes in three groups, each true when it knows `a` and has read it.
+// The surfels and how rays find them:
+bool readSurfelSettings(const SceneParser& p, const XMLElement* e, const XMLAttribute* a,
+                        RenderSettings& r) {
+    const std::string n = a->Name();
+    if (n == "surfel")
+        r.surfel = p.choice(e, a, {"disc", "sphere"}) == "disc" ? RenderSettings::Surfel::Disc
+                                                                : RenderSettings::Surfel::Sphere;
+    else if (n == "surfel_radius") {
+        if (std::string(a->Value()) == "auto")
+            r.surfelRadius.reset();
+        else
+            r.surfelRadius = p.positive(e, a);
+    } else if (n == "normal_est")
+        r.normalEstimation = p.boolean(e, a);
+    else if (n == "est_accel")
+        r.estimationAccelerated = p.boolean(e, a);
+    else if (n == "r_func")
+        r.weightExponent = p.nonNegative(e, a);
+    else if (n == "max_dist")
+        r.maxDistance = p.nonNegative(e, a);
+    else if (n == "min_dist")
+        r.minDistance = p.nonNegative(e, a);
+    else if (n == "kd_accel")
+        r.kdAccel = p.boolean(e, a);
+    else if (n == "accelerator")
+        r.accelerator = p.choice(e, a, {"kdtree", "bvh"}) == "bvh"
+                            ? RenderSettings::Accelerator::Bvh
+                            : RenderSettings::Accelerator::KdTree;
+    else if (n == "kd_nodes")
+        r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
+    else
+        return false;
+    return true;
+}
+
+// The light transport and its sampling:
+bool readTransportSettings(const SceneParser& p, const XMLElement* e, const XMLAttribute* a,
+                           RenderSettings& r) {
+    const std::string n = a->Name();
+    if (n == "illumination") {
+        const std::string v = p.choice(e, a, {"unlit", "hard", "montecarlo"});
+        r.illumination = v == "unlit"  ? RenderSettings::Illumination::Unlit
+                         : v == "hard" ? RenderSettings::Illumination::Hard
+                                       : RenderSettings::Illumination::MonteCarlo;
+    } else if (n == "samples")
+        r.samples = int(p.integer(e, a, 1, kMaxSamples));
+    else if (n == "sampler") {
+        const std::string v = p.choice(e, a, {"random", "deterministic", "qmc"});
+        r.sampler = v == "random"          ? RenderSettings::Sampler::Random
+                    : v == "deterministic" ? RenderSettings::Sampler::Deterministic
+                                           : RenderSettings::Sampler::Qmc;
+    } else if (n == "max_depth")
+        r.maxDepth = int(p.integer(e, a, 0, 1000));
+    else if (n == "seed")
+        r.seed = std::uint64_t(p.integer(e, a, 0, (1LL << 62)));
+    else if (n == "ambient")
+        r.ambient = p.triple(e, a);
+    else if (n == "roulette")
+        r.roulette = p.boolean(e, a);
+    else if (n == "sample_emitters")
+        r.sampleEmitters = p.boolean(e, a);
+    else if (n == "importance")
+        r.importance = p.boolean(e, a);
+    else if (n == "adaptive")
+        r.adaptive = p.boolean(e, a);
+    else if (n == "noise_threshold")
+        r.noiseThreshold = p.positive(e, a);
+    else if (n == "min_samples")
+        r.minSamples = int(p.integer(e, a, 1, kMaxSamples));
+    else
+        return false;
+    return true;
+}
+
+// The image and what is written:
+bool readImageSettings(const SceneParser& p, const XMLElement* e, const XMLAttribute* a,
+                       RenderSettings& r) {
+    const std::string n = a->Name();
+    if (n == "width")
+        r.width = int(p.integer(e, a, 1, 16384));
+    else if (n == "height")
+        r.height = int(p.integer(e, a, 1, 16384));
+    else if (n == "AA")
+        r.antialias = p.boolean(e, a);
+    else if (n == "exposure")
+        r.exposure = p.positive(e, a);
+    else if (n == "threads")
+        r.threads = int(p.integer(e, a, 0, kMaxThreads));
+    else if (n == "denoise")
+        r.denoise = p.boolean(e, a);
+    else if (n == "passes")
+        r.passes = p.choices(e, a, passNames());
+    else if (n == "exr_half")
+        r.exrHalf = p.boolean(e, a);
+    else if (n == "blend")
+        r.blend = p.boolean(e, a);
+    else if (n == "output")
+        r.output = p.path(e, a, false);
+    else
+        return false;
+    return true;
+}
+
 void readRender(const SceneParser& p, SceneDesc& scene, const XMLElement* e) {
     RenderSettings& r = scene.render;
     p.attributes(
         scene, e,
         [&](const XMLAttribute* a) {
-            std::string n = a->Name();
-            if (n == "width")
-                r.width = int(p.integer(e, a, 1, 16384));
-            else if (n == "height")
-                r.height = int(p.integer(e, a, 1, 16384));
-            else if (n == "surfel")
-                r.surfel = p.choice(e, a, {"disc", "sphere"}) == "disc"
-                               ? RenderSettings::Surfel::Disc
-                               : RenderSettings::Surfel::Sphere;
-            else if (n == "surfel_radius") {
-                if (std::string(a->Value()) == "auto")
-                    r.surfelRadius.reset();
-                else
-                    r.surfelRadius = p.positive(e, a);
-            } else if (n == "AA")
-                r.antialias = p.boolean(e, a);
-            else if (n == "normal_est")
-                r.normalEstimation = p.boolean(e, a);
-            else if (n == "est_accel")
-                r.estimationAccelerated = p.boolean(e, a);
-            else if (n == "r_func")
-                r.weightExponent = p.nonNegative(e, a);
-            else if (n == "max_dist")
-                r.maxDistance = p.nonNegative(e, a);
-            else if (n == "min_dist")
-                r.minDistance = p.nonNegative(e, a);
-            else if (n == "kd_accel")
-                r.kdAccel = p.boolean(e, a);
-            else if (n == "accelerator")
-                r.accelerator = p.choice(e, a, {"kdtree", "bvh"}) == "bvh"
-                                    ? RenderSettings::Accelerator::Bvh
-                                    : RenderSettings::Accelerator::KdTree;
-            else if (n == "kd_nodes")
-                r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
-            else if (n == "illumination") {
-                std::string v = p.choice(e, a, {"unlit", "hard", "montecarlo"});
-                r.illumination = v == "unlit"  ? RenderSettings::Illumination::Unlit
-                                 : v == "hard" ? RenderSettings::Illumination::Hard
-                                               : RenderSettings::Illumination::MonteCarlo;
-            } else if (n == "samples")
-                r.samples = int(p.integer(e, a, 1, kMaxSamples));
-            else if (n == "sampler") {
-                std::string v = p.choice(e, a, {"random", "deterministic", "qmc"});
-                r.sampler = v == "random"          ? RenderSettings::Sampler::Random
-                            : v == "deterministic" ? RenderSettings::Sampler::Deterministic
-                                                   : RenderSettings::Sampler::Qmc;
-            } else if (n == "max_depth")
-                r.maxDepth = int(p.integer(e, a, 0, 1000));
-            else if (n == "seed")
-                r.seed = std::uint64_t(p.integer(e, a, 0, (1LL << 62)));
-            else if (n == "ambient")
-                r.ambient = p.triple(e, a);
-            else if (n == "exposure")
-                r.exposure = p.positive(e, a);
-            else if (n == "threads")
-                r.threads = int(p.integer(e, a, 0, kMaxThreads));
-            else if (n == "roulette")
-                r.roulette = p.boolean(e, a);
-            else if (n == "sample_emitters")
-                r.sampleEmitters = p.boolean(e, a);
-            else if (n == "importance")
-                r.importance = p.boolean(e, a);
-            else if (n == "adaptive")
-                r.adaptive = p.boolean(e, a);
-            else if (n == "denoise")
-                r.denoise = p.boolean(e, a);
-            else if (n == "noise_threshold")
-                r.noiseThreshold = p.positive(e, a);
-            else if (n == "min_samples")
-                r.minSamples = int(p.integer(e, a, 1, kMaxSamples));
-            else if (n == "passes")
-                r.passes = p.choices(e, a, passNames());
-            else if (n == "exr_half")
-                r.exrHalf = p.boolean(e, a);
-            else if (n == "blend")
-                r.blend = p.boolean(e, a);
-            else if (n == "output")
-                r.output = p.path(e, a, false);
-            else
-                return false;
-            return true;
+            return readSurfelSettings(p, e, a, r) || readTransportSettings(p, e, a, r) ||
+                   readImageSettings(p, e, a, r);
         },
         "width height surfel surfel_radius AA normal_est est_accel r_func max_dist min_dist "
-        "kd_accel accelerator "
-        "kd_nodes illumination samples sampler max_depth seed ambient exposure threads roulette "
-        "sample_emitters importance adaptive noise_threshold min_samples denoise passes exr_half "
-        "blend "
-        "output");
+        "kd_accel accelerator kd_nodes illumination samples sampler max_depth seed ambient "
+        "exposure threads roulette sample_emitters importance adaptive noise_threshold "
+        "min_samples denoise passes exr_half blend output");
 }
 
 void readData(const SceneParser& p, SceneDesc& scene, const XMLElement* e,
