@@ -7,7 +7,9 @@
 // Everything here is in an unnamed namespace on purpose: each translation unit gets its
 // own copy, so the AVX2 unit's instructions can never be linked in place of the baseline's
 // (an inline function with external linkage is one symbol, and the linker keeps either
-// unit's). For the same reason this file uses no library templates that are not inlined.
+// unit's). For the same reason this file calls only library functions that are inlined
+// (std::vector::data and the like); the test Build.Avx2KernelSharesNoSymbolWithTheBaseline
+// fails if the AVX2 object defines any symbol that could be shared.
 
 #include <cstdint>
 #include <cstring>
