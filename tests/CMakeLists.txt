@@ -75,11 +75,14 @@ add_executable(bde_kdtree_tests
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree OpenMP::OpenMP_CXX bde_test_support bde_warnings)
 # point_tree_test.cpp runs each of knnSearch's kernels (modules/kdtree/src/point_tree_knn.h).
 target_include_directories(bde_kdtree_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/kdtree/src)
-if(TARGET bde_kdtree_avx2)
-  add_test(NAME Build.Avx2KernelSharesNoSymbolWithTheBaseline
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:bde_kdtree_avx2>"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/kdtree/avx2_object_check.cmake)
-endif()
+foreach(isa Sse42 Avx2)
+  string(TOLOWER ${isa} lower)
+  if(TARGET bde_kdtree_${lower})
+    add_test(NAME Build.${isa}KernelSharesNoSymbolWithTheBaseline
+      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:bde_kdtree_${lower}>"
+        -DTABLE=k${isa}KnnKernels -P ${CMAKE_CURRENT_SOURCE_DIR}/kdtree/isa_object_check.cmake)
+  endif()
+endforeach()
 gtest_discover_tests(bde_kdtree_tests)
 
 add_executable(bde_normals_tests normals/normals_test.cpp normals/weighted_fit_test.cpp)

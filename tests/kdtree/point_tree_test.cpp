@@ -204,22 +204,20 @@ TEST(PointTree, TiesAreBrokenByIndexWhateverTheTree) {
         }
 }
 
-// knnSearch takes the quickest kernel for k, and the AVX2 ones wherever the processor has
-// AVX2, so that these tests run them (and the scalar ones beside them) on such machines.
+// knnSearch takes the quickest kernel for k, and the AVX2 and SSE4.2 ones wherever the
+// processor has them, so that these tests run them (and the scalar ones beside them).
 TEST(PointTree, KnnSearchTakesTheFirstKernelThatCoversK) {
     const std::vector<detail::KnnKernel>& kernels = detail::knnKernels();
     std::vector<std::string> names;
     for (const detail::KnnKernel& kernel : kernels) names.push_back(kernel.name);
+    std::vector<std::string> expected;
 #if defined(__x86_64__)
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx2"))
-        EXPECT_EQ(names, (std::vector<std::string>{"keys16_avx2", "keys32_avx2", "keys64_avx2",
-                                                   "keys16", "insertion"}));
-    else
-        EXPECT_EQ(names, (std::vector<std::string>{"keys16", "insertion"}));
-#else
-    EXPECT_EQ(names, (std::vector<std::string>{"keys16", "insertion"}));
+    if (__builtin_cpu_supports("avx2")) expected = {"keys16_avx2", "keys32_avx2", "keys64_avx2"};
+    if (__builtin_cpu_supports("sse4.2")) expected.push_back("keys16_sse42");
 #endif
+    expected.insert(expected.end(), {"keys16", "insertion"});
+    EXPECT_EQ(names, expected);
     EXPECT_EQ(kernels.back().maxM, std::numeric_limits<std::size_t>::max());
 }
 

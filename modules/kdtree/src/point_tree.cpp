@@ -176,11 +176,16 @@ namespace detail {
 const std::vector<KnnKernel>& knnKernels() {
     static const std::vector<KnnKernel> kernels = [] {
         std::vector<KnnKernel> k;
+#if defined(BDE_HAVE_AVX2_KERNEL) || defined(BDE_HAVE_SSE42_KERNEL)
+        __builtin_cpu_init();  // (x86 only; for AVX2 it also asks whether the OS saves ymm)
+#endif
 #if defined(BDE_HAVE_AVX2_KERNEL)
-        // (libgcc's and compiler-rt's answer also asks whether the OS saves the registers.)
-        __builtin_cpu_init();
         if (__builtin_cpu_supports("avx2"))
             k.insert(k.end(), std::begin(kAvx2KnnKernels), std::end(kAvx2KnnKernels));
+#endif
+#if defined(BDE_HAVE_SSE42_KERNEL)
+        if (__builtin_cpu_supports("sse4.2"))
+            k.insert(k.end(), std::begin(kSse42KnnKernels), std::end(kSse42KnnKernels));
 #endif
         k.push_back({"keys16", ScalarLanes::kCount, knnByKeys<ScalarLanes>});
         // In scalar code a 32-lane merge, for k of 24 and 32, was 15-20% slower than this.

@@ -12,45 +12,32 @@ namespace bde::kdtree::detail {
 
 namespace {
 
-// Sorted keys in registers of four (16 in 4). A merge is 4 x (one lane rotation, three
-// blends, two compares) with no dependency between registers, against 16 x (two loads, two
-// compares, two moves, one store) for scalar lanes: the 1M bunny's 16-NN takes 0.95 s with
-// the scalar lanes and 0.76 s with these (one thread, interleaved runs). Keeping the lanes
-// in registers and only a copy in memory for key() was 7% quicker than loading them.
-// The compares are signed, which orders keys since they are below 2^63.
-template <int kRegisters>
-struct Avx2Lanes {
-    static constexpr std::size_t kCount = 4 * kRegisters;
-    __m256i lanes[kRegisters];
-    alignas(32) std::uint64_t keys[kCount];  // the lanes' copy that key() reads
-
-    Avx2Lanes() {
-        for (__m256i& v : lanes) v = _mm256_set1_epi64x(static_cast<long long>(kNoNeighbour));
-        for (std::uint64_t& k : keys) k = kNoNeighbour;
+// Four keys to a register. The 1M bunny's 16-NN takes 0.95 s with the scalar lanes and
+// 0.76 s with these (one thread, interleaved runs); keeping the lanes in registers and
+// only a copy in memory for key() was 7% quicker than loading them at each merge.
+struct Avx2 {
+    using Vec = __m256i;
+    static constexpr std::size_t kKeys = 4;
+    static Vec broadcast(std::uint64_t key) {
+        return _mm256_set1_epi64x(static_cast<long long>(key));
     }
-
-    void take(std::uint64_t key) {
-        const __m256i kv = _mm256_set1_epi64x(static_cast<long long>(key));
-        // Lane i of `shifted` is lane i-1 of them all (lane 0's is the lowest key there is).
-        __m256i previous = _mm256_set1_epi64x(static_cast<long long>(INT64_MIN));
-        for (int r = 0; r < kRegisters; ++r) {
-            const __m256i v = lanes[r];
-            const __m256i rotated = _mm256_permute4x64_epi64(v, _MM_SHUFFLE(2, 1, 0, 3));
-            const __m256i shifted = _mm256_blend_epi32(rotated, previous, 0x03);
-            previous = rotated;
-            const __m256i low = _mm256_blendv_epi8(v, kv, _mm256_cmpgt_epi64(v, kv));
-            lanes[r] = _mm256_blendv_epi8(low, shifted, _mm256_cmpgt_epi64(shifted, low));
-            _mm256_store_si256(reinterpret_cast<__m256i*>(keys) + r, lanes[r]);
-        }
+    static Vec greater(Vec a, Vec b) { return _mm256_cmpgt_epi64(a, b); }
+    static Vec select(Vec a, Vec b, Vec mask) { return _mm256_blendv_epi8(a, b, mask); }
+    static Vec shiftIn(Vec v, Vec previous) {
+        // Rotate each up by one lane, then previous's last lane (now its first) into lane 0.
+        const int kUp = _MM_SHUFFLE(2, 1, 0, 3);
+        return _mm256_blend_epi32(_mm256_permute4x64_epi64(v, kUp),
+                                  _mm256_permute4x64_epi64(previous, kUp), 0x03);
     }
-
-    std::uint64_t key(std::size_t i) const { return keys[i]; }
+    static void store(std::uint64_t* keys, Vec v) {
+        _mm256_store_si256(reinterpret_cast<Vec*>(keys), v);
+    }
 };
 
 template <int kRegisters>
 std::size_t knnByAvx2Keys(const PointTree& tree, const float query[3], std::size_t m,
                           std::uint32_t* indices, float* sqDistances) {
-    return knnByKeys<Avx2Lanes<kRegisters>>(tree, query, m, indices, sqDistances);
+    return knnByKeys<VectorLanes<Avx2, kRegisters>>(tree, query, m, indices, sqDistances);
 }
 
 }  // namespace

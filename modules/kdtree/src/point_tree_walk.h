@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The point tree's search walk and its k best kept as sorted keys, shared by point_tree.cpp
-// and by point_tree_knn_avx2.cpp, which is compiled for AVX2.
+// and by point_tree_knn_avx2.cpp and point_tree_knn_sse42.cpp, compiled for AVX2 and SSE4.2.
 //
 // Everything here is in an unnamed namespace on purpose: each translation unit gets its
 // own copy, so the AVX2 unit's instructions can never be linked in place of the baseline's
 // (an inline function with external linkage is one symbol, and the linker keeps either
 // unit's). For the same reason this file calls only library functions that are inlined
 // (std::vector::data and the like); the test Build.Avx2KernelSharesNoSymbolWithTheBaseline
-// fails if the AVX2 object defines any symbol that could be shared.
+// (and its SSE4.2 twin) fails if such an object defines any symbol that could be shared.
 
 #include <cstdint>
 #include <cstring>
@@ -117,6 +117,41 @@ inline float keyDistance(std::uint64_t key) {
 // The key of no neighbour: the lanes start with it and a point must be below it to be
 // taken, so that a point at an infinite distance never is.
 constexpr std::uint64_t kNoNeighbour = std::uint64_t(0x7f800000u) << 32;
+
+// Sorted keys in kRegisters vector registers of Isa::kKeys keys each, for knnByKeys. A
+// merge is, per register, a shift by one lane, two signed 64-bit compares and two
+// selects, with no dependency between registers; the lanes stay in registers and only a
+// copy goes to memory for key(). Isa (one per instruction set, in the unit compiled for
+// it) supplies Vec and: broadcast(key); greater(a, b), a mask of a > b; select(a, b, mask),
+// b where mask is set, else a; shiftIn(v, previous), lane i-1 of them all (previous's
+// last lane, then v's lanes but its last); store(keys, v).
+template <typename Isa, int kRegisters>
+struct VectorLanes {
+    using Vec = typename Isa::Vec;
+    static constexpr std::size_t kCount = Isa::kKeys * kRegisters;
+    Vec lanes[kRegisters];
+    alignas(sizeof(Vec)) std::uint64_t keys[kCount];
+
+    VectorLanes() {
+        for (Vec& v : lanes) v = Isa::broadcast(kNoNeighbour);
+        for (std::uint64_t& k : keys) k = kNoNeighbour;
+    }
+
+    void take(std::uint64_t key) {
+        const Vec kv = Isa::broadcast(key);
+        Vec previous = Isa::broadcast(std::uint64_t(1) << 63);  // INT64_MIN: below any key
+        for (int r = 0; r < kRegisters; ++r) {
+            const Vec v = lanes[r];
+            const Vec shifted = Isa::shiftIn(v, previous);
+            previous = v;
+            const Vec low = Isa::select(v, kv, Isa::greater(v, kv));
+            lanes[r] = Isa::select(low, shifted, Isa::greater(shifted, low));
+            Isa::store(keys + r * Isa::kKeys, lanes[r]);
+        }
+    }
+
+    std::uint64_t key(std::size_t i) const { return keys[i]; }
+};
 
 // k-NN for m <= Lanes::kCount: the k best as sorted keys (kNoNeighbour past those found)
 // in `Lanes`, whose take(key) merges a key in without a branch: lane i becomes
