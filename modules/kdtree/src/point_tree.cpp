@@ -126,7 +126,8 @@ PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions
 
 namespace {
 
-// 16 sorted keys in scalar code (for processors without AVX2): 2 x 16 conditional moves.
+// 16 sorted keys in scalar code (processors without AVX2 or SSE4.2): 2 x 16 conditional
+// moves.
 struct ScalarLanes {
     static constexpr std::size_t kCount = 16;
     std::uint64_t keys[kCount];
