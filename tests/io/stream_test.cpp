@@ -6,12 +6,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "bde/core/error.h"
 #include "bde/io/cloud_stream.h"
 
 #include "encodings.h"
+#include "progress_record.h"
 #include "test_support.h"
 
 namespace bde::io {
@@ -292,6 +294,57 @@ TEST(Stream, AFileWithDroppedPointsGetsItsHeaderPatchedToTheCountWritten) {
     EXPECT_NE(test::readText(tmp.file("out.pcd")).find("\nWIDTH 38\nHEIGHT 1\n"),
               std::string::npos);
     EXPECT_EQ(readCloud(tmp.file("out.pcd")).size(), 38u);
+}
+
+// A conversion's progress keeps the contract (0 first, rising, 1 last) whether or not it
+// needs a counting pass, and a counting pass (LAS's statistics; a descriptor, which cannot
+// be patched) is the first half of the bar, reported as it goes, not a silent wait.
+TEST(Stream, AConversionsProgressRisesThroughItsCountingPass) {
+    test::TempDir tmp;
+    const std::string in = tmp.file("in.pcd");
+    writeCloud(test::randomCloud(20000, 4), in);
+    struct Case {
+        const char* name;
+        Format to;
+        bool throughDescriptor, counts;
+    };
+    for (const Case& c : {Case{"to a PCD file", Format::Pcd, false, false},
+                          Case{"to a LAS file", Format::Las, false, true},
+                          Case{"to a PCD descriptor", Format::Pcd, true, true}}) {
+        SCOPED_TRACE(c.name);
+        WriteOptions write;
+        write.format = c.to;
+        test::ProgressRecord converting;
+        std::string out = tmp.file("out");
+        const int fd =
+            c.throughDescriptor ? ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644) : -1;
+        if (c.throughDescriptor) out = "/dev/fd/" + std::to_string(fd);
+        const ConvertReport r =
+            convertCloud(in, out, {}, write, nullptr, test::recordInto(converting), 500);
+        if (fd >= 0) ::close(fd);
+        EXPECT_TRUE(r.streamed);
+        test::expectProgressContract(converting, c.name);
+        const auto between = [&](double lo, double hi) {
+            return std::any_of(converting.fractions.begin(), converting.fractions.end(),
+                               [&](double f) { return f > lo && f < hi; });
+        };
+        EXPECT_TRUE(between(0.0, 1.0)) << "no report midway";
+        if (c.counts) {
+            EXPECT_TRUE(between(0.0, 0.5)) << "the counting pass reported nothing";
+            EXPECT_TRUE(between(0.5, 1.0)) << "the writing pass reported nothing";
+        }
+    }
+    // A read that starts over (a late large coordinate) does not run the bar backwards.
+    const std::string late = tmp.file("late.pcd");
+    test::writeText(late, lateLargeCoordinates("pcd"));
+    for (const Format to : {Format::Pcd, Format::Las}) {
+        WriteOptions write;
+        write.format = to;
+        test::ProgressRecord converting;
+        convertCloud(late, tmp.file("late.out"), {}, write, nullptr, test::recordInto(converting),
+                     7);
+        test::expectProgressContract(converting, "the restarted read");
+    }
 }
 
 TEST(Stream, WhatIsReadWholeSaysSo) {

@@ -218,6 +218,18 @@ ReadReport streamCloud(const std::string& path, const ReadOptions& options, Chun
 
 namespace {
 
+// `p` with the reports below an earlier one left out: a read that starts over (a
+// StreamRestart) begins its passes again, and the bar must not run backwards.
+Progress neverFalling(const Progress& p) {
+    if (!p) return {};
+    // Shared: every copy of the Progress (each pass has its own) keeps one highest report.
+    return [p, highest = std::make_shared<double>(-1.0)](double f) {
+        if (f < *highest) return;
+        *highest = f;
+        p(f);
+    };
+}
+
 // A conversion: streamed when the formats and the input allow, else through a whole cloud.
 class Conversion {
   public:
@@ -226,7 +238,7 @@ class Conversion {
         : in_(in),
           outPath_(std::move(out)),
           write_(write),
-          converting_(converting),
+          converting_(neverFalling(converting)),
           chunkPoints_(chunkPoints) {
         std::tie(format_, encoding_) = detail::outputFormat(outPath_, write);
         detail::checkEncoding(format_, encoding_);
@@ -263,13 +275,19 @@ class Conversion {
     std::optional<ConvertReport> streamed(StreamDecisions& decisions,
                                           std::optional<CloudSummary>& exact,
                                           std::vector<std::string>& notes) {
-        ChunkPass pass(in_.file, in_.name, in_.format, in_.options, decisions, converting_);
+        // A pipe cannot be patched, and LAS's header needs every point: count first. The
+        // counting pass is then the first half of the progress, the writing the second;
+        // the pass that only looks at the first chunk reports nothing.
+        const bool counts = (output().writesThrough() || writer_->needsStatistics()) && !exact;
+        const Progress progress = counts  ? Progress{}
+                                  : exact ? progressPart(converting_, 0.5, 1.0)
+                                          : converting_;
+        ChunkPass pass(in_.file, in_.name, in_.format, in_.options, decisions, progress);
         if (!pass.streams()) return std::nullopt;
         PointCloud chunk;
         bool more = pass.next(chunk, chunkPoints_);
         if (pass.hasObjectIndex()) return std::nullopt;
-        // A pipe cannot be patched, and LAS's header needs every point: count first.
-        if ((output().writesThrough() || writer_->needsStatistics()) && !exact) {
+        if (counts) {
             exact = countingPass(decisions);
             if (!exact) return std::nullopt;
             return streamed(decisions, exact, notes);  // nothing was written yet
@@ -315,7 +333,8 @@ class Conversion {
         for (;;) {
             try {
                 writer_ = detail::rowWriter(format_, encoding_);  // no statistics yet
-                ChunkPass pass(in_.file, in_.name, in_.format, in_.options, decisions, {});
+                ChunkPass pass(in_.file, in_.name, in_.format, in_.options, decisions,
+                               progressPart(converting_, 0.0, 0.5));
                 if (!pass.streams()) return std::nullopt;
                 PointCloud chunk;
                 bool more = true;
