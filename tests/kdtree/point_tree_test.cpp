@@ -219,6 +219,12 @@ TEST(PointTree, KnnSearchTakesTheFirstKernelThatCoversK) {
     expected.insert(expected.end(), {"keys16", "insertion"});
     EXPECT_EQ(names, expected);
     EXPECT_EQ(kernels.back().maxM, std::numeric_limits<std::size_t>::max());
+    // What the reports name: the first kernel whose maxM covers k.
+    for (const std::size_t k : {1u, 16u, 17u, 32u, 64u, 65u, 1000u}) {
+        const auto covers = std::find_if(kernels.begin(), kernels.end(),
+                                         [k](const detail::KnnKernel& c) { return k <= c.maxM; });
+        EXPECT_STREQ(knnKernelName(k), covers->name) << "k " << k;
+    }
 }
 
 TEST(PointTree, SkipsInvalidPoints) {

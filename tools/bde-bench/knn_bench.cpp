@@ -172,8 +172,8 @@ std::vector<Result> knnOnCloud(const std::string& name, const PointCloud& cloud,
     std::vector<Result> results;
     const std::string prefix = name == "random" ? "" : name + "_";
     char note[128];
-    std::snprintf(note, sizeof note, "%zu points in %s order, k=%zu, same answers", n,
-                  name == "random" ? "random" : "scan", k);
+    std::snprintf(note, sizeof note, "%zu points in %s order, k=%zu, same answers; bde's %s", n,
+                  name == "random" ? "random" : "scan", k, kdtree::knnKernelName(k));
     for (const auto& c : contenders) {
         if (c.name == "bde") continue;
         results.push_back({"knn", prefix + "build", median(buildTimes["bde"]), c.name,

@@ -212,6 +212,12 @@ std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k
     return 0;  // not reached: the insertion takes any m
 }
 
+const char* knnKernelName(std::size_t k) {
+    for (const detail::KnnKernel& kernel : detail::knnKernels())
+        if (std::max<std::size_t>(k, 1) <= kernel.maxM) return kernel.name;
+    return "none";  // not reached: the insertion takes any k
+}
+
 void radiusSearch(const PointTree& tree, const float query[3], float radius,
                   std::vector<Neighbor>& out) {
     out.clear();

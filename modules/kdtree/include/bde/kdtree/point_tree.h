@@ -56,6 +56,11 @@ PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions
 std::size_t knnSearch(const PointTree& tree, const float query[3], std::size_t k,
                       std::uint32_t* indices, float* sqDistances);
 
+/// The way knnSearch keeps the k best for this k on this processor, for reports: a name
+/// such as "keys16_avx2" (16 keys in AVX2 registers), "keys16_sse42", "keys16" (scalar)
+/// or "insertion". The vector ones are chosen at run time where the processor has them.
+const char* knnKernelName(std::size_t k);
+
 /// Every indexed point whose squared distance to `query` is below radius^2 (strictly, as
 /// FLANN), closest first, into `out` (cleared first; reuse it to avoid allocations).
 void radiusSearch(const PointTree& tree, const float query[3], float radius,
