@@ -119,24 +119,31 @@ if(BDE_BUILD_VIEW)
   endif()
 endif()
 
-# The Blender add-on in headless Blender (tests/blender/test_addon.py), one case per test.
-# The add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
-set(BDE_BLENDER_CASES render_monkey export_matches cycles_units cycles_area_light
+# The Blender add-on in headless Blender, one case per test: tests/blender/test_FILE.py
+# holds the cases BDE_BLENDER_FILE_CASES lists (support.py says how a case runs). The
+# add-on is loaded from the source tree through BLENDER_USER_SCRIPTS.
+set(BDE_BLENDER_addon_CASES render_monkey export_matches cycles_units cycles_area_light
   progress_and_cancel import_cloud missing_tools bad_scene_reports exr_passes_in_compositor
   denoise_and_adaptive)
+set(BDE_BLENDER_clouds_CASES scan_import_f12 two_colours geometry_nodes_points
+  clouds_and_meshes fine_mesh_no_holes)
+set(BDE_BLENDER_units_CASES materials_both_socket_sets sampling_covers progress_lines
+  ply_round_trip)
 find_program(BLENDER_EXECUTABLE blender)
-foreach(case ${BDE_BLENDER_CASES})
-  if(BLENDER_EXECUTABLE)
-    add_test(NAME Blender.${case} COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup
-      --addons bde_blender --python-exit-code 1
-      --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py
-      -- ${case} ${CMAKE_BINARY_DIR}/tools ${PROJECT_SOURCE_DIR}/data)
-    set_tests_properties(Blender.${case} PROPERTIES
-      ENVIRONMENT "BLENDER_USER_SCRIPTS=${BDE_BLENDER_SCRIPTS}" FAIL_REGULAR_EXPRESSION "Traceback")
-  else()
-    # Never skipped silently: without Blender these fail and say why.
-    add_test(NAME Blender.${case} COMMAND sh -c "echo 'blender is not installed (./setup.sh installs it)'; exit 1")
-  endif()
+foreach(file addon clouds units)
+  foreach(case ${BDE_BLENDER_${file}_CASES})
+    if(BLENDER_EXECUTABLE)
+      add_test(NAME Blender.${case} COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup
+        --addons bde_blender --python-exit-code 1
+        --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_${file}.py
+        -- ${case} ${CMAKE_BINARY_DIR}/tools ${PROJECT_SOURCE_DIR}/data)
+      set_tests_properties(Blender.${case} PROPERTIES
+        ENVIRONMENT "BLENDER_USER_SCRIPTS=${BDE_BLENDER_SCRIPTS}" FAIL_REGULAR_EXPRESSION "Traceback")
+    else()
+      # Never skipped silently: without Blender these fail and say why.
+      add_test(NAME Blender.${case} COMMAND sh -c "echo 'blender is not installed (./setup.sh installs it)'; exit 1")
+    endif()
+  endforeach()
 endforeach()
 if(BLENDER_EXECUTABLE)
   add_test(NAME Blender.install_zip COMMAND sh -c

@@ -53,25 +53,27 @@ def roughness_to_phong(roughness: float) -> float:
 
 @dataclass
 class ContractMaterial:
-    """A <material> of the scene contract (linear RGB triples, the Phong exponent)."""
+    """A <material> of the scene contract (linear RGB triples, the Phong exponent).
+    diffuse None: left out, so that a cloud's own colours are its albedo."""
 
-    diffuse: tuple = (0.8, 0.8, 0.8)
+    diffuse: tuple | None = (0.8, 0.8, 0.8)
     specular: tuple = (0.0, 0.0, 0.0)
     phong: float = 1.0
     emission: tuple = (0.0, 0.0, 0.0)
     ambient: tuple = (0.0, 0.0, 0.0)
 
 
-def principled_material(base_color, metallic: float, specular: float, roughness: float,
+def principled_material(base_color, metallic: float, dielectric_f0: float, roughness: float,
                         emission_color, emission_strength: float) -> ContractMaterial:
     """The contract's material of a Principled BSDF.
 
     Diffuse is the base colour less its metallic share. The specular colour at normal
-    incidence is 0.08 x specular for dielectrics (Principled's convention: 0.5 is 4%) and
-    the base colour for metals. Emission is colour x strength.
+    incidence is `dielectric_f0` for dielectrics (3.x: 0.08 x Specular; 4.x: from the IOR
+    and Specular IOR Level; materials.py) and the base colour for metals. Emission is
+    colour x strength.
     """
     base = np.asarray(base_color[:3], dtype=float)
-    dielectric = 0.08 * float(specular) * np.ones(3)
+    dielectric = float(dielectric_f0) * np.ones(3)
     spec = (1.0 - metallic) * dielectric + metallic * base
     return ContractMaterial(
         diffuse=tuple((1.0 - metallic) * base),
@@ -97,64 +99,39 @@ def camera_angles(frame_corners: np.ndarray) -> tuple[float, float]:
             math.degrees(2.0 * math.atan(half_y / depth)))
 
 
-# ---- meshes to surfels
+# ---- surfel files
 
-def triangle_areas(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray) -> np.ndarray:
-    return 0.5 * np.linalg.norm(np.cross(p1 - p0, p2 - p0), axis=1)
-
-
-def sample_triangles(vertices: np.ndarray, triangles: np.ndarray, corner_normals: np.ndarray,
-                     density: float, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """Area-uniform, evenly spread samples of triangles with interpolated normals.
-
-    vertices: V x 3 world positions; triangles: T x 3 vertex indices; corner_normals:
-    T x 3 x 3 world normals at the corners (as Blender shades: split normals, so flat faces
-    have one normal and smooth ones interpolate). density: samples per square unit. Each
-    triangle gets floor(area x density + u) samples (u uniform), so the expected total is
-    exactly area x density. Returns positions and unit normals, N x 3 float32 each.
-    """
-    p0, p1, p2 = (vertices[triangles[:, k]] for k in range(3))
-    areas = triangle_areas(p0, p1, p2)
-    counts = np.floor(areas * density + rng.random(len(areas), dtype=np.float32)).astype(np.int64)
-    tri = np.repeat(np.arange(len(areas)), counts)
-    # Points of the R2 low-discrepancy sequence (Roberts 2018: steps 1/g, 1/g^2, g the
-    # plastic number) from a random start per triangle, so that samples spread evenly
-    # without the clumps and gaps of independent ones; then warped to uniform barycentrics
-    # by the square-root trick (Osada et al. 2002, eq. 1).
-    index = (np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)).astype(np.float64)
-    start = rng.random((len(areas), 2))[tri]
-    g = 1.32471795724474602596
-    u = np.mod(start + index[:, None] * np.array([1.0 / g, 1.0 / (g * g)]), 1.0).astype(np.float32)
-    r1 = np.sqrt(u[:, 0])
-    a = (1.0 - r1)[:, None]
-    b = (r1 * (1.0 - u[:, 1]))[:, None]
-    c = (r1 * u[:, 1])[:, None]
-    positions = a * p0[tri] + b * p1[tri] + c * p2[tri]
-    n = corner_normals[tri]
-    n = a * n[:, 0] + b * n[:, 1] + c * n[:, 2]
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    n /= np.maximum(length, np.float32(1e-30))
-    return positions.astype(np.float32), n.astype(np.float32)
-
-
-def write_ply(path: str, positions: np.ndarray, normals: np.ndarray,
-              radii: np.ndarray | None = None) -> None:
-    """A binary little-endian PLY of x y z nx ny nz (and radius, when given) floats, which
-    every BDE tool reads."""
-    n = len(positions)
-    columns = 6 if radii is None else 7
-    header = ("ply\nformat binary_little_endian 1.0\ncomment written by the BDE Blender add-on\n"
-              f"element vertex {n}\nproperty float x\nproperty float y\nproperty float z\n"
-              "property float nx\nproperty float ny\nproperty float nz\n"
-              + ("" if radii is None else "property float radius\n") + "end_header\n")
-    body = np.empty((n, columns), dtype="<f4")
-    body[:, :3] = positions
-    body[:, 3:6] = normals
+def write_ply(path: str, positions: np.ndarray, normals: np.ndarray | None = None,
+              radii: np.ndarray | None = None, colors: np.ndarray | None = None) -> None:
+    """A binary little-endian PLY of float x y z, and where given float nx ny nz, float
+    radius and uchar red green blue (8-bit sRGB, as every BDE format keeps colours), which
+    every BDE tool reads. One numpy record array, written at once."""
+    fields = [("x", "<f4"), ("y", "<f4"), ("z", "<f4")]
+    if normals is not None:
+        fields += [("nx", "<f4"), ("ny", "<f4"), ("nz", "<f4")]
     if radii is not None:
-        body[:, 6] = radii
+        fields += [("radius", "<f4")]
+    if colors is not None:
+        fields += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
+    body = np.empty(len(positions), dtype=np.dtype(fields))
+    for k, name in enumerate("xyz"):
+        body[name] = positions[:, k]
+    if normals is not None:
+        for k, name in enumerate(("nx", "ny", "nz")):
+            body[name] = normals[:, k]
+    if radii is not None:
+        body["radius"] = radii
+    if colors is not None:
+        srgb = linear_to_srgb8(colors)
+        for k, name in enumerate(("red", "green", "blue")):
+            body[name] = srgb[:, k]
+    types = {"<f4": "float", "u1": "uchar"}
+    header = ("ply\nformat binary_little_endian 1.0\ncomment written by the BDE Blender add-on\n"
+              f"element vertex {len(positions)}\n"
+              + "".join(f"property {types[t]} {name}\n" for name, t in fields) + "end_header\n")
     with open(path, "wb") as f:
         f.write(header.encode("ascii"))
-        f.write(body.tobytes())
+        body.tofile(f)
 
 
 # ---- PLY and PFM back in
@@ -208,6 +185,14 @@ def srgb_to_linear(c: np.ndarray) -> np.ndarray:
     return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
 
 
+def linear_to_srgb8(c: np.ndarray) -> np.ndarray:
+    """Linear RGB, clamped to [0, 1], as 8-bit sRGB (IEC 61966-2-1), rounded to nearest:
+    what BDE's cloud formats hold, and decode with srgb_to_linear."""
+    c = np.clip(np.asarray(c, dtype=np.float32), 0.0, 1.0)
+    encoded = np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1.0 / 2.4) - 0.055)
+    return np.rint(encoded * 255.0).astype(np.uint8)
+
+
 # ---- the scene XML
 
 def _triple(v) -> str:
@@ -231,7 +216,8 @@ class ContractScene:
         for path, m, name in self.objects:
             lines.append(f"  <!-- {name} -->")
             lines.append(f"  <object path={quoteattr(path)}>")
-            lines.append(f'    <material ambient="{_triple(m.ambient)}" diffuse="{_triple(m.diffuse)}" '
+            diffuse = "" if m.diffuse is None else f'diffuse="{_triple(m.diffuse)}" '
+            lines.append(f'    <material ambient="{_triple(m.ambient)}" {diffuse}'
                          f'specular="{_triple(m.specular)}" phong="{m.phong:.6g}" '
                          f'emission="{_triple(m.emission)}"/>')
             lines.append("  </object>")

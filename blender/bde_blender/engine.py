@@ -30,11 +30,14 @@ class BDERenderEngine(bpy.types.RenderEngine):
         bde_render = tools.find_tool("bde-render", properties.tools_folder(bpy.context))
         with tempfile.TemporaryDirectory(prefix="bde-blender-") as folder:
             self.update_stats("", "BDE: exporting the scene")
-            exported = export.export_scene(depsgraph, folder)
+            exported = export.export_scene(depsgraph, folder,
+                                           status=lambda text: self.update_stats("", text))
             for warning in exported.warnings:
                 self.report({"WARNING"}, f"BDE: {warning}")
+            for note in exported.notes:
+                self.report({"INFO"}, f"BDE: {note}")
             done = tools.run_with_progress(
-                [bde_render, exported.scene_xml, "-o", exported.image, "--progress"],
+                [bde_render, exported.scene_xml, "-o", exported.image],
                 self.update_progress, self.test_break,
                 phase_started=lambda phase: self.update_stats(
                     "", f"BDE: {phase} ({exported.surfels} surfels)"))

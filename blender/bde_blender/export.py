@@ -11,6 +11,7 @@ into numpy: no Python loop per vertex or face.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass, field
@@ -18,6 +19,7 @@ from dataclasses import dataclass, field
 import bpy
 import numpy as np
 
+from . import clouds, materials, properties, sampling, tools
 from . import conversion as cv
 
 
@@ -29,53 +31,8 @@ class ExportResult:
     height: int
     surfels: int = 0
     objects: int = 0
-    warnings: list = field(default_factory=list)
-
-
-# ---- materials
-
-def _input_value(node, name, warnings, material_name):
-    socket = node.inputs.get(name)
-    if socket is None:
-        return None
-    if socket.is_linked:
-        warnings.append(f"material '{material_name}': '{name}' is driven by a node link; "
-                        "BDE uses its own value")
-    return socket.default_value
-
-
-def _surface_node(material):
-    if not material.use_nodes or material.node_tree is None:
-        return None
-    outputs = [n for n in material.node_tree.nodes if n.type == "OUTPUT_MATERIAL"]
-    active = [n for n in outputs if n.is_active_output] or outputs
-    if not active or not active[0].inputs["Surface"].is_linked:
-        return None
-    return active[0].inputs["Surface"].links[0].from_node
-
-
-def contract_material(material, warnings: list) -> cv.ContractMaterial | None:
-    """The contract's material of a Blender material, or None when BDE cannot read it."""
-    if material is None:
-        return None
-    node = _surface_node(material)
-    name = material.name
-    if node is None:
-        if material.use_nodes:
-            return None
-        return cv.ContractMaterial(diffuse=tuple(material.diffuse_color[:3]))
-    if node.type == "BSDF_PRINCIPLED":
-        v = lambda n: _input_value(node, n, warnings, name)  # noqa: E731
-        return cv.principled_material(v("Base Color"), v("Metallic"), v("Specular"),
-                                      v("Roughness"), v("Emission"), v("Emission Strength"))
-    if node.type == "BSDF_DIFFUSE":
-        return cv.ContractMaterial(diffuse=tuple(_input_value(node, "Color", warnings, name)[:3]))
-    if node.type == "EMISSION":
-        color = _input_value(node, "Color", warnings, name)
-        strength = _input_value(node, "Strength", warnings, name)
-        return cv.ContractMaterial(diffuse=(0.0, 0.0, 0.0),
-                                   emission=tuple(c * strength for c in color[:3]))
-    return None
+    warnings: list = field(default_factory=list)   # what BDE left out or changed
+    notes: list = field(default_factory=list)      # what BDE did on its own (estimates)
 
 
 # ---- meshes
@@ -200,10 +157,165 @@ def _camera_attributes(scene, width, height):
             for k, v in cam.items()}
 
 
-def export_scene(depsgraph, folder: str) -> ExportResult:
-    """Writes scene.xml and one PLY per surfel object into `folder`."""
+@dataclass
+class _Exporter:
+    """The state of one export: where files go, what was written, what was said."""
+
+    folder: str
+    scene: object
+    out: cv.ContractScene
+    result: ExportResult
+    tools_folder: str
+    status: object  # status(text): what the export is doing, for Blender's status bar
+    warned: set = field(default_factory=set)
+
+    def warn_once(self, key, text):
+        if key not in self.warned:
+            self.warned.add(key)
+            self.result.warnings.append(text)
+
+    def material(self, obj_name, material):
+        """The contract's reading of `material` for object `obj_name` (None: none)."""
+        reading = materials.read_material(material, self.result.warnings)
+        if reading is None and material is not None:
+            self.warn_once((obj_name, material.name),
+                           f"object '{obj_name}': material '{material.name}' BDE can read "
+                           "(Principled, Diffuse or Emission): default material")
+        return reading
+
+    def add(self, name, positions, normals, material, radii=None, colors=None, path=None):
+        path = path or os.path.join(self.folder, f"object{len(self.out.objects)}.ply")
+        if not os.path.exists(path):
+            cv.write_ply(path, positions, normals, radii, colors)
+        self.out.objects.append((path, material, name))
+        self.result.surfels += len(positions)
+        self.result.objects += 1
+
+
+# ---- meshes
+
+def _mesh_parts(ex, obj, matrix):
+    """(name, vertices, triangles, corner normals, material, colour factor) per material
+    slot the evaluated mesh of `obj` uses."""
+    vertices, triangles, normals, slots = world_triangles(obj, matrix)
+    slot_materials = [s.material for s in obj.material_slots] or [None]
+    used = np.unique(slots) if len(slots) else []
+    for slot in used:
+        mat = slot_materials[min(int(slot), len(slot_materials) - 1)]
+        reading = ex.material(obj.name, mat)
+        if mat is None:
+            ex.warn_once((obj.name, ""), f"object '{obj.name}': no material BDE can read "
+                         "(Principled, Diffuse or Emission): default material")
+        if reading is not None and reading.color_attribute:
+            ex.warn_once((obj.name, "colours"), f"object '{obj.name}': colour attribute "
+                         f"'{reading.color_attribute}' on a mesh is not sampled; its material's "
+                         "factors are used alone")
+        contract = reading.material if reading else cv.ContractMaterial()
+        keep = slots == slot if len(used) > 1 else slice(None)
+        yield (obj.name + (f" [{mat.name}]" if mat else ""), vertices, triangles[keep],
+               normals[keep], contract)
+
+
+def _export_meshes(ex, parts, rng):
+    settings = ex.scene.bde
+    density = settings.density
+    if settings.density_mode == "BUDGET":
+        area = sum(sampling.triangle_areas(*(v[t[:, k]] for k in range(3))).sum()
+                   for _, v, t, _, _ in parts)
+        density = settings.budget / max(area, 1e-12)
+    for name, vertices, triangles, normals, material in parts:
+        positions, unit_normals, radii = sampling.sample_surface(vertices, triangles, normals,
+                                                                 density, rng)
+        if len(positions):
+            # A fixed radius in the panel is every surfel's; auto: the sampling's covering one.
+            ex.add(name, positions, unit_normals, material,
+                   radii if settings.surfel_radius_auto else None)
+    return density
+
+
+# ---- clouds
+
+def _cloud_material(ex, obj, cloud_data):
+    """The contract's material of a cloud object and the colour attribute its material
+    reads (if any). Without a material: the cloud's colours alone, or the default grey."""
+    slot_materials = [s.material for s in obj.material_slots if s.material is not None]
+    if not slot_materials:
+        return None, None
+    reading = ex.material(obj.name, slot_materials[0])
+    return (reading.material, reading.color_attribute) if reading else (cv.ContractMaterial(), None)
+
+
+def _estimate_normals(ex, name, path, count):
+    """Runs bde-normals on a cloud file without normals, as the panel says (k, orientation);
+    returns the file with normals."""
+    s = ex.scene.bde
+    command = [tools.find_tool("bde-normals", ex.tools_folder), path, path[:-4] + "_normals.ply",
+               "-k", str(s.normals_k), "-q"]
+    how = {"CAMERA": "oriented towards the camera", "MST": "oriented by a spanning tree",
+           "NONE": "not oriented"}[s.normals_orient]
+    if s.normals_orient == "CAMERA":
+        viewpoint = ",".join(f"{v:.9g}" for v in ex.scene.camera.matrix_world.translation)
+        command += ["--orient", "viewpoint", "--viewpoint", viewpoint]
+    else:
+        command += ["--orient", s.normals_orient.lower()]
+    ex.status(f"BDE: estimating the normals of '{name}' ({count} points)")
+    tools.run_tool(command)
+    wanted = s.normal_attribute or clouds.NORMAL_ATTRIBUTES[0]
+    ex.result.notes.append(f"object '{name}': no normal attribute ('{wanted}'); normals "
+                           f"estimated by BDE (k = {s.normals_k}, {how})")
+    return command[2]
+
+
+def _export_cloud(ex, obj, data, matrix):
+    material, color_attribute = _cloud_material(ex, obj, data)
+    cloud = clouds.read_cloud(data, matrix, ex.scene.bde.normal_attribute, color_attribute)
+    if len(cloud.positions) == 0:
+        return False
+    if color_attribute and cloud.color_attribute != color_attribute:
+        ex.warn_once((obj.name, "colours"), f"object '{obj.name}': its material reads colour "
+                     f"attribute '{color_attribute}', which it does not have; white")
+    colors = None
+    if cloud.colors is not None:
+        factor = np.asarray(material.diffuse if material and material.diffuse else (1, 1, 1),
+                            dtype=np.float32)
+        colors = cloud.colors * factor
+        material = dataclasses.replace(material or cv.ContractMaterial(), diffuse=None)
+    path = os.path.join(ex.folder, f"object{len(ex.out.objects)}.ply")
+    cv.write_ply(path, cloud.positions, cloud.normals, cloud.radii, colors)
+    if cloud.normals is None:
+        path = _estimate_normals(ex, obj.name, path, len(cloud.positions))
+    ex.add(obj.name, cloud.positions, None, material or cv.ContractMaterial(), path=path)
+    return True
+
+
+# ---- lights
+
+def _export_lights(ex, instances, density):
+    for obj, matrix in instances:
+        light = obj.data
+        m = np.array(matrix, dtype=np.float64)
+        if light.type == "POINT":
+            ex.out.lights.append((m[:3, 3], cv.point_light_intensity(light.energy, light.color)))
+        elif light.type == "AREA":
+            positions, normals, radii, area = _area_light_samples(light, matrix, density)
+            emission = cv.area_light_radiance(light.energy, light.color, area)
+            material = cv.ContractMaterial(diffuse=(0.0, 0.0, 0.0), emission=emission)
+            ex.add(f"{obj.name} (area light)", positions, normals, material, radii)
+        else:
+            ex.result.warnings.append(f"light '{obj.name}': {light.type.lower()} lights are not "
+                                      "supported by BDE (point and area lights are); left out")
+
+
+# ---- the scene
+
+_SURFACE_TYPES = ("MESH", "CURVE", "SURFACE", "META", "FONT")
+
+
+def export_scene(depsgraph, folder: str, tools_folder: str | None = None,
+                 status=lambda text: None) -> ExportResult:
+    """Writes scene.xml and one PLY per surfel object into `folder`. `tools_folder`: where
+    bde-normals is (None: the add-on's preference); `status(text)` hears each long step."""
     scene = depsgraph.scene
-    settings = scene.bde
     pct = scene.render.resolution_percentage / 100.0
     width = max(1, int(scene.render.resolution_x * pct))
     height = max(1, int(scene.render.resolution_y * pct))
@@ -211,73 +323,36 @@ def export_scene(depsgraph, folder: str) -> ExportResult:
     result = ExportResult(os.path.join(folder, "scene.xml"), image, width, height)
     out = cv.ContractScene(camera=_camera_attributes(scene, width, height),
                            render=_render_attributes(scene, width, height, image))
-    rng = np.random.default_rng(settings.seed)
-    warned_default = set()
+    if tools_folder is None:
+        tools_folder = properties.tools_folder(bpy.context)
+    ex = _Exporter(folder, scene, out, result, tools_folder, status)
+    rng = np.random.default_rng(scene.bde.seed)
 
-    # Gather the triangles first: a total budget needs the total area.
-    parts = []  # (name, vertices, triangles, corner normals, material)
+    # Meshes are gathered first (a total budget needs the total area); clouds are written
+    # as they come. Every object that yields nothing anywhere is said once at the end.
+    parts, lights, seen, rendered = [], [], set(), set()
     for instance in depsgraph.object_instances:
-        obj = instance.object
-        if obj.type not in ("MESH", "CURVE", "SURFACE", "META", "FONT"):
+        obj, matrix = instance.object, instance.matrix_world.copy()
+        if obj.type == "LIGHT":
+            lights.append((obj, matrix))
             continue
-        vertices, triangles, normals, slots = world_triangles(obj, instance.matrix_world)
-        materials = [s.material for s in obj.material_slots] or [None]
-        used = np.unique(slots) if len(slots) else []
-        for slot in used:
-            mat = materials[min(int(slot), len(materials) - 1)]
-            converted = contract_material(mat, result.warnings)
-            if converted is None:
-                key = (obj.name, mat.name if mat else "")
-                if key not in warned_default:
-                    warned_default.add(key)
-                    what = f"material '{mat.name}'" if mat else "no material"
-                    result.warnings.append(f"object '{obj.name}': {what} BDE can read "
-                                           "(Principled, Diffuse or Emission): default material")
-                converted = cv.ContractMaterial()
-            keep = slots == slot if len(used) > 1 else slice(None)
-            parts.append((f"{obj.name}" + (f" [{mat.name}]" if mat else ""),
-                          vertices, triangles[keep], normals[keep], converted))
-
-    density = settings.density
-    if settings.density_mode == "BUDGET":
-        area = sum(cv.triangle_areas(*(v[t[:, k]] for k in range(3))).sum()
-                   for _, v, t, _, _ in parts)
-        density = settings.budget / max(area, 1e-12)
-
-    for name, vertices, triangles, normals, material in parts:
-        positions, unit_normals = cv.sample_triangles(vertices, triangles, normals, density, rng)
-        if len(positions) == 0:
-            continue
-        _add_cloud(out, result, folder, name, positions, unit_normals, material)
-
-    for instance in depsgraph.object_instances:
-        obj = instance.object
-        if obj.type != "LIGHT":
-            continue
-        light = obj.data
-        m = np.array(instance.matrix_world, dtype=np.float64)
-        if light.type == "POINT":
-            out.lights.append((m[:3, 3], cv.point_light_intensity(light.energy, light.color)))
-        elif light.type == "AREA":
-            positions, normals, radii, area = _area_light_samples(light, instance.matrix_world,
-                                                                  density)
-            emission = cv.area_light_radiance(light.energy, light.color, area)
-            material = cv.ContractMaterial(diffuse=(0.0, 0.0, 0.0), emission=emission)
-            _add_cloud(out, result, folder, f"{obj.name} (area light)", positions, normals,
-                       material, radii)
+        if obj.type == "POINTCLOUD" or (obj.type == "MESH" and clouds.is_cloud_mesh(obj.data)):
+            if _export_cloud(ex, obj, obj.data, matrix):
+                rendered.add(obj.name)
+        elif obj.type in _SURFACE_TYPES:
+            found = list(_mesh_parts(ex, obj, matrix))
+            parts += found
+            if found:
+                rendered.add(obj.name)
         else:
-            result.warnings.append(f"light '{obj.name}': {light.type.lower()} lights are not "
-                                   "supported by BDE (point and area lights are); left out")
+            continue  # cameras, empties, armatures: nothing to draw
+        seen.add(obj.name)
+    density = _export_meshes(ex, parts, rng)
+    _export_lights(ex, lights, density)
+    for name in sorted(seen - rendered):
+        result.warnings.append(f"object '{name}' has no faces and no points: skipped")
     if not out.objects:
-        raise ValueError("nothing to render: the scene has no mesh with faces")
+        raise ValueError("nothing to render: the scene has no mesh with faces and no point cloud")
     with open(result.scene_xml, "w", encoding="utf-8") as f:
         f.write(out.to_xml())
     return result
-
-
-def _add_cloud(out, result, folder, name, positions, normals, material, radii=None):
-    path = os.path.join(folder, f"object{len(out.objects)}.ply")
-    cv.write_ply(path, positions, normals, radii)
-    out.objects.append((path, material, name))
-    result.surfels += len(positions)
-    result.objects += 1

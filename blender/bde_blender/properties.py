@@ -77,7 +77,26 @@ class BDERenderSettings(bpy.types.PropertyGroup):
     density: FloatProperty(name="Density", min=1e-6, default=20000.0,
                            description="Surfels per square unit (area-uniform samples)")
     budget: IntProperty(name="Budget", min=1, default=500000,
-                        description="Surfels in the whole scene")
+                        description="Surfels sampled on the scene's meshes, spread by area "
+                        "(point clouds keep their own points)")
+    normal_attribute: StringProperty(
+        name="Normal attribute", default="bde_normal",
+        description="The point attribute (a float vector) a point cloud's normals are read "
+        "from; then bde_normal and normal are tried; a cloud with none gets normals "
+        "estimated by BDE")
+    normals_k: IntProperty(name="Neighbours", min=3, max=1024, default=16,
+                           description="Neighbours of each point in the normal estimate "
+                           "(bde-normals -k) of clouds without normals")
+    normals_orient: EnumProperty(
+        name="Orient",
+        items=[("CAMERA", "Towards the camera", "Each normal turned towards the camera "
+                "(bde-normals --orient viewpoint)"),
+               ("MST", "Spanning tree", "Consistent over the cloud by a minimum spanning "
+                "tree (bde-normals --orient mst; closed objects, slower)"),
+               ("NONE", "None", "As the fit gives them (surfels are two-sided, so shading "
+                "is the same)")],
+        default="CAMERA",
+        description="How estimated normals are oriented")
 
 
 class BDEPreferences(bpy.types.AddonPreferences):

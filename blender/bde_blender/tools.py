@@ -49,12 +49,26 @@ def last_error_line(stderr: str) -> str:
     return (errors or lines or ["no message"])[-1]
 
 
-_BAR = re.compile(rb"([a-z][a-z ]*) \[[#.]*\] +(\d+)%")
+def run_tool(command: list[str]) -> str:
+    """Runs a BDE tool to its end; raises BDEError with its error line when it fails.
+    Returns its stderr (the notes it printed)."""
+    try:
+        done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    except OSError as e:
+        raise BDEError(f"cannot run {command[0]}: {e.strerror}") from None
+    stderr = done.stderr.decode("utf-8", "replace")
+    if done.returncode != 0:
+        raise BDEError(last_error_line(stderr))
+    return stderr
 
 
-class _BarReader:
-    """Follows the bars a BDE tool draws (--progress): one per phase, "<tool>: <phase>
-    [####....]  37%", redrawn with carriage returns. Fed stderr as it arrives."""
+_LINE = re.compile(rb"^progress ([01]\.[0-9]+) (.+)$")
+
+
+class _ProgressLines:
+    """Follows the lines a BDE tool prints with --progress=lines, "progress 0.42 rendering",
+    one per percent of each phase (the documented form for programs; the bars' wording may
+    change). Fed stderr as it arrives; a line is read once it is whole."""
 
     def __init__(self, phase: str, progress: Callable[[float], None],
                  phase_started: Optional[Callable[[str], None]]):
@@ -62,28 +76,30 @@ class _BarReader:
         self.tail, self.current = b"", None
 
     def feed(self, data: bytes) -> None:
-        text = self.tail + data
-        for match in _BAR.finditer(text):
-            name = match.group(1).decode()
+        lines = (self.tail + data).split(b"\n")
+        self.tail = lines.pop()  # the last line may be cut off: kept until it is whole
+        for line in lines:
+            match = _LINE.match(line)
+            if not match:
+                continue
+            name = match.group(2).decode()
             if name != self.current:
                 self.current = name
                 if self.phase_started:
                     self.phase_started(name)
             if name == self.phase:
-                self.progress(int(match.group(2)) / 100.0)
-        # The last bar (each is drawn after a carriage return) may be cut off: kept, so
-        # that it is matched whole next time.
-        self.tail = text[max(text.rfind(b"\r"), 0):]
+                self.progress(float(match.group(1)))
 
 
 def run_with_progress(command: list[str], progress: Callable[[float], None],
                       cancelled: Callable[[], bool], phase: str = "rendering",
                       phase_started: Optional[Callable[[str], None]] = None) -> Optional[str]:
-    """Runs a BDE tool that prints progress bars (--progress) on stderr, one per phase:
+    """Runs a BDE tool with --progress=lines (added here), one phase after another:
     reports the fraction done of `phase`, calls `phase_started(name)` as each phase
     begins ("reading", "building the tree", "rendering"), ends the tool when
     `cancelled()` turns true (then returns None), raises BDEError with the tool's error
     line when it fails, and returns its stderr."""
+    command = [*command, "--progress=lines"]
     try:
         process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     except OSError as e:
@@ -99,7 +115,7 @@ def run_with_progress(command: list[str], progress: Callable[[float], None],
 
     reader = threading.Thread(target=read, daemon=True)
     reader.start()
-    bars, seen = _BarReader(phase, progress, phase_started), 0
+    lines, seen = _ProgressLines(phase, progress, phase_started), 0
     while process.poll() is None:
         if cancelled():
             process.terminate()
@@ -107,11 +123,11 @@ def run_with_progress(command: list[str], progress: Callable[[float], None],
             reader.join()
             return None
         count = len(chunks)
-        bars.feed(b"".join(chunks[seen:count]))
+        lines.feed(b"".join(chunks[seen:count]))
         seen = count
         time.sleep(0.05)
     reader.join()
-    bars.feed(b"".join(chunks[seen:]))
+    lines.feed(b"".join(chunks[seen:]))
     stderr = b"".join(chunks).decode("utf-8", "replace")
     if process.returncode != 0:
         raise BDEError(last_error_line(stderr))

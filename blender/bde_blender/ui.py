@@ -47,6 +47,11 @@ class RENDER_PT_bde(bpy.types.Panel):
         box.prop(s, "blend")
         box.prop(s, "density_mode")
         box.prop(s, "density" if s.density_mode == "DENSITY" else "budget")
+        box = layout.box()
+        box.label(text="Point clouds")
+        box.prop(s, "normal_attribute")
+        box.prop(s, "normals_k")
+        box.prop(s, "normals_orient")
 
 
 classes = (RENDER_PT_bde,)

@@ -1,12 +1,8 @@
 # Copyright 2026 the BDE authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""The Blender add-on in headless Blender, one case per run:
-
-    blender -b --factory-startup --addons bde_blender --python-exit-code 1 \
-        --python test_addon.py -- CASE TOOLS_DIR DATA_DIR
-
-with BLENDER_USER_SCRIPTS holding addons/bde_blender. A failed check raises, and Blender
-exits 1. CTest runs every case (tests/CMakeLists.txt).
+"""The Blender add-on in headless Blender: meshes, materials, lights, the camera, Cycles'
+units, progress and errors; one case per run (support.py says how; CTest runs every case,
+tests/CMakeLists.txt). A failed check raises, and Blender exits 1.
 """
 
 import math
@@ -18,84 +14,16 @@ import tempfile
 import time
 import xml.etree.ElementTree as ET
 
-import addon_utils
 import bpy
 import numpy as np
 from bpy_extras.object_utils import world_to_camera_view
-from mathutils import Vector
 
-from bde_blender import conversion, export
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from support import (DATA, SCRATCH, TOOLS, add_camera, add_point_light, check,  # noqa: E402
+                     check_same_mean_as_cycles, diffuse, empty_scene, grey_plane_scene,
+                     principled, render_to_array, run_case, use_tools)
 
-CASE, TOOLS, DATA = sys.argv[sys.argv.index("--") + 1:][:3]
-SCRATCH = tempfile.mkdtemp(prefix="bde-blender-test-")
-
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
-    print(f"ok: {message}")
-
-
-# --addons loads the add-on without listing it in the preferences, where its settings live.
-addon_utils.enable("bde_blender", default_set=True)
-
-
-def use_tools(folder):
-    bpy.context.preferences.addons["bde_blender"].preferences.tools_dir = folder
-
-
-def empty_scene():
-    # Not read_factory_settings: it would disable the add-on again.
-    for obj in list(bpy.data.objects):
-        bpy.data.objects.remove(obj)
-    use_tools(TOOLS)
-    scene = bpy.context.scene
-    scene.world = bpy.data.worlds.new("black")
-    scene.world.color = (0, 0, 0)
-    return scene
-
-
-def principled(name, color, roughness=0.5, specular=0.5):
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
-    bsdf = m.node_tree.nodes["Principled BSDF"]
-    bsdf.inputs["Base Color"].default_value = (*color, 1)
-    bsdf.inputs["Roughness"].default_value = roughness
-    bsdf.inputs["Specular"].default_value = specular
-    return m
-
-
-def diffuse(name, color):
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
-    nodes = m.node_tree.nodes
-    nodes.remove(nodes["Principled BSDF"])
-    d = nodes.new("ShaderNodeBsdfDiffuse")
-    d.inputs["Color"].default_value = (*color, 1)
-    m.node_tree.links.new(d.outputs["BSDF"], nodes["Material Output"].inputs["Surface"])
-    return m
-
-
-def add_camera(scene, location, target, lens=35.0):
-    cam = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
-    scene.collection.objects.link(cam)
-    cam.location = location
-    direction = Vector(np.subtract(target, location))
-    cam.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
-    cam.data.lens = lens
-    scene.camera = cam
-    return cam
-
-
-def add_point_light(scene, location, power, color=(1, 1, 1)):
-    data = bpy.data.lights.new("lamp", "POINT")
-    data.energy = power
-    data.color = color
-    data.shadow_soft_size = 0.0
-    lamp = bpy.data.objects.new("lamp", data)
-    scene.collection.objects.link(lamp)
-    lamp.location = location
-    return lamp
+from bde_blender import conversion, export, sampling  # noqa: E402
 
 
 def monkey_scene():
@@ -114,19 +42,6 @@ def monkey_scene():
     scene.render.engine = "BDE"
     scene.bde.density = 4000
     return scene, plane, monkey
-
-
-def render_to_array(scene, name):
-    """Renders with the scene's engine and reads the image back (linear, via OpenEXR: the
-    Render Result's pixels are not readable from Python). Rows bottom first."""
-    scene.render.filepath = os.path.join(SCRATCH, name + ".exr")
-    scene.render.image_settings.file_format = "OPEN_EXR"
-    scene.render.image_settings.color_depth = "32"
-    scene.view_settings.view_transform = "Standard"
-    bpy.ops.render.render(write_still=True)
-    image = bpy.data.images.load(scene.render.filepath)
-    w, h = image.size
-    return np.array(image.pixels[:], dtype=np.float32).reshape(h, w, 4)[:, :, :3]
 
 
 def case_render_monkey():
@@ -189,7 +104,7 @@ def case_export_matches():
     depsgraph = bpy.context.evaluated_depsgraph_get()
     vertices, triangles, _, _ = export.world_triangles(monkey.evaluated_get(depsgraph),
                                                        monkey.matrix_world)
-    monkey_area = conversion.triangle_areas(*(vertices[triangles[:, k]] for k in range(3))).sum()
+    monkey_area = sampling.triangle_areas(*(vertices[triangles[:, k]] for k in range(3))).sum()
     for obj, area in zip(objects, (16.0, monkey_area)):
         v = conversion.read_ply_vertices(obj.attrib["path"])
         expected = area * scene.bde.density
@@ -211,35 +126,6 @@ def case_export_matches():
     check(np.allclose([float(x) for x in material["diffuse"].split()], (0.7, 0.05, 0.05), atol=1e-6),
           "the monkey's diffuse is its base colour")
     check(abs(float(material["phong"]) - conversion.roughness_to_phong(0.5)) < 1e-3, "phong from roughness")
-
-
-def grey_plane_scene():
-    """A diffuse plane of albedo 0.5 (Diffuse BSDF), 8 m across, in a black world, 48 x 48."""
-    scene = empty_scene()
-    bpy.ops.mesh.primitive_plane_add(size=8, location=(0, 0, 0))
-    bpy.context.object.data.materials.append(diffuse("grey", (0.5, 0.5, 0.5)))
-    scene.render.resolution_x = scene.render.resolution_y = 48
-    scene.render.resolution_percentage = 100
-    return scene
-
-
-def check_same_mean_as_cycles(scene, name, bde_settings, cycles_bounces=None):
-    """Renders with Cycles (CPU, 256 samples, no denoiser) and with BDE, and checks that
-    the images' mean radiance agrees within 5%."""
-    scene.render.engine = "CYCLES"
-    scene.cycles.use_denoising = False
-    scene.cycles.samples = 256
-    scene.cycles.device = "CPU"
-    if cycles_bounces is not None:
-        scene.cycles.max_bounces = cycles_bounces
-    cycles = render_to_array(scene, "cycles_" + name)
-    scene.render.engine = "BDE"
-    for key, value in bde_settings.items():
-        setattr(scene.bde, key, value)
-    bde = render_to_array(scene, "bde_" + name)
-    mc, mb = cycles.mean(), bde.mean()
-    check(abs(mb - mc) < 0.05 * mc, f"{name}: mean radiance: Cycles {mc:.5f}, BDE {mb:.5f} "
-                                    f"({100 * (mb - mc) / mc:+.2f}%)")
 
 
 def case_cycles_units():
@@ -280,13 +166,13 @@ def case_progress_and_cancel():
     scene.bde.illumination, scene.bde.samples = "montecarlo", 64
     folder = tempfile.mkdtemp(prefix="bde-progress-", dir=SCRATCH)
     exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
-    command = [os.path.join(TOOLS, "bde-render"), exported.scene_xml, "-o", exported.image, "--progress"]
+    command = [os.path.join(TOOLS, "bde-render"), exported.scene_xml, "-o", exported.image]
     seen, phases = [], []
     tools.run_with_progress(command, seen.append, lambda: False, phase_started=phases.append)
     check(seen and seen[-1] == 1.0 and seen == sorted(seen), f"progress {seen[:3]} ... {seen[-1:]}")
-    # Each phase named once, in order: the status bar says what bde-render is doing.
-    check(phases == ["reading", "surfel radii", "building the tree", "rendering"],
-          f"phases {phases}")
+    # Each phase named once, in order: the status bar says what bde-render is doing. (The
+    # export gives the mesh's surfels their radii, so bde-render estimates none.)
+    check(phases == ["reading", "building the tree", "rendering"], f"phases {phases}")
     os.remove(exported.image)
     scene.bde.samples = 4096
     exported = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
@@ -431,11 +317,7 @@ def case_bad_scene_reports():
         check("nothing to render" in str(e), f"report: {e}")
 
 
-try:
-    globals()["case_" + CASE]()
-finally:
-    shutil.rmtree(SCRATCH, ignore_errors=True)
-print(f"case {CASE}: passed")
+run_case(globals())
 # Blender's exit code counts every error report, the expected ones of these cases too; the
 # outcome is this script's (an exception exits 1 through --python-exit-code).
 sys.exit(0)

@@ -3,6 +3,7 @@
 // The tools' progress bars (tools/common/progress_bar.h) as a user sees them: with
 // --progress one bar per long phase, each ending at 100% on a line of its own; none with
 // -q or when stderr is not a terminal; an error after a bar on a line of its own.
+#include <regex>
 #include <sstream>
 
 #include "bde/io/cloud_io.h"
@@ -48,17 +49,18 @@ struct Clouds {
 
 using Phases = std::vector<std::string>;
 
-TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
-    Clouds clouds;
+struct Case {
+    std::string tool, arguments;
+    Phases phases;
+};
+
+// Every tool with long phases, on `clouds`, with the phases it reports.
+std::vector<Case> everyToolsPhases(const Clouds& clouds) {
     const std::string out = clouds.tmp.file("out.pcd");
-    struct Case {
-        std::string tool, arguments;
-        Phases phases;
-    };
     const std::string scene = clouds.tmp.file("scene.xml");
     test::writeText(scene, "<scene><object path=\"" + clouds.bare +
                                "\"/><render width=\"32\" height=\"24\"/></scene>");
-    const Case cases[] = {
+    return {
         {"bde-convert", clouds.bare + " " + out, {"converting"}},  // streamed
         {"bde-convert",                                            // through a whole cloud
          clouds.bare + " " + out + " --encoding binary_compressed",
@@ -77,7 +79,11 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
          scene + " -o " + clouds.tmp.file("i.png"),
          {"reading", "estimating normals", "surfel radii", "building the tree", "rendering"}},
     };
-    for (const Case& c : cases) {
+}
+
+TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
+    Clouds clouds;
+    for (const Case& c : everyToolsPhases(clouds)) {
         SCOPED_TRACE(c.tool + " " + c.arguments);
         const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress");
         ASSERT_EQ(r.exitCode, 0) << r.stderrText;
@@ -92,6 +98,45 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
         const auto file = run(toolPath(c.tool) + " " + c.arguments);
         EXPECT_EQ(file.stderrText.find(" ["), std::string::npos) << file.stderrText;
     }
+}
+
+// --progress=lines, the form for programs: every line of progress is exactly
+// "progress F PHASE" (F with two decimals), each phase from 0.00 rising to 1.00, the phases
+// in the order the bars show them; no bar, no carriage return.
+TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
+    Clouds clouds;
+    const std::regex line("progress (0\\.[0-9]{2}|1\\.00) ([a-z][a-z ]*[a-z])");
+    for (const Case& c : everyToolsPhases(clouds)) {
+        SCOPED_TRACE(c.tool + " " + c.arguments);
+        const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress=lines");
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_EQ(r.stderrText.find('\r'), std::string::npos);
+        EXPECT_EQ(r.stderrText.find(" ["), std::string::npos);
+        Phases phases;
+        double last = 1;
+        std::istringstream lines(r.stderrText);
+        for (std::string text; std::getline(lines, text);) {
+            if (text.rfind("progress ", 0) != 0) continue;  // the tool's summary lines
+            std::smatch m;
+            ASSERT_TRUE(std::regex_match(text, m, line)) << text;
+            const double fraction = std::stod(m[1]);
+            if (last == 1) {  // a phase starts
+                EXPECT_EQ(fraction, 0.0) << text;
+                phases.push_back(m[2]);
+            } else {
+                EXPECT_EQ(m[2], phases.back()) << text;
+                EXPECT_GT(fraction, last) << text;
+            }
+            last = fraction;
+        }
+        EXPECT_EQ(last, 1.0);
+        EXPECT_EQ(phases, c.phases) << r.stderrText;
+        const auto quiet = run(toolPath(c.tool) + " " + c.arguments + " --progress=lines -q");
+        EXPECT_EQ(quiet.stderrText.find("progress "), std::string::npos) << quiet.stderrText;
+    }
+    const auto bad = run(toolPath("bde-info") + " " + clouds.bare + " --progress=dots");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.stderrText.find("dots"), std::string::npos) << bad.stderrText;
 }
 
 TEST(ProgressBars, AnErrorAfterABarStartsOnALineOfItsOwn) {

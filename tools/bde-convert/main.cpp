@@ -22,7 +22,8 @@ struct Options {
     std::string encoding;  // ascii, binary, binary_compressed; empty: binary
     bool ascii = false, binary = false;
     bool keepInvalid = false;
-    bool quiet = false, progress = false;
+    bool quiet = false;
+    std::string progress;  // --progress: "", "bars" or "lines"
 };
 
 void parseArgs(CLI::App& app, Options& o) {

@@ -22,7 +22,8 @@ constexpr const char* kTool = "bde-info";
 struct Options {
     std::string input;
     std::string from;
-    bool quiet = false, progress = false;
+    bool quiet = false;
+    std::string progress;  // --progress: "", "bars" or "lines"
 };
 
 // Mean and median distance from every valid point to its nearest other point, through

@@ -27,7 +27,8 @@ struct Options {
     std::string shape = "disc";
     std::string radius = "auto";
     bde::kdtree::SahOptions sah;
-    bool quiet = false, points = false, progress = false;
+    bool quiet = false, points = false;
+    std::string progress;  // --progress: "", "bars" or "lines"
 };
 
 void parseArgs(CLI::App& app, Options& o) {

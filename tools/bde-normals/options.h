@@ -16,8 +16,9 @@ struct Options {
     std::vector<float> viewpoint;
     int threads = 0;
     bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
-         kGiven = false, progress = false;
+         kGiven = false;
     std::string compare, tree;
+    std::string progress;  // --progress: "", "bars" or "lines"
 };
 
 inline constexpr const char* kTool = "bde-normals";

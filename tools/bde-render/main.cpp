@@ -38,7 +38,8 @@ struct Options {
     std::optional<int> threads, samples;
     std::optional<long long> seed;
     std::optional<int> frame;
-    bool progress = false, quiet = false;
+    bool quiet = false;
+    std::string progress;  // --progress: "", "bars" or "lines"
 };
 
 // No <camera> (or auto="true"): frame the surfels (render::automaticCamera); say where

@@ -7,6 +7,8 @@
 // from its start (for logs and tests); on a terminal a phase draws once it has run half a
 // second, so quick phases and small files stay quiet; -q or a stderr that is not a
 // terminal without --progress: nothing.
+// --progress=lines is the form for programs (the Blender add-on, job schedulers): one
+// line per percent and phase, "progress 0.42 rendering", never redrawn, no bar, no times.
 
 #include <cstdio>
 #include <memory>
@@ -79,25 +81,64 @@ class ProgressBar {
     double lastDrawn_ = 0;
 };
 
-/// The bars of one run of a tool: off, on a terminal, or always (--progress).
+/// The machine-readable form: "progress <fraction> <phase>" lines on stderr, the first at
+/// the phase's start (0.00), one at each hundredth after, the last at 1.00. Every line
+/// ends with a newline and is flushed, so a reader never sees half a line.
+class ProgressLines {
+  public:
+    explicit ProgressLines(std::string phase) : phase_(std::move(phase)) {}
+
+    void operator()(double fraction) {
+        const int hundredths = int(fraction * 100);
+        if (hundredths <= last_) return;
+        last_ = hundredths;
+        endProgressLine();  // a bar of another kind never shares the line
+        std::fprintf(stderr, "progress %.2f %s\n", hundredths / 100.0, phase_.c_str());
+        std::fflush(stderr);
+    }
+
+  private:
+    std::string phase_;
+    int last_ = -1;
+};
+
+/// How a tool reports its phases: `automatic` (bars on a terminal), `bars` (--progress:
+/// always bars), `lines` (--progress=lines).
+enum class ProgressStyle { automatic, bars, lines };
+
+/// The --progress option's value: "" (not given), "bars" or "lines".
+inline ProgressStyle progressStyle(const std::string& value) {
+    if (value == "lines") return ProgressStyle::lines;
+    return value.empty() ? ProgressStyle::automatic : ProgressStyle::bars;
+}
+
+/// The bars of one run of a tool: off, on a terminal, or always (--progress), or lines.
 class ProgressBars {
   public:
-    /// `forced`: --progress given; `quiet`: -q given (wins); `terminal`: stderr is one.
-    ProgressBars(std::string tool, bool forced, bool quiet, bool terminal)
-        : tool_(std::move(tool)), enabled_(!quiet && (forced || terminal)), forced_(forced) {}
+    /// `style`: from --progress; `quiet`: -q given (wins); `terminal`: stderr is one.
+    ProgressBars(std::string tool, ProgressStyle style, bool quiet, bool terminal)
+        : tool_(std::move(tool)),
+          style_(style),
+          enabled_(!quiet && (style != ProgressStyle::automatic || terminal)) {}
 
-    /// A Progress drawing the bar of `phase` ("reading", "estimating normals"); empty
-    /// when bars are off. The bar's clock starts at the phase's first report.
+    /// A Progress drawing the bar (or the lines) of `phase` ("reading", "estimating
+    /// normals"); empty when bars are off. The bar's clock starts at the phase's first report.
     Progress phase(const std::string& phase) const {
         if (!enabled_) return {};
-        auto bar = std::make_shared<ProgressBar>(tool_, phase, forced_ ? 0.0 : kTerminalDelay);
+        if (style_ == ProgressStyle::lines) {
+            auto lines = std::make_shared<ProgressLines>(phase);
+            return [lines](double fraction) { (*lines)(fraction); };
+        }
+        const double delay = style_ == ProgressStyle::bars ? 0.0 : kTerminalDelay;
+        auto bar = std::make_shared<ProgressBar>(tool_, phase, delay);
         return [bar](double fraction) { (*bar)(fraction); };
     }
 
   private:
     static constexpr double kTerminalDelay = 0.5;
     std::string tool_;
-    bool enabled_, forced_;
+    ProgressStyle style_;
+    bool enabled_;
 };
 
 }  // namespace bde::tool

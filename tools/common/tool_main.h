@@ -50,16 +50,22 @@ inline CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::str
 /// True when stderr is a terminal (progress bars and colours only then).
 inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-/// --progress, as every tool with long phases takes it.
-inline CLI::Option* addProgressFlag(CLI::App& app, bool& progress) {
-    return app.add_flag("--progress", progress,
-                        "progress bars on stderr even when it is not a terminal (on one, "
-                        "phases longer than half a second show one anyway)");
+/// --progress[=bars|lines], as every tool with long phases takes it; `progress` gets
+/// "bars" or "lines" (left empty when the option is not given).
+inline CLI::Option* addProgressFlag(CLI::App& app, std::string& progress) {
+    return app
+        .add_flag("--progress{bars}", progress,
+                  "progress bars on stderr even when it is not a terminal (on one, phases "
+                  "longer than half a second show one anyway); --progress=lines: for "
+                  "programs, a line 'progress FRACTION PHASE' per percent of every phase")
+        ->check(CLI::IsMember({"bars", "lines"}))
+        ->type_name("");
 }
 
 /// The progress bars of this run: with --progress, or on a terminal; never with -q.
-inline ProgressBars progressBars(const std::string& tool, bool forced, bool quiet) {
-    return ProgressBars(tool, forced, quiet, stderrIsTerminal());
+inline ProgressBars progressBars(const std::string& tool, const std::string& progress,
+                                 bool quiet) {
+    return ProgressBars(tool, progressStyle(progress), quiet, stderrIsTerminal());
 }
 
 /// Parses argv into app, then calls run(); maps every outcome to an exit code. CLI11's own
