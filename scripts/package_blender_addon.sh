@@ -12,7 +12,8 @@ rm -f "$out"
 import pathlib, sys, zipfile
 out = pathlib.Path(sys.argv[1])
 with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-    for f in sorted(pathlib.Path("bde_blender").rglob("*.py")):
+    # The code, and the manifest Blender 4.2 and later install it as an extension by.
+    for f in sorted(pathlib.Path("bde_blender").rglob("*.py")) + [pathlib.Path("bde_blender/blender_manifest.toml")]:
         z.write(f)
 print(f"package_blender_addon: wrote {out}", file=sys.stderr)
 PY

@@ -29,6 +29,7 @@ class ExportResult:
     image: str
     width: int
     height: int
+    camera: dict  # the <camera> attributes
     surfels: int = 0
     objects: int = 0
     warnings: list = field(default_factory=list)   # what BDE left out or changed
@@ -319,9 +320,10 @@ def export_scene(depsgraph, folder: str, tools_folder: str | None = None,
     pct = scene.render.resolution_percentage / 100.0
     width = max(1, int(scene.render.resolution_x * pct))
     height = max(1, int(scene.render.resolution_y * pct))
-    image = os.path.join(folder, "image.pfm")
-    result = ExportResult(os.path.join(folder, "scene.xml"), image, width, height)
-    out = cv.ContractScene(camera=_camera_attributes(scene, width, height),
+    image = os.path.join(folder, "image.exr")
+    camera = _camera_attributes(scene, width, height)
+    result = ExportResult(os.path.join(folder, "scene.xml"), image, width, height, camera)
+    out = cv.ContractScene(camera=camera,
                            render=_render_attributes(scene, width, height, image))
     if tools_folder is None:
         tools_folder = properties.tools_folder(bpy.context)

@@ -79,6 +79,15 @@ class BDERenderSettings(bpy.types.PropertyGroup):
     budget: IntProperty(name="Budget", min=1, default=500000,
                         description="Surfels sampled on the scene's meshes, spread by area "
                         "(point clouds keep their own points)")
+    pass_depth: BoolProperty(name="Depth", default=False,
+                             description="A Depth pass in the render layer (distance along the "
+                             "camera's axis, as Blender's; 1e10 where nothing is seen)")
+    pass_normal: BoolProperty(name="Normal", default=False,
+                              description="A Normal pass in the render layer (world-space "
+                              "normals of the first hits, facing the camera)")
+    pass_albedo: BoolProperty(name="Albedo", default=False,
+                              description="An Albedo pass in the render layer (the first hits' "
+                              "diffuse colour), for the compositor's Denoise node")
     normal_attribute: StringProperty(
         name="Normal attribute", default="bde_normal",
         description="The point attribute (a float vector) a point cloud's normals are read "

@@ -48,6 +48,11 @@ class RENDER_PT_bde(bpy.types.Panel):
         box.prop(s, "density_mode")
         box.prop(s, "density" if s.density_mode == "DENSITY" else "budget")
         box = layout.box()
+        box.label(text="Passes")
+        row = box.row()
+        for name in ("pass_depth", "pass_normal", "pass_albedo"):
+            row.prop(s, name)
+        box = layout.box()
         box.label(text="Point clouds")
         box.prop(s, "normal_attribute")
         box.prop(s, "normals_k")

@@ -23,7 +23,7 @@ from support import (DATA, SCRATCH, TOOLS, add_camera, add_point_light, check,  
                      check_same_mean_as_cycles, diffuse, empty_scene, grey_plane_scene,
                      principled, render_to_array, run_case, use_tools)
 
-from bde_blender import conversion, export, sampling  # noqa: E402
+from bde_blender import conversion, export, exr, sampling  # noqa: E402
 
 
 def monkey_scene():
@@ -288,6 +288,66 @@ def case_denoise_and_adaptive():
           f"adaptive mean {adaptive.mean():.4f} against {reference.mean():.4f}")
     print(f"rms error: denoised {rms(denoised):.4f}, noisy {rms(noisy):.4f}; adaptive mean "
           f"{adaptive.mean():.4f}, reference {reference.mean():.4f}")
+
+
+def render_multilayer(scene, name):
+    """Renders with the scene's engine into a multilayer OpenEXR, read back whole (every
+    pass of the render layer, rows top first) with the add-on's reader."""
+    scene.render.filepath = os.path.join(SCRATCH, name + ".exr")
+    scene.render.image_settings.file_format = "OPEN_EXR_MULTILAYER"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.image_settings.exr_codec = "ZIP"
+    bpy.ops.render.render(write_still=True)
+    return exr.read_exr(scene.render.filepath).channels
+
+
+def case_passes_and_region():
+    """Depth, Normal and Albedo reach Blender's render layer as Cycles' Depth, Normal and
+    Diffuse Color passes of the same scene have them; a render region renders that region
+    alone, pixel for pixel the whole render's; the engine keeps Blender's shader nodes."""
+    from bde_blender import engine
+    check(engine.BDERenderEngine.bl_use_shading_nodes_custom is False,
+          "BDE reads Blender's shader nodes: the Shader Editor stays")
+    check("BDE" in bpy.types.EEVEE_MATERIAL_PT_surface.COMPAT_ENGINES, "the material's Surface panel shows")
+    scene, plane, monkey = monkey_scene()
+    layer = scene.view_layers[0]
+    layer.use_pass_z = layer.use_pass_normal = layer.use_pass_diffuse_color = True
+    scene.render.engine = "CYCLES"
+    scene.cycles.samples, scene.cycles.use_denoising, scene.cycles.device = 16, False, "CPU"
+    cycles = render_multilayer(scene, "cycles_passes")
+    scene.render.engine = "BDE"
+    s = scene.bde
+    s.pass_depth = s.pass_normal = s.pass_albedo = True
+    bde = render_multilayer(scene, "bde_passes")
+    # Compared where both see the plane or the monkey away from edges (same depth to 2%).
+    both = (cycles["ViewLayer.Depth.Z"] < 1e9) & (bde["ViewLayer.Depth.Z"] < 1e9)
+    ratio = bde["ViewLayer.Depth.Z"][both] / cycles["ViewLayer.Depth.Z"][both]
+    agree = np.abs(ratio - 1) < 0.02
+    check(both.sum() > 1500 and agree.mean() > 0.95,
+          f"Depth: {agree.mean():.1%} of {both.sum()} pixels within 2% of Cycles' (median {np.median(ratio):.4f})")
+    normal = lambda c: np.dstack([c[f"ViewLayer.Normal.{k}"] for k in "XYZ"])[both][agree]  # noqa: E731
+    cosines = (normal(bde) * normal(cycles)).sum(axis=1)
+    check(np.median(cosines) > 0.99, f"Normal: median cos {np.median(cosines):.4f} against Cycles'")
+    albedo = np.dstack([bde[f"ViewLayer.Albedo.{k}"] for k in "RGB"])[both][agree]
+    diffuse_color = np.dstack([cycles[f"ViewLayer.DiffCol.{k}"] for k in "RGB"])[both][agree]
+    check(np.allclose(np.median(albedo, axis=0), np.median(diffuse_color, axis=0), atol=0.01),
+          f"Albedo {np.median(albedo, axis=0)} is Cycles' Diffuse Color {np.median(diffuse_color, axis=0)}")
+
+    whole = render_to_array(scene, "whole")
+    r = scene.render
+    r.use_border, r.use_crop_to_border = True, False
+    r.border_min_x, r.border_max_x, r.border_min_y, r.border_max_y = 0.25, 0.75, 0.2, 0.6
+    region = render_to_array(scene, "region")
+    rows, cols = slice(12, 36), slice(20, 60)  # bottom first: y 0.2-0.6 of 60, x 0.25-0.75 of 80
+    check(np.array_equal(region[rows, cols], whole[rows, cols]),
+          "the region's pixels are the whole render's, bit for bit")
+    outside = region.copy()
+    outside[rows, cols] = 0
+    check(not outside.any() and region[rows, cols].any(), "nothing rendered outside the region")
+    r.use_crop_to_border = True
+    cropped = render_to_array(scene, "cropped")
+    check(cropped.shape == (24, 40, 3) and np.array_equal(cropped, whole[rows, cols]),
+          f"cropped to the region: {cropped.shape}")
 
 
 def case_missing_tools():

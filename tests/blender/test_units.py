@@ -12,9 +12,9 @@ from types import SimpleNamespace
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from support import SCRATCH, check, run_case  # noqa: E402
+from support import SCRATCH, TOOLS, check, run_case  # noqa: E402
 
-from bde_blender import conversion, materials, sampling, tools  # noqa: E402
+from bde_blender import conversion, exr, materials, sampling, tools  # noqa: E402
 
 
 # ---- stand-in node trees: only what materials.py reads
@@ -194,6 +194,48 @@ def case_ply_round_trip():
         check(np.array_equal(v[channel], index), f"{channel}: each level's own byte")
     conversion.write_ply(path, positions)
     check(conversion.read_ply_vertices(path).dtype.names == ("x", "y", "z"), "positions only")
+
+
+def case_exr_reader():
+    """The add-on's OpenEXR reader on bde-render's output: the beauty bit for bit the
+    PFM's, every pass there, a crop's data window in the whole frame; a damaged file is
+    an error naming it."""
+    import subprocess
+    cloud, scene = os.path.join(SCRATCH, "plane.xyz"), os.path.join(SCRATCH, "plane.xml")
+    xs = np.linspace(-1, 1, 41)
+    with open(cloud, "w") as f:
+        for x in xs:
+            for y in xs:
+                f.write(f"{x} {y} {0.3 * x * y} 0 0 1\n")
+    with open(scene, "w") as f:
+        f.write('<scene><camera p_x="0.2" p_y="0.1" p_z="2" d_x="0" d_y="0" d_z="0" up_x="0" '
+                'up_y="1" up_z="0" angle_y="50"/><render width="40" height="30"/>'
+                f'<data d_path="{cloud}"/><material diffuse="0.25 0.5 0.75"/>'
+                '<light position="1 1 2" intensity="2 2 2"/></scene>')
+    bde_render = os.path.join(TOOLS, "bde-render")
+    run = lambda *a: subprocess.run([bde_render, scene, "-q", *a], check=True)  # noqa: E731
+    run("-o", os.path.join(SCRATCH, "i.pfm"))
+    run("-o", os.path.join(SCRATCH, "i.exr"), "--passes", "albedo,normal,depth")
+    run("-o", os.path.join(SCRATCH, "c.exr"), "--crop", "5,7,33,21")
+    pfm = conversion.read_pfm(os.path.join(SCRATCH, "i.pfm"))[::-1]
+    whole = exr.read_exr(os.path.join(SCRATCH, "i.exr"))
+    rgb = np.dstack([whole.channels[c] for c in "RGB"])
+    check(np.array_equal(rgb, pfm) and rgb.max() > 0, "the beauty is the PFM's, bit for bit")
+    check({"Z", "albedo.R", "normal.Z"} <= set(whole.channels), f"passes {sorted(whole.channels)}")
+    check(np.allclose(whole.channels["albedo.B"][15, 20], 0.75), "the albedo pass")
+    crop = exr.read_exr(os.path.join(SCRATCH, "c.exr"))
+    check(crop.data_window == (5, 7, 32, 20) and crop.display_size == (40, 30), f"{crop.data_window}")
+    check(np.array_equal(np.dstack([crop.channels[c] for c in "RGB"]), pfm[7:21, 5:33]),
+          "the crop's pixels are the whole image's")
+    data = open(os.path.join(SCRATCH, "i.exr"), "rb").read()
+    for name, damaged in (("cut", data[: len(data) // 2]), ("not", b"P6\n" + data[4:])):
+        path = os.path.join(SCRATCH, name + ".exr")
+        open(path, "wb").write(damaged)
+        try:
+            exr.read_exr(path)
+            raise AssertionError(f"{name}: expected an error")
+        except exr.ExrError as e:
+            check(path in str(e), f"{name}: {e}")
 
 
 run_case(globals())
