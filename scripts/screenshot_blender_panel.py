@@ -6,36 +6,68 @@ X server (Blender draws no interface in background mode):
     BLENDER_USER_SCRIPTS=build/blender_scripts xvfb-run -a -s "-screen 0 1600x1000x24" \\
         blender --factory-startup --addons bde_blender --python \\
         scripts/screenshot_blender_panel.py -- OUT.png
+
+On a busy machine the interface may take many seconds to come up, and a screenshot taken
+on a fixed timer showed the Object tab. So the shot waits until the Properties editor is
+on the Render tab and the BDE panel itself has been drawn there twice (once to lay it
+out, once more to be sure the frame on screen holds it), then checks both again.
 """
 
 import os
 import sys
+import time
 
 import bpy
 
 OUT = os.path.abspath(sys.argv[sys.argv.index("--") + 1])
+TIMEOUT = 120.0  # seconds before giving up with an error
 bpy.context.scene.render.engine = "BDE"
 
-
-def properties_area(window):
-    return [a for a in window.screen.areas if a.type == "PROPERTIES"][0]
-
-
-def show_render_tab():
-    area = properties_area(bpy.context.window_manager.windows[0])
-    for space in area.spaces:
-        if space.type == "PROPERTIES":
-            space.context = "RENDER"
+panel = bpy.types.RENDER_PT_bde
+_draw = panel.draw
+drawn = {"count": 0}
 
 
-def shoot():
+def counting_draw(self, context):
+    _draw(self, context)
+    if context.space_data.context == "RENDER":
+        drawn["count"] += 1
+
+
+panel.draw = counting_draw
+started = time.monotonic()
+
+
+def properties_space(window):
+    for area in window.screen.areas:
+        if area.type == "PROPERTIES":
+            return area, area.spaces.active
+    return None, None
+
+
+def step():
+    """Runs from a timer until the shot is taken: shows the Render tab, waits for the BDE
+    panel to be drawn on it, then takes the shot."""
     window = bpy.context.window_manager.windows[0]
-    with bpy.context.temp_override(window=window, area=properties_area(window)):
+    area, space = properties_space(window)
+    if time.monotonic() - started > TIMEOUT:
+        print(f"screenshot_blender_panel: error: the BDE panel was not drawn within {TIMEOUT:.0f} s")
+        os._exit(1)
+    if space is None:
+        return 0.5
+    if space.context != "RENDER":
+        space.context = "RENDER"
+        drawn["count"] = 0
+    if drawn["count"] < 2 or bpy.context.scene.render.engine != "BDE":
+        area.tag_redraw()
+        return 0.5
+    with bpy.context.temp_override(window=window, area=area):
         bpy.ops.screen.screenshot_area(filepath=OUT)
-    print(f"screenshot_blender_panel: wrote {OUT}")
+    print(f"screenshot_blender_panel: wrote {OUT} (the Render tab, the BDE panel drawn "
+          f"{drawn['count']} times, after {time.monotonic() - started:.1f} s)")
     bpy.ops.wm.quit_blender()
+    return None
 
 
-# The interface exists only once Blender's event loop runs: act from timers.
-bpy.app.timers.register(show_render_tab, first_interval=1.0)
-bpy.app.timers.register(shoot, first_interval=3.0)
+# The interface exists only once Blender's event loop runs: act from a timer.
+bpy.app.timers.register(step, first_interval=0.5)

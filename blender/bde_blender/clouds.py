@@ -82,11 +82,17 @@ def _color_attribute(data, preferred: str | None):
 
 
 def _world(points, matrix, *, direction=False):
+    """Points (or, with `direction`, unit normals) of object space in world space, float32
+    as Blender keeps them; the identity (an imported scan, as a rule) costs nothing."""
     m = np.asarray(matrix, dtype=np.float64)
-    if direction:  # normals transform by the inverse transpose (non-uniform scale)
-        n = points.astype(np.float64) @ np.linalg.inv(m[:3, :3])
-        return (n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)).astype(np.float32)
-    return (points.astype(np.float64) @ m[:3, :3].T + m[:3, 3]).astype(np.float32)
+    if np.array_equal(m, np.eye(4)):
+        return points
+    if not direction:
+        return points @ m[:3, :3].T.astype(np.float32) + m[:3, 3].astype(np.float32)
+    # Normals by the inverse transpose (non-uniform scale), renormalised.
+    n = points @ np.linalg.inv(m[:3, :3]).astype(np.float32)
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), np.float32(1e-30))
+    return n
 
 
 def read_cloud(data, matrix, normal_attribute: str = "", color_attribute: str | None = None) -> Cloud:

@@ -37,29 +37,66 @@ class RENDER_PT_bde(bpy.types.Panel):
         col.prop(s, "seed")
         col.prop(s, "exposure")
         col.prop(s, "threads")
-        box = layout.box()
-        box.label(text="Surfels")
-        box.prop(s, "surfel")
-        box.prop(s, "surfel_radius_auto")
-        row = box.row()
+
+
+class _BDESubPanel:
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "render"
+    bl_parent_id = "RENDER_PT_bde"
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine == "BDE"
+
+
+class RENDER_PT_bde_surfels(_BDESubPanel, bpy.types.Panel):
+    bl_label = "Surfels"
+
+    def draw(self, context):
+        s = context.scene.bde
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(s, "surfel")
+        layout.prop(s, "surfel_radius_auto")
+        row = layout.row()
         row.enabled = not s.surfel_radius_auto
         row.prop(s, "surfel_radius")
-        box.prop(s, "blend")
-        box.prop(s, "density_mode")
-        box.prop(s, "density" if s.density_mode == "DENSITY" else "budget")
-        box = layout.box()
-        box.label(text="Passes")
-        row = box.row()
+        layout.prop(s, "blend")
+        layout.prop(s, "density_mode")
+        layout.prop(s, "density" if s.density_mode == "DENSITY" else "budget")
+
+
+class RENDER_PT_bde_clouds(_BDESubPanel, bpy.types.Panel):
+    """How point clouds in the scene become surfels (the attributes read, the normals
+    estimated where they have none)."""
+
+    bl_label = "Point Clouds"
+
+    def draw(self, context):
+        s = context.scene.bde
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(s, "normal_attribute")
+        col = layout.column(heading="Estimated normals")
+        col.prop(s, "normals_k")
+        col.prop(s, "normals_orient")
+
+
+class RENDER_PT_bde_passes(_BDESubPanel, bpy.types.Panel):
+    bl_label = "Passes"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        s = context.scene.bde
+        layout = self.layout
+        layout.use_property_split = True
+        col = layout.column(heading="Include")
         for name in ("pass_depth", "pass_normal", "pass_albedo"):
-            row.prop(s, name)
-        box = layout.box()
-        box.label(text="Point clouds")
-        box.prop(s, "normal_attribute")
-        box.prop(s, "normals_k")
-        box.prop(s, "normals_orient")
+            col.prop(s, name)
 
 
-classes = (RENDER_PT_bde,)
+classes = (RENDER_PT_bde, RENDER_PT_bde_surfels, RENDER_PT_bde_clouds, RENDER_PT_bde_passes)
 
 
 def register():
