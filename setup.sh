@@ -108,11 +108,15 @@ demo() {
   "${xvfb[@]}" "$bin/bde-view" "$out/bunny_normals.ply" --compare "$out/bunny_pcl_normals.pcd" \
     --camera-from "$ROOT/scenes/bunny.xml" --size 640x480 --screenshot "$out/view_bunny_vs_pcl.png"
   echo
-  echo "== The Blender add-on: its panel, and the same room rebuilt in Blender rendered with F12"
+  echo "== The Blender add-on: its panel, a scan imported and rendered with F12, and the same room"
+  echo "   rebuilt in Blender rendered with F12"
   local scripts="$BUILD_DIR/blender_scripts"
   BLENDER_USER_SCRIPTS="$scripts" "${xvfb[@]}" blender --factory-startup --addons bde_blender \
     --python "$ROOT/scripts/screenshot_blender_panel.py" -- "$out/blender_panel.png" 2>&1 |
     grep -E "wrote|Error" || true
+  BLENDER_USER_SCRIPTS="$scripts" blender -b --factory-startup --addons bde_blender \
+    --python-exit-code 1 --python "$ROOT/scripts/blender_scan.py" -- "$bin" "$ROOT/data" \
+    "$out/blender_scan.png" 2>&1 | grep -E "BENCH|Error|normals estimated"
   BLENDER_USER_SCRIPTS="$scripts" blender -b --factory-startup --addons bde_blender \
     --python-exit-code 1 --python "$ROOT/scripts/blender_cornell.py" -- "$bin" "$ROOT/data" \
     "$out/blender_cornell.png" 2>&1 | grep -E "BENCH|Error"
@@ -126,7 +130,7 @@ demo() {
   echo "Images: $out/cornell_mc.png (Monte Carlo global illumination)"
   echo "        $out/cornell_hard.png (hard shadows)"
   echo "        $out/view_table.png, view_bunny_normals.png, view_bunny_vs_pcl.png (bde-view)"
-  echo "        $out/blender_panel.png, blender_cornell.png (the Blender add-on)"
+  echo "        $out/blender_scan.png, blender_panel.png, blender_cornell.png (the Blender add-on)"
   echo "        $out/python/tour.png, tour_depth.png (from Python)"
   echo
   echo "All output in $out:"
