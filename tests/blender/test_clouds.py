@@ -108,9 +108,9 @@ def erode(mask, steps=1):
     return out
 
 
-def two_colour_cloud(name, material=None, attribute_name="Col"):
+def two_colour_cloud(name, material=None, attribute_name="Col", kind="FLOAT_COLOR"):
     """A 1 m square of 120 x 120 points at z = 0 facing +z: red for x < 0, blue for x > 0
-    (a float colour attribute), normals in bde_normal."""
+    (a colour attribute of `kind`, linear values), normals in bde_normal."""
     xs = (np.arange(120) + 0.5) / 120 - 0.5
     x, y = (g.ravel() for g in np.meshgrid(xs, xs))
     co = np.column_stack([x, y, np.zeros_like(x)]).astype(np.float32)
@@ -118,7 +118,7 @@ def two_colour_cloud(name, material=None, attribute_name="Col"):
     mesh.vertices.add(len(co))
     mesh.vertices.foreach_set("co", co.ravel())
     rgba = np.where((x < 0)[:, None], [[0.8, 0.05, 0.05, 1]], [[0.05, 0.1, 0.8, 1]])
-    colors = mesh.color_attributes.new(attribute_name, "FLOAT_COLOR", "POINT")
+    colors = mesh.color_attributes.new(attribute_name, kind, "POINT")
     colors.data.foreach_set("color", rgba.astype(np.float32).ravel())
     normals = mesh.attributes.new("bde_normal", "FLOAT_VECTOR", "POINT")
     normals.data.foreach_set("vector", np.tile([0, 0, 1.0], len(co)).astype(np.float32))
@@ -167,6 +167,13 @@ def case_two_colours():
           f"an Attribute node is read, not warned about: {exported.warnings}")
     left, right = left_right(render_to_array(scene, "two_colours_attribute"))
     check(np.allclose(left, (0.8, 0.05, 0.05), rtol=0.01, atol=0.002), f"Attribute node: left {left}")
+    check(np.allclose(right, (0.05, 0.1, 0.8), rtol=0.01, atol=0.002), f"right {right}")
+
+    # Byte colours (Blender keeps them as sRGB bytes, and gives them back scene-linear).
+    bpy.data.objects.remove(obj)
+    two_colour_cloud("bytes", kind="BYTE_COLOR")
+    left, right = left_right(render_to_array(scene, "two_colours_bytes"))
+    check(np.allclose(left, (0.8, 0.05, 0.05), rtol=0.01, atol=0.002), f"byte colours: left {left}")
     check(np.allclose(right, (0.05, 0.1, 0.8), rtol=0.01, atol=0.002), f"right {right}")
 
 
