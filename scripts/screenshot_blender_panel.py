@@ -10,7 +10,7 @@ X server (Blender draws no interface in background mode):
 On a busy machine the interface may take many seconds to come up, and a screenshot taken
 on a fixed timer showed the Object tab. So the shot waits until the Properties editor is
 on the Render tab and the BDE panel itself has been drawn there twice (once to lay it
-out, once more to be sure the frame on screen holds it), then checks both again.
+out, once more to be sure the frame on screen holds it), with the render engine BDE.
 """
 
 import os
@@ -22,6 +22,7 @@ import bpy
 OUT = os.path.abspath(sys.argv[sys.argv.index("--") + 1])
 TIMEOUT = 120.0  # seconds before giving up with an error
 bpy.context.scene.render.engine = "BDE"
+bpy.context.preferences.view.show_splash = False
 
 panel = bpy.types.RENDER_PT_bde
 _draw = panel.draw
@@ -38,11 +39,23 @@ panel.draw = counting_draw
 started = time.monotonic()
 
 
+WIDTH = 420  # pixels: the panel's labels whole, whatever size the window came up at
+
+
 def properties_space(window):
+    """The Properties editor to shoot: a strip WIDTH pixels wide split off the window's
+    largest area (the 3D viewport of the default layout) and made one; the default
+    layout's own sidebar is as narrow as the window is small, and cuts the labels."""
     for area in window.screen.areas:
-        if area.type == "PROPERTIES":
+        if area.type == "PROPERTIES" and abs(area.width - WIDTH) <= 2:
             return area, area.spaces.active
-    return None, None
+    largest = max(window.screen.areas, key=lambda a: a.width * a.height)
+    with bpy.context.temp_override(window=window, area=largest):
+        bpy.ops.screen.area_split(direction="VERTICAL", factor=WIDTH / largest.width)
+    strip = min((a for a in window.screen.areas if a.type == largest.type),
+                key=lambda a: a.x)
+    strip.type = "PROPERTIES"
+    return None, None  # its space exists from the next tick
 
 
 def step():
