@@ -20,7 +20,7 @@ from bpy_extras.object_utils import world_to_camera_view
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from support import (DATA, SCRATCH, TOOLS, add_camera, add_point_light, check,  # noqa: E402
-                     check_same_mean_as_cycles, diffuse, empty_scene, grey_plane_scene,
+                     check_same_mean_as_cycles, empty_scene, grey_plane_scene,
                      principled, render_to_array, run_case, use_tools)
 
 from bde_blender import conversion, export, exr, sampling  # noqa: E402
