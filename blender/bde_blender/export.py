@@ -82,19 +82,54 @@ def _array(collection, attribute, count, width, dtype):
     return out.reshape(count, width) if width > 1 else out
 
 
-def world_triangles(obj, matrix):
-    """The evaluated mesh of `obj` in world space: vertices (V x 3), triangles (T x 3
-    vertex indices), their corners' split normals (T x 3 x 3, as Blender shades) and
-    material slot indices (T). float32, as the surfel files store them."""
+_COLOR_TYPES = ("FLOAT_COLOR", "BYTE_COLOR")
+
+
+@dataclass
+class WorldMesh:
+    """An evaluated mesh in world space, float32 as the surfel files store it: vertices
+    (V x 3), triangles (T x 3 vertex indices), their corners' split normals (T x 3 x 3, as
+    Blender shades), material slot indices (T), and the corners' linear colours
+    (T x 3 x 3) of each colour attribute asked for that the mesh has, by name."""
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    normals: np.ndarray
+    slots: np.ndarray
+    colors: dict
+
+
+def _corner_colors(mesh, names, triangles, loops):
+    """The colour attributes `names` of `mesh` at the triangles' corners (point or corner
+    domain), linear RGB."""
+    out = {}
+    for name in names:
+        attribute = mesh.attributes.get(name)
+        if attribute is None or attribute.data_type not in _COLOR_TYPES or \
+                attribute.domain not in ("POINT", "CORNER"):
+            continue
+        values = _array(attribute.data, "color", len(attribute.data), 4, np.float32)[:, :3]
+        out[name] = values[triangles if attribute.domain == "POINT" else loops]
+    return out
+
+
+def world_triangles(obj, matrix, color_names=()) -> WorldMesh:
+    """The evaluated mesh of `obj` placed by `matrix`, with the colour attributes
+    `color_names` at its corners."""
     mesh = obj.to_mesh()
     try:
         mesh.calc_loop_triangles()
-        mesh.calc_normals_split()
+        if hasattr(mesh, "calc_normals_split"):  # 4.1 and later keep them up to date
+            mesh.calc_normals_split()
         nt, nv = len(mesh.loop_triangles), len(mesh.vertices)
         co = _array(mesh.vertices, "co", nv, 3, np.float32)
         tri = _array(mesh.loop_triangles, "vertices", nt, 3, np.int32)
         split = _array(mesh.loop_triangles, "split_normals", nt, 9, np.float32).reshape(nt, 3, 3)
         slots = _array(mesh.loop_triangles, "material_index", nt, 1, np.int32)
+        colors = {}
+        if color_names:
+            loops = _array(mesh.loop_triangles, "loops", nt, 3, np.int32)
+            colors = _corner_colors(mesh, color_names, tri, loops)
     finally:
         obj.to_mesh_clear()
     m = np.array(matrix, dtype=np.float64)
@@ -102,45 +137,70 @@ def world_triangles(obj, matrix):
     # Normals by the inverse transpose (non-uniform scale).
     normal_matrix = np.linalg.inv(m[:3, :3]).T.astype(np.float32)
     normals = split @ normal_matrix.T
-    return world, tri, normals, slots
+    return WorldMesh(world, tri, normals, slots, colors)
+
+
+def _color_attributes_read(obj):
+    """The colour attributes the object's materials read through Attribute nodes."""
+    names = set()
+    for slot in obj.material_slots:
+        reading = materials.read_material(slot.material, []) if slot.material else None
+        if reading is not None and reading.color_attribute:
+            names.add(reading.color_attribute)
+    return sorted(names)
+
+
+@dataclass
+class _MeshPart:
+    name: str
+    vertices: np.ndarray
+    triangles: np.ndarray
+    normals: np.ndarray
+    material: cv.ContractMaterial
+    colors: np.ndarray | None = None  # the corners' colours, times the material's factor
 
 
 def _mesh_parts(ex, obj, matrix):
-    """(name, vertices, triangles, corner normals, material, colour factor) per material
-    slot the evaluated mesh of `obj` uses."""
-    vertices, triangles, normals, slots = world_triangles(obj, matrix)
+    """One _MeshPart per material slot the evaluated mesh of `obj` uses. A material whose
+    base colour is a colour attribute (an Attribute node) gets the corners' colours times
+    its factor as the surfels' albedo, as Cycles shows them."""
+    mesh = world_triangles(obj, matrix, _color_attributes_read(obj))
     slot_materials = [s.material for s in obj.material_slots] or [None]
-    used = np.unique(slots) if len(slots) else []
+    used = np.unique(mesh.slots) if len(mesh.slots) else []
     for slot in used:
         mat = slot_materials[min(int(slot), len(slot_materials) - 1)]
         reading = ex.material(obj.name, mat)
         if mat is None:
             ex.warn_once((obj.name, ""), f"object '{obj.name}': no material BDE can read "
                          "(Principled, Diffuse or Emission): default material")
-        if reading is not None and reading.color_attribute:
-            ex.warn_once((obj.name, "colours"), f"object '{obj.name}': colour attribute "
-                         f"'{reading.color_attribute}' on a mesh is not sampled; its material's "
-                         "factors are used alone")
         contract = reading.material if reading else cv.ContractMaterial()
-        keep = slots == slot if len(used) > 1 else slice(None)
-        yield (obj.name + (f" [{mat.name}]" if mat else ""), vertices, triangles[keep],
-               normals[keep], contract)
+        keep = mesh.slots == slot if len(used) > 1 else slice(None)
+        part = _MeshPart(obj.name + (f" [{mat.name}]" if mat else ""), mesh.vertices,
+                         mesh.triangles[keep], mesh.normals[keep], contract)
+        name = reading.color_attribute if reading else None
+        if name and name in mesh.colors:
+            part.colors = mesh.colors[name][keep] * np.asarray(contract.diffuse, dtype=np.float32)
+            part.material = dataclasses.replace(contract, diffuse=None)
+        elif name:
+            ex.warn_once((obj.name, "colours"), f"object '{obj.name}': its material reads "
+                         f"colour attribute '{name}', which it does not have; white")
+        yield part
 
 
 def _export_meshes(ex, parts, rng):
     settings = ex.scene.bde
     density = settings.density
     if settings.density_mode == "BUDGET":
-        area = sum(sampling.triangle_areas(*(v[t[:, k]] for k in range(3))).sum()
-                   for _, v, t, _, _ in parts)
+        area = sum(sampling.triangle_areas(*(p.vertices[p.triangles[:, k]] for k in range(3))).sum()
+                   for p in parts)
         density = settings.budget / max(area, 1e-12)
-    for name, vertices, triangles, normals, material in parts:
-        positions, unit_normals, radii = sampling.sample_surface(vertices, triangles, normals,
-                                                                 density, rng)
-        if len(positions):
+    for part in parts:
+        samples = sampling.sample_surface(part.vertices, part.triangles, part.normals, density,
+                                          rng, part.colors)
+        if len(samples.positions):
             # A fixed radius in the panel is every surfel's; auto: the sampling's covering one.
-            ex.add(name, positions, unit_normals, material,
-                   radii if settings.surfel_radius_auto else None)
+            ex.add(part.name, samples.positions, samples.normals, part.material,
+                   samples.radii if settings.surfel_radius_auto else None, samples.colors)
     return density
 
 

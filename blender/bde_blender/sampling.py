@@ -20,6 +20,7 @@ using the Hilbert curve", JGT 2003).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -110,15 +111,27 @@ def _points_in_triangles(counts, rng):
     return tri, (1.0 - r1), r1 * (1.0 - u[:, 1]), r1 * u[:, 1]
 
 
+@dataclass
+class Samples:
+    """Surfels on a mesh, float32: positions and unit normals (N x 3), radii (N), and
+    colours (N x 3) where the mesh's corners had them."""
+
+    positions: np.ndarray
+    normals: np.ndarray
+    radii: np.ndarray
+    colors: np.ndarray | None = None
+
+
 def sample_surface(vertices: np.ndarray, triangles: np.ndarray, corner_normals: np.ndarray,
-                   density: float, rng: np.random.Generator):
-    """Stratified samples of a triangle mesh with interpolated normals and covering radii.
+                   density: float, rng: np.random.Generator,
+                   corner_colors: np.ndarray | None = None) -> Samples:
+    """Stratified samples of a triangle mesh with interpolated normals (and colours) and
+    covering radii.
 
     vertices: V x 3 world positions; triangles: T x 3 vertex indices; corner_normals:
     T x 3 x 3 world normals at the corners (as Blender shades: split normals, so flat faces
-    have one normal and smooth ones interpolate). density: samples per square unit; the
-    total is area x density (within one). Returns positions, unit normals (N x 3) and radii
-    (N), float32.
+    have one normal and smooth ones interpolate); corner_colors: T x 3 x 3, or None.
+    density: samples per square unit; the total is area x density (within one).
     """
     # Triangles in the curve's order of their first corners: the vertices are about half
     # as many as the triangles, and a corner places a triangle on the curve as well as its
@@ -133,6 +146,11 @@ def sample_surface(vertices: np.ndarray, triangles: np.ndarray, corner_normals: 
     n = corner_normals[order[tri]]
     n = a * n[:, 0] + b * n[:, 1] + c * n[:, 2]
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), np.float32(1e-30))
+    colors = None
+    if corner_colors is not None:
+        k = corner_colors[order[tri]]
+        colors = (a * k[:, 0] + b * k[:, 1] + c * k[:, 2]).astype(np.float32, copy=False)
     radius = RADIUS_PER_SPACING / math.sqrt(max(density, 1e-30))
     radii = np.full(len(positions), radius, dtype=np.float32)
-    return positions.astype(np.float32, copy=False), n.astype(np.float32, copy=False), radii
+    return Samples(positions.astype(np.float32, copy=False), n.astype(np.float32, copy=False),
+                   radii, colors)

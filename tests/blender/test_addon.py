@@ -102,8 +102,8 @@ def case_export_matches():
     check(len(objects) == 2, "one <object> per mesh and material")
     # Surfel counts against the density: the plane's 16 m^2, the monkey's world area.
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    vertices, triangles, _, _ = export.world_triangles(monkey.evaluated_get(depsgraph),
-                                                       monkey.matrix_world)
+    mesh = export.world_triangles(monkey.evaluated_get(depsgraph), monkey.matrix_world)
+    vertices, triangles = mesh.vertices, mesh.triangles
     monkey_area = sampling.triangle_areas(*(vertices[triangles[:, k]] for k in range(3))).sum()
     for obj, area in zip(objects, (16.0, monkey_area)):
         v = conversion.read_ply_vertices(obj.attrib["path"])

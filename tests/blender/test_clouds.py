@@ -177,6 +177,50 @@ def case_two_colours():
     check(np.allclose(right, (0.05, 0.1, 0.8), rtol=0.01, atol=0.002), f"right {right}")
 
 
+def case_mesh_colour_attribute():
+    """A mesh whose material takes Base Color from an Attribute node shows the attribute's
+    colours, as Cycles does, on the corner domain (a byte attribute) and the point
+    domain (float); without the node, the material's own colour."""
+    scene = bde_scene(60, 60)
+    scene.bde.illumination = "unlit"
+    add_camera(scene, (0, 0, 1.2), (0, 0, 0), lens=50)
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=40, y_subdivisions=40, size=1)
+    plane = bpy.context.object
+    mesh = plane.data
+    material = principled("painted", (0.2, 0.9, 0.2))
+    mesh.materials.append(material)
+    nodes = material.node_tree.nodes
+    attribute = nodes.new("ShaderNodeAttribute")
+    attribute.attribute_name = "paint"
+    red, blue = (0.8, 0.05, 0.05, 1), (0.05, 0.1, 0.8, 1)
+    for domain, kind in (("CORNER", "BYTE_COLOR"), ("POINT", "FLOAT_COLOR")):
+        if mesh.color_attributes.get("paint"):
+            mesh.color_attributes.remove(mesh.color_attributes["paint"])
+        paint = mesh.color_attributes.new("paint", kind, domain)
+        if domain == "CORNER":
+            loops = np.empty(len(mesh.loops), dtype=np.int32)
+            mesh.loops.foreach_get("vertex_index", loops)
+            where = loops
+        else:
+            where = np.arange(len(mesh.vertices))
+        co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+        mesh.vertices.foreach_get("co", co)
+        x = co.reshape(-1, 3)[where, 0]
+        rgba = np.where((x < 0)[:, None], [red], [blue]).astype(np.float32)
+        paint.data.foreach_set("color", rgba.ravel())
+        material.node_tree.links.new(attribute.outputs["Color"],
+                                     nodes["Principled BSDF"].inputs["Base Color"])
+        left, right = left_right(render_to_array(scene, f"paint_{domain}"))
+        check(np.allclose(left, red[:3], rtol=0.02, atol=0.003), f"{domain}: left is red {left}")
+        check(np.allclose(right, blue[:3], rtol=0.02, atol=0.003), f"{domain}: right is blue {right}")
+    for link in list(material.node_tree.links):
+        if link.from_node == attribute:
+            material.node_tree.links.remove(link)
+    left, right = left_right(render_to_array(scene, "paint_unlinked"))
+    check(np.allclose(left, (0.2, 0.9, 0.2), atol=0.003) and np.allclose(right, (0.2, 0.9, 0.2), atol=0.003),
+          f"without the Attribute node, the base colour: {left} {right}")
+
+
 def case_geometry_nodes_points():
     """Mesh to Points on an icosphere: a POINTCLOUD instance, each point a surfel of
     Geometry Nodes' radius (scaled with the object), lit by the light."""

@@ -155,7 +155,8 @@ def case_sampling_covers():
     radius = sampling.RADIUS_PER_SPACING / np.sqrt(density)
     for n in (1, 20, 60, 300):
         v, t, normals = grid_plane(n)
-        p, nn, r = sampling.sample_surface(v, t, normals, density, np.random.default_rng(n))
+        samples = sampling.sample_surface(v, t, normals, density, np.random.default_rng(n))
+        p, nn, r = samples.positions, samples.normals, samples.radii
         open_share = uncovered(p, radius)
         check(abs(len(p) - density) <= 1 and np.allclose(r, radius) and np.allclose(nn[:, 2], 1),
               f"{n} x {n} quads: {len(p)} samples of radius {radius:.4f}")
