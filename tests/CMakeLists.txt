@@ -125,7 +125,7 @@ endif()
 set(BDE_BLENDER_addon_CASES render_monkey export_matches cycles_units cycles_area_light
   progress_and_cancel import_cloud missing_tools bad_scene_reports exr_passes_in_compositor
   denoise_and_adaptive passes_and_region)
-set(BDE_BLENDER_clouds_CASES scan_import_f12 two_colours mesh_colour_attribute geometry_nodes_points
+set(BDE_BLENDER_clouds_CASES scan_import_f12 estimate_progress_and_cancel two_colours mesh_colour_attribute geometry_nodes_points
   clouds_and_meshes fine_mesh_no_holes)
 set(BDE_BLENDER_units_CASES materials_both_socket_sets sampling_covers progress_lines
   ply_round_trip exr_reader)

@@ -75,8 +75,12 @@ class BDERenderEngine(bpy.types.RenderEngine):
         bde_render = tools.find_tool("bde-render", properties.tools_folder(bpy.context))
         with tempfile.TemporaryDirectory(prefix="bde-blender-") as folder:
             self.update_stats("", "BDE: exporting the scene")
-            exported = export.export_scene(depsgraph, folder,
-                                           status=lambda text: self.update_stats("", text))
+            feedback = export.Feedback(status=lambda text: self.update_stats("", text),
+                                       progress=self.update_progress, cancelled=self.test_break)
+            try:
+                exported = export.export_scene(depsgraph, folder, feedback=feedback)
+            except export.Cancelled:
+                return  # Esc while a tool ran for the export
             for warning in exported.warnings:
                 self.report({"WARNING"}, f"BDE: {warning}")
             for note in exported.notes:

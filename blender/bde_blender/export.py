@@ -18,6 +18,7 @@ import dataclasses
 import math
 import os
 from dataclasses import dataclass, field
+from typing import Callable
 
 import bpy
 import numpy as np
@@ -40,6 +41,20 @@ class ExportResult:
 
 
 @dataclass
+class Feedback:
+    """How a long export talks to Blender: what it is doing (the status bar), how far the
+    step under way is, and whether the user pressed Esc."""
+
+    status: Callable[[str], None] = lambda text: None
+    progress: Callable[[float], None] = lambda fraction: None
+    cancelled: Callable[[], bool] = lambda: False
+
+
+class Cancelled(Exception):
+    """The export was cancelled (Esc) while a BDE tool ran: nothing to render."""
+
+
+@dataclass
 class _Exporter:
     """The state of one export: where files go, what was written, what was said."""
 
@@ -48,7 +63,7 @@ class _Exporter:
     out: cv.ContractScene
     result: ExportResult
     tools_folder: str
-    status: object  # status(text): what the export is doing, for Blender's status bar
+    feedback: Feedback
     warned: set = field(default_factory=set)
 
     def warn_once(self, key, text):
@@ -221,7 +236,7 @@ def _estimate_normals(ex, name, path, count):
     returns the file with normals."""
     s = ex.scene.bde
     command = [tools.find_tool("bde-normals", ex.tools_folder), path, path[:-4] + "_normals.ply",
-               "-k", str(s.normals_k), "-q"]
+               "-k", str(s.normals_k)]
     how = {"CAMERA": "oriented towards the camera", "MST": "oriented by a spanning tree",
            "NONE": "not oriented"}[s.normals_orient]
     if s.normals_orient == "CAMERA":
@@ -229,8 +244,10 @@ def _estimate_normals(ex, name, path, count):
         command += ["--orient", "viewpoint", "--viewpoint", viewpoint]
     else:
         command += ["--orient", s.normals_orient.lower()]
-    ex.status(f"BDE: estimating the normals of '{name}' ({count} points)")
-    tools.run_tool(command)
+    ex.feedback.status(f"BDE: estimating the normals of '{name}' ({count} points)")
+    if tools.run_with_progress(command, ex.feedback.progress, ex.feedback.cancelled,
+                               phase="estimating normals") is None:
+        raise Cancelled()
     wanted = s.normal_attribute or clouds.NORMAL_ATTRIBUTES[0]
     ex.result.notes.append(f"object '{name}': no normal attribute ('{wanted}'); normals "
                            f"estimated by BDE (k = {s.normals_k}, {how})")
@@ -316,9 +333,10 @@ _SURFACE_TYPES = ("MESH", "CURVE", "SURFACE", "META", "FONT")
 
 
 def export_scene(depsgraph, folder: str, tools_folder: str | None = None,
-                 status=lambda text: None) -> ExportResult:
+                 feedback: Feedback | None = None) -> ExportResult:
     """Writes scene.xml and one PLY per surfel object into `folder`. `tools_folder`: where
-    bde-normals is (None: the add-on's preference); `status(text)` hears each long step."""
+    bde-normals is (None: the add-on's preference); `feedback` hears each long step and
+    may cancel it (then Cancelled is raised)."""
     scene = depsgraph.scene
     pct = scene.render.resolution_percentage / 100.0
     width = max(1, int(scene.render.resolution_x * pct))
@@ -330,7 +348,7 @@ def export_scene(depsgraph, folder: str, tools_folder: str | None = None,
                            render=render_settings.render_attributes(scene, width, height, image))
     if tools_folder is None:
         tools_folder = properties.tools_folder(bpy.context)
-    ex = _Exporter(folder, scene, out, result, tools_folder, status)
+    ex = _Exporter(folder, scene, out, result, tools_folder, feedback or Feedback())
     rng = np.random.default_rng(scene.bde.seed)
 
     # Meshes are gathered first (a total budget needs the total area); clouds are written

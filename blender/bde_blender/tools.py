@@ -49,19 +49,6 @@ def last_error_line(stderr: str) -> str:
     return (errors or lines or ["no message"])[-1]
 
 
-def run_tool(command: list[str]) -> str:
-    """Runs a BDE tool to its end; raises BDEError with its error line when it fails.
-    Returns its stderr (the notes it printed)."""
-    try:
-        done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    except OSError as e:
-        raise BDEError(f"cannot run {command[0]}: {e.strerror}") from None
-    stderr = done.stderr.decode("utf-8", "replace")
-    if done.returncode != 0:
-        raise BDEError(last_error_line(stderr))
-    return stderr
-
-
 _LINE = re.compile(rb"^progress ([01]\.[0-9]+) (.+)$")
 
 

@@ -108,6 +108,37 @@ def erode(mask, steps=1):
     return out
 
 
+def case_estimate_progress_and_cancel():
+    """Estimating a cloud's normals during the export reports its progress and stops at
+    Esc: bde-normals ends, no normals file is left, the export raises Cancelled."""
+    scene = bde_scene()
+    add_camera(scene, (0, 0, 3), (0, 0, 0))
+    rng = np.random.default_rng(2)
+    co = np.column_stack([rng.random((1_000_000, 2)) * 2 - 1, np.zeros(1_000_000)])
+    mesh = bpy.data.meshes.new("flat")
+    mesh.vertices.add(len(co))
+    mesh.vertices.foreach_set("co", co.astype(np.float32).ravel())
+    scene.collection.objects.link(bpy.data.objects.new("flat", mesh))
+    seen, said = [], []
+    folder = os.path.join(SCRATCH, "cancelled")
+    os.makedirs(folder)
+    feedback = export.Feedback(status=said.append, progress=seen.append,
+                               cancelled=lambda: any(0 < f < 1 for f in seen))
+    try:
+        export.export_scene(bpy.context.evaluated_depsgraph_get(), folder, feedback=feedback)
+        raise AssertionError("expected the export to be cancelled")
+    except export.Cancelled:
+        pass
+    check(any("estimating the normals of 'flat' (1000000 points)" in t for t in said), f"status {said}")
+    check(seen[0] == 0.0 and all(0 <= f < 1 for f in seen), f"progress {seen[:3]} ... {seen[-1:]}")
+    check(not [f for f in os.listdir(folder) if "normals" in f], f"no normals file: {os.listdir(folder)}")
+    # Not cancelled, the same export finishes with its normals.
+    seen.clear()
+    feedback.cancelled = lambda: False
+    done = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder, feedback=feedback)
+    check(done.surfels == 1_000_000 and seen[-1] == 1.0, f"{done.surfels} surfels, progress to {seen[-1]}")
+
+
 def two_colour_cloud(name, material=None, attribute_name="Col", kind="FLOAT_COLOR"):
     """A 1 m square of 120 x 120 points at z = 0 facing +z: red for x < 0, blue for x > 0
     (a colour attribute of `kind`, linear values), normals in bde_normal."""
