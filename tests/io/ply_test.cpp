@@ -3,6 +3,7 @@
 // PLY specifics: big-endian bodies, elements before the vertex element, other scalar
 // types, and the note when doubles are rounded to float.
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "bde/core/error.h"
@@ -56,6 +57,118 @@ TEST(Ply, ReadsBigEndianBodiesAfterAFaceElementWithLists) {
     EXPECT_EQ(report.notes[1],
               "coordinates: 1 values rounded to float relative to the origin (BDE stores positions "
               "as float)");
+}
+
+// A PLY holding every scalar type as a vertex property and list elements with every
+// integer count type before and after the vertices, written in each of the three
+// encodings: what a reader must get the same from all three.
+struct EveryTypePly {
+    enum class Encoding { Ascii, Little, Big };
+    static constexpr int kVertices = 3;
+
+    template <typename T>
+    static void put(std::string& out, T value, Encoding e) {
+        if (e == Encoding::Ascii) {
+            out += std::to_string(value) + ' ';
+            return;
+        }
+        char b[sizeof(T)];
+        std::memcpy(b, &value, sizeof(T));
+        if (e == Encoding::Big) std::reverse(b, b + sizeof(T));
+        out.append(b, sizeof(T));
+    }
+    static void endRecord(std::string& out, Encoding e) {
+        if (e == Encoding::Ascii) out += '\n';
+    }
+
+    // A list element of `records` lists of 3 and then 4 indices, counts of type Count.
+    template <typename Count>
+    static void list(std::string& out, int records, Encoding e) {
+        for (int r = 0; r < records; ++r) {
+            const int n = 3 + r % 2;
+            put<Count>(out, Count(n), e);
+            for (int k = 0; k < n; ++k) put<std::int32_t>(out, k % kVertices, e);
+            endRecord(out, e);
+        }
+    }
+
+    static std::string write(Encoding e) {
+        const char* format[] = {"ascii", "binary_little_endian", "binary_big_endian"};
+        std::string ply = std::string("ply\nformat ") + format[int(e)] + " 1.0\n" +
+                          "element face 2\nproperty list ushort int vertex_indices\n"
+                          "element strip 3\nproperty list uint int vertex_indices\n"
+                          "property short flag\n"
+                          "element vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nproperty char c8\nproperty uchar u8\n"
+                          "property short s16\nproperty ushort u16\nproperty int s32\n"
+                          "property uint u32\nproperty double f64\n"
+                          "element edge 2\nproperty list int int vertex_indices\n"
+                          "property list char uchar tags\nend_header\n";
+        list<std::uint16_t>(ply, 2, e);
+        for (int r = 0; r < 3; ++r) {
+            const int n = 3 + r % 2;
+            put<std::uint32_t>(ply, n, e);
+            for (int k = 0; k < n; ++k) put<std::int32_t>(ply, k, e);
+            put<std::int16_t>(ply, std::int16_t(-300 * (r + 1)), e);
+            endRecord(ply, e);
+        }
+        for (int v = 0; v < kVertices; ++v) {
+            const float x = 0.5f * v - 1, y = 2.25f * v, z = -0.125f * v;
+            if (e == Encoding::Ascii) {
+                char text[64];
+                std::snprintf(text, sizeof text, "%.9g %.9g %.9g ", x, y, z);
+                ply += text;
+            } else {
+                put(ply, x, e), put(ply, y, e), put(ply, z, e);
+            }
+            put<std::int8_t>(ply, std::int8_t(-100 + v), e);
+            put<std::uint8_t>(ply, std::uint8_t(200 + v), e);
+            put<std::int16_t>(ply, std::int16_t(-30000 + v), e);
+            put<std::uint16_t>(ply, std::uint16_t(60000 + v), e);
+            put<std::int32_t>(ply, -2000000000 + 256 * v, e);
+            put<std::uint32_t>(ply, 4000000000u + 256u * v, e);
+            if (e == Encoding::Ascii)
+                ply += "0.25\n";  // exactly a float
+            else
+                put<double>(ply, 0.25, e);
+        }
+        for (int r = 0; r < 2; ++r) {
+            put<std::int32_t>(ply, 2, e);
+            put<std::int32_t>(ply, 0, e);
+            put<std::int32_t>(ply, 1, e);
+            put<std::int8_t>(ply, 1, e);
+            put<std::uint8_t>(ply, 7, e);
+            endRecord(ply, e);
+        }
+        return ply;
+    }
+};
+
+TEST(Ply, EveryPropertyTypeAndListCountReadsTheSameInEveryByteOrder) {
+    using E = EveryTypePly::Encoding;
+    const std::vector<std::pair<std::string, std::vector<double>>> expected = {
+        {"c8", {-100, -99, -98}},
+        {"u8", {200, 201, 202}},
+        {"s16", {-30000, -29999, -29998}},
+        {"u16", {60000, 60001, 60002}},
+        {"s32", {-2000000000.0, -2000000000.0 + 256, -2000000000.0 + 512}},
+        {"u32", {4000000000.0, 4000000256.0, 4000000512.0}},
+        {"f64", {0.25, 0.25, 0.25}}};
+    for (E e : {E::Ascii, E::Little, E::Big}) {
+        SCOPED_TRACE("encoding " + std::to_string(int(e)));
+        ReadReport report;
+        const PointCloud c = readCloudFromMemory(EveryTypePly::write(e), "all.ply", {}, &report);
+        ASSERT_EQ(c.size(), 3u);
+        EXPECT_EQ(c.positions, (std::vector<float>{-1, 0, 0, -0.5f, 2.25f, -0.125f, 0, 4.5f,
+                                                   -0.25f}));
+        ASSERT_EQ(c.extras.size(), expected.size());
+        for (std::size_t f = 0; f < expected.size(); ++f) {
+            EXPECT_EQ(c.extras[f].name, expected[f].first);
+            for (std::size_t i = 0; i < 3; ++i)
+                EXPECT_EQ(c.extras[f].value(i), expected[f].second[i])
+                    << expected[f].first << " of vertex " << i;
+        }
+    }
 }
 
 TEST(Ply, TruncatedListElementBeforeTheVertices) {
