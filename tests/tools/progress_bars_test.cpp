@@ -3,7 +3,8 @@
 // The tools' progress bars (tools/common/progress_bar.h) as a user sees them: with
 // --progress one bar per long phase, each ending at 100% on a line of its own; none with
 // -q or when stderr is not a terminal; an error after a bar on a line of its own.
-#include <regex>
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "bde/io/cloud_io.h"
@@ -100,12 +101,30 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
     }
 }
 
+// A line of --progress=lines, "progress F PHASE": F with two decimals in [0, 1], PHASE
+// lower-case words. Returns false for anything else.
+bool parseProgressLine(const std::string& line, double& fraction, std::string& phase) {
+    const std::string prefix = "progress ";
+    if (line.rfind(prefix, 0) != 0 || line.size() < prefix.size() + 6) return false;
+    const std::string number = line.substr(prefix.size(), 4);
+    const bool digits = std::isdigit((unsigned char)number[0]) && number[1] == '.' &&
+                        std::isdigit((unsigned char)number[2]) &&
+                        std::isdigit((unsigned char)number[3]);
+    if (!digits || line[prefix.size() + 4] != ' ') return false;
+    fraction = std::stod(number);
+    phase = line.substr(prefix.size() + 5);
+    const bool words = !phase.empty() && std::isalpha((unsigned char)phase.front()) &&
+                       std::isalpha((unsigned char)phase.back()) &&
+                       std::all_of(phase.begin(), phase.end(),
+                                   [](char c) { return c == ' ' || std::islower((unsigned char)c); });
+    return words && fraction <= 1.0;
+}
+
 // --progress=lines, the form for programs: every line of progress is exactly
 // "progress F PHASE" (F with two decimals), each phase from 0.00 rising to 1.00, the phases
 // in the order the bars show them; no bar, no carriage return.
 TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
     Clouds clouds;
-    const std::regex line("progress (0\\.[0-9]{2}|1\\.00) ([a-z][a-z ]*[a-z])");
     for (const Case& c : everyToolsPhases(clouds)) {
         SCOPED_TRACE(c.tool + " " + c.arguments);
         const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress=lines");
@@ -117,14 +136,14 @@ TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
         std::istringstream lines(r.stderrText);
         for (std::string text; std::getline(lines, text);) {
             if (text.rfind("progress ", 0) != 0) continue;  // the tool's summary lines
-            std::smatch m;
-            ASSERT_TRUE(std::regex_match(text, m, line)) << text;
-            const double fraction = std::stod(m[1]);
+            double fraction = 0;
+            std::string phase;
+            ASSERT_TRUE(parseProgressLine(text, fraction, phase)) << text;
             if (last == 1) {  // a phase starts
                 EXPECT_EQ(fraction, 0.0) << text;
-                phases.push_back(m[2]);
+                phases.push_back(phase);
             } else {
-                EXPECT_EQ(m[2], phases.back()) << text;
+                EXPECT_EQ(phase, phases.back()) << text;
                 EXPECT_GT(fraction, last) << text;
             }
             last = fraction;
