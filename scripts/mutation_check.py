@@ -5,9 +5,12 @@ builds it, runs the test suites that should notice, and reports the mutants that
 test let through (survivors). Run before resolving a test issue:
 
     scripts/mutation_check.py [--build-dir DIR] [--keep]
+    scripts/mutation_check.py --check-patterns    # every mutant still plants (the suite runs it)
 
 The copy is the working tree (without build/, out/, .git) under a temporary folder (or
---build-dir), built once; each mutant then costs one incremental build.
+--build-dir), built once; each mutant then costs one incremental build. A refactor that
+moves the code a mutant plants into disarms it silently; --check-patterns (a CTest case)
+fails then, naming the mutant to update.
 """
 
 import argparse
@@ -26,8 +29,8 @@ MUTANTS = [
      r"o\.centering == Centering::Centroid \?", "true ?", ["bde_normals_tests"]),
     ("min_dist ignored", "modules/normals/src/normal_estimation.cpp",
      r"if \(d2 < minD2\) return false;", "", ["bde_normals_tests"]),
-    ("Phong lobe normalised as (phong + 2) / 2 pi", "modules/render/src/renderer.cpp",
-     r"\(m\.phong \+ 8\) / \(8 \* float\(M_PI\)\)", "(m.phong + 2) / (2 * float(M_PI))",
+    ("Phong lobe normalised as (phong + 2) / 2 pi", "modules/render/src/shading.h",
+     r"\(m\.phong \+ 8\) / \(8 \* kPi\)", "(m.phong + 2) / (2 * kPi)",
      ["bde_render_tests"]),
     ("roulette survivors not divided by q", "modules/render/src/renderer.cpp",
      r"beta /= q;", "", ["bde_render_tests"]),
@@ -37,14 +40,16 @@ MUTANTS = [
      r"return v <= 0\.04045f \? v / 12\.92f : std::pow\(\(v \+ 0\.055f\) / 1\.055f, 2\.4f\);",
      "return std::pow(v, 2.2f);", ["bde_render_tests"]),
     ("exposure ignored in Monte Carlo and hard shading", "modules/render/src/renderer.cpp",
-     r"\(rs\.exposure / float\(samples\)\)", "(1.0f / float(samples))", ["bde_render_tests"]),
-    ("bounces uniform over the hemisphere but weighted as cosine", "modules/render/src/renderer.cpp",
-     r"(?s)const float r = std::sqrt\(u1\), phi = 2 \* float\(M_PI\) \* u2;(.*?)"
+     r"\(rs\.exposure / float\(count\)\) \* sum", "(1.0f / float(count)) * sum",
+     ["bde_render_tests"]),
+    ("bounces uniform over the hemisphere but weighted as cosine", "modules/render/src/shading.h",
+     r"(?s)const float r = std::sqrt\(u1\), phi = 2 \* kPi \* u2;(.*?)"
      r"std::sqrt\(std::max\(0\.0f, 1 - u1\)\) \* n;",
-     r"const float r = std::sqrt(1 - u1 * u1), phi = 2 * float(M_PI) * u2;\1u1 * n;",
+     r"const float r = std::sqrt(1 - u1 * u1), phi = 2 * kPi * u2;\1u1 * n;",
      ["bde_render_tests"]),
     ("overlapping emitters not divided by their cover", "modules/render/src/renderer.cpp",
-     r"float\(emitterCover\(s, y\)\)", "1.0f", ["bde_render_tests"]),
+     r"const float cover = float\(emitterCover\(s, e, y\)\);", "const float cover = 1.0f;",
+     ["bde_render_tests"]),
     ("AA's 2 x 2 grid collapsed to the pixel centre", "modules/render/src/renderer.cpp",
      r"dx = 0\.25f \+ 0\.5f \* float\(i % 2\)", "dx = 0.5f", ["bde_render_tests"]),
     ("sphere surfels shaded with an unnormalised normal", "modules/render/src/renderer.cpp",
@@ -56,10 +61,11 @@ MUTANTS = [
     ("yon along each ray instead of the view direction", "modules/render/src/camera.cpp",
      r"tMax = desc_\.yon / c;", "tMax = desc_.yon;", ["bde_render_tests"]),
     ("normals transformed as points (no inverse transpose)", "modules/render/src/render_scene.cpp",
-     r"m\.linear\(\)\.inverse\(\)\.transpose\(\) \*", "m.linear() *", ["bde_render_tests"]),
+     r"world\.linear\(\)\.inverse\(\)\.transpose\(\) \*", "world.linear() *",
+     ["bde_render_tests"]),
     ("auto radii over the whole cloud, not per object", "modules/render/src/render_scene.cpp",
-     r"else if \(!cloud\.hasObjectIndex\(\) \|\| cloud\.objects\.size\(\) <= 1\)",
-     "else if (true)", ["bde_render_tests"]),
+     r"if \(!cloud\.hasObjectIndex\(\) \|\| cloud\.objects\.size\(\) <= 1\) \{",
+     "if (true) {", ["bde_render_tests"]),
     ("bde-render's min_dist not passed to the estimation", "modules/render/src/render_scene.cpp",
      r"no\.minDistance = rs\.minDistance;", "", ["bde_render_tests"]),
     ("bde-normals --weight-exponent not passed on", "tools/bde-normals/main.cpp",
@@ -69,10 +75,26 @@ MUTANTS = [
     ("PCL's padding field read as a value", "modules/io/src/pcd.cpp",
      r'f\.count == 1 \|\| f\.name == "_" \? f\.name', 'f.count == 1 ? f.name',
      ["bde_io_tests"]),
+    ("shadow rays to a point light run past it", "modules/render/src/renderer.cpp",
+     r"leaveEpsilon\(f\) / d, 1\.0f - kShortOfLight\)", "leaveEpsilon(f) / d, 1e30f)",
+     ["bde_render_tests"]),
+    ("big-endian PLY list counts read unswapped", "modules/io/src/ply.cpp",
+     r"\+ pos, p\.countType, bigEndian\);", "+ pos, p.countType, false);", ["bde_io_tests"]),
     ("the seed attribute ignored", "modules/io/src/scene_xml.cpp",
      r"r\.seed = std::uint64_t\(p\.integer\(e, a, 0, \(1LL << 62\)\)\);",
      "p.integer(e, a, 0, (1LL << 62));", ["bde_render_tests"]),
 ]
+
+
+def unplanted(root):
+    """The mutants whose pattern does not match their file exactly once, with the count."""
+    out = []
+    for name, path, pattern, _, _ in MUTANTS:
+        with open(os.path.join(root, path)) as f:
+            count = len(re.findall(pattern, f.read()))
+        if count != 1:
+            out.append((name, path, count))
+    return out
 
 
 def run(cmd, cwd, quiet=True):
@@ -83,8 +105,17 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build-dir", default="")
     ap.add_argument("--keep", action="store_true")
+    ap.add_argument("--check-patterns", action="store_true",
+                    help="only check that every mutant's pattern matches its file once")
     args = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if args.check_patterns:
+        missing = unplanted(root)
+        for name, path, count in missing:
+            print(f"mutation_check: '{name}': its pattern matches {path} {count} times, "
+                  "expected once (update the mutant)")
+        print(f"mutation_check: {len(MUTANTS) - len(missing)} of {len(MUTANTS)} mutants plant")
+        sys.exit(1 if missing else 0)
     work = args.build_dir or tempfile.mkdtemp(prefix="bde-mutants-")
     src = os.path.join(work, "src")
     if not os.path.exists(src):

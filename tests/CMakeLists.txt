@@ -199,3 +199,9 @@ if(BDE_SHARED_LIBS)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
       ${PROJECT_SOURCE_DIR} "${BDE_EXAMPLE_FLAGS}" "${BDE_PYTHON_COMMAND}")
 endif()
+
+# Every mutant of scripts/mutation_check.py still plants: a refactor that moves the code a
+# mutant changes must update the mutant, or the check would silently test nothing.
+find_program(BDE_PYTHON3 python3 REQUIRED)
+add_test(NAME Mutation.EveryMutantStillPlants
+  COMMAND ${BDE_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/mutation_check.py --check-patterns)
