@@ -151,7 +151,9 @@ install_into() {
 
 tests() {
   log "running the test suite"
+  local start=$SECONDS
   (cd "$BUILD_DIR" && ctest --output-on-failure -j "$JOBS")
+  log "the suite ran in $((SECONDS - start)) s"
 }
 
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (any report fails the
@@ -162,13 +164,17 @@ sanitize() {
   mkdir -p "$dir"
   cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DBDE_SANITIZE=ON \
     >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
+  local start=$SECONDS
   cmake --build "$dir" -j "$JOBS"
-  log "running the test suite under ASan and UBSan"
+  log "built in $((SECONDS - start)) s; running the test suite under ASan and UBSan"
+  start=$SECONDS
   (cd "$dir" && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j "$JOBS")
-  log "fuzzing: every kept input, then ${FUZZ_SECONDS:-60} s per target"
+  log "the suite ran in $((SECONDS - start)) s; fuzzing: every kept input, then ${FUZZ_SECONDS:-60} s per target"
+  start=$SECONDS
   "$ROOT/scripts/fuzz.sh" regressions
   # A fixed seed: the same mutations on every machine, so a CI failure reproduces.
   "$ROOT/scripts/fuzz.sh" all "${FUZZ_SECONDS:-60}" -seed=1
+  log "fuzzed in $((SECONDS - start)) s"
 }
 
 case "${1:-}" in
