@@ -67,7 +67,9 @@ build() {
   cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >"$BUILD_DIR/configure.log" 2>&1 ||
     { cat "$BUILD_DIR/configure.log"; exit 1; }
   log "building with $JOBS jobs"
+  local start=$SECONDS
   cmake --build "$BUILD_DIR" -j "$JOBS"
+  log "built in $((SECONDS - start)) s"
   "$ROOT/scripts/package_blender_addon.sh" "$BUILD_DIR/bde_blender.zip"
 }
 
