@@ -159,8 +159,8 @@ TEST(Ply, EveryPropertyTypeAndListCountReadsTheSameInEveryByteOrder) {
         ReadReport report;
         const PointCloud c = readCloudFromMemory(EveryTypePly::write(e), "all.ply", {}, &report);
         ASSERT_EQ(c.size(), 3u);
-        EXPECT_EQ(c.positions, (std::vector<float>{-1, 0, 0, -0.5f, 2.25f, -0.125f, 0, 4.5f,
-                                                   -0.25f}));
+        EXPECT_EQ(c.positions,
+                  (std::vector<float>{-1, 0, 0, -0.5f, 2.25f, -0.125f, 0, 4.5f, -0.25f}));
         ASSERT_EQ(c.extras.size(), expected.size());
         for (std::size_t f = 0; f < expected.size(); ++f) {
             EXPECT_EQ(c.extras[f].name, expected[f].first);

@@ -73,15 +73,18 @@ class LightInsideABox : public ::testing::Test {
 
     Image renderTowards(const CameraDesc& c, const std::string& illumination) const {
         char camera[400];
-        std::snprintf(camera, sizeof camera,
-                      R"(<camera p_x="%g" p_y="%g" p_z="%g" d_x="%g" d_y="%g" d_z="%g" up_x="%g" up_y="%g" up_z="%g" angle_y="80" hither="0.01" yon="10"/>)",
-                      c.position.x(), c.position.y(), c.position.z(), c.lookAt.x(),
-                      c.lookAt.y(), c.lookAt.z(), c.up.x(), c.up.y(), c.up.z());
-        return render(tmp, std::string("<scene>") + camera +
-                               R"(<render width="40" height="40" surfel_radius="0.015" samples="4" max_depth="0" illumination=")" +
-                               illumination +
-                               R"("/><data d_path="box.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
-                               R"(<light position="0.3 -0.2 0.1" intensity="1 1 1"/></scene>)");
+        std::snprintf(
+            camera, sizeof camera,
+            R"(<camera p_x="%g" p_y="%g" p_z="%g" d_x="%g" d_y="%g" d_z="%g" up_x="%g" up_y="%g" up_z="%g" angle_y="80" hither="0.01" yon="10"/>)",
+            c.position.x(), c.position.y(), c.position.z(), c.lookAt.x(), c.lookAt.y(),
+            c.lookAt.z(), c.up.x(), c.up.y(), c.up.z());
+        return render(
+            tmp,
+            std::string("<scene>") + camera +
+                R"(<render width="40" height="40" surfel_radius="0.015" samples="4" max_depth="0" illumination=")" +
+                illumination +
+                R"("/><data d_path="box.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
+                R"(<light position="0.3 -0.2 0.1" intensity="1 1 1"/></scene>)");
     }
 };
 
@@ -91,8 +94,8 @@ TEST_F(LightInsideABox, EveryWallIsLitByTheInverseSquareLaw) {
     for (const std::string illumination : {"hard", "montecarlo"})
         for (int axis = 0; axis < 3; ++axis)
             for (double side : {-1.0, 1.0}) {
-                SCOPED_TRACE(illumination + " towards the wall at axis " +
-                             std::to_string(axis) + " = " + std::to_string(side));
+                SCOPED_TRACE(illumination + " towards the wall at axis " + std::to_string(axis) +
+                             " = " + std::to_string(side));
                 const CameraDesc c = cameraTowards(axis, side);
                 const Image img = renderTowards(c, illumination);
                 const Camera camera(c, img.width, img.height);
@@ -111,7 +114,8 @@ TEST_F(LightInsideABox, EveryWallIsLitByTheInverseSquareLaw) {
                         }
                         const Vec p = (ray.origin + float(t) * ray.direction).cast<double>();
                         const double margin = 1 - 3 * kSpacing;
-                        if (std::abs(p[(wall + 1) % 3]) > margin || std::abs(p[(wall + 2) % 3]) > margin)
+                        if (std::abs(p[(wall + 1) % 3]) > margin ||
+                            std::abs(p[(wall + 2) % 3]) > margin)
                             continue;
                         Vec n = Vec::Zero();
                         n[wall] = p[wall] > 0 ? -1 : 1;
@@ -137,7 +141,8 @@ TEST(PointLight, AnOccluderBetweenShadowsAndOneBeyondTheLightDoesNot) {
         const int n = int(std::lround(size / h));
         for (int i = 0; i <= n; ++i)
             for (int j = 0; j <= n; ++j) {
-                std::snprintf(line, sizeof line, "%.5f %.5f %.5f 0 0 1\n", x0 + i * h, y0 + j * h, z);
+                std::snprintf(line, sizeof line, "%.5f %.5f %.5f 0 0 1\n", x0 + i * h, y0 + j * h,
+                              z);
                 s += line;
             }
     };
@@ -146,11 +151,12 @@ TEST(PointLight, AnOccluderBetweenShadowsAndOneBeyondTheLightDoesNot) {
     patch(-0.1, 0.3, 0.75, 0.2, 0.01);
     test::writeText(tmp.file("scene.xyz"), s);
     const Image img = render(
-        tmp, std::string("<scene>") +
-                 R"(<camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="42"/>)"
-                 R"(<render width="64" height="64" surfel_radius="0.0075" illumination="hard"/>)"
-                 R"(<data d_path="scene.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
-                 R"(<light position="0 0 0.5" intensity="1 1 1"/></scene>)");
+        tmp,
+        std::string("<scene>") +
+            R"(<camera p_x="0" p_y="0" p_z="3" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" angle_y="42"/>)"
+            R"(<render width="64" height="64" surfel_radius="0.0075" illumination="hard"/>)"
+            R"(<data d_path="scene.xyz"/><material diffuse="0.5 0.5 0.5"/>)"
+            R"(<light position="0 0 0.5" intensity="1 1 1"/></scene>)");
     CameraDesc c;
     c.position = {0, 0, 3};
     c.lookAt = {0, 0, 0};
@@ -167,9 +173,9 @@ TEST(PointLight, AnOccluderBetweenShadowsAndOneBeyondTheLightDoesNot) {
         for (int x = 0; x < img.width; ++x) {
             const kdtree::Ray ray = view.ray(x + 0.5f, y + 0.5f);
             auto at = [&](double z) {
-                return Vec((ray.origin + float((z - ray.origin.z()) / ray.direction.z()) *
-                                             ray.direction)
-                               .cast<double>());
+                return Vec(
+                    (ray.origin + float((z - ray.origin.z()) / ray.direction.z()) * ray.direction)
+                        .cast<double>());
             };
             // Pixels that see a patch, or the floor near a shadow's edge, are left out.
             if (inside(at(0.75), -0.1, 0.1, 0.3, 0.5) || inside(at(0.25), 0.3, 0.5, -0.1, 0.1))
@@ -177,7 +183,8 @@ TEST(PointLight, AnOccluderBetweenShadowsAndOneBeyondTheLightDoesNot) {
             const Vec p = at(0);
             const float value = img.pixel(x, y)[0];
             if (inside(p, 0.6 + m, 1.0 - m, -0.2 + m, 0.2 - m)) {
-                EXPECT_EQ(value, 0.0f) << "pixel " << x << "," << y << " is in the near patch's shadow";
+                EXPECT_EQ(value, 0.0f)
+                    << "pixel " << x << "," << y << " is in the near patch's shadow";
                 ++shadowed;
                 continue;
             }

@@ -115,8 +115,9 @@ bool parseProgressLine(const std::string& line, double& fraction, std::string& p
     phase = line.substr(prefix.size() + 5);
     const bool words = !phase.empty() && std::isalpha((unsigned char)phase.front()) &&
                        std::isalpha((unsigned char)phase.back()) &&
-                       std::all_of(phase.begin(), phase.end(),
-                                   [](char c) { return c == ' ' || std::islower((unsigned char)c); });
+                       std::all_of(phase.begin(), phase.end(), [](char c) {
+                           return c == ' ' || std::islower((unsigned char)c);
+                       });
     return words && fraction <= 1.0;
 }
 
@@ -155,7 +156,10 @@ TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
     }
     const auto bad = run(toolPath("bde-info") + " " + clouds.bare + " --progress=dots");
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.stderrText.find("dots"), std::string::npos) << bad.stderrText;
+    EXPECT_NE(bad.stderrText.find(
+                  "--progress: expected --progress alone or --progress=lines, not 'dots'"),
+              std::string::npos)
+        << bad.stderrText;
 }
 
 TEST(ProgressBars, AnErrorAfterABarStartsOnALineOfItsOwn) {

@@ -106,7 +106,7 @@ class ProgressLines {
 /// always bars), `lines` (--progress=lines).
 enum class ProgressStyle { automatic, bars, lines };
 
-/// The --progress option's value: "" (not given), "bars" or "lines".
+/// The --progress option's value: "" (not given), "true" or "bars" (given), "lines".
 inline ProgressStyle progressStyle(const std::string& value) {
     if (value == "lines") return ProgressStyle::lines;
     return value.empty() ? ProgressStyle::automatic : ProgressStyle::bars;

@@ -50,21 +50,26 @@ inline CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::str
 /// True when stderr is a terminal (progress bars and colours only then).
 inline bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-/// --progress[=bars|lines], as every tool with long phases takes it; `progress` gets
-/// "bars" or "lines" (left empty when the option is not given).
+/// --progress[=lines], as every tool with long phases takes it; `progress` gets "true"
+/// (the bare flag), "bars" or "lines" (left empty when the option is not given).
 inline CLI::Option* addProgressFlag(CLI::App& app, std::string& progress) {
+    const CLI::Validator style(
+        [](std::string& value) -> std::string {
+            if (value == "true" || value == "bars" || value == "lines") return {};
+            return "expected --progress alone or --progress=lines, not '" + value + "'";
+        },
+        "", "progress style");
     return app
-        .add_flag("--progress{bars}", progress,
+        .add_flag("--progress", progress,
                   "progress bars on stderr even when it is not a terminal (on one, phases "
                   "longer than half a second show one anyway); --progress=lines: for "
                   "programs, a line 'progress FRACTION PHASE' per percent of every phase")
-        ->check(CLI::IsMember({"bars", "lines"}))
-        ->type_name("");
+        ->check(style)
+        ->option_text("[=lines]");
 }
 
 /// The progress bars of this run: with --progress, or on a terminal; never with -q.
-inline ProgressBars progressBars(const std::string& tool, const std::string& progress,
-                                 bool quiet) {
+inline ProgressBars progressBars(const std::string& tool, const std::string& progress, bool quiet) {
     return ProgressBars(tool, progressStyle(progress), quiet, stderrIsTerminal());
 }
 
