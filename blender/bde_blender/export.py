@@ -80,13 +80,28 @@ class _Exporter:
                            "(Principled, Diffuse or Emission): default material")
         return reading
 
-    def add(self, name, positions, normals, material, radii=None, colors=None, path=None):
-        path = path or os.path.join(self.folder, f"object{len(self.out.objects)}.ply")
-        if not os.path.exists(path):
-            cv.write_ply(path, positions, normals, radii, colors)
+    def write(self, positions, normals, radii=None, colors=None) -> str:
+        """The next object's surfel file, written; returns its path."""
+        path = os.path.join(self.folder, f"object{len(self.out.objects)}.ply")
+        cv.write_ply(path, positions, normals, radii, colors)
+        return path
+
+    def add(self, name, path, count, material):
+        """An <object> of `count` surfels in `path`."""
         self.out.objects.append((path, material, name))
-        self.result.surfels += len(positions)
+        self.result.surfels += count
         self.result.objects += 1
+
+    def write_and_add(self, name, positions, normals, material, radii=None, colors=None):
+        self.add(name, self.write(positions, normals, radii, colors), len(positions), material)
+
+
+def _colors_as_albedo(colors, material):
+    """Per-surfel colours times the material's diffuse factor (1 when it has none), and the
+    material without its diffuse: the scene contract then takes the file's colours as the
+    albedo."""
+    factor = np.asarray(material.diffuse or (1, 1, 1), dtype=np.float32)
+    return colors * factor, dataclasses.replace(material, diffuse=None)
 
 
 # ---- meshes
@@ -194,8 +209,7 @@ def _mesh_parts(ex, obj, matrix):
                          mesh.triangles[keep], mesh.normals[keep], contract)
         name = reading.color_attribute if reading else None
         if name and name in mesh.colors:
-            part.colors = mesh.colors[name][keep] * np.asarray(contract.diffuse, dtype=np.float32)
-            part.material = dataclasses.replace(contract, diffuse=None)
+            part.colors, part.material = _colors_as_albedo(mesh.colors[name][keep], contract)
         elif name:
             ex.warn_once((obj.name, "colours"), f"object '{obj.name}': its material reads "
                          f"colour attribute '{name}', which it does not have; white")
@@ -214,8 +228,9 @@ def _export_meshes(ex, parts, rng):
                                           rng, part.colors)
         if len(samples.positions):
             # A fixed radius in the panel is every surfel's; auto: the sampling's covering one.
-            ex.add(part.name, samples.positions, samples.normals, part.material,
-                   samples.radii if settings.surfel_radius_auto else None, samples.colors)
+            ex.write_and_add(part.name, samples.positions, samples.normals, part.material,
+                             samples.radii if settings.surfel_radius_auto else None,
+                             samples.colors)
     return density
 
 
@@ -264,15 +279,13 @@ def _export_cloud(ex, obj, data, matrix):
                      f"attribute '{color_attribute}', which it does not have; white")
     colors = None
     if cloud.colors is not None:
-        factor = np.asarray(material.diffuse if material and material.diffuse else (1, 1, 1),
-                            dtype=np.float32)
-        colors = cloud.colors * factor
-        material = dataclasses.replace(material or cv.ContractMaterial(), diffuse=None)
-    path = os.path.join(ex.folder, f"object{len(ex.out.objects)}.ply")
-    cv.write_ply(path, cloud.positions, cloud.normals, cloud.radii, colors)
+        # Without a material, the colours alone (a factor of 1, not the default grey's).
+        colors, material = _colors_as_albedo(cloud.colors,
+                                             material or cv.ContractMaterial(diffuse=None))
+    path = ex.write(cloud.positions, cloud.normals, cloud.radii, colors)
     if cloud.normals is None:
         path = _estimate_normals(ex, obj.name, path, len(cloud.positions))
-    ex.add(obj.name, cloud.positions, None, material or cv.ContractMaterial(), path=path)
+    ex.add(obj.name, path, len(cloud.positions), material or cv.ContractMaterial())
     return True
 
 
@@ -321,7 +334,7 @@ def _export_lights(ex, instances, density):
             positions, normals, radii, area = _area_light_samples(light, matrix, density)
             emission = cv.area_light_radiance(light.energy, light.color, area)
             material = cv.ContractMaterial(diffuse=(0.0, 0.0, 0.0), emission=emission)
-            ex.add(f"{obj.name} (area light)", positions, normals, material, radii)
+            ex.write_and_add(f"{obj.name} (area light)", positions, normals, material, radii)
         else:
             ex.result.warnings.append(f"light '{obj.name}': {light.type.lower()} lights are not "
                                       "supported by BDE (point and area lights are); left out")

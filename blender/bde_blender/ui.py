@@ -7,8 +7,9 @@ from __future__ import annotations
 import bpy
 
 
-class RENDER_PT_bde(bpy.types.Panel):
-    bl_label = "BDE"
+class _BDEPanel:
+    """Where every BDE panel sits: Render Properties, with BDE the engine."""
+
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "render"
@@ -16,6 +17,10 @@ class RENDER_PT_bde(bpy.types.Panel):
     @classmethod
     def poll(cls, context):
         return context.engine == "BDE"
+
+
+class RENDER_PT_bde(_BDEPanel, bpy.types.Panel):
+    bl_label = "BDE"
 
     def draw(self, context):
         s = context.scene.bde
@@ -39,15 +44,8 @@ class RENDER_PT_bde(bpy.types.Panel):
         col.prop(s, "threads")
 
 
-class _BDESubPanel:
-    bl_space_type = "PROPERTIES"
-    bl_region_type = "WINDOW"
-    bl_context = "render"
+class _BDESubPanel(_BDEPanel):
     bl_parent_id = "RENDER_PT_bde"
-
-    @classmethod
-    def poll(cls, context):
-        return context.engine == "BDE"
 
 
 class RENDER_PT_bde_surfels(_BDESubPanel, bpy.types.Panel):

@@ -55,6 +55,11 @@ struct Case {
     Phases phases;
 };
 
+// Runs a case's tool with its arguments and `flags`.
+test::CommandResult runCase(const Case& c, const std::string& flags = "") {
+    return run(toolPath(c.tool) + " " + c.arguments + " " + flags);
+}
+
 // Every tool with long phases, on `clouds`, with the phases it reports.
 std::vector<Case> everyToolsPhases(const Clouds& clouds) {
     const std::string out = clouds.tmp.file("out.pcd");
@@ -86,17 +91,17 @@ TEST(ProgressBars, EveryToolShowsEachLongPhaseWithProgress) {
     Clouds clouds;
     for (const Case& c : everyToolsPhases(clouds)) {
         SCOPED_TRACE(c.tool + " " + c.arguments);
-        const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress");
+        const auto r = runCase(c, "--progress");
         ASSERT_EQ(r.exitCode, 0) << r.stderrText;
         EXPECT_EQ(finishedPhases(c.tool, r.stderrText), c.phases) << r.stderrText;
         // Each bar ends its line: the summary lines start with the tool's name.
         EXPECT_EQ(r.stderrText.find("% " + c.tool), std::string::npos) << r.stderrText;
 
-        const auto quiet = run(toolPath(c.tool) + " " + c.arguments + " --progress -q");
+        const auto quiet = runCase(c, "--progress -q");
         ASSERT_EQ(quiet.exitCode, 0) << quiet.stderrText;
         EXPECT_EQ(quiet.stderrText.find('%'), std::string::npos) << "-q: " << quiet.stderrText;
         // stderr is a file here, not a terminal: no bars unless asked for.
-        const auto file = run(toolPath(c.tool) + " " + c.arguments);
+        const auto file = runCase(c);
         EXPECT_EQ(file.stderrText.find(" ["), std::string::npos) << file.stderrText;
     }
 }
@@ -128,7 +133,7 @@ TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
     Clouds clouds;
     for (const Case& c : everyToolsPhases(clouds)) {
         SCOPED_TRACE(c.tool + " " + c.arguments);
-        const auto r = run(toolPath(c.tool) + " " + c.arguments + " --progress=lines");
+        const auto r = runCase(c, "--progress=lines");
         ASSERT_EQ(r.exitCode, 0) << r.stderrText;
         EXPECT_EQ(r.stderrText.find('\r'), std::string::npos);
         EXPECT_EQ(r.stderrText.find(" ["), std::string::npos);
@@ -151,7 +156,7 @@ TEST(ProgressBars, LinesForProgramsNameEachPhaseAndItsFraction) {
         }
         EXPECT_EQ(last, 1.0);
         EXPECT_EQ(phases, c.phases) << r.stderrText;
-        const auto quiet = run(toolPath(c.tool) + " " + c.arguments + " --progress=lines -q");
+        const auto quiet = runCase(c, "--progress=lines -q");
         EXPECT_EQ(quiet.stderrText.find("progress "), std::string::npos) << quiet.stderrText;
     }
     const auto bad = run(toolPath("bde-info") + " " + clouds.bare + " --progress=dots");

@@ -23,7 +23,7 @@ struct Options {
     bool ascii = false, binary = false;
     bool keepInvalid = false;
     bool quiet = false;
-    std::string progress;  // --progress: "", "bars" or "lines"
+    std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
 
 void parseArgs(CLI::App& app, Options& o) {

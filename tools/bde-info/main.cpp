@@ -23,7 +23,7 @@ struct Options {
     std::string input;
     std::string from;
     bool quiet = false;
-    std::string progress;  // --progress: "", "bars" or "lines"
+    std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
 
 // Mean and median distance from every valid point to its nearest other point, through

@@ -28,7 +28,7 @@ struct Options {
     std::string radius = "auto";
     bde::kdtree::SahOptions sah;
     bool quiet = false, points = false;
-    std::string progress;  // --progress: "", "bars" or "lines"
+    std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
 
 void parseArgs(CLI::App& app, Options& o) {

@@ -18,7 +18,7 @@ struct Options {
     bool keepInvalid = false, dropInvalid = false, comparePcl = false, quiet = false,
          kGiven = false;
     std::string compare, tree;
-    std::string progress;  // --progress: "", "bars" or "lines"
+    std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
 
 inline constexpr const char* kTool = "bde-normals";

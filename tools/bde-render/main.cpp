@@ -39,7 +39,7 @@ struct Options {
     std::optional<long long> seed;
     std::optional<int> frame;
     bool quiet = false;
-    std::string progress;  // --progress: "", "bars" or "lines"
+    std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
 
 // No <camera> (or auto="true"): frame the surfels (render::automaticCamera); say where
