@@ -15,6 +15,7 @@ add_executable(bde_core_tests
   core/checksum_test.cpp
   core/huge_pages_test.cpp
   core/object_test.cpp
+  core/sensor_test.cpp
   core/point_cloud_test.cpp
   core/progress_test.cpp
 )
@@ -94,7 +95,7 @@ add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.
   render/sphere_and_aa_test.cpp render/light_transport_test.cpp render/scene_attributes_test.cpp
   render/progress_test.cpp render/importance_test.cpp render/passes_test.cpp
   render/adaptive_test.cpp render/denoise_test.cpp render/emission_rim_test.cpp
-  render/crop_test.cpp render/parts_test.cpp render/point_light_test.cpp)
+  render/crop_test.cpp render/parts_test.cpp render/point_light_test.cpp render/framing_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::normals bde::io bde_test_support
   bde_warnings)
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)

@@ -99,6 +99,18 @@ def camera_angles(frame_corners: np.ndarray) -> tuple[float, float]:
             math.degrees(2.0 * math.atan(half_y / depth)))
 
 
+def camera_shift(frame_corners: np.ndarray, wide: bool) -> tuple[float, float]:
+    """The lens shift (the scene contract's shift_x, shift_y) of a camera frame: its
+    centre off the view axis, as fractions of its larger side (the width when `wide`,
+    the image being at least as wide as tall in pixels). Corners as camera_angles takes
+    them; perspective frames are compared at their depth, orthographic ones as they are."""
+    c = np.asarray(frame_corners, dtype=float)
+    centre = (c[:, :2].max(axis=0) + c[:, :2].min(axis=0)) / 2.0
+    sides = c[:, :2].max(axis=0) - c[:, :2].min(axis=0)
+    larger = sides[0] if wide else sides[1]
+    return float(centre[0] / larger), float(centre[1] / larger)
+
+
 # ---- surfel files
 
 def write_ply(path: str, positions: np.ndarray, normals: np.ndarray | None = None,

@@ -42,7 +42,8 @@ def world_color(scene):
 
 def camera_attributes(scene) -> dict:
     """The <camera> attributes of the scene's camera (position, the point looked at, up,
-    clipping, fields of view through view_frame, or the orthographic width)."""
+    clipping, fields of view through view_frame, or the orthographic width, and the lens
+    shift)."""
     cam_ob = scene.camera
     if cam_ob is None:
         raise ValueError("the scene has no camera")
@@ -63,5 +64,8 @@ def camera_attributes(scene) -> dict:
     else:
         angle_x, angle_y = cv.camera_angles(corners)
         cam["angle_x"], cam["angle_y"] = angle_x, angle_y
+    shift_x, shift_y = cv.camera_shift(corners, scene.render.resolution_x >= scene.render.resolution_y)
+    if shift_x or shift_y:
+        cam["shift_x"], cam["shift_y"] = shift_x, shift_y
     return {k: (f"{v:.9g}" if isinstance(v, float) or isinstance(v, np.floating) else v)
             for k, v in cam.items()}

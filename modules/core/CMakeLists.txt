@@ -3,6 +3,7 @@ add_library(bde_core
   src/huge_pages.cpp
   src/image.cpp
   src/object.cpp
+  src/sensor.cpp
   src/point_cloud.cpp
   src/scene.cpp
 )

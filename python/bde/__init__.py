@@ -86,6 +86,9 @@ class Cloud:
     grid          None or (scale, offset): the integer grid of a LAS file's coordinates
     sensor_origin (3,), sensor_orientation (w, x, y, z): PCD's VIEWPOINT
     width, height the organized layout (height 1: unorganized)
+    pinhole       None or the bde.Pinhole of the depth camera an organized file's grid is
+                  the image of (kept when invalid points drop; renders without a camera
+                  are seen from it)
     objects       list of bde.CloudObject (BDE files' named parts)
     report        the bde.ReadReport of the read that made it, or None
 
@@ -105,6 +108,7 @@ class Cloud:
         self.sensor_origin = _np.zeros(3, dtype=_np.float32)
         self.sensor_orientation = _np.array([1, 0, 0, 0], dtype=_np.float32)
         self.width, self.height = len(self.positions), 1
+        self.pinhole = None
         self.objects = []
         self.report = None
         for name, value in attributes.items():

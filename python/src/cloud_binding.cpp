@@ -55,6 +55,7 @@ py::dict cloudAttributes(PointCloud&& c) {
     d["sensor_orientation"] = Eigen::Vector4f(q.w(), q.x(), q.y(), q.z());
     d["width"] = c.width;
     d["height"] = c.height;
+    d["pinhole"] = c.pinhole ? py::cast(*c.pinhole) : py::object(py::none());
     d["objects"] = py::cast(c.objects);
     return d;
 }
@@ -115,6 +116,8 @@ void readViewpointAndLayout(const py::handle& cloud, PointCloud& c) {
                                                  float(q.data()[2]), float(q.data()[3]));
     c.width = py::cast<std::uint32_t>(cloud.attr("width"));
     c.height = py::cast<std::uint32_t>(cloud.attr("height"));
+    const py::object pinhole = cloud.attr("pinhole");
+    if (!pinhole.is_none()) c.pinhole = py::cast<Pinhole>(pinhole);
     c.objects = py::cast<std::vector<CloudObject>>(cloud.attr("objects"));
 }
 
@@ -166,6 +169,38 @@ py::tuple readResult(PointCloud&& cloud, io::ReadReport&& report) {
     return py::make_tuple(cloudAttributes(std::move(cloud)), std::move(report));
 }
 
+void bindPinhole(py::module_& m) {
+    py::class_<Pinhole>(m, "Pinhole",
+                        "The pinhole of the depth camera an organized cloud came from, fitted "
+                        "to its grid: point (x, y, z) of the camera's frame (x right, y down, z "
+                        "forward) lies at column fx x / z + cx, row fy y / z + cy.")
+        .def(py::init<>())
+        .def_readwrite("fx", &Pinhole::fx)
+        .def_readwrite("fy", &Pinhole::fy)
+        .def_readwrite("cx", &Pinhole::cx)
+        .def_readwrite("cy", &Pinhole::cy)
+        .def_readwrite("width", &Pinhole::width)
+        .def_readwrite("height", &Pinhole::height)
+        .def_property(
+            "position", [](const Pinhole& p) { return Eigen::Vector3f(p.pose.position); },
+            [](Pinhole& p, const Eigen::Vector3f& v) { p.pose.position = v; },
+            "The camera's position in cloud coordinates.")
+        .def_property(
+            "orientation",
+            [](const Pinhole& p) {
+                const Eigen::Quaternionf& q = p.pose.orientation;
+                return Eigen::Vector4f(q.w(), q.x(), q.y(), q.z());
+            },
+            [](Pinhole& p, const Eigen::Vector4f& q) {
+                p.pose.orientation = Eigen::Quaternionf(q[0], q[1], q[2], q[3]);
+            },
+            "The camera's orientation in cloud coordinates (w, x, y, z).")
+        .def("__repr__", [](const Pinhole& p) {
+            return "<Pinhole " + std::to_string(p.width) + " x " + std::to_string(p.height) +
+                   ", fx " + std::to_string(p.fx) + ", fy " + std::to_string(p.fy) + ">";
+        });
+}
+
 void bindReport(py::module_& m) {
     py::class_<io::ReadReport>(m, "ReadReport", "What reading a cloud found.")
         .def_property_readonly(
@@ -189,6 +224,7 @@ void bindReport(py::module_& m) {
 }  // namespace
 
 void bindClouds(py::module_& m) {
+    bindPinhole(m);
     bindReport(m);
     m.def("formats", &io::formatNames, "The names of the cloud formats BDE reads and writes.");
     m.def(

@@ -113,6 +113,9 @@ void bindCamera(py::module_& m) {
                        "Full vertical field of view, degrees, or None.")
         .def_readwrite("model", &CameraDesc::model)
         .def_readwrite("ortho_width", &CameraDesc::orthoWidth)
+        .def_readwrite("shift", &CameraDesc::shift,
+                       "Lens shift (x, y): the image moved by these fractions of its larger "
+                       "side, x right and y up (Blender's shift_x, shift_y).")
         .def_readwrite("automatic", &CameraDesc::automatic,
                        "Frame the surfels instead of position / look_at / up (as bde-render "
                        "without <camera>).")

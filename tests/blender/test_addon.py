@@ -54,8 +54,9 @@ def case_render_monkey():
     lit = pixels[:, :, 0] > 0.02
     check(lit.mean() > 0.2, f"{lit.mean():.0%} of the pixels are lit")
     # The silhouette, unlit (each surfel its albedo, so shadow does not hide it), against
-    # where Blender's own projection puts the monkey's vertices.
+    # where Blender's own projection puts the monkey's vertices, through a shifted lens.
     scene.bde.illumination = "unlit"
+    scene.camera.data.shift_x, scene.camera.data.shift_y = 0.08, -0.05
     pixels = render_to_array(scene, "monkey_unlit")
     depsgraph = bpy.context.evaluated_depsgraph_get()
     mesh = monkey.evaluated_get(depsgraph).to_mesh()
@@ -92,6 +93,13 @@ def case_export_matches():
     angle_y = math.degrees(2 * math.atan(math.tan(math.radians(angle_x) / 2) * 60 / 80))
     check(abs(float(cam["angle_x"]) - angle_x) < 1e-4, f"angle_x {cam['angle_x']} = {angle_x:.5f}")
     check(abs(float(cam["angle_y"]) - angle_y) < 1e-4, f"angle_y {cam['angle_y']} = {angle_y:.5f}")
+    check("shift_x" not in cam, "no lens shift written for an unshifted camera")
+    data.shift_x, data.shift_y = 0.1, -0.05
+    shifted = export.export_scene(bpy.context.evaluated_depsgraph_get(), folder)
+    cam = ET.parse(shifted.scene_xml).getroot().find("camera").attrib
+    check(abs(float(cam["shift_x"]) - 0.1) < 1e-6 and abs(float(cam["shift_y"]) + 0.05) < 1e-6,
+          f"Blender's lens shift is the contract's: {cam['shift_x']} {cam['shift_y']}")
+    data.shift_x = data.shift_y = 0
     render = root.find("render").attrib
     check((render["width"], render["height"]) == ("80", "60"), "resolution")
     lights = root.findall("light")

@@ -84,6 +84,25 @@ class Render(TempDirTest):
         self.assertGreater(rendering.camera.position[2], 1)  # from +z, looking down -z
         np.testing.assert_allclose(rendering.camera.look_at, [0, 0, 0], atol=1e-6)
 
+    def test_a_depth_cameras_scan_is_seen_from_its_camera_read_or_held(self):
+        cloud = bde.read(data("table_scene_mug_stereo_textured.pcd"))
+        self.assertFalse(cloud.is_organized)  # its holes dropped, its lens kept
+        self.assertAlmostEqual(cloud.pinhole.fx, 964.36, places=1)
+        self.assertEqual((cloud.pinhole.width, cloud.pinhole.height), (640, 480))
+        cameras = []
+        for source in [data("table_scene_mug_stereo_textured.pcd"), cloud]:
+            scene = bde.Scene()
+            scene.render.width, scene.render.height = 64, 48
+            scene.render.illumination = bde.RenderSettings.Illumination.unlit
+            scene.add_object(source)
+            cameras.append(bde.render(scene).camera)
+        for camera in cameras:
+            np.testing.assert_array_equal(camera.position, [0, 0, 0])
+            np.testing.assert_allclose(camera.up, [0, -1, 0], atol=1e-6)
+            self.assertGreater(camera.look_at[2], 0)  # along +z, where the table is
+            self.assertLess(camera.shift[1], 0)  # its principal point above the centre
+        np.testing.assert_array_equal(cameras[0].shift, cameras[1].shift)
+
     def test_passes_are_bde_renders_and_go_into_exr(self):
         path = self.scene_file("montecarlo")
         scene = bde.Scene.read(path)

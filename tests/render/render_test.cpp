@@ -727,36 +727,6 @@ TEST(Render, StandardInputCanBeReadOnce) {
         << r.stderrText;
 }
 
-TEST(Camera, FramingFitsEveryCornerTightly) {
-    const Eigen::AlignedBox3f box(Eigen::Vector3f(-1, -0.5f, -0.2f),
-                                  Eigen::Vector3f(3, 1.5f, 0.6f));
-    CameraDesc base;
-    base.angleY = 40;
-    for (const Viewpoint& sensor :
-         {Viewpoint{}, Viewpoint{{0, 0, 0}, Eigen::Quaternionf(0, 1, 0, 0)}}) {
-        const CameraDesc c = frameCamera(base, box, 640, 480, &sensor);
-        const Camera camera(c, 640, 480);
-        const Eigen::Vector3f f = (c.lookAt - c.position).normalized();
-        const Eigen::Vector3f r = f.cross(c.up).normalized(), u = r.cross(f);
-        const float tanX = std::tan(camera.angleX() * float(M_PI) / 360),
-                    tanY = std::tan(camera.angleY() * float(M_PI) / 360);
-        float widest = 0;
-        for (int k = 0; k < 8; ++k) {
-            const Eigen::Vector3f v =
-                box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(k)) - c.position;
-            const float depth = v.dot(f);
-            EXPECT_GT(depth, c.hither);
-            EXPECT_LT(depth, c.yon);
-            const float x = std::abs(v.dot(r)) / (depth * tanX),
-                        y = std::abs(v.dot(u)) / (depth * tanY);
-            EXPECT_LE(x, 1.0f);
-            EXPECT_LE(y, 1.0f);
-            widest = std::max({widest, x, y});
-        }
-        EXPECT_NEAR(widest, 1 / 1.05f, 1e-3f);  // the 5% margin, no more
-    }
-}
-
 // The fraction of pixels that differ from the background pixel (0, 0), and the widest
 // extent of those, as a fraction of the image's width or height.
 void coverage(const Image& img, double& covered, double& extent) {

@@ -137,6 +137,38 @@ TEST(BdeView, CloudsWithoutColoursEachGetTheirOwn) {
     EXPECT_TRUE(is(img.pixel(col, row), second)) << rgbText(img.pixel(col, row));
 }
 
+// A depth camera's image at the screenshot's size: a wall at depth 2 seen through a
+// pinhole whose principal point is 20 columns left and 12 rows below the centre, blue
+// with a red square at columns 200-239, rows 40-79.
+PointCloud depthImageOfAWall() {
+    PointCloud c;
+    c.width = kWidth;
+    c.height = kHeight;
+    const double fx = 300, fy = 300, cx = 139.5, cy = 131.5, z = 2;
+    for (int row = 0; row < kHeight; ++row)
+        for (int col = 0; col < kWidth; ++col) {
+            c.positions.insert(c.positions.end(),
+                               {float((col - cx) / fx * z), float((row - cy) / fy * z), float(z)});
+            const bool square = col >= 200 && col < 240 && row >= 40 && row < 80;
+            c.colors.insert(c.colors.end(), square ? kRed : kBlue, (square ? kRed : kBlue) + 3);
+        }
+    return c;
+}
+
+TEST(BdeView, ADepthCamerasImageIsSeenFromItsCamera) {
+    REQUIRE_DISPLAY();
+    TempDir tmp;
+    io::writeCloud(depthImageOfAWall(), tmp.file("wall.pcd"));
+    const Image8 img = screenshot(tmp, tmp.file("wall.pcd"));  // no --camera
+    // Each pixel shows its own point: the square's corners and edges where the grid has them.
+    for (const auto& [col, row] : {std::pair{202, 42}, {237, 42}, {202, 77}, {237, 77}, {220, 60}})
+        EXPECT_TRUE(is(img.pixel(col, row), kRed))
+            << col << "," << row << ": " << rgbText(img.pixel(col, row));
+    for (const auto& [col, row] : {std::pair{197, 60}, {242, 60}, {220, 37}, {220, 82}, {20, 200}})
+        EXPECT_TRUE(is(img.pixel(col, row), kBlue))
+            << col << "," << row << ": " << rgbText(img.pixel(col, row));
+}
+
 TEST(BdeView, HeightModeSpansTheLegendsColoursAlongTheAxis) {
     REQUIRE_DISPLAY();
     TempDir tmp;

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -36,36 +37,56 @@ class XServer : public ::testing::Environment {
 
   private:
     // Tries free display numbers (test processes run in parallel, and Xvfb's own
-    // -displayfd choice races between them) until one Xvfb comes up.
+    // -displayfd choice races between them) until one Xvfb comes up. It is up when it
+    // writes its display number to -displayfd, which it does once it accepts clients: a
+    // busy machine makes that slower, never a test start too early (a socket file can
+    // exist before its server listens).
     void startXvfb() {
         for (int attempt = 0; attempt < 20; ++attempt) {
             const int n = 100 + int((unsigned(::getpid()) * 7u + unsigned(attempt) * 131u) % 800u);
             const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
-            const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
             if (::access(lock.c_str(), F_OK) == 0) continue;
+            int ready[2];
+            if (::pipe(ready) != 0) break;
             pid_ = ::fork();
             if (pid_ == 0) {
+                ::close(ready[0]);
                 const std::string display = ":" + std::to_string(n);
+                const std::string fd = std::to_string(ready[1]);
                 std::freopen("/dev/null", "w", stderr);
-                ::execlp("Xvfb", "Xvfb", display.c_str(), "-screen", "0", "1280x1024x24",
-                         "-nolisten", "tcp", static_cast<char*>(nullptr));
+                ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-screen", "0",
+                         "1280x1024x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
                 ::_exit(127);
             }
-            for (int wait = 0; wait < 500; ++wait) {                   // up to 5 s
-                if (::waitpid(pid_, nullptr, WNOHANG) == pid_) break;  // it gave up
-                if (::access(socket.c_str(), F_OK) == 0) {
-                    ::setenv("DISPLAY", (":" + std::to_string(n)).c_str(), 1);
-                    return;
-                }
-                ::usleep(10000);
+            ::close(ready[1]);
+            const bool up = pid_ > 0 && readsDisplayNumber(ready[0]);  // EOF: it gave up
+            ::close(ready[0]);
+            if (up) {
+                ::setenv("DISPLAY", (":" + std::to_string(n)).c_str(), 1);
+                return;
             }
-            ::kill(pid_, SIGKILL);
-            ::waitpid(pid_, nullptr, 0);
+            if (pid_ > 0) {
+                ::kill(pid_, SIGKILL);
+                ::waitpid(pid_, nullptr, 0);
+            }
             pid_ = -1;
         }
         missing_ =
             "no X display: DISPLAY is unset and Xvfb (Debian package xvfb) could not be "
             "started";
+    }
+
+    // Blocks until the server writes a newline-terminated display number, or exits.
+    static bool readsDisplayNumber(int fd) {
+        std::string text;
+        char c;
+        for (;;) {
+            const ssize_t got = ::read(fd, &c, 1);
+            if (got < 0 && errno == EINTR) continue;
+            if (got <= 0) return false;
+            if (c == '\n') return !text.empty();
+            text += c;
+        }
     }
 
     pid_t pid_ = -1;

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include "bde/io/cloud_io.h"
 #include "bde/io/cloud_stream.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/render/camera.h"
 
+#include "camera_text.h"
 #include "tool_main.h"
 
 namespace {
@@ -115,27 +117,36 @@ class Description : public bde::io::ChunkConsumer {
 
 // The centre and the camera bde-render would frame the cloud with (no <camera>), in cloud
 // coordinates (the origin of a georeferenced cloud included).
-void printSuggestedCamera(const Eigen::AlignedBox3f& b, const bde::PointCloud& header) {
-    const Eigen::Vector3d& origin = header.origin;
+void printSuggestedCamera(const Eigen::AlignedBox3f& b, const bde::PointCloud& scan) {
+    const Eigen::Vector3d& origin = scan.origin;
     const Eigen::AlignedBox3f box((origin + b.min().cast<double>()).cast<float>(),
                                   (origin + b.max().cast<double>()).cast<float>());
-    bde::CameraDesc base;
-    base.angleY = 40.0f;
-    const bde::CameraDesc c = bde::render::frameCamera(base, box, 640, 480, &header.viewpoint);
+    const int width = scan.pinhole ? int(scan.pinhole->width) : 640;
+    const int height = scan.pinhole ? int(scan.pinhole->height) : 480;
+    const bde::CameraDesc c = bde::render::frameCamera({}, box, width, height, &scan);
     const auto n = [&origin](double v) { return coordinateText(origin, v); };
     std::printf("centre:    %s %s %s\n", n(box.center().x()).c_str(), n(box.center().y()).c_str(),
                 n(box.center().z()).c_str());
     std::printf(
         "camera:    p_x=\"%s\" p_y=\"%s\" p_z=\"%s\" d_x=\"%s\" d_y=\"%s\" d_z=\"%s\" "
-        "up_x=\"%g\" up_y=\"%g\" up_z=\"%g\" angle_y=\"40\" (640 x 480; what bde-render "
-        "frames without <camera>)\n",
+        "up_x=\"%g\" up_y=\"%g\" up_z=\"%g\" %s (%d x %d; what bde-render frames without "
+        "<camera>%s)\n",
         n(c.position.x()).c_str(), n(c.position.y()).c_str(), n(c.position.z()).c_str(),
         n(c.lookAt.x()).c_str(), n(c.lookAt.y()).c_str(), n(c.lookAt.z()).c_str(), c.up.x(),
-        c.up.y(), c.up.z());
+        c.up.y(), c.up.z(), bde::tool::lensAttributes(c).c_str(), width, height,
+        scan.pinhole ? ", from the sensor" : "");
 }
 
-void printGeometry(const Description& d) {
-    const bde::PointCloud& h = d.header();
+// The depth camera an organized grid is the image of, if one is.
+void printPinhole(const std::optional<bde::Pinhole>& p) {
+    if (p)
+        std::printf("pinhole:   fx %g fy %g, principal point %g %g (fitted to the %u x %u grid)\n",
+                    p->fx, p->fy, p->cx, p->cy, p->width, p->height);
+}
+
+void printGeometry(const Description& d, const std::optional<bde::Pinhole>& pinhole) {
+    bde::PointCloud h = d.header();
+    h.pinhole = pinhole;
     if (!h.origin.isZero(0))
         std::printf("origin:    %.17g %.17g %.17g (positions are relative to it)\n", h.origin.x(),
                     h.origin.y(), h.origin.z());
@@ -170,13 +181,14 @@ void run(const Options& o) {
     std::printf("format:    %s %s\n", formatName(report.format).c_str(), report.encoding.c_str());
     std::printf("points:    %zu\n", d.points());
     if (d.info().height > 1) std::printf("organized: %u x %u\n", d.info().width, d.info().height);
+    printPinhole(report.pinhole);
     std::printf("invalid:   %zu (NaN or Inf coordinates)\n", report.invalidKept);
     std::printf("fields:    %s\n", fields.c_str());
     if (!d.header().objects.empty()) {
         std::printf("objects:   %zu\n", d.header().objects.size());
         for (const auto& obj : d.header().objects) std::printf("  - %s\n", obj.name.c_str());
     }
-    printGeometry(d);
+    printGeometry(d, report.pinhole);
     if (spacing.used > 0)
         std::printf("spacing:   mean %g, median %g (nearest-neighbour distance of %zu points%s)\n",
                     spacing.mean, spacing.median, spacing.used,

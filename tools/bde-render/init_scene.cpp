@@ -9,9 +9,13 @@
 #include "bde/io/cloud_io.h"
 #include "bde/render/camera.h"
 
+#include "camera_text.h"
+
 namespace bde::tool {
 
 namespace {
+
+constexpr std::uint32_t kMaxSize = 4096;  // the largest sensor image --init renders whole
 
 std::string triple(const Eigen::Vector3f& v) {
     char text[128];
@@ -48,19 +52,21 @@ std::string initialScene(const std::vector<std::string>& clouds, const std::stri
     // The clouds' bounds in cloud coordinates (a georeferenced origin included), and the
     // first one's sensor.
     Eigen::AlignedBox3f box;
-    Viewpoint sensor;
+    PointCloud sensor;  // the first cloud's viewpoint and pinhole, no points
     for (std::size_t k = 0; k < clouds.size(); ++k) {
         const PointCloud cloud = io::readCloud(clouds[k]);
         if (cloud.empty()) throw InputError(inFile(clouds[k]), "no points to frame");
         const Eigen::AlignedBox3f b = cloud.bounds();
         box.extend((cloud.origin + b.min().cast<double>()).cast<float>());
         box.extend((cloud.origin + b.max().cast<double>()).cast<float>());
-        if (k == 0) sensor = cloud.viewpoint;
+        if (k == 0) sensor = selectPoints(cloud, {});
     }
-    constexpr int kWidth = 640, kHeight = 480;
-    CameraDesc base;
-    base.angleY = 40.0f;
-    const CameraDesc c = render::frameCamera(base, box, kWidth, kHeight, &sensor);
+    // A depth camera's image at its own size (where the scene contract allows it).
+    const bool sensorSize =
+        sensor.pinhole && sensor.pinhole->width <= kMaxSize && sensor.pinhole->height <= kMaxSize;
+    const int width = sensorSize ? int(sensor.pinhole->width) : 640;
+    const int height = sensorSize ? int(sensor.pinhole->height) : 480;
+    const CameraDesc c = render::frameCamera(CameraDesc{}, box, width, height, &sensor);
     // The light: above and to the right of the camera, bright enough that a surface of
     // albedo 0.8 facing it at the centre shows radiance 0.6 (I = 0.6 pi d^2 / 0.8).
     const Eigen::Vector3f forward = (c.lookAt - c.position).normalized();
@@ -77,12 +83,15 @@ std::string initialScene(const std::vector<std::string>& clouds, const std::stri
     xml +=
         "     Every value below is BDE's default unless said otherwise; docs/scene-xml.md "
         "says what each means. -->\n<scene>\n";
-    xml += "  <!-- Framed on the clouds' bounds" +
-           std::string(sensor.isDefault() ? "" : ", from the first cloud's sensor") +
+    xml += std::string(sensor.pinhole ? "  <!-- Seen from the first cloud's depth camera, its lens "
+                                        "fitted to its grid"
+                       : sensor.viewpoint.isDefault()
+                           ? "  <!-- Framed on the clouds' bounds"
+                           : "  <!-- Framed on the clouds' bounds, from the first cloud's sensor") +
            " (what bde-render does without <camera>). -->\n";
     char numbers[256];
-    std::snprintf(numbers, sizeof numbers, "hither=\"%.6g\" yon=\"%.6g\" angle_y=\"40\"", c.hither,
-                  c.yon);
+    std::snprintf(numbers, sizeof numbers, "hither=\"%.6g\" yon=\"%.6g\" %s", c.hither, c.yon,
+                  lensAttributes(c).c_str());
     xml += "  <camera " + attributeTriple("p", c.position) + "\n          " +
            attributeTriple("d", c.lookAt) + "\n          " + attributeTriple("up", c.up) +
            "\n          " + numbers + " model=\"perspective\"/>\n";
@@ -90,8 +99,8 @@ std::string initialScene(const std::vector<std::string>& clouds, const std::stri
         "  <!-- hard: one ray per pixel lit by the point lights (fast); montecarlo: global\n"
         "       illumination (set samples=\"64\" or more). ambient=\"0.1 0.1 0.1\" (not the\n"
         "       default 0) keeps the shadows from being pitch black. -->\n";
-    xml += "  <render width=\"" + std::to_string(kWidth) + "\" height=\"" +
-           std::to_string(kHeight) + "\" output=" + quoted(image) + "\n" +
+    xml += "  <render width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) +
+           "\" output=" + quoted(image) + "\n" +
            "          illumination=\"hard\" samples=\"16\" sampler=\"qmc\" max_depth=\"4\" "
            "seed=\"1\" AA=\"false\"\n"
            "          surfel=\"disc\" surfel_radius=\"auto\" blend=\"false\" "

@@ -10,10 +10,6 @@
 
 namespace bde {
 
-bool Viewpoint::isDefault() const {
-    return position.isZero(0) && orientation.coeffs() == Eigen::Quaternionf::Identity().coeffs();
-}
-
 void PointCloud::resize(std::size_t n) {
     positions.resize(3 * n, 0.0f);
     if (hasNormals()) normals.resize(3 * n, 0.0f);
@@ -68,6 +64,18 @@ Eigen::AlignedBox3f PointCloud::bounds() const {
     for (std::size_t i = 0; i < size(); ++i)
         if (!isInvalidPoint(*this, i)) box.extend(position(i));
     return box;
+}
+
+std::optional<Pinhole> PointCloud::fitPinhole() const {
+    if (!isOrganized()) return std::nullopt;
+    PinholeFit fit(width, height, viewpoint);
+    addToPinholeFit(*this, 0, fit);
+    return fit.result();
+}
+
+void addToPinholeFit(const PointCloud& cloud, std::size_t firstIndex, PinholeFit& fit) {
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        fit.add(firstIndex + i, cloud.origin + cloud.position(i).cast<double>());
 }
 
 bool isInvalidPoint(const PointCloud& cloud, std::size_t i) {
@@ -159,6 +167,7 @@ PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>&
     out.grid = cloud.grid;
     out.objects = cloud.objects;
     out.viewpoint = cloud.viewpoint;
+    out.pinhole = cloud.pinhole;
     out.width = static_cast<std::uint32_t>(which.size());
     out.height = 1;
     return out;

@@ -39,6 +39,7 @@ CameraDesc cameraAtFrame(const std::vector<CameraKey>& path, int frame) {
     c.angleX = lerp(a.camera.angleX, b.camera.angleX, t);
     c.angleY = lerp(a.camera.angleY, b.camera.angleY, t);
     c.orthoWidth = a.camera.orthoWidth + t * (b.camera.orthoWidth - a.camera.orthoWidth);
+    c.shift = a.camera.shift + t * (b.camera.shift - a.camera.shift);
     const Eigen::Vector3f view = c.lookAt - c.position;
     if (view.norm() == 0 || c.up.cross(view).norm() == 0)
         throw UsageError("frame " + std::to_string(frame) +

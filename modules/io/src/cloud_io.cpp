@@ -205,6 +205,7 @@ PointCloud readCloudFromMemory(std::string_view bytes, const std::string& name,
     }
     detail::nameObjects(cloud, name);
     r.pointsRead = cloud.size();
+    if (cloud.isOrganized()) cloud.pinhole = r.pinhole = cloud.fitPinhole();
     detail::keepOrDropInvalid(cloud, options.keepInvalid, r);
     cloud.validate();
     return cloud;

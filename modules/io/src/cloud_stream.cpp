@@ -108,8 +108,12 @@ class ChunkPass {
     bool next(PointCloud& chunk, std::size_t most) {
         const bool more = chunks_->next(chunk, most);
         file_.release(chunks_->consumed());
-        if (!prototype_)  // before invalid points drop: their fields are the file's
+        if (!prototype_) {  // before invalid points drop: their fields are the file's
             prototype_ = chunk.size() > 1 ? selectPoints(chunk, {0}) : chunk;
+            if (chunks_->height > 1)
+                pinhole_.emplace(chunks_->width, chunks_->height, chunk.viewpoint);
+        }
+        if (pinhole_) addToPinholeFit(chunk, report_.pointsRead, *pinhole_);
         report_.pointsRead += chunk.size();
         detail::keepOrDropInvalid(chunk, keepInvalid_, report_);
         chunk.validate();
@@ -142,6 +146,7 @@ class ChunkPass {
     }
     ReadReport finish() {
         chunks_->finish(report_);
+        if (pinhole_) report_.pinhole = pinhole_->result();
         return report_;
     }
 
@@ -151,6 +156,7 @@ class ChunkPass {
     ReadReport report_;
     std::unique_ptr<detail::PointChunks> chunks_;
     std::optional<PointCloud> prototype_;
+    std::optional<PinholeFit> pinhole_;  // an organized file's grid
     std::size_t kept_ = 0;
 };
 

@@ -225,6 +225,8 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Cam
                               : CameraDesc::Model::Orthographic;
             else if (n == "ortho_width")
                 c.orthoWidth = p.positive(e, a);
+            else if (n == "shift_x" || n == "shift_y")
+                c.shift[n == "shift_y"] = p.number(e, a);
             else if (n == "auto")
                 c.automatic = p.choice(e, a, {"true", "false"}) == "true";
             else if (n == "frame")
@@ -233,8 +235,8 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Cam
                 return false;
             return true;
         },
-        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width auto "
-        "frame");
+        "p_x p_y p_z d_x d_y d_z up_x up_y up_z hither yon angle_x angle_y model ortho_width "
+        "shift_x shift_y auto frame");
     if (c.angleX && *c.angleX >= 180)
         p.fail(e, "camera angle_x", "expected a field of view below 180 degrees");
     if (c.angleY && *c.angleY >= 180)

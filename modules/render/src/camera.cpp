@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "bde/core/error.h"
 
@@ -38,27 +40,40 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     angleY_ = 2 * std::atan(tanY_) / kDegrees;
     halfWidth_ = 0.5f * desc.orthoWidth;
     halfHeight_ = halfWidth_ / aspect;
+    // The lens shift in the image plane's units: tangents, or world units when
+    // orthographic; as fractions of the larger side.
+    const bool wide = width >= height;
+    const float larger = desc.model == CameraDesc::Model::Orthographic
+                             ? 2 * (wide ? halfWidth_ : halfHeight_)
+                             : 2 * (wide ? tanX_ : tanY_);
+    offsetX_ = desc.shift.x() * larger;
+    offsetY_ = desc.shift.y() * larger;
 }
 
 kdtree::Ray Camera::ray(float px, float py) const {
     const float sx = 2.0f * px / float(width_) - 1.0f;   // -1 left, +1 right
     const float sy = 1.0f - 2.0f * py / float(height_);  // +1 top
     if (desc_.model == CameraDesc::Model::Orthographic)
-        return {desc_.position + (sx * halfWidth_) * u_ + (sy * halfHeight_) * v_, w_};
-    return {desc_.position, (w_ + (sx * tanX_) * u_ + (sy * tanY_) * v_).normalized()};
+        return {
+            desc_.position + (sx * halfWidth_ + offsetX_) * u_ + (sy * halfHeight_ + offsetY_) * v_,
+            w_};
+    return {desc_.position,
+            (w_ + (sx * tanX_ + offsetX_) * u_ + (sy * tanY_ + offsetY_) * v_).normalized()};
 }
 
 Eigen::Vector2f Camera::project(const Eigen::Vector3f& p) const {
     const Eigen::Vector3f d = p - desc_.position;
-    const float sx = d.dot(u_) / halfWidth_, sy = d.dot(v_) / halfHeight_;
+    const float sx = (d.dot(u_) - offsetX_) / halfWidth_;
+    const float sy = (d.dot(v_) - offsetY_) / halfHeight_;
     return {(sx + 1) * 0.5f * float(width_), (1 - sy) * 0.5f * float(height_)};
 }
 
 bool Camera::mayBeSeen(const Eigen::Vector3f& p, float r) const {
     const Eigen::Vector3f d = p - desc_.position;
     const float depth = d.dot(w_);
-    return std::abs(d.dot(u_)) <= halfWidth_ + r && std::abs(d.dot(v_)) <= halfHeight_ + r &&
-           depth >= desc_.hither - r && depth <= desc_.yon + r;
+    return std::abs(d.dot(u_) - offsetX_) <= halfWidth_ + r &&
+           std::abs(d.dot(v_) - offsetY_) <= halfHeight_ + r && depth >= desc_.hither - r &&
+           depth <= desc_.yon + r;
 }
 
 std::optional<Eigen::AlignedBox2f> Camera::imageBounds(const Eigen::Vector3f& p, float r) const {
@@ -71,7 +86,8 @@ std::optional<Eigen::AlignedBox2f> Camera::imageBounds(const Eigen::Vector3f& p,
     for (float dz : {-r, r})
         for (float dx : {-r, r})
             for (float dy : {-r, r}) {
-                const float sx = (x + dx) / (z + dz) / tanX_, sy = (y + dy) / (z + dz) / tanY_;
+                const float sx = ((x + dx) / (z + dz) - offsetX_) / tanX_;
+                const float sy = ((y + dy) / (z + dz) - offsetY_) / tanY_;
                 box.extend(Eigen::Vector2f((sx + 1) * 0.5f * float(width_),
                                            (1 - sy) * 0.5f * float(height_)));
             }
@@ -86,15 +102,72 @@ void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
     tMax = desc_.yon / c;
 }
 
+namespace {
+
+// A box's nearest and farthest depth along `forward` from `position` (its corners').
+std::pair<float, float> depthRange(const Eigen::AlignedBox3f& box, const Eigen::Vector3f& position,
+                                   const Eigen::Vector3f& forward) {
+    float nearest = std::numeric_limits<float>::infinity(), farthest = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const float depth =
+            (box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)) - position)
+                .dot(forward);
+        nearest = std::min(nearest, depth);
+        farthest = std::max(farthest, depth);
+    }
+    return {nearest, farthest};
+}
+
+// From the depth camera itself: its position and axes, its field of view (unless base gives
+// one) and principal point (as a lens shift), clipping planes around the box.
+CameraDesc fromPinhole(const CameraDesc& base, const Eigen::AlignedBox3f& box, int width,
+                       int height, const Pinhole& pinhole) {
+    const Viewpoint& pose = pinhole.pose;
+    CameraDesc c = base;
+    c.automatic = false;
+    const Eigen::Vector3f forward = pose.orientation * Eigen::Vector3f(0, 0, 1);
+    c.position = pose.position;
+    c.up = pose.orientation * Eigen::Vector3f(0, -1, 0);
+    const auto [nearest, farthest] = depthRange(box, c.position, forward);
+    const float centre = (box.center() - c.position).dot(forward);
+    c.lookAt = c.position + (centre > 0 ? centre : 1.0f) * forward;
+    c.hither = std::max(1e-4f * farthest, 0.5f * nearest);
+    c.yon = 2 * farthest + 1e-3f;
+    // The grid spans columns -0.5 .. width - 0.5: tangents of width / 2 fx about the axis.
+    const double tanX = pinhole.width / (2 * pinhole.fx), tanY = pinhole.height / (2 * pinhole.fy);
+    const auto degrees = [](double tangent) { return float(2 * std::atan(tangent) / kDegrees); };
+    if (!base.angleX && !base.angleY) {
+        const double aspect = double(width) / height;
+        if (std::abs(aspect * pinhole.height / pinhole.width - 1) < 1e-3) {
+            c.angleX = degrees(tanX);  // the sensor's own image: both angles hold
+            c.angleY = degrees(tanY);
+        } else {
+            c.angleY = degrees(std::max(tanY, tanX / aspect));  // all of it, pixels square
+        }
+    }
+    // The image centre's tangents off the axis (y up), as fractions of the larger side.
+    const Camera camera(c, width, height);
+    const double larger = 2 * std::tan(0.5 * (width >= height ? camera.angleX() : camera.angleY()) *
+                                       double(kDegrees));
+    const double offX = (0.5 * (pinhole.width - 1) - pinhole.cx) / pinhole.fx;
+    const double offY = -(0.5 * (pinhole.height - 1) - pinhole.cy) / pinhole.fy;
+    c.shift = Eigen::Vector2f(float(offX / larger), float(offY / larger));
+    return c;
+}
+
+}  // namespace
+
 CameraDesc frameCamera(const CameraDesc& base, const Eigen::AlignedBox3f& box, int width,
-                       int height, const Viewpoint* sensor) {
+                       int height, const PointCloud* scan) {
+    if (scan && scan->pinhole && base.model == CameraDesc::Model::Perspective && !box.isEmpty())
+        return fromPinhole(base, box, width, height, *scan->pinhole);
     constexpr float kMargin = 1.05f;
     CameraDesc c = base;
     c.automatic = false;
     Eigen::Vector3f forward(0, 0, -1), up(0, 1, 0);
-    if (sensor && !sensor->isDefault()) {
-        forward = sensor->orientation * Eigen::Vector3f(0, 0, 1);
-        up = sensor->orientation * Eigen::Vector3f(0, -1, 0);
+    if (scan && !scan->viewpoint.isDefault()) {
+        forward = scan->viewpoint.orientation * Eigen::Vector3f(0, 0, 1);
+        up = scan->viewpoint.orientation * Eigen::Vector3f(0, -1, 0);
     }
     const Eigen::Vector3f right = forward.cross(up).normalized();
     up = right.cross(forward).normalized();

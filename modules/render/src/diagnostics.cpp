@@ -24,19 +24,17 @@ bool anySurfelInView(const RenderScene& scene, const SceneDesc& desc) {
     const CameraDesc& c = desc.camera;
     const Camera camera(c, desc.render.width, desc.render.height);
     const Eigen::Vector3f forward = (c.lookAt - c.position).normalized();
-    const Eigen::Vector3f right = forward.cross(c.up).normalized(), up = right.cross(forward);
-    const float tanX = std::tan(camera.angleX() * float(M_PI) / 360),
-                tanY = std::tan(camera.angleY() * float(M_PI) / 360);
+    const Eigen::AlignedBox2f image(
+        Eigen::Vector2f::Zero(),
+        Eigen::Vector2f(float(desc.render.width), float(desc.render.height)));
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        const Eigen::Vector3f v =
-            Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]) - c.position;
-        const float depth = v.dot(forward), r = scene.radii[i];
+        const Eigen::Map<const Eigen::Vector3f> p(&scene.positions[3 * i]);
+        const float depth = (p - c.position).dot(forward), r = scene.radii[i];
         if (depth + r < c.hither || depth - r > c.yon) continue;
         if (camera.orthographic()) return true;  // the splatting pass clips by itself
-        const float slackDepth = std::max(depth, 1e-6f);
-        if (std::abs(v.dot(right)) - r <= slackDepth * tanX &&
-            std::abs(v.dot(up)) - r <= slackDepth * tanY)
-            return true;
+        // No bounds: the surfel reaches the camera's plane, and could show anywhere.
+        const std::optional<Eigen::AlignedBox2f> bounds = camera.imageBounds(p, r);
+        if (!bounds || bounds->intersects(image)) return true;
     }
     return false;
 }

@@ -25,9 +25,8 @@ Eigen::AlignedBox3f surfelBounds(const RenderScene& scene) {
 CameraDesc automaticCamera(const SceneDesc& scene, const RenderScene& built,
                            const std::vector<PointCloud>& clouds) {
     const bool asScanned = !clouds.empty() && scene.objects.front().transform.isIdentity();
-    const Viewpoint* sensor = asScanned ? &clouds.front().viewpoint : nullptr;
     return frameCamera(scene.camera, surfelBounds(built), scene.render.width, scene.render.height,
-                       sensor);
+                       asScanned ? &clouds.front() : nullptr);
 }
 
 SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,

@@ -226,6 +226,7 @@ void Scene::updateVisible(int width, int height) {
     std::vector<double> view(camera->GetPosition(), camera->GetPosition() + 3);
     view.insert(view.end(), camera->GetFocalPoint(), camera->GetFocalPoint() + 3);
     view.insert(view.end(), camera->GetViewUp(), camera->GetViewUp() + 3);
+    view.insert(view.end(), camera->GetWindowCenter(), camera->GetWindowCenter() + 2);
     view.insert(view.end(), {camera->GetViewAngle(), camera->GetParallelScale(),
                              double(camera->GetParallelProjection()), double(width), double(height),
                              double(pointSize_)});
@@ -395,18 +396,25 @@ void Scene::resetCamera() {
         return;
     }
     // Framed as bde-render frames a scene without <camera> (render::frameCamera: from the
-    // first cloud's sensor when it has one, else down -z with y up), 30 degrees tall.
+    // first cloud's depth camera or sensor when it has one, else down -z with y up).
     Eigen::AlignedBox3f box;
     box.extend(Eigen::Vector3f(float(bounds_[0]), float(bounds_[2]), float(bounds_[4])));
     box.extend(Eigen::Vector3f(float(bounds_[1]), float(bounds_[3]), float(bounds_[5])));
-    CameraDesc base;
-    base.angleY = 30.0f;
-    const CameraDesc c = render::frameCamera(base, box, options_.width, options_.height,
-                                             &clouds_.front().source->cloud->viewpoint);
+    // The first cloud's sensor in the scene's coordinates (relative to origin_).
+    PointCloud sensor = selectPoints(*clouds_.front().source->cloud, {});
+    sensor.viewpoint.position -= origin_.cast<float>();
+    const CameraDesc c = render::frameCamera({}, box, options_.width, options_.height, &sensor);
     camera->SetFocalPoint(c.lookAt.x(), c.lookAt.y(), c.lookAt.z());
     camera->SetPosition(c.position.x(), c.position.y(), c.position.z());
     camera->SetViewUp(c.up.x(), c.up.y(), c.up.z());
-    camera->SetViewAngle(30);
+    // VTK's angle is the vertical one; its window centre moves the image in normalized
+    // device coordinates, which the lens shift gives in the image plane's units.
+    const render::Camera lens(c, options_.width, options_.height);
+    const double tanX = std::tan(lens.angleX() * M_PI / 360),
+                 tanY = std::tan(lens.angleY() * M_PI / 360);
+    const double larger = 2 * (options_.width >= options_.height ? tanX : tanY);
+    camera->SetViewAngle(lens.angleY());
+    camera->SetWindowCenter(c.shift.x() * larger / tanX, c.shift.y() * larger / tanY);
     camera->SetParallelProjection(false);
     renderer_->ResetCameraClippingRange(bounds_);  // all points, not only those drawn last
 }

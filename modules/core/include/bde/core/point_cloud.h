@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,9 @@
 #include <Eigen/Geometry>
 
 #include "bde/core/object.h"
+#include "bde/core/sensor.h"
 
 namespace bde {
-
-/// Where the sensor stood (PCD's VIEWPOINT): position and orientation in cloud coordinates.
-struct Viewpoint {
-    Eigen::Vector3f position = Eigen::Vector3f::Zero();
-    Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-    bool isDefault() const;
-};
 
 /// The grid a file stored the coordinates on: coordinate = offset + integer x scale per
 /// axis (LAS's scale factors and offsets). Kept so that writing LAS again gives back the
@@ -70,6 +65,10 @@ struct PointCloud {
     /// Organized layout (rows of a range image): width * height == size(); height 1 means
     /// unorganized.
     std::uint32_t width = 0, height = 1;
+    /// The depth camera's pinhole when the cloud was read as an organized grid that one
+    /// explains (PinholeFit); kept when invalid points are dropped and the grid with them,
+    /// so that a first look can still be the sensor's.
+    std::optional<Pinhole> pinhole;
 
     std::size_t size() const { return positions.size() / 3; }
     bool empty() const { return positions.empty(); }
@@ -90,6 +89,8 @@ struct PointCloud {
         return {positions.data(), 3, static_cast<Eigen::Index>(size())};
     }
 
+    /// Fits the cloud's pinhole (PinholeFit) if it is organized; nullopt otherwise.
+    std::optional<Pinhole> fitPinhole() const;
     /// Resizes every present attribute to n points (new entries zero).
     void resize(std::size_t n);
     /// Throws InternalError if an optional array has the wrong length, an object index is
@@ -106,12 +107,15 @@ struct PointCloud {
 bool isInvalidPoint(const PointCloud& cloud, std::size_t i);
 /// Number of points with a non-finite coordinate.
 std::size_t countInvalid(const PointCloud& cloud);
+/// Adds the points of `cloud` to `fit` as the grid's points `firstIndex` on (a chunk of a
+/// streamed grid, or the whole with 0), in cloud coordinates (origin + position).
+void addToPinholeFit(const PointCloud& cloud, std::size_t firstIndex, PinholeFit& fit);
 /// Removes points with a non-finite coordinate from every attribute, keeping the order;
 /// the cloud becomes unorganized if any was removed. Returns the number removed.
 std::size_t removeInvalidPoints(PointCloud& cloud);
 
 /// The points `which` of `cloud` (in that order, repeats allowed) with every attribute,
-/// and the cloud's origin, grid, objects and viewpoint; unorganized.
+/// and the cloud's origin, grid, objects, viewpoint and pinhole; unorganized.
 PointCloud selectPoints(const PointCloud& cloud, const std::vector<std::size_t>& which);
 
 /// Overwrites point j of `to` with every attribute of point i of `from`, which must have

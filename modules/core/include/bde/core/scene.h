@@ -28,6 +28,10 @@ struct CameraDesc {
     std::optional<float> angleX, angleY;  ///< degrees; neither given: angle_y 40
     Model model = Model::Perspective;
     float orthoWidth = 2.0f;  ///< orthographic: world units across the image
+    /// Lens shift (Blender's shift_x, shift_y): the image moves across the image plane by
+    /// these fractions of its larger side, x right and y up, while the view direction
+    /// stays; an off-centre principal point, as a depth camera's.
+    Eigen::Vector2f shift = Eigen::Vector2f::Zero();
     /// Frame the scene's surfels (render::frameCamera) instead of position / lookAt / up:
     /// no <camera> element, or auto="true" on it.
     bool automatic = false;

@@ -49,6 +49,10 @@ struct ReadReport {
     std::size_t invalidDropped = 0;  ///< points with NaN/Inf coordinates removed
     std::size_t invalidKept = 0;     ///< the same, kept because of keepInvalid
     std::vector<std::string> notes;  ///< things skipped or not representable, one line each
+    /// An organized file's pinhole (PinholeFit over its grid), fitted before invalid points
+    /// drop; the cloud read keeps it as PointCloud::pinhole. Not written to any file: it is
+    /// fitted again wherever the grid is kept (--keep-invalid).
+    std::optional<Pinhole> pinhole;
 };
 
 /// Reads a cloud from a file, or from standard input when path is "-". Throws InputError

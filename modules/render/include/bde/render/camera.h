@@ -50,16 +50,27 @@ class Camera {
     Eigen::Vector3f w_, u_, v_;  // forward, right, up (orthonormal)
     float tanX_ = 0, tanY_ = 0, angleX_ = 0, angleY_ = 0;
     float halfWidth_ = 0, halfHeight_ = 0;  // orthographic
+    float offsetX_ = 0, offsetY_ = 0;       // the lens shift (tangents, or world units)
 };
 
-/// The camera that frames a box: from the sensor when `sensor` is given and not the
-/// default (looking along its +z with its -y up, as PCL's sensors write clouds and
-/// pcl_viewer shows them), else from the +z side looking down -z with y up; placed on the
-/// line through the box's centre at the nearest distance from which all 8 corners fit in
-/// the field of view (base's angle_y, 40 degrees unless given) with a 5% margin; hither and
-/// yon around the box. Everything else of `base` is kept. The one framing rule of BDE:
-/// bde-render without <camera>, --init, bde-info's suggestion and bde-view's default.
+/// The camera that frames a box of a cloud's points: BDE's one framing rule, which
+/// bde-render without <camera>, --init, bde-info's suggestion, bde-view's default and the
+/// Python module share. Everything of `base` not named here is kept. `scan` is the cloud
+/// the box came from, as scanned (not transformed): only its viewpoint and pinhole count.
+/// - A scan with a pinhole (an organized depth image, PinholeFit) and a perspective base
+///   is seen from its depth camera: where the pinhole's pose puts it, along its +z with
+///   its -y up (as depth cameras write their images and pcl_viewer shows them), with its
+///   fields of view (both when the image has the sensor's aspect, else the one that shows
+///   all of it; base's angles win when given) and its principal point as a lens shift, so
+///   that a render at the sensor's size puts each point at its own column and row.
+/// - Otherwise the box is framed: seen along the viewpoint's +z with its -y up when the
+///   scan has a viewpoint that is not the default, else from the +z side looking down -z
+///   with y up; from the nearest distance on the line through the box's centre at which
+///   all 8 corners fit in the field of view (base's angle_y, 40 degrees unless given) with
+///   a 5% margin. An unorganized cloud's identity viewpoint says nothing of a sensor (a
+///   LAS tile lies wholly in front of its origin too, and would be seen from below).
+/// Hither and yon are set around the box.
 CameraDesc frameCamera(const CameraDesc& base, const Eigen::AlignedBox3f& box, int width,
-                       int height, const Viewpoint* sensor = nullptr);
+                       int height, const PointCloud* scan = nullptr);
 
 }  // namespace bde::render
