@@ -25,8 +25,8 @@ work=$(mktemp -d "$(dirname "$out")/.render-parts.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 tree=()
 if [ -n "${KD_TREE:-}" ]; then
-  "${bin}bde-kdbuild" -q "$scene" "$work/scene.bdt"
-  tree=(--tree "$work/scene.bdt")
+  "${bin}bde-kdbuild" -q "$scene" "$work/scene.kdt"
+  tree=(--tree "$work/scene.kdt")
 fi
 # The scene comes first: an option of several values (--passes a,b) would take it.
 # shellcheck disable=SC2086  # RENDER_OPTIONS is a list of options

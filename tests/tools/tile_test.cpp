@@ -179,14 +179,16 @@ TEST(BdeTile, WhatCannotBeMergedIsRefusedAndNothingIsWritten) {
     EXPECT_EQ(io::readCloud(out).size(), 35947u);
 }
 
-TEST(BdeTile, SplitNeedsTheNeighbourhoodAndASize) {
+TEST(BdeTile, SplitNeedsOneNeighbourhoodOrAHaloAndASize) {
     TempDir tmp;
     const std::string split = kTile + " split " + dataPath("bunny.pcd") + " " + tmp.file("t");
     for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
              {" --size 0.05", "expected the neighbourhood of the stage that follows"},
              {" --size 0 --halo 0.01", "--size: expected a tile side above 0"},
              {" --size 0.05 --halo -1", "--halo: expected a distance of 0 or more"},
-             {" --knn 16", "--size is required"}}) {
+             {" --knn 16", "--size is required"},
+             {" --size 0.05 --knn 16 --halo 0.01", "--knn excludes --halo"},
+             {" --size 0.05 --radius 0.01 --halo 0.01", "--radius excludes --halo"}}) {
         const auto r = run(split + args);
         EXPECT_EQ(r.exitCode, 1) << args << ": " << r.stderrText;
         EXPECT_NE(r.stderrText.find(expected), std::string::npos) << args << ": " << r.stderrText;

@@ -106,10 +106,14 @@ int main(int argc, char** argv) {
                   "the stage that follows takes the K nearest neighbours (bde-normals -k K): "
                   "the halo covers every point's K-th nearest")
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20).description(""));
-    s->add_option(
+    CLI::Option* knn = s->get_option("--knn");
+    CLI::Option* radius = s->add_option(
         "--radius", o.radius,
         "the stage takes the neighbours within R (bde-normals --radius R): the halo is R");
-    s->add_option("--halo", o.halo, "the halo, in cloud units, instead of --knn / --radius");
+    // A halo given with a neighbourhood would silently win over it: one or the other.
+    s->add_option("--halo", o.halo, "the halo, in cloud units, instead of --knn / --radius")
+        ->excludes(knn)
+        ->excludes(radius);
     s->add_option("--to", o.to, "the tiles' format (default: bde, exact and with every field)")
         ->check(CLI::IsMember(bde::io::formatNames()));
     s->add_option("--threads", o.threads, "threads for --knn's halo (0: all cores)")
