@@ -206,3 +206,12 @@ endif()
 find_program(BDE_PYTHON3 python3 REQUIRED)
 add_test(NAME Mutation.EveryMutantStillPlants
   COMMAND ${BDE_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/mutation_check.py --check-patterns)
+
+# README's usage of each tool and the tools' --help name the same options (the man pages
+# are made from --help); it reads every tool's --help, so it needs bde-bench and bde-view.
+if(BDE_BUILD_BENCH AND BDE_BUILD_VIEW)
+  add_test(NAME Docs.EveryOptionOfTheUsageIsInHelpAndBack
+    COMMAND ${BDE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_docs_check.py
+      ${CMAKE_BINARY_DIR}/tools ${PROJECT_SOURCE_DIR}/README.md
+      ${PROJECT_SOURCE_DIR}/docs/performance.md)
+endif()
