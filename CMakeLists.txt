@@ -17,12 +17,6 @@ include(GNUInstallDirs)
 option(BDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BDE_BUILD_BENCH "Build bde-bench" ON)
 option(BDE_BUILD_VIEW "Build the VTK viewer (modules/view, bde-view)" ON)
-# bde-bench times bde-view against pcl_viewer, and the suite runs every tool: without the
-# viewer neither can be built, so say so rather than fail half way.
-if(NOT BDE_BUILD_VIEW AND (BDE_BUILD_BENCH OR BDE_BUILD_TESTS))
-  message(FATAL_ERROR "-DBDE_BUILD_VIEW=OFF needs -DBDE_BUILD_BENCH=OFF and "
-    "-DBDE_BUILD_TESTS=OFF: bde-bench and the test suite run bde-view")
-endif()
 option(BDE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BDE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies the sanitizers)" OFF)
 option(BDE_BUILD_PYTHON "Build the Python module bde (pybind11, python/)" ON)
@@ -83,7 +77,6 @@ endif()
 if(BDE_BUILD_BENCH)
   find_package(nanoflann REQUIRED)
   find_package(embree 3 QUIET)
-  find_package(X11 REQUIRED)  # bde-bench view polls the X screen for first frames
   message(STATUS "Embree 3 for bde-bench rays: ${embree_FOUND}")
 endif()
 add_subdirectory(tools)

@@ -53,14 +53,18 @@ if(BDE_BUILD_BENCH)
     bde-bench/rays_bench.cpp
     bde-bench/scale_bench.cpp
     bde-bench/render_bench.cpp
-    bde-bench/view_bench.cpp
   )
   # The peers (PCL's kdtree, FLANN, nanoflann) are linked here and in the cross-checks only.
   target_include_directories(bde-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(bde-bench PRIVATE ${PCL_DEFINITIONS})
-  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::pcl bde::render bde::view bde_tool_common bde_warnings
-    pcl_features pcl_search pcl_segmentation pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX
-    X11::X11)
+  target_link_libraries(bde-bench PRIVATE bde::io bde::kdtree bde::normals bde::pcl bde::render bde_tool_common bde_warnings
+    pcl_features pcl_search pcl_segmentation pcl_kdtree pcl_common FLANN::FLANN lz4 nanoflann::nanoflann OpenMP::OpenMP_CXX)
+  # `bde-bench view` times bde-view, so it exists where the viewer is built.
+  if(BDE_BUILD_VIEW)
+    target_sources(bde-bench PRIVATE bde-bench/view_bench.cpp)
+    target_link_libraries(bde-bench PRIVATE bde::view X11::X11)
+    target_compile_definitions(bde-bench PRIVATE BDE_HAVE_VIEW)
+  endif()
   # Embree is the state of the art the ray cases compare against; optional.
   if(embree_FOUND)
     target_compile_definitions(bde-bench PRIVATE BDE_HAVE_EMBREE)

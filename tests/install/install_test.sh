@@ -20,8 +20,10 @@ fail() { echo "install test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install failed"; }
 
-# The tools and their man pages.
-for tool in bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile bde-view; do
+# The tools and their man pages (bde-view where the build has the viewer).
+tools="bde-convert bde-info bde-kdbuild bde-normals bde-render bde-tile"
+grep -q '^BDE_BUILD_VIEW:BOOL=ON$' "$build/CMakeCache.txt" && tools="$tools bde-view"
+for tool in $tools; do
   [ -x "$prefix/bin/$tool" ] || fail "$tool not installed"
   page="$prefix/share/man/man1/$tool.1"
   [ -s "$page" ] || fail "no man page for $tool"

@@ -134,6 +134,12 @@ TEST(Framing, TheBundledTableScanIsSeenFromItsCamera) {
     EXPECT_EQ(c.position, Eigen::Vector3f::Zero());
     EXPECT_TRUE((c.lookAt - c.position).normalized().isApprox(Eigen::Vector3f(0, 0, 1)));
     EXPECT_TRUE(c.up.isApprox(Eigen::Vector3f(0, -1, 0)));
+    // An orthographic camera frames the box, along the depth camera's axes too.
+    CameraDesc orthographic;
+    orthographic.model = CameraDesc::Model::Orthographic;
+    const CameraDesc o = frameCamera(orthographic, cloud.bounds(), 640, 480, &cloud);
+    EXPECT_TRUE((o.lookAt - o.position).normalized().isApprox(Eigen::Vector3f(0, 0, 1)));
+    EXPECT_TRUE(o.up.isApprox(Eigen::Vector3f(0, -1, 0), 1e-5f));
 }
 
 TEST(Framing, AnUnlitRenderOfTheTableScanAtItsSizeIsItsDepthImage) {

@@ -2,6 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What the README promises of every tool: -q, one-line errors with exit 1 for bad options
 // (PCL-style single-dash options answered with the right spelling), and - for output.
+#include <string>
+#include <vector>
+
 #include "test_support.h"
 
 namespace bde {
@@ -12,12 +15,18 @@ using test::run;
 using test::TempDir;
 using test::toolPath;
 
-const char* const kTools[] = {"bde-convert", "bde-info", "bde-normals", "bde-kdbuild",
-                              "bde-render",  "bde-view", "bde-bench", "bde-tile"};
+// Every tool built: bde-view and bde-bench where their options built them.
+const std::vector<std::string> kTools = [] {
+    std::vector<std::string> tools = {"bde-convert", "bde-info",   "bde-normals",
+                                      "bde-kdbuild", "bde-render", "bde-tile"};
+    if (BDE_BUILD_VIEW) tools.push_back("bde-view");
+    if (BDE_BUILD_BENCH) tools.push_back("bde-bench");
+    return tools;
+}();
 
 TEST(ToolConventions, EveryToolTakesQuiet) {
-    for (const char* tool : kTools) {
-        if (std::string(tool) == "bde-bench") continue;  // its report is its product
+    for (const std::string& tool : kTools) {
+        if (tool == "bde-bench") continue;  // its report is its product
         auto r = run(toolPath(tool) + " --help");
         EXPECT_EQ(r.exitCode, 0) << tool;
         EXPECT_NE(r.stdoutText.find("-q,--quiet"), std::string::npos) << tool << " has no -q";
@@ -28,13 +37,13 @@ TEST(ToolConventions, EveryToolTakesQuiet) {
 }
 
 TEST(ToolConventions, AnUnknownOptionIsOneLineAndExitOne) {
-    for (const char* tool : kTools) {
+    for (const std::string& tool : kTools) {
         auto r = run(toolPath(tool) + " --no-such-option");
         EXPECT_EQ(r.exitCode, 1) << tool;
         EXPECT_EQ(std::count(r.stderrText.begin(), r.stderrText.end(), '\n'), 1)
             << tool << ": " << r.stderrText;
-        EXPECT_EQ(r.stderrText.rfind(std::string(tool) + ": error: ", 0), 0u) << r.stderrText;
-        EXPECT_NE(r.stderrText.find("(see " + std::string(tool) + " --help)"), std::string::npos)
+        EXPECT_EQ(r.stderrText.rfind(tool + ": error: ", 0), 0u) << r.stderrText;
+        EXPECT_NE(r.stderrText.find("(see " + tool + " --help)"), std::string::npos)
             << r.stderrText;
     }
 }
@@ -126,7 +135,8 @@ TEST(ToolConventions, NonFiniteLengthsAndListsAreRefusedBeforeAnyWork) {
     const std::string cloud = dataPath("bunny.pcd"), out = " " + tmp.file("o.ply");
     struct Case {
         std::string command, message;
-    } cases[] = {
+    };
+    std::vector<Case> cases = {
         {"bde-normals " + cloud + out + " --viewpoint 1,nan,2",
          "--viewpoint: expected three finite numbers"},
         {"bde-normals " + cloud + out + " --radius nan", "the radius must be positive"},
@@ -141,6 +151,8 @@ TEST(ToolConventions, NonFiniteLengthsAndListsAreRefusedBeforeAnyWork) {
         {"bde-kdbuild " + cloud + " " + tmp.file("t.kdt") + " --max-depth 1000",
          "the maximum depth must be at most 60"},
         {"bde-convert " + cloud + out + " --encoding foo", "--encoding: foo not in"},
+    };
+    const std::vector<Case> viewCases = {
         {"bde-view " + cloud + " --point-size -3 --screenshot " + tmp.file("v.png"),
          "--point-size: expected 1 to 64 pixels"},
         {"bde-view " + cloud + " --camera 1,2 --screenshot " + tmp.file("v.png"),
@@ -156,6 +168,7 @@ TEST(ToolConventions, NonFiniteLengthsAndListsAreRefusedBeforeAnyWork) {
         {"bde-view " + cloud + " --background 2,0,0 --screenshot " + tmp.file("v.png"),
          "--background: expected R,G,B in 0..1"},
     };
+    if (BDE_BUILD_VIEW) cases.insert(cases.end(), viewCases.begin(), viewCases.end());
     for (const Case& c : cases) {
         SCOPED_TRACE(c.command);
         auto r = run(toolPath(c.command.substr(0, c.command.find(' '))) +

@@ -13,7 +13,9 @@
 #include "render_bench.h"
 #include "scale_bench.h"
 #include "tool_main.h"
+#ifdef BDE_HAVE_VIEW
 #include "view_bench.h"
+#endif
 
 namespace {
 
@@ -31,7 +33,9 @@ struct Benches {
     bench::ConvergeBenchOptions converge;
     bool converging = false;  // render --converge
     bench::RaysBenchOptions rays;
+#ifdef BDE_HAVE_VIEW
     bench::ViewBenchOptions view;
+#endif
     bench::ScaleBenchOptions scale;
     CLI::App *convertCmd = nullptr, *knnCmd = nullptr, *normalsCmd = nullptr, *renderCmd = nullptr,
              *raysCmd = nullptr, *viewCmd = nullptr, *scaleCmd = nullptr;
@@ -141,6 +145,7 @@ void addRays(CLI::App& app, Benches& b) {
     addJson(c, b);
 }
 
+#ifdef BDE_HAVE_VIEW
 void addView(CLI::App& app, Benches& b) {
     b.view.toolsDir = BDE_TOOLS_DIR;
     CLI::App* c = b.viewCmd = app.add_subcommand(
@@ -150,6 +155,7 @@ void addView(CLI::App& app, Benches& b) {
     c->add_flag("!--no-peer", b.view.peer, "skip pcl_viewer");
     addJson(c, b);
 }
+#endif
 
 void addScale(CLI::App& app, Benches& b) {
     b.scale.toolsDir = BDE_TOOLS_DIR;
@@ -179,7 +185,15 @@ std::vector<bench::Result> runParsed(Benches& b) {
         return bench::runConvergeBench(b.converge);
     }
     if (b.renderCmd->parsed()) return bench::runRenderBench(b.render);
-    if (b.viewCmd->parsed()) return bench::runViewBench(b.view);
+    if (b.viewCmd->parsed()) {
+#ifdef BDE_HAVE_VIEW
+        return bench::runViewBench(b.view);
+#else
+        throw bde::UsageError(
+            "view: this bde-bench was built without the viewer "
+            "(-DBDE_BUILD_VIEW=OFF)");
+#endif
+    }
     if (b.scaleCmd->parsed()) return bench::runScaleBench(b.scale);
     return {};
 }
@@ -198,7 +212,11 @@ int main(int argc, char** argv) {
     addNormals(app, b);
     addRender(app, b);
     addRays(app, b);
+#ifdef BDE_HAVE_VIEW
     addView(app, b);
+#else
+    b.viewCmd = app.add_subcommand("view", "bde-view against pcl_viewer: not in this build");
+#endif
     addScale(app, b);
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         const std::vector<bench::Result> results = runParsed(b);

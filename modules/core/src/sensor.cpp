@@ -43,7 +43,7 @@ void PinholeFit::add(std::size_t index, const Eigen::Vector3d& point) {
     if (posed_) add(*posed_, index, point);
 }
 
-void PinholeFit::add(Frame& frame, std::size_t index, const Eigen::Vector3d& point) const {
+void PinholeFit::add(Frame& frame, std::size_t index, const Eigen::Vector3d& point) {
     const Eigen::Vector3d p = frame.toFrame * (point - frame.pose.position.cast<double>());
     if (!(p.z() > 0)) {
         frame.behind = true;

@@ -164,10 +164,15 @@ CameraDesc frameCamera(const CameraDesc& base, const Eigen::AlignedBox3f& box, i
     constexpr float kMargin = 1.05f;
     CameraDesc c = base;
     c.automatic = false;
+    // The sensor's axes: a depth camera's (an orthographic base), else a viewpoint's.
     Eigen::Vector3f forward(0, 0, -1), up(0, 1, 0);
-    if (scan && !scan->viewpoint.isDefault()) {
-        forward = scan->viewpoint.orientation * Eigen::Vector3f(0, 0, 1);
-        up = scan->viewpoint.orientation * Eigen::Vector3f(0, -1, 0);
+    const Viewpoint* sensor = !scan                         ? nullptr
+                              : scan->pinhole               ? &scan->pinhole->pose
+                              : scan->viewpoint.isDefault() ? nullptr
+                                                            : &scan->viewpoint;
+    if (sensor) {
+        forward = sensor->orientation * Eigen::Vector3f(0, 0, 1);
+        up = sensor->orientation * Eigen::Vector3f(0, -1, 0);
     }
     const Eigen::Vector3f right = forward.cross(up).normalized();
     up = right.cross(forward).normalized();

@@ -70,7 +70,7 @@ class PinholeFit {
         bool behind = false;
         Line column, row;
     };
-    void add(Frame& frame, std::size_t index, const Eigen::Vector3d& point) const;
+    void add(Frame& frame, std::size_t index, const Eigen::Vector3d& point);
     std::optional<Pinhole> result(const Frame& frame) const;
 
     std::uint32_t width_, height_;

@@ -63,8 +63,9 @@ class Camera {
 ///   fields of view (both when the image has the sensor's aspect, else the one that shows
 ///   all of it; base's angles win when given) and its principal point as a lens shift, so
 ///   that a render at the sensor's size puts each point at its own column and row.
-/// - Otherwise the box is framed: seen along the viewpoint's +z with its -y up when the
-///   scan has a viewpoint that is not the default, else from the +z side looking down -z
+/// - Otherwise the box is framed: seen along the depth camera's +z with its -y up (an
+///   orthographic base), or the viewpoint's when the scan has one that is not the
+///   default, else from the +z side looking down -z
 ///   with y up; from the nearest distance on the line through the box's centre at which
 ///   all 8 corners fit in the field of view (base's angle_y, 40 degrees unless given) with
 ///   a 5% margin. An unorganized cloud's identity viewpoint says nothing of a sensor (a
