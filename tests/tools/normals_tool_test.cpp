@@ -118,6 +118,41 @@ TEST(BdeNormals, BackendsAgreeAndComparisonsReport) {
     EXPECT_NE(r.stderrText.find("time: ours"), std::string::npos);
 }
 
+// A reference that holds none of the cloud's points: exit 2 naming it, no output, with
+// and without -q (a comparison of nothing would read as perfect agreement).
+TEST(BdeNormals, ACompareWithNoPointInCommonIsAnError) {
+    TempDir tmp;
+    PointCloud far = io::readCloud(dataPath("bunny.pcd"));
+    for (std::size_t i = 0; i < far.size(); ++i) far.positions[3 * i] += 10;
+    far.normals.assign(3 * far.size(), 0.0f);
+    io::writeCloud(far, tmp.file("far.ply"));
+    for (const std::string quiet : {"", " -q"}) {
+        const auto r = run(kNormals + " " + dataPath("bunny.pcd") + " " + tmp.file("o.ply") +
+                           " --compare " + tmp.file("far.ply") + quiet);
+        EXPECT_EQ(r.exitCode, 2) << r.stderrText;
+        EXPECT_EQ(r.stderrText, "bde-normals: error: " + tmp.file("far.ply") +
+                                    ": none of its points is at one of the cloud's 397: nothing "
+                                    "to compare (--compare needs the same points)\n");
+        EXPECT_EQ(tmp.entries(), std::vector<std::string>{"far.ply"});
+    }
+}
+
+// A file of no point (a comment alone) through every backend and the PCL comparison: an
+// empty cloud out, exit 0 (FLANN's index crashed on no points).
+TEST(BdeNormals, ACloudOfNoPointGivesAnEmptyCloudThroughEveryBackend) {
+    TempDir tmp;
+    test::writeText(tmp.file("empty.xyz"), "# only a comment\n");
+    for (const std::string options : {"--backend kdtree", "--backend flann", "--backend brute",
+                                      "--compare-pcl", "--orient mst"}) {
+        SCOPED_TRACE(options);
+        std::filesystem::remove(tmp.file("o.ply"));
+        const auto r = run(kNormals + " " + tmp.file("empty.xyz") + " " + tmp.file("o.ply") + " " +
+                           options + " -q");
+        ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_EQ(io::readCloud(tmp.file("o.ply")).size(), 0u);
+    }
+}
+
 TEST(BdeNormals, ASavedPointTreeGivesTheSameNormals) {
     TempDir tmp;
     const std::string in = dataPath("bun_zipper_res3.ply");

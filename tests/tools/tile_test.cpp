@@ -188,12 +188,25 @@ TEST(BdeTile, SplitNeedsOneNeighbourhoodOrAHaloAndASize) {
              {" --size 0.05 --halo -1", "--halo: expected a distance of 0 or more"},
              {" --knn 16", "--size is required"},
              {" --size 0.05 --knn 16 --halo 0.01", "--knn excludes --halo"},
-             {" --size 0.05 --radius 0.01 --halo 0.01", "--radius excludes --halo"}}) {
+             {" --size 0.05 --radius 0.01 --halo 0.01", "--radius excludes --halo"},
+             {" --size 0.05 --radius 0", "--radius: expected a positive distance"},
+             {" --size 0.05 --radius -1", "--radius: expected a positive distance"},
+             {" --size 0.05 --radius nan", "--radius: expected a positive distance"},
+             {" --size 1e-20 --halo 0.01",
+              "--size 1e-20 makes 1.54e+19 x 1.47e+19 tiles: expected at most 10 million"}}) {
         const auto r = run(split + args);
         EXPECT_EQ(r.exitCode, 1) << args << ": " << r.stderrText;
         EXPECT_NE(r.stderrText.find(expected), std::string::npos) << args << ": " << r.stderrText;
         EXPECT_FALSE(std::filesystem::exists(tmp.file("t/tiles.txt"))) << args;
     }
+    // A file where the folder should be: refused before the work, the file untouched.
+    test::writeText(tmp.file("afile"), "mine");
+    const auto r = run(kTile + " split " + dataPath("bunny.pcd") + " " + tmp.file("afile") +
+                       " --size 0.05 --halo 0.01");
+    EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+    EXPECT_EQ(r.stderrText, "bde-tile: error: DIR: " + tmp.file("afile") +
+                                " is a file, expected a folder for the tiles\n");
+    EXPECT_EQ(test::readText(tmp.file("afile")), "mine");
 }
 
 }  // namespace

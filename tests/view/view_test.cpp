@@ -361,7 +361,21 @@ TEST(BdeView, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(test::run(kView + " " + test::dataPath("bunny.pcd") + " --size 10" + out).exitCode,
               1);
     EXPECT_EQ(test::run(kView + " - - " + out).exitCode, 1);
-    EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"empty.xyz", "garbage.xyz"}));
+    // A reference that holds none of the cloud's points: an error, not a perfect score.
+    PointCloud near = patches(), far = patches();
+    near.normals.assign(3 * near.size(), 0.0f);
+    for (std::size_t i = 0; i < far.size(); ++i) far.positions[3 * i + 2] = 5;
+    far.normals = near.normals;
+    io::writeCloud(near, tmp.file("near.ply"));
+    io::writeCloud(far, tmp.file("far.ply"));
+    r = test::run(kView + " " + tmp.file("near.ply") + " --compare " + tmp.file("far.ply") + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-view: error: " + tmp.file("far.ply") +
+                                ": none of its points is at one of " + tmp.file("near.ply") +
+                                "'s " + std::to_string(near.size()) +
+                                ": nothing to compare (--compare needs the same points)\n");
+    EXPECT_EQ(tmp.entries(),
+              (std::vector<std::string>{"empty.xyz", "far.ply", "garbage.xyz", "near.ply"}));
 }
 
 TEST(BdeView, WithoutADisplayOneLineAndExitTwo) {

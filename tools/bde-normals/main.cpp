@@ -208,7 +208,8 @@ void run(const Options& o) {
     cloud.normals = std::move(result.normals);
     cloud.curvature = std::move(result.curvature);
     // The output goes last, once every comparison has run: a failure leaves no file.
-    if (!o.quiet) printReport(o, options, cloud, reference, summary);
+    if (!o.compare.empty()) matchReference(cloud, reference, o.compare, summary);
+    if (!o.quiet) printReport(o, options, cloud, summary);
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);
     w.progress = bars.phase("writing");

@@ -48,13 +48,14 @@ void computeFlannNeighbours(const std::vector<float>& xyz, std::size_t k, float 
                             std::vector<std::size_t>& offsets,
                             std::vector<std::uint32_t>& neighbours) {
     const std::size_t n = xyz.size() / 3;
+    offsets.assign(1, 0);
+    neighbours.clear();
+    if (n == 0) return;  // FLANN's index crashes on no points
     flann::Matrix<float> data(const_cast<float*>(xyz.data()), n, 3);
     flann::Index<flann::L2_Simple<float>> index(data, flann::KDTreeSingleIndexParams(10));
     index.buildIndex();
     flann::SearchParams params(-1);
     params.cores = threads;
-    offsets.assign(1, 0);
-    neighbours.clear();
     if (k > 0) {
         std::vector<int> idx(n * k);
         std::vector<float> d(n * k);

@@ -50,21 +50,23 @@ void warnMostlyNaN(const bde::PointCloud& cloud, const bde::normals::NormalOptio
                  kTool, failed, cloud.size(), why.c_str(), spacing, 4 * spacing);
 }
 
-// Reference normals for our points, matched by position (a reference point within a
-// millionth of the cloud's size); unmatched points get NaN.
-std::vector<float> matchedReference(const bde::PointCloud& cloud, const bde::PointCloud& ref,
-                                    std::size_t& matched) {
-    return bde::normals::matchNormalsByPosition(
-        cloud.positions.data(), cloud.size(), ref.positions.data(), ref.normals.data(), ref.size(),
-        1e-6f * cloud.bounds().diagonal().norm(), matched);
-}
-
 // The summary, the warnings and the comparisons with --compare and --compare-pcl.
 }  // namespace
 
+void matchReference(const bde::PointCloud& cloud, const bde::PointCloud& reference,
+                    const std::string& referencePath, RunSummary& run) {
+    run.reference = bde::normals::matchNormalsByPosition(
+        cloud.positions.data(), cloud.size(), reference.positions.data(), reference.normals.data(),
+        reference.size(), 1e-6f * cloud.bounds().diagonal().norm(), run.matched);
+    if (run.matched == 0 && !cloud.empty())
+        throw bde::InputError(bde::inFile(referencePath),
+                              "none of its points is at one of the cloud's " +
+                                  std::to_string(cloud.size()) +
+                                  ": nothing to compare (--compare needs the same points)");
+}
+
 void printReport(const Options& o, const bde::normals::NormalOptions& options,
-                 const bde::PointCloud& cloud, const bde::PointCloud& reference,
-                 const RunSummary& run) {
+                 const bde::PointCloud& cloud, const RunSummary& run) {
     const std::size_t failed = run.failed;
     const double estimateSeconds = run.estimateSeconds;
     const std::size_t n = cloud.size();
@@ -80,12 +82,11 @@ void printReport(const Options& o, const bde::normals::NormalOptions& options,
     if (failed * 2 > n) warnMostlyNaN(cloud, options, failed);
 
     if (!o.compare.empty()) {
-        std::size_t matched = 0;
-        std::vector<float> ref = matchedReference(cloud, reference, matched);
         std::fprintf(stderr, "%s: %s: %zu of %zu points matched by position\n", kTool,
-                     o.compare.c_str(), matched, n);
-        printStatistics(("against " + o.compare).c_str(),
-                        bde::normals::compareNormals(cloud.normals.data(), ref.data(), n));
+                     o.compare.c_str(), run.matched, n);
+        printStatistics(
+            ("against " + o.compare).c_str(),
+            bde::normals::compareNormals(cloud.normals.data(), run.reference.data(), n));
     }
     if (o.comparePcl) {
         if (options.weightExponent != 0 || options.centering != bde::normals::Centering::Centroid ||

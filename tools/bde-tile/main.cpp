@@ -3,7 +3,9 @@
 // bde-tile: a cloud into spatial tiles with halos, each an independent job's input, and
 // the processed tiles' cores back into one cloud in the original order (tiles.h).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -49,6 +51,11 @@ std::string setHalo(const Options& o, const bde::PointCloud& cloud, bde::tool::S
 }
 
 void split(const Options& o) {
+    // What would fail after the work, refused before it.
+    if (o.radius && !(*o.radius > 0 && std::isfinite(*o.radius)))
+        throw bde::UsageError("--radius: expected a positive distance");
+    if (std::filesystem::exists(o.dir) && !std::filesystem::is_directory(o.dir))
+        throw bde::UsageError("DIR: " + o.dir + " is a file, expected a folder for the tiles");
     bde::io::ReadReport read;
     const bde::PointCloud cloud = bde::io::readCloud(o.input, {}, &read);
     const std::size_t dropped = read.invalidDropped;

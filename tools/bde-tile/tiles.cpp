@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -48,11 +49,18 @@ Grid gridOver(const PointCloud& cloud, double size) {
     g.x0 = box.min().x();
     g.y0 = box.min().y();
     g.size = size;
-    g.nx = long(std::floor((double(box.max().x()) - g.x0) / size)) + 1;
-    g.ny = long(std::floor((double(box.max().y()) - g.y0) / size)) + 1;
-    if (double(g.nx) * double(g.ny) > 1e7)
-        throw UsageError("--size " + std::to_string(size) + " makes " + std::to_string(g.nx) +
-                         " x " + std::to_string(g.ny) + " tiles: expected at most 10 million");
+    // Counted in double first: a tiny size would overflow a long.
+    const double nx = std::floor((double(box.max().x()) - g.x0) / size) + 1;
+    const double ny = std::floor((double(box.max().y()) - g.y0) / size) + 1;
+    if (!(nx * ny <= 1e7)) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "--size %g makes %.3g x %.3g tiles: expected at most 10 million", size, nx,
+                      ny);
+        throw UsageError(text);
+    }
+    g.nx = long(nx);
+    g.ny = long(ny);
     return g;
 }
 

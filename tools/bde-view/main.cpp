@@ -197,6 +197,11 @@ void compareWithReference(const std::string& refPath, std::vector<bde::PointClou
         const std::vector<float> refNormals = bde::normals::matchNormalsByPosition(
             cloud.positions.data(), cloud.size(), ref.positions.data(), ref.normals.data(),
             ref.size(), 1e-6f * cloud.bounds().diagonal().norm(), matched);
+        if (matched == 0)  // an error of nothing would read as perfect agreement
+            throw bde::InputError(bde::inFile(refPath),
+                                  "none of its points is at one of " + views[k].name + "'s " +
+                                      std::to_string(cloud.size()) +
+                                      ": nothing to compare (--compare needs the same points)");
         views[k].errorDegrees =
             bde::normals::anglesDegrees(cloud.normals.data(), refNormals.data(), cloud.size());
         if (quiet) continue;
