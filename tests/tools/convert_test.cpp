@@ -68,6 +68,40 @@ TEST(BdeConvert, FromStdinToStdoutEveryFormatGetsTheBytesAFileGets) {
     EXPECT_EQ(test::readText(tmp.file("memory.ply")), test::readText(tmp.file("file.ply")));
 }
 
+// A cloud with objects written as every format that keeps an object index reads back, by
+// bde-info and bde-convert (streamed or whole), with the same index and as many objects
+// (named by number); a negative index in a file is refused naming the point.
+TEST(BdeConvert, ObjectsWrittenToEveryFormatReadBack) {
+    TempDir tmp;
+    const PointCloud original = io::readCloud(dataPath("example_v2.bde"));
+    ASSERT_EQ(original.objects.size(), 2u);
+    for (const std::string out : {"o.pcd", "o.ply", "ascii.pcd", "ascii.ply"}) {
+        SCOPED_TRACE(out);
+        const std::string encoding = out.rfind("ascii", 0) == 0 ? " --ascii" : "";
+        ASSERT_EQ(run(kConvert + " " + dataPath("example_v2.bde") + " " + tmp.file(out) + encoding +
+                      " -q")
+                      .exitCode,
+                  0);
+        const auto info = run(kInfo + " " + tmp.file(out));
+        ASSERT_EQ(info.exitCode, 0) << info.stderrText;
+        EXPECT_NE(info.stdoutText.find("objects:   2"), std::string::npos) << info.stdoutText;
+        ASSERT_EQ(run(kConvert + " " + tmp.file(out) + " " + tmp.file("back.bde") + " -q").exitCode,
+                  0);
+        const PointCloud back = io::readCloud(tmp.file("back.bde"));
+        EXPECT_EQ(back.objectIndex, original.objectIndex);
+        ASSERT_EQ(back.objects.size(), 2u);
+        EXPECT_EQ(back.objects[1].name, "object 1");
+    }
+    test::writeText(tmp.file("negative.ply"),
+                    "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float "
+                    "y\nproperty float z\nproperty int object\nend_header\n0 0 0 0\n1 1 1 -1\n");
+    const auto r = run(kInfo + " " + tmp.file("negative.ply"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-info: error: " + tmp.file("negative.ply") +
+                                ": line 10: point 2: object: expected a non-negative object "
+                                "index, found -1\n");
+}
+
 TEST(BdeConvert, StdoutDefaultsToBdeAscii) {
     auto r = run(kConvert + " " + dataPath("bunny.pcd") + " - -q");
     ASSERT_EQ(r.exitCode, 0);

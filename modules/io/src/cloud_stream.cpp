@@ -116,7 +116,8 @@ class ChunkPass {
         if (pinhole_) addToPinholeFit(chunk, report_.pointsRead, *pinhole_);
         report_.pointsRead += chunk.size();
         detail::keepOrDropInvalid(chunk, keepInvalid_, report_);
-        chunk.validate();
+        // An object index is named over the whole file only, which is then read whole.
+        if (!chunk.hasObjectIndex()) chunk.validate();
         kept_ += chunk.size();
         return more;
     }

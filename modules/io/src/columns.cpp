@@ -360,7 +360,9 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
                 b.bytes[b.stride * i] = static_cast<std::uint8_t>(v);
                 break;
             case Binding::Kind::UInt:
-                if (v < 0) text.failExpected(pointField(b), "a non-negative object index");
+                if (v < 0)  // the value is read: name it, not the token after it
+                    text.fail(pointField(b),
+                              "expected a non-negative object index, found " + std::to_string(v));
                 b.uints[i] = static_cast<std::uint32_t>(v);
                 break;
             case Binding::Kind::Float:
