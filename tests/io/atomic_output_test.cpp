@@ -58,6 +58,25 @@ TEST(AtomicOutput, UncommittedOutputLeavesTheOldFile) {
     EXPECT_EQ(tmp.entries(), std::vector<std::string>{"out.pcd"});
 }
 
+// checkOutputPath refuses what opening would, and changes nothing, whatever the path is.
+TEST(AtomicOutput, CheckingAnOutputPathChangesNothingThere) {
+    test::TempDir tmp;
+    const std::string path = tmp.file("out.pcd");
+    checkOutputPath(path);  // nothing there yet: nothing made
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
+    test::writeText(path, "precious");
+    checkOutputPath(path);
+    EXPECT_EQ(test::readText(path), "precious");
+    EXPECT_THROW(checkOutputPath(tmp.file("missing/out.pcd")), UsageError);
+    std::filesystem::create_directory(tmp.file("folder"));
+    EXPECT_THROW(checkOutputPath(tmp.file("folder")), UsageError);
+    // A FIFO is not opened (that would wait for a reader).
+    ASSERT_EQ(::mkfifo(tmp.file("fifo").c_str(), 0600), 0);
+    checkOutputPath(tmp.file("fifo"));
+    checkOutputPath("-");
+    EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"fifo", "folder", "out.pcd"}));
+}
+
 TEST(AtomicOutput, FollowsASymlinkChainAndKeepsTheLinks) {
     test::TempDir tmp;
     ASSERT_EQ(::mkdir(tmp.file("real").c_str(), 0755), 0);

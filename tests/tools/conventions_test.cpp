@@ -61,6 +61,33 @@ TEST(ToolConventions, PclStyleSingleDashOptionsAreAnsweredWithTwoDashes) {
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
 }
 
+// An output in a folder that does not exist is refused before the work (no progress line,
+// nothing read or computed), one line, exit 1, for every tool that writes a file.
+TEST(ToolConventions, AnOutputThatCannotBeWrittenIsRefusedBeforeTheWork) {
+    TempDir tmp;
+    const std::string cloud = dataPath("bunny.pcd"), bad = tmp.file("nodir/out");
+    const std::string progress = " --progress=lines";  // bde-tile has no progress to show
+    test::writeText(tmp.file("s.xml"), R"(<scene><render width="8" height="8"/><data d_path=")" +
+                                           cloud + R"("/></scene>)");
+    ASSERT_EQ(run(toolPath("bde-tile") + " split " + cloud + " " + tmp.file("tiles") +
+                  " --size 0.05 --halo 0.01 -q")
+                  .exitCode,
+              0);
+    for (const auto& [command, output] : std::vector<std::pair<std::string, std::string>>{
+             {"bde-convert " + cloud + " " + bad + ".ply" + progress, bad + ".ply"},
+             {"bde-normals " + cloud + " " + bad + ".ply" + progress, bad + ".ply"},
+             {"bde-kdbuild " + cloud + " " + bad + ".kdt" + progress, bad + ".kdt"},
+             {"bde-render " + tmp.file("s.xml") + " -o " + bad + ".png" + progress, bad + ".png"},
+             {"bde-tile merge " + tmp.file("tiles") + " " + bad + ".ply", bad + ".ply"}}) {
+        SCOPED_TRACE(command);
+        const auto r =
+            run(toolPath(command.substr(0, command.find(' '))) + command.substr(command.find(' ')));
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_EQ(r.stderrText, command.substr(0, command.find(' ')) + ": error: " + output +
+                                    ": cannot create output file: No such file or directory\n");
+    }
+}
+
 TEST(ToolConventions, BdeRenderWritesItsImageToStandardOutput) {
     TempDir tmp;
     test::writeText(

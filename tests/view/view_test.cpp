@@ -361,6 +361,12 @@ TEST(BdeView, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(test::run(kView + " " + test::dataPath("bunny.pcd") + " --size 10" + out).exitCode,
               1);
     EXPECT_EQ(test::run(kView + " - - " + out).exitCode, 1);
+    // A screenshot that cannot be written: refused before the cloud is read.
+    r = test::run(kView + " " + test::dataPath("bunny.pcd") + " --screenshot " +
+                  tmp.file("nodir/x.png"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.stderrText, "bde-view: error: " + tmp.file("nodir/x.png") +
+                                ": cannot create output file: No such file or directory\n");
     // A reference that holds none of the cloud's points: an error, not a perfect score.
     PointCloud near = patches(), far = patches();
     near.normals.assign(3 * near.size(), 0.0f);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/cloud_stream.h"
 
@@ -80,6 +81,7 @@ void run(const Options& o) {
     w.format = outFormat;
     w.encoding = validate(o, outFormat);
     w.progress = bars.phase("writing");
+    checkOutputPath(o.output);  // before the work (a whole cloud's read), not after it
 
     ReadOptions r;
     if (!o.from.empty()) r.format = parseFormat(o.from);

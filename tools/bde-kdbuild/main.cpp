@@ -177,6 +177,7 @@ void run(const Options& o) {
     if (!o.check.empty()) return check(o);
     if (o.input.empty() || o.output.empty())
         throw bde::UsageError("expected IN and -o TREE (or --check TREE)");
+    bde::io::checkOutputPath(o.output);  // before the work, not after it
     if (o.points) return buildPoints(o);
     const std::optional<float> radius = parseRadius(o.radius);
     const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);

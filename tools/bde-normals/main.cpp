@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "bde/core/timing.h"
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/kdtree/point_tree.h"
@@ -184,6 +185,7 @@ void orient(const Options& o, const bde::PointCloud& cloud, const bde::kdtree::P
 
 void run(const Options& o) {
     const bde::normals::NormalOptions options = validate(o);
+    bde::io::checkOutputPath(o.output);  // before the work, not after it
     if (o.comparePcl || o.backend == "flann") bde::tool::loadPclPeer();
     const ProgressBars bars = progressBars(kTool, o.progress, o.quiet);
     bde::io::ReadOptions r;

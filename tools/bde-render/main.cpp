@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/io/image_io.h"
@@ -107,6 +108,7 @@ void checkPassesFormat(const std::string& format, bool passes, bool half,
 void mergeParts(const Options& o) {
     if (o.output.empty()) throw bde::UsageError("--merge: expected -o OUT.png|OUT.pfm|OUT.exr");
     const std::string format = imageFormat(o.format, o.output);
+    bde::io::checkOutputPath(o.output);  // before the work, not after it
     bde::tool::MergedImage merged = bde::tool::mergeParts(o.inputs);
     const bde::tool::PartSettings& s = merged.settings;
     checkPassesFormat(format, !s.passes.empty(), s.half, o.output);
@@ -207,6 +209,7 @@ void run(const Options& o) {
     const std::optional<bde::PixelRect> part = partToRender(o, scene, format);
     if (!part)
         checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
+    bde::io::checkOutputPath(output);  // before the render, not after it
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bde/core/point_cloud.h"
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 
 #include "tiles.h"
@@ -79,6 +80,7 @@ void split(const Options& o) {
 }
 
 void merge(const Options& o) {
+    bde::io::checkOutputPath(o.output);  // before the work, not after it
     const bde::PointCloud merged = bde::tool::mergeTiles(o.dir);
     bde::io::WriteOptions w;
     if (!o.to.empty()) w.format = bde::io::parseFormat(o.to);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
@@ -221,6 +222,7 @@ void run(const Options& o) {
     if (!o.cameraFrom.empty()) cameraFromScene(o.cameraFrom, !o.size.empty(), v);
     // Before any reading: without a display VTK aborts, and a big cloud takes a while.
     bde::view::requireDisplay();
+    if (!o.screenshot.empty()) bde::io::checkOutputPath(o.screenshot);
 
     std::vector<bde::PointCloud> clouds;
     clouds.reserve(o.clouds.size());  // the views point into it

@@ -177,6 +177,15 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     }
 }
 
+void checkOutputPath(const std::string& path) {
+    if (path == "-") return;
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return;
+    // The temporary file beside the target is made and removed again: every check the real
+    // output makes, and the path left as it was.
+    const AtomicOutput probe(path);
+}
+
 void AtomicOutput::write(std::string_view bytes) {
     if (!writeAll(fd_, bytes))
         throw InternalError((path_ == "-" ? std::string("<stdout>") : path_) +

@@ -65,6 +65,12 @@ class AtomicOutput {
     bool committed_ = false;
 };
 
+/// Throws the UsageError that opening an AtomicOutput at `path` would (a missing folder,
+/// no permission, a directory, a file with other hard links), changing nothing there: for
+/// tools to refuse a bad output path before their work, not after it. Standard output,
+/// devices, FIFOs and sockets are not opened (a FIFO would block for a reader).
+void checkOutputPath(const std::string& path);
+
 /// Installs handlers for every catchable signal whose default ends the process (INT, TERM,
 /// HUP, QUIT, USR1, USR2, ALRM, PIPE, XFSZ) that remove the temporary files of every
 /// AtomicOutput still open, then end the process by the same signal; and does the same
