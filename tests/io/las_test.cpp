@@ -325,6 +325,17 @@ TEST(Las, BadHeadersAreRefusedNamingTheField) {
     expectRefused(good.substr(0, good.size() - 5),
                   "declares 10 points of 28 bytes, the file ends after 9");
     expectRefused(patched(24, "\x02"), "version: LAS version 2.2, expected 1.0 to 1.4");
+    // Read as LAS when it is not one (--from las): its signature says so, not its version.
+    ReadOptions asLas;
+    asLas.format = Format::Las;
+    try {
+        readCloudFromMemory(patched(0, "PCDx"), "b.las", asLas);
+        ADD_FAILURE() << "a file without LASF accepted as LAS";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "b.las: byte 0: signature: expected LASF, the signature of a LAS file: this is "
+                  "not one");
+    }
     expectRefused(patched(104, "\x81"), "a LAZ (compressed LAS) file");
     expectRefused(patched(104, "\x0b"), "point data format 11, expected 0 to 10");
     expectRefused(patched(105, std::string("\x10\x00", 2)), "point record length: 16 bytes");

@@ -174,6 +174,9 @@ TEST(SceneAttributes, CameraErrorsStopTheRenderNamingTheAttribute) {
         {R"(p_x="0" p_y="0" p_z="1" angle_x="200")",
          "camera angle_x: expected a field of view below 180 degrees"},
         {R"(p_x="0" p_y="0" p_z="1" hither="2" yon="2")", "camera yon: expected yon beyond hither"},
+        {R"(p_x="3e38" p_y="0" p_z="1" d_x="-3e38" d_y="0" d_z="0")",
+         "camera d_x: the view direction overflows float (the position and the point looked "
+         "at are too far apart)"},
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(c.camera);

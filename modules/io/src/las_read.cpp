@@ -46,6 +46,8 @@ LasHeader parseHeader(std::string_view bytes, const std::string& name) {
              "the file ends inside the LAS header (227 bytes, the file has " +
                  std::to_string(bytes.size()) + ")");
     const char* b = bytes.data();
+    if (bytes.substr(0, 4) != "LASF")  // --from las on another format, say
+        fail(name, 0, "signature", "expected LASF, the signature of a LAS file: this is not one");
     LasHeader hd;
     hd.major = static_cast<unsigned char>(b[h::kVersionMajor]);
     hd.minor = static_cast<unsigned char>(b[h::kVersionMinor]);

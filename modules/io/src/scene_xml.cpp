@@ -242,6 +242,10 @@ void readCamera(const SceneParser& p, SceneDesc& scene, const XMLElement* e, Cam
     if (c.angleY && *c.angleY >= 180)
         p.fail(e, "camera angle_y", "expected a field of view below 180 degrees");
     if (!(c.yon > c.hither)) p.fail(e, "camera yon", "expected yon beyond hither");
+    if (!(c.lookAt - c.position).allFinite())
+        p.fail(e, "camera d_x",
+               "the view direction overflows float (the position and the point looked at are "
+               "too far apart)");
     if ((c.lookAt - c.position).norm() == 0)
         p.fail(e, "camera d_x", "the point looked at equals the position");
     if (c.up.cross(c.lookAt - c.position).norm() == 0)
