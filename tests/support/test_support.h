@@ -49,9 +49,11 @@ class TempDir {
     TempDir& operator=(const TempDir&) = delete;
     std::string file(const std::string& name) const { return (path_ / name).string(); }
     /// Names of the entries in the folder (hidden ones too), for "no leftovers" checks.
-    std::vector<std::string> entries() const {
+    std::vector<std::string> entries() const { return entriesOf(path_.string()); }
+    /// The same for any folder.
+    static std::vector<std::string> entriesOf(const std::string& folder) {
         std::vector<std::string> out;
-        for (const auto& e : std::filesystem::directory_iterator(path_))
+        for (const auto& e : std::filesystem::directory_iterator(folder))
             out.push_back(e.path().filename().string());
         std::sort(out.begin(), out.end());
         return out;

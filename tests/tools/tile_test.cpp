@@ -179,6 +179,32 @@ TEST(BdeTile, WhatCannotBeMergedIsRefusedAndNothingIsWritten) {
     EXPECT_EQ(io::readCloud(out).size(), 35947u);
 }
 
+// A split that fails part way (here the last tile, whose object index PCD cannot hold)
+// leaves the folder as it was: an earlier split's tiles and index, and nothing of its own.
+TEST(BdeTile, AFailedSplitLeavesTheFolderAsItWas) {
+    TempDir tmp;
+    const std::string dir = tmp.file("t");
+    ASSERT_EQ(
+        run(kTile + " split " + dataPath("bunny.pcd") + " " + dir + " --size 0.05 --halo 0 -q")
+            .exitCode,
+        0);
+    const std::vector<std::string> before = TempDir::entriesOf(dir);
+    const std::string index = test::readText(dir + "/tiles.txt");
+    std::string many = "2\nfields x y z\n";  // 65537 objects of one point along x
+    constexpr int kObjects = 65537;
+    for (int i = 0; i < kObjects; ++i)
+        many += "object o" + std::to_string(i) + "\npoints 1\n" +
+                std::to_string(double(i) / (kObjects - 1)) + " 0 0\n";
+    test::writeText(tmp.file("many.bde"), many);
+    const auto r =
+        run(kTile + " split " + tmp.file("many.bde") + " " + dir + " --size 0.5 --halo 0 --to pcd");
+    EXPECT_EQ(r.exitCode, 1) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("PCD keeps objects as an index only"), std::string::npos)
+        << r.stderrText;
+    EXPECT_EQ(TempDir::entriesOf(dir), before);
+    EXPECT_EQ(test::readText(dir + "/tiles.txt"), index);
+}
+
 TEST(BdeTile, SplitNeedsOneNeighbourhoodOrAHaloAndASize) {
     TempDir tmp;
     const std::string split = kTile + " split " + dataPath("bunny.pcd") + " " + tmp.file("t");

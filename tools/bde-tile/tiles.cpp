@@ -3,8 +3,10 @@
 #include "tiles.h"
 
 #include <omp.h>
+#include <stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -193,6 +195,35 @@ TileIndex readIndex(const std::string& path) {
     return index;
 }
 
+// A fresh folder inside the tiles' folder that a split writes into, its files moved into
+// place (the index last) only when all are written: a split that fails leaves the folder
+// as it was, any earlier split's tiles included. Removed, with what is left in it, when
+// destroyed.
+class StagingFolder {
+  public:
+    explicit StagingFolder(const std::string& dir) {
+        std::string name = dir + "/.bde-tile-split.XXXXXX";
+        if (!::mkdtemp(name.data()))
+            throw UsageError(dir +
+                             ": cannot create a folder for the tiles: " + std::strerror(errno));
+        path_ = name;
+    }
+    StagingFolder(const StagingFolder&) = delete;
+    StagingFolder& operator=(const StagingFolder&) = delete;
+    ~StagingFolder() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path_, ignored);
+    }
+    std::string file(const std::string& name) const { return path_ + "/" + name; }
+    // Moves the named files into `dir`, in order.
+    void moveInto(const std::string& dir, const std::vector<std::string>& names) const {
+        for (const std::string& name : names) std::filesystem::rename(file(name), dir + "/" + name);
+    }
+
+  private:
+    std::string path_;
+};
+
 }  // namespace
 
 SplitReport splitCloud(const PointCloud& cloud, const std::string& dir, const SplitOptions& o) {
@@ -210,21 +241,25 @@ SplitReport splitCloud(const PointCloud& cloud, const std::string& dir, const Sp
     const std::vector<TileMembers> tiles =
         cloud.empty() ? std::vector<TileMembers>() : assignPoints(cloud, grid, halos);
     const std::string ext = "." + io::formatName(o.format);
-    std::vector<std::string> files;
+    const StagingFolder staging(dir);
+    std::vector<std::string> files, written;
     for (std::size_t t = 0; t < tiles.size(); ++t) {
         if (tiles[t].core == 0) continue;  // only halo: nothing of its own to compute
         const std::string name = "tile_" + std::to_string(long(t) % grid.nx) + "_" +
                                  std::to_string(long(t) / grid.nx) + ext;
         io::WriteOptions w;
         w.format = o.format;
-        io::writeCloud(selectPoints(cloud, tiles[t].points), dir + "/" + name, w);
-        writeTileIndex(dir + "/" + name + ".idx", tiles[t].index);
+        io::writeCloud(selectPoints(cloud, tiles[t].points), staging.file(name), w);
+        writeTileIndex(staging.file(name + ".idx"), tiles[t].index);
         files.push_back(name);
+        written.insert(written.end(), {name, name + ".idx"});
         report.haloPoints += tiles[t].points.size() - tiles[t].core;
         report.widestHalo = std::max(report.widestHalo, halos[t]);
     }
     report.tiles = files.size();
-    io::writeFileAtomically(dir + "/" + kIndexName, indexText(cloud, o, files));
+    io::writeFileAtomically(staging.file(kIndexName), indexText(cloud, o, files));
+    written.push_back(kIndexName);  // last: a folder with an index is a whole split
+    staging.moveInto(dir, written);
     return report;
 }
 
