@@ -340,6 +340,11 @@ TEST(Las, BadHeadersAreRefusedNamingTheField) {
     expectRefused(patched(104, "\x0b"), "point data format 11, expected 0 to 10");
     expectRefused(patched(105, std::string("\x10\x00", 2)), "point record length: 16 bytes");
     expectRefused(patched(131, std::string(8, '\0')), "x scale factor: expected a finite non-zero");
+    const auto doubleBytes = [](double v) { return std::string(reinterpret_cast<char*>(&v), 8); };
+    expectRefused(patched(131, doubleBytes(1e300)),
+                  "byte 131: x scale factor: 1e+300: one step is beyond float range");
+    expectRefused(patched(155, doubleBytes(1.7e308)),
+                  "byte 155: x offset: 1.7e+308 is too large for the scale");
     expectRefused(patched(96, std::string("\xff\xff\xff\x00", 4)), "offset to point data");
     expectRefused(patched(100, std::string("\x01\x00\x00\x00", 4)), "variable length record 1");
     expectRefused(patched(94, std::string("\x10\x00", 2)), "header size: 16 bytes");

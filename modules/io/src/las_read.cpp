@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <set>
 
 #include "bde/core/error.h"
@@ -36,6 +37,29 @@ struct LasHeader {
 [[noreturn]] void fail(const std::string& file, std::size_t at, const std::string& field,
                        const std::string& what) {
     throw InputError(ErrorLocation{file, -1, long(at), field}, what);
+}
+
+// A grid whose coordinates BDE can hold and write back: one step within float range (which
+// positions relative to the origin are kept in; beyond it every point but those at the
+// offset would be lost), and an offset whose double still resolves one step (else every
+// coordinate rounds to it, and writing the file again turns its integers into zeros).
+void checkGrid(const std::string& name, const std::string& axis, double scale, double offset) {
+    namespace h = las::header;
+    const int k = axis[0] - 'x';
+    char text[200];
+    if (!(std::abs(scale) <= std::numeric_limits<float>::max())) {
+        std::snprintf(text, sizeof text,
+                      "%g: one step is beyond float range (expected a magnitude up to 3.4e38)",
+                      scale);
+        fail(name, h::kScale + 8 * k, axis + " scale factor", text);
+    }
+    if (!(std::abs(offset) * 0x1p-52 < std::abs(scale))) {
+        std::snprintf(text, sizeof text,
+                      "%g is too large for the scale %g: a double that large cannot resolve "
+                      "one step (expected |offset| below scale x 2^52)",
+                      offset, scale);
+        fail(name, h::kOffset + 8 * k, axis + " offset", text);
+    }
 }
 
 // The public header block, checked against the file's size before anything is allocated.
@@ -106,6 +130,7 @@ LasHeader parseHeader(std::string_view bytes, const std::string& name) {
                  "expected a finite non-zero number");
         if (!std::isfinite(hd.offset[k]))
             fail(name, h::kOffset + 8 * k, axis + " offset", "expected a finite number");
+        checkGrid(name, axis, hd.scale[k], hd.offset[k]);
     }
     return hd;
 }
