@@ -348,6 +348,21 @@ TEST(Las, BadHeadersAreRefusedNamingTheField) {
     expectRefused(patched(96, std::string("\xff\xff\xff\x00", 4)), "offset to point data");
     expectRefused(patched(100, std::string("\x01\x00\x00\x00", 4)), "variable length record 1");
     expectRefused(patched(94, std::string("\x10\x00", 2)), "header size: 16 bytes");
+    // LAS 1.4: counts that disagree, in either direction, are refused, never read as 0.
+    writeWithTool(tmp.file("g14.las"), "--format 6 --version 1.4 --points 3");
+    const std::string good14 = test::readText(tmp.file("g14.las"));
+    auto patched14 = [&](std::size_t at, std::uint64_t value, std::size_t size) {
+        std::string b = good14;
+        b.replace(at, size, std::string(reinterpret_cast<const char*>(&value), size));
+        return b;
+    };
+    std::string legacy3 = patched14(107, 3, 4);
+    legacy3.replace(247, 8, std::string(8, '\0'));
+    expectRefused(legacy3,  // the 64-bit count 0, the legacy count set
+                  "byte 247: number of point records: the 64-bit count says 0, the legacy "
+                  "count 3: expected the legacy count 0 or the same");
+    expectRefused(patched14(107, 5, 4), "the 64-bit count says 3, the legacy count 5");
+    EXPECT_EQ(readCloudFromMemory(patched14(107, 0, 4), "b.las").size(), 3u);  // legacy 0: fine
 }
 
 TEST(Las, BdeConvertTurnsLasIntoPlyAndRefusesLazWithExitTwo) {

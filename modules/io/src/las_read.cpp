@@ -111,7 +111,14 @@ LasHeader parseHeader(std::string_view bytes, const std::string& name) {
                  " needs at least " + std::to_string(las::kRecordSize[hd.format]));
     hd.points = load<std::uint32_t>(b + h::kLegacyCount);
     if (hd.minor >= 4) {
-        const std::uint64_t count = load<std::uint64_t>(b + h::kCount);
+        // LAS 1.4: the 64-bit count is the count; the legacy one is 0 or the same (and 0
+        // for point formats 6-10). A writer that filled only the legacy count of a legacy
+        // format is read by it.
+        const std::uint64_t count = load<std::uint64_t>(b + h::kCount), legacy = hd.points;
+        if (legacy != 0 && (count != 0 || las::isExtended(hd.format)) && count != legacy)
+            fail(name, h::kCount, "number of point records",
+                 "the 64-bit count says " + std::to_string(count) + ", the legacy count " +
+                     std::to_string(legacy) + ": expected the legacy count 0 or the same");
         if (count != 0 || las::isExtended(hd.format)) hd.points = count;
         hd.evlrs = load<std::uint32_t>(b + h::kEvlrCount);
     }
