@@ -97,7 +97,7 @@ add_executable(bde_render_tests render/render_test.cpp render/render_scene_test.
   render/adaptive_test.cpp render/denoise_test.cpp render/emission_rim_test.cpp
   render/crop_test.cpp render/parts_test.cpp render/point_light_test.cpp render/framing_test.cpp)
 target_link_libraries(bde_render_tests PRIVATE bde::render bde::kdtree bde::normals bde::io bde_test_support
-  bde_warnings)
+  OpenEXR::OpenEXR bde_warnings)  # OpenEXR: parts_test forges parts no renderer writes
 add_dependencies(bde_render_tests bde-render bde-normals bde-kdbuild bde-info)
 gtest_discover_tests(bde_render_tests)
 

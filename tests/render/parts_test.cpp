@@ -8,6 +8,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
 #include "bde/io/image_io.h"
 
 #include "render_support.h"
@@ -33,6 +39,28 @@ const char* kMonteCarlo =
 std::string bytesOf(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Writes `exr` back as float channels with its placement and attributes, as no renderer
+// would after the test has forged some values: the merge must refuse them.
+void writeForged(const io::ExrChannels& exr, const std::string& path) {
+    const io::ExrPlacement& p = exr.placement;
+    Imf::Header header(
+        Imath::Box2i({0, 0}, {p.width - 1, p.height - 1}),
+        Imath::Box2i({p.window.x0, p.window.y0}, {p.window.x1 - 1, p.window.y1 - 1}));
+    for (const auto& [name, value] : p.attributes) header.insert(name, Imf::StringAttribute(value));
+    Imf::FrameBuffer frame;
+    for (const auto& [name, values] : exr.channels) {
+        header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+        char* origin =
+            reinterpret_cast<char*>(const_cast<float*>(values.data())) -
+            (std::ptrdiff_t(p.window.y0) * exr.width + p.window.x0) * std::ptrdiff_t(sizeof(float));
+        frame.insert(name, Imf::Slice(Imf::FLOAT, origin, sizeof(float),
+                                      sizeof(float) * std::size_t(exr.width)));
+    }
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(exr.height);
 }
 
 class Parts : public ::testing::Test {
@@ -147,6 +175,64 @@ TEST_F(Parts, PartsMissingOverlappingOrOfAnotherRenderAreRefusedAndNothingIsWrit
     refused(p0 + " " + tmp.file("outside.exr"),
             "outside.exr: its data window lies outside its display window");
     tool("--merge " + p0 + " " + p1 + " " + p2 + " -o " + out);  // and all three merge
+}
+
+// Values no render writes, forged into a part: refused naming the channel and the pixel,
+// before any conversion (a sample count of NaN or 1e30 does not fit a uint32); settings
+// and windows no render has: refused from the headers, before the image is allocated.
+TEST_F(Parts, ForgedPartsAreRefusedBeforeTheirValuesAreUsed) {
+    const std::string xml = sceneFile(kMonteCarlo);
+    const std::string p0 = tmp.file("p0.exr"), p1 = tmp.file("p1.exr"), out = tmp.file("m.png");
+    tool(xml + " -q --tile 0/2 -o " + p0);
+    tool(xml + " -q --tile 1/2 -o " + p1);
+    const io::ExrChannels good = io::readExr(p1), good0 = io::readExr(p0);
+    const auto refused = [&](const std::string& channel, float value, const std::string& expected) {
+        io::ExrChannels exr = good;
+        exr.channels.at(channel)[5] = value;
+        writeForged(exr, tmp.file("forged.exr"));
+        const auto r = tool("--merge " + p0 + " " + tmp.file("forged.exr") + " -o " + out, 2);
+        EXPECT_EQ(r.stderrText, "bde-render: error: " + tmp.file("forged.exr") + ": channel " +
+                                    channel + ": pixel (5, 0) of the part is " + expected + "\n");
+        EXPECT_FALSE(std::filesystem::exists(out));
+    };
+    refused("samples.V", NAN, "nan, expected a finite number");
+    refused("samples.V", -1, "-1, expected a whole number of samples");
+    refused("samples.V", 1e30f, "1e+30, expected a whole number of samples");
+    refused("samples.V", 2.5f, "2.5, expected a whole number of samples");
+    refused("R", NAN, "nan, expected a finite radiance of 0 or more");
+    refused("G", -0.5f, "-0.5, expected a finite radiance of 0 or more");
+    refused("albedo.R", INFINITY, "inf, expected a finite number");
+    refused("variance.V", -1, "-1, expected a variance of 0 or more");
+    // Both parts' headers changed alike (keeping their data windows), or only the second's.
+    const auto refusedHeader = [&](const io::ExrPlacement& placement, const std::string& expected,
+                                   bool both = true) {
+        io::ExrChannels exr = good, exr0 = good0;
+        exr.placement = placement;
+        PixelRect window0 = exr0.placement.window;
+        exr0.placement = placement;
+        exr0.placement.window = window0;
+        writeForged(exr, tmp.file("forged.exr"));
+        writeForged(exr0, tmp.file("forged0.exr"));
+        const auto r = tool("--merge " + (both ? tmp.file("forged0.exr") + " " : "") +
+                                tmp.file("forged.exr") + " -o " + out,
+                            2);
+        EXPECT_NE(r.stderrText.find(expected), std::string::npos) << r.stderrText;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    };
+    io::ExrPlacement bogus = good.placement;
+    bogus.attributes["bde.passes"] = "bogus,albedo";
+    refusedHeader(bogus,
+                  "the parts' bde.passes attribute names the pass 'bogus', expected some of "
+                  "albedo,normal,depth,samples,variance,emission,noisy");
+    io::ExrPlacement huge = good.placement;
+    huge.width = huge.height = 30000;
+    refusedHeader(huge,
+                  "its display window is 30000 x 30000, expected a render's 1 to 16384 "
+                  "pixels a side");
+    io::ExrPlacement alone = good.placement;  // one part of a display window 4 times larger
+    alone.width *= 2;
+    alone.height *= 2;
+    refusedHeader(alone, "the 1 parts do not cover pixel (0, 0)", false);
 }
 
 // The scene file alone does not make a render: a part rendered after a cloud it reads

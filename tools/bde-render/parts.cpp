@@ -2,10 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "parts.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include "bde/core/checksum.h"
 #include "bde/core/error.h"
@@ -78,16 +82,52 @@ const std::vector<float>& single(const io::ExrChannels& exr, const std::string& 
     return it->second;
 }
 
-// A part's passes (all that the renderer makes but the noisy estimate).
+// InputError naming the channel and pixel of the first value of `values` (a part's
+// channel, `width` wide) that `fits` refuses: what no render writes.
+template <class Fits>
+void expectValues(const std::vector<float>& values, int width, const std::string& path,
+                  const std::string& channel, const char* expected, Fits fits) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!fits(values[i])) {
+            char text[64];
+            std::snprintf(text, sizeof text, "%g", double(values[i]));
+            throw InputError(inFile(path), "channel " + channel + ": pixel (" +
+                                               std::to_string(i % std::size_t(width)) + ", " +
+                                               std::to_string(i / std::size_t(width)) +
+                                               ") of the part is " + text + ", expected " +
+                                               expected);
+        }
+}
+
+bool finiteNonNegative(float v) { return std::isfinite(v) && v >= 0; }
+
+// A part's radiance, finite and not negative.
+Image radianceOf(const io::ExrChannels& exr, const std::string& path) {
+    for (const char* c : {"R", "G", "B"})
+        expectValues(single(exr, path, c), exr.width, path, c, "a finite radiance of 0 or more",
+                     finiteNonNegative);
+    return triple(exr, path, "", "RGB");
+}
+
+// A part's passes (all that the renderer makes but the noisy estimate), each value one a
+// render writes: finite, and counts whole numbers a uint32 holds.
 ImagePasses partPasses(const io::ExrChannels& exr, const std::string& path) {
+    for (const auto& [name, values] : exr.channels)
+        expectValues(values, exr.width, path, name, "a finite number",
+                     [](float v) { return std::isfinite(v); });
     ImagePasses p;
     p.albedo = triple(exr, path, "albedo.", "RGB");
     p.normal = triple(exr, path, "normal.", "XYZ");
     p.emission = triple(exr, path, "emission.", "RGB");
     p.depth = single(exr, path, "Z");
     const std::vector<float>& samples = single(exr, path, "samples.V");
+    expectValues(samples, exr.width, path, "samples.V", "a whole number of samples", [](float v) {
+        return v >= 0 && v <= 4294967040.0f && v == std::floor(v);  // the largest float below 2^32
+    });
     p.samples.assign(samples.begin(), samples.end());
     p.variance = single(exr, path, "variance.V");
+    expectValues(p.variance, exr.width, path, "variance.V", "a variance of 0 or more",
+                 finiteNonNegative);
     return p;
 }
 
@@ -105,6 +145,10 @@ PartSettings settingsOf(const std::map<std::string, std::string>& a) {
     s.fingerprint = a.at(kFingerprint);
     const auto passes = a.find(kPasses);
     if (passes != a.end()) s.passes = split(passes->second);
+    for (const std::string& pass : s.passes)
+        if (std::find(passNames().begin(), passNames().end(), pass) == passNames().end())
+            throw InputError("the parts' " + std::string(kPasses) + " attribute names the pass '" +
+                             pass + "', expected some of " + joined(passNames()));
     s.denoise = a.count(kDenoise) && a.at(kDenoise) == "true";
     s.half = a.count(kHalf) && a.at(kHalf) == "true";
     return s;
@@ -124,15 +168,67 @@ void claimPixels(std::vector<int>& owner, int width, const PixelRect& w, int par
         }
 }
 
-void expectCovered(const std::vector<int>& owner, int width, std::size_t parts) {
-    std::size_t missing = 0, first = 0;
-    for (std::size_t k = owner.size(); k-- > 0;)
-        if (!owner[k]) ++missing, first = k;
-    if (missing)
-        throw InputError("the " + std::to_string(parts) + " parts do not cover pixel (" +
-                         std::to_string(first % width) + ", " + std::to_string(first / width) +
+// InputError naming the first pixel (in row order) that no window covers and how many
+// others none does, found row by row from the windows alone (no image-sized array).
+void expectCovered(const std::vector<PixelRect>& windows, int width, int height) {
+    std::uint64_t missing = 0;
+    std::optional<std::pair<int, int>> first;
+    std::vector<std::pair<int, int>> spans;
+    for (int y = 0; y < height; ++y) {
+        spans.clear();
+        for (const PixelRect& w : windows)
+            if (w.y0 <= y && y < w.y1) spans.push_back({w.x0, w.x1});
+        std::sort(spans.begin(), spans.end());
+        int covered = 0;  // pixels [0, covered) of the row are covered
+        for (const auto& [x0, x1] : spans) {
+            if (x0 > covered) {
+                if (!first) first = {covered, y};
+                missing += std::uint64_t(x0 - covered);
+            }
+            covered = std::max(covered, x1);
+        }
+        if (covered < width) {
+            if (!first) first = {covered, y};
+            missing += std::uint64_t(width - covered);
+        }
+    }
+    if (first)
+        throw InputError("the " + std::to_string(windows.size()) + " parts do not cover pixel (" +
+                         std::to_string(first->first) + ", " + std::to_string(first->second) +
                          ") nor " + std::to_string(missing - 1) +
                          " other pixels of the image: expected every part of the render");
+}
+
+// Every part's header, before any pixel is read or the image allocated: a part of one render
+// (its attribute, display window and settings those of the first), its data window inside
+// the display window, and all together covering the image. Returns the first's.
+io::ExrPlacement checkPlacements(const std::vector<std::string>& paths) {
+    constexpr int kMaxSide = 16384;  // the scene contract's largest width and height
+    io::ExrPlacement first;
+    std::vector<PixelRect> windows;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        const std::string& path = paths[i];
+        const io::ExrPlacement p = io::readExrPlacement(path);
+        if (!p.attributes.count(kFingerprint))
+            throw InputError(inFile(path),
+                             "not a part of a render: expected the bde.render attribute that "
+                             "bde-render --tile or --crop writes");
+        if (i == 0) first = p;
+        if (p.attributes != first.attributes || p.width != first.width || p.height != first.height)
+            throw InputError(inFile(path), "a part of another render than " + paths[0] +
+                                               ": the scene, its settings or the image differ");
+        if (!(p.width >= 1 && p.height >= 1 && p.width <= kMaxSide && p.height <= kMaxSide))
+            throw InputError(inFile(path), "its display window is " + std::to_string(p.width) +
+                                               " x " + std::to_string(p.height) +
+                                               ", expected a render's 1 to 16384 pixels a side");
+        const PixelRect& w = p.window;
+        if (!(0 <= w.x0 && w.x0 < w.x1 && w.x1 <= p.width && 0 <= w.y0 && w.y0 < w.y1 &&
+              w.y1 <= p.height))
+            throw InputError(inFile(path), "its data window lies outside its display window");
+        windows.push_back(w);
+    }
+    expectCovered(windows, first.width, first.height);
+    return first;
 }
 
 }  // namespace
@@ -182,36 +278,19 @@ void writePart(const Image& image, const ImagePasses& passes, int width, int hei
 
 MergedImage mergeParts(const std::vector<std::string>& paths) {
     if (paths.empty()) throw UsageError("--merge: expected the parts' .exr files");
+    const io::ExrPlacement first = checkPlacements(paths);
     MergedImage out;
-    io::ExrPlacement first;
-    std::vector<int> owner;  // the part (1-based) that holds each pixel, 0: none yet
+    out.settings = settingsOf(first.attributes);
+    out.image = Image(first.width, first.height);
+    out.passes = wholePasses(first.width, first.height);
+    std::vector<int> owner(std::size_t(first.width) * first.height, 0);  // for overlaps
     for (std::size_t i = 0; i < paths.size(); ++i) {
-        const std::string& path = paths[i];
-        io::ExrChannels exr = io::readExr(path);
-        const io::ExrPlacement& p = exr.placement;
-        if (!p.attributes.count(kFingerprint))
-            throw InputError(inFile(path),
-                             "not a part of a render: expected the bde.render attribute that "
-                             "bde-render --tile or --crop writes");
-        if (i == 0) {
-            first = p;
-            out.settings = settingsOf(p.attributes);
-            out.image = Image(p.width, p.height);
-            out.passes = wholePasses(p.width, p.height);
-            owner.assign(std::size_t(p.width) * p.height, 0);
-        } else if (p.attributes != first.attributes || p.width != first.width ||
-                   p.height != first.height) {
-            throw InputError(inFile(path), "a part of another render than " + paths[0] +
-                                               ": the scene, its settings or the image differ");
-        }
-        const PixelRect& w = p.window;
-        if (!(0 <= w.x0 && w.x1 <= p.width && 0 <= w.y0 && w.y1 <= p.height))
-            throw InputError(inFile(path), "its data window lies outside its display window");
-        claimPixels(owner, p.width, w, int(i) + 1, paths);
-        pasteImage(out.image, triple(exr, path, "", "RGB"), w.x0, w.y0);
-        pastePasses(out.passes, p.width, partPasses(exr, path), w);
+        const io::ExrChannels exr = io::readExr(paths[i]);
+        const PixelRect& w = exr.placement.window;
+        claimPixels(owner, first.width, w, int(i) + 1, paths);
+        pasteImage(out.image, radianceOf(exr, paths[i]), w.x0, w.y0);
+        pastePasses(out.passes, first.width, partPasses(exr, paths[i]), w);
     }
-    expectCovered(owner, first.width, paths.size());
     if (out.settings.denoise) {
         Image denoised = render::denoise(out.image, out.passes);
         out.passes.noisy = std::move(out.image);

@@ -130,6 +130,18 @@ void writeExr(const Image& image, const ImagePasses& passes, const std::string& 
     writeFileAtomically(path, bytes);
 }
 
+ExrPlacement readExrPlacement(const std::string& path) {
+    FileBytes file = readFileOrStdin(path);
+    try {
+        Imf::StdISStream stream;
+        stream.str(std::string(file.view()));
+        Imf::InputFile input(stream);
+        return placementOf(input.header());
+    } catch (const std::exception& e) {
+        throw InputError(inFile(path), std::string("OpenEXR: ") + e.what());
+    }
+}
+
 ExrChannels readExr(const std::string& path) {
     FileBytes file = readFileOrStdin(path);
     ExrChannels out;

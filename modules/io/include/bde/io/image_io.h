@@ -58,6 +58,8 @@ struct ExrChannels {
     ExrPlacement placement;  ///< display window size, data window, string attributes
 };
 ExrChannels readExr(const std::string& path);
+/// The placement of an OpenEXR file from its header alone (no pixel read or allocated).
+ExrPlacement readExrPlacement(const std::string& path);
 
 /// Writes PFM, PNG or OpenEXR (no passes) by the path's extension (.pfm, .png, .exr);
 /// UsageError for others.
