@@ -163,6 +163,17 @@ TEST(BdeTile, WhatCannotBeMergedIsRefusedAndNothingIsWritten) {
     const std::string index = bytesOf(dir + "/tiles.txt");
     test::writeText(dir + "/tiles.txt", "bde-tile 1\npoints many\n");
     refused("tiles.txt: line 2: points: expected the number of points");
+    // Counts nothing holds, refused before anything of their size is allocated.
+    const auto withPoints = [&](const std::string& points) {
+        std::string forged = index;
+        const std::size_t at = forged.find("\npoints ") + 8;
+        forged.replace(at, forged.find('\n', at) - at, points);
+        test::writeText(dir + "/tiles.txt", forged);
+    };
+    withPoints("-1");
+    refused("tiles.txt: line 4: points: expected the number of points");
+    withPoints("1000000000000");
+    refused("tiles.txt: points: declares 1000000000000 points, and its tiles' indices hold");
     test::writeText(dir + "/tiles.txt", index);
     // A point index cut short, and one that puts a point into two cores.
     const std::string idx = bytesOf(tiles[0] + ".idx");

@@ -179,7 +179,9 @@ TileIndex readIndex(const std::string& path) {
             if (!(words >> version) || version != 1) fail("expected version 1");
             sawVersion = true;
         } else if (key == "points") {
-            if (!(words >> index.points)) fail("expected the number of points");
+            long long points = -1;  // signed: "-1" must not wrap into a huge count
+            if (!(words >> points) || points < 0) fail("expected the number of points");
+            index.points = std::size_t(points);
         } else if (key == "layout") {
             if (!(words >> index.width >> index.height)) fail("expected width and height");
         } else if (key == "tile") {
@@ -287,6 +289,18 @@ namespace {
 
 // Every point is in exactly one tile's core; InputError naming the index otherwise.
 void checkCores(const std::string& dir, const TileIndex& index, const std::string& indexPath) {
+    // Before anything the size of the count is allocated: the tiles' point indices (their
+    // files' sizes) must be able to hold it.
+    std::uintmax_t entries = 0;
+    for (const std::string& file : index.files) {
+        std::error_code error;
+        const std::uintmax_t size = std::filesystem::file_size(dir + "/" + file + ".idx", error);
+        if (!error && size >= 16) entries += (size - 16) / 8;
+    }
+    if (index.points > entries)
+        throw InputError(ErrorLocation{indexPath, -1, -1, "points"},
+                         "declares " + std::to_string(index.points) + " points, and its tiles' " +
+                             "indices hold " + std::to_string(entries) + ": expected at most that");
     std::vector<std::uint8_t> seen(index.points, 0);
     for (const std::string& file : index.files) {
         const std::string idx = dir + "/" + file + ".idx";
