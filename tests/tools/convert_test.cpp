@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-convert and bde-info as a user runs them: exit codes, one-line messages, pipelines
 // through stdin/stdout, and no output file left behind by a failed run.
+#include <cstdlib>
 #include <limits>
 
 #include "bde/io/cloud_io.h"
@@ -100,6 +101,38 @@ TEST(BdeConvert, ObjectsWrittenToEveryFormatReadBack) {
     EXPECT_EQ(r.stderrText, "bde-info: error: " + tmp.file("negative.ply") +
                                 ": line 10: point 2: object: expected a non-negative object "
                                 "index, found -1\n");
+}
+
+// An input without a size (a device, a pipe) is copied up to a limit, then refused in one
+// line, exit 2, nothing written: /dev/zero never ends. A file size limit (ulimit -f) is
+// reported the same way, not by SIGXFSZ; a limit that is not a size is a usage error.
+TEST(BdeConvert, AnInputWithoutASizeIsCopiedUpToALimit) {
+    TempDir tmp;
+    const std::string out = tmp.file("o.ply");
+    auto r = run("BDE_MAX_INPUT=4M " + kConvert + " /dev/zero " + out);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText.rfind("bde-convert: error: /dev/zero: more than 4194304 bytes, the most "
+                                 "BDE copies of an input without a size into a temporary file",
+                                 0),
+              0u)
+        << r.stderrText;
+    r = run("BDE_MAX_INPUT=4M " + kInfo + " - < /dev/zero");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.stderrText.find("<stdin>: more than 4194304 bytes"), std::string::npos)
+        << r.stderrText;
+    r = run("ulimit -f 2048; " + kInfo + " /dev/zero");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.stderrText, "bde-info: error: /dev/zero: cannot copy to a temporary file in " +
+                                std::string(std::getenv("TMPDIR") && *std::getenv("TMPDIR")
+                                                ? std::getenv("TMPDIR")
+                                                : "/tmp") +
+                                ": File too large\n");
+    r = run("BDE_MAX_INPUT=lots " + kInfo + " /dev/zero");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.stderrText,
+              "bde-info: error: BDE_MAX_INPUT=lots: expected a size in bytes, with K, M, G or T "
+              "for 1024s\n");
+    EXPECT_EQ(tmp.entries(), std::vector<std::string>{});
 }
 
 TEST(BdeConvert, StdoutDefaultsToBdeAscii) {

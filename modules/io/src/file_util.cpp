@@ -3,15 +3,19 @@
 #include "bde/io/file_util.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "bde/core/error.h"
@@ -22,10 +26,38 @@ namespace {
 
 std::string systemError() { return std::strerror(errno); }
 
-// Reads everything from fd into out; false on a read error.
-bool readAll(int fd, std::string& out) {
+InputError tooLarge(const std::string& name, std::uint64_t limit, const std::string& where) {
+    return InputError(inFile(name), "more than " + std::to_string(limit) +
+                                        " bytes, the most BDE copies of an input without a "
+                                        "size into " +
+                                        where + " (set BDE_MAX_INPUT, or TMPDIR to a larger disk)");
+}
+
+// "123", "64K", "2G": bytes, the suffixes powers of 1024; nullopt for anything else.
+std::optional<std::uint64_t> parseSize(const std::string& text) {
+    std::size_t used = 0;
+    unsigned long long v = 0;
+    try {
+        v = std::stoull(text, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (text[0] == '-') return std::nullopt;
+    const std::string unit = text.substr(used);
+    const std::string units = "KMGT";
+    if (unit.empty()) return v;
+    if (unit.size() != 1 || units.find(unit[0]) == std::string::npos) return std::nullopt;
+    const int shift = 10 * int(units.find(unit[0]) + 1);
+    if (v > (std::numeric_limits<std::uint64_t>::max() >> shift)) return std::nullopt;
+    return std::uint64_t(v) << shift;
+}
+
+// Reads everything from fd into out, at most `limit` bytes (InputError naming `name`
+// beyond); false on a read error.
+bool readAll(int fd, std::string& out, std::uint64_t limit, const std::string& name) {
     constexpr std::size_t kChunk = 1 << 20;
     for (;;) {
+        if (out.size() > limit) throw tooLarge(name, limit, "memory");
         std::size_t used = out.size();
         out.resize(used + kChunk);
         ssize_t got = ::read(fd, out.data() + used, kChunk);
@@ -90,19 +122,30 @@ std::optional<FileBytes> spool(int from, const std::string& name) {
     if (!dir || !*dir) dir = "/tmp";
     const int fd = ::open(dir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
     if (fd < 0) return std::nullopt;
+    const std::uint64_t limit = inputCopyLimit(dir);
+    // A file size limit fails the write (EFBIG) instead of ending the process by SIGXFSZ.
+    struct sigaction ignore {
+    }, before{};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGXFSZ, &ignore, &before);
     std::string block(std::size_t(1) << 20, '\0');
+    std::uint64_t copied = 0;
     for (;;) {
         const ssize_t got = ::read(from, block.data(), block.size());
         if (got < 0 && errno == EINTR) continue;
         const bool ok = got >= 0 && writeAll(fd, std::string_view(block.data(), std::size_t(got)));
-        if (!ok) {
+        copied += got > 0 ? std::uint64_t(got) : 0;
+        if (!ok || copied > limit) {
             const std::string why = systemError();
             ::close(fd);
+            ::sigaction(SIGXFSZ, &before, nullptr);
+            if (ok) throw tooLarge(name, limit, "a temporary file in " + std::string(dir));
             throw InputError(inFile(name),
                              "cannot copy to a temporary file in " + std::string(dir) + ": " + why);
         }
         if (got == 0) break;
     }
+    ::sigaction(SIGXFSZ, &before, nullptr);
     struct stat st;
     void* map = MAP_FAILED;
     if (::fstat(fd, &st) == 0 && st.st_size > 0)
@@ -115,6 +158,25 @@ std::optional<FileBytes> spool(int from, const std::string& name) {
 
 }  // namespace
 
+std::uint64_t inputCopyLimit(const std::string& dir) {
+    if (const char* given = std::getenv("BDE_MAX_INPUT"); given && *given) {
+        const std::optional<std::uint64_t> size = parseSize(given);
+        if (!size)
+            throw UsageError(std::string("BDE_MAX_INPUT=") + given +
+                             ": expected a size in bytes, with K, M, G or T for 1024s");
+        return *size;
+    }
+    if (dir.empty()) {
+        const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+        return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) / 2
+                                     : std::numeric_limits<std::uint64_t>::max();
+    }
+    struct statvfs fs;
+    if (::statvfs(dir.c_str(), &fs) != 0) return std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t free = std::uint64_t(fs.f_bavail) * std::uint64_t(fs.f_frsize);
+    return free / 2;
+}
+
 FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
     std::string bytes;
     const bool sequential = access == FileAccess::Sequential;
@@ -122,7 +184,7 @@ FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
         if (std::optional<FileBytes> spooled = spool(STDIN_FILENO, "<stdin>"))
             return std::move(*spooled);
     if (path == "-") {
-        if (!readAll(STDIN_FILENO, bytes))
+        if (!readAll(STDIN_FILENO, bytes, inputCopyLimit(""), "<stdin>"))
             throw InputError(inFile("<stdin>"), "cannot read: " + systemError());
         return FileBytes(std::move(bytes));
     }
@@ -159,7 +221,16 @@ FileBytes readFileOrStdin(const std::string& path, FileAccess access) {
             return std::move(*spooled);
         }
     }
-    bool ok = readAll(fd, bytes);
+    // A regular file's size is known; a pipe's or device's copy is capped.
+    const bool sized = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    bool ok = false;
+    try {
+        ok = readAll(fd, bytes,
+                     sized ? std::numeric_limits<std::uint64_t>::max() : inputCopyLimit(""), path);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
     int savedErrno = errno;
     ::close(fd);
     if (!ok) {

@@ -5,6 +5,7 @@
 // Writing is in atomic_output.h.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -48,6 +49,16 @@ enum class FileAccess { Whole, Sequential };
 /// substitution to an unlinked temporary file (in TMPDIR, else /tmp) and maps that, so
 /// that it streams as a file does; without a temporary file, or for Whole access, they are
 /// read into memory.
+///
+/// Such an input has no size to check beforehand (`bde-info /dev/zero` never ends), so its
+/// copy stops at a limit with an InputError naming it: BDE_MAX_INPUT when set (bytes, or
+/// with a K, M, G or T suffix of 1024s), else for a temporary file half its filesystem's
+/// free space, for memory half the physical memory. A file size limit
+/// (ulimit -f, which ends a process by SIGXFSZ) is reported the same way.
 FileBytes readFileOrStdin(const std::string& path, FileAccess access = FileAccess::Whole);
+
+/// The limit above for a copy into the folder `dir` (empty: into memory); UsageError for a
+/// BDE_MAX_INPUT that is not a size.
+std::uint64_t inputCopyLimit(const std::string& dir);
 
 }  // namespace bde::io
