@@ -11,7 +11,7 @@ bool Viewpoint::isDefault() const {
     return position.isZero(0) && orientation.coeffs() == Eigen::Quaternionf::Identity().coeffs();
 }
 
-void PinholeFit::Line::add(double uValue, double tValue) {
+void detail::PinholeLine::add(double uValue, double tValue) {
     u += uValue;
     uu += uValue * uValue;
     t += tValue;
@@ -19,7 +19,7 @@ void PinholeFit::Line::add(double uValue, double tValue) {
     tt += tValue * tValue;
 }
 
-bool PinholeFit::Line::solve(double n, double& a, double& b, double& rms) const {
+bool detail::PinholeLine::solve(double n, double& a, double& b, double& rms) const {
     // The normal equations of t = a u + b, in centred sums (less cancellation).
     const double su = uu - u * u / n, sut = ut - u * t / n, stt = tt - t * t / n;
     if (!(su > 0)) return false;

@@ -31,6 +31,29 @@ struct Pinhole {
     Viewpoint pose;
 };
 
+namespace detail {
+
+/// The sums of a least-squares line t = a u + b (PinholeFit's).
+struct PinholeLine {
+    double u = 0, uu = 0, t = 0, ut = 0, tt = 0;
+    void add(double uValue, double tValue);
+    /// a, b and the root mean square residual over n points; false if degenerate.
+    bool solve(double n, double& a, double& b, double& rms) const;
+};
+
+/// One frame PinholeFit tries: its pose, and the sums of the grid's points in it. (Outside
+/// the class: clang cannot put a nested class with default member initializers in a
+/// std::optional member of the class that encloses it.)
+struct PinholeFrame {
+    Viewpoint pose;
+    Eigen::Matrix3d toFrame = Eigen::Matrix3d::Identity();
+    std::size_t valid = 0;
+    bool behind = false;
+    PinholeLine column, row;
+};
+
+}  // namespace detail
+
 /// Fits a Pinhole to the points of an organized cloud given one at a time in grid order
 /// (point i at column i % width, row i / width), as least squares of column against x / z
 /// and of row against y / z over the valid points (finite coordinates). It tries two
@@ -57,19 +80,7 @@ class PinholeFit {
     static constexpr double kMaxResidual = 0.5;  ///< pixels
 
   private:
-    struct Line {  // the sums of a least-squares line t = a u + b
-        double u = 0, uu = 0, t = 0, ut = 0, tt = 0;
-        void add(double uValue, double tValue);
-        // a, b and the root mean square residual over n points; false if degenerate.
-        bool solve(double n, double& a, double& b, double& rms) const;
-    };
-    struct Frame {  // one frame the grid may be in
-        Viewpoint pose;
-        Eigen::Matrix3d toFrame = Eigen::Matrix3d::Identity();
-        std::size_t valid = 0;
-        bool behind = false;
-        Line column, row;
-    };
+    using Frame = detail::PinholeFrame;
     void add(Frame& frame, std::size_t index, const Eigen::Vector3d& point);
     std::optional<Pinhole> result(const Frame& frame) const;
 
