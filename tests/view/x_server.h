@@ -54,8 +54,12 @@ class XServer : public ::testing::Environment {
                 const std::string display = ":" + std::to_string(n);
                 const std::string fd = std::to_string(ready[1]);
                 std::freopen("/dev/null", "w", stderr);
-                ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-screen", "0",
-                         "1280x1024x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
+                // -noreset: an X server resets when its last client leaves, and a bde-view
+                // that connects during the reset fails ("bad X server connection"), which
+                // a busy machine made likely between two tests' runs.
+                ::execlp("Xvfb", "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-noreset",
+                         "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
+                         static_cast<char*>(nullptr));
                 ::_exit(127);
             }
             ::close(ready[1]);
