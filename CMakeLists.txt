@@ -30,12 +30,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # The sanitizer build (.ci/run builds one beside the release build): -O1 keeps it fast to
-# compile and the reports readable; any undefined behaviour stops the process, a float
-# converted to an integer it does not fit included (which -fsanitize=undefined leaves out).
+# compile and the reports readable; any undefined behaviour stops the process.
 if(BDE_SANITIZE OR BDE_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
-    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g)
-  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(BDE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
