@@ -816,5 +816,23 @@ TEST(Render, OrthographicSplattingGivesTheLitPlaneToo) {
     expectLitPlane(img, cam);
 }
 
+// A disc far larger than the image in pixels (a radius of 1e30 from the file) is splatted
+// over every pixel, its span clipped to the image before any conversion to int.
+TEST(Render, OrthographicSplattingClipsAHugeDiscToTheImage) {
+    TempDir tmp;
+    test::writeText(tmp.file("huge.ply"),
+                    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                    "y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float "
+                    "nz\nproperty float radius\nend_header\n0 0 0 0 0 1 1e30\n");
+    const std::string scene =
+        R"(<scene><camera p_x="0" p_y="0" p_z="1" d_x="0" d_y="0" d_z="0" up_x="0" up_y="1" up_z="0" model="orthographic" ortho_width="1.5" yon="10"/>
+        <render width="16" height="12" illumination="unlit" AA="true"/><data d_path="huge.ply"/>
+        <material diffuse="0.25 0.5 0.75"/></scene>)";
+    const Image img = render(tmp, scene);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            ASSERT_NEAR(img.pixel(x, y)[1], 0.5f, 1e-6f) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace bde::render

@@ -526,10 +526,15 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
         if (!camera.mayBeSeen(centre, scene.radii[i])) continue;  // frustum culling
         const Eigen::Vector2f c = camera.project(centre);
         const float reach = scene.radii[i] / camera.pixelSize() + 1;
-        const int x0 = std::max(b.x0, int(std::floor(c.x() - reach))),
-                  x1 = std::min(b.x1 - 1, int(std::ceil(c.x() + reach)));
-        const int y0 = std::max(b.y0, int(std::floor(c.y() - reach))),
-                  y1 = std::min(b.y1 - 1, int(std::ceil(c.y() + reach)));
+        // Clipped in float to one pixel beyond the buffer before the int conversion, which a
+        // radius from a file (1e30) would overflow; a surfel beside the buffer stays empty.
+        const auto pixel = [](float v, int lo, int hi) {
+            return int(std::clamp(v, float(lo - 1), float(hi + 1)));
+        };
+        const int x0 = std::max(b.x0, pixel(std::floor(c.x() - reach), b.x0, b.x1 - 1)),
+                  x1 = std::min(b.x1 - 1, pixel(std::ceil(c.x() + reach), b.x0, b.x1 - 1));
+        const int y0 = std::max(b.y0, pixel(std::floor(c.y() - reach), b.y0, b.y1 - 1)),
+                  y1 = std::min(b.y1 - 1, pixel(std::ceil(c.y() + reach), b.y0, b.y1 - 1));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 const Ray ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
