@@ -152,6 +152,27 @@ if(BLENDER_EXECUTABLE)
   set_tests_properties(Blender.install_zip PROPERTIES FAIL_REGULAR_EXPRESSION "Traceback")
 endif()
 
+# The census of a process's threads that the thread-budget tests preload; in the sanitizer
+# build the runtimes must be loaded before it (it is instrumented too).
+add_library(bde_thread_census MODULE support/thread_census.c)
+target_link_libraries(bde_thread_census PRIVATE ${CMAKE_DL_LIBS})
+set(BDE_SANITIZER_RUNTIMES "")
+if(BDE_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+    OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(BDE_SANITIZER_RUNTIMES "${asan_runtime}:${ubsan_runtime}")
+endif()
+set(BDE_VIEW_BUILT 0)
+if(BDE_BUILD_VIEW)
+  set(BDE_VIEW_BUILT 1)
+endif()
+add_test(NAME Threads.EveryToolHoldsToItsThreadsOption
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/thread_budget_test.sh ${CMAKE_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:bde_thread_census> ${BDE_VIEW_BUILT}
+    ${BDE_SANITIZER_RUNTIMES})
+
 # The Python module (tests/python, unittest), one CTest test per file, on the module in
 # build/python and Debian's interpreter it was built for.
 if(BDE_BUILD_PYTHON)
@@ -159,14 +180,12 @@ if(BDE_BUILD_PYTHON)
   set(BDE_PYTHON_ENV "PYTHONPATH=${BDE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python"
     "BDE_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data" "BDE_TEST_TOOLS_DIR=${CMAKE_BINARY_DIR}/tools"
     PYTHONDONTWRITEBYTECODE=1)
+  list(APPEND BDE_PYTHON_ENV "BDE_TEST_THREAD_CENSUS=$<TARGET_FILE:bde_thread_census>"
+    "BDE_TEST_PRELOAD=${BDE_SANITIZER_RUNTIMES}")
   if(BDE_SANITIZE)
     # The interpreter is not instrumented: the sanitizer runtimes go first, and CPython's
     # allocations kept until exit are not reported as leaks.
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
-      OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(BDE_PYTHON_PRELOAD "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+    set(BDE_PYTHON_PRELOAD "LD_PRELOAD=${BDE_SANITIZER_RUNTIMES}" "ASAN_OPTIONS=detect_leaks=0")
     list(APPEND BDE_PYTHON_ENV ${BDE_PYTHON_PRELOAD})
   endif()
   string(JOIN " " BDE_PYTHON_COMMAND env ${BDE_PYTHON_PRELOAD} ${BDE_PYTHON_EXECUTABLE})

@@ -21,7 +21,9 @@ without one when they are C-contiguous float32 (N, 3); anything else is converte
 The GIL is released while BDE works, so Python threads run meanwhile. Errors are
 bde.InputError (bad files; a ValueError), bde.UsageError (impossible requests; a
 ValueError) and bde.InternalError, all bde.Error, with one-line messages naming the file,
-line and field. See docs/library.md.
+line and field. Every call runs on bde.threads() threads (bde.set_threads(n) sets them,
+OMP_NUM_THREADS before import too); a call's threads= wins for that call. See
+docs/library.md.
 """
 
 import numpy as _np
@@ -57,6 +59,8 @@ from ._bde import (  # noqa: F401  (the compiled half: its docstrings are the re
     read_image,
     write_image,
     formats,
+    set_threads,
+    threads,
 )
 from . import _bde
 

@@ -20,7 +20,4 @@ void bindTrees(py::module_& m);    ///< the point tree and the surfel tree (tree
 /// attribute for a wrong shape or length.
 PointCloud cloudFromPython(const py::handle& cloud);
 
-/// Threads for an OpenMP loop: `threads`, or every core when 0.
-int threadCount(int threads);
-
 }  // namespace bde::python

@@ -4,16 +4,14 @@
 // and the user-facing functions over clouds, is bde/__init__.py). BDE's exceptions become
 // bde.InputError, bde.UsageError and bde.InternalError, all derived from bde.Error.
 
-#include <omp.h>
-
 #include "bde/core/error.h"
+#include "bde/core/limits.h"
+#include "bde/core/threads.h"
 #include "bde/version.h"
 
 #include "bindings.h"
 
 namespace bde::python {
-
-int threadCount(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
 
 namespace {
 
@@ -61,6 +59,25 @@ void bindErrors(py::module_& m) {
 }
 
 }  // namespace
+// BDE's thread rule (bde/core/threads.h) from Python: one budget for every call.
+void bindThreads(py::module_& m) {
+    m.def(
+        "set_threads",
+        [](int threads) {
+            if (threads < 0 || threads > kMaxThreads)
+                throw py::value_error("threads: expected 0 (all cores) to " +
+                                      std::to_string(kMaxThreads) + ", got " +
+                                      std::to_string(threads));
+            setThreadBudget(threads);
+        },
+        "Sets the threads every later call from this Python thread runs on (tree builds, "
+        "normals, queries, renders); a call's own threads= wins for that call. 0 leaves the "
+        "budget as it is (every core, or OMP_NUM_THREADS).",
+        py::arg("threads"));
+    m.def("threads", &threadBudget,
+          "The threads a call from this Python thread runs on when it is given no threads=.");
+}
+
 }  // namespace bde::python
 
 PYBIND11_MODULE(_bde, m) {
@@ -72,4 +89,5 @@ PYBIND11_MODULE(_bde, m) {
     bp::bindClouds(m);
     bp::bindNormals(m);
     bp::bindTrees(m);
+    bp::bindThreads(m);
 }

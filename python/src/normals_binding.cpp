@@ -61,7 +61,7 @@ k: nearest neighbours, the point itself included (0: none); radius: neighbours s
 within it (0: none); both: at most k within the radius (PCL's semantics).
 min_distance: neighbours closer than this are left out. weight_exponent: r in the weight
 d^-r (0: plain PCA, as PCL). centering: 'centroid' (PCL) or 'point' (the thesis).
-threads: 0 uses every core. tree: a bde.PointTree built over these same points, reused
+threads: 0 uses bde.threads(). tree: a bde.PointTree built over these same points, reused
 instead of building one. progress: None, or a callable progress(fraction, phase) called
 from this thread as the work goes (an exception it raises is raised when the work is done).
 

@@ -170,7 +170,8 @@ void bindSettings(py::module_& m) {
         .def_readwrite("seed", &R::seed)
         .def_readwrite("ambient", &R::ambient)
         .def_readwrite("exposure", &R::exposure)
-        .def_readwrite("threads", &R::threads, "0: every core.")
+        .def_readwrite("threads", &R::threads,
+                       "The build and render budget; 0: the caller's, bde.threads().")
         .def_readwrite("roulette", &R::roulette)
         .def_readwrite("sample_emitters", &R::sampleEmitters)
         .def_readwrite("importance", &R::importance)

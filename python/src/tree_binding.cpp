@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include "bde/core/error.h"
+#include "bde/core/threads.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_bvh.h"
 #include "bde/kdtree/surfel_radius.h"
@@ -37,8 +38,9 @@ py::tuple knnQueries(const kdtree::PointTree& tree, const InArray<float>& querie
     std::vector<float> sqDistances(m * k, kInf);
     {
         py::gil_scoped_release release;
+        const ThreadBudget budget(threads);
         const float* q = queries.data();
-#pragma omp parallel num_threads(threadCount(threads))
+#pragma omp parallel
         {
             std::vector<std::uint32_t> found(k);
             std::vector<float> distances(k);
@@ -77,8 +79,9 @@ py::tuple radiusQueries(const kdtree::PointTree& tree, const InArray<float>& que
     std::vector<std::vector<kdtree::Neighbor>> found(m);
     {
         py::gil_scoped_release release;
+        const ThreadBudget budget(threads);
         const float* q = queries.data();
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threadCount(threads))
+#pragma omp parallel for schedule(dynamic, 64)
         for (std::int64_t i = 0; i < std::int64_t(m); ++i)
             kdtree::radiusSearch(tree, q + 3 * i, radius, found[i]);
     }
@@ -214,8 +217,9 @@ py::tuple intersect(const PythonSurfels<Tree>& t, const InArray<float>& origins,
     std::vector<std::int64_t> hitSurfel(m, -1);
     {
         py::gil_scoped_release release;
+        const ThreadBudget budget(threads);
         const float* d = directions.data();
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threadCount(threads))
+#pragma omp parallel for schedule(dynamic, 256)
         for (std::int64_t i = 0; i < std::int64_t(m); ++i) {
             const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
             if (const auto hit = kdtree::closestHit(t.tree, ray, tMin, tMax)) {
@@ -236,8 +240,9 @@ py::array_t<bool> occluded(const PythonSurfels<Tree>& t, const InArray<float>& o
     py::array_t<bool> result(static_cast<py::ssize_t>(m));
     bool* out = result.mutable_data();
     py::gil_scoped_release release;
+    const ThreadBudget budget(threads);
     const float* d = directions.data();
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threadCount(threads))
+#pragma omp parallel for schedule(dynamic, 256)
     for (std::int64_t i = 0; i < std::int64_t(m); ++i) {
         const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
         out[i] = kdtree::anyHit(t.tree, ray, tMin, tMax);

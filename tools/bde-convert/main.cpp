@@ -23,6 +23,7 @@ struct Options {
     std::string encoding;  // ascii, binary, binary_compressed; empty: binary
     bool ascii = false, binary = false;
     bool keepInvalid = false;
+    int threads = 0;  // --threads: the run's budget (set at parse)
     bool quiet = false;
     std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
@@ -41,6 +42,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_flag("--keep-invalid", o.keepInvalid,
                  "keep points with NaN/Inf coordinates (and an organized width x height)");
     bde::tool::addProgressFlag(app, o.progress);
+    bde::tool::addThreadsOption(app, o.threads, "threads for every phase (0: all cores)");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 

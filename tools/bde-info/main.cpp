@@ -24,6 +24,7 @@ constexpr const char* kTool = "bde-info";
 struct Options {
     std::string input;
     std::string from;
+    int threads = 0;  // --threads: the run's budget (set at parse)
     bool quiet = false;
     std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
@@ -212,6 +213,7 @@ int main(int argc, char** argv) {
     app.add_option("--from", o.from, "input format (default: sniffed)")
         ->check(CLI::IsMember(bde::io::formatNames()));
     bde::tool::addProgressFlag(app, o.progress);
+    bde::tool::addThreadsOption(app, o.threads, "threads for every phase (0: all cores)");
     app.add_flag("-q,--quiet", o.quiet,
                  "leave out the notes (what the file held that BDE skipped) and progress bars");
     return bde::tool::runTool(kTool, app, argc, argv, [&] { run(o); });

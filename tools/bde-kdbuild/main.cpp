@@ -27,6 +27,7 @@ struct Options {
     std::string shape = "disc";
     std::string radius = "auto";
     bde::kdtree::SahOptions sah;
+    int threads = 0;  // --threads: the run's budget (set at parse)
     bool quiet = false, points = false;
     std::string progress;  // --progress: "" (not given), "true" (bars) or "lines"
 };
@@ -61,6 +62,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_flag("--points", o.points,
                  "build the point tree for neighbour queries (bde-normals --tree) instead");
     bde::tool::addProgressFlag(app, o.progress);
+    bde::tool::addThreadsOption(app, o.threads, "threads for every phase (0: all cores)");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
 }
 

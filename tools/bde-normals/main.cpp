@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
@@ -54,7 +55,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_option("--backend", o.backend, "neighbour search")
         ->check(CLI::IsMember({"kdtree", "flann", "brute"}))
         ->capture_default_str();
-    bde::tool::addThreadsOption(app, o.threads, "threads (0: all cores)");
+    bde::tool::addThreadsOption(app, o.threads, "threads for every phase (0: all cores)");
     app.add_option("--tree", o.tree,
                    "a point tree from bde-kdbuild --points over IN, instead of building one");
     app.add_flag("--keep-invalid", o.keepInvalid,
@@ -138,8 +139,8 @@ bde::normals::NormalResult estimate(const Options& o, const bde::normals::Normal
     if (o.backend == "flann") {
         std::vector<std::size_t> offsets;
         std::vector<std::uint32_t> neighbours;
-        bde::tool::flannNeighbours(cloud.positions, e.k, options.radius, o.threads, offsets,
-                                   neighbours);
+        bde::tool::flannNeighbours(cloud.positions, e.k, options.radius, bde::threadBudget(),
+                                   offsets, neighbours);
         const double flannSeconds = bde::secondsSince(start);
         result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
                                                              neighbours, options);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bde/core/error.h"
+#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/io/cloud_io.h"
 #include "bde/kdtree/point_tree.h"
@@ -97,7 +98,8 @@ void printReport(const Options& o, const bde::normals::NormalOptions& options,
                 kTool);
         std::vector<float> pn, pc;
         const auto start = bde::Clock::now();
-        bde::tool::pclNormals(cloud.positions, options.k, options.radius, o.threads, pn, pc);
+        bde::tool::pclNormals(cloud.positions, options.k, options.radius, bde::threadBudget(), pn,
+                              pc);
         const double pclSeconds = secondsSince(start);
         printStatistics("against PCL NormalEstimationOMP",
                         bde::normals::compareNormals(cloud.normals.data(), pn.data(), n));

@@ -196,6 +196,7 @@ void run(const Options& o) {
     const bde::io::FileBytes xml = bde::io::readFileOrStdin(o.inputs.front());
     bde::SceneDesc scene = bde::io::readSceneFromMemory(xml.view(), o.inputs.front());
     if (o.threads) scene.render.threads = *o.threads;
+    bde::setThreadBudget(scene.render.threads);  // threads= holds for the whole run too
     if (o.samples) scene.render.samples = *o.samples;
     if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
     const std::string output =
@@ -313,8 +314,8 @@ int main(int argc, char** argv) {
     app.add_option(
         "--tree", o.tree,
         "a k-d tree file from bde-kdbuild, traced instead of building the scene's accelerator");
-    app.add_option("--threads", o.threads, "threads (0: all cores); wins over threads=")
-        ->check(CLI::Range(0, bde::kMaxThreads).description(""));
+    bde::tool::addThreadsOption(app, o.threads,
+                                "threads for every phase (0: all cores); wins over threads=");
     app.add_option("--samples", o.samples, "paths per pixel; wins over samples=")
         ->check(CLI::Range(1, bde::kMaxSamples).description(""));
     app.add_option("--seed", o.seed, "random seed, 0 or more; wins over seed=")

@@ -45,7 +45,7 @@ std::string setHalo(const Options& o, const bde::PointCloud& cloud, bde::tool::S
         s.halo = *o.radius;
         return "the radius";
     }
-    s.reach = bde::tool::knnReach(cloud, *o.knn, o.threads);
+    s.reach = bde::tool::knnReach(cloud, *o.knn);
     if (o.radius)
         for (float& r : s.reach) r = std::min(r, float(*o.radius));
     return "each tile's farthest " + std::to_string(*o.knn) + "th nearest neighbour";
@@ -125,14 +125,14 @@ int main(int argc, char** argv) {
         ->excludes(radius);
     s->add_option("--to", o.to, "the tiles' format (default: bde, exact and with every field)")
         ->check(CLI::IsMember(bde::io::formatNames()));
-    s->add_option("--threads", o.threads, "threads for --knn's halo (0: all cores)")
-        ->check(CLI::Range(0, bde::kMaxThreads).description(""));
+    bde::tool::addThreadsOption(*s, o.threads, "threads for every phase (0: all cores)");
     CLI::App* m = app.add_subcommand(
         "merge", "DIR's processed tiles into OUT: their cores, in the original point order");
     m->add_option("DIR", o.dir, "the folder bde-tile split wrote")->required();
     m->add_option("OUT", o.output, "output cloud, or - for stdout")->required();
     m->add_option("--to", o.to, "output format (default: from OUT's extension; bde for -)")
         ->check(CLI::IsMember(bde::io::formatNames()));
+    bde::tool::addThreadsOption(*m, o.threads, "threads for every phase (0: all cores)");
     return bde::tool::runTool(kTool, app, argc, argv, [&] {
         if (s->parsed())
             split(o);

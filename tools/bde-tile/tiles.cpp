@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tiles.h"
 
-#include <omp.h>
 #include <stdlib.h>
 
 #include <algorithm>
@@ -265,12 +264,12 @@ SplitReport splitCloud(const PointCloud& cloud, const std::string& dir, const Sp
     return report;
 }
 
-std::vector<float> knnReach(const PointCloud& cloud, std::size_t k, int threads) {
+std::vector<float> knnReach(const PointCloud& cloud, std::size_t k) {
     std::vector<float> reach(cloud.size(), 0.0f);
     if (k == 0 || cloud.empty()) return reach;
     const kdtree::PointTree tree = kdtree::buildPointTree(cloud.positions.data(), cloud.size());
     const long n = long(cloud.size());
-#pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads())
+#pragma omp parallel
     {
         std::vector<std::uint32_t> idx(k);
         std::vector<float> d(k);

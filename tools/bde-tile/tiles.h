@@ -49,7 +49,7 @@ SplitReport splitCloud(const PointCloud& cloud, const std::string& dir,
 
 /// How far each point's k-NN neighbourhood of k points reaches: the distance to its k-th
 /// nearest (the point included), a little enlarged. OpenMP over the points.
-std::vector<float> knnReach(const PointCloud& cloud, std::size_t k, int threads);
+std::vector<float> knnReach(const PointCloud& cloud, std::size_t k);
 
 /// The cores of the tiles that `dir`'s index names, read from their files (as the stage
 /// left them) in the original point order. InputError naming the file for a tile that

@@ -32,6 +32,7 @@ struct Options {
     float pointSize = 2, normalScale = 0;
     std::size_t normalEvery = 0;
     bool normals = false, quiet = false, drawAll = false;
+    int threads = 0;  // --threads: the run's budget (set at parse)
 };
 
 void parseArgs(CLI::App& app, Options& o) {
@@ -73,6 +74,7 @@ void parseArgs(CLI::App& app, Options& o) {
     app.add_flag("--draw-all", o.drawAll,
                  "draw every point of clouds above 300,000 points, not only those the view shows "
                  "(the same picture, slower)");
+    bde::tool::addThreadsOption(app, o.threads, "threads for every phase (0: all cores)");
     app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
     app.footer(std::string("Keys in the window:\n") + bde::view::kKeyHelp +
                "\n\nWithout a display (ssh, CI): xvfb-run -a bde-view CLOUD --screenshot OUT.png");
@@ -221,6 +223,7 @@ void run(const Options& o) {
     bde::view::ViewOptions v = validate(o);
     if (!o.cameraFrom.empty()) cameraFromScene(o.cameraFrom, !o.size.empty(), v);
     // Before any reading: without a display VTK aborts, and a big cloud takes a while.
+    bde::view::holdToThreads(o.threads);
     bde::view::requireDisplay();
     if (!o.screenshot.empty()) bde::io::checkOutputPath(o.screenshot);
 

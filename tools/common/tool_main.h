@@ -15,11 +15,13 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <type_traits>
 
 #include <CLI/CLI.hpp>
 
 #include "bde/core/error.h"
 #include "bde/core/limits.h"
+#include "bde/core/threads.h"
 #include "bde/io/atomic_output.h"
 #include "bde/version.h"
 
@@ -40,11 +42,17 @@ inline void addVersionFlag(CLI::App& app, const std::string& tool) {
     app.set_version_flag("--version", tool + " " + BDE_VERSION_STRING);
 }
 
-/// --threads N with the one range every tool takes: 0 (all cores) to kMaxThreads.
-inline CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::string& what) {
-    return app.add_option("--threads", threads, what)
-        ->check(CLI::Range(0, kMaxThreads).description(""))
-        ->capture_default_str();
+/// --threads N, the run's thread budget for every phase (bde/core/threads.h): 0 (every
+/// core, or OMP_NUM_THREADS) to kMaxThreads, set as soon as it is parsed. `threads` (an
+/// int or a std::optional<int>) also gets the value.
+template <class Threads>
+CLI::Option* addThreadsOption(CLI::App& app, Threads& threads, const std::string& what) {
+    CLI::Option* option =
+        app.add_option("--threads", threads, what)
+            ->check(CLI::Range(0, kMaxThreads).description(""))
+            ->each([](const std::string& value) { setThreadBudget(std::stoi(value)); });
+    if constexpr (std::is_same_v<Threads, int>) option->capture_default_str();
+    return option;
 }
 
 /// True when stderr is a terminal (progress bars and colours only then).

@@ -8,8 +8,6 @@
 // (Eigen's computeDirect), falling back to the iterative solver if that goes wrong.
 #include "bde/normals/normal_estimation.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "bde/core/error.h"
+#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/kdtree/point_tree.h"
 
@@ -101,10 +100,6 @@ bool isFinitePoint(const float* p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
-int threadCount(const NormalOptions& o) {
-    return o.threads > 0 ? o.threads : omp_get_max_threads();
-}
-
 NormalResult emptyResult(std::size_t n) {
     NormalResult r;
     r.normals.assign(3 * n, kNaN);
@@ -147,7 +142,7 @@ NormalResult bruteForceNormals(const float* xyz, std::size_t n, const NormalOpti
                                ProgressMeter& meter) {
     NormalResult result = emptyResult(n);
     std::size_t failed = 0;
-#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed)
+#pragma omp parallel reduction(+ : failed)
     {
         std::vector<std::pair<float, std::uint32_t>> scratch;
         std::vector<std::uint32_t> nb;
@@ -225,7 +220,7 @@ std::size_t fitAtQueries(const kdtree::PointTree& tree, const float* surface, co
     const long batches = static_cast<long>((m + kChunk - 1) / kChunk);
     std::size_t failed = 0;
     double querySeconds = 0, fitSeconds = 0;
-#pragma omp parallel num_threads(threadCount(o)) reduction(+ : failed, querySeconds, fitSeconds)
+#pragma omp parallel reduction(+ : failed, querySeconds, fitSeconds)
     {
         NeighbourBatch batch(tree, o);
         std::vector<std::uint32_t> ids;
@@ -290,6 +285,7 @@ NormalResult treeNormals(const float* xyz, std::size_t n, const NormalOptions& o
 
 NormalResult estimateNormals(const float* xyz, std::size_t n, const NormalOptions& o) {
     validate(o);
+    const ThreadBudget budget(o.threads);
     ProgressMeter meter(o.progress, n);
     NormalResult result = o.backend == SearchBackend::BruteForce
                               ? bruteForceNormals(xyz, n, o, meter)
@@ -303,6 +299,7 @@ NormalResult estimateNormalsAt(const float* queries, std::size_t m, const float*
     validate(o);
     if (o.backend != SearchBackend::KdTree)
         throw UsageError("normals at other points than the surface's need the k-d tree backend");
+    const ThreadBudget budget(o.threads);
     ProgressMeter meter(o.progress, m);
     NormalResult result = emptyResult(m);
     kdtree::PointTree built;
@@ -318,9 +315,10 @@ NormalResult estimateNormalsFromNeighbours(const float* xyz, std::size_t n,
                                            const NormalOptions& o) {
     if (offsets.size() != n + 1 || offsets.back() != neighbours.size())
         throw InternalError("neighbour lists do not match the cloud");
+    const ThreadBudget budget(o.threads);
     NormalResult result = emptyResult(n);
     std::size_t failed = 0;
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(threadCount(o)) reduction(+ : failed)
+#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : failed)
     for (long i = 0; i < long(n); ++i) {
         const float* q = xyz + 3 * i;
         if (!isFinitePoint(q) ||

@@ -7,6 +7,7 @@
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
+#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_radius.h"
@@ -111,7 +112,6 @@ normals::NormalResult estimateWorldNormals(const std::vector<float>& pos, const 
     no.weightExponent = rs.weightExponent;
     no.backend = rs.estimationAccelerated ? normals::SearchBackend::KdTree
                                           : normals::SearchBackend::BruteForce;
-    no.threads = rs.threads;
     no.progress = progress;
     return normals::estimateNormals(pos.data(), pos.size() / 3, no);
 }
@@ -251,6 +251,7 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
     if (clouds.size() != scene.objects.size())
         throw InternalError("one cloud per scene object expected");
     const RenderSettings& rs = scene.render;
+    const ThreadBudget budget(rs.threads);
     const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
     RenderScene out;
     out.lights = scene.lights;

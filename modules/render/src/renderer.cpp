@@ -8,14 +8,13 @@
 // next-event estimation at every vertex, emission and the environment by the bounces.
 #include "bde/render/renderer.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "bde/core/error.h"
+#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/render/camera.h"
 #include "bde/render/denoise.h"
@@ -474,8 +473,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
     const int tiles = tilesX * tilesY;
     ProgressMeter meter(progressPart(progress, from, 1), std::size_t(tiles));
     Counters total;
-    const int threads = rs.threads > 0 ? rs.threads : omp_get_max_threads();
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel
     {
         Counters c;
 #pragma omp for schedule(dynamic, 1)
@@ -709,6 +707,7 @@ Image renderWith(const RenderScene& scene, const SceneDesc& desc, const Tracer& 
                  RenderStats& stats, const Progress& progress, ImagePasses* passes) {
     const auto start = Clock::now();
     checkCrop(desc.render);
+    const ThreadBudget budget(desc.render.threads);
     const Integrator<Tracer> integrator{scene, desc.render, tracer};
     // The denoiser needs the passes even when the caller does not.
     const bool denoising =

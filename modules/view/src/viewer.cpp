@@ -11,6 +11,7 @@
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
+#include <vtkSMPTools.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -163,6 +164,16 @@ class Session {
 };
 
 }  // namespace
+
+void holdToThreads(int threads) {
+    if (threads <= 0) return;
+    vtkSMPTools::Initialize(threads);
+    // llvmpipe starts LP_NUM_THREADS rasterizers (0: none, the caller draws) and, unless
+    // the disk cache is off, a thread writing compiled shaders to ~/.cache.
+    const std::string rasterizers = std::to_string(threads == 1 ? 0 : threads);
+    ::setenv("LP_NUM_THREADS", rasterizers.c_str(), 1);
+    if (threads == 1) ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+}
 
 Image8 renderScreenshot(const std::vector<ViewCloud>& clouds, const ViewOptions& options) {
     detail::Scene scene(clouds, options);

@@ -78,7 +78,7 @@ struct RenderSettings {
     std::uint64_t seed = 1;
     Eigen::Vector3f ambient = Eigen::Vector3f::Zero();  ///< environment radiance
     float exposure = 1.0f;
-    int threads = 0;              ///< 0: all cores
+    int threads = 0;              ///< build and render budget; 0: the caller's (threads.h)
     bool roulette = false;        ///< Russian roulette after 3 bounces (unbiased)
     bool sampleEmitters = false;  ///< next-event estimation to emissive disc surfels too
     /// Bounces drawn from the whole BRDF (Phong lobe too), and with sampleEmitters both

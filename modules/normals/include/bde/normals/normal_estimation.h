@@ -33,7 +33,7 @@ struct NormalOptions {
     float weightExponent = 0.0f;  ///< r in theta(d) = d^(-r); 0: plain PCA. r > 0 leaves out d = 0
     Centering centering = Centering::Centroid;
     SearchBackend backend = SearchBackend::KdTree;
-    int threads = 0;  ///< 0: all cores
+    int threads = 0;  ///< the call's thread budget; 0: the caller's (bde/core/threads.h)
     /// A point tree over the same points to search instead of building one (a saved tree
     /// from bde-kdbuild --points); not owned. Ignored by the brute-force backend.
     const kdtree::PointTree* tree = nullptr;

@@ -48,6 +48,12 @@ struct ViewOptions {
     bool drawAll = false;
 };
 
+/// Holds the libraries that draw for bde-view to `threads` (> 0; 0 leaves them at every
+/// core): VTK's SMP backend, and Mesa's llvmpipe rasterizer through LP_NUM_THREADS (on one
+/// thread it rasterizes on the caller's, with no shader-cache writer beside it). Call it
+/// before the first window; docs/architecture.md has the rule it follows.
+void holdToThreads(int threads);
+
 /// Throws InputError("cannot open the X display ...") when no X server can be reached:
 /// Debian's VTK aborts the process instead of failing, so callers check first.
 void requireDisplay();
