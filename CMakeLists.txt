@@ -30,11 +30,18 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # The sanitizer build (.ci/run builds one beside the release build): -O1 keeps it fast to
-# compile and the reports readable; any undefined behaviour stops the process.
+# compile and the reports readable; any undefined behaviour stops the process, a float
+# converted to an integer it does not fit included (which -fsanitize=undefined leaves out).
 if(BDE_SANITIZE OR BDE_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -O1 -g)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Not undefined behaviour, but a value changed without a word: an integer narrowed
+    # to a type that cannot hold it, or a negative made unsigned, where no cast says so.
+    add_compile_options(-fsanitize=implicit-conversion -fno-sanitize-recover=implicit-conversion)
+    add_link_options(-fsanitize=implicit-conversion)
+  endif()
 endif()
 if(BDE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

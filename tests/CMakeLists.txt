@@ -25,6 +25,7 @@ gtest_discover_tests(bde_core_tests)
 add_executable(bde_io_tests
   io/atomic_output_test.cpp
   io/bad_input_test.cpp
+  io/colour_depth_test.cpp
   io/double_fields_test.cpp
   io/field_names_test.cpp
   io/fuzz_regressions_test.cpp

@@ -2,6 +2,7 @@ add_library(bde_io
   src/bde_ascii.cpp
   src/cloud_io.cpp
   src/cloud_stream.cpp
+  src/colour_depth.cpp
   src/columns.cpp
   src/exr.cpp
   src/atomic_output.cpp

@@ -335,7 +335,8 @@ class Version2Reader {
         const std::size_t n = rows.count();
         PointCloud part;
         std::vector<double> wide;  // stays empty: BDE's positions are float, its origin given
-        rows.next(part, n, wide);
+        std::vector<std::uint32_t> colourValues;  // stays empty: BDE's channels are bytes
+        rows.next(part, n, wide, colourValues);
         text_ = rows.text();
         if (inObject_)
             cloud_.objectIndex.insert(cloud_.objectIndex.end(), n,
@@ -427,8 +428,9 @@ class BdeChunks final : public PointChunks {
             chunk = header_;
             return false;
         }
-        std::vector<double> wide;  // stays empty: BDE's positions are float
-        rows_->next(chunk, most, wide);
+        std::vector<double> wide;                 // stays empty: BDE's positions are float
+        std::vector<std::uint32_t> colourValues;  // stays empty: BDE's channels are bytes
+        rows_->next(chunk, most, wide, colourValues);
         chunk.origin = header_.origin;
         chunk.grid = header_.grid;
         chunk.viewpoint = header_.viewpoint;

@@ -124,6 +124,22 @@ RoleCounts countRoles(const std::vector<Column>& columns, const ErrorLocation& w
     return counts;
 }
 
+// The bits of a colour channel of `type`: its non-negative range.
+int bitsOf(ScalarType type) {
+    switch (type) {
+        case ScalarType::UInt16:
+            return 16;
+        case ScalarType::Int16:
+            return 15;
+        case ScalarType::UInt32:
+            return 32;
+        case ScalarType::Int32:
+            return 31;
+        default:
+            return 8;
+    }
+}
+
 // Sizes the cloud's arrays for n points of the attributes present (positions always);
 // double coordinates (any x, y or z column of type double) go to `wide`. Returns whether
 // they do.
@@ -151,8 +167,10 @@ bool allocateArrays(const std::vector<Column>& columns, const RoleCounts& counts
     return widePositions;
 }
 
-// Where the values of a column with role r go.
-void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
+// Where the values of a column with role r go: colour channels to `colourValues` when it
+// is not null (some channel is wider than a byte), else to the cloud's bytes.
+void bindRole(const Role& r, PointCloud& cloud, double* wide, std::uint32_t* colourValues,
+              Binding& b) {
     using W = Role::What;
     using K = Binding::Kind;
     // Component k of an interleaved array; an empty array's data() may be null, and null
@@ -175,8 +193,13 @@ void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
             b.floats = component(cloud.normals.data());
             break;
         case W::Channel:
-            b.kind = K::Byte;
-            b.bytes = component(cloud.colors.data());
+            if (colourValues) {
+                b.kind = K::WideChannel;
+                b.uints = component(colourValues);
+            } else {
+                b.kind = K::Byte;
+                b.bytes = component(cloud.colors.data());
+            }
             break;
         case W::Packed:
             b.kind = K::PackedRgb;
@@ -205,14 +228,27 @@ void bindRole(const Role& r, PointCloud& cloud, double* wide, Binding& b) {
 
 bool namesAttribute(const std::string& name) { return roles().count(name) > 0; }
 
+std::array<int, 3> channelBits(const std::vector<Column>& columns) {
+    std::array<int, 3> bits = {8, 8, 8};
+    for (const Column& c : columns)
+        if (const Role* r = roleOf(c); r && r->what == Role::What::Channel)
+            bits[std::size_t(r->component)] = bitsOf(c.type);
+    return bits;
+}
+
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
                                  PointCloud& cloud, const ErrorLocation& where,
-                                 std::vector<double>* wide) {
+                                 std::vector<double>* wide,
+                                 std::vector<std::uint32_t>* colourValues) {
     if (columns.size() > kMaxColumns)
         throw InputError(where, std::to_string(columns.size()) + " fields; BDE reads at most " +
                                     std::to_string(kMaxColumns));
     const RoleCounts counts = countRoles(columns, where);
     const bool widePositions = allocateArrays(columns, counts, n, cloud, wide);
+    const std::array<int, 3> bits = channelBits(columns);
+    const bool wideColours = colourValues && counts.has(Role::What::Channel) &&
+                             std::max({bits[0], bits[1], bits[2]}) > 8;
+    if (wideColours) colourValues->assign(3 * n, 0);
     std::vector<Binding> bindings;
     bindings.reserve(columns.size());
     std::unordered_set<std::string> extraNames;  // a linear check: headers may be huge
@@ -224,7 +260,8 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
         if (c.name == "_") {  // PCL's alignment padding: no data
             b.kind = Binding::Kind::Skip;
         } else if (const Role* r = roleOf(c)) {
-            bindRole(*r, cloud, widePositions ? wide->data() : nullptr, b);
+            bindRole(*r, cloud, widePositions ? wide->data() : nullptr,
+                     wideColours ? colourValues->data() : nullptr, b);
         } else {
             if (!extraNames.insert(c.name).second)
                 throw InputError(where, "field '" + c.name + "' appears twice");
@@ -305,6 +342,13 @@ std::string pointFieldName(std::size_t i, const Binding& b) {
     return "point " + std::to_string(i + 1) + ": " + *b.name;
 }
 
+// What a negative value of a colour channel or an object index is told.
+std::string negativeValue(const Binding& b, long long v) {
+    const char* what = b.kind == Binding::Kind::UInt ? "a non-negative object index"
+                                                     : "a colour value of 0 or more";
+    return std::string("expected ") + what + ", found " + std::to_string(v);
+}
+
 }  // namespace
 
 void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i,
@@ -355,14 +399,16 @@ void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std:
         long long v;
         if (!text.tryNumberIn(v, integerMin(b.type), integerMax(b.type)))
             text.failExpected(pointField(b), integerTypeName(b.type));
+        // The value is read: a negative one is named, not the token after it.
+        if (v < 0 && b.kind != Binding::Kind::Float) text.fail(pointField(b), negativeValue(b, v));
         switch (b.kind) {
             case Binding::Kind::Byte:
                 b.bytes[b.stride * i] = static_cast<std::uint8_t>(v);
                 break;
+            case Binding::Kind::WideChannel:
+                b.uints[b.stride * i] = static_cast<std::uint32_t>(v);
+                break;
             case Binding::Kind::UInt:
-                if (v < 0)  // the value is read: name it, not the token after it
-                    text.fail(pointField(b),
-                              "expected a non-negative object index, found " + std::to_string(v));
                 b.uints[i] = static_cast<std::uint32_t>(v);
                 break;
             case Binding::Kind::Float:
@@ -387,9 +433,8 @@ T load(const unsigned char* p, bool bigEndian) {
     return v;
 }
 
-// Reads a scalar as double (exact for every type but the widest integers, which do not
-// occur as point attributes) or, for Float32, exactly as float.
-double loadAsDouble(const unsigned char* p, ScalarType type, bool be) {
+// Reads an integer column's value exactly (no conversion through a float type).
+long long loadInteger(const unsigned char* p, ScalarType type, bool be) {
     switch (type) {
         case ScalarType::Int8:
             return load<std::int8_t>(p, be);
@@ -401,20 +446,33 @@ double loadAsDouble(const unsigned char* p, ScalarType type, bool be) {
             return load<std::uint16_t>(p, be);
         case ScalarType::Int32:
             return load<std::int32_t>(p, be);
-        case ScalarType::UInt32:
+        default:
             return load<std::uint32_t>(p, be);
-        case ScalarType::Float32:
-            return load<float>(p, be);
-        case ScalarType::Float64:
-            return load<double>(p, be);
     }
-    return 0;
+}
+
+// Reads a scalar as double (exact for every type: no column is a 64-bit integer) or, for
+// Float32, exactly as float.
+double loadAsDouble(const unsigned char* p, ScalarType type, bool be) {
+    if (type == ScalarType::Float32) return load<float>(p, be);
+    if (type == ScalarType::Float64) return load<double>(p, be);
+    return static_cast<double>(loadInteger(p, type, be));
+}
+
+// The value of a colour channel or object index at p, refused when negative.
+std::uint32_t loadIndexOrChannel(const unsigned char* p, const Binding& b, bool be,
+                                 const std::string& file, std::size_t point) {
+    const long long v = loadInteger(p, b.type, be);
+    if (v < 0)
+        throw InputError(ErrorLocation{file, -1, -1, pointFieldName(point, b)},
+                         negativeValue(b, v));
+    return static_cast<std::uint32_t>(v);
 }
 
 }  // namespace
 
 void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,
-                     bool bigEndian) {
+                     bool bigEndian, const std::string& file, std::size_t first) {
     for (const Binding& b : bindings) {
         const unsigned char* p = row + b.offset;
         switch (b.kind) {
@@ -428,15 +486,18 @@ void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindi
                     b.overflowed += std::isfinite(d) && !std::isfinite(b.floats[b.stride * i]);
                 }
                 break;
-            case Binding::Kind::Byte:
+            case Binding::Kind::Byte:  // uchar, or char of 0 to 127
                 b.bytes[b.stride * i] =
-                    static_cast<std::uint8_t>(loadAsDouble(p, b.type, bigEndian));
+                    static_cast<std::uint8_t>(loadIndexOrChannel(p, b, bigEndian, file, first + i));
+                break;
+            case Binding::Kind::WideChannel:
+                b.uints[b.stride * i] = loadIndexOrChannel(p, b, bigEndian, file, first + i);
                 break;
             case Binding::Kind::PackedRgb:
                 storePacked(b.bytes + 3 * i, load<std::uint32_t>(p, bigEndian));
                 break;
             case Binding::Kind::UInt:
-                b.uints[i] = static_cast<std::uint32_t>(loadAsDouble(p, b.type, bigEndian));
+                b.uints[i] = loadIndexOrChannel(p, b, bigEndian, file, first + i);
                 break;
             case Binding::Kind::Double:
                 b.doubles[b.stride * i] = loadAsDouble(p, b.type, bigEndian);
@@ -548,15 +609,16 @@ void ColumnRows::reportTo(ProgressMeter* meter) {
     if (ascii_) text_.reportTo(meter);
 }
 
-std::size_t ColumnRows::next(PointCloud& chunk, std::size_t most, std::vector<double>& wide) {
+std::size_t ColumnRows::next(PointCloud& chunk, std::size_t most, std::vector<double>& wide,
+                             std::vector<std::uint32_t>& colourValues) {
     chunk = PointCloud{};
     const std::size_t wanted = std::min(most, count_ - done_);
     // ASCII: allocate no more rows than the text left can hold (asciiRowCapacity), so that a
     // count that lies costs nothing.
     const std::size_t capacity =
         ascii_ ? asciiRowCapacity(wanted, text_.remaining().size(), columns_.size()) : wanted;
-    const std::vector<Binding> bindings =
-        bindColumns(columns_, capacity, chunk, ascii_ ? rows_.fieldsAt : where_, &wide);
+    const std::vector<Binding> bindings = bindColumns(
+        columns_, capacity, chunk, ascii_ ? rows_.fieldsAt : where_, &wide, &colourValues);
     for (std::size_t i = 0; i < wanted; ++i) {
         if (ascii_) {
             if (rows_.skipComments) text_.skipEmptyAndCommentLines();
@@ -565,7 +627,8 @@ std::size_t ColumnRows::next(PointCloud& chunk, std::size_t most, std::vector<do
             parseAsciiRow(text_, bindings, i, done_);
             text_.expectLineEnd(rows_.row + " " + std::to_string(done_ + i + 1));
         } else {
-            decodeBinaryRow(data_ + (done_ + i) * recordSize_, bindings, i, bigEndian_);
+            decodeBinaryRow(data_ + (done_ + i) * recordSize_, bindings, i, bigEndian_, file_,
+                            done_);
             if (meter_) meter_->reached(done_ + i);
         }
     }
@@ -802,14 +865,18 @@ void appendPointRows(const PointCloud& chunk, Naming naming, bool binary, ByteSi
     appendRows(outputColumns(chunk, naming, again), chunk.size(), binary, sink);
 }
 
-bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, const StreamDecisions& decisions,
-                     const std::string& file, PointCloud& chunk, std::size_t most) {
+bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, ColourDepth& colours,
+                     const StreamDecisions& decisions, const std::string& file, PointCloud& chunk,
+                     std::size_t most) {
     std::vector<double> wide;
+    std::vector<std::uint32_t> colourValues;
     const std::size_t first = rows.done();
-    const std::size_t got = rows.next(chunk, most, wide);
-    if (!positions.apply(chunk, wide, first, file)) {
+    const std::size_t got = rows.next(chunk, most, wide, colourValues);
+    const bool coloured = colours.take(colourValues, rows.channelBits(), chunk.colors.data());
+    if (!positions.apply(chunk, wide, first, file) || !coloured) {
         StreamDecisions again = decisions;
         again.origin = positions.decided();
+        again.wideColour = colours.wide();
         throw StreamRestart{again};
     }
     chunk.width = static_cast<std::uint32_t>(chunk.size());

@@ -6,6 +6,7 @@
 // Private to modules/io.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -16,6 +17,7 @@
 
 #include "bde/core/point_cloud.h"
 
+#include "colour_depth.h"
 #include "formats.h"
 #include "text_scanner.h"
 
@@ -49,13 +51,21 @@ struct Column {
 
 /// Where a decoded column value goes.
 struct Binding {
-    enum class Kind : std::uint8_t { Float, Byte, PackedRgb, UInt, Double, Skip } kind = Kind::Skip;
+    enum class Kind : std::uint8_t {
+        Float,
+        Byte,
+        WideChannel,
+        PackedRgb,
+        UInt,
+        Double,
+        Skip
+    } kind = Kind::Skip;
     ScalarType type = ScalarType::Float32;
     std::size_t offset = 0;          ///< byte offset in a binary row
     std::size_t stride = 1;          ///< elements per point in the destination array
     float* floats = nullptr;         ///< Kind::Float
     std::uint8_t* bytes = nullptr;   ///< Kind::Byte (one colour channel), Kind::PackedRgb
-    std::uint32_t* uints = nullptr;  ///< Kind::UInt
+    std::uint32_t* uints = nullptr;  ///< Kind::UInt; Kind::WideChannel (values for ColourDepth)
     double* doubles = nullptr;       ///< Kind::Double (double positions, double extras)
     const std::string* name = nullptr;
     /// Values stored in a float that it cannot hold exactly (doubles, large integers).
@@ -74,10 +84,16 @@ bool namesAttribute(const std::string& name);
 /// binding per column.
 /// Throws InputError (at `where`) when x, y or z is missing or a column name repeats.
 /// When `wide` is given and a coordinate column is double, x y z are decoded into `wide`
-/// (3n doubles) for WidePositions.
+/// (3n doubles) for WidePositions. When `colourValues` is given and a colour channel is
+/// wider than 8 bits, red green blue are decoded into it (3n values) for ColourDepth.
 std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t n,
                                  PointCloud& cloud, const ErrorLocation& where,
-                                 std::vector<double>* wide = nullptr);
+                                 std::vector<double>* wide = nullptr,
+                                 std::vector<std::uint32_t>* colourValues = nullptr);
+
+/// The bits of the red, green and blue columns' types (8 for a byte; 16 for ushort, 15 for
+/// short, 32 for uint, 31 for int: their non-negative range), for ColourDepth.
+std::array<int, 3> channelBits(const std::vector<Column>& columns);
 
 /// Coordinates from this magnitude on are kept relative to an origin (georeferenced
 /// clouds): a float's step at 1024 is 0.12 mm in metres, so clouds within +-1024 of zero
@@ -85,8 +101,9 @@ std::vector<Binding> bindColumns(const std::vector<Column>& columns, std::size_t
 inline constexpr double kLargeCoordinate = 1024;
 
 /// Parses one ASCII row of `bindings.size()` values into point i. Values of integer columns
-/// must be integers in range; "nan"/"inf" are accepted for float columns. Errors name the
-/// point `first + i + 1` (first: the index in the file of the chunk's point 0).
+/// must be integers in range (colour channels and object indices 0 or more); "nan"/"inf"
+/// are accepted for float columns. Errors name the point `first + i + 1` (first: the index
+/// in the file of the chunk's point 0).
 void parseAsciiRow(TextScanner& text, const std::vector<Binding>& bindings, std::size_t i,
                    std::size_t first = 0);
 
@@ -161,9 +178,13 @@ class ColumnRows {
                const unsigned char* data, std::size_t recordSize, bool bigEndian);
 
     /// Replaces `chunk`'s arrays with the next at most `most` rows (every column bound, so a
-    /// chunk of no rows still has the fields) and `wide` with their double coordinates
-    /// (empty unless a coordinate column is double). Returns the rows decoded.
-    std::size_t next(PointCloud& chunk, std::size_t most, std::vector<double>& wide);
+    /// chunk of no rows still has the fields), `wide` with their double coordinates
+    /// (empty unless a coordinate column is double) and `colourValues` with their colour
+    /// values (empty unless a channel is wider than 8 bits). Returns the rows decoded.
+    std::size_t next(PointCloud& chunk, std::size_t most, std::vector<double>& wide,
+                     std::vector<std::uint32_t>& colourValues);
+    /// channelBits of the columns.
+    std::array<int, 3> channelBits() const { return detail::channelBits(columns_); }
     std::size_t done() const { return done_; }
     std::size_t count() const { return count_; }
     /// Bytes of the body consumed, from the position the rows began at.
@@ -195,17 +216,20 @@ class ColumnRows {
 };
 
 /// The next chunk of `rows` (ColumnRows::next) with its double coordinates made float
-/// positions by `positions`, for the PCD and PLY chunk readers. Throws StreamRestart (with
-/// `decisions` and the origin found) when the read must start over.
-bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, const StreamDecisions& decisions,
-                     const std::string& file, PointCloud& chunk, std::size_t most);
+/// positions by `positions` and its wide colour channels made bytes by `colours`, for the
+/// PCD and PLY chunk readers. Throws StreamRestart (with `decisions`, the origin found and
+/// the colours' depth) when the read must start over.
+bool nextColumnChunk(ColumnRows& rows, WidePositions& positions, ColourDepth& colours,
+                     const StreamDecisions& decisions, const std::string& file, PointCloud& chunk,
+                     std::size_t most);
 
 /// How a finite double that float cannot hold is refused.
 inline constexpr const char* kBeyondFloat = "beyond float range (magnitude up to 3.4e38)";
 
-/// Decodes point i from a binary row (little endian unless bigEndian).
+/// Decodes point i from a binary row (little endian unless bigEndian). A negative colour
+/// or object index is an InputError naming point `first + i + 1` of `file`.
 void decodeBinaryRow(const unsigned char* row, const std::vector<Binding>& bindings, std::size_t i,
-                     bool bigEndian);
+                     bool bigEndian, const std::string& file, std::size_t first);
 
 /// A column of an output file, and how to fetch its value for point i.
 struct OutputColumn {

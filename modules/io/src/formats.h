@@ -57,7 +57,7 @@ struct StreamDecisions {
     /// XYZ: the first point with a coordinate from kLargeCoordinate on (the points before it
     /// were parsed as float, and the whole read keeps them so).
     std::size_t firstLargeXyz = std::numeric_limits<std::size_t>::max();
-    bool sixteenBitColour = false;  ///< LAS: some colour exceeds 255 (LasColours)
+    bool wideColour = false;        ///< a wide colour channel exceeds 255 (ColourDepth)
     bool lasObjectAsExtra = false;  ///< LAS: some "object" value is not an index
     bool readWhole = false;         ///< the file cannot be streamed (BDE: see bdeChunks)
 };

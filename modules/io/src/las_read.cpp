@@ -14,6 +14,7 @@
 
 #include "bde/core/error.h"
 
+#include "colour_depth.h"
 #include "columns.h"
 #include "formats.h"
 #include "las_layout.h"
@@ -348,49 +349,6 @@ void decodeFields(const char* r, int format, const StandardFields& s, std::size_
     if (las::hasNir(format)) set(s, Field::Nir, i, load<std::uint16_t>(r + las::kNirOffset));
 }
 
-// 16-bit LAS colours to BDE's 8 bits: the high byte (LAS asks for 16-bit values, and BDE
-// writes c x 257), or the values as they are when none in the file exceeds 255 (writers
-// that store 8-bit colours), with a note wherever information is lost or a guess was made.
-// A chunk at a time: a chunk with the first value above 255 after colours were handed out
-// as 8-bit ends the attempt (StreamRestart).
-class LasColours {
-  public:
-    explicit LasColours(bool sixteen) : sixteen_(sixteen) {}
-
-    // Sets cloud.colors from `rgb`; false when the read must start over as sixteen-bit.
-    bool take(const std::vector<std::uint16_t>& rgb, PointCloud& cloud) {
-        if (rgb.empty()) return true;
-        const bool above = std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v > 255; });
-        if (above && !sixteen_) {
-            sixteen_ = true;
-            if (handedOut_) return false;
-        }
-        exact_ = exact_ &&
-                 std::all_of(rgb.begin(), rgb.end(), [](auto v) { return (v >> 8) * 257 == v; });
-        nonZero_ = nonZero_ || std::any_of(rgb.begin(), rgb.end(), [](auto v) { return v; });
-        cloud.colors.resize(rgb.size());
-        for (std::size_t k = 0; k < rgb.size(); ++k)
-            cloud.colors[k] = static_cast<std::uint8_t>(sixteen_ ? rgb[k] >> 8 : rgb[k]);
-        handedOut_ = true;
-        return true;
-    }
-    bool sixteen() const { return sixteen_; }
-    void addNotes(std::vector<std::string>& notes) const {
-        if (!handedOut_) return;
-        if (!sixteen_ && nonZero_)
-            notes.push_back(
-                "RGB: no value exceeds 255, so the colours were taken as 8-bit (LAS asks for "
-                "16-bit)");
-        else if (sixteen_ && !exact_)
-            notes.push_back(
-                "RGB: 16-bit colours reduced to their high 8 bits (BDE keeps 8-bit sRGB)");
-    }
-
-  private:
-    bool sixteen_;
-    bool handedOut_ = false, exact_ = true, nonZero_ = false;
-};
-
 // Adds the extra bytes columns as extra fields (double when 64-bit or scaled), renaming
 // one that a standard field or another column already uses.
 std::vector<ExtraField*> addExtraFields(const std::vector<ExtraColumn>& columns, std::size_t n,
@@ -466,7 +424,7 @@ class LasChunks final : public PointChunks {
           name_(name),
           decisions_(decisions),
           positions_(decisions.origin),
-          colours_(decisions.sixteenBitColour),
+          colours_(decisions.wideColour, "RGB", "LAS asks for 16-bit"),
           objectsOk_(!decisions.lasObjectAsExtra),
           rounded_(columns_.size(), 0),
           meter_(progress, hd.points) {
@@ -477,10 +435,11 @@ class LasChunks final : public PointChunks {
     bool next(PointCloud& chunk, std::size_t most) override {
         const std::size_t first = done_, n = std::min<std::size_t>(most, hd_.points - done_);
         std::vector<double> wide;
-        std::vector<std::uint16_t> rgb;
+        std::vector<std::uint32_t> rgb;
         decode(chunk, n, wide, rgb);
         done_ += n;
-        const bool coloured = colours_.take(rgb, chunk);
+        if (!rgb.empty()) chunk.colors.resize(rgb.size());
+        const bool coloured = colours_.take(rgb, {16, 16, 16}, chunk.colors.data());
         if (!positions_.apply(chunk, wide, first, name_) || !coloured) restart();
         for (int k = 0; k < 3; ++k) {
             chunk.grid.scale[k] = hd_.scale[k];
@@ -512,7 +471,7 @@ class LasChunks final : public PointChunks {
   private:
     // Records done_ .. done_ + n into `chunk` (coordinates to `wide`, colours to `rgb`).
     void decode(PointCloud& chunk, std::size_t n, std::vector<double>& wide,
-                std::vector<std::uint16_t>& rgb) {
+                std::vector<std::uint32_t>& rgb) {
         chunk = PointCloud{};
         wide.assign(3 * n, 0.0);
         chunk.positions.assign(3 * n, 0.0f);
@@ -554,7 +513,7 @@ class LasChunks final : public PointChunks {
     [[noreturn]] void restart() const {
         StreamDecisions d = decisions_;
         d.origin = positions_.decided();
-        d.sixteenBitColour = colours_.sixteen();
+        d.wideColour = colours_.wide();
         d.lasObjectAsExtra = !objectsOk_;
         throw StreamRestart{d};
     }
@@ -565,7 +524,7 @@ class LasChunks final : public PointChunks {
     std::string name_;
     StreamDecisions decisions_;
     WidePositions positions_;
-    LasColours colours_;
+    ColourDepth colours_;
     bool objectsOk_;  // no chunk so far had object values that are not indices
     std::vector<std::size_t> rounded_;
     std::vector<std::string> fieldNotes_, extraNames_;

@@ -345,6 +345,7 @@ class PcdChunks final : public PointChunks {
           viewpoint_(h.viewpoint),
           decisions_(decisions),
           positions_(decisions.origin),
+          colours_(decisions.wideColour, "red green blue"),
           body_(text.offset()),
           meter_(progress, h.data == "ascii" ? bytes.size() : std::size_t(h.points)),
           rows_(makeRows(h, std::move(columns), pointStep, text, bytes, headerAt)) {
@@ -355,7 +356,8 @@ class PcdChunks final : public PointChunks {
     }
 
     bool next(PointCloud& chunk, std::size_t most) override {
-        const bool more = nextColumnChunk(rows_, positions_, decisions_, name_, chunk, most);
+        const bool more =
+            nextColumnChunk(rows_, positions_, colours_, decisions_, name_, chunk, most);
         chunk.viewpoint = viewpoint_;
         return more;
     }
@@ -363,6 +365,7 @@ class PcdChunks final : public PointChunks {
         meter_.finish();
         rows_.finish(report.notes);
         positions_.finish(report.notes);
+        colours_.addNotes(report.notes);
     }
     std::size_t consumed() const override {
         return decoded_.empty() ? body_ + rows_.consumed() : 0;
@@ -390,6 +393,7 @@ class PcdChunks final : public PointChunks {
     Viewpoint viewpoint_;
     StreamDecisions decisions_;
     WidePositions positions_;
+    ColourDepth colours_;
     std::size_t body_;                   // where the body starts in the file
     std::vector<std::uint8_t> decoded_;  // binary_compressed: the rows PCL decoded
     ProgressMeter meter_;                // over the bytes of text, or the rows of a binary body

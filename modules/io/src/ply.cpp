@@ -284,6 +284,7 @@ class PlyChunks final : public PointChunks {
         : name_(name),
           decisions_(decisions),
           positions_(decisions.origin),
+          colours_(decisions.wideColour, "red green blue"),
           bodyStart_(h.bodyStart),
           meter_(progress, h.encoding == PlyEncoding::Ascii ? body.size() : vertex.count),
           rows_(vertexRows(body, h, vertex, std::move(columns), recordSize, name, rowsStart_)) {
@@ -293,12 +294,13 @@ class PlyChunks final : public PointChunks {
     }
 
     bool next(PointCloud& chunk, std::size_t most) override {
-        return nextColumnChunk(rows_, positions_, decisions_, name_, chunk, most);
+        return nextColumnChunk(rows_, positions_, colours_, decisions_, name_, chunk, most);
     }
     void finish(ReadReport& report) override {
         meter_.finish();
         rows_.finish(report.notes);
         positions_.finish(report.notes);
+        colours_.addNotes(report.notes);
     }
     std::size_t consumed() const override { return bodyStart_ + rowsStart_ + rows_.consumed(); }
 
@@ -306,6 +308,7 @@ class PlyChunks final : public PointChunks {
     std::string name_;
     StreamDecisions decisions_;
     WidePositions positions_;
+    ColourDepth colours_;
     std::size_t bodyStart_, rowsStart_ = 0;
     ProgressMeter meter_;  // over the bytes of text, or the vertex records
     ColumnRows rows_;

@@ -39,6 +39,12 @@ Eigen::AlignedBox3f SurfelView::bounds(std::size_t i) const {
             extent[a] = r * (s > 1e-30f ? std::sqrt(s) : std::hypot(nb, nc));
         }
     }
+    // The ray tests accept a hit by the rounded distance of a rounded hit point, which can
+    // lie a few ulps of |c| + r outside the exact surfel, and a unit normal rounded short
+    // by an ulp shrinks r sqrt(n_b^2 + n_c^2) by as much: the box grows by that slack, or
+    // a tree culls the hit brute force finds (a disc grazed at its rim, found by fuzzing).
+    constexpr float kSlack = 4 * std::numeric_limits<float>::epsilon();
+    extent = extent * (1 + kSlack) + kSlack * c.cwiseAbs();
     return {c - extent, c + extent};
 }
 

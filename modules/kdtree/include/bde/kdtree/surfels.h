@@ -34,9 +34,10 @@ struct SurfelView {
     Eigen::Map<const Eigen::Vector3f> normal(std::size_t i) const {
         return Eigen::Map<const Eigen::Vector3f>(normals + 3 * i);
     }
-    /// Exact bounds of surfel i: a disc of radius r with unit normal n reaches
+    /// Bounds of surfel i: a disc of radius r with unit normal n reaches
     /// r sqrt(1 - n_a^2) = r sqrt(n_b^2 + n_c^2) along axis a (computed in the second form,
-    /// which does not cancel for nearly axis-aligned discs); a sphere r.
+    /// which does not cancel for nearly axis-aligned discs); a sphere r. Grown by four
+    /// float epsilons of r and |c_a|, so that they hold every hit the ray tests accept.
     Eigen::AlignedBox3f bounds(std::size_t i) const;
 };
 
