@@ -39,7 +39,8 @@ if(BDE_SANITIZE OR BDE_FUZZ)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     # Not undefined behaviour, but a value changed without a word: an integer narrowed
     # to a type that cannot hold it, or a negative made unsigned, where no cast says so.
-    add_compile_options(-fsanitize=implicit-conversion -fno-sanitize-recover=implicit-conversion)
+    add_compile_options(-fsanitize=implicit-conversion -fno-sanitize-recover=implicit-conversion
+      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitizer_ignore.txt)
     add_link_options(-fsanitize=implicit-conversion)
   endif()
 endif()

@@ -42,7 +42,8 @@ add_executable(bde_io_tests
 )
 target_link_libraries(bde_io_tests PRIVATE bde::io bde::kdtree bde_test_support bde_warnings)
 # The surfel_bvh fuzz target's property, read on its kept inputs.
-target_include_directories(bde_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_include_directories(bde_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz
+  ${PROJECT_SOURCE_DIR}/modules/io/src)
 gtest_discover_tests(bde_io_tests)
 
 # The only test executable that links PCL: our readers and writers against PCL's.
@@ -72,6 +73,7 @@ add_executable(bde_kdtree_tests
   kdtree/point_tree_test.cpp
   kdtree/surfel_bvh_test.cpp
   kdtree/surfel_tree_test.cpp
+  kdtree/tree_limits_test.cpp
   kdtree/tree_file_test.cpp
 )
 target_link_libraries(bde_kdtree_tests PRIVATE bde::kdtree OpenMP::OpenMP_CXX bde_test_support bde_warnings)

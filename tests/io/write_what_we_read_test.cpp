@@ -7,6 +7,7 @@
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
 
+#include "formats.h"  // modules/io/src: the row writers, for sizes no test can allocate
 #include "test_support.h"
 
 namespace bde::io {
@@ -97,6 +98,37 @@ TEST(WhatBdeWritesItReads, ObjectIndicesUpToThePointCountRoundTrip) {
                       std::string::npos)
                 << e.what();
         }
+    }
+}
+
+// What the PCD reader refuses (a WIDTH beyond 32 bits, a binary body of 4 GiB), the
+// writer refuses before it writes a byte: never a file BDE then cannot read.
+TEST(WhatBdeWritesItReads, APcdTheReaderWouldRefuseIsNeverWritten) {
+    PointCloud prototype = test::randomCloud(1, 1);  // x y z and more: well over 4 bytes a point
+    prototype.extras.clear();
+    detail::CloudSummary huge;
+    huge.points = std::size_t(1) << 32;
+    huge.width = 0;
+    std::vector<std::string> notes;
+    for (bool binary : {false, true}) {
+        try {
+            detail::pcdRowWriter(binary)->header(prototype, huge, notes);
+            ADD_FAILURE() << "no error";
+        } catch (const UsageError& e) {
+            EXPECT_EQ(std::string(e.what()),
+                      "4294967296 points: a PCD holds at most 4294967295 (its WIDTH is 32-bit); "
+                      "write PLY or BDE");
+        }
+    }
+    detail::CloudSummary big;  // fits WIDTH, not a binary body
+    big.points = std::size_t(1) << 30;
+    EXPECT_NO_THROW(detail::pcdRowWriter(false)->header(prototype, big, notes));
+    try {
+        detail::pcdRowWriter(true)->header(prototype, big, notes);
+        ADD_FAILURE() << "no error";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("a binary PCD body is under 4 GiB"),
+                  std::string::npos);
     }
 }
 

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include "bde/core/error.h"
+#include "bde/core/progress.h"
+#include "bde/kdtree/surfel_bvh.h"
 
 #include "surfel_fixtures.h"
 
@@ -141,6 +143,24 @@ TEST(SurfelTree, TheParallelBuildMakesTheSameTreeOnAnyThreadCount) {
         expectSameHit(closestHit(two, ray, 0.0f, 100.0f),
                       closestHitBruteForce(v, ray, 0.0f, 100.0f));
     }
+}
+
+// A progress callback that throws mid-build ends both builds with its exception, while
+// their OpenMP tasks are still building the other halves: each waits for its tasks before
+// the exception leaves (one leaving early would free what a running task still uses).
+TEST(TreeBuilds, AProgressCallbackThatThrowsMidBuildEndsTheBuildWithItsException) {
+    struct Stop {};
+    const Surfels s = randomSurfels(200000, 3);
+    const SurfelView view = s.view(SurfelShape::Disc);
+    const Progress throwing = [](double done) {
+        if (done > 0 && done < 1) throw Stop{};
+    };
+    for (int round = 0; round < 3; ++round) {
+        EXPECT_THROW(buildSurfelBvh(view, {}, throwing), Stop);
+        EXPECT_THROW(buildSurfelTree(view, {}, throwing), Stop);
+    }
+    // And the builds still work afterwards, on the same threads.
+    EXPECT_EQ(buildSurfelBvh(view).indices.size(), 200000u);
 }
 
 }  // namespace

@@ -425,8 +425,21 @@ PointCloud readPcd(std::string_view bytes, const std::string& name, ReadReport& 
 
 namespace {
 
+// Refuses (UsageError) a cloud whose PCD the reader would refuse: more points than WIDTH
+// (32-bit) holds, or a binary body of 4 GiB or more (PCL's 32-bit offsets).
+void checkPcdWritable(const CloudSummary& s, std::size_t pointStep, bool binary) {
+    constexpr std::size_t kMax32 = std::numeric_limits<std::uint32_t>::max();
+    if (s.height <= 1 && s.points > kMax32)
+        throw UsageError(std::to_string(s.points) + " points: a PCD holds at most " +
+                         std::to_string(kMax32) + " (its WIDTH is 32-bit); write PLY or BDE");
+    if (binary && pointStep > 0 && s.points > kMax32 / pointStep)
+        throw UsageError(std::to_string(s.points) + " points of " + std::to_string(pointStep) +
+                         " bytes: a binary PCD body is under 4 GiB; write ascii PCD, PLY or BDE");
+}
+
 // PCL's description of the rows: one field per column, interleaved, `s`'s layout.
-pcl::PCLPointCloud2 pcdBlob(const std::vector<OutputColumn>& columns, const CloudSummary& s) {
+pcl::PCLPointCloud2 pcdBlob(const std::vector<OutputColumn>& columns, const CloudSummary& s,
+                            bool binary) {
     pcl::PCLPointCloud2 blob;
     std::size_t pointStep = 0;
     for (const auto& c : columns) {
@@ -438,6 +451,7 @@ pcl::PCLPointCloud2 pcdBlob(const std::vector<OutputColumn>& columns, const Clou
         blob.fields.push_back(pf);
         pointStep += scalarSize(c.type);
     }
+    checkPcdWritable(s, pointStep, binary);
     const bool organized = s.height > 1;
     blob.width = organized ? s.width : static_cast<std::uint32_t>(s.points);
     blob.height = organized ? s.height : 1;
@@ -465,7 +479,7 @@ class PcdRowWriter final : public RowWriter {
     std::string header(const PointCloud& prototype, const CloudSummary& summary,
                        std::vector<std::string>& notes) override {
         quietPcl();
-        const pcl::PCLPointCloud2 blob = pcdBlob(pcdColumns(prototype, notes), summary);
+        const pcl::PCLPointCloud2 blob = pcdBlob(pcdColumns(prototype, notes), summary, binary_);
         const Eigen::Vector4f origin(prototype.viewpoint.position.x(),
                                      prototype.viewpoint.position.y(),
                                      prototype.viewpoint.position.z(), 0.0f);
@@ -500,7 +514,7 @@ void writePcd(const PointCloud& cloud, Encoding encoding, ByteSink& sink,
     // binary_compressed: PCL compresses the whole interleaved blob at once.
     quietPcl();
     const std::vector<OutputColumn> columns = pcdColumns(cloud, notes);
-    pcl::PCLPointCloud2 blob = pcdBlob(columns, CloudSummary::of(cloud));
+    pcl::PCLPointCloud2 blob = pcdBlob(columns, CloudSummary::of(cloud), true);
     std::string rows;
     rows.reserve(cloud.size() * blob.point_step);
     for (std::size_t i = 0; i < cloud.size(); ++i)

@@ -11,9 +11,11 @@
 #include <limits>
 
 #include "bde/core/check.h"
+#include "bde/core/error.h"
 
 #include "point_tree_knn.h"
 #include "point_tree_walk.h"
+#include "tree_limits.h"
 
 namespace bde::kdtree {
 
@@ -50,9 +52,8 @@ struct Builder {
             if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
         // A leaf when small enough, or when all points coincide (no split separates them).
         if (count <= leafSize || !(hi[axis] > lo[axis])) {
-            BDE_CHECK(count <= KdNode::kMaxIndex);
             nodes.push_back(
-                KdNode::leaf(static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(count)));
+                KdNode::leaf(static_cast<std::uint32_t>(begin), detail::nodeField(count)));
             return;
         }
         auto first = indices.begin() + static_cast<std::ptrdiff_t>(begin);
@@ -86,18 +87,17 @@ struct Builder {
         const std::size_t self = nodes.size();
         nodes.emplace_back();  // filled in once the above child's index is known
         build(begin, midIndex, depth + 1);
-        const std::size_t above = nodes.size();
-        BDE_CHECK(above <= KdNode::kMaxIndex);
+        const std::uint32_t above = detail::nodeField(nodes.size());
         build(midIndex, end, depth + 1);
-        nodes[self] = KdNode::interior(axis, split, static_cast<std::uint32_t>(above));
+        nodes[self] = KdNode::interior(axis, split, above);
     }
 };
 
 }  // namespace
 
 PointTree buildPointTree(const float* xyz, std::size_t n, const PointTreeOptions& options) {
-    BDE_CHECK(options.leafSize >= 1);
-    BDE_CHECK(n <= std::numeric_limits<std::uint32_t>::max());
+    if (options.leafSize < 1) throw UsageError("the leaf size must be at least 1");
+    detail::checkCount(n, kMaxTreePoints, "points", "a point tree");
     PointTree tree;
     tree.indices.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {

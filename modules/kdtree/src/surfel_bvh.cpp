@@ -24,6 +24,9 @@
 #include "bde/core/error.h"
 #include "bde/core/huge_pages.h"
 
+#include "task_pair.h"
+#include "tree_limits.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -291,18 +294,7 @@ struct BvhBuilder {
             buildRight();
             return;
         }
-        std::exception_ptr failure;  // exceptions must not leave a task
-#pragma omp task default(shared)
-        {
-            try {
-                buildRight();
-            } catch (...) {
-                failure = std::current_exception();
-            }
-        }
-        buildLeft();
-#pragma omp taskwait
-        if (failure) std::rethrow_exception(failure);
+        detail::bothAtOnce(buildRight, buildLeft);
     }
 
     // build, then the progress of a subtree of at most kProgressChunk surfels whose parent
@@ -473,7 +465,7 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
     checkOptions(options);
     if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
         throw UsageError("disc surfels need normals");
-    BDE_CHECK(surfels.count < (1u << 31));
+    detail::checkCount(surfels.count, kMaxSurfels, "surfels", "a surfel BVH");
     SurfelBvh bvh;
     bvh.options = options;
     bvh.shape = surfels.shape;

@@ -21,6 +21,8 @@
 #include "bde/core/error.h"
 
 #include "leaf_records.h"
+#include "task_pair.h"
+#include "tree_limits.h"
 
 namespace bde::kdtree {
 
@@ -91,8 +93,8 @@ struct Builder {
     // Appends a subtree built separately, moving its links and leaf offsets.
     void splice(const Builder& sub) {
         const std::size_t nodeBase = nodes.size(), indexBase = indices.size();
-        BDE_CHECK(nodeBase + sub.nodes.size() <= KdNode::kMaxIndex &&
-                  indexBase + sub.indices.size() <= UINT32_MAX);
+        detail::nodeField(nodeBase + sub.nodes.size());
+        detail::referenceOffset(indexBase + sub.indices.size());
         for (const KdNode& n : sub.nodes)
             nodes.push_back(
                 n.isLeaf()
@@ -107,9 +109,7 @@ struct Builder {
         for (const Edge& e : edges)
             if (!e.isEnd()) indices.push_back(e.surfel());
         const std::size_t count = indices.size() - offset;
-        BDE_CHECK(count <= KdNode::kMaxIndex && offset <= UINT32_MAX);
-        nodes.push_back(
-            KdNode::leaf(static_cast<std::uint32_t>(offset), static_cast<std::uint32_t>(count)));
+        nodes.push_back(KdNode::leaf(detail::referenceOffset(offset), detail::nodeField(count)));
     }
 
     void makeLeaf(const std::vector<Edge>& edges, double share) {
@@ -195,30 +195,18 @@ struct Builder {
         nodes.emplace_back();
         if (depth < kParallelDepth && n >= kParallelMinSurfels && omp_in_parallel()) {
             Builder above{o, surfelCount, {}, {}, std::vector<std::uint8_t>(surfelCount, 0), meter};
-            std::exception_ptr failure;  // exceptions must not leave a task
-#pragma omp task default(shared) firstprivate(depth, badRefines, aboveShare)
-            {
-                try {
-                    above.build(aboveBox, aboveEdges, depth + 1, badRefines, aboveShare);
-                } catch (...) {
-                    failure = std::current_exception();
-                }
-            }
-            build(belowBox, belowEdges, depth + 1, badRefines, belowShare);
-#pragma omp taskwait
-            if (failure) std::rethrow_exception(failure);
-            const std::size_t aboveChild = nodes.size();
-            BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
+            detail::bothAtOnce(
+                [&] { above.build(aboveBox, aboveEdges, depth + 1, badRefines, aboveShare); },
+                [&] { build(belowBox, belowEdges, depth + 1, badRefines, belowShare); });
+            const std::uint32_t aboveChild = detail::nodeField(nodes.size());
             splice(above);
-            nodes[self] =
-                KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
+            nodes[self] = KdNode::interior(bestAxis, tSplit, aboveChild);
             return;
         }
         build(belowBox, belowEdges, depth + 1, badRefines, belowShare);
-        const std::size_t aboveChild = nodes.size();
-        BDE_CHECK(aboveChild <= KdNode::kMaxIndex);
+        const std::uint32_t aboveChild = detail::nodeField(nodes.size());
         build(aboveBox, aboveEdges, depth + 1, badRefines, aboveShare);
-        nodes[self] = KdNode::interior(bestAxis, tSplit, static_cast<std::uint32_t>(aboveChild));
+        nodes[self] = KdNode::interior(bestAxis, tSplit, aboveChild);
     }
 };
 
@@ -303,7 +291,7 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options,
         throw UsageError("the maximum depth must be at most " + std::to_string(kMaxDepthLimit));
     if (surfels.shape == SurfelShape::Disc && surfels.count > 0 && !surfels.normals)
         throw UsageError("disc surfels need normals");
-    BDE_CHECK(surfels.count < (1u << 31));
+    detail::checkCount(surfels.count, kMaxSurfels, "surfels", "a k-d tree");
 
     SurfelTree tree;
     tree.options = options;

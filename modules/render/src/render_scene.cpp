@@ -7,6 +7,7 @@
 
 #include "bde/core/color.h"
 #include "bde/core/error.h"
+#include "bde/core/limits.h"
 #include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/kdtree/point_tree.h"
@@ -198,6 +199,10 @@ void listEmitterOverlaps(RenderScene& out, const std::vector<float>& emitterPosi
             const float reach = 1.001f * (r + out.radii[out.emitters[n.index]]);
             if (n.sqDistance <= reach * reach) out.emitterOverlaps.push_back(n.index);
         }
+        if (out.emitterOverlaps.size() > UINT32_MAX)  // the starts are 32-bit
+            throw InputError("the scene's emissive surfels overlap in more than " +
+                             std::to_string(UINT32_MAX) +
+                             " pairs (fewer, or smaller, emissive surfels)");
         out.emitterOverlapStart.push_back(static_cast<std::uint32_t>(out.emitterOverlaps.size()));
     }
 }
@@ -258,6 +263,10 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
     // Each object's phases report their part of all the points.
     std::size_t allPoints = 0, pointsBefore = 0;
     for (const PointCloud& cloud : clouds) allPoints += cloud.size();
+    if (allPoints > kMaxSurfels)
+        throw InputError("the scene's clouds hold " + std::to_string(allPoints) +
+                         " points; a scene renders at most " + std::to_string(kMaxSurfels) +
+                         " surfels (render it in parts: docs/distributed.md)");
     const auto partOf = [&](const Progress& phase, std::size_t n) {
         return progressPart(phase, double(pointsBefore) / double(allPoints),
                             double(pointsBefore + n) / double(allPoints));

@@ -15,4 +15,11 @@ constexpr int kMaxSamples = 1 << 20;
 /// The most nearest neighbours of one normal fit (bde-normals -k).
 constexpr long long kMaxNeighbours = 1 << 16;
 
+/// The most surfels one scene, surfel BVH or k-d tree holds (their references are 31-bit).
+constexpr std::size_t kMaxSurfels = (std::size_t(1) << 31) - 1;
+/// The most points one point tree indexes (its indices are 32-bit).
+constexpr std::size_t kMaxTreePoints = 0xffffffffu;
+/// The most nodes, and points of one leaf, a k-d tree addresses (KdNode's 30-bit fields).
+constexpr std::size_t kMaxTreeNodes = (std::size_t(1) << 30) - 1;
+
 }  // namespace bde
