@@ -98,6 +98,8 @@ class Cloud:
 
     The arrays of a cloud that bde.read returned are views of BDE's buffers (no copy) and
     writable. Assign a whole array (of N rows) to replace an attribute, None to drop it.
+    Positions of another length are taken only when no attribute is set (ValueError
+    otherwise): the cloud then becomes unorganized.
     """
 
     def __init__(self, positions, **attributes):
@@ -121,6 +123,8 @@ class Cloud:
             setattr(self, name, value)
 
     def __setattr__(self, name, value):
+        if name == "positions" and "positions" in self.__dict__:
+            value = self._resized(value)
         if name in _ATTRIBUTES and value is not None:
             dtype, columns = _ATTRIBUTES[name]
             value = _np.ascontiguousarray(value, dtype=dtype)
@@ -128,6 +132,24 @@ class Cloud:
             if value.shape != expected:
                 raise ValueError(f"{name}: expected shape {expected} (one per point), got {value.shape}")
         object.__setattr__(self, name, value)
+
+    def _resized(self, positions):
+        """New positions, checked: of another length only when no attribute would be left
+        with rows of the old one (the layout then becomes unorganized)."""
+        positions = _np.ascontiguousarray(positions, dtype=_np.float32)
+        if positions.ndim != 2 or positions.shape[1] != 3:
+            raise ValueError(f"positions: expected an (N, 3) array, got shape {positions.shape}")
+        if len(positions) != len(self):
+            held = [n for n in _ATTRIBUTES if getattr(self, n) is not None] + list(self.extras)
+            if held:
+                raise ValueError(
+                    f"positions: {len(positions)} rows for a cloud of {len(self)} points whose "
+                    f"{', '.join(held)} have {len(self)}: set those to None (extras: clear it) "
+                    "first, or make a new bde.Cloud(positions, ...) with every attribute")
+            object.__setattr__(self, "width", len(positions))
+            object.__setattr__(self, "height", 1)
+            object.__setattr__(self, "pinhole", None)
+        return positions
 
     def __len__(self):
         return len(self.positions)

@@ -240,7 +240,6 @@ void bindClouds(py::module_& m) {
                 py::gil_scoped_release release;
                 cloud = io::readCloud(path, options, &report);
             }
-            progress.rethrow();
             return readResult(std::move(cloud), std::move(report));
         },
         py::arg("path"), py::arg("format") = py::none(), py::arg("keep_invalid") = false,
@@ -259,7 +258,6 @@ void bindClouds(py::module_& m) {
                 py::gil_scoped_release release;
                 cloud = io::readCloudFromMemory(bytes, name, options, &report);
             }
-            progress.rethrow();
             return readResult(std::move(cloud), std::move(report));
         },
         py::arg("data"), py::arg("name"), py::arg("format") = py::none(),
@@ -281,7 +279,6 @@ void bindClouds(py::module_& m) {
                 py::gil_scoped_release release;
                 io::writeCloud(cloud, path, options, &notes);
             }
-            progress.rethrow();
             return notes;
         },
         py::arg("cloud"), py::arg("path"), py::arg("format") = py::none(),

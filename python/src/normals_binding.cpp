@@ -91,7 +91,6 @@ void bindEstimation(py::module_& m) {
                 py::gil_scoped_release release;
                 result = normals::estimateNormals(points.data(), n, options);
             }
-            progress.rethrow();
             return normalArrays(std::move(result));
         },
         kEstimateDoc, py::arg("points"), py::arg("k") = 16, py::arg("radius") = 0.0f,
@@ -106,8 +105,10 @@ void bindEstimation(py::module_& m) {
            int threads) {
             const std::size_t m = rowsOf3(queries, "queries");
             const std::size_t n = rowsOf3(surface, "surface");
-            const auto options =
+            auto options =
                 normalOptions(k, radius, minDistance, weightExponent, centering, threads, nullptr);
+            const PythonProgress interruptible{py::none()};
+            options.progress = interruptible.phase("normals");
             normals::NormalResult result;
             {
                 py::gil_scoped_release release;
@@ -154,7 +155,6 @@ void bindOrientation(py::module_& m) {
                 py::gil_scoped_release release;
                 parts = normals::orientByMinimumSpanningTree(points.data(), n, out, options);
             }
-            progress.rethrow();
             return parts;
         },
         "Consistent orientation in place: propagation over a minimum spanning tree of the k-NN "

@@ -1,14 +1,13 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Progress reports to a Python callable, callback(fraction, phase), for the long calls
-// (reading, writing, normals, orientation, building and rendering a scene). BDE reports on
-// the thread that started the work, with the GIL released: each report takes the GIL for
-// the call. An exception the callable raises cannot stop the work halfway (it runs inside
-// OpenMP loops); it is kept, no further reports are made, and it is raised when the work
-// returns (rethrow()).
+// The Progress of a long Python call (reading, writing, normals, orientation, building and
+// rendering a scene): at each report it takes the GIL, lets Python run its signal handlers
+// (Ctrl-C raises KeyboardInterrupt there), then calls the Python callable
+// callback(fraction, phase) if one was given. BDE reports on the thread that started the
+// work, with the GIL released. What either raises stops the work (bde/core/progress.h: at
+// once, or at the end of the parallel loop it is in) and comes out of the call.
 
-#include <memory>
 #include <string>
 #include <utility>
 
@@ -20,51 +19,30 @@ namespace bde::python {
 
 namespace py = pybind11;
 
+/// Raises (as py::error_already_set) what a signal handler raised, if one ran: call with
+/// the GIL held, between chunks of work that has no Progress.
+inline void checkSignals() {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 class PythonProgress {
   public:
-    explicit PythonProgress(py::object callback) : state_(std::make_shared<State>()) {
-        state_->callback = std::move(callback);
-    }
+    explicit PythonProgress(py::object callback) : callback_(std::move(callback)) {}
     PythonProgress(const PythonProgress&) = delete;
     PythonProgress& operator=(const PythonProgress&) = delete;
 
-    /// The Progress of one phase (empty without a callback).
+    /// The Progress of one phase. Used only while this object lives (the call's length).
     Progress phase(const char* name) const {
-        if (state_->callback.is_none()) return {};
-        std::shared_ptr<State> state = state_;
-        return [state, name](double fraction) {
+        const py::object* callback = &callback_;
+        return [callback, name](double fraction) {
             py::gil_scoped_acquire gil;
-            if (state->error) return;
-            try {
-                state->callback(fraction, name);
-            } catch (py::error_already_set& e) {
-                state->error = std::make_unique<py::error_already_set>(std::move(e));
-            }
+            checkSignals();
+            if (!callback->is_none()) (*callback)(fraction, name);
         };
     }
 
-    /// Raises what the callback raised, if it did (with the GIL held).
-    void rethrow() {
-        if (state_->error) {
-            py::error_already_set e = std::move(*state_->error);
-            state_->error.reset();
-            throw e;
-        }
-    }
-
   private:
-    // Shared with the Progress functions, which may be the last to let go of it, with or
-    // without the GIL: its Python objects are released with the GIL taken.
-    struct State {
-        py::object callback;
-        std::unique_ptr<py::error_already_set> error;
-        ~State() {
-            py::gil_scoped_acquire gil;
-            callback = py::object();
-            error.reset();
-        }
-    };
-    std::shared_ptr<State> state_;
+    py::object callback_;
 };
 
 }  // namespace bde::python

@@ -412,7 +412,6 @@ Rendering renderScene(const PythonScene& s, py::object callback) {
         image = render::renderImage(built, desc, r.stats, progress.phase("rendering"),
                                     wantPasses ? &passes : nullptr);
     }
-    progress.rethrow();
     if (wantPasses) r.passes = passesToPython(std::move(passes), desc.render.passes);
     r.camera = desc.camera;
     r.image = adopt(std::move(image.rgb), {py::ssize_t(image.height), py::ssize_t(image.width), 3});

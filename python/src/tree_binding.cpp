@@ -5,6 +5,8 @@
 // rays at once), each query batch run over OpenMP threads with the GIL released, writing
 // straight into the numpy arrays it returns.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -16,18 +18,47 @@
 
 #include "bde/core/error.h"
 #include "bde/core/threads.h"
+#include "bde/io/file_util.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_bvh.h"
 #include "bde/kdtree/surfel_radius.h"
 #include "bde/kdtree/surfel_tree.h"
+#include "bde/kdtree/tree_file.h"
 
 #include "arrays.h"
 #include "bindings.h"
+#include "progress.h"
 
 namespace bde::python {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// query(i, scratch) for every i in [0, m), in parallel on `threads` threads with the GIL
+// released, in blocks of 2^16 between which Python's signal handlers run (so Ctrl-C stops
+// a long batch of queries); each thread of a block gets its own scratch().
+template <class Scratch, class Query>
+void queryInBlocks(std::size_t m, int threads, const Scratch& scratch, const Query& query) {
+    constexpr std::size_t kBlock = std::size_t(1) << 16;
+    for (std::size_t first = 0; first < m; first += kBlock) {
+        const auto last = static_cast<std::int64_t>(std::min(m, first + kBlock));
+        {
+            py::gil_scoped_release release;
+            const ThreadBudget budget(threads);
+#pragma omp parallel
+            {
+                auto own = scratch();
+#pragma omp for schedule(dynamic, 64)
+                for (auto i = static_cast<std::int64_t>(first); i < last; ++i) query(i, own);
+            }
+        }
+        checkSignals();
+    }
+}
+
+// No scratch.
+struct Nothing {};
+constexpr auto kNoScratch = [] { return Nothing{}; };
 
 // The k nearest of each query into rows of k (missing neighbours: index -1, distance inf).
 py::tuple knnQueries(const kdtree::PointTree& tree, const InArray<float>& queries, std::size_t k,
@@ -36,25 +67,24 @@ py::tuple knnQueries(const kdtree::PointTree& tree, const InArray<float>& querie
     const bool single = queries.ndim() == 1;
     std::vector<std::int64_t> indices(m * k, -1);
     std::vector<float> sqDistances(m * k, kInf);
-    {
-        py::gil_scoped_release release;
-        const ThreadBudget budget(threads);
-        const float* q = queries.data();
-#pragma omp parallel
-        {
-            std::vector<std::uint32_t> found(k);
-            std::vector<float> distances(k);
-#pragma omp for schedule(dynamic, 256)
-            for (std::int64_t i = 0; i < std::int64_t(m); ++i) {
-                const std::size_t got =
-                    kdtree::knnSearch(tree, q + 3 * i, k, found.data(), distances.data());
-                for (std::size_t j = 0; j < got; ++j) {
-                    indices[i * k + j] = found[j];
-                    sqDistances[i * k + j] = distances[j];
-                }
+    struct Found {
+        std::vector<std::uint32_t> indices;
+        std::vector<float> distances;
+    };
+    const float* q = queries.data();
+    queryInBlocks(
+        m, threads,
+        [k] {
+            return Found{std::vector<std::uint32_t>(k), std::vector<float>(k)};
+        },
+        [&](std::int64_t i, Found& f) {
+            const std::size_t got =
+                kdtree::knnSearch(tree, q + 3 * i, k, f.indices.data(), f.distances.data());
+            for (std::size_t j = 0; j < got; ++j) {
+                indices[i * k + j] = f.indices[j];
+                sqDistances[i * k + j] = f.distances[j];
             }
-        }
-    }
+        });
     if (single)
         return py::make_tuple(adoptColumn(std::move(indices)), adoptColumn(std::move(sqDistances)));
     const std::vector<py::ssize_t> shape = {py::ssize_t(m), py::ssize_t(k)};
@@ -77,14 +107,10 @@ py::tuple radiusQueries(const kdtree::PointTree& tree, const InArray<float>& que
     if (!(radius >= 0)) throw UsageError("radius: expected a distance >= 0");
     const std::size_t m = rowsOf3(queries, "queries", true);
     std::vector<std::vector<kdtree::Neighbor>> found(m);
-    {
-        py::gil_scoped_release release;
-        const ThreadBudget budget(threads);
-        const float* q = queries.data();
-#pragma omp parallel for schedule(dynamic, 64)
-        for (std::int64_t i = 0; i < std::int64_t(m); ++i)
-            kdtree::radiusSearch(tree, q + 3 * i, radius, found[i]);
-    }
+    const float* q = queries.data();
+    queryInBlocks(m, threads, kNoScratch, [&](std::int64_t i, Nothing) {
+        kdtree::radiusSearch(tree, q + 3 * i, radius, found[i]);
+    });
     if (queries.ndim() == 1) return radiusArrays(found[0]);
     py::list indices, sqDistances;
     for (const auto& neighbours : found) {
@@ -93,6 +119,16 @@ py::tuple radiusQueries(const kdtree::PointTree& tree, const InArray<float>& que
         sqDistances.append(arrays[1]);
     }
     return py::make_tuple(indices, sqDistances);
+}
+
+// A saved point tree (bde-kdbuild --points) over the points it was built over.
+kdtree::PointTree loadPointTree(const std::string& path, const InArray<float>& points) {
+    const std::size_t n = rowsOf3(points, "points");
+    const io::FileBytes bytes = io::readFileOrStdin(path);
+    kdtree::PointTreeFileInfo info;
+    kdtree::PointTree tree = kdtree::decodePointTree(bytes.view(), path, info);
+    kdtree::attachPoints(tree, info, points.data(), n, path);
+    return tree;
 }
 
 void bindPointTree(py::module_& m) {
@@ -109,6 +145,11 @@ void bindPointTree(py::module_& m) {
              "Builds the tree over an (N, 3) array (copied into the tree in leaf order; points "
              "with NaN or Inf are not indexed).",
              py::arg("points"), py::arg("leaf_size") = kdtree::PointTreeOptions{}.leafSize)
+        .def_static("load", &loadPointTree,
+                    "A tree file of bde-kdbuild --points, over `points`: the (N, 3) positions it "
+                    "was built over (the file records their count and hash, and bde.InputError "
+                    "naming the file says when they differ).",
+                    py::arg("path"), py::arg("points"))
         .def("__len__", &kdtree::PointTree::size, "Number of indexed points.")
         .def_readonly("depth", &kdtree::PointTree::depth, "Longest root-to-leaf path (root = 1).")
         .def_property_readonly(
@@ -180,8 +221,46 @@ PythonSurfelTree buildTree(const InArray<float>& centers,
     options.maxLeaf = leafSize;
     PythonSurfelTree result;
     result.surfels = view.count;
+    const PythonProgress interruptible{py::none()};
     py::gil_scoped_release release;
-    result.tree = kdtree::buildSurfelTree(view, options);
+    result.tree = kdtree::buildSurfelTree(view, options, interruptible.phase("tree"));
+    return result;
+}
+
+// A saved surfel tree (bde-kdbuild) over the surfels it was built over; radii None takes
+// the file's uniform radius.
+PythonSurfelTree loadTree(const std::string& path, const InArray<float>& centers,
+                          const std::optional<InArray<float>>& normals, const py::object& radii) {
+    const io::FileBytes bytes = io::readFileOrStdin(path);
+    kdtree::TreeFileInfo info;
+    PythonSurfelTree result;
+    result.tree = kdtree::decodeSurfelTree(bytes.view(), path, info);
+    const bool fileRadius = radii.is_none();
+    if (fileRadius && !std::isfinite(info.uniformRadius))
+        throw UsageError(path + ": the tree's surfels have radii of their own: give radii=");
+    const py::object r = fileRadius ? py::object(py::float_(info.uniformRadius)) : radii;
+    const std::string shape = info.shape == kdtree::SurfelShape::Disc ? "disc" : "sphere";
+    std::optional<InArray<float>> perSurfel;
+    kdtree::SurfelView view = surfelView(centers, normals, r, shape, perSurfel);
+    // The surfels as the renderer holds them, which bde-kdbuild hashed: a radius per
+    // surfel, normals normalised.
+    std::vector<float> each;
+    if (!view.radii) {
+        each.assign(view.count, view.uniformRadius);
+        view.radii = each.data();
+    }
+    std::vector<float> unit;
+    if (view.normals) {
+        unit.assign(view.normals, view.normals + 3 * view.count);
+        for (std::size_t i = 0; i < view.count; ++i) {
+            Eigen::Map<Eigen::Vector3f> n(&unit[3 * i]);
+            n = n.normalized();
+        }
+        view.normals = unit.data();
+    }
+    kdtree::checkTreeMatches(info, view, path);
+    kdtree::attachSurfels(result.tree, view);
+    result.surfels = view.count;
     return result;
 }
 
@@ -192,8 +271,9 @@ PythonSurfelBvh buildBvh(const InArray<float>& centers,
     const kdtree::SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
     PythonSurfelBvh result;
     result.surfels = view.count;
+    const PythonProgress interruptible{py::none()};
     py::gil_scoped_release release;
-    result.tree = kdtree::buildSurfelBvh(view);
+    result.tree = kdtree::buildSurfelBvh(view, {}, interruptible.phase("tree"));
     return result;
 }
 
@@ -215,19 +295,14 @@ py::tuple intersect(const PythonSurfels<Tree>& t, const InArray<float>& origins,
     const float* o = rayOrigins(origins, m, stride);
     std::vector<float> hitT(m, kInf);
     std::vector<std::int64_t> hitSurfel(m, -1);
-    {
-        py::gil_scoped_release release;
-        const ThreadBudget budget(threads);
-        const float* d = directions.data();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::int64_t i = 0; i < std::int64_t(m); ++i) {
-            const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
-            if (const auto hit = kdtree::closestHit(t.tree, ray, tMin, tMax)) {
-                hitT[i] = hit->t;
-                hitSurfel[i] = hit->surfel;
-            }
+    const float* d = directions.data();
+    queryInBlocks(m, threads, kNoScratch, [&](std::int64_t i, Nothing) {
+        const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
+        if (const auto hit = kdtree::closestHit(t.tree, ray, tMin, tMax)) {
+            hitT[i] = hit->t;
+            hitSurfel[i] = hit->surfel;
         }
-    }
+    });
     return py::make_tuple(adoptColumn(std::move(hitT)), adoptColumn(std::move(hitSurfel)));
 }
 
@@ -239,14 +314,11 @@ py::array_t<bool> occluded(const PythonSurfels<Tree>& t, const InArray<float>& o
     const float* o = rayOrigins(origins, m, stride);
     py::array_t<bool> result(static_cast<py::ssize_t>(m));
     bool* out = result.mutable_data();
-    py::gil_scoped_release release;
-    const ThreadBudget budget(threads);
     const float* d = directions.data();
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::int64_t i = 0; i < std::int64_t(m); ++i) {
+    queryInBlocks(m, threads, kNoScratch, [&](std::int64_t i, Nothing) {
         const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
         out[i] = kdtree::anyHit(t.tree, ray, tMin, tMax);
-    }
+    });
     return result;
 }
 
@@ -294,6 +366,14 @@ void bindSurfelTree(py::module_& m) {
                 "the scene's kd_nodes. The surfels are copied into the tree.",
                 py::arg("centers"), py::arg("normals") = py::none(), py::arg("radii"),
                 py::arg("shape") = "disc", py::arg("leaf_size") = 10)
+            .def_static("load", &loadTree,
+                        "A tree file of bde-kdbuild over the surfels it was built over: centers "
+                        "(N, 3) in the cloud's coordinates (origin + positions), normals (discs; "
+                        "normalised here as the renderer does), radii (None: the file's one "
+                        "radius). The file's shape is taken; its record of the surfels (count, "
+                        "shape, hash) must match, or bde.InputError names the file.",
+                        py::arg("path"), py::arg("centers"), py::arg("normals") = py::none(),
+                        py::arg("radii") = py::none())
             .def(
                 "__len__", [](const PythonSurfelTree& t) { return t.surfels; },
                 "Number of surfels it was built over.")
@@ -345,6 +425,8 @@ void bindTrees(py::module_& m) {
             kdtree::RadiusOptions options;
             options.neighbours = neighbours;
             options.scale = scale;
+            const PythonProgress interruptible{py::none()};
+            options.progress = interruptible.phase("radii");
             std::vector<float> radii;
             {
                 py::gil_scoped_release release;

@@ -139,6 +139,23 @@ class NumpyViews(TempDirTest):
         with self.assertRaisesRegex(ValueError, "object"):
             bde.write(cloud, self.path("bad.bde"))
 
+    def test_positions_of_another_length_never_leave_attributes_behind(self):
+        cloud = bde.read(data("table_scene_mug_stereo_textured.pcd"), keep_invalid=True)
+        n = len(cloud)
+        with self.assertRaisesRegex(ValueError, f"positions: 5 rows for a cloud of {n} points whose colors"):
+            cloud.positions = np.zeros((5, 3))
+        self.assertEqual(len(cloud), n)  # nothing changed
+        cloud.positions = cloud.positions[::-1]  # the same length: taken as it is
+        self.assertTrue(cloud.is_organized)
+        cloud.colors = None
+        cloud.positions = np.zeros((5, 3))
+        self.assertEqual((len(cloud), cloud.width, cloud.height), (5, 5, 1))
+        self.assertIsNone(cloud.pinhole)
+        bde.write(cloud, self.path("five.pcd"))
+        self.assertEqual(len(bde.read(self.path("five.pcd"))), 5)
+        with self.assertRaisesRegex(ValueError, r"positions: expected an \(N, 3\) array"):
+            cloud.positions = np.zeros(6)
+
 
 class Errors(TempDirTest):
     def test_a_malformed_file_names_the_file_and_the_line(self):

@@ -1,8 +1,10 @@
 # Copyright 2026 the BDE authors
 # SPDX-License-Identifier: BSD-3-Clause
 """progress= callbacks: rising fractions from 0 to 1 per phase, on the calling thread;
-an exception the callback raises comes out of the call, the work itself complete."""
+an exception the callback raises stops the work and comes out of the call, and so does
+Ctrl-C (SIGINT), with or without a callback."""
 
+import signal
 import threading
 import unittest
 
@@ -55,7 +57,7 @@ class Progress(TempDirTest):
         self.assertEqual(reports.phases(), ["normals", "radii", "tree", "rendering"])
         self.assertRisesToOne(reports.fractions("rendering"))
 
-    def test_an_exception_in_the_callback_is_raised_after_the_work(self):
+    def test_an_exception_in_the_callback_stops_the_work_at_once(self):
         calls = []
 
         def fail(fraction, phase):
@@ -68,6 +70,61 @@ class Progress(TempDirTest):
         self.assertEqual(calls, [0.0])  # no report after the first failure
         normals, _ = bde.estimate_normals(points)  # and nothing is left broken
         self.assertFalse(np.isnan(normals).all())
+
+    def interrupted_midway(self, call):
+        """Runs call(progress) with a progress that sends SIGINT to this (the main) thread at
+        its first report strictly inside a phase, as Ctrl-C would; asserts that the call
+        raised KeyboardInterrupt and returns (the reports, the interrupted one). (To the
+        thread, not the process: the kernel could hand a process's signal to an OpenMP
+        thread, whose handler might run late.)"""
+        reports, sent = Reports(), []
+
+        def interrupt(fraction, phase):
+            reports(fraction, phase)
+            if 0 < fraction < 1 and not sent:
+                sent.append((phase, fraction))
+                signal.pthread_kill(threading.main_thread().ident, signal.SIGINT)
+
+        with self.assertRaises(KeyboardInterrupt):
+            call(interrupt)
+        self.assertTrue(sent, "no report inside a phase to interrupt at")
+        return reports, sent[0]
+
+    def test_ctrl_c_stops_a_long_call_before_it_ends(self):
+        rng = np.random.default_rng(1)
+        points = rng.uniform(-1, 1, (400_000, 3)).astype(np.float32)
+        normals = np.tile(np.float32([0, 0, 1]), (len(points), 1))
+        scene = bde.Scene()
+        scene.render.width, scene.render.height = 256, 256
+        scene.add_object(bde.read(data("bun_zipper_res3.ply")))
+        for name, call in [
+            ("estimate_normals", lambda p: bde.estimate_normals(points, progress=p)),
+            ("orient_mst", lambda p: bde.orient_mst(points, normals.copy(), progress=p)),
+            ("render", lambda p: bde.render(scene, progress=p)),
+        ]:
+            with self.subTest(call=name):
+                reports, interrupted = self.interrupted_midway(call)
+                # Stopped there: no report after it, not even the end of its phase.
+                self.assertEqual(reports.calls[-1], interrupted)
+        normals, _ = bde.estimate_normals(points[:1000])  # and nothing is left broken
+        self.assertFalse(np.isnan(normals).all())
+
+    def test_ctrl_c_stops_a_long_batch_of_queries(self):
+        # No progress here: the queries run in blocks, and the signal handlers between them.
+        rng = np.random.default_rng(2)
+        points = rng.uniform(-1, 1, (200_000, 3)).astype(np.float32)
+        tree = bde.PointTree(points)
+        queries = rng.uniform(-1, 1, (4_000_000, 3)).astype(np.float32)
+        timer = threading.Timer(0.05, signal.pthread_kill, (threading.main_thread().ident, signal.SIGINT))
+        got = None
+        timer.start()
+        try:
+            got = tree.knn(queries, k=32)
+        except KeyboardInterrupt:
+            pass
+        timer.join()
+        # Raised by the call itself: its result was never assigned.
+        self.assertIsNone(got)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ import unittest
 import numpy as np
 
 import bde
-from support import brute_force_knn
+from support import TempDirTest, brute_force_knn, data, tool
 
 
 class PointTreeQueries(unittest.TestCase):
@@ -54,6 +54,17 @@ class PointTreeQueries(unittest.TestCase):
         self.assertEqual(len(tree), 2500)
         indices, _ = tree.knn(self.queries, k=5)
         self.assertTrue(np.all(indices % 2 == 1))
+
+    def test_bad_arguments_are_value_and_type_errors_in_the_tools_words(self):
+        with self.assertRaisesRegex(ValueError, "the leaf size must be at least 1"):
+            bde.PointTree(self.points, leaf_size=0)
+        normals = np.tile(np.float32([0, 0, 1]), (len(self.points), 1))
+        with self.assertRaisesRegex(ValueError, "leaf"):
+            bde.SurfelTree(self.points, normals, 0.01, leaf_size=0)
+        with self.assertRaises(TypeError):  # a negative count is not one
+            bde.PointTree(self.points, leaf_size=-1)
+        with self.assertRaisesRegex(ValueError, "radius: expected a distance >= 0"):
+            self.tree.radius(self.queries, -1)
 
     def test_threads_do_not_change_answers(self):
         one = self.tree.knn(self.queries, k=7, threads=1)
@@ -158,6 +169,48 @@ class SurfelTreeRays(unittest.TestCase):
         radii = bde.surfel_radii(grid)
         # 0.6 x the 6th neighbour at h sqrt(2): 0.85 h inside, more at the borders.
         self.assertAlmostEqual(float(np.median(radii)), 0.6 * 0.5 * np.sqrt(2), places=5)
+
+
+class SavedTrees(TempDirTest):
+    """Tree files of bde-kdbuild load over the cloud they were built over, and refuse others."""
+
+    def setUp(self):
+        super().setUp()
+        self.cloud_path = self.path("bunny.ply")
+        tool("bde-normals", "-q", data("bun_zipper_res3.ply"), self.cloud_path)
+        self.cloud = bde.read(self.cloud_path)
+
+    def test_a_saved_point_tree_answers_as_one_built_here(self):
+        tool("bde-kdbuild", "-q", "--points", self.cloud_path, self.path("points.kdt"))
+        p = self.cloud.positions
+        loaded = bde.PointTree.load(self.path("points.kdt"), p)
+        for a, b in zip(loaded.knn(p, k=8), bde.PointTree(p).knn(p, k=8)):
+            np.testing.assert_array_equal(a, b)
+        with self.assertRaisesRegex(bde.InputError, "points.kdt: cloud: built over 1889 points, the cloud has 1888"):
+            bde.PointTree.load(self.path("points.kdt"), p[:-1])
+
+    def test_a_saved_surfel_tree_hits_what_a_tree_built_here_hits(self):
+        tool("bde-kdbuild", "-q", self.cloud_path, self.path("surfels.kdt"), "--radius", "0.004")
+        c = self.cloud
+        loaded = bde.SurfelTree.load(self.path("surfels.kdt"), c.positions, c.normals)  # its radius
+        self.assertEqual(len(loaded), len(c))
+        here = bde.SurfelTree(c.positions, c.normals, 0.004)
+        rng = np.random.default_rng(4)
+        directions = rng.normal(size=(4000, 3)).astype(np.float32)
+        origin = c.positions.mean(axis=0) + np.float32([0, 0, 0.3])
+        (t_loaded, s_loaded), (t_here, s_here) = (tree.intersect(origin, directions) for tree in (loaded, here))
+        self.assertGreater(np.isfinite(t_loaded).sum(), 50)
+        np.testing.assert_array_equal(s_loaded, s_here)
+        # The renderer normalises the normals again: the last bits of t may differ.
+        np.testing.assert_allclose(t_loaded, t_here, rtol=1e-5)
+        for wrong, message in [
+            ((c.positions + 1, c.normals), "surfels.kdt: cloud: built over a different cloud"),
+            ((c.positions, c.normals, 0.005), "surfels.kdt: cloud: built over a different cloud"),
+        ]:
+            with self.assertRaisesRegex(bde.InputError, message):
+                bde.SurfelTree.load(self.path("surfels.kdt"), *wrong)
+        with self.assertRaisesRegex(bde.InputError, "kind: this is a surfel tree"):
+            bde.PointTree.load(self.path("surfels.kdt"), c.positions)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,8 @@ namespace bde {
 
 int threadBudget() { return omp_get_max_threads(); }
 
+bool inParallelRegion() { return omp_in_parallel() != 0; }
+
 void setThreadBudget(int threads) {
     if (threads > 0) omp_set_num_threads(threads);
 }

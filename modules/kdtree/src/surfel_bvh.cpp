@@ -247,7 +247,8 @@ struct BvhBuilder {
                int depth) {
         BinaryNode& node = nodes[self];
         const std::size_t n = end - begin;
-        if (n == 1) return makeLeaf(node, begin, end);
+        // A progress that threw (kept until the region ends): the rest become leaves.
+        if (n == 1 || meter->stopped()) return makeLeaf(node, begin, end);
         PrimRef* first = refs.data() + begin;
         PrimRef* last = refs.data() + end;
         std::size_t middle;
@@ -492,6 +493,7 @@ SurfelBvh buildSurfelBvh(const SurfelView& surfels, const BvhOptions& options,
         }
     }
     if (failure) std::rethrow_exception(failure);
+    meter.rethrowIfStopped();
     // Each four-wide node takes the place of at least one interior binary node (of
     // used / 2), so reserving that many grows the array once.
     reserveHugePages(bvh.nodes, builder.used / 2 + 1);

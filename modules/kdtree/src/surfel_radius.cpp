@@ -26,6 +26,7 @@ std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
 #pragma omp for schedule(dynamic, kChunk)
         for (long i = 0; i < count; ++i) {
             if (i % kChunk == kChunk - 1) meter.add(kChunk);
+            if (meter.stopped()) continue;  // the progress threw: the rest is skipped
             const float* p = xyz + 3 * i;
             if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) continue;
             if (knnSearch(tree, p, k, idx.data(), d.data()) == k)
@@ -34,6 +35,7 @@ std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
                 radii[i] = -1.0f;  // filled with the median below
         }
     }
+    meter.rethrowIfStopped();
     std::vector<float> known;
     for (float r : radii)
         if (r >= 0) known.push_back(r);

@@ -122,7 +122,8 @@ struct Builder {
         const std::size_t n = edges[0].size() / 2;
         const Eigen::Vector3f d = box.sizes();
         const float totalArea = surfaceArea(d);
-        if (n <= o.maxLeaf || depth >= o.maxDepth || !(totalArea > 0.0f)) {
+        // A progress that threw (kept until the region ends): the rest become leaves.
+        if (n <= o.maxLeaf || depth >= o.maxDepth || !(totalArea > 0.0f) || meter->stopped()) {
             makeLeaf(edges[0], share);
             return;
         }
@@ -341,6 +342,7 @@ SurfelTree buildSurfelTree(const SurfelView& surfels, const SahOptions& options,
         }
     }
     if (failure) std::rethrow_exception(failure);
+    meter.rethrowIfStopped();
     tree.nodes = std::move(builder.nodes);
     tree.indices = std::move(builder.indices);
     attachSurfels(tree, surfels);

@@ -150,6 +150,7 @@ NormalResult bruteForceNormals(const float* xyz, std::size_t n, const NormalOpti
         for (long i = 0; i < long(n); ++i) {
             const float* q = xyz + 3 * i;
             chunkDone(meter, i);
+            if (meter.stopped()) continue;  // the progress threw: the rest is skipped
             if (!isFinitePoint(q)) {
                 ++failed;
                 continue;
@@ -226,6 +227,7 @@ std::size_t fitAtQueries(const kdtree::PointTree& tree, const float* surface, co
         std::vector<std::uint32_t> ids;
 #pragma omp for schedule(dynamic, 1)
         for (long b = 0; b < batches; ++b) {
+            if (meter.stopped()) continue;  // the progress threw: the rest is skipped
             const std::size_t first = std::size_t(b) * kChunk;
             const std::size_t last = std::min(m, first + kChunk);
             const auto start = Clock::now();

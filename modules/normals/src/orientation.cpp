@@ -105,6 +105,7 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours, const Progress& progr
 #pragma omp for schedule(dynamic, kChunk)
         for (long s = 0; s < count; ++s) {
             if (s % kChunk == kChunk - 1) meter.add(kChunk);
+            if (meter.stopped()) continue;  // the progress threw: the rest is skipped
             std::uint32_t* row = &knn[std::size_t(s) * k];
             const std::size_t found = kdtree::knnSearch(
                 slots.tree(), &slots.tree().leafPoints[3 * std::size_t(s)], k, row, d.data());
@@ -118,9 +119,9 @@ Graph knnGraph(const Slots& slots, std::size_t neighbours, const Progress& progr
                 if (v != UINT32_MAX && v != s) f(static_cast<std::uint32_t>(s), v);
             }
     };
+    meter.finish();  // before the rows are used: throws what the progress threw
     Graph g;
     g.offsets.assign(m + 1, 0);
-    meter.finish();
     forEachEdge([&](std::uint32_t a, std::uint32_t b) { ++g.offsets[a + 1], ++g.offsets[b + 1]; });
     if (progress) progress(0.7);
     for (std::size_t s = 0; s < m; ++s) g.offsets[s + 1] += g.offsets[s];

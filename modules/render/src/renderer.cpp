@@ -478,6 +478,7 @@ Image shadePixels(const RenderSettings& rs, RenderStats& stats, const Progress& 
         Counters c;
 #pragma omp for schedule(dynamic, 1)
         for (int t = 0; t < tiles; ++t) {
+            if (meter.stopped()) continue;  // the progress threw: the rest is skipped
             const int x0 = r.x0 + (t % tilesX) * kTile, y0 = r.y0 + (t / tilesX) * kTile;
             for (int y = y0; y < std::min(y0 + kTile, r.y1); ++y)
                 for (int x = x0; x < std::min(x0 + kTile, r.x1); ++x) {

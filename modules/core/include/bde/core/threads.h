@@ -17,6 +17,10 @@ int threadBudget();
 /// Sets this thread's budget from here on; 0 leaves it (every core, or OMP_NUM_THREADS).
 void setThreadBudget(int threads);
 
+/// Whether the calling thread is inside an OpenMP parallel region (which no exception may
+/// leave).
+bool inParallelRegion();
+
 /// The budget `threads` (0: leave it) until the end of the scope, then the one before.
 class ThreadBudget {
   public:
