@@ -253,6 +253,49 @@ TEST_F(Parts, APartRenderedFromAChangedCloudIsOfAnotherRender) {
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// Whatever the scene reads beside its clouds' points changes the image too, so each makes
+// another render: a light file's lights, a cloud's per-point radii, a BDE cloud's own
+// materials and transforms.
+TEST_F(Parts, APartRenderedAfterALightFileRadiiOrACloudsMaterialsChangedIsOfAnotherRender) {
+    const std::string bde =
+        "2\nfields x y z nx ny nz radius\nobject patch\n"
+        "material diffuse 0.7 0.2 0.2\npoints 2\n0.2 0.2 0.01 0 0 1 0.05\n0.3 0.2 0.01 0 0 1 "
+        "0.05\n";
+    const std::vector<std::pair<std::string, std::string>> changes = {
+        {"lights.txt", "0.5 0 1 1 1 1\n"},
+        {"patch.bde", bde},  // the radii, then the material, changed below
+        {"patch.bde", bde},
+    };
+    const std::vector<std::pair<std::string, std::string>> edits = {
+        {"0.5 0 1 1 1 1", "0.5 0 1 2 2 2"},
+        {"0.3 0.2 0.01 0 0 1 0.05", "0.3 0.2 0.01 0 0 1 0.06"},
+        {"diffuse 0.7 0.2 0.2", "diffuse 0.7 0.2 0.3"},
+    };
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+        SCOPED_TRACE(edits[k].second);
+        test::writeText(tmp.file("lights.txt"), changes[0].second);
+        test::writeText(tmp.file("patch.bde"), bde);
+        std::string xml = scene(kMonteCarlo);
+        xml.replace(xml.find("</scene>"), 8,
+                    R"(<data l_path="lights.txt"/><object path="patch.bde"/></scene>)");
+        test::writeText(tmp.file("scene.xml"), xml);
+        const std::string p0 = tmp.file("p0.exr"), p1 = tmp.file("p1.exr");
+        tool(tmp.file("scene.xml") + " -q --tile 0/2 -o " + p0);
+        std::string changed = changes[k].second;
+        changed.replace(changed.find(edits[k].first), edits[k].first.size(), edits[k].second);
+        test::writeText(tmp.file(changes[k].first), changed);
+        tool(tmp.file("scene.xml") + " -q --tile 1/2 -o " + p1);
+        const auto r = tool("--merge " + p0 + " " + p1 + " -o " + tmp.file("merged.png"), 2);
+        EXPECT_NE(r.stderrText.find("p1.exr: a part of another render than " + p0),
+                  std::string::npos)
+            << r.stderrText;
+        // Unchanged, the same parts merge.
+        test::writeText(tmp.file(changes[k].first), changes[k].second);
+        tool(tmp.file("scene.xml") + " -q --tile 1/2 -o " + p1);
+        tool("--merge -q " + p0 + " " + p1 + " -o " + tmp.file("merged.png"));
+    }
+}
+
 TEST_F(Parts, BadTilesAndCropsAreUsageErrors) {
     const std::string xml = sceneFile(kMonteCarlo), part = " -o " + tmp.file("part.exr");
     const auto refused = [&](const std::string& args, const std::string& expected) {

@@ -173,7 +173,8 @@ bde::tool::PartSettings renderPart(bde::SceneDesc& scene, const bde::PixelRect& 
                                    const std::vector<bde::PointCloud>& clouds) {
     bde::RenderSettings& r = scene.render;
     const bde::tool::PartSettings settings{
-        bde::tool::renderFingerprint(xml, settingsText(scene, frame), clouds), r.passes,
+        bde::tool::renderFingerprint(xml, settingsText(scene, frame), scene.lights, clouds),
+        r.passes,
         r.denoise && r.illumination == bde::RenderSettings::Illumination::MonteCarlo, r.exrHalf};
     r.crop = part;
     r.denoise = false;

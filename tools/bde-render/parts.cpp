@@ -233,16 +233,55 @@ io::ExrPlacement checkPlacements(const std::vector<std::string>& paths) {
 
 }  // namespace
 
+namespace {
+
+// A vector's values into the hash, its length first (so that arrays of different lengths
+// never run together into the same bytes).
+template <typename T>
+std::uint64_t hashArray(const std::vector<T>& values, std::uint64_t h) {
+    const std::uint64_t size = values.size();
+    h = fnv1aWords(&size, sizeof size, h);
+    return fnv1aWords(values.data(), values.size() * sizeof(T), h);
+}
+
+template <typename Vector>
+std::uint64_t hashVector(const Vector& v, std::uint64_t h) {
+    return fnv1aWords(v.data(), sizeof(typename Vector::Scalar) * std::size_t(v.size()), h);
+}
+
+// What a cloud's objects bring to the image: each one's transform and material.
+std::uint64_t hashObjects(const std::vector<CloudObject>& objects, std::uint64_t h) {
+    const std::uint64_t count = objects.size();
+    h = fnv1aWords(&count, sizeof count, h);
+    for (const CloudObject& o : objects) {
+        for (const Eigen::Vector3f* v : {&o.transform.translate, &o.transform.rotate,
+                                         &o.transform.scale, &o.material.ambient,
+                                         &o.material.diffuse, &o.material.specular,
+                                         &o.material.emission})
+            h = hashVector(*v, h);
+        h = fnv1aWords(&o.material.phong, sizeof o.material.phong, h);
+    }
+    return h;
+}
+
+}  // namespace
+
 std::string renderFingerprint(std::string_view sceneXml, const std::string& settings,
+                              const std::vector<PointLight>& lights,
                               const std::vector<PointCloud>& clouds) {
     std::uint64_t h = fnv1a(sceneXml.data(), sceneXml.size());
+    // The lights as read: a light file's (l_path) among them.
+    const std::uint64_t lightCount = lights.size();
+    h = fnv1aWords(&lightCount, sizeof lightCount, h);
+    for (const PointLight& l : lights) h = hashVector(l.intensity, hashVector(l.position, h));
     for (const PointCloud& c : clouds) {
-        const std::uint64_t size = c.size();
-        h = fnv1aWords(&size, sizeof size, h);
-        h = fnv1aWords(c.positions.data(), c.positions.size() * sizeof(float), h);
-        h = fnv1aWords(c.normals.data(), c.normals.size() * sizeof(float), h);
-        h = fnv1aWords(c.colors.data(), c.colors.size(), h);
-        h = fnv1aWords(c.origin.data(), 3 * sizeof(double), h);
+        h = hashArray(c.positions, h);
+        h = hashArray(c.normals, h);
+        h = hashArray(c.colors, h);
+        h = hashArray(c.radii, h);
+        h = hashArray(c.objectIndex, h);
+        h = hashObjects(c.objects, h);
+        h = hashVector(c.origin, h);
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

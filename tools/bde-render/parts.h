@@ -13,6 +13,7 @@
 
 #include "bde/core/image.h"
 #include "bde/core/point_cloud.h"
+#include "bde/core/scene.h"
 
 namespace bde::tool {
 
@@ -24,10 +25,13 @@ struct PartSettings {
     bool half = false;                ///< an .exr finished image in half floats
 };
 
-/// The fingerprint of a render: the scene file's bytes, the settings given beside it, and
-/// the clouds the scene's objects read (their points, normals, colours and origins, in
-/// the scene's order): parts rendered from a changed cloud are parts of another render.
+/// The fingerprint of a render: the scene file's bytes, the settings given beside it, the
+/// lights as read (a light file's too), and what the scene's clouds bring to the image
+/// (their points, normals, colours, radii, origins, and a BDE cloud's objects with their
+/// transforms and materials, in the scene's order): parts rendered after any of them
+/// changed are parts of another render.
 std::string renderFingerprint(std::string_view sceneXml, const std::string& settings,
+                              const std::vector<PointLight>& lights,
                               const std::vector<PointCloud>& clouds);
 
 /// "I/N": part I (0 <= I < N) of N bands of rows (bde::imageBand). UsageError otherwise.
