@@ -4,7 +4,8 @@
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   one target
 #   scripts/fuzz.sh all SECONDS [libFuzzer options...]      every target, one after another
 #   scripts/fuzz.sh regressions                             every kept input once, no fuzzing
-# TARGET: bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree.
+# TARGET: bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree
+#   pfm exr_part.
 # Builds build-fuzz/ with clang on first use (FUZZ_BUILD_DIR overrides). The corpus of a
 # target grows in build-fuzz/corpus/TARGET, seeded from data/, scenes/ and fuzz/seeds/;
 # a finding's input is saved as fuzz/regressions/TARGET/<kind>-<hash>: fix the parser and
@@ -13,7 +14,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 BUILD=${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}
-TARGETS=(bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree)
+TARGETS=(bde pcd ply xyz las stream scene_xml light_file surfel_tree surfel_bvh point_tree pfm
+  exr_part)
 
 usage() { sed -n '3,6p' "$0" >&2; exit 1; }
 [ $# -ge 1 ] || usage
@@ -53,8 +55,13 @@ run_target() {
   mkdir -p "$corpus" "$found"
   seeds "$target" | while read -r f; do cp -n "$f" "$corpus/" 2>/dev/null || true; done
   echo "fuzz: $target for ${seconds}s" >&2
-  # -max_len: clouds and scenes are fuzzed through their headers and first rows.
-  "$BUILD/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -max_len=65536 \
+  # -max_len: clouds and scenes are fuzzed through their headers and first rows. A render
+  # part may hold what it claims: 16 kB of ZIP already made merges that peaked at 1.5 GB
+  # (its floats, the whole image and passes, the denoiser), near libFuzzer's 2 GB; 4 kB
+  # keep a quarter of that.
+  local max_len=65536
+  [ "$target" = exr_part ] && max_len=4096
+  "$BUILD/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -max_len="$max_len" \
     -artifact_prefix="$found/" -print_final_stats=1 "$@" 2>&1 | grep -E "^(stat::|#[0-9]+ +DONE|==|SUMMARY)" || true
   # libFuzzer exits non-zero on a finding; the artifact is in fuzz/regressions.
   if ls "$found" | grep -qE '^(crash|leak|timeout|oom)-'; then

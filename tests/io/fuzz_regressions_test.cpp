@@ -10,6 +10,7 @@
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/cloud_stream.h"
+#include "bde/io/image_io.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
 
@@ -90,6 +91,14 @@ const std::map<std::string, Parser>& parsers() {
          [](auto b, auto& n) {
              kdtree::PointTreeFileInfo info;
              kdtree::decodePointTree(b, n, info);
+         }},
+        {"pfm", [](auto b, auto& n) { readPfmFromMemory(b, n); }},
+        // The tool's own checks of these are replayed through bde-render --merge by
+        // Parts.EveryKeptPartIsMergedOrRefusedInOneLine; here, the reading beneath them.
+        {"exr_part",
+         [](auto b, auto& n) {
+             readExrPlacementFromMemory(b, n);
+             readExrFromMemory(b, n);
          }},
         {"surfel_bvh",
          [](auto b, auto& n) {

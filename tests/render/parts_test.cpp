@@ -14,6 +14,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include "bde/core/error.h"
 #include "bde/io/image_io.h"
 
 #include "render_support.h"
@@ -235,6 +236,30 @@ TEST_F(Parts, ForgedPartsAreRefusedBeforeTheirValuesAreUsed) {
     refusedHeader(alone, "the 1 parts do not cover pixel (0, 0)", false);
 }
 
+// A part whose header claims a data window that its bytes cannot hold (here, a file of
+// 4096 x 4096 pixels cut to its first 8 kB) is refused before the window is allocated.
+TEST_F(Parts, AWindowTheFileCannotHoldIsRefusedBeforeItIsAllocated) {
+    io::ExrChannels big;
+    big.width = big.height = 4096;
+    big.placement = {4096, 4096, {0, 0, 4096, 4096}, {}};
+    big.channels["R"].assign(std::size_t(4096) * 4096, 0.25f);
+    const std::string path = tmp.file("big.exr");
+    writeForged(big, path);
+    test::writeText(path, bytesOf(path).substr(0, 8192));
+    try {
+        io::readExr(path);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("dataWindow: its 16777216 pixels need 67108864 "
+                                             "bytes, more than a file of 8192 bytes holds"),
+                  std::string::npos)
+            << e.what();
+    }
+    // The whole file reads: what a file can hold is read.
+    writeForged(big, path);
+    EXPECT_EQ(io::readExr(path).channels.at("R").back(), 0.25f);
+}
+
 // The scene file alone does not make a render: a part rendered after a cloud it reads
 // changed is a part of another render, even with the same scene file and settings.
 TEST_F(Parts, APartRenderedFromAChangedCloudIsOfAnotherRender) {
@@ -294,6 +319,33 @@ TEST_F(Parts, APartRenderedAfterALightFileRadiiOrACloudsMaterialsChangedIsOfAnot
         tool(tmp.file("scene.xml") + " -q --tile 1/2 -o " + p1);
         tool("--merge -q " + p0 + " " + p1 + " -o " + tmp.file("merged.png"));
     }
+}
+
+// The exr_part fuzz target's kept inputs and seeds through the tool itself: each merges,
+// or is refused with exit 2 in one error line, and nothing is written then.
+TEST_F(Parts, EveryKeptPartIsMergedOrRefusedInOneLine) {
+    std::size_t inputs = 0;
+    for (const char* kind : {"regressions", "seeds"}) {
+        const std::filesystem::path folder =
+            std::filesystem::path(BDE_TEST_FUZZ_DIR) / kind / "exr_part";
+        if (!std::filesystem::exists(folder)) continue;
+        for (const auto& file : std::filesystem::directory_iterator(folder)) {
+            SCOPED_TRACE(file.path().string());
+            const std::string out = tmp.file("merged.exr");
+            const auto r =
+                test::run(kRender + " --merge -q " + file.path().string() + " -o " + out);
+            EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.exitCode << r.stderrText;
+            if (r.exitCode == 2) {
+                EXPECT_EQ(std::count(r.stderrText.begin(), r.stderrText.end(), '\n'), 1)
+                    << r.stderrText;
+                EXPECT_EQ(r.stderrText.rfind("bde-render: error: ", 0), 0u) << r.stderrText;
+                EXPECT_FALSE(std::filesystem::exists(out));
+            }
+            std::filesystem::remove(out);
+            ++inputs;
+        }
+    }
+    EXPECT_GE(inputs, 3u);
 }
 
 TEST_F(Parts, BadTilesAndCropsAreUsageErrors) {

@@ -4,6 +4,7 @@
 // tile, the cores merged back: byte for byte what bde-normals writes for the whole cloud
 // (k-NN, radius and both; a scan with dropped points; double, georeferenced coordinates);
 // the tiles cover every point once, in order; and what is refused.
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -212,6 +213,23 @@ TEST(BdeTile, AFailedSplitLeavesTheFolderAsItWas) {
     EXPECT_EQ(r.exitCode, 1) << r.stderrText;
     EXPECT_NE(r.stderrText.find("PCD keeps objects as an index only"), std::string::npos)
         << r.stderrText;
+    EXPECT_EQ(TempDir::entriesOf(dir), before);
+    EXPECT_EQ(test::readText(dir + "/tiles.txt"), index);
+}
+
+// A split that a signal ends (here SIGXFSZ, from a file size limit below a tile's size)
+// leaves the folder as it was too: the staging folder goes with the process.
+TEST(BdeTile, ASplitEndedByASignalLeavesTheFolderAsItWas) {
+    TempDir tmp;
+    const std::string dir = tmp.file("t");
+    const std::string split = kTile + " split " + dataPath("table_scene_mug_stereo_textured.pcd") +
+                              " " + dir + " --halo 0 -q --size ";
+    ASSERT_EQ(run(split + "0.3").exitCode, 0);
+    const std::vector<std::string> before = TempDir::entriesOf(dir);
+    const std::string index = test::readText(dir + "/tiles.txt");
+    // Through sh, whose exit status for a child killed by signal S is 128 + S.
+    const auto r = run("ulimit -f 8; " + split + "0.2");
+    EXPECT_EQ(r.exitCode, 128 + SIGXFSZ) << r.stderrText;
     EXPECT_EQ(TempDir::entriesOf(dir), before);
     EXPECT_EQ(test::readText(dir + "/tiles.txt"), index);
 }

@@ -202,6 +202,19 @@ void expectCovered(const std::vector<PixelRect>& windows, int width, int height)
 // Every part's header, before any pixel is read or the image allocated: a part of one render
 // (its attribute, display window and settings those of the first), its data window inside
 // the display window, and all together covering the image. Returns the first's.
+// The channels every part holds, whatever the finished image asks for.
+constexpr const char* kPartChannels[] = {"R",        "G",          "B",          "albedo.R",
+                                         "albedo.G", "albedo.B",   "normal.X",   "normal.Y",
+                                         "normal.Z", "emission.R", "emission.G", "emission.B",
+                                         "Z",        "samples.V",  "variance.V"};
+
+void expectPartChannels(const io::ExrPlacement& p, const std::string& path) {
+    for (const char* name : kPartChannels)
+        if (std::find(p.channels.begin(), p.channels.end(), name) == p.channels.end())
+            throw InputError(inFile(path), std::string("expected the channel ") + name +
+                                               " that every part of a render holds");
+}
+
 io::ExrPlacement checkPlacements(const std::vector<std::string>& paths) {
     constexpr int kMaxSide = 16384;  // the scene contract's largest width and height
     io::ExrPlacement first;
@@ -225,6 +238,7 @@ io::ExrPlacement checkPlacements(const std::vector<std::string>& paths) {
         if (!(0 <= w.x0 && w.x0 < w.x1 && w.x1 <= p.width && 0 <= w.y0 && w.y0 < w.y1 &&
               w.y1 <= p.height))
             throw InputError(inFile(path), "its data window lies outside its display window");
+        expectPartChannels(p, path);
         windows.push_back(w);
     }
     expectCovered(windows, first.width, first.height);
@@ -254,10 +268,9 @@ std::uint64_t hashObjects(const std::vector<CloudObject>& objects, std::uint64_t
     const std::uint64_t count = objects.size();
     h = fnv1aWords(&count, sizeof count, h);
     for (const CloudObject& o : objects) {
-        for (const Eigen::Vector3f* v : {&o.transform.translate, &o.transform.rotate,
-                                         &o.transform.scale, &o.material.ambient,
-                                         &o.material.diffuse, &o.material.specular,
-                                         &o.material.emission})
+        for (const Eigen::Vector3f* v :
+             {&o.transform.translate, &o.transform.rotate, &o.transform.scale, &o.material.ambient,
+              &o.material.diffuse, &o.material.specular, &o.material.emission})
             h = hashVector(*v, h);
         h = fnv1aWords(&o.material.phong, sizeof o.material.phong, h);
     }

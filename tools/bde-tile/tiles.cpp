@@ -2,10 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tiles.h"
 
-#include <stdlib.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -197,32 +194,20 @@ TileIndex readIndex(const std::string& path) {
 }
 
 // A fresh folder inside the tiles' folder that a split writes into, its files moved into
-// place (the index last) only when all are written: a split that fails leaves the folder
-// as it was, any earlier split's tiles included. Removed, with what is left in it, when
-// destroyed.
+// place (the index last) only when all are written: a split that fails, or a signal that
+// ends it, leaves the folder as it was, any earlier split's tiles included. Removed, with
+// what is left in it, when destroyed or by the signal (io::TemporaryFolder).
 class StagingFolder {
   public:
-    explicit StagingFolder(const std::string& dir) {
-        std::string name = dir + "/.bde-tile-split.XXXXXX";
-        if (!::mkdtemp(name.data()))
-            throw UsageError(dir +
-                             ": cannot create a folder for the tiles: " + std::strerror(errno));
-        path_ = name;
-    }
-    StagingFolder(const StagingFolder&) = delete;
-    StagingFolder& operator=(const StagingFolder&) = delete;
-    ~StagingFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
+    explicit StagingFolder(const std::string& dir) : folder_(dir + "/.bde-tile-split.") {}
+    std::string file(const std::string& name) const { return folder_.path() + "/" + name; }
     // Moves the named files into `dir`, in order.
     void moveInto(const std::string& dir, const std::vector<std::string>& names) const {
         for (const std::string& name : names) std::filesystem::rename(file(name), dir + "/" + name);
     }
 
   private:
-    std::string path_;
+    io::TemporaryFolder folder_;
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -26,6 +27,10 @@ constexpr std::size_t kMaxTempPath = 4096;
 char gTempPaths[kSignalSlots][kMaxTempPath];
 std::atomic<bool> gSlotUsed[kSignalSlots];
 
+// Temporary folders the handler must remove with their files, in the same way.
+char gTempFolders[kSignalSlots][kMaxTempPath];
+std::atomic<bool> gFolderUsed[kSignalSlots];
+
 // Every catchable signal whose default action ends the process.
 constexpr int kEndingSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT, SIGUSR1,
                                   SIGUSR2, SIGALRM, SIGPIPE, SIGXFSZ};
@@ -33,22 +38,51 @@ constexpr int kEndingSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT, SIGUSR1,
 // Symlink hops followed before giving up, as the kernel's own limit (MAXSYMLINKS).
 constexpr int kMaxSymlinkHops = 40;
 
-int registerTempFile(const std::string& path) {
+// Claims a slot of `used` for `path` in `paths`; -1 when every slot is taken (more than
+// kSignalSlots open outputs: this one is not cleaned on a signal) or the path too long.
+int registerPath(const std::string& path, char (&paths)[kSignalSlots][kMaxTempPath],
+                 std::atomic<bool> (&used)[kSignalSlots]) {
     if (path.size() >= kMaxTempPath) return -1;
     for (int k = 0; k < kSignalSlots; ++k) {
         bool expected = false;
-        if (gSlotUsed[k].load() || !gSlotUsed[k].compare_exchange_strong(expected, true)) continue;
+        if (used[k].load() || !used[k].compare_exchange_strong(expected, true)) continue;
         // Claimed, but the handler only trusts the path once it is complete.
-        gSlotUsed[k].store(false);
-        std::memcpy(gTempPaths[k], path.c_str(), path.size() + 1);
-        gSlotUsed[k].store(true);
+        used[k].store(false);
+        std::memcpy(paths[k], path.c_str(), path.size() + 1);
+        used[k].store(true);
         return k;
     }
-    return -1;  // more than kSignalSlots open outputs: this one is not cleaned on a signal
+    return -1;
 }
+
+int registerTempFile(const std::string& path) { return registerPath(path, gTempPaths, gSlotUsed); }
 
 void unregisterTempFile(int slot) {
     if (slot >= 0) gSlotUsed[slot].store(false);
+}
+
+// Removes the files of a flat folder, then the folder, with system calls alone
+// (async-signal-safe: no allocation, no readdir).
+void removeFlatFolder(const char* path) {
+    const int dir = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+        alignas(8) char entries[4096];
+        for (;;) {
+            const long got = ::syscall(SYS_getdents64, dir, entries, sizeof entries);
+            if (got <= 0) break;
+            for (long at = 0; at < got;) {
+                // struct linux_dirent64: inode (8), offset (8), record length (2), type (1), name.
+                unsigned short length;
+                std::memcpy(&length, entries + at + 16, sizeof length);
+                const char* name = entries + at + 19;
+                if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0)
+                    ::unlinkat(dir, name, 0);
+                at += length;
+            }
+        }
+        ::close(dir);
+    }
+    ::rmdir(path);
 }
 
 extern "C" void removeTempFilesAndReraise(int sig) {
@@ -260,6 +294,22 @@ AtomicOutput::~AtomicOutput() {
 void removeOpenTemporaryFiles() {
     for (int k = 0; k < kSignalSlots; ++k)
         if (gSlotUsed[k].load()) ::unlink(gTempPaths[k]);
+    for (int k = 0; k < kSignalSlots; ++k)
+        if (gFolderUsed[k].load()) removeFlatFolder(gTempFolders[k]);
+}
+
+TemporaryFolder::TemporaryFolder(const std::string& prefix) {
+    std::string name = prefix + "XXXXXX";
+    if (!::mkdtemp(name.data()))
+        throw UsageError(name.substr(0, name.rfind('/') + 1) +
+                         ": cannot create a folder: " + systemError());
+    path_ = name;
+    signalSlot_ = registerPath(path_, gTempFolders, gFolderUsed);
+}
+
+TemporaryFolder::~TemporaryFolder() {
+    if (signalSlot_ >= 0) gFolderUsed[signalSlot_].store(false);
+    removeFlatFolder(path_.c_str());
 }
 
 void removeTemporaryFilesOnSignal() {

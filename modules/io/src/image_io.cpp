@@ -29,8 +29,11 @@ void writePfm(const Image& image, const std::string& path) {
 }
 
 Image readPfm(const std::string& path) {
-    FileBytes file = readFileOrStdin(path);
-    std::string_view bytes = file.view();
+    const FileBytes file = readFileOrStdin(path);
+    return readPfmFromMemory(file.view(), path);
+}
+
+Image readPfmFromMemory(std::string_view bytes, const std::string& path) {
     detail::TextScanner text(bytes, path);
     if (text.token() != "PF") text.fail("header", "expected a colour PFM ('PF')");
     text.nextLine();
@@ -40,8 +43,13 @@ Image readPfm(const std::string& path) {
     const float scale = text.number<float>("scale");
     text.nextLine();
     if (w <= 0 || h <= 0) text.fail("size", "expected a positive width and height");
-    const std::size_t need = std::size_t(w) * h * 12;
-    if (bytes.size() - text.offset() != need)
+    const std::size_t left = bytes.size() - text.offset();
+    if (std::size_t(w) > left / 12 / std::size_t(h))  // before w h 12 can overflow
+        throw InputError(ErrorLocation{path, -1, long(text.offset()), "pixels"},
+                         "expected " + std::to_string(w) + " x " + std::to_string(h) +
+                             " pixels of 12 bytes, found " + std::to_string(left) + " bytes");
+    const std::size_t need = std::size_t(w) * std::size_t(h) * 12;
+    if (left != need)
         throw InputError(ErrorLocation{path, -1, long(text.offset()), "pixels"},
                          "expected " + std::to_string(need) + " bytes of pixels, found " +
                              std::to_string(bytes.size() - text.offset()));

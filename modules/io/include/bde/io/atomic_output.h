@@ -79,9 +79,27 @@ void checkOutputPath(const std::string& path);
 /// tools call this first.
 void removeTemporaryFilesOnSignal();
 
-/// Removes the temporary files of every AtomicOutput still open (async-signal-safe), for
-/// handlers that end the process another way.
+/// Removes the temporary files of every AtomicOutput still open, and every
+/// TemporaryFolder with the files in it (async-signal-safe), for handlers that end the
+/// process another way.
 void removeOpenTemporaryFiles();
+
+/// A fresh folder (of files, no subfolders) named `prefix` + six random characters, which
+/// removeTemporaryFilesOnSignal's handlers remove with its files, as they remove an
+/// AtomicOutput's temporary file; removed with what is left in it when destroyed.
+/// UsageError naming the folder it would be in when it cannot be made.
+class TemporaryFolder {
+  public:
+    explicit TemporaryFolder(const std::string& prefix);
+    ~TemporaryFolder();
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+    const std::string& path() const { return path_; }
+
+  private:
+    std::string path_;
+    int signalSlot_ = -1;
+};
 
 /// Writes `bytes` to `path` as AtomicOutput does. On any failure whatever was at `path` is
 /// left as it was, and UsageError (bad path) or InternalError (disk full, say) is thrown.

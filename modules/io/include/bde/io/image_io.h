@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bde/core/image.h"
@@ -18,6 +19,8 @@ void writePfm(const Image& image, const std::string& path);
 
 /// Reads a PFM written by writePfm or another tool (either byte order). Throws InputError.
 Image readPfm(const std::string& path);
+/// readPfm of a file's bytes in memory (`path` names it in errors).
+Image readPfmFromMemory(std::string_view bytes, const std::string& path);
 
 /// Writes an 8-bit sRGB PNG of the clamped image through libpng.
 void writePng(const Image& image, const std::string& path);
@@ -44,6 +47,7 @@ struct ExrPlacement {
     int width = 0, height = 0;  ///< the display window: the whole image
     PixelRect window;           ///< the data window: where the image lies in it
     std::map<std::string, std::string> attributes;
+    std::vector<std::string> channels = {};  ///< as read: the header's channel names
 };
 void writeExr(const Image& image, const ImagePasses& passes, const std::string& path,
               bool half = false, const ExrPlacement* placement = nullptr);
@@ -58,8 +62,14 @@ struct ExrChannels {
     ExrPlacement placement;  ///< display window size, data window, string attributes
 };
 ExrChannels readExr(const std::string& path);
-/// The placement of an OpenEXR file from its header alone (no pixel read or allocated).
+/// readExr of a file's bytes in memory (`path` names it in errors). A data window that
+/// needs more bytes than the file could hold compressed is refused before it is allocated.
+ExrChannels readExrFromMemory(std::string_view bytes, const std::string& path);
+/// The placement of an OpenEXR file from its header alone (no pixel read or allocated),
+/// refusing as readExr does a data window the file cannot hold.
 ExrPlacement readExrPlacement(const std::string& path);
+/// readExrPlacement of a file's bytes in memory.
+ExrPlacement readExrPlacementFromMemory(std::string_view bytes, const std::string& path);
 
 /// Writes PFM, PNG or OpenEXR (no passes) by the path's extension (.pfm, .png, .exr);
 /// UsageError for others.
