@@ -3,7 +3,10 @@ add_library(bde_io
   src/cloud_io.cpp
   src/cloud_stream.cpp
   src/colour_depth.cpp
-  src/columns.cpp
+  src/column_binding.cpp
+  src/column_rows.cpp
+  src/output_columns.cpp
+  src/row_decoding.cpp
   src/exr.cpp
   src/atomic_output.cpp
   src/file_util.cpp

@@ -74,6 +74,10 @@ struct Binding {
     mutable std::size_t overflowed = 0;
 };
 
+/// True when column c would be bound to an attribute, not kept as an extra field (its
+/// name and type; a float "red" is an extra field).
+bool readsAsAttribute(const Column& c);
+
 /// True when a column called `name` would be an attribute (x, nx, normal_x, red, rgb,
 /// radius, intensity, object, ...) rather than an extra field, whatever its type.
 bool namesAttribute(const std::string& name);
