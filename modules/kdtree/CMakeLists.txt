@@ -1,7 +1,8 @@
 add_library(bde_kdtree
   src/point_tree.cpp
   src/leaf_records.cpp
-  src/surfel_bvh.cpp
+  src/surfel_bvh_build.cpp
+  src/surfel_bvh_trace.cpp
   src/surfel_radius.cpp
   src/surfel_tree.cpp
   src/tree_file.cpp

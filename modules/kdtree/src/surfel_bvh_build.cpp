@@ -1,12 +1,9 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
-// The binned-SAH BVH over surfels (see surfel_bvh.h). The build works on an array of
-// primitive references (each surfel's box and index, 32 bytes, Embree's PrimRef layout)
-// partitioned in place, so that every level reads memory in order; a binary node's
-// surfels are the range of that array it covers. The traversal tests a node's four boxes
-// with one set of SSE instructions, which every x86-64 processor has.
-#include "bde/kdtree/surfel_bvh.h"
-
+// The build of the binned-SAH BVH over surfels (see surfel_bvh.h; its traversal is
+// surfel_bvh_trace.cpp). It works on an array of primitive references (each surfel's box
+// and index, 32 bytes, Embree's PrimRef layout) partitioned in place, so that every level
+// reads memory in order; a binary node's surfels are the range of that array it covers.
 #include <omp.h>
 
 #include <algorithm>
@@ -23,19 +20,18 @@
 #include "bde/core/check.h"
 #include "bde/core/error.h"
 #include "bde/core/huge_pages.h"
+#include "bde/kdtree/surfel_bvh.h"
 
+#include "bvh_shared.h"
 #include "task_pair.h"
 #include "tree_limits.h"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace bde::kdtree {
 
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using detail::kInf;
+using detail::kMaxBinaryDepth;
 
 // Four floats in one SSE register on x86-64 (GCC's and Clang's vector extension, so
 // the same code builds elsewhere); lane 3 is unused.
@@ -95,10 +91,6 @@ static_assert(std::is_trivially_default_constructible_v<BinaryNode>);
 constexpr int kMaxBins = 16;
 int binsFor(std::size_t n) { return int(std::min<std::size_t>(kMaxBins, 4 + n / 8)); }
 
-// Deeper than this the SAH's splits are replaced by halving the range, so that a
-// degenerate cloud (thousands of coincident surfels) cannot make a path longer than the
-// traversal's stack: the binary depth stays below kMaxBinaryDepth + 32.
-constexpr int kMaxBinaryDepth = 64;
 constexpr std::size_t kTaskMinRefs = 4096;     // smaller subtrees are built by one task
 constexpr std::size_t kProgressChunk = 16384;  // a finished subtree this small reports
 
@@ -550,348 +542,6 @@ BvhStatistics statistics(const SurfelBvh& bvh) {
                                                     bvh.indices.size() * sizeof(std::uint32_t)) /
                                                  double(bvh.indices.size());
     return s;
-}
-
-namespace {
-
-// pbrt-v3's gamma(3) (section 3.9.2): a box's interval [enter, leave] is widened to
-// [enter (1 - 2 gamma(3)), leave (1 + 2 gamma(3))], so that rounding never culls a box
-// the ray meets, nor one entered just before the closest hit so far (enter >= 0).
-constexpr float kGamma3 = (3 * 0.5f * 1.1920929e-7f) / (1 - 3 * 0.5f * 1.1920929e-7f);
-constexpr float kFarScale = 1.0f + 2.0f * kGamma3, kNearScale = 1.0f - 2.0f * kGamma3;
-
-// A ray prepared for box tests: origin, reciprocal direction, and per axis where in a
-// node the near and far planes of its boxes are (the upper ones are near for a ray
-// running towards lower coordinates).
-struct BoxRay {
-    float origin[3], invDir[3];
-    std::size_t nearPlanes[3], farPlanes[3];  // byte offsets into a BvhNode
-    explicit BoxRay(const Ray& r) {
-        for (int a = 0; a < 3; ++a) {
-            origin[a] = r.origin[a];
-            invDir[a] = 1.0f / r.direction[a];
-            const std::size_t lower = offsetof(BvhNode, lower) + a * sizeof(BvhNode::lower[0]);
-            const std::size_t upper = offsetof(BvhNode, upper) + a * sizeof(BvhNode::upper[0]);
-            nearPlanes[a] = std::signbit(invDir[a]) ? upper : lower;
-            farPlanes[a] = std::signbit(invDir[a]) ? lower : upper;
-        }
-    }
-    const float* nearPlane(const BvhNode& node, int axis) const {
-        return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) +
-                                              nearPlanes[axis]);
-    }
-    const float* farPlane(const BvhNode& node, int axis) const {
-        return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) +
-                                              farPlanes[axis]);
-    }
-};
-
-// The four children's entry distances into `tNear` and a bit per child the ray meets
-// within (tMin, tMax). A zero direction component gives an infinite reciprocal and, with
-// the origin on a box face, a NaN distance; minps and maxps return their second operand
-// for a NaN, so each axis's distance is the first operand: a NaN axis leaves the interval
-// as it was, and the box is not culled.
-int hitChildren(const BvhNode& node, const BoxRay& r, float tMin, float tMax, float tNear[4]) {
-#if defined(__SSE2__)
-    __m128 enter = _mm_set1_ps(tMin), leave = _mm_set1_ps(tMax);
-    for (int a = 0; a < 3; ++a) {
-        const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.invDir[a]);
-        const __m128 nearPlane = _mm_load_ps(r.nearPlane(node, a));
-        const __m128 farPlane = _mm_load_ps(r.farPlane(node, a));
-        enter = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(nearPlane, o), inv), enter);
-        leave = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(farPlane, o), inv), leave);
-    }
-    leave = _mm_mul_ps(leave, _mm_set1_ps(kFarScale));
-    enter = _mm_mul_ps(enter, _mm_set1_ps(kNearScale));
-    _mm_storeu_ps(tNear, enter);
-    return _mm_movemask_ps(_mm_cmple_ps(enter, leave));
-#else
-    int mask = 0;
-    for (int l = 0; l < 4; ++l) {
-        float enter = tMin, leave = tMax;
-        for (int a = 0; a < 3; ++a) {
-            const float nearPlane = r.nearPlane(node, a)[l], farPlane = r.farPlane(node, a)[l];
-            const float t0 = (nearPlane - r.origin[a]) * r.invDir[a];
-            const float t1 = (farPlane - r.origin[a]) * r.invDir[a];
-            enter = t0 > enter ? t0 : enter;  // maxps and minps, NaN as above
-            leave = t1 < leave ? t1 : leave;
-        }
-        tNear[l] = enter * kNearScale;
-        mask |= (tNear[l] <= leave * kFarScale) << l;
-    }
-    return mask;
-#endif
-}
-
-// Nodes and leaves still to visit, with the distance at which the ray enters them.
-struct Pending {
-    std::uint32_t child, count;
-    float t;
-};
-// Each visit takes one entry and adds at most four, and the collapsed depth is at most
-// the binary depth (below kMaxBinaryDepth + 32).
-constexpr int kStackSize = 3 * (kMaxBinaryDepth + 32) + 4;
-
-// The nearest of the children in `mask` (at least one), to visit next; the others are
-// pushed, farthest deepest, so that they are taken nearest first. A single child, the
-// common case, touches no stack (as in Embree's traversal); of equal distances the
-// higher lane comes first.
-inline Pending nearestChild(const BvhNode& node, int mask, const float tNear[4], Pending* stack,
-                            int& top) {
-    int l = __builtin_ctz(unsigned(mask));
-    mask &= mask - 1;
-    Pending nearest{node.child[l], node.count[l], tNear[l]};
-    if (!mask) return nearest;
-    l = __builtin_ctz(unsigned(mask));
-    mask &= mask - 1;
-    Pending other{node.child[l], node.count[l], tNear[l]};
-    if (other.t <= nearest.t) std::swap(nearest, other);
-    if (!mask) {
-        stack[top++] = other;
-        return nearest;
-    }
-    // Three or four: sorted in place on the stack, then the nearest taken off its top.
-    const int first = top;
-    stack[top++] = other;
-    stack[top++] = nearest;
-    while (mask) {
-        l = __builtin_ctz(unsigned(mask));
-        mask &= mask - 1;
-        const Pending c{node.child[l], node.count[l], tNear[l]};
-        int k = top++;
-        while (k > first && stack[k - 1].t < c.t) stack[k] = stack[k - 1], --k;
-        stack[k] = c;
-    }
-    return stack[--top];
-}
-
-// Surfel `lane` of a group against the ray, by the shape's own test (discHit or sphereHit).
-template <SurfelShape kShape>
-inline float laneHit(const float* group, std::uint32_t lane, const Ray& ray, float tMin,
-                     float tMax) {
-    constexpr std::uint32_t G = SurfelBvh::kGroup;
-    const float c[3] = {group[lane], group[G + lane], group[2 * G + lane]};
-    if constexpr (kShape == SurfelShape::Disc) {
-        const float n[3] = {group[4 * G + lane], group[5 * G + lane], group[6 * G + lane]};
-        return discHit(c, n, group[3 * G + lane], ray, tMin, tMax);
-    } else {
-        return sphereHit(c, group[3 * G + lane], ray, tMin, tMax);
-    }
-}
-
-inline std::uint32_t laneSurfel(const float* group, std::uint32_t lane) {
-    std::uint32_t s;
-    std::memcpy(&s, group + 7 * SurfelBvh::kGroup + lane, 4);
-    return s;
-}
-
-#if defined(__SSE2__)
-inline __m128 select(__m128 mask, __m128 a, __m128 b) {  // a where mask, else b
-    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-}
-
-// A group's four discs against the ray, with discHit's arithmetic in the same order (so
-// the same t to the bit): each lane's t, and the lanes hit within (tMin, tMax).
-inline __m128 discHits4(const float* group, const Ray& ray, float tMin, float tMax, __m128& t) {
-    const __m128 cx = _mm_loadu_ps(group), cy = _mm_loadu_ps(group + 4),
-                 cz = _mm_loadu_ps(group + 8), r2 = _mm_loadu_ps(group + 12),
-                 nx = _mm_loadu_ps(group + 16), ny = _mm_loadu_ps(group + 20),
-                 nz = _mm_loadu_ps(group + 24);
-    const __m128 ox = _mm_set1_ps(ray.origin.x()), oy = _mm_set1_ps(ray.origin.y()),
-                 oz = _mm_set1_ps(ray.origin.z());
-    const __m128 dx = _mm_set1_ps(ray.direction.x()), dy = _mm_set1_ps(ray.direction.y()),
-                 dz = _mm_set1_ps(ray.direction.z());
-    const __m128 denom =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz));
-    const __m128 num = _mm_add_ps(
-        _mm_add_ps(_mm_mul_ps(nx, _mm_sub_ps(cx, ox)), _mm_mul_ps(ny, _mm_sub_ps(cy, oy))),
-        _mm_mul_ps(nz, _mm_sub_ps(cz, oz)));
-    t = _mm_div_ps(num, denom);
-    const __m128 px = _mm_sub_ps(_mm_add_ps(ox, _mm_mul_ps(t, dx)), cx);
-    const __m128 py = _mm_sub_ps(_mm_add_ps(oy, _mm_mul_ps(t, dy)), cy);
-    const __m128 pz = _mm_sub_ps(_mm_add_ps(oz, _mm_mul_ps(t, dz)), cz);
-    const __m128 d2 =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(px, px), _mm_mul_ps(py, py)), _mm_mul_ps(pz, pz));
-    const __m128 hit = _mm_and_ps(
-        _mm_cmpneq_ps(denom, _mm_setzero_ps()),
-        _mm_and_ps(_mm_cmpgt_ps(t, _mm_set1_ps(tMin)), _mm_cmplt_ps(t, _mm_set1_ps(tMax))));
-    return _mm_and_ps(hit, _mm_cmple_ps(d2, r2));
-}
-
-// A group's four spheres against the ray, with sphereHit's arithmetic in the same order:
-// each lane's nearer root in (tMin, tMax), else its farther one, and the lanes hit.
-inline __m128 sphereHits4(const float* group, const Ray& ray, float tMin, float tMax, __m128& t) {
-    const float* d = ray.direction.data();
-    const __m128 ox = _mm_sub_ps(_mm_set1_ps(ray.origin.x()), _mm_loadu_ps(group));
-    const __m128 oy = _mm_sub_ps(_mm_set1_ps(ray.origin.y()), _mm_loadu_ps(group + 4));
-    const __m128 oz = _mm_sub_ps(_mm_set1_ps(ray.origin.z()), _mm_loadu_ps(group + 8));
-    const __m128 dx = _mm_set1_ps(d[0]), dy = _mm_set1_ps(d[1]), dz = _mm_set1_ps(d[2]);
-    const __m128 a = _mm_set1_ps(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const __m128 b =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, dx), _mm_mul_ps(oy, dy)), _mm_mul_ps(oz, dz));
-    const __m128 cc = _mm_sub_ps(
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, ox), _mm_mul_ps(oy, oy)), _mm_mul_ps(oz, oz)),
-        _mm_loadu_ps(group + 12));
-    const __m128 disc = _mm_sub_ps(_mm_mul_ps(b, b), _mm_mul_ps(a, cc));
-    const __m128 sign = _mm_set1_ps(-0.0f);
-    const __m128 root = _mm_or_ps(_mm_andnot_ps(sign, _mm_sqrt_ps(disc)), _mm_and_ps(sign, b));
-    const __m128 q = _mm_xor_ps(_mm_add_ps(b, root), sign);  // -(b + copysign(sqrt, b))
-    const __m128 t0 = _mm_div_ps(q, a);
-    const __m128 t1 = select(_mm_cmpneq_ps(q, _mm_setzero_ps()), _mm_div_ps(cc, q), t0);
-    const __m128 swap = _mm_cmpgt_ps(t0, t1);
-    const __m128 nearer = select(swap, t1, t0), farther = select(swap, t0, t1);
-    const __m128 lo = _mm_set1_ps(tMin), hi = _mm_set1_ps(tMax);
-    const __m128 nearIn = _mm_and_ps(_mm_cmpgt_ps(nearer, lo), _mm_cmplt_ps(nearer, hi));
-    const __m128 farIn = _mm_and_ps(_mm_cmpgt_ps(farther, lo), _mm_cmplt_ps(farther, hi));
-    t = select(nearIn, nearer, farther);
-    return _mm_andnot_ps(_mm_cmplt_ps(disc, _mm_setzero_ps()), _mm_or_ps(nearIn, farIn));
-}
-
-// A group's four surfels against the ray: the hit distances, infinity where a lane
-// misses or holds surfel `ignore`. A padding lane's NaN centre makes its t NaN, a miss.
-template <SurfelShape kShape>
-inline __m128 hits4(const float* group, const Ray& ray, float tMin, float tMax,
-                    std::uint32_t ignore) {
-    static_assert(SurfelBvh::kGroup == 4);
-    __m128 t;
-    __m128 hit = kShape == SurfelShape::Disc ? discHits4(group, ray, tMin, tMax, t)
-                                             : sphereHits4(group, ray, tMin, tMax, t);
-    const __m128i id = _mm_loadu_si128(reinterpret_cast<const __m128i*>(group + 28));
-    const __m128i same = _mm_cmpeq_epi32(id, _mm_set1_epi32(int(ignore)));
-    hit = _mm_andnot_ps(_mm_castsi128_ps(same), hit);
-    return select(hit, t, _mm_set1_ps(kInf));
-}
-#endif
-
-// The closest hit among a leaf's `count` surfels (its groups from `group`) with t in
-// (tMin, best), skipping surfel `ignore`: lowers `best` and sets `hit`; of equal
-// distances the first in leaf order wins, as in brute force's order.
-template <SurfelShape kShape>
-inline void closestInLeaf(const float* group, std::uint32_t count, const Ray& ray, float tMin,
-                          std::uint32_t ignore, float& best, std::uint32_t& hit) {
-    constexpr std::uint32_t G = SurfelBvh::kGroup;
-#if defined(__SSE2__)
-    for (std::uint32_t k = 0; k < count; k += G, group += SurfelBvh::kGroupFloats) {
-        const __m128 t = hits4<kShape>(group, ray, tMin, best, ignore);
-        if (!_mm_movemask_ps(_mm_cmplt_ps(t, _mm_set1_ps(kInf)))) continue;
-        // The smallest t of the four, and the first lane holding it.
-        __m128 m = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(2, 3, 0, 1)));
-        m = _mm_min_ps(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
-        const int lane = __builtin_ctz(unsigned(_mm_movemask_ps(_mm_cmpeq_ps(t, m))));
-        best = _mm_cvtss_f32(m);
-        hit = laneSurfel(group, std::uint32_t(lane));
-    }
-#else
-    for (std::uint32_t k = 0; k < count; ++k) {
-        const float* g = group + SurfelBvh::kGroupFloats * (k / G);
-        const float t = laneHit<kShape>(g, k % G, ray, tMin, best);
-        if (t >= 0 && t < best && laneSurfel(g, k % G) != ignore)
-            best = t, hit = laneSurfel(g, k % G);
-    }
-#endif
-}
-
-// Whether any of a leaf's surfels but `ignore` is hit with t in (tMin, tMax).
-template <SurfelShape kShape>
-inline bool anyInLeaf(const float* group, std::uint32_t count, const Ray& ray, float tMin,
-                      float tMax, std::uint32_t ignore) {
-    constexpr std::uint32_t G = SurfelBvh::kGroup;
-#if defined(__SSE2__)
-    for (std::uint32_t k = 0; k < count; k += G, group += SurfelBvh::kGroupFloats) {
-        const __m128 t = hits4<kShape>(group, ray, tMin, tMax, ignore);
-        if (_mm_movemask_ps(_mm_cmplt_ps(t, _mm_set1_ps(kInf)))) return true;
-    }
-#else
-    for (std::uint32_t k = 0; k < count; ++k) {
-        const float* g = group + SurfelBvh::kGroupFloats * (k / G);
-        if (laneHit<kShape>(g, k % G, ray, tMin, tMax) >= 0 && laneSurfel(g, k % G) != ignore)
-            return true;
-    }
-#endif
-    return false;
-}
-
-template <SurfelShape kShape>
-std::optional<Hit> closestHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
-                                std::uint32_t ignore) {
-    if (bvh.nodes.empty()) return std::nullopt;
-    const BoxRay boxRay(ray);
-    const float* records = bvh.records.data();
-    float best = tMax;
-    std::uint32_t hit = UINT32_MAX;
-    Pending stack[kStackSize];
-    int top = 0;
-    Pending p{0, 0, tMin};
-    for (;;) {
-        if (p.count > 0) {
-            closestInLeaf<kShape>(records + SurfelBvh::kGroupFloats * p.child, p.count, ray, tMin,
-                                  ignore, best, hit);
-        } else {
-            const BvhNode& node = bvh.nodes[p.child];
-            float tNear[4];
-            const int mask = hitChildren(node, boxRay, tMin, best, tNear);
-            if (mask) {
-                p = nearestChild(node, mask, tNear, stack, top);
-                continue;
-            }
-        }
-        do {  // the next entry not entered beyond the closest hit so far
-            if (top == 0) goto done;
-            p = stack[--top];
-        } while (p.t > best);
-    }
-done:
-    if (hit == UINT32_MAX) return std::nullopt;
-    return Hit{best, hit};
-}
-
-template <SurfelShape kShape>
-bool anyHitOf(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
-    if (bvh.nodes.empty()) return false;
-    const BoxRay boxRay(ray);
-    const float* records = bvh.records.data();
-    Pending stack[kStackSize];
-    int top = 0;
-    Pending p{0, 0, tMin};
-    for (;;) {
-        if (p.count > 0) {
-            if (anyInLeaf<kShape>(records + SurfelBvh::kGroupFloats * p.child, p.count, ray, tMin,
-                                  tMax, ignore))
-                return true;
-        } else {
-            const BvhNode& node = bvh.nodes[p.child];
-            float tNear[4];
-            int mask = hitChildren(node, boxRay, tMin, tMax, tNear);
-            if (mask) {  // visit the first child met next, the others later in any order
-                int l = __builtin_ctz(unsigned(mask));
-                p = {node.child[l], node.count[l], tNear[l]};
-                for (mask &= mask - 1; mask; mask &= mask - 1) {
-                    l = __builtin_ctz(unsigned(mask));
-                    stack[top++] = {node.child[l], node.count[l], tNear[l]};
-                }
-                continue;
-            }
-        }
-        if (top == 0) break;
-        p = stack[--top];
-    }
-    return false;
-}
-
-}  // namespace
-
-std::optional<Hit> closestHit(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax,
-                              std::uint32_t ignore) {
-    BDE_DCHECK(tMin >= 0);
-    return bvh.shape == SurfelShape::Disc
-               ? closestHitOf<SurfelShape::Disc>(bvh, ray, tMin, tMax, ignore)
-               : closestHitOf<SurfelShape::Sphere>(bvh, ray, tMin, tMax, ignore);
-}
-
-bool anyHit(const SurfelBvh& bvh, const Ray& ray, float tMin, float tMax, std::uint32_t ignore) {
-    return bvh.shape == SurfelShape::Disc
-               ? anyHitOf<SurfelShape::Disc>(bvh, ray, tMin, tMax, ignore)
-               : anyHitOf<SurfelShape::Sphere>(bvh, ray, tMin, tMax, ignore);
 }
 
 }  // namespace bde::kdtree
