@@ -202,6 +202,29 @@ TEST(BdeConvert, AnErrorFoundAfterTheRowsWereWrittenLeavesTheOutputAsItWas) {
     EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"far.pcd", "out.ply"}));
 }
 
+// A negative colour in a binary PLY (char red -1), found after the first rows were read:
+// exit 2, the line names the point and the field, the old output is untouched.
+TEST(BdeConvert, ANegativeColourInABinaryPlyIsRefusedAndTheOutputKept) {
+    TempDir tmp;
+    const std::string bad = tmp.file("neg.ply");
+    std::string ply =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
+        "property float y\nproperty float z\nproperty char red\nproperty char green\n"
+        "property char blue\nend_header\n";
+    for (const signed char red : {5, -1}) {
+        const float xyz[3] = {1, 2, 3};
+        ply.append(reinterpret_cast<const char*>(xyz), 12);
+        ply += static_cast<char>(red);
+        ply.append(2, '\0');
+    }
+    test::writeText(bad, ply);
+    const std::string out = tmp.file("out.pcd");
+    test::writeText(out, "keep me");
+    expectRefused(bad, out, "point 2: red: expected a colour value of 0 or more, found -1");
+    EXPECT_EQ(test::readText(out), "keep me");
+    EXPECT_EQ(tmp.entries(), (std::vector<std::string>{"neg.ply", "out.pcd"}));
+}
+
 TEST(BdeConvert, MissingInputAndRandomBytesExitTwo) {
     TempDir tmp;
     auto r = run(kConvert + " " + tmp.file("nope.ply") + " " + tmp.file("o.pcd"));
