@@ -8,6 +8,7 @@ add_library(bde_io
   src/output_columns.cpp
   src/row_decoding.cpp
   src/exr.cpp
+  src/exr_header_check.cpp
   src/atomic_output.cpp
   src/file_util.cpp
   src/image_io.cpp

@@ -5,6 +5,7 @@
 // image the whole render writes, byte for byte (PNG, PFM, and EXR with passes, denoised
 // or not), and the refusals: parts missing, overlapping, of another render (another seed,
 // or a changed cloud), not parts.
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -12,7 +13,9 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPreviewImageAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfStringVectorAttribute.h>
 
 #include "bde/core/error.h"
 #include "bde/io/image_io.h"
@@ -62,6 +65,17 @@ void writeForged(const io::ExrChannels& exr, const std::string& path) {
     Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(frame);
     file.writePixels(exr.height);
+}
+
+// A 2 x 1 image of one float channel R = (0.5, 0.25) written with `header` (2 x 1).
+void writeTwoPixels(Imf::Header header, const std::string& path) {
+    header.channels().insert("R", Imf::Channel(Imf::FLOAT));
+    const float values[2] = {0.5f, 0.25f};
+    Imf::FrameBuffer frame;
+    frame.insert("R", Imf::Slice(Imf::FLOAT, (char*)values, sizeof(float), 2 * sizeof(float)));
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(1);
 }
 
 class Parts : public ::testing::Test {
@@ -258,6 +272,85 @@ TEST_F(Parts, AWindowTheFileCannotHoldIsRefusedBeforeItIsAllocated) {
     // The whole file reads: what a file can hold is read.
     writeForged(big, path);
     EXPECT_EQ(io::readExr(path).channels.at("R").back(), 0.25f);
+}
+
+// A window the file can hold whose block of lines, as its compression decodes them (DWAB:
+// 256 at once), it cannot: a forged window 400000 pixels wide and one high, of 1.6 MB,
+// in a file of a few hundred bytes, would have OpenEXR allocate 410 MB before a pixel.
+TEST_F(Parts, ABlockOfLinesTheFileCannotHoldIsRefusedBeforeItIsAllocated) {
+    const std::string path = tmp.file("wide.exr");
+    Imf::Header header(2, 1);
+    header.compression() = Imf::DWAB_COMPRESSION;
+    writeTwoPixels(header, path);
+    ASSERT_EQ(io::readExr(path).channels.at("R")[1], 0.25f);
+    std::string bytes = bytesOf(path);
+    for (const std::string window : {"dataWindow", "displayWindow"}) {
+        const std::size_t at = bytes.find(window + std::string("\0box2i\0", 7));
+        ASSERT_NE(at, std::string::npos);
+        const std::int32_t xMax = 399999;
+        std::memcpy(&bytes[at + window.size() + 7 + 4 + 8], &xMax, 4);  // max.x of min, max
+    }
+    test::writeText(path, bytes);
+    try {
+        io::readExr(path);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("dataWindow: one block it decodes at once (lines "
+                                             "or a tile): its 102400000 pixels need 409600000 "
+                                             "bytes, more than a file of " +
+                                             std::to_string(bytes.size()) + " bytes holds"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// OpenEXR reads a known type by its layout, whatever size the attribute declares, and
+// allocates a preview's pixels and a string vector's strings as claimed: a header whose
+// sizes and values disagree is refused, naming the attribute and the offset of its size,
+// before OpenEXR reads it (the first such input put a 1.9 GB attribute after a channel
+// list claiming more bytes than its channels take).
+TEST_F(Parts, HeaderAttributesWhoseSizesDisagreeWithTheirValuesAreRefused) {
+    const std::string path = tmp.file("attributes.exr");
+    Imf::Header header(2, 1);
+    header.setPreviewImage(Imf::PreviewImage(2, 1));
+    header.insert("names", Imf::StringVectorAttribute({"one", "two"}));
+    writeTwoPixels(header, path);
+    const std::string good = bytesOf(path);
+    ASSERT_EQ(io::readExr(path).channels.at("R")[1], 0.25f);
+    // The offset of the 4-byte size of attribute `name` of `type`.
+    const auto sizeAt = [&](const std::string& name, const std::string& type) {
+        const std::size_t at = good.find(name + '\0' + type + '\0');
+        EXPECT_NE(at, std::string::npos) << name;
+        return at + name.size() + type.size() + 2;
+    };
+    const auto refused = [&](std::size_t at, std::int32_t value, const std::string& expected) {
+        std::string bytes = good;
+        std::memcpy(&bytes[at], &value, 4);
+        test::writeText(path, bytes);
+        try {
+            io::readExr(path);
+            ADD_FAILURE() << "no error for " << expected;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+        }
+    };
+    const std::size_t box = sizeAt("dataWindow", "box2i"), list = sizeAt("channels", "chlist");
+    refused(box, 20,
+            "byte " + std::to_string(box) +
+                ": dataWindow: the header attribute of type box2i claims 20 bytes, its "
+                "value takes 16");
+    refused(list, 36,
+            "channels: the header attribute of type chlist claims 36 bytes, its value "
+            "takes 19");
+    // A preview 65535 pixels wide (its width follows the size) in a value of 16 bytes.
+    const std::size_t preview = sizeAt("preview", "preview");
+    refused(preview + 4, 65535, "preview: the header attribute of type preview claims 16 bytes");
+    // A string of 1 GB in a string vector of 14 bytes.
+    const std::size_t names = sizeAt("names", "stringvector");
+    refused(names + 4, 1 << 30,
+            "names: the header attribute of type stringvector claims 14 bytes, its value takes "
+            "more than that");
+    refused(names, -1, "names: the header attribute claims -1 bytes");
 }
 
 // The scene file alone does not make a render: a part rendered after a cloud it reads

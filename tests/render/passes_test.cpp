@@ -161,7 +161,9 @@ TEST_F(Passes, RefusalsNameWhatWasExpected) {
             try {
                 io::readExr(tmp.file("broken.exr"));
             } catch (const InputError& e) {
-                EXPECT_NE(std::string(e.what()).find("broken.exr: OpenEXR:"), std::string::npos)
+                EXPECT_NE(std::string(e.what()).find(
+                              "broken.exr: not an OpenEXR file: expected its magic number"),
+                          std::string::npos)
                     << e.what();
                 throw;
             }

@@ -26,6 +26,8 @@
 #include "bde/io/file_util.h"
 #include "bde/io/image_io.h"
 
+#include "exr_header_check.h"
+
 namespace bde::io {
 namespace {
 
@@ -152,94 +154,13 @@ void writeExr(const Image& image, const ImagePasses& passes, const std::string& 
     writeFileAtomically(path, bytes);
 }
 
-namespace {
-
-// At most this many bytes of pixels per byte of file: deflate's limit is 1032 to 1 (ZIP,
-// and DWA, PXR24 after it), RLE's 64 to 1, PIZ's and B44's below those. A data window
-// needing more than the file can hold, compressed, is refused before it is allocated.
-constexpr double kMostExpansion = 2048;
-
-// Refuses a header attribute whose size is negative or beyond the bytes that follow it,
-// before OpenEXR, which allocates an attribute's claimed size first (a forged 2 GB string
-// in a file of 854 bytes). The layout: magic, version, then per part (several when the
-// multipart flag is set, ended by an empty header) attributes of name\0 type\0 size
-// value, ended by an empty name (the OpenEXR file layout document).
-void checkAttributeSizes(std::string_view bytes, const std::string& path) {
-    constexpr std::uint32_t kMultipart = 0x1000;
-    if (bytes.size() < 8) return;  // OpenEXR says what is wrong
-    std::uint32_t version;
-    std::memcpy(&version, bytes.data() + 4, 4);
-    std::size_t at = 8;
-    const auto text = [&]() {  // a null-terminated name at `at`; empty when none ends
-        const std::size_t end = bytes.find('\0', at);
-        if (end == std::string_view::npos) return std::string_view();
-        const std::string_view s = bytes.substr(at, end - at);
-        at = end + 1;
-        return s;
-    };
-    for (bool morePart = true; morePart && at < bytes.size();) {
-        bool any = false;
-        while (at < bytes.size()) {
-            const std::string_view name = text();
-            if (name.empty()) break;
-            any = true;
-            text();  // the type
-            std::int32_t size;
-            if (at + 4 > bytes.size()) return;
-            std::memcpy(&size, bytes.data() + at, 4);
-            at += 4;
-            if (size < 0 || std::size_t(size) > bytes.size() - at)
-                throw InputError(ErrorLocation{path, -1, long(at - 4), std::string(name)},
-                                 "the header attribute claims " + std::to_string(size) +
-                                     " bytes, the file holds " + std::to_string(bytes.size() - at) +
-                                     " after it");
-            at += std::size_t(size);
-        }
-        morePart = (version & kMultipart) && any;
-    }
-}
-
-// Refuses a data window of `pixels` whose channels need more bytes than `fileBytes` can
-// hold however they were compressed: before a reader allocates the window (or, from the
-// header pass, a whole image the windows make up).
-// (A file of no channels counts a byte a pixel: its window is still what a reader sizes.)
-void checkDataFits(const Imf::Header& header, std::size_t pixels, std::size_t fileBytes,
-                   const std::string& path) {
-    double perPixel = 0;
-    for (auto c = header.channels().begin(); c != header.channels().end(); ++c)
-        perPixel += c.channel().type == Imf::HALF ? 2 : 4;
-    const double stored = double(pixels) * std::max(perPixel, 1.0);
-    if (stored > kMostExpansion * double(fileBytes) + (1 << 20))
-        throw InputError(ErrorLocation{path, -1, -1, "dataWindow"},
-                         "its " + std::to_string(pixels) + " pixels need " +
-                             std::to_string((long long)stored) + " bytes, more than a file of " +
-                             std::to_string(fileBytes) + " bytes holds compressed");
-}
-
-}  // namespace
-
 ExrPlacement readExrPlacement(const std::string& path) {
     const FileBytes file = readFileOrStdin(path);
     return readExrPlacementFromMemory(file.view(), path);
 }
 
 ExrPlacement readExrPlacementFromMemory(std::string_view bytes, const std::string& path) {
-    checkAttributeSizes(bytes, path);
-    try {
-        Imf::StdISStream stream;
-        stream.str(std::string(bytes));
-        Imf::InputFile input(stream);
-        ExrPlacement placement = placementOf(input.header(), path);
-        checkDataFits(
-            input.header(),
-            std::size_t(placement.window.width()) * std::size_t(placement.window.height()),
-            bytes.size(), path);
-        return placement;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw InputError(inFile(path), std::string("OpenEXR: ") + e.what());
-    }
+    return placementOf(readCheckedExrHeader(bytes, path), path);
 }
 
 ExrChannels readExr(const std::string& path) {
@@ -248,7 +169,7 @@ ExrChannels readExr(const std::string& path) {
 }
 
 ExrChannels readExrFromMemory(std::string_view bytes, const std::string& path) {
-    checkAttributeSizes(bytes, path);
+    readCheckedExrHeader(bytes, path);
     ExrChannels out;
     try {
         Imf::StdISStream stream;
@@ -259,7 +180,6 @@ ExrChannels readExrFromMemory(std::string_view bytes, const std::string& path) {
         out.width = out.placement.window.width();
         out.height = out.placement.window.height();
         const std::size_t n = std::size_t(out.width) * std::size_t(out.height);
-        checkDataFits(input.header(), n, bytes.size(), path);
         Imf::FrameBuffer frame;
         for (auto c = input.header().channels().begin(); c != input.header().channels().end();
              ++c) {

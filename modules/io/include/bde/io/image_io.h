@@ -62,8 +62,10 @@ struct ExrChannels {
     ExrPlacement placement;  ///< display window size, data window, string attributes
 };
 ExrChannels readExr(const std::string& path);
-/// readExr of a file's bytes in memory (`path` names it in errors). A data window that
-/// needs more bytes than the file could hold compressed is refused before it is allocated.
+/// readExr of a file's bytes in memory (`path` names it in errors). A header claiming more
+/// than the file holds (an attribute's value, or a data window or a block of its lines
+/// bigger than the file could hold compressed) is refused before anything of that size is
+/// allocated, and so is a multi-part file (one part is read).
 ExrChannels readExrFromMemory(std::string_view bytes, const std::string& path);
 /// The placement of an OpenEXR file from its header alone (no pixel read or allocated),
 /// refusing as readExr does a data window the file cannot hold.
