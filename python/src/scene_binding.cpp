@@ -127,9 +127,9 @@ void bindCamera(py::module_& m) {
 }
 
 void bindSettingsEnums(py::class_<RenderSettings>& settings) {
-    py::enum_<RenderSettings::Surfel>(settings, "Surfel")
-        .value("disc", RenderSettings::Surfel::Disc)
-        .value("sphere", RenderSettings::Surfel::Sphere);
+    py::enum_<SurfelShape>(settings, "Surfel")
+        .value("disc", SurfelShape::Disc)
+        .value("sphere", SurfelShape::Sphere);
     py::enum_<RenderSettings::Illumination>(settings, "Illumination")
         .value("unlit", RenderSettings::Illumination::Unlit)
         .value("hard", RenderSettings::Illumination::Hard)
@@ -140,7 +140,8 @@ void bindSettingsEnums(py::class_<RenderSettings>& settings) {
         .value("qmc", RenderSettings::Sampler::Qmc);
     py::enum_<RenderSettings::Accelerator>(settings, "Accelerator")
         .value("kdtree", RenderSettings::Accelerator::KdTree)
-        .value("bvh", RenderSettings::Accelerator::Bvh);
+        .value("bvh", RenderSettings::Accelerator::Bvh)
+        .value("none", RenderSettings::Accelerator::None);
 }
 
 void bindSettings(py::module_& m) {
@@ -160,7 +161,16 @@ void bindSettings(py::module_& m) {
         .def_readwrite("weight_exponent", &R::weightExponent, "r_func")
         .def_readwrite("max_distance", &R::maxDistance, "max_dist")
         .def_readwrite("min_distance", &R::minDistance, "min_dist")
-        .def_readwrite("kd_accel", &R::kdAccel)
+        .def_property(
+            "kd_accel", [](const R& r) { return r.accelerator != R::Accelerator::None; },
+            [](R& r, bool tree) {
+                if (!tree)
+                    r.accelerator = R::Accelerator::None;
+                else if (r.accelerator == R::Accelerator::None)
+                    r.accelerator = R::Accelerator::Bvh;
+            },
+            "False: every surfel tested, no tree (accelerator none); True: a tree (the BVH "
+            "unless accelerator names the k-d tree).")
         .def_readwrite("accelerator", &R::accelerator)
         .def_readwrite("kd_nodes", &R::kdNodes)
         .def_readwrite("illumination", &R::illumination)

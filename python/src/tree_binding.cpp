@@ -182,9 +182,9 @@ struct PythonSurfels {
 using PythonSurfelTree = PythonSurfels<kdtree::SurfelTree>;
 using PythonSurfelBvh = PythonSurfels<kdtree::SurfelBvh>;
 
-kdtree::SurfelShape parseShape(const std::string& name) {
-    if (name == "disc") return kdtree::SurfelShape::Disc;
-    if (name == "sphere") return kdtree::SurfelShape::Sphere;
+SurfelShape parseShape(const std::string& name) {
+    if (name == "disc") return SurfelShape::Disc;
+    if (name == "sphere") return SurfelShape::Sphere;
     throw UsageError("shape '" + name + "': expected 'disc' or 'sphere'");
 }
 
@@ -197,7 +197,7 @@ kdtree::SurfelView surfelView(const InArray<float>& centers,
     view.count = rowsOf3(centers, "centers");
     view.centers = centers.data();
     view.shape = parseShape(shape);
-    if (view.shape == kdtree::SurfelShape::Disc) {
+    if (view.shape == SurfelShape::Disc) {
         if (!normals) throw UsageError("normals: discs need an (N, 3) array of unit normals");
         checkPerPoint(*normals, view.count, 3, "normals");
         view.normals = normals->data();
@@ -239,7 +239,7 @@ PythonSurfelTree loadTree(const std::string& path, const InArray<float>& centers
     if (fileRadius && !std::isfinite(info.uniformRadius))
         throw UsageError(path + ": the tree's surfels have radii of their own: give radii=");
     const py::object r = fileRadius ? py::object(py::float_(info.uniformRadius)) : radii;
-    const std::string shape = info.shape == kdtree::SurfelShape::Disc ? "disc" : "sphere";
+    const std::string shape = info.shape == SurfelShape::Disc ? "disc" : "sphere";
     std::optional<InArray<float>> perSurfel;
     kdtree::SurfelView view = surfelView(centers, normals, r, shape, perSurfel);
     // The surfels as the renderer holds them, which bde-kdbuild hashed: a radius per

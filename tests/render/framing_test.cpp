@@ -147,7 +147,7 @@ TEST(Framing, AnUnlitRenderOfTheTableScanAtItsSizeIsItsDepthImage) {
     keep.keepInvalid = true;
     const PointCloud grid = io::readCloud(kTable, keep);
     ASSERT_TRUE(grid.isOrganized());
-    SceneDesc scene = sceneOfCloud(kTable, RenderSettings::Surfel::Disc, std::nullopt);
+    SceneDesc scene = sceneOfCloud(kTable, SurfelShape::Disc, std::nullopt);
     scene.render.width = int(grid.width);
     scene.render.height = int(grid.height);
     scene.render.illumination = RenderSettings::Illumination::Unlit;

@@ -43,7 +43,7 @@ RTCRay embreeRay(const kdtree::Ray& r, float tMin, float tMax) {
 }  // namespace
 
 EmbreeDiscs::EmbreeDiscs(const kdtree::SurfelView& surfels) {
-    if (surfels.shape != kdtree::SurfelShape::Disc)
+    if (surfels.shape != SurfelShape::Disc)
         throw InternalError("EmbreeDiscs: the surfels must be discs");
     device_.reset(rtcNewDevice(nullptr));
     if (!device_) throw InternalError("Embree: rtcNewDevice failed");

@@ -267,13 +267,13 @@ void comparePathsOnce(const std::string& label, const SceneDesc& sceneDesc,
 void comparePaths(const std::string& label, const SceneDesc& sceneDesc, render::RenderScene& scene,
                   const EmbreeDiscs& embree, int threads, int repeat,
                   std::vector<Result>& results) {
-    using Tracing = render::RenderScene::Tracing;
-    for (Tracing tracing : {Tracing::Bvh, Tracing::KdTree}) {
-        scene.tracing = tracing;
-        comparePathsOnce(label + (tracing == Tracing::KdTree ? "_kdtree" : ""), sceneDesc, scene,
-                         embree, threads, repeat, results);
+    using Accelerator = RenderSettings::Accelerator;
+    for (Accelerator accelerator : {Accelerator::Bvh, Accelerator::KdTree}) {
+        scene.accelerator = accelerator;
+        comparePathsOnce(label + (accelerator == Accelerator::KdTree ? "_kdtree" : ""), sceneDesc,
+                         scene, embree, threads, repeat, results);
     }
-    scene.tracing = Tracing::Bvh;
+    scene.accelerator = Accelerator::Bvh;
 }
 
 // A closed scene (bench_scenes.h) made as bde-render makes it, at an image size that

@@ -53,7 +53,8 @@ SceneDesc tableScene(bool tree, int threads) {
     s.render.width = 640;
     s.render.height = 360;
     s.render.illumination = RenderSettings::Illumination::Hard;
-    s.render.kdAccel = tree;
+    s.render.accelerator =
+        tree ? RenderSettings::Accelerator::Bvh : RenderSettings::Accelerator::None;
     s.render.threads = threads;
     s.render.ambient = {0.1f, 0.1f, 0.1f};
     s.material.diffuse = {0.8f, 0.7f, 0.6f};

@@ -102,11 +102,11 @@ struct SurfelsOfInput {
     bde::render::BuildReport report;
 };
 
-SurfelsOfInput surfelsOf(const std::string& input, bde::RenderSettings::Surfel shape,
+SurfelsOfInput surfelsOf(const std::string& input, bde::SurfelShape shape,
                          std::optional<float> radius, const bde::tool::ProgressBars& bars) {
     bde::SceneDesc scene = isScene(input) ? bde::io::readScene(input)
                                           : bde::render::sceneOfCloud(input, shape, radius);
-    scene.render.kdAccel = false;
+    scene.render.accelerator = bde::RenderSettings::Accelerator::None;  // its own tree
     const std::vector<bde::PointCloud> clouds =
         bde::tool::readSceneClouds(scene, nullptr, bars.phase("reading"));
     SurfelsOfInput out;
@@ -114,11 +114,6 @@ SurfelsOfInput surfelsOf(const std::string& input, bde::RenderSettings::Surfel s
         scene, clouds, out.report, nullptr,
         {bars.phase("estimating normals"), bars.phase("surfel radii"), {}});
     return out;
-}
-
-bde::RenderSettings::Surfel renderShape(bde::kdtree::SurfelShape shape) {
-    return shape == bde::kdtree::SurfelShape::Disc ? bde::RenderSettings::Surfel::Disc
-                                                   : bde::RenderSettings::Surfel::Sphere;
 }
 
 void check(const Options& o) {
@@ -129,9 +124,8 @@ void check(const Options& o) {
         const std::optional<float> radius = std::isnan(info.uniformRadius)
                                                 ? std::nullopt
                                                 : std::optional<float>(info.uniformRadius);
-        const SurfelsOfInput surfels =
-            surfelsOf(o.input, renderShape(info.shape), radius,
-                      bde::tool::progressBars(kTool, o.progress, o.quiet));
+        const SurfelsOfInput surfels = surfelsOf(
+            o.input, info.shape, radius, bde::tool::progressBars(kTool, o.progress, o.quiet));
         bde::kdtree::checkTreeMatches(info, surfels.scene.view, o.check);
     }
     if (!o.quiet) {
@@ -183,10 +177,9 @@ void run(const Options& o) {
     if (o.points) return buildPoints(o);
     const std::optional<float> radius = parseRadius(o.radius);
     const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
-    const SurfelsOfInput surfels = surfelsOf(
-        o.input,
-        o.shape == "disc" ? bde::RenderSettings::Surfel::Disc : bde::RenderSettings::Surfel::Sphere,
-        radius, bars);
+    const SurfelsOfInput surfels =
+        surfelsOf(o.input, o.shape == "disc" ? bde::SurfelShape::Disc : bde::SurfelShape::Sphere,
+                  radius, bars);
     const bde::kdtree::SurfelView* view = &surfels.scene.view;
     const auto start = bde::Clock::now();
     bde::kdtree::SurfelTree tree =

@@ -281,8 +281,8 @@ bool readSurfelSettings(const SceneParser& p, const XMLElement* e, const XMLAttr
                         RenderSettings& r) {
     const std::string n = a->Name();
     if (n == "surfel")
-        r.surfel = p.choice(e, a, {"disc", "sphere"}) == "disc" ? RenderSettings::Surfel::Disc
-                                                                : RenderSettings::Surfel::Sphere;
+        r.surfel =
+            p.choice(e, a, {"disc", "sphere"}) == "disc" ? SurfelShape::Disc : SurfelShape::Sphere;
     else if (n == "surfel_radius") {
         if (std::string(a->Value()) == "auto")
             r.surfelRadius.reset();
@@ -298,13 +298,14 @@ bool readSurfelSettings(const SceneParser& p, const XMLElement* e, const XMLAttr
         r.maxDistance = p.nonNegative(e, a);
     else if (n == "min_dist")
         r.minDistance = p.nonNegative(e, a);
-    else if (n == "kd_accel")
-        r.kdAccel = p.boolean(e, a);
-    else if (n == "accelerator")
-        r.accelerator = p.choice(e, a, {"kdtree", "bvh"}) == "bvh"
-                            ? RenderSettings::Accelerator::Bvh
-                            : RenderSettings::Accelerator::KdTree;
-    else if (n == "kd_nodes")
+    else if (n == "kd_accel") {  // false: no tree, whatever `accelerator` says
+        if (!p.boolean(e, a)) r.accelerator = RenderSettings::Accelerator::None;
+    } else if (n == "accelerator") {
+        const bool bvh = p.choice(e, a, {"kdtree", "bvh"}) == "bvh";
+        if (r.accelerator != RenderSettings::Accelerator::None)
+            r.accelerator =
+                bvh ? RenderSettings::Accelerator::Bvh : RenderSettings::Accelerator::KdTree;
+    } else if (n == "kd_nodes")
         r.kdNodes = int(p.integer(e, a, 1, 1 << 20));
     else
         return false;

@@ -59,7 +59,7 @@ struct Origin {
 
 inline bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hit& h) {
     if (h.t * ray.direction.norm() >= kNeighbourReach * o.radius) return false;
-    const Vec nh = s.view.shape == kdtree::SurfelShape::Disc
+    const Vec nh = s.view.shape == SurfelShape::Disc
                        ? Vec(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h.surfel)]))
                        : (ray.origin + h.t * ray.direction -
                           Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)]))
@@ -95,7 +95,7 @@ inline Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
     f.surfel = hit.surfel;
     f.p = ray.origin + hit.t * ray.direction;
     const std::size_t i = hit.surfel;
-    if (s.view.shape == kdtree::SurfelShape::Disc) {
+    if (s.view.shape == SurfelShape::Disc) {
         f.n = Eigen::Map<const Vec>(&s.normals[3 * i]);
     } else {
         f.n = (f.p - Eigen::Map<const Vec>(&s.positions[3 * i])).normalized();
@@ -329,8 +329,7 @@ struct Integrator {
               FirstHits& first, bool withEmission = true) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
-        if (rs.blend && s.view.shape == kdtree::SurfelShape::Disc)
-            blendSurface(s, tracer, ray, *hit, f);
+        if (rs.blend && s.view.shape == SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
         first.add(f, hit->t * ray.direction.norm());
         const Vec wo = -ray.direction;
         switch (rs.illumination) {

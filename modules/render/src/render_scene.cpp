@@ -31,8 +31,7 @@ CameraDesc automaticCamera(const SceneDesc& scene, const RenderScene& built,
                        asScanned ? &clouds.front() : nullptr);
 }
 
-SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
-                       std::optional<float> radius) {
+SceneDesc sceneOfCloud(const std::string& path, SurfelShape shape, std::optional<float> radius) {
     SceneDesc scene;
     scene.file = path;
     scene.render.surfel = shape;
@@ -229,23 +228,22 @@ void collectEmitters(RenderScene& out) {
 // (the k-d tree with the scene's leaf size).
 void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report,
                 const Progress& progress) {
-    using Tracing = RenderScene::Tracing;
+    using Accelerator = RenderSettings::Accelerator;
     if (saved) {
         kdtree::checkTreeMatches(saved->info, out.view, saved->name);
         out.tree = std::move(saved->tree);
         kdtree::attachSurfels(out.tree, out.view);
-        out.tracing = Tracing::KdTree;
+        out.accelerator = Accelerator::KdTree;
         report.treeLoaded = true;
-    } else if (!rs.kdAccel) {
-        out.tracing = Tracing::BruteForce;
-    } else if (rs.accelerator == RenderSettings::Accelerator::Bvh) {
+        return;
+    }
+    out.accelerator = rs.accelerator;
+    if (rs.accelerator == Accelerator::Bvh) {
         out.bvh = kdtree::buildSurfelBvh(out.view, {}, progress);
-        out.tracing = Tracing::Bvh;
-    } else {
+    } else if (rs.accelerator == Accelerator::KdTree) {
         kdtree::SahOptions so;
         so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
         out.tree = kdtree::buildSurfelTree(out.view, so, progress);
-        out.tracing = Tracing::KdTree;
     }
 }
 
@@ -257,7 +255,7 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
         throw InternalError("one cloud per scene object expected");
     const RenderSettings& rs = scene.render;
     const ThreadBudget budget(rs.threads);
-    const bool discs = rs.surfel == RenderSettings::Surfel::Disc;
+    const bool discs = rs.surfel == SurfelShape::Disc;
     RenderScene out;
     out.lights = scene.lights;
     // Each object's phases report their part of all the points.
@@ -308,10 +306,9 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             out.material.push_back(m.pointMaterial[i]);
         }
     }
-    out.view = {
-        out.positions.data(), discs ? out.normals.data() : nullptr,
-        out.radii.data(),     0.0f,
-        out.radii.size(),     discs ? kdtree::SurfelShape::Disc : kdtree::SurfelShape::Sphere};
+    out.view = {out.positions.data(), discs ? out.normals.data() : nullptr,
+                out.radii.data(),     0.0f,
+                out.radii.size(),     discs ? SurfelShape::Disc : SurfelShape::Sphere};
     report.surfels = out.size();
     if (discs && rs.sampleEmitters) collectEmitters(out);
     if (estimated && progress.normals) progress.normals(1.0);

@@ -35,7 +35,7 @@ using kdtree::Ray;
 
 constexpr int kTile = 16;
 
-// Ray queries through the scene's tree, or by brute force when kd_accel is off (one
+// Ray queries through the scene's tree, or by brute force without one (one
 // predictable branch per ray, not a virtual call). Every function
 // below that traces is a template over its tracer, so that renderImage with RayQueries
 // (bde-bench's Embree) runs the very same paths.
@@ -43,20 +43,20 @@ struct TreeTracer {
     const RenderScene& s;
 
     std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        switch (s.tracing) {
-            case RenderScene::Tracing::Bvh:
+        switch (s.accelerator) {
+            case RenderSettings::Accelerator::Bvh:
                 return kdtree::closestHit(s.bvh, r, tMin, tMax, ignore);
-            case RenderScene::Tracing::KdTree:
+            case RenderSettings::Accelerator::KdTree:
                 return kdtree::closestHit(s.tree, r, tMin, tMax, ignore);
             default:
                 return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore);
         }
     }
     bool occluded(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        switch (s.tracing) {
-            case RenderScene::Tracing::Bvh:
+        switch (s.accelerator) {
+            case RenderSettings::Accelerator::Bvh:
                 return kdtree::anyHit(s.bvh, r, tMin, tMax, ignore);
-            case RenderScene::Tracing::KdTree:
+            case RenderSettings::Accelerator::KdTree:
                 return kdtree::anyHit(s.tree, r, tMin, tMax, ignore);
             default:
                 return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore).has_value();

@@ -14,6 +14,7 @@
 
 #include "bde/core/image.h"
 #include "bde/core/object.h"
+#include "bde/core/surfel_shape.h"
 
 namespace bde {
 
@@ -52,15 +53,15 @@ CameraDesc cameraAtFrame(const std::vector<CameraKey>& path, int frame);
 
 /// How to render (the <render> element).
 struct RenderSettings {
-    enum class Surfel { Disc, Sphere };
     enum class Illumination { Unlit, Hard, MonteCarlo };
     enum class Sampler { Random, Deterministic, Qmc };
-    /// The tree rays are traced through: the thesis's SAH k-d tree, or the 4-wide BVH
+    /// How rays are traced: through the thesis's SAH k-d tree, through the 4-wide BVH
     /// (every surfel in one leaf; faster to build, and faster on closed scenes of
-    /// overlapping discs: docs/performance.md).
-    enum class Accelerator { KdTree, Bvh };
+    /// overlapping discs: docs/performance.md), or by testing every surfel (None: the
+    /// XML's kd_accel="false", the reference the trees are checked against).
+    enum class Accelerator { KdTree, Bvh, None };
     int width = 640, height = 480;
-    Surfel surfel = Surfel::Disc;
+    SurfelShape surfel = SurfelShape::Disc;
     std::optional<float> surfelRadius;  ///< unset: auto (from the neighbour spacing)
     bool antialias = false;             ///< AA: 4 sub-pixel rays per pixel
     bool normalEstimation = false;      ///< estimate normals even when the cloud has them
@@ -68,8 +69,7 @@ struct RenderSettings {
     float weightExponent = 0.0f;        ///< r_func
     float maxDistance = 0.0f;           ///< max_dist: neighbour radius (0: 16 nearest)
     float minDistance = 0.0f;           ///< min_dist
-    bool kdAccel = true;                ///< rays through a tree (false: brute force)
-    Accelerator accelerator = Accelerator::Bvh;  ///< which tree, when kdAccel
+    Accelerator accelerator = Accelerator::Bvh;
     int kdNodes = 10;  ///< the k-d tree's leaf size: at most this many surfels make a leaf
     Illumination illumination = Illumination::Hard;
     int samples = 16;  ///< paths per pixel (montecarlo)

@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace bde::kdtree {
+#include "bde/core/surfel_shape.h"
 
-enum class SurfelShape : std::uint8_t { Disc, Sphere };
+namespace bde::kdtree {
 
 /// The surfels a tree indexes: views of a cloud's arrays (no copy). `radii` may be null,
 /// then every surfel has `uniformRadius`; `normals` may be null for spheres.

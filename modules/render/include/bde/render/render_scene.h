@@ -36,10 +36,9 @@ struct RenderScene {
     std::vector<float> emitterCdf;
     std::vector<std::uint32_t> emitterOverlapStart, emitterOverlaps;
     kdtree::SurfelView view;  ///< over the arrays above
-    /// How rays are traced: through `tree`, through `bvh`, or (kd_accel false) by testing
-    /// every surfel. Only the one in use is built.
-    enum class Tracing { KdTree, Bvh, BruteForce };
-    Tracing tracing = Tracing::KdTree;
+    /// How rays are traced: through `tree`, through `bvh`, or by testing every surfel
+    /// (None). Only the one in use is built; a saved tree is a k-d tree.
+    RenderSettings::Accelerator accelerator = RenderSettings::Accelerator::KdTree;
     kdtree::SurfelTree tree;
     kdtree::SurfelBvh bvh;
 
@@ -82,8 +81,7 @@ CameraDesc automaticCamera(const SceneDesc& scene, const RenderScene& built,
 /// radius (unset: auto). bde-kdbuild builds a cloud's tree over this scene's surfels
 /// (buildRenderScene, the one place surfels are made), so the tree fits every scene that
 /// renders the same cloud untransformed with that shape, radius and normal settings.
-SceneDesc sceneOfCloud(const std::string& path, RenderSettings::Surfel shape,
-                       std::optional<float> radius);
+SceneDesc sceneOfCloud(const std::string& path, SurfelShape shape, std::optional<float> radius);
 
 /// How far each long phase of building is (bde/core/progress.h); a phase that does not
 /// happen (normals from the files, radii given) is never reported.
