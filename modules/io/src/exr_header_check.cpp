@@ -122,7 +122,9 @@ std::int64_t valueBytes(std::string_view type, std::string_view value, std::int6
         return pixels > std::uint64_t(declared) / 4 ? -1 : 8 + 4 * std::int64_t(pixels);
     }
     if (type == "floatvector") return declared - declared % 4;
-    if (type == "idmanifest" && declared < 4) return -1;  // its 4-byte size, then its data
+    // OpenEXR 3.1 reads an 8-byte size, then the declared size less 4: always 4 bytes past
+    // the value. No file can be read with one.
+    if (type == "idmanifest") return -1;
     return declared;  // strings and types OpenEXR does not know: their declared bytes
 }
 
