@@ -69,6 +69,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/bde/version.h @O
 
 add_subdirectory(modules/core)
 add_subdirectory(modules/io)
+add_subdirectory(modules/geometry)
 add_subdirectory(modules/kdtree)
 add_subdirectory(modules/normals)
 add_subdirectory(modules/render)

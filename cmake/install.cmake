@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # What `cmake --install` puts under the prefix: the tools (and their man pages, from
-# tools/CMakeLists.txt), the public headers of core, io, kdtree, normals, render and the
+# tools/CMakeLists.txt), the public headers of core, io, geometry, kdtree, normals, render and the
 # PCL bridge, the shared libraries, a CMake package (find_package(BDE), targets
 # BDE::<module>; BDE::pcl is header-only) and a pkg-config file. Private headers (modules/*/src) and the viewer's module are not
 # installed. tests/install checks the result by building examples/ against it.
 include(CMakePackageConfigHelpers)
 
-set(BDE_INSTALLED_MODULES core io kdtree normals render)
+set(BDE_INSTALLED_MODULES core io geometry kdtree normals render)
 foreach(m ${BDE_INSTALLED_MODULES})
   set_target_properties(bde_${m} PROPERTIES EXPORT_NAME ${m}
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -10,7 +10,7 @@ add_library(bde_kdtree
 add_library(bde::kdtree ALIAS bde_kdtree)
 target_include_directories(bde_kdtree PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(bde_kdtree PUBLIC bde::core PRIVATE OpenMP::OpenMP_CXX bde_warnings)
+target_link_libraries(bde_kdtree PUBLIC bde::core bde::geometry PRIVATE OpenMP::OpenMP_CXX bde_warnings)
 
 # The point tree's k best in SSE4.2 and in AVX2 registers: one file for each, compiled for
 # that instruction set and run only where the processor has it (point_tree.cpp asks at run
@@ -26,7 +26,7 @@ function(bde_kdtree_isa_kernel isa flag)
   add_library(bde_kdtree_${isa} OBJECT src/point_tree_knn_${isa}.cpp)
   target_compile_options(bde_kdtree_${isa} PRIVATE ${flag})
   target_include_directories(bde_kdtree_${isa} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(bde_kdtree_${isa} PRIVATE bde::core bde_warnings)
+  target_link_libraries(bde_kdtree_${isa} PRIVATE bde::core bde::geometry bde_warnings)
   target_sources(bde_kdtree PRIVATE $<TARGET_OBJECTS:bde_kdtree_${isa}>)
   string(TOUPPER ${isa} upper)
   target_compile_definitions(bde_kdtree PRIVATE BDE_HAVE_${upper}_KERNEL)

@@ -8,4 +8,4 @@ add_library(bde_render
 add_library(bde::render ALIAS bde_render)
 target_include_directories(bde_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(bde_render PUBLIC bde::core bde::kdtree PRIVATE bde::normals OpenMP::OpenMP_CXX bde_warnings)
+target_link_libraries(bde_render PUBLIC bde::core bde::geometry bde::kdtree PRIVATE bde::normals OpenMP::OpenMP_CXX bde_warnings)

@@ -190,10 +190,10 @@ SurfelShape parseShape(const std::string& name) {
 
 // The view of Python's arrays that either tree is built over; `perSurfel` keeps a radii
 // array alive while it is.
-kdtree::SurfelView surfelView(const InArray<float>& centers,
-                              const std::optional<InArray<float>>& normals, const py::object& radii,
-                              const std::string& shape, std::optional<InArray<float>>& perSurfel) {
-    kdtree::SurfelView view;
+SurfelView surfelView(const InArray<float>& centers, const std::optional<InArray<float>>& normals,
+                      const py::object& radii, const std::string& shape,
+                      std::optional<InArray<float>>& perSurfel) {
+    SurfelView view;
     view.count = rowsOf3(centers, "centers");
     view.centers = centers.data();
     view.shape = parseShape(shape);
@@ -216,7 +216,7 @@ PythonSurfelTree buildTree(const InArray<float>& centers,
                            const std::optional<InArray<float>>& normals, const py::object& radii,
                            const std::string& shape, std::uint32_t leafSize) {
     std::optional<InArray<float>> perSurfel;
-    const kdtree::SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
+    const SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
     kdtree::SahOptions options;
     options.maxLeaf = leafSize;
     PythonSurfelTree result;
@@ -241,7 +241,7 @@ PythonSurfelTree loadTree(const std::string& path, const InArray<float>& centers
     const py::object r = fileRadius ? py::object(py::float_(info.uniformRadius)) : radii;
     const std::string shape = info.shape == SurfelShape::Disc ? "disc" : "sphere";
     std::optional<InArray<float>> perSurfel;
-    kdtree::SurfelView view = surfelView(centers, normals, r, shape, perSurfel);
+    SurfelView view = surfelView(centers, normals, r, shape, perSurfel);
     // The surfels as the renderer holds them, which bde-kdbuild hashed: a radius per
     // surfel, normals normalised.
     std::vector<float> each;
@@ -268,7 +268,7 @@ PythonSurfelBvh buildBvh(const InArray<float>& centers,
                          const std::optional<InArray<float>>& normals, const py::object& radii,
                          const std::string& shape) {
     std::optional<InArray<float>> perSurfel;
-    const kdtree::SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
+    const SurfelView view = surfelView(centers, normals, radii, shape, perSurfel);
     PythonSurfelBvh result;
     result.surfels = view.count;
     const PythonProgress interruptible{py::none()};
@@ -297,7 +297,7 @@ py::tuple intersect(const PythonSurfels<Tree>& t, const InArray<float>& origins,
     std::vector<std::int64_t> hitSurfel(m, -1);
     const float* d = directions.data();
     queryInBlocks(m, threads, kNoScratch, [&](std::int64_t i, Nothing) {
-        const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
+        const Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
         if (const auto hit = kdtree::closestHit(t.tree, ray, tMin, tMax)) {
             hitT[i] = hit->t;
             hitSurfel[i] = hit->surfel;
@@ -316,7 +316,7 @@ py::array_t<bool> occluded(const PythonSurfels<Tree>& t, const InArray<float>& o
     bool* out = result.mutable_data();
     const float* d = directions.data();
     queryInBlocks(m, threads, kNoScratch, [&](std::int64_t i, Nothing) {
-        const kdtree::Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
+        const Ray ray{Eigen::Vector3f(o + stride * i), Eigen::Vector3f(d + 3 * i)};
         out[i] = kdtree::anyHit(t.tree, ray, tMin, tMax);
     });
     return result;

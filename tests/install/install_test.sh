@@ -36,8 +36,8 @@ done
 grep -q "against PCL NormalEstimationOMP: 397 points compared" "$work/normals.log" ||
   { cat "$work/normals.log"; fail "the installed bde-normals did not compare with PCL"; }
 
-# Exactly the public headers of the six modules, and none includes PCL or VTK.
-(cd "$src/modules" && for m in core io kdtree normals render pcl; do (cd "$m/include" && find bde -name '*.h'); done; echo bde/version.h) | sort >"$work/expected"
+# Exactly the public headers of the seven modules, and none includes PCL or VTK.
+(cd "$src/modules" && for m in core io geometry kdtree normals render pcl; do (cd "$m/include" && find bde -name '*.h'); done; echo bde/version.h) | sort >"$work/expected"
 (cd "$prefix/include" && find . -type f | sed 's|^\./||') | sort >"$work/installed"
 diff "$work/expected" "$work/installed" || fail "installed headers differ from the public ones (above)"
 # PCL only in the bridge (bde/pcl), which exists to meet it.

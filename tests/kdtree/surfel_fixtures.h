@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bde/kdtree/surfels.h"
+#include "bde/geometry/surfels.h"
 
 namespace bde::kdtree::testing_surfels {
 

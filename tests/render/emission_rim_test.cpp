@@ -56,8 +56,7 @@ std::vector<double> coverage(const SceneDesc& scene) {
             int inside = 0;
             for (int j = 0; j < kGrid; ++j)
                 for (int i = 0; i < kGrid; ++i) {
-                    const kdtree::Ray ray =
-                        camera.ray(x + (i + 0.5f) / kGrid, y + (j + 0.5f) / kGrid);
+                    const Ray ray = camera.ray(x + (i + 0.5f) / kGrid, y + (j + 0.5f) / kGrid);
                     const Eigen::Vector3f p =
                         ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;
                     inside += p.norm() <= kRadius;

@@ -87,7 +87,7 @@ class LampOverAFloor : public ::testing::Test {
         const double cell = 2 * kLampHalf / kCells;
         for (int y = 0; y < 24; ++y)
             for (int x = 0; x < 24; ++x) {
-                const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+                const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
                 const Eigen::Vector3d p =
                     (ray.origin - ray.origin.z() / ray.direction.z() * ray.direction)
                         .cast<double>();
@@ -116,7 +116,7 @@ class LampOverAFloor : public ::testing::Test {
         Image out(24, 24);
         for (int y = 0; y < 24; ++y)
             for (int x = 0; x < 24; ++x) {
-                const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+                const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
                 const Eigen::Vector3f p =
                     ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;
                 for (int c = 0; c < 3; ++c)

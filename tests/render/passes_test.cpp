@@ -82,7 +82,7 @@ TEST_F(Passes, APlanesPassesAreItsClosedForms) {
             EXPECT_FLOAT_EQ(ch.at("normal.X")[k], 0.0f);
             EXPECT_FLOAT_EQ(ch.at("normal.Y")[k], 0.0f);
             EXPECT_FLOAT_EQ(ch.at("normal.Z")[k], 1.0f);  // towards the camera
-            const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
             const float distance = -ray.origin.z() / ray.direction.z() * ray.direction.norm();
             EXPECT_NEAR(ch.at("Z")[k], distance, 1e-5f * distance);
             EXPECT_EQ(ch.at("samples.V")[k], 8.0f);

@@ -102,7 +102,7 @@ TEST_F(LightInsideABox, EveryWallIsLitByTheInverseSquareLaw) {
                 int checked = 0;
                 for (int y = 0; y < img.height; ++y)
                     for (int x = 0; x < img.width; ++x) {
-                        const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+                        const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
                         // The wall the ray leaves the convex box through: the nearest exit.
                         double t = 1e30;
                         int wall = 0;
@@ -171,7 +171,7 @@ TEST(PointLight, AnOccluderBetweenShadowsAndOneBeyondTheLightDoesNot) {
     int shadowed = 0, litBeyond = 0, lit = 0;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
-            const kdtree::Ray ray = view.ray(x + 0.5f, y + 0.5f);
+            const Ray ray = view.ray(x + 0.5f, y + 0.5f);
             auto at = [&](double z) {
                 return Vec(
                     (ray.origin + float((z - ray.origin.z()) / ray.direction.z()) * ray.direction)

@@ -83,8 +83,8 @@ TEST(Progress, SpacingRadiiAndTheSahTreeReportAndBuildTheSame) {
     EXPECT_EQ(radii, kdtree::estimateSurfelRadii(xyz.data(), n));
 
     const normals::NormalResult fitted = normals::estimateNormals(xyz.data(), n, {});
-    const kdtree::SurfelView view{xyz.data(), fitted.normals.data(), radii.data(), 0.0f,
-                                  n,          SurfelShape::Disc};
+    const SurfelView view{xyz.data(), fitted.normals.data(), radii.data(), 0.0f,
+                          n,          SurfelShape::Disc};
     const kdtree::SurfelTree quiet = kdtree::buildSurfelTree(view);
     const kdtree::SurfelTree reported = kdtree::buildSurfelTree(view, {}, recordInto(treeRecord));
     expectProgressContract(treeRecord, "SAH tree");

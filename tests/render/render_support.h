@@ -78,7 +78,7 @@ inline void expectLitPlane(const Image& img, const CameraDesc& cam,
     int checked = 0;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
-            kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            Ray ray = camera.ray(x + 0.5f, y + 0.5f);
             const float t = -ray.origin.z() / ray.direction.z();
             const Eigen::Vector3f p = ray.origin + t * ray.direction;
             const double d = std::sqrt(1.0 + p.x() * p.x() + p.y() * p.y());

@@ -101,7 +101,7 @@ TEST(Render, APhongLobeOnAGlossyPlaneFollowsTheContractsBrdfPerPixel) {
     double highest = 0;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
-            const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
             const float t = -ray.origin.z() / ray.direction.z();
             const Eigen::Vector3d p = (ray.origin + t * ray.direction).cast<double>();
             const Eigen::Vector3d n(0, 0, 1), l = (light - p).normalized(),
@@ -163,7 +163,7 @@ TEST(Render, AnOccluderMakesTheShadowExactlyDark) {
     int dark = 0, lit = 0;
     for (int y = 0; y < 40; ++y)
         for (int x = 0; x < 40; ++x) {
-            kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            Ray ray = camera.ray(x + 0.5f, y + 0.5f);
             // Skip pixels that see the occluder itself.
             const float tOcc = (0.5f - ray.origin.z()) / ray.direction.z();
             const Eigen::Vector3f q = ray.origin + tOcc * ray.direction;
@@ -192,7 +192,7 @@ std::vector<std::pair<int, int>> facingSpherePixels(const CameraDesc& cam, int w
     std::vector<std::pair<int, int>> out;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            kdtree::Ray r = camera.ray(x + 0.5f, y + 0.5f);
+            Ray r = camera.ray(x + 0.5f, y + 0.5f);
             const float b = r.origin.dot(r.direction), c = r.origin.squaredNorm() - 1;
             const float disc = b * b - c;
             if (disc <= 0) continue;
@@ -410,9 +410,9 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     Camera cam(c, 200, 100);
     EXPECT_NEAR(cam.angleX(), 90.0f, 1e-4f);
     EXPECT_NEAR(cam.angleY(), 2 * std::atan(0.5) * 180 / M_PI, 1e-3);  // from the aspect
-    kdtree::Ray centre = cam.ray(100, 50);
+    Ray centre = cam.ray(100, 50);
     EXPECT_NEAR(centre.direction.z(), -1.0f, 1e-6f);
-    kdtree::Ray right = cam.ray(200, 50);  // right edge: 45 degrees
+    Ray right = cam.ray(200, 50);  // right edge: 45 degrees
     EXPECT_NEAR(right.direction.x(), std::sqrt(0.5f), 1e-6f);
     float tMin, tMax;
     c.hither = 1;
@@ -423,7 +423,7 @@ TEST(Camera, RaysFollowTheThesisParameters) {
     c.model = CameraDesc::Model::Orthographic;
     c.orthoWidth = 4;
     Camera ortho(c, 200, 100);
-    kdtree::Ray r = ortho.ray(200, 0);
+    Ray r = ortho.ray(200, 0);
     EXPECT_NEAR(r.origin.x(), 2.0f, 1e-6f);
     EXPECT_NEAR(r.origin.y(), 1.0f, 1e-6f);
     EXPECT_NEAR(r.direction.z(), -1.0f, 1e-6f);
@@ -514,7 +514,7 @@ TEST(Render, BlendingOverlappingDiscsBringsShadingCloserToTheSmoothSurface) {
     double errPlain = 0, errBlend = 0;
     int count = 0;
     for (auto [x, y] : facingSpherePixels(cam, 48, 48)) {
-        kdtree::Ray r = camera.ray(x + 0.5f, y + 0.5f);
+        Ray r = camera.ray(x + 0.5f, y + 0.5f);
         const float b = r.origin.dot(r.direction), c = r.origin.squaredNorm() - 1;
         const float t = -b - std::sqrt(b * b - c);
         const Eigen::Vector3f p = r.origin + t * r.direction;

@@ -38,7 +38,7 @@ TEST(SceneAttributes, UpTurnsTheImage) {
     const Camera camera(cam, img.width, img.height);
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
-            const kdtree::Ray ray = camera.ray(x + 0.5f, y + 0.5f);
+            const Ray ray = camera.ray(x + 0.5f, y + 0.5f);
             const Eigen::Vector3f p =
                 ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;
             const Eigen::Vector3d toLight = Eigen::Vector3d(0.4, 0, 1) - p.cast<double>();

@@ -31,7 +31,7 @@ struct SphereHit {
     Eigen::Vector3f point;
 };
 SphereHit hitSphere(const Camera& camera, float px, float py) {
-    const kdtree::Ray ray = camera.ray(px, py);
+    const Ray ray = camera.ray(px, py);
     const Eigen::Vector3f d = ray.direction.normalized();
     const float b = ray.origin.dot(d), c = ray.origin.squaredNorm() - kRadius * kRadius;
     const float disc = b * b - c;

@@ -32,7 +32,7 @@ IgnoringContext contextIgnoring(std::uint32_t ignore) {
     return c;
 }
 
-RTCRay embreeRay(const kdtree::Ray& r, float tMin, float tMax) {
+RTCRay embreeRay(const Ray& r, float tMin, float tMax) {
     RTCRay ray;
     ray.org_x = r.origin.x(), ray.org_y = r.origin.y(), ray.org_z = r.origin.z();
     ray.dir_x = r.direction.x(), ray.dir_y = r.direction.y(), ray.dir_z = r.direction.z();
@@ -42,7 +42,7 @@ RTCRay embreeRay(const kdtree::Ray& r, float tMin, float tMax) {
 
 }  // namespace
 
-EmbreeDiscs::EmbreeDiscs(const kdtree::SurfelView& surfels) {
+EmbreeDiscs::EmbreeDiscs(const SurfelView& surfels) {
     if (surfels.shape != SurfelShape::Disc)
         throw InternalError("EmbreeDiscs: the surfels must be discs");
     device_.reset(rtcNewDevice(nullptr));
@@ -67,19 +67,18 @@ EmbreeDiscs::EmbreeDiscs(const kdtree::SurfelView& surfels) {
     buildSeconds_ = secondsSince(start);
 }
 
-std::optional<kdtree::Hit> EmbreeDiscs::closest(const kdtree::Ray& ray, float tMin, float tMax,
-                                                std::uint32_t ignore) const {
+std::optional<Hit> EmbreeDiscs::closest(const Ray& ray, float tMin, float tMax,
+                                        std::uint32_t ignore) const {
     IgnoringContext context = contextIgnoring(ignore);
     RTCRayHit rh;
     rh.ray = embreeRay(ray, tMin, tMax);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_.get(), &context.embree, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return kdtree::Hit{rh.ray.tfar, rh.hit.primID};
+    return Hit{rh.ray.tfar, rh.hit.primID};
 }
 
-bool EmbreeDiscs::occluded(const kdtree::Ray& ray, float tMin, float tMax,
-                           std::uint32_t ignore) const {
+bool EmbreeDiscs::occluded(const Ray& ray, float tMin, float tMax, std::uint32_t ignore) const {
     IgnoringContext context = contextIgnoring(ignore);
     RTCRay r = embreeRay(ray, tMin, tMax);
     rtcOccluded1(scene_.get(), &context.embree, &r);

@@ -11,7 +11,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "bde/kdtree/surfels.h"
+#include "bde/geometry/surfels.h"
 #include "bde/render/renderer.h"
 
 namespace bde::bench {
@@ -19,15 +19,14 @@ namespace bde::bench {
 class EmbreeDiscs final : public render::RayQueries {
   public:
     /// Builds Embree's BVH over `surfels` (discs); buildSeconds() says how long it took.
-    explicit EmbreeDiscs(const kdtree::SurfelView& surfels);
+    explicit EmbreeDiscs(const SurfelView& surfels);
     double buildSeconds() const { return buildSeconds_; }
 
     /// Nearest hit in (tMin, tMax), leaving out surfel `ignore` (an intersection filter,
     /// as BDE's tree leaves out the surfel a ray starts on).
-    std::optional<kdtree::Hit> closest(const kdtree::Ray& ray, float tMin, float tMax,
-                                       std::uint32_t ignore) const override;
-    bool occluded(const kdtree::Ray& ray, float tMin, float tMax,
-                  std::uint32_t ignore) const override;
+    std::optional<Hit> closest(const Ray& ray, float tMin, float tMax,
+                               std::uint32_t ignore) const override;
+    bool occluded(const Ray& ray, float tMin, float tMax, std::uint32_t ignore) const override;
 
   private:
     std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device_{nullptr, rtcReleaseDevice};

@@ -24,8 +24,6 @@ namespace bde::bench {
 
 namespace {
 
-using kdtree::Ray;
-
 struct RaySet {
     std::string name;
     std::vector<Ray> rays;
@@ -63,9 +61,9 @@ RaySet bounceRays(const PointCloud& cloud, std::size_t count) {
         Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&cloud.normals[3 * k]);
         if (n.z() < 0) n = -n;
         const float r1 = u(rng), r2 = u(rng), phi = 2 * float(M_PI) * r1, sr = std::sqrt(r2);
-        const kdtree::TangentFrame f = kdtree::tangentFrame(n);
+        const Eigen::Vector3f b1 = n.unitOrthogonal(), b2 = n.cross(b1);
         const Eigen::Vector3f d =
-            (sr * std::cos(phi)) * f.b1 + (sr * std::sin(phi)) * f.b2 + std::sqrt(1 - r2) * n;
+            (sr * std::cos(phi)) * b1 + (sr * std::sin(phi)) * b2 + std::sqrt(1 - r2) * n;
         s.rays.push_back({cloud.position(k), d.normalized()});
         s.from.push_back(k);
     }
@@ -106,7 +104,7 @@ struct DiscScene {
     PointCloud cloud;
     SceneDesc desc;
     render::RenderScene scene;
-    const kdtree::SurfelView& view() const { return scene.view; }
+    const SurfelView& view() const { return scene.view; }
     double buildSeconds = 0;   // the BVH's, as bde-render builds it
     double kdTreeSeconds = 0;  // scene.tree's, built beside it
 };

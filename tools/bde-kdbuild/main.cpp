@@ -180,7 +180,7 @@ void run(const Options& o) {
     const SurfelsOfInput surfels =
         surfelsOf(o.input, o.shape == "disc" ? bde::SurfelShape::Disc : bde::SurfelShape::Sphere,
                   radius, bars);
-    const bde::kdtree::SurfelView* view = &surfels.scene.view;
+    const bde::SurfelView* view = &surfels.scene.view;
     const auto start = bde::Clock::now();
     bde::kdtree::SurfelTree tree =
         bde::kdtree::buildSurfelTree(*view, o.sah, bars.phase("building the tree"));

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "bde/kdtree/surfels.h"
+#include "bde/geometry/surfels.h"
 
 namespace bde::kdtree::detail {
 

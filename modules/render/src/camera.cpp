@@ -50,7 +50,7 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     offsetY_ = desc.shift.y() * larger;
 }
 
-kdtree::Ray Camera::ray(float px, float py) const {
+Ray Camera::ray(float px, float py) const {
     const float sx = 2.0f * px / float(width_) - 1.0f;   // -1 left, +1 right
     const float sy = 1.0f - 2.0f * py / float(height_);  // +1 top
     if (desc_.model == CameraDesc::Model::Orthographic)
@@ -94,7 +94,7 @@ std::optional<Eigen::AlignedBox2f> Camera::imageBounds(const Eigen::Vector3f& p,
     return box;
 }
 
-void Camera::clip(const kdtree::Ray& ray, float& tMin, float& tMax) const {
+void Camera::clip(const Ray& ray, float& tMin, float& tMax) const {
     // hither and yon are distances along the viewing direction, so a ray's t range
     // scales with 1 / cos of its angle to it.
     const float c = ray.direction.dot(w_);

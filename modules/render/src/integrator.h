@@ -25,9 +25,6 @@
 
 namespace bde::render::detail {
 
-using kdtree::Hit;
-using kdtree::Ray;
-
 // Two surfels are "nearly parallel", parts of one sheet of surface, when their normals'
 // |cos| exceeds this (60 degrees): the two faces of a thin object (|cos| near 1, but
 // facing apart) are told apart by the sign, a crease by the angle.
@@ -235,7 +232,7 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
     const Vec centre = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(j)]);
     const Vec nj = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]);
     const float r = s.radii[j] * std::sqrt(u1), phi = 2 * detail::kPi * u2;
-    const kdtree::TangentFrame frame = kdtree::tangentFrame(nj);
+    const TangentFrame frame = tangentFrame(nj);
     const Vec y = centre + (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2;
     const Vec toLight = y - f.p;
     const float d2 = toLight.squaredNorm(), d = std::sqrt(d2);

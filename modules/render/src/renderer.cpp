@@ -30,8 +30,6 @@ using detail::FirstHits;
 using detail::Integrator;
 using detail::Surface;
 using detail::Vec;
-using kdtree::Hit;
-using kdtree::Ray;
 
 constexpr int kTile = 16;
 
@@ -178,8 +176,7 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
                 const std::size_t k = std::size_t(y - b.y0) * W + std::size_t(x - b.x0);
-                const float t =
-                    kdtree::intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
+                const float t = intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
                 if (t >= 0) {
                     depth[k] = t;
                     front[k] = static_cast<std::uint32_t>(i);

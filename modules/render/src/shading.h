@@ -17,13 +17,26 @@
 #include <Eigen/Core>
 
 #include "bde/core/object.h"
-#include "bde/kdtree/surfels.h"
 
 namespace bde::render::detail {
 
 using Vec = Eigen::Vector3f;
 constexpr float kPi = float(M_PI);
 constexpr float kInvPi = float(1.0 / M_PI);
+
+/// Unit vectors b1, b2 that complete the unit normal n to a right-handed orthonormal frame
+/// (b1, b2, n), for sampling directions about n and points on a disc: b1 = n x a
+/// normalised, a the y axis when |n.x| > 0.5 and the x axis otherwise, so that n x a is
+/// never shorter than 1/2.
+struct TangentFrame {
+    Eigen::Vector3f b1, b2;
+};
+inline TangentFrame tangentFrame(const Eigen::Vector3f& n) {
+    const Eigen::Vector3f a =
+        std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+    const Eigen::Vector3f b1 = n.cross(a).normalized();
+    return {b1, n.cross(b1)};
+}
 
 struct Surface {
     Vec p, n;  // n faces the incoming ray
@@ -71,7 +84,7 @@ inline float bouncePdf(const Surface& f, const Vec& wo, const Vec& wi) {
 /// to the hemisphere).
 inline Vec cosineDirection(const Vec& n, float u1, float u2) {
     const float r = std::sqrt(u1), phi = 2 * kPi * u2;
-    const kdtree::TangentFrame frame = kdtree::tangentFrame(n);
+    const TangentFrame frame = tangentFrame(n);
     return (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2 +
            std::sqrt(std::max(0.0f, 1 - u1)) * n;
 }
@@ -80,7 +93,7 @@ inline Vec cosineDirection(const Vec& n, float u1, float u2) {
 inline Vec phongDirection(const Surface& f, const Vec& wo, float u1, float u2) {
     const float cosH = std::pow(u1, 1 / (f.material->phong + 1));
     const float sinH = std::sqrt(std::max(0.0f, 1 - cosH * cosH)), phi = 2 * kPi * u2;
-    const kdtree::TangentFrame frame = kdtree::tangentFrame(f.n);
+    const TangentFrame frame = tangentFrame(f.n);
     const Vec h =
         (sinH * std::cos(phi)) * frame.b1 + (sinH * std::sin(phi)) * frame.b2 + cosH * f.n;
     return 2 * wo.dot(h) * h - wo;

@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Surfels as ray-tracing primitives: oriented discs (centre, normal, radius) or spheres
-// (centre, radius), read through a non-owning view of flat arrays, and the ray tests of
-// the thesis's chapter 8. Discs are two-sided.
+// (centre, radius), read through a non-owning view of flat arrays, their bounds, and the
+// ray tests of the thesis's chapter 8. Discs are two-sided. The trees (bde/kdtree) and
+// the renderer (bde/render) share them, so that every hit is computed by one function.
 
 #include <cmath>
 #include <cstddef>
@@ -15,7 +16,7 @@
 
 #include "bde/core/surfel_shape.h"
 
-namespace bde::kdtree {
+namespace bde {
 
 /// The surfels a tree indexes: views of a cloud's arrays (no copy). `radii` may be null,
 /// then every surfel has `uniformRadius`; `normals` may be null for spheres.
@@ -46,20 +47,6 @@ struct Ray {
     Eigen::Vector3f origin;
     Eigen::Vector3f direction;
 };
-
-/// Unit vectors b1, b2 that complete the unit normal n to a right-handed orthonormal frame
-/// (b1, b2, n), for sampling directions about n and points on a disc: b1 = n x a
-/// normalised, a the y axis when |n.x| > 0.5 and the x axis otherwise, so that n x a is
-/// never shorter than 1/2.
-struct TangentFrame {
-    Eigen::Vector3f b1, b2;
-};
-inline TangentFrame tangentFrame(const Eigen::Vector3f& n) {
-    const Eigen::Vector3f a =
-        std::abs(n.x()) > 0.5f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
-    const Eigen::Vector3f b1 = n.cross(a).normalized();
-    return {b1, n.cross(b1)};
-}
 
 /// The closest intersection found: parameter t along the ray and the surfel's index.
 struct Hit {
@@ -125,4 +112,4 @@ inline float intersectSurfel(const SurfelView& s, std::size_t i, const Ray& ray,
                                         : intersectSphere(s, i, ray, tMin, tMax);
 }
 
-}  // namespace bde::kdtree
+}  // namespace bde

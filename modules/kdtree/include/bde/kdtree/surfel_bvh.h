@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bde/core/progress.h"
-#include "bde/kdtree/surfels.h"
+#include "bde/geometry/surfels.h"
 
 namespace bde::kdtree {
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "bde/core/progress.h"
+#include "bde/geometry/surfels.h"
 #include "bde/kdtree/kd_node.h"
-#include "bde/kdtree/surfels.h"
 
 namespace bde::kdtree {
 

@@ -10,7 +10,7 @@
 
 #include "bde/core/point_cloud.h"
 #include "bde/core/scene.h"
-#include "bde/kdtree/surfels.h"
+#include "bde/geometry/surfels.h"
 
 namespace bde::render {
 
@@ -21,9 +21,9 @@ class Camera {
 
     /// The ray through image position (px, py) in pixels, continuous ([0, width) x
     /// [0, height)); unit direction.
-    kdtree::Ray ray(float px, float py) const;
+    Ray ray(float px, float py) const;
     /// The ray parameter range between the hither and yon planes for a ray of this camera.
-    void clip(const kdtree::Ray& ray, float& tMin, float& tMax) const;
+    void clip(const Ray& ray, float& tMin, float& tMax) const;
 
     /// Orthographic: the image position (pixels) of world point p and the world length of
     /// one pixel, for splatting.

@@ -35,7 +35,7 @@ struct RenderScene {
     std::vector<std::uint32_t> emitters;
     std::vector<float> emitterCdf;
     std::vector<std::uint32_t> emitterOverlapStart, emitterOverlaps;
-    kdtree::SurfelView view;  ///< over the arrays above
+    SurfelView view;  ///< over the arrays above
     /// How rays are traced: through `tree`, through `bvh`, or by testing every surfel
     /// (None). Only the one in use is built; a saved tree is a k-d tree.
     RenderSettings::Accelerator accelerator = RenderSettings::Accelerator::KdTree;

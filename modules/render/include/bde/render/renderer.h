@@ -39,10 +39,9 @@ Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& 
 class RayQueries {
   public:
     virtual ~RayQueries();
-    virtual std::optional<kdtree::Hit> closest(const kdtree::Ray& ray, float tMin, float tMax,
-                                               std::uint32_t ignore) const = 0;
-    virtual bool occluded(const kdtree::Ray& ray, float tMin, float tMax,
-                          std::uint32_t ignore) const = 0;
+    virtual std::optional<Hit> closest(const Ray& ray, float tMin, float tMax,
+                                       std::uint32_t ignore) const = 0;
+    virtual bool occluded(const Ray& ray, float tMin, float tMax, std::uint32_t ignore) const = 0;
 };
 
 /// renderImage with every ray traced by `queries` instead of the scene's tree: one
