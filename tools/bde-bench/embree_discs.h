@@ -12,7 +12,7 @@
 #include <embree3/rtcore.h>
 
 #include "bde/geometry/surfels.h"
-#include "bde/render/renderer.h"
+#include "bde/render/ray_queries.h"
 
 namespace bde::bench {
 

@@ -15,6 +15,7 @@
 #include "bde/core/timing.h"
 #include "bde/render/camera.h"
 #include "bde/render/denoise.h"
+#include "bde/render/ray_queries.h"
 
 #include "adaptive.h"
 #include "integrator.h"

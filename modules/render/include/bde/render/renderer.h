@@ -32,21 +32,4 @@ struct RenderStats {
 Image renderImage(const RenderScene& scene, const SceneDesc& desc, RenderStats& stats,
                   const Progress& progress = {}, ImagePasses* passes = nullptr);
 
-/// Ray queries answered by another tracer over the same surfels (bde-bench's Embree
-/// discs), so that it traces exactly the renderer's paths. Both calls must return what
-/// kdtree::closestHit / anyHit would: the nearest hit in (tMin, tMax) other than surfel
-/// `ignore` (UINT32_MAX: none), and whether there is any.
-class RayQueries {
-  public:
-    virtual ~RayQueries();
-    virtual std::optional<Hit> closest(const Ray& ray, float tMin, float tMax,
-                                       std::uint32_t ignore) const = 0;
-    virtual bool occluded(const Ray& ray, float tMin, float tMax, std::uint32_t ignore) const = 0;
-};
-
-/// renderImage with every ray traced by `queries` instead of the scene's tree: one
-/// virtual call per ray, for measuring, not for production renders.
-Image renderImage(const RenderScene& scene, const SceneDesc& desc, const RayQueries& queries,
-                  RenderStats& stats, const Progress& progress = {});
-
 }  // namespace bde::render
