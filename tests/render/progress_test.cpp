@@ -117,8 +117,8 @@ TEST(Progress, BuildingAndRenderingReportEachPhaseAndRenderTheSameImage) {
     expectProgressContract(normalsRecord, "normals");
     expectProgressContract(radiiRecord, "radii");
     expectProgressContract(treeRecord, "tree");
-    EXPECT_EQ(built.normals, quiet.normals);
-    EXPECT_EQ(built.radii, quiet.radii);
+    EXPECT_EQ(built.normals(), quiet.normals());
+    EXPECT_EQ(built.radii(), quiet.radii());
 
     render::RenderStats stats;
     const Image a = render::renderImage(quiet, scene, stats);

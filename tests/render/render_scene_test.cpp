@@ -52,10 +52,10 @@ TEST(RenderScene, ObjectsAreScaledThenRotatedAboutZYXThenTranslated) {
     scene.objects = {object};
     const RenderScene built = build(scene, {onePoint()});
     ASSERT_EQ(built.size(), 1u);
-    expectVector(built.positions, 0, {0, 0, 7});
-    expectVector(built.normals, 0, Eigen::Vector3f(-2, 0, 1) / std::sqrt(5.0f));
+    expectVector(built.positions(), 0, {0, 0, 7});
+    expectVector(built.normals(), 0, Eigen::Vector3f(-2, 0, 1) / std::sqrt(5.0f));
     // The cloud's radius field scales with the largest |scale|.
-    EXPECT_FLOAT_EQ(built.radii[0], 0.2f);
+    EXPECT_FLOAT_EQ(built.radii()[0], 0.2f);
 }
 
 TEST(RenderScene, TheScenesTransformFollowsTheCloudsOwnObjectTransform) {
@@ -71,8 +71,8 @@ TEST(RenderScene, TheScenesTransformFollowsTheCloudsOwnObjectTransform) {
     object.transform.scale = {3, 3, 3};
     scene.objects = {object};
     const RenderScene built = build(scene, {cloud});
-    expectVector(built.positions, 0, {3, 0, 0});
-    expectVector(built.normals, 0, {float(M_SQRT1_2), float(M_SQRT1_2), 0});
+    expectVector(built.positions(), 0, {3, 0, 0});
+    expectVector(built.normals(), 0, {float(M_SQRT1_2), float(M_SQRT1_2), 0});
 }
 
 // A square grid of n x n points of spacing h at height z.
@@ -132,19 +132,19 @@ TEST(SurfelRadii, AutomaticRadiiComeFromEachObjectsOwnSpacing) {
     BuildReport report;
     const RenderScene built = buildRenderScene(scene, {cloud}, report);
     EXPECT_EQ(report.radiusSource, "auto per object");
-    auto at = [&](std::size_t i) { return built.radii[i]; };
+    auto at = [&](std::size_t i) { return built.radii()[i]; };
     EXPECT_NEAR(at(10 * 20 + 10), 0.6f * 0.01f * std::sqrt(2.0f), 1e-7f);
     EXPECT_NEAR(at(400 + 1 * 8 + 1), 0.6f * 0.1f * std::sqrt(2.0f), 1e-6f);
     // Without the object split the coarse point takes the fine grid's spacing.
     cloud.objects.clear();
     cloud.objectIndex.clear();
     const RenderScene merged = build(scene, {cloud});
-    EXPECT_LT(merged.radii[400 + 1 * 8 + 1], 0.6f * 0.02f);
+    EXPECT_LT(merged.radii()[400 + 1 * 8 + 1], 0.6f * 0.02f);
     // A given radius wins over the automatic one; the cloud's own field over both.
     scene.render.surfelRadius = 0.05f;
-    EXPECT_EQ(build(scene, {cloud}).radii[0], 0.05f);
+    EXPECT_EQ(build(scene, {cloud}).radii()[0], 0.05f);
     cloud.radii.assign(n, 0.007f);
-    EXPECT_EQ(build(scene, {cloud}).radii[0], 0.007f);
+    EXPECT_EQ(build(scene, {cloud}).radii()[0], 0.007f);
 }
 
 TEST(RenderScene, AlbedoIsTheMaterialsDiffuseOrThePointsLinearColour) {
@@ -154,12 +154,12 @@ TEST(RenderScene, AlbedoIsTheMaterialsDiffuseOrThePointsLinearColour) {
     scene.objects.resize(1);
     // No diffuse named: the point's sRGB colour, decoded per channel.
     RenderScene built = build(scene, {cloud});
-    expectVector(built.albedo, 0, {1.0f, 0.2158605f, 0.0f});
+    expectVector(built.albedo(), 0, {1.0f, 0.2158605f, 0.0f});
     // A diffuse named: it wins, all three channels.
     scene.material.diffuse = {0.2f, 0.5f, 0.8f};
     scene.materialDiffuseGiven = true;
     built = build(scene, {cloud});
-    expectVector(built.albedo, 0, {0.2f, 0.5f, 0.8f});
+    expectVector(built.albedo(), 0, {0.2f, 0.5f, 0.8f});
 }
 
 }  // namespace

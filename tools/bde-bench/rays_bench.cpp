@@ -104,19 +104,21 @@ struct DiscScene {
     PointCloud cloud;
     SceneDesc desc;
     render::RenderScene scene;
-    const SurfelView& view() const { return scene.view; }
+    const SurfelView& view() const { return scene.view(); }
     double buildSeconds = 0;   // the BVH's, as bde-render builds it
-    double kdTreeSeconds = 0;  // scene.tree's, built beside it
+    double kdTreeSeconds = 0;  // scene.tree()'s, built beside it
 };
 
 // Builds the k-d tree of a scene made with its default accelerator (the BVH), with the
 // scene's leaf size, so that both can trace it.
 double addKdTree(render::RenderScene& scene, const SceneDesc& desc) {
     const auto start = Clock::now();
-    kdtree::SahOptions so;
-    so.maxLeaf = static_cast<std::uint32_t>(desc.render.kdNodes);
-    scene.tree = kdtree::buildSurfelTree(scene.view, so);
-    return secondsSince(start);
+    const auto traced = scene.accelerator();
+    scene.useAccelerator(RenderSettings::Accelerator::KdTree,
+                         static_cast<std::uint32_t>(desc.render.kdNodes));
+    const double seconds = secondsSince(start);
+    scene.useAccelerator(traced);
+    return seconds;
 }
 
 DiscScene discScene(std::size_t size, std::size_t rays) {
@@ -267,11 +269,11 @@ void comparePaths(const std::string& label, const SceneDesc& sceneDesc, render::
                   std::vector<Result>& results) {
     using Accelerator = RenderSettings::Accelerator;
     for (Accelerator accelerator : {Accelerator::Bvh, Accelerator::KdTree}) {
-        scene.accelerator = accelerator;
+        scene.useAccelerator(accelerator);  // both built already
         comparePathsOnce(label + (accelerator == Accelerator::KdTree ? "_kdtree" : ""), sceneDesc,
                          scene, embree, threads, repeat, results);
     }
-    scene.accelerator = Accelerator::Bvh;
+    scene.useAccelerator(Accelerator::Bvh);
 }
 
 // A closed scene (bench_scenes.h) made as bde-render makes it, at an image size that
@@ -287,12 +289,12 @@ void closedSceneCases(const std::string& label, SceneDesc desc, std::vector<Poin
     render::BuildReport report;
     render::RenderScene scene = render::buildRenderScene(desc, clouds, report);
     const double kdTreeSeconds = addKdTree(scene, desc);
-    const EmbreeDiscs embree(scene.view);
+    const EmbreeDiscs embree(scene.view());
     for (int threads : o.threads)
         comparePaths(label, desc, scene, embree, threads, o.repeat, results);
     char note[160];
     std::snprintf(note, sizeof note, "%zu disc surfels, build time (both on all threads)",
-                  scene.view.count);
+                  scene.view().count);
     results.push_back(
         {"rays", label + "_build", report.treeSeconds, "embree", embree.buildSeconds(), note});
     results.push_back(
@@ -306,8 +308,8 @@ std::vector<Result> runRaysBench(const RaysBenchOptions& o) {
     std::vector<Result> results;
     for (std::size_t size : o.sizes) {
         DiscScene d = discScene(size, o.rays);
-        std::vector<Tracer> tracers{accelTracer("bde", d.scene.bvh),
-                                    accelTracer("bde_kdtree", d.scene.tree)};
+        std::vector<Tracer> tracers{accelTracer("bde", d.scene.bvh()),
+                                    accelTracer("bde_kdtree", d.scene.tree())};
         if (size <= 50000) tracers.push_back(bruteTracer(d));
 #ifdef BDE_HAVE_EMBREE
         const EmbreeDiscs embree(d.view());

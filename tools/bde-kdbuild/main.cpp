@@ -126,7 +126,7 @@ void check(const Options& o) {
                                                 : std::optional<float>(info.uniformRadius);
         const SurfelsOfInput surfels = surfelsOf(
             o.input, info.shape, radius, bde::tool::progressBars(kTool, o.progress, o.quiet));
-        bde::kdtree::checkTreeMatches(info, surfels.scene.view, o.check);
+        bde::kdtree::checkTreeMatches(info, surfels.scene.view(), o.check);
     }
     if (!o.quiet) {
         std::fprintf(stderr, "%s: %s: valid%s\n", kTool, o.check.c_str(),
@@ -180,7 +180,7 @@ void run(const Options& o) {
     const SurfelsOfInput surfels =
         surfelsOf(o.input, o.shape == "disc" ? bde::SurfelShape::Disc : bde::SurfelShape::Sphere,
                   radius, bars);
-    const bde::SurfelView* view = &surfels.scene.view;
+    const bde::SurfelView* view = &surfels.scene.view();
     const auto start = bde::Clock::now();
     bde::kdtree::SurfelTree tree =
         bde::kdtree::buildSurfelTree(*view, o.sah, bars.phase("building the tree"));

@@ -174,8 +174,8 @@ bde::tool::PartSettings renderPart(bde::SceneDesc& scene, const bde::PixelRect& 
     bde::RenderSettings& r = scene.render;
     const bde::tool::PartSettings settings{
         bde::tool::renderFingerprint(xml, settingsText(scene, frame), scene.lights, clouds),
-        r.passes,
-        r.denoise && r.illumination == bde::RenderSettings::Illumination::MonteCarlo, r.exrHalf};
+        r.passes, r.denoise && r.illumination == bde::RenderSettings::Illumination::MonteCarlo,
+        r.exrHalf};
     r.crop = part;
     r.denoise = false;
     return settings;
@@ -263,7 +263,7 @@ void printSummary(const bde::render::BuildReport& build, std::size_t dropped,
                  "left out without a normal, radius %s), %zu lights; "
                  "%zu rays (%zu camera, %zu shadow, %zu bounce), %.2f Mrays/s\n",
                  kTool, build.surfels, dropped, build.normalsEstimated, build.normalsFailed,
-                 build.radiusSource.c_str(), built.lights.size(), stats.rays(), stats.cameraRays,
+                 build.radiusSource.c_str(), built.lights().size(), stats.rays(), stats.cameraRays,
                  stats.shadowRays, stats.bounceRays,
                  stats.rays() / std::max(stats.seconds, 1e-9) / 1e6);
     std::fprintf(stderr,

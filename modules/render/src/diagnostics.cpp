@@ -28,8 +28,8 @@ bool anySurfelInView(const RenderScene& scene, const SceneDesc& desc) {
         Eigen::Vector2f::Zero(),
         Eigen::Vector2f(float(desc.render.width), float(desc.render.height)));
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        const Eigen::Map<const Eigen::Vector3f> p(&scene.positions[3 * i]);
-        const float depth = (p - c.position).dot(forward), r = scene.radii[i];
+        const Eigen::Map<const Eigen::Vector3f> p(&scene.positions()[3 * i]);
+        const float depth = (p - c.position).dot(forward), r = scene.radii()[i];
         if (depth + r < c.hither || depth - r > c.yon) continue;
         if (camera.orthographic()) return true;  // the splatting pass clips by itself
         // No bounds: the surfel reaches the camera's plane, and could show anywhere.
@@ -44,9 +44,9 @@ bool anySurfelInView(const RenderScene& scene, const SceneDesc& desc) {
 std::vector<std::string> sceneWarnings(const RenderScene& scene, const SceneDesc& desc) {
     std::vector<std::string> out;
     const RenderSettings& rs = desc.render;
-    const bool emits = std::any_of(scene.materials.begin(), scene.materials.end(),
+    const bool emits = std::any_of(scene.materials().begin(), scene.materials().end(),
                                    [](const Material& m) { return m.emission.maxCoeff() > 0; });
-    if (rs.illumination == RenderSettings::Illumination::Hard && scene.lights.empty() && !emits &&
+    if (rs.illumination == RenderSettings::Illumination::Hard && scene.lights().empty() && !emits &&
         rs.ambient.maxCoeff() <= 0)
         out.push_back(
             "hard illumination with no light, no emission and no ambient: the image "

@@ -56,10 +56,10 @@ struct Origin {
 
 inline bool isNeighbour(const RenderScene& s, const Origin& o, const Ray& ray, const Hit& h) {
     if (h.t * ray.direction.norm() >= kNeighbourReach * o.radius) return false;
-    const Vec nh = s.view.shape == SurfelShape::Disc
-                       ? Vec(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h.surfel)]))
+    const Vec nh = s.view().shape == SurfelShape::Disc
+                       ? Vec(Eigen::Map<const Vec>(&s.normals()[3 * std::size_t(h.surfel)]))
                        : (ray.origin + h.t * ray.direction -
-                          Eigen::Map<const Vec>(&s.positions[3 * std::size_t(h.surfel)]))
+                          Eigen::Map<const Vec>(&s.positions()[3 * std::size_t(h.surfel)]))
                              .normalized();
     const float alignment = nh.dot(o.n);
     return std::abs(alignment) > kNearlyParallel && alignment * nh.dot(ray.direction) > 0;
@@ -92,15 +92,15 @@ inline Surface surfaceAt(const RenderScene& s, const Ray& ray, const Hit& hit) {
     f.surfel = hit.surfel;
     f.p = ray.origin + hit.t * ray.direction;
     const std::size_t i = hit.surfel;
-    if (s.view.shape == SurfelShape::Disc) {
-        f.n = Eigen::Map<const Vec>(&s.normals[3 * i]);
+    if (s.view().shape == SurfelShape::Disc) {
+        f.n = Eigen::Map<const Vec>(&s.normals()[3 * i]);
     } else {
-        f.n = (f.p - Eigen::Map<const Vec>(&s.positions[3 * i])).normalized();
+        f.n = (f.p - Eigen::Map<const Vec>(&s.positions()[3 * i])).normalized();
     }
     if (f.n.dot(ray.direction) > 0) f.n = -f.n;  // two-sided
-    f.material = &s.materials[s.material[i]];
-    f.albedo = Eigen::Map<const Vec>(&s.albedo[3 * i]);
-    f.radius = s.radii[i];
+    f.material = &s.materials()[s.material()[i]];
+    f.albedo = Eigen::Map<const Vec>(&s.albedo()[3 * i]);
+    f.radius = s.radii()[i];
     return f;
 }
 
@@ -115,11 +115,11 @@ template <class Tracer>
 void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, const Hit& first,
                   Surface& f) {
     auto weightOf = [&](std::uint32_t i, float t) {
-        const Vec c = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(i)]);
+        const Vec c = Eigen::Map<const Vec>(&s.positions()[3 * std::size_t(i)]);
         const float d = (ray.origin + t * ray.direction - c).norm();
-        return std::max(0.0f, 1.0f - d / s.radii[i]);
+        return std::max(0.0f, 1.0f - d / s.radii()[i]);
     };
-    const Vec n0 = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(first.surfel)]);
+    const Vec n0 = Eigen::Map<const Vec>(&s.normals()[3 * std::size_t(first.surfel)]);
     float w = weightOf(first.surfel, first.t);
     Vec normal = w * n0;
     Vec albedo = w * f.albedo;
@@ -132,12 +132,12 @@ void blendSurface(const RenderScene& s, const Tracer& tracer, const Ray& ray, co
         if (!h) break;
         t = h->t;
         last = h->surfel;
-        const Vec ni = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(h->surfel)]);
+        const Vec ni = Eigen::Map<const Vec>(&s.normals()[3 * std::size_t(h->surfel)]);
         const float alignment = ni.dot(n0);
         if (std::abs(alignment) <= kNearlyParallel) continue;
         w = weightOf(h->surfel, h->t);
         normal += (alignment < 0 ? -w : w) * ni;
-        albedo += w * Vec(Eigen::Map<const Vec>(&s.albedo[3 * std::size_t(h->surfel)]));
+        albedo += w * Vec(Eigen::Map<const Vec>(&s.albedo()[3 * std::size_t(h->surfel)]));
         total += w;
     }
     if (!(total > 0) || normal.squaredNorm() == 0) return;
@@ -154,7 +154,7 @@ template <class Tracer>
 Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, const Vec& wo,
                 Counters& c) {
     Vec sum = Vec::Zero();
-    for (const PointLight& light : s.lights) {
+    for (const PointLight& light : s.lights()) {
         const Vec toLight = light.position - f.p;
         const float d2 = toLight.squaredNorm();
         if (d2 == 0) continue;
@@ -180,10 +180,10 @@ Vec directLight(const RenderScene& s, const Tracer& tracer, const Surface& f, co
 inline int emitterCover(const RenderScene& s, std::size_t e, const Vec& y) {
     constexpr float kSameSurface = 0.5f;  // plane distance / radius still on the disc
     int cover = 0;
-    for (std::uint32_t q = s.emitterOverlapStart[e]; q < s.emitterOverlapStart[e + 1]; ++q) {
-        const std::size_t k = s.emitters[s.emitterOverlaps[q]];
-        const Vec v = y - Eigen::Map<const Vec>(&s.positions[3 * k]);
-        const float along = Eigen::Map<const Vec>(&s.normals[3 * k]).dot(v), r = s.radii[k];
+    for (std::uint32_t q = s.emitterOverlapStart()[e]; q < s.emitterOverlapStart()[e + 1]; ++q) {
+        const std::size_t k = s.emitters()[s.emitterOverlaps()[q]];
+        const Vec v = y - Eigen::Map<const Vec>(&s.positions()[3 * k]);
+        const float along = Eigen::Map<const Vec>(&s.normals()[3 * k]).dot(v), r = s.radii()[k];
         cover += std::abs(along) <= kSameSurface * r && v.squaredNorm() - along * along <= r * r;
     }
     return std::max(cover, 1);
@@ -202,13 +202,13 @@ inline float powerHeuristic(float a, float b) {
 // radii), where bounce rays do not count the emitter either.
 inline float emitterPdf(const RenderScene& s, const Vec& x, const Vec& y, const Vec& wi,
                         std::uint32_t j) {
-    const auto at = std::lower_bound(s.emitters.begin(), s.emitters.end(), j);
-    if (at == s.emitters.end() || *at != j) return 0.0f;
-    const std::size_t e = std::size_t(at - s.emitters.begin());
-    const float probability = s.emitterCdf[e] - (e ? s.emitterCdf[e - 1] : 0.0f);
-    const float d2 = (y - x).squaredNorm(), r = s.radii[j];
+    const auto at = std::lower_bound(s.emitters().begin(), s.emitters().end(), j);
+    if (at == s.emitters().end() || *at != j) return 0.0f;
+    const std::size_t e = std::size_t(at - s.emitters().begin());
+    const float probability = s.emitterCdf()[e] - (e ? s.emitterCdf()[e - 1] : 0.0f);
+    const float d2 = (y - x).squaredNorm(), r = s.radii()[j];
     if (!(d2 > kNeighbourReach * kNeighbourReach * r * r)) return 0.0f;
-    const float cosY = std::abs(Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]).dot(wi));
+    const float cosY = std::abs(Eigen::Map<const Vec>(&s.normals()[3 * std::size_t(j)]).dot(wi));
     if (!(cosY > 0)) return 0.0f;
     return probability * float(emitterCover(s, e, y)) / (detail::kPi * r * r) * d2 / cosY;
 }
@@ -223,35 +223,35 @@ Vec emitterLight(const RenderScene& s, const Tracer& tracer, const Surface& f, c
                  bool mis, detail::PixelSampler& sampler, Counters& c) {
     const float u = sampler.next(), u1 = sampler.next(), u2 = sampler.next();
     const std::size_t e = std::min<std::size_t>(
-        std::lower_bound(s.emitterCdf.begin(), s.emitterCdf.end(), u) - s.emitterCdf.begin(),
-        s.emitters.size() - 1);
-    const std::uint32_t j = s.emitters[e];
+        std::lower_bound(s.emitterCdf().begin(), s.emitterCdf().end(), u) - s.emitterCdf().begin(),
+        s.emitters().size() - 1);
+    const std::uint32_t j = s.emitters()[e];
     if (j == f.surfel) return Vec::Zero();
-    const float probability = s.emitterCdf[e] - (e ? s.emitterCdf[e - 1] : 0.0f);
+    const float probability = s.emitterCdf()[e] - (e ? s.emitterCdf()[e - 1] : 0.0f);
     if (!(probability > 0)) return Vec::Zero();
-    const Vec centre = Eigen::Map<const Vec>(&s.positions[3 * std::size_t(j)]);
-    const Vec nj = Eigen::Map<const Vec>(&s.normals[3 * std::size_t(j)]);
-    const float r = s.radii[j] * std::sqrt(u1), phi = 2 * detail::kPi * u2;
+    const Vec centre = Eigen::Map<const Vec>(&s.positions()[3 * std::size_t(j)]);
+    const Vec nj = Eigen::Map<const Vec>(&s.normals()[3 * std::size_t(j)]);
+    const float r = s.radii()[j] * std::sqrt(u1), phi = 2 * detail::kPi * u2;
     const TangentFrame frame = tangentFrame(nj);
     const Vec y = centre + (r * std::cos(phi)) * frame.b1 + (r * std::sin(phi)) * frame.b2;
     const Vec toLight = y - f.p;
     const float d2 = toLight.squaredNorm(), d = std::sqrt(d2);
-    if (!(d > kNeighbourReach * s.radii[j])) return Vec::Zero();
+    if (!(d > kNeighbourReach * s.radii()[j])) return Vec::Zero();
     const Vec wi = toLight / d;
     const float cosX = f.n.dot(wi), cosY = std::abs(nj.dot(wi));  // emitters are two-sided
     if (cosX <= 0 || cosY <= 0) return Vec::Zero();
     ++c.shadow;
     if (occludedFrom(s, tracer, Origin{f.surfel, f.n, f.radius}, Ray{f.p, toLight},
-                     leaveEpsilon(f) / d, 1.0f - kNeighbourReach * s.radii[j] / d))
+                     leaveEpsilon(f) / d, 1.0f - kNeighbourReach * s.radii()[j] / d))
         return Vec::Zero();
     const float cover = float(emitterCover(s, e, y));
-    const float area = detail::kPi * s.radii[j] * s.radii[j];
+    const float area = detail::kPi * s.radii()[j] * s.radii()[j];
     float weight = 1.0f;
     if (mis) {
         const float pdf = probability * cover / area * d2 / cosY;
         weight = powerHeuristic(pdf, detail::bouncePdf(f, wo, wi));
     }
-    const Vec emitted = s.materials[s.material[j]].emission;
+    const Vec emitted = s.materials()[s.material()[j]].emission;
     return brdf(f, wo, wi).cwiseProduct(emitted) *
            (weight * cosX * cosY / d2 * area / (probability * cover));
 }
@@ -317,7 +317,7 @@ struct Integrator {
     Vec seenEmission(const Ray& ray, float tMin, float tMax, Counters& c) const {
         ++c.camera;
         const auto hit = tracer.closest(ray, tMin, tMax, UINT32_MAX);
-        return hit ? s.materials[s.material[hit->surfel]].emission : Vec(Vec::Zero());
+        return hit ? s.materials()[s.material()[hit->surfel]].emission : Vec(Vec::Zero());
     }
 
     // The light arriving along a camera ray whose first hit (if any) is known; the hit is
@@ -326,7 +326,7 @@ struct Integrator {
               FirstHits& first, bool withEmission = true) const {
         if (!hit) return rs.ambient;  // the environment is also the background
         Surface f = surfaceAt(s, ray, *hit);
-        if (rs.blend && s.view.shape == SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
+        if (rs.blend && s.view().shape == SurfelShape::Disc) blendSurface(s, tracer, ray, *hit, f);
         first.add(f, hit->t * ray.direction.norm());
         const Vec wo = -ray.direction;
         switch (rs.illumination) {
@@ -349,7 +349,7 @@ struct Integrator {
     Vec pathRadiance(Ray ray, Surface f, detail::PixelSampler& sampler, Counters& c,
                      bool withEmission) const {
         Vec L = withEmission ? f.material->emission : Vec(Vec::Zero()), beta = Vec::Ones();
-        const bool emitterSampling = !s.emitters.empty(), mis = emitterSampling && rs.importance;
+        const bool emitterSampling = !s.emitters().empty(), mis = emitterSampling && rs.importance;
         for (int depth = 0;; ++depth) {
             const Vec wo = -ray.direction;
             L += beta.cwiseProduct(directLight(s, tracer, f, wo, c));

@@ -20,7 +20,7 @@ namespace bde::render {
 Eigen::AlignedBox3f surfelBounds(const RenderScene& scene) {
     Eigen::AlignedBox3f box;
     for (std::size_t i = 0; i < scene.size(); ++i)
-        box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions[3 * i]));
+        box.extend(Eigen::Map<const Eigen::Vector3f>(&scene.positions()[3 * i]));
     return box;
 }
 
@@ -183,7 +183,7 @@ std::vector<float> albedoOf(const PointCloud& cloud, const ObjectMaterials& m,
 // For each emitter, the emitters whose discs can overlap it: those whose centres are within
 // the sum of the two radii (a radius search as wide as the largest emitter's reach, then
 // each candidate's own radius).
-void listEmitterOverlaps(RenderScene& out, const std::vector<float>& emitterPositions) {
+void listEmitterOverlaps(SurfelArrays& out, const std::vector<float>& emitterPositions) {
     const std::size_t count = out.emitters.size();
     const kdtree::PointTree tree = kdtree::buildPointTree(emitterPositions.data(), count);
     float largest = 0;
@@ -208,10 +208,10 @@ void listEmitterOverlaps(RenderScene& out, const std::vector<float>& emitterPosi
 
 // Emitters for sample_emitters, chosen in proportion to their discs' power; the renderer
 // divides each draw by the number of discs covering the drawn point (emitterCover).
-void collectEmitters(RenderScene& out) {
+void collectEmitters(SurfelArrays& out) {
     std::vector<float> emitterPositions;
     double total = 0;
-    for (std::size_t i = 0; i < out.size(); ++i) {
+    for (std::size_t i = 0; i < out.radii.size(); ++i) {
         const Eigen::Vector3f& emission = out.materials[out.material[i]].emission;
         if (!(emission.maxCoeff() > 0)) continue;
         out.emitters.push_back(static_cast<std::uint32_t>(i));
@@ -224,30 +224,19 @@ void collectEmitters(RenderScene& out) {
     listEmitterOverlaps(out, emitterPositions);
 }
 
-// The saved k-d tree, checked against the surfels, or the scene's accelerator built
-// (the k-d tree with the scene's leaf size).
-void attachTree(RenderScene& out, const RenderSettings& rs, SavedTree* saved, BuildReport& report,
-                const Progress& progress) {
-    using Accelerator = RenderSettings::Accelerator;
-    if (saved) {
-        kdtree::checkTreeMatches(saved->info, out.view, saved->name);
-        out.tree = std::move(saved->tree);
-        kdtree::attachSurfels(out.tree, out.view);
-        out.accelerator = Accelerator::KdTree;
-        report.treeLoaded = true;
-        return;
-    }
-    out.accelerator = rs.accelerator;
-    if (rs.accelerator == Accelerator::Bvh) {
-        out.bvh = kdtree::buildSurfelBvh(out.view, {}, progress);
-    } else if (rs.accelerator == Accelerator::KdTree) {
-        kdtree::SahOptions so;
-        so.maxLeaf = static_cast<std::uint32_t>(rs.kdNodes);
-        out.tree = kdtree::buildSurfelTree(out.view, so, progress);
-    }
-}
-
 }  // namespace
+
+void RenderScene::useAccelerator(Accelerator accelerator, std::uint32_t maxLeaf,
+                                 const Progress& progress) {
+    if (accelerator == Accelerator::Bvh && bvh_.nodes.empty()) {
+        bvh_ = kdtree::buildSurfelBvh(view_, {}, progress);
+    } else if (accelerator == Accelerator::KdTree && tree_.nodes.empty()) {
+        kdtree::SahOptions so;
+        so.maxLeaf = maxLeaf;
+        tree_ = kdtree::buildSurfelTree(view_, so, progress);
+    }
+    accelerator_ = accelerator;
+}
 
 RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointCloud>& clouds,
                              BuildReport& report, SavedTree* saved, const BuildProgress& progress) {
@@ -256,7 +245,7 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
     const RenderSettings& rs = scene.render;
     const ThreadBudget budget(rs.threads);
     const bool discs = rs.surfel == SurfelShape::Disc;
-    RenderScene out;
+    SurfelArrays out;
     out.lights = scene.lights;
     // Each object's phases report their part of all the points.
     std::size_t allPoints = 0, pointsBefore = 0;
@@ -306,17 +295,28 @@ RenderScene buildRenderScene(const SceneDesc& scene, const std::vector<PointClou
             out.material.push_back(m.pointMaterial[i]);
         }
     }
-    out.view = {out.positions.data(), discs ? out.normals.data() : nullptr,
-                out.radii.data(),     0.0f,
-                out.radii.size(),     discs ? SurfelShape::Disc : SurfelShape::Sphere};
-    report.surfels = out.size();
     if (discs && rs.sampleEmitters) collectEmitters(out);
     if (estimated && progress.normals) progress.normals(1.0);
     if (spaced && progress.radii) progress.radii(1.0);
+    RenderScene built;
+    built.arrays_ = std::move(out);
+    const SurfelArrays& a = built.arrays_;
+    built.view_ = {a.positions.data(), discs ? a.normals.data() : nullptr,
+                   a.radii.data(),     0.0f,
+                   a.radii.size(),     discs ? SurfelShape::Disc : SurfelShape::Sphere};
+    report.surfels = built.size();
     const auto t1 = Clock::now();
-    attachTree(out, rs, saved, report, progress.tree);
+    if (saved) {  // the saved k-d tree, checked against the surfels
+        kdtree::checkTreeMatches(saved->info, built.view_, saved->name);
+        built.tree_ = std::move(saved->tree);
+        kdtree::attachSurfels(built.tree_, built.view_);
+        built.accelerator_ = RenderSettings::Accelerator::KdTree;
+        report.treeLoaded = true;
+    } else {  // or the scene's, the k-d tree with the scene's leaf size
+        built.useAccelerator(rs.accelerator, static_cast<std::uint32_t>(rs.kdNodes), progress.tree);
+    }
     report.treeSeconds = secondsSince(t1);
-    return out;
+    return built;
 }
 
 }  // namespace bde::render

@@ -42,23 +42,23 @@ struct TreeTracer {
     const RenderScene& s;
 
     std::optional<Hit> closest(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        switch (s.accelerator) {
+        switch (s.accelerator()) {
             case RenderSettings::Accelerator::Bvh:
-                return kdtree::closestHit(s.bvh, r, tMin, tMax, ignore);
+                return kdtree::closestHit(s.bvh(), r, tMin, tMax, ignore);
             case RenderSettings::Accelerator::KdTree:
-                return kdtree::closestHit(s.tree, r, tMin, tMax, ignore);
+                return kdtree::closestHit(s.tree(), r, tMin, tMax, ignore);
             default:
-                return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore);
+                return kdtree::closestHitBruteForce(s.view(), r, tMin, tMax, ignore);
         }
     }
     bool occluded(const Ray& r, float tMin, float tMax, std::uint32_t ignore) const {
-        switch (s.accelerator) {
+        switch (s.accelerator()) {
             case RenderSettings::Accelerator::Bvh:
-                return kdtree::anyHit(s.bvh, r, tMin, tMax, ignore);
+                return kdtree::anyHit(s.bvh(), r, tMin, tMax, ignore);
             case RenderSettings::Accelerator::KdTree:
-                return kdtree::anyHit(s.tree, r, tMin, tMax, ignore);
+                return kdtree::anyHit(s.tree(), r, tMin, tMax, ignore);
             default:
-                return kdtree::closestHitBruteForce(s.view, r, tMin, tMax, ignore).has_value();
+                return kdtree::closestHitBruteForce(s.view(), r, tMin, tMax, ignore).has_value();
         }
     }
 };
@@ -158,10 +158,10 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
     std::vector<float> depth(std::size_t(W) * b.height(), std::numeric_limits<float>::infinity());
     std::vector<std::uint32_t> front(std::size_t(W) * b.height(), UINT32_MAX);
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        const Vec centre = Eigen::Map<const Vec>(&scene.positions[3 * i]);
-        if (!camera.mayBeSeen(centre, scene.radii[i])) continue;  // frustum culling
+        const Vec centre = Eigen::Map<const Vec>(&scene.positions()[3 * i]);
+        if (!camera.mayBeSeen(centre, scene.radii()[i])) continue;  // frustum culling
         const Eigen::Vector2f c = camera.project(centre);
-        const float reach = scene.radii[i] / camera.pixelSize() + 1;
+        const float reach = scene.radii()[i] / camera.pixelSize() + 1;
         // Clipped in float to one pixel beyond the buffer before the int conversion, which a
         // radius from a file (1e30) would overflow; a surfel beside the buffer stays empty.
         const auto pixel = [](float v, int lo, int hi) {
@@ -177,7 +177,8 @@ Image renderSplatted(const RenderScene& scene, const SceneDesc& desc,
                 float tMin, tMax;
                 camera.clip(ray, tMin, tMax);
                 const std::size_t k = std::size_t(y - b.y0) * W + std::size_t(x - b.x0);
-                const float t = intersectSurfel(scene.view, i, ray, tMin, std::min(tMax, depth[k]));
+                const float t =
+                    intersectSurfel(scene.view(), i, ray, tMin, std::min(tMax, depth[k]));
                 if (t >= 0) {
                     depth[k] = t;
                     front[k] = static_cast<std::uint32_t>(i);
@@ -238,8 +239,9 @@ std::vector<std::uint8_t> emissionFootprint(const RenderScene& s, const Camera& 
                                             const PixelRect& r) {
     std::vector<std::uint8_t> footprint(std::size_t(r.width()) * r.height(), 0);
     for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!(s.materials[s.material[i]].emission.maxCoeff() > 0)) continue;
-        const auto box = camera.imageBounds(Eigen::Map<const Vec>(&s.positions[3 * i]), s.radii[i]);
+        if (!(s.materials()[s.material()[i]].emission.maxCoeff() > 0)) continue;
+        const auto box =
+            camera.imageBounds(Eigen::Map<const Vec>(&s.positions()[3 * i]), s.radii()[i]);
         const Eigen::Vector2f lo = box ? box->min() : Eigen::Vector2f(0, 0);
         const Eigen::Vector2f hi = box ? box->max() : Eigen::Vector2f(float(r.x1), float(r.y1));
         // Clipped to the pixels in floats first: a sphere just before the camera's plane

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bde/core/point_cloud.h"
+#include "bde/core/progress.h"
 #include "bde/core/scene.h"
 #include "bde/kdtree/point_tree.h"
 #include "bde/kdtree/surfel_bvh.h"
@@ -19,8 +20,13 @@
 
 namespace bde::render {
 
-struct RenderScene {
-    std::vector<float> positions, normals, radii;  ///< world space; 3N, 3N (discs), N
+struct BuildReport;
+struct SavedTree;
+struct BuildProgress;
+
+/// The surfels' arrays, world space, as buildRenderScene fills them for a RenderScene.
+struct SurfelArrays {
+    std::vector<float> positions, normals, radii;  ///< 3N, 3N (discs; empty for spheres), N
     std::vector<float> albedo;                     ///< 3N linear diffuse albedo
     std::vector<std::uint32_t> material;           ///< N, index into materials
     std::vector<Material> materials;
@@ -35,19 +41,58 @@ struct RenderScene {
     std::vector<std::uint32_t> emitters;
     std::vector<float> emitterCdf;
     std::vector<std::uint32_t> emitterOverlapStart, emitterOverlaps;
-    SurfelView view;  ///< over the arrays above
-    /// How rays are traced: through `tree`, through `bvh`, or by testing every surfel
-    /// (None). Only the one in use is built; a saved tree is a k-d tree.
-    RenderSettings::Accelerator accelerator = RenderSettings::Accelerator::KdTree;
-    kdtree::SurfelTree tree;
-    kdtree::SurfelBvh bvh;
+};
 
-    std::size_t size() const { return radii.size(); }
+/// The scene built for rendering: its surfels' arrays, the view of them that the trees
+/// index, and the accelerator rays are traced through. Read-only once built, so that the
+/// view and the trees always describe the arrays (buildRenderScene makes one).
+class RenderScene {
+  public:
+    using Accelerator = RenderSettings::Accelerator;
+
     RenderScene() = default;
     RenderScene(RenderScene&&) = default;  // the view points into the arrays: move only
     RenderScene& operator=(RenderScene&&) = default;
     RenderScene(const RenderScene&) = delete;
     RenderScene& operator=(const RenderScene&) = delete;
+
+    std::size_t size() const { return arrays_.radii.size(); }
+    const SurfelArrays& arrays() const { return arrays_; }
+    const std::vector<float>& positions() const { return arrays_.positions; }
+    const std::vector<float>& normals() const { return arrays_.normals; }
+    const std::vector<float>& radii() const { return arrays_.radii; }
+    const std::vector<float>& albedo() const { return arrays_.albedo; }
+    const std::vector<std::uint32_t>& material() const { return arrays_.material; }
+    const std::vector<Material>& materials() const { return arrays_.materials; }
+    const std::vector<PointLight>& lights() const { return arrays_.lights; }
+    const std::vector<std::uint32_t>& emitters() const { return arrays_.emitters; }
+    const std::vector<float>& emitterCdf() const { return arrays_.emitterCdf; }
+    const std::vector<std::uint32_t>& emitterOverlapStart() const {
+        return arrays_.emitterOverlapStart;
+    }
+    const std::vector<std::uint32_t>& emitterOverlaps() const { return arrays_.emitterOverlaps; }
+    const SurfelView& view() const { return view_; }  ///< over the arrays
+
+    /// How rays are traced: through tree(), through bvh(), or by testing every surfel
+    /// (None). A saved tree is a k-d tree.
+    Accelerator accelerator() const { return accelerator_; }
+    const kdtree::SurfelTree& tree() const { return tree_; }
+    const kdtree::SurfelBvh& bvh() const { return bvh_; }
+
+    /// Traces through `accelerator` from now on, building it over the surfels first if it
+    /// is not built (the k-d tree with leaves of at most `maxLeaf` surfels): for comparing
+    /// the accelerators on one scene.
+    void useAccelerator(Accelerator accelerator, std::uint32_t maxLeaf = 10,
+                        const Progress& progress = {});
+
+  private:
+    friend RenderScene buildRenderScene(const SceneDesc&, const std::vector<PointCloud>&,
+                                        BuildReport&, SavedTree*, const BuildProgress&);
+    SurfelArrays arrays_;
+    SurfelView view_;
+    Accelerator accelerator_ = Accelerator::None;
+    kdtree::SurfelTree tree_;
+    kdtree::SurfelBvh bvh_;
 };
 
 /// What building took, for bde-render's summary.
