@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
+#include <utility>
 
 #include "bde/kdtree/surfel_radius.h"
 
@@ -81,6 +83,30 @@ std::vector<float> grid(int n, float h, float z) {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) xyz.insert(xyz.end(), {i * h, j * h, z});
     return xyz;
+}
+
+// A built scene's arrays, view and tree describe each other, so callers read them only,
+// and a move keeps the view on the arrays it moved (their buffers move with them); the
+// accelerator is changed only by useAccelerator, which builds what it lacks.
+static_assert(std::is_same_v<decltype(std::declval<const RenderScene&>().positions()),
+                             const std::vector<float>&>);
+static_assert(!std::is_copy_constructible_v<RenderScene>);
+TEST(RenderScene, TheViewFollowsAMoveAndUseAcceleratorBuildsWhatItLacks) {
+    SceneDesc scene;
+    scene.objects.push_back({"cloud", {}, std::nullopt, false, 0});
+    RenderScene built = build(scene, {onePoint()});
+    ASSERT_EQ(built.accelerator(), RenderSettings::Accelerator::Bvh);
+    EXPECT_TRUE(built.tree().nodes.empty());
+    const float* centres = built.positions().data();
+    const RenderScene moved = std::move(built);
+    EXPECT_EQ(moved.view().centers, centres);
+    EXPECT_EQ(moved.positions().data(), centres);
+    RenderScene other = build(scene, {onePoint()});
+    other.useAccelerator(RenderSettings::Accelerator::KdTree, 4);
+    EXPECT_EQ(other.accelerator(), RenderSettings::Accelerator::KdTree);
+    EXPECT_EQ(other.tree().options.maxLeaf, 4u);
+    const Ray ray{{1, -1, 0}, {0, 1, 0}};  // through the point's disc
+    EXPECT_EQ(kdtree::closestHit(other.tree(), ray, 0, 10)->surfel, 0u);
 }
 
 TEST(SurfelRadii, AreSixTenthsOfTheSixthNeighboursDistance) {
