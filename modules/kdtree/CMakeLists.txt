@@ -1,5 +1,6 @@
 add_library(bde_kdtree
   src/point_tree.cpp
+  src/neighbour_distances.cpp
   src/leaf_records.cpp
   src/surfel_bvh_build.cpp
   src/surfel_bvh_trace.cpp

@@ -241,6 +241,23 @@ TEST(PointTree, SkipsInvalidPoints) {
     EXPECT_EQ(idx[1], 0u);
 }
 
+// Each point's reach to its k nearest (itself first) is the brute-force k-th distance;
+// with fewer than k points indexed, the farthest there is; NaN for an invalid point.
+TEST(PointTree, FarthestOfKNearestIsTheBruteForceKthDistance) {
+    const std::vector<float> xyz = makeCloud(Shape::Clustered, 3000, 5);
+    const PointTree tree = buildPointTree(xyz.data(), 3000);
+    const std::vector<float> d2 = farthestOfKNearest(tree, xyz.data(), 3000, 7);
+    for (std::size_t i = 0; i < 3000; i += 37)
+        EXPECT_EQ(d2[i], bruteKnnDistances(xyz, &xyz[3 * i], 7)[6]) << "point " << i;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<float> few = {0, 0, 0, 3, 0, 0, nan, 0, 0};
+    const std::vector<float> d =
+        farthestOfKNearest(buildPointTree(few.data(), 3), few.data(), 3, 7);
+    EXPECT_EQ(d[0], 9.0f);
+    EXPECT_EQ(d[1], 9.0f);
+    EXPECT_TRUE(std::isnan(d[2]));
+}
+
 TEST(PointTree, LeavesRespectTheLeafSizeAndNodesAreEightBytes) {
     std::vector<float> xyz = makeCloud(Shape::Uniform, 5000, 1);
     PointTree tree = buildPointTree(xyz.data(), 5000, {8});

@@ -253,19 +253,11 @@ std::vector<float> knnReach(const PointCloud& cloud, std::size_t k) {
     std::vector<float> reach(cloud.size(), 0.0f);
     if (k == 0 || cloud.empty()) return reach;
     const kdtree::PointTree tree = kdtree::buildPointTree(cloud.positions.data(), cloud.size());
-    const long n = long(cloud.size());
-#pragma omp parallel
-    {
-        std::vector<std::uint32_t> idx(k);
-        std::vector<float> d(k);
-#pragma omp for schedule(static)
-        for (long i = 0; i < n; ++i) {
-            const std::size_t m = kdtree::knnSearch(tree, &cloud.positions[3 * std::size_t(i)], k,
-                                                    idx.data(), d.data());
-            // Enlarged so that rounding in the tiles' box test never leaves one out.
-            if (m) reach[std::size_t(i)] = float(std::sqrt(double(d[m - 1])) * (1 + 1e-6) + 1e-9);
-        }
-    }
+    const std::vector<float> d2 =
+        kdtree::farthestOfKNearest(tree, cloud.positions.data(), cloud.size(), k);
+    // Enlarged so that rounding in the tiles' box test never leaves one out.
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        reach[i] = float(std::sqrt(double(d2[i])) * (1 + 1e-6) + 1e-9);
     return reach;
 }
 

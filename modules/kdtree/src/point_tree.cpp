@@ -234,19 +234,4 @@ void radiusSearch(const PointTree& tree, const float query[3], float radius,
     });
 }
 
-float medianNeighbourDistance(const PointTree& tree, const float* xyz, std::size_t n,
-                              std::size_t step) {
-    std::vector<float> nearest;
-    for (std::size_t i = 0; i < n && tree.size() >= 2; i += std::max<std::size_t>(1, step)) {
-        std::uint32_t idx[2];
-        float d2[2];
-        // The first neighbour of an indexed point is itself (or a duplicate, at 0).
-        if (knnSearch(tree, xyz + 3 * i, 2, idx, d2) == 2) nearest.push_back(std::sqrt(d2[1]));
-    }
-    if (nearest.empty()) return 0;
-    std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2),
-                     nearest.end());
-    return nearest[nearest.size() / 2];
-}
-
 }  // namespace bde::kdtree

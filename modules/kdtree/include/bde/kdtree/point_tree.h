@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "bde/core/progress.h"
 #include "bde/kdtree/kd_node.h"
 
 namespace bde::kdtree {
@@ -71,5 +72,14 @@ void radiusSearch(const PointTree& tree, const float query[3], float radius,
 /// 0 when fewer than two points are indexed.
 float medianNeighbourDistance(const PointTree& tree, const float* xyz, std::size_t n,
                               std::size_t step = 1);
+
+/// The squared distance from each of n points (xyz packed, those `tree` indexes) to the
+/// farthest of its k nearest indexed points, itself among them (k = 7 reaches its 6th
+/// neighbour); with fewer than k points indexed, the farthest there is. NaN for a point
+/// with a non-finite coordinate; 0 for every point when k is 0. OpenMP parallel over the
+/// points, reporting to `progress`. The one neighbour reach behind the spacing radii
+/// (estimateSurfelRadii) and bde-tile's k-NN halos.
+std::vector<float> farthestOfKNearest(const PointTree& tree, const float* xyz, std::size_t n,
+                                      std::size_t k, const Progress& progress = {});
 
 }  // namespace bde::kdtree

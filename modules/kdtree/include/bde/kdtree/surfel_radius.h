@@ -19,8 +19,9 @@ struct RadiusOptions {
 
 /// One radius per point: scale x the distance to its k-th nearest other point. On a square
 /// grid of spacing h the 6th neighbour is at h sqrt(2), giving 0.85 h, above the h / sqrt(2)
-/// that closes the surface. Points without enough neighbours get the median radius.
-/// Non-finite points get NaN. OpenMP parallel.
+/// that closes the surface. A cloud of k or fewer finite points, where no point has k
+/// neighbours, gets radius 1 everywhere. Non-finite points get NaN. The distances are
+/// farthestOfKNearest's (bde/kdtree/point_tree.h); OpenMP parallel.
 std::vector<float> estimateSurfelRadii(const float* xyz, std::size_t n,
                                        const RadiusOptions& options = {});
 
