@@ -16,6 +16,7 @@ add_library(bde_io
   src/las_write.cpp
   src/pcd.cpp
   src/ply.cpp
+  src/scene_clouds.cpp
   src/scene_xml.cpp
   src/xyz.cpp
 )

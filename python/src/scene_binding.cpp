@@ -18,6 +18,7 @@
 #include "bde/core/error.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/image_io.h"
+#include "bde/io/scene_clouds.h"
 #include "bde/io/scene_xml.h"
 #include "bde/render/denoise.h"
 #include "bde/render/render_scene.h"
@@ -389,18 +390,13 @@ ImagePasses passesFromPython(const py::dict& passes, int width, int height) {
     return p;
 }
 
+// The scene's clouds as bde-render reads them, its in-memory ones taken as they are.
 std::vector<PointCloud> sceneClouds(const PythonScene& s) {
-    std::vector<PointCloud> clouds;
-    for (std::size_t i = 0; i < s.desc.objects.size(); ++i) {
-        if (!s.clouds[i].is_none()) {
-            clouds.push_back(cloudFromPython(s.clouds[i]));
-            removeInvalidPoints(clouds.back());  // as reading does
-            continue;
-        }
-        py::gil_scoped_release release;
-        clouds.push_back(io::readCloud(s.desc.objects[i].path));
-    }
-    return clouds;
+    std::vector<std::optional<PointCloud>> given(s.desc.objects.size());
+    for (std::size_t i = 0; i < given.size(); ++i)
+        if (!s.clouds[i].is_none()) given[i] = cloudFromPython(s.clouds[i]);
+    py::gil_scoped_release release;
+    return io::readSceneClouds(s.desc, std::move(given));
 }
 
 Rendering renderScene(const PythonScene& s, py::object callback) {

@@ -4,9 +4,12 @@
 // names the XML file, the line and the attribute.
 #include "bde/io/scene_xml.h"
 
+#include <limits>
+
 #include "bde/core/color.h"
 #include "bde/core/error.h"
 #include "bde/io/image_io.h"
+#include "bde/io/scene_clouds.h"
 
 #include "test_support.h"
 
@@ -248,6 +251,27 @@ TEST(SceneXml, ADirectoryAsACloudIsSaidToBeOne) {
                       std::filesystem::path(tmp.file("")).lexically_normal().string() +
                       "' is a directory, expected a cloud file");
     }
+}
+
+// A scene's clouds, read one way for bde-render, bde-kdbuild and Python: each object's
+// file, or the cloud given in its place, invalid points dropped from both and counted.
+TEST(SceneClouds, EachObjectsFileOrItsGivenCloudWithInvalidPointsDropped) {
+    TempDir tmp;
+    test::writeText(tmp.file("a.xyz"), "0 0 0\n1 nan 0\n2 0 0\n");
+    SceneDesc scene;
+    scene.objects.push_back({tmp.file("a.xyz"), {}, std::nullopt, false, 0});
+    scene.objects.push_back({tmp.file("missing.xyz"), {}, std::nullopt, false, 0});
+    PointCloud given;
+    given.positions = {5, 5, 5, std::numeric_limits<float>::infinity(), 0, 0};
+    given.width = 2;
+    std::size_t dropped = 0;
+    const std::vector<PointCloud> clouds = readSceneClouds(scene, {std::nullopt, given}, &dropped);
+    ASSERT_EQ(clouds.size(), 2u);
+    EXPECT_EQ(clouds[0].size(), 2u);
+    EXPECT_EQ(clouds[1].positions, std::vector<float>({5, 5, 5}));
+    EXPECT_EQ(dropped, 2u);
+    // Without the given cloud, the missing file is read, and its error is readCloud's.
+    EXPECT_THROW(readSceneClouds(scene), InputError);
 }
 
 }  // namespace

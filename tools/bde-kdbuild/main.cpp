@@ -10,12 +10,12 @@
 #include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
+#include "bde/io/scene_clouds.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/surfel_tree.h"
 #include "bde/kdtree/tree_file.h"
 #include "bde/render/render_scene.h"
 
-#include "scene_clouds.h"
 #include "tool_main.h"
 
 namespace {
@@ -108,7 +108,7 @@ SurfelsOfInput surfelsOf(const std::string& input, bde::SurfelShape shape,
                                           : bde::render::sceneOfCloud(input, shape, radius);
     scene.render.accelerator = bde::RenderSettings::Accelerator::None;  // its own tree
     const std::vector<bde::PointCloud> clouds =
-        bde::tool::readSceneClouds(scene, nullptr, bars.phase("reading"));
+        bde::io::readSceneClouds(scene, {}, nullptr, bars.phase("reading"));
     SurfelsOfInput out;
     out.scene = bde::render::buildRenderScene(
         scene, clouds, out.report, nullptr,

@@ -12,6 +12,7 @@
 #include "bde/io/cloud_io.h"
 #include "bde/io/file_util.h"
 #include "bde/io/image_io.h"
+#include "bde/io/scene_clouds.h"
 #include "bde/io/scene_xml.h"
 #include "bde/kdtree/tree_file.h"
 #include "bde/render/camera.h"
@@ -21,7 +22,6 @@
 
 #include "init_scene.h"
 #include "parts.h"
-#include "scene_clouds.h"
 #include "tool_main.h"
 
 namespace {
@@ -219,7 +219,7 @@ void run(const Options& o) {
     const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
     std::size_t dropped = 0;
     std::vector<bde::PointCloud> clouds =
-        bde::tool::readSceneClouds(scene, &dropped, bars.phase("reading"));
+        bde::io::readSceneClouds(scene, {}, &dropped, bars.phase("reading"));
     const bde::tool::PartSettings partSettings =
         part ? renderPart(scene, *part, xml.view(), o.frame, clouds) : bde::tool::PartSettings{};
     std::optional<bde::render::SavedTree> saved = readSavedTree(o.tree);
