@@ -24,8 +24,8 @@ target_link_libraries(bde-normals-pcl PRIVATE bde_warnings pcl_features pcl_sear
   pcl_common FLANN::FLANN lz4 OpenMP::OpenMP_CXX)
 file(RELATIVE_PATH BDE_PEER_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
   ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/bde)
-add_executable(bde-normals bde-normals/main.cpp bde-normals/pcl_peer_loader.cpp
-  bde-normals/report.cpp)
+add_executable(bde-normals bde-normals/main.cpp bde-normals/phases.cpp
+  bde-normals/pcl_peer_loader.cpp bde-normals/report.cpp)
 target_compile_definitions(bde-normals PRIVATE BDE_PEER_FROM_BIN="${BDE_PEER_FROM_BIN}")
 target_link_libraries(bde-normals PRIVATE bde::io bde::kdtree bde::normals bde_tool_common bde_warnings
   ${CMAKE_DL_LIBS})

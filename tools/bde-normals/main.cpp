@@ -2,23 +2,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bde-normals: estimate normals and curvature (weighted least squares), orient them, and
 // compare them with a reference cloud or with PCL's NormalEstimationOMP.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "bde/core/threads.h"
 #include "bde/core/timing.h"
 #include "bde/io/atomic_output.h"
 #include "bde/io/cloud_io.h"
-#include "bde/io/file_util.h"
 #include "bde/kdtree/point_tree.h"
-#include "bde/kdtree/tree_file.h"
-#include "bde/normals/compare.h"
 #include "bde/normals/normal_estimation.h"
-#include "bde/normals/orientation.h"
 
 #include "options.h"
 #include "pcl_peer.h"
+#include "phases.h"
 #include "report.h"
 #include "tool_main.h"
 
@@ -97,91 +92,6 @@ bde::normals::NormalOptions validate(const Options& o) {
         throw bde::UsageError(
             "--compare-pcl: PCL has no hybrid (k within radius) search; give -k or --radius");
     return n;
-}
-
-// The saved point tree of --tree, checked against the cloud it must index.
-bde::kdtree::PointTree savedTree(const Options& o, const bde::PointCloud& cloud) {
-    if (o.backend != "kdtree") throw bde::UsageError("--tree needs --backend kdtree");
-    bde::io::FileBytes bytes = bde::io::readFileOrStdin(o.tree);
-    bde::kdtree::PointTreeFileInfo info;
-    bde::kdtree::PointTree tree = bde::kdtree::decodePointTree(bytes.view(), o.tree, info);
-    bde::kdtree::attachPoints(tree, info, cloud.positions.data(), cloud.size(), o.tree);
-    return tree;
-}
-
-// The point tree of the kdtree backend, which the estimation and the MST orientation
-// share: the saved one of --tree, or one built here (either timed as the "tree" stage).
-bde::kdtree::PointTree pointTree(const Options& o, const bde::PointCloud& cloud,
-                                 RunSummary& summary) {
-    if (o.tree.empty() && o.backend != "kdtree") return {};
-    const auto start = bde::Clock::now();
-    bde::kdtree::PointTree tree =
-        o.tree.empty() ? bde::kdtree::buildPointTree(cloud.positions.data(), cloud.size())
-                       : savedTree(o, cloud);
-    summary.stages.tree = bde::secondsSince(start);
-    return tree;
-}
-
-// Normals and curvature by the chosen backend (FLANN's neighbours, or the module's own;
-// `tree` for the kdtree backend).
-bde::normals::NormalResult estimate(const Options& o, const bde::normals::NormalOptions& options,
-                                    const bde::PointCloud& cloud,
-                                    const bde::kdtree::PointTree& tree, const ProgressBars& bars,
-                                    RunSummary& summary) {
-    const std::size_t n = cloud.size();
-    bde::normals::NormalOptions e = options;
-    e.progress = bars.phase("estimating normals");
-    // More neighbours than points is all of them: no buffer sized by an absurd -k.
-    if (n > 0 && e.k > n) e.k = n;
-    if (o.backend == "kdtree") e.tree = &tree;
-    const auto start = bde::Clock::now();
-    bde::normals::NormalResult result;
-    if (o.backend == "flann") {
-        std::vector<std::size_t> offsets;
-        std::vector<std::uint32_t> neighbours;
-        bde::tool::flannNeighbours(cloud.positions, e.k, options.radius, bde::threadBudget(),
-                                   offsets, neighbours);
-        const double flannSeconds = bde::secondsSince(start);
-        result = bde::normals::estimateNormalsFromNeighbours(cloud.positions.data(), n, offsets,
-                                                             neighbours, options);
-        summary.stages.queries = flannSeconds;  // FLANN's index is built inside
-        summary.stages.fit = bde::secondsSince(start) - flannSeconds;
-    } else {
-        result = bde::normals::estimateNormals(cloud.positions.data(), n, e);
-        summary.stages.splitLoop(bde::secondsSince(start), result.seconds);
-    }
-    // Ours, for --compare-pcl, includes the tree, as PCL's compute() does.
-    summary.estimateSeconds = summary.stages.tree + bde::secondsSince(start);
-    summary.failed = result.failed;
-    return result;
-}
-
-// Orients the normals as --orient says: towards the viewpoint (--viewpoint, else the
-// cloud's), consistently by a minimum spanning tree, or not at all.
-void orient(const Options& o, const bde::PointCloud& cloud, const bde::kdtree::PointTree& tree,
-            std::vector<float>& normals, const ProgressBars& bars, RunSummary& summary) {
-    const auto start = bde::Clock::now();
-    summary.orientation = o.orient;
-    if (o.orient == "viewpoint") {
-        const Eigen::Vector3f vp =
-            o.viewpoint.size() == 3
-                ? Eigen::Vector3f(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2])
-                : cloud.viewpoint.position;
-        bde::normals::orientTowardsViewpoint(cloud.positions.data(), cloud.size(), normals.data(),
-                                             vp);
-        char text[96];
-        std::snprintf(text, sizeof text, "viewpoint (%g %g %g)", vp.x(), vp.y(), vp.z());
-        summary.orientation = text;
-    } else if (o.orient == "mst") {
-        bde::normals::MstOptions mst;
-        mst.progress = bars.phase("orienting");
-        if (tree.size() > 0) mst.tree = &tree;
-        const std::size_t parts = bde::normals::orientByMinimumSpanningTree(
-            cloud.positions.data(), cloud.size(), normals.data(), mst);
-        summary.orientation =
-            "minimum spanning tree (" + std::to_string(parts) + " connected parts)";
-    }
-    summary.stages.orient = bde::secondsSince(start);
 }
 
 void run(const Options& o) {
