@@ -81,10 +81,10 @@ std::optional<bde::render::SavedTree> readSavedTree(const std::string& path) {
     return saved;
 }
 
-void writeInit(const Options& o) {
-    if (o.inputs.empty()) throw bde::UsageError("--init: expected one or more CLOUDs");
-    const std::string output = o.output.empty() ? "render.png" : o.output;
-    std::fputs(bde::tool::initialScene(o.inputs, output).c_str(), stdout);
+void writeInit(const std::vector<std::string>& clouds, const std::string& output) {
+    if (clouds.empty()) throw bde::UsageError("--init: expected one or more CLOUDs");
+    std::fputs(bde::tool::initialScene(clouds, output.empty() ? "render.png" : output).c_str(),
+               stdout);
 }
 
 // Writes the finished image (and the passes the scene asks for) in `format`.
@@ -105,18 +105,19 @@ void checkPassesFormat(const std::string& format, bool passes, bool half,
 }
 
 // --merge PART...: the parts assembled into the image the whole render would have written.
-void mergeParts(const Options& o) {
-    if (o.output.empty()) throw bde::UsageError("--merge: expected -o OUT.png|OUT.pfm|OUT.exr");
-    const std::string format = imageFormat(o.format, o.output);
-    bde::io::checkOutputPath(o.output);  // before the work, not after it
-    bde::tool::MergedImage merged = bde::tool::mergeParts(o.inputs);
+void mergeParts(const std::vector<std::string>& parts, const std::string& output,
+                const std::string& format, bool quiet) {
+    if (output.empty()) throw bde::UsageError("--merge: expected -o OUT.png|OUT.pfm|OUT.exr");
+    const std::string type = imageFormat(format, output);
+    bde::io::checkOutputPath(output);  // before the work, not after it
+    bde::tool::MergedImage merged = bde::tool::mergeParts(parts);
     const bde::tool::PartSettings& s = merged.settings;
-    checkPassesFormat(format, !s.passes.empty(), s.half, o.output);
-    writeImage(merged.image, std::move(merged.passes), format, s.passes, s.half, o.output);
-    if (!o.quiet)
+    checkPassesFormat(type, !s.passes.empty(), s.half, output);
+    writeImage(merged.image, std::move(merged.passes), type, s.passes, s.half, output);
+    if (!quiet)
         std::fprintf(stderr, "%s: merged %zu parts of %d x %d pixels%s; wrote %s\n", kTool,
-                     o.inputs.size(), merged.image.width, merged.image.height,
-                     s.denoise ? " and denoised them" : "", o.output.c_str());
+                     parts.size(), merged.image.width, merged.image.height,
+                     s.denoise ? " and denoised them" : "", output.c_str());
 }
 
 // --frame F: the camera path's camera at F, and the output's last run of '#' replaced by F
@@ -189,48 +190,65 @@ void printSummary(const bde::render::BuildReport& build, std::size_t dropped,
                   const bde::render::RenderScene& built, const bde::render::RenderStats& stats,
                   const Timings& times, const std::string& output);
 
-void run(const Options& o) {
-    if (o.init) return writeInit(o);
-    if (o.merge) return mergeParts(o);
+// One render to do: the scene with the command line's settings applied, where it goes, and
+// the part of the image when it is one.
+struct RenderJob {
+    bde::io::FileBytes xml;
+    bde::SceneDesc scene;
+    std::string output, format;
+    std::optional<bde::PixelRect> part;
+};
+
+// The scene of SCENE with the options' settings, frame and output, checked before any work.
+RenderJob prepareRender(const Options& o) {
     if (o.inputs.size() != 1) throw bde::UsageError("expected one SCENE (or --init CLOUD...)");
-    const auto t0 = bde::Clock::now();
-    const bde::io::FileBytes xml = bde::io::readFileOrStdin(o.inputs.front());
-    bde::SceneDesc scene = bde::io::readSceneFromMemory(xml.view(), o.inputs.front());
-    if (o.threads) scene.render.threads = *o.threads;
-    bde::setThreadBudget(scene.render.threads);  // threads= holds for the whole run too
-    if (o.samples) scene.render.samples = *o.samples;
-    if (o.seed) scene.render.seed = static_cast<std::uint64_t>(*o.seed);
-    const std::string output =
-        applyFrame(scene, o.frame, !o.output.empty() ? o.output : scene.render.output);
-    if (output.empty())
+    RenderJob job;
+    job.xml = bde::io::readFileOrStdin(o.inputs.front());
+    bde::SceneDesc& scene = job.scene;
+    scene = bde::io::readSceneFromMemory(job.xml.view(), o.inputs.front());
+    bde::RenderSettings& r = scene.render;
+    if (o.threads) r.threads = *o.threads;
+    bde::setThreadBudget(r.threads);  // threads= holds for the whole run too
+    if (o.samples) r.samples = *o.samples;
+    if (o.seed) r.seed = static_cast<std::uint64_t>(*o.seed);
+    job.output = applyFrame(scene, o.frame, !o.output.empty() ? o.output : r.output);
+    if (job.output.empty())
         throw bde::UsageError("no output: give -o OUT.png|OUT.pfm or output=\"...\" in <render>");
-    const std::string format = imageFormat(o.format, output);
-    if (!o.passes.empty()) scene.render.passes = o.passes;
-    if (o.half) scene.render.exrHalf = true;
-    if (o.denoise) scene.render.denoise = true;
-    const std::optional<bde::PixelRect> part = partToRender(o, scene, format);
-    if (!part)
-        checkPassesFormat(format, !scene.render.passes.empty(), scene.render.exrHalf, output);
-    bde::io::checkOutputPath(output);  // before the render, not after it
+    job.format = imageFormat(o.format, job.output);
+    if (!o.passes.empty()) r.passes = o.passes;
+    if (o.half) r.exrHalf = true;
+    if (o.denoise) r.denoise = true;
+    job.part = partToRender(o, scene, job.format);
+    if (!job.part) checkPassesFormat(job.format, !r.passes.empty(), r.exrHalf, job.output);
+    bde::io::checkOutputPath(job.output);  // before the render, not after it
     if (!o.quiet)
         for (const auto& w : scene.warnings)
             std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+    return job;
+}
 
-    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, o.progress, o.quiet);
+// Reads the job's clouds, builds the surfels (or takes the saved tree `treePath`), renders,
+// writes the image or the part, and reports.
+void render(RenderJob& job, const std::string& treePath, std::optional<int> frame,
+            const std::string& progress, bool quiet, double prepareSeconds) {
+    const auto t0 = bde::Clock::now();
+    bde::SceneDesc& scene = job.scene;
+    const bde::tool::ProgressBars bars = bde::tool::progressBars(kTool, progress, quiet);
     std::size_t dropped = 0;
     std::vector<bde::PointCloud> clouds =
         bde::io::readSceneClouds(scene, {}, &dropped, bars.phase("reading"));
     const bde::tool::PartSettings partSettings =
-        part ? renderPart(scene, *part, xml.view(), o.frame, clouds) : bde::tool::PartSettings{};
-    std::optional<bde::render::SavedTree> saved = readSavedTree(o.tree);
-    const double loadSeconds = bde::secondsSince(t0);
+        job.part ? renderPart(scene, *job.part, job.xml.view(), frame, clouds)
+                 : bde::tool::PartSettings{};
+    std::optional<bde::render::SavedTree> saved = readSavedTree(treePath);
+    const double loadSeconds = prepareSeconds + bde::secondsSince(t0);
     bde::render::BuildReport build;
     const bde::render::BuildProgress building{bars.phase("estimating normals"),
                                               bars.phase("surfel radii"),
                                               bars.phase("building the tree")};
     bde::render::RenderScene built =
         bde::render::buildRenderScene(scene, clouds, build, saved ? &*saved : nullptr, building);
-    if (scene.camera.automatic) frameAutomatically(scene, built, clouds, o.quiet);
+    if (scene.camera.automatic) frameAutomatically(scene, built, clouds, quiet);
     clouds.clear();
     std::vector<std::string> warnings = bde::render::sceneWarnings(built, scene);
 
@@ -238,21 +256,31 @@ void run(const Options& o) {
     bde::ImagePasses passes;
     bde::Image image =
         bde::render::renderImage(built, scene, stats, bars.phase("rendering"),
-                                 scene.render.passes.empty() && !part ? nullptr : &passes);
+                                 scene.render.passes.empty() && !job.part ? nullptr : &passes);
     const auto t1 = bde::Clock::now();
-    if (part)
-        bde::tool::writePart(image, passes, scene.render.width, scene.render.height, *part,
-                             partSettings, output);
+    if (job.part)
+        bde::tool::writePart(image, passes, scene.render.width, scene.render.height, *job.part,
+                             partSettings, job.output);
     else
-        writeImage(image, std::move(passes), format, scene.render.passes, scene.render.exrHalf,
-                   output);
+        writeImage(image, std::move(passes), job.format, scene.render.passes, scene.render.exrHalf,
+                   job.output);
     const Timings times{loadSeconds, bde::secondsSince(t1)};
-    if (o.quiet) return;
+    if (quiet) return;
     // After the summary's progress bar: why the image may be black, if it is.
     for (const std::string& w : bde::render::imageWarnings(image)) warnings.push_back(w);
-    printSummary(build, dropped, built, stats, times, output);
+    printSummary(build, dropped, built, stats, times, job.output);
     for (const std::string& w : warnings)
         std::fprintf(stderr, "%s: warning: %s\n", kTool, w.c_str());
+}
+
+// One entry per job: a scene for the clouds (--init), parts assembled (--merge), or a render
+// (the whole image, a part of it, or a frame of a camera path).
+void run(const Options& o) {
+    if (o.init) return writeInit(o.inputs, o.output);
+    if (o.merge) return mergeParts(o.inputs, o.output, o.format, o.quiet);
+    const auto t0 = bde::Clock::now();
+    RenderJob job = prepareRender(o);
+    render(job, o.tree, o.frame, o.progress, o.quiet, bde::secondsSince(t0));
 }
 
 void printSummary(const bde::render::BuildReport& build, std::size_t dropped,
