@@ -229,6 +229,10 @@ find_program(BDE_PYTHON3 python3 REQUIRED)
 add_test(NAME Mutation.EveryMutantStillPlants
   COMMAND ${BDE_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/mutation_check.py --check-patterns)
 
+# docs/architecture.md's file map names every C++ file of modules/ and tools/, and no other.
+add_test(NAME Docs.EverySourceFileIsInTheArchitecturesFileMap
+  COMMAND ${BDE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/file_map_check.py ${PROJECT_SOURCE_DIR})
+
 # README's usage of each tool and the tools' --help name the same options (the man pages
 # are made from --help); it reads every tool's --help, so it needs bde-bench and bde-view.
 if(BDE_BUILD_BENCH AND BDE_BUILD_VIEW)
