@@ -323,9 +323,8 @@ TEST_F(Parts, HeaderAttributesWhoseSizesDisagreeWithTheirValuesAreRefused) {
         EXPECT_NE(at, std::string::npos) << name;
         return at + name.size() + type.size() + 2;
     };
-    const auto refused = [&](std::size_t at, std::int32_t value, const std::string& expected) {
-        std::string bytes = good;
-        std::memcpy(&bytes[at], &value, 4);
+    // `bytes` written as the file: readExr refuses it with `expected` in its message.
+    const auto refusedBytes = [&](const std::string& bytes, const std::string& expected) {
         test::writeText(path, bytes);
         try {
             io::readExr(path);
@@ -333,6 +332,12 @@ TEST_F(Parts, HeaderAttributesWhoseSizesDisagreeWithTheirValuesAreRefused) {
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
         }
+    };
+    // The good file with the 4 bytes at `at` made `value`.
+    const auto refused = [&](std::size_t at, std::int32_t value, const std::string& expected) {
+        std::string bytes = good;
+        std::memcpy(&bytes[at], &value, 4);
+        refusedBytes(bytes, expected);
     };
     const std::size_t box = sizeAt("dataWindow", "box2i"), list = sizeAt("channels", "chlist");
     refused(box, 20,
@@ -351,6 +356,16 @@ TEST_F(Parts, HeaderAttributesWhoseSizesDisagreeWithTheirValuesAreRefused) {
             "names: the header attribute of type stringvector claims 14 bytes, its value takes "
             "more than that");
     refused(names, -1, "names: the header attribute claims -1 bytes");
+    // An idmanifest, which Debian's OpenEXR 3.1 reads 4 bytes past (here the string
+    // vector's type renamed), and a multi-part file (the version's flag 0x1000).
+    std::string manifest = good;
+    manifest.replace(manifest.find("stringvector"), 12, "idmanifest");
+    refusedBytes(manifest,
+                 "names: an idmanifest attribute, which this OpenEXR (3.1) reads past "
+                 "its value: expected none");
+    std::string parts = good;
+    parts[5] = char(parts[5] | 0x10);
+    refusedBytes(parts, "a multi-part OpenEXR file: expected one part");
 }
 
 // The scene file alone does not make a render: a part rendered after a cloud it reads

@@ -1,9 +1,9 @@
 // Copyright 2026 the BDE authors
 // SPDX-License-Identifier: BSD-3-Clause
-// An EXR header walked as OpenEXR 3.1's Header::readFrom walks it. The layout (the OpenEXR
-// file layout document): magic and version, then per part (several when the multipart flag
-// is set, ended by an empty header) attributes of name\0 type\0 size value, ended by an
-// empty name.
+// An EXR header walked as OpenEXR 3.1's Header::readFrom walks it, then read by OpenEXR
+// and checked against the file's size. The layout (the OpenEXR file layout document):
+// magic and version, then attributes of name\0 type\0 size value, ended by an empty name
+// (a multi-part file, which BDE refuses, has several such headers).
 #include "exr_header_check.h"
 
 #include <algorithm>
@@ -122,9 +122,6 @@ std::int64_t valueBytes(std::string_view type, std::string_view value, std::int6
         return pixels > std::uint64_t(declared) / 4 ? -1 : 8 + 4 * std::int64_t(pixels);
     }
     if (type == "floatvector") return declared - declared % 4;
-    // OpenEXR 3.1 reads an 8-byte size, then the declared size less 4: always 4 bytes past
-    // the value. No file can be read with one.
-    if (type == "idmanifest") return -1;
     return declared;  // strings and types OpenEXR does not know: their declared bytes
 }
 
@@ -193,53 +190,58 @@ void checkDataFits(const Imf::Header& header, std::size_t fileBytes, const std::
               "one block it decodes at once (lines or a tile): its ", path);
 }
 
-}  // namespace
-
-void checkExrHeader(std::string_view bytes, const std::string& path) {
+// Walks the attributes of the one header of `bytes` as OpenEXR reads them, refusing,
+// naming the attribute and its byte offset, one whose value needs more bytes than follow
+// it or whose declared size is not the size its type takes (OpenEXR reads a known type by
+// its layout, not by the size declared, so a wrong size puts the next attribute
+// elsewhere). Returns where the header ends: the whole file for one that does not end,
+// which OpenEXR's own error then describes.
+std::size_t checkAttributes(std::string_view bytes, const std::string& path) {
     HeaderCursor c{bytes};
-    std::int32_t version;
-    if (bytes.size() < 8) return;
-    std::memcpy(&version, bytes.data() + 4, 4);
-    for (bool morePart = true; morePart && !c.atEnd();) {
-        bool any = false;
-        while (!c.atEnd()) {
-            const std::string_view name = c.text();
-            if (name.empty()) break;
-            any = true;
-            const std::string_view type = c.text();
-            std::int32_t size;
-            if (!c.int32(size)) return;
-            const ErrorLocation where{path, -1, long(c.at - 4), std::string(name)};
-            const std::size_t left = bytes.size() - c.at;
-            if (size < 0 || std::size_t(size) > left)
-                throw InputError(where, "the header attribute claims " + std::to_string(size) +
-                                            " bytes, the file holds " + std::to_string(left) +
-                                            " after it");
-            const std::int64_t taken = valueBytes(type, bytes.substr(c.at), size);
-            if (taken != size)
-                throw InputError(where, "the header attribute of type " + std::string(type) +
-                                            " claims " + std::to_string(size) +
-                                            " bytes, its value takes " +
-                                            (taken < 0 ? "more than that" : std::to_string(taken)));
-            c.at += std::size_t(size);
-        }
-        morePart = (std::uint32_t(version) & kMultipart) && any;
+    while (!c.atEnd()) {
+        const std::string_view name = c.text();
+        if (name.empty()) return c.at;  // the empty name that ends the header
+        const std::string_view type = c.text();
+        std::int32_t size;
+        if (!c.int32(size)) break;
+        const ErrorLocation where{path, -1, long(c.at - 4), std::string(name)};
+        const std::size_t left = bytes.size() - c.at;
+        if (size < 0 || std::size_t(size) > left)
+            throw InputError(where, "the header attribute claims " + std::to_string(size) +
+                                        " bytes, the file holds " + std::to_string(left) +
+                                        " after it");
+        // OpenEXR 3.1 reads an 8-byte size, then the declared size less 4: always 4 bytes
+        // past the value, so no file with one is read right.
+        if (type == "idmanifest")
+            throw InputError(where,
+                             "an idmanifest attribute, which this OpenEXR (3.1) reads "
+                             "past its value: expected none");
+        const std::int64_t taken = valueBytes(type, bytes.substr(c.at), size);
+        if (taken != size)
+            throw InputError(where, "the header attribute of type " + std::string(type) +
+                                        " claims " + std::to_string(size) +
+                                        " bytes, its value takes " +
+                                        (taken < 0 ? "more than that" : std::to_string(taken)));
+        c.at += std::size_t(size);
     }
+    return bytes.size();
 }
 
+}  // namespace
+
 Imf::Header readCheckedExrHeader(std::string_view bytes, const std::string& path) {
-    checkExrHeader(bytes, path);
     if (bytes.size() < 8 || !Imf::isImfMagic(bytes.data()))
         throw InputError(inFile(path), "not an OpenEXR file: expected its magic number");
     int version;
     std::memcpy(&version, bytes.data() + 4, 4);
     if (std::uint32_t(version) & kMultipart)
         throw InputError(inFile(path), "a multi-part OpenEXR file: expected one part");
+    const std::size_t headerEnd = checkAttributes(bytes, path);
     Imf::Header header;
     try {
         Imf::StdISStream stream;
-        stream.str(std::string(bytes));
-        stream.seekg(8);  // past the magic number and version
+        stream.str(std::string(bytes.substr(0, headerEnd)));  // the header alone
+        stream.seekg(8);                                      // past the magic number and version
         header.readFrom(stream, version);
         header.sanityCheck(header.hasTileDescription());
     } catch (const std::exception& e) {
